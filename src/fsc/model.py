@@ -1,0 +1,503 @@
+"""The design model (SPEC section 1): plain dataclasses, no Qt, no I/O.
+
+A :class:`Machine` holds top-level :class:`State` objects; a state holds its :class:`Action`
+references, its outgoing :class:`Transition` objects (priority = list order) and, when composite,
+child states. Every reader produces this model and every writer, the engine, the code generators
+and the designer consume it.
+
+The editing operations the designer calls are methods of :class:`Machine`. Each one validates
+first and changes nothing when it refuses (raising :class:`~fsc.errors.ModelError`), and each
+destructive one returns what is needed to undo it exactly. Readers build the dataclasses
+directly, so a file with errors still loads and the checker can report them.
+
+Source positions (``Source``) are kept for diagnostics but never take part in equality: a design
+read back from what we wrote equals the original.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+from fsc.errors import ModelError
+
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+def is_identifier(text: str) -> bool:
+    return bool(IDENTIFIER.match(text))
+
+
+def require_identifier(text: str, what: str) -> None:
+    if not is_identifier(text):
+        raise ModelError(
+            f"{what} {text!r} is not a valid identifier: use letters, digits and '_', "
+            "not starting with a digit"
+        )
+
+
+@dataclass
+class Source:
+    """Where an element stands in the file it was read from (1-based line and column)."""
+
+    line: int
+    column: int = 1
+    attributes: dict[str, tuple[int, int]] = field(default_factory=dict)
+    """Attribute name -> (line, column) of the attribute's value (first character inside
+    the quotes), so a condition diagnostic can add its offset."""
+
+    def of(self, attribute: str) -> tuple[int, int]:
+        return self.attributes.get(attribute, (self.line, self.column))
+
+
+def _source_field():
+    return field(default=None, compare=False, repr=False)
+
+
+@dataclass
+class Action:
+    """A reference, by id, to a behaviour the platform provides; runs for one planner step."""
+
+    id: str
+    source: Source | None = _source_field()
+
+
+@dataclass
+class Transition:
+    """An outgoing transition of the state that holds it; priority is its list position."""
+
+    id: str
+    target: str | None = None
+    """Target state id; None: a targetless transition (taken, it leaves the state as it is)."""
+    cond: str = ""
+    """Condition text as written in the design (SPEC section 4); empty: always true."""
+    lang: str | None = None
+    """When set (e.g. ``"cpp"``), ``cond`` is raw code for that target, passed verbatim."""
+    source: Source | None = _source_field()
+
+
+@dataclass
+class State:
+    id: str
+    x: float = 0.0
+    y: float = 0.0
+    """Centre of the state's box on the canvas, in scene units (absolute, also for children)."""
+    w: float | None = None
+    h: float | None = None
+    """Size of a composite state's container; None: default size."""
+    actions: list[Action] = field(default_factory=list)
+    transitions: list[Transition] = field(default_factory=list)
+    children: list[State] = field(default_factory=list)
+    initial: str | None = None
+    """Initial child id of a composite state; None: its first child."""
+    source: Source | None = _source_field()
+
+    @property
+    def is_composite(self) -> bool:
+        return bool(self.children)
+
+    @property
+    def initial_child(self) -> State | None:
+        """The child entered when this state is entered (SPEC section 2), if composite."""
+        if not self.children:
+            return None
+        if self.initial is not None:
+            for child in self.children:
+                if child.id == self.initial:
+                    return child
+        return self.children[0]
+
+    def walk(self) -> Iterator[State]:
+        """This state and all its descendants, depth first, in document order."""
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+
+@dataclass
+class Constant:
+    """A design-level constant: ``<data id="threshold" expr="0.3"/>``."""
+
+    id: str
+    expr: str
+    """A literal as written: a number, ``true`` or ``false``."""
+    source: Source | None = _source_field()
+
+    @property
+    def value(self) -> bool | int | float:
+        """The literal's value; raises ModelError when ``expr`` is not a literal."""
+        return parse_literal(self.expr)
+
+
+def parse_literal(text: str) -> bool | int | float:
+    t = text.strip()
+    if t == "true":
+        return True
+    if t == "false":
+        return False
+    try:
+        return int(t)
+    except ValueError:
+        pass
+    try:
+        value = float(t)
+    except ValueError:
+        raise ModelError(f"{text!r} is not a literal (a number, true or false)") from None
+    if value != value or value in (float("inf"), float("-inf")):
+        raise ModelError(f"{text!r} is not a finite number")
+    return value
+
+
+@dataclass
+class RemovedState:
+    """Everything :meth:`Machine.remove_state` took away, for :meth:`Machine.restore_state`."""
+
+    state: State
+    parent_id: str | None
+    index: int
+    incoming: list[tuple[str, int, Transition]]
+    """(source state id, index in its list, transition) of each transition that pointed into
+    the removed subtree from outside it, in the order they were removed."""
+    was_initial: bool
+    parent_initial: str | None
+
+
+@dataclass
+class Machine:
+    """A finite state controller: the whole design."""
+
+    name: str = ""
+    states: list[State] = field(default_factory=list)
+    initial: str | None = None
+    """Initial top-level state id; None: the first state."""
+    platform: str | None = None
+    """Built-in profile name or a path relative to the design file."""
+    constants: list[Constant] = field(default_factory=list)
+    source: Source | None = _source_field()
+
+    # ---- queries -------------------------------------------------------------------------
+
+    @property
+    def initial_state(self) -> State | None:
+        if self.initial is not None:
+            for state in self.states:
+                if state.id == self.initial:
+                    return state
+            return None
+        return self.states[0] if self.states else None
+
+    def all_states(self) -> Iterator[State]:
+        """Every state, nested ones included, depth first in document order."""
+        for state in self.states:
+            yield from state.walk()
+
+    def all_transitions(self) -> Iterator[tuple[State, Transition]]:
+        for state in self.all_states():
+            for transition in state.transitions:
+                yield state, transition
+
+    def find_state(self, state_id: str) -> State | None:
+        for state in self.all_states():
+            if state.id == state_id:
+                return state
+        return None
+
+    def state(self, state_id: str) -> State:
+        found = self.find_state(state_id)
+        if found is None:
+            raise ModelError(f"no state {state_id!r}")
+        return found
+
+    def find_transition(self, transition_id: str) -> tuple[State, Transition] | None:
+        for state, transition in self.all_transitions():
+            if transition.id == transition_id:
+                return state, transition
+        return None
+
+    def transition(self, transition_id: str) -> tuple[State, Transition]:
+        found = self.find_transition(transition_id)
+        if found is None:
+            raise ModelError(f"no transition {transition_id!r}")
+        return found
+
+    def parent_of(self, state_id: str) -> State | None:
+        """The composite state that directly contains ``state_id``; None for top level."""
+        for state in self.all_states():
+            if any(child.id == state_id for child in state.children):
+                return state
+        return None
+
+    def siblings_of(self, parent_id: str | None) -> list[State]:
+        return self.states if parent_id is None else self.state(parent_id).children
+
+    def ancestors(self, state_id: str) -> list[State]:
+        """The chain from the top-level state down to ``state_id`` itself, outermost first."""
+        chain: list[State] = []
+
+        def visit(states: list[State]) -> bool:
+            for state in states:
+                chain.append(state)
+                if state.id == state_id or visit(state.children):
+                    return True
+                chain.pop()
+            return False
+
+        if not visit(self.states):
+            raise ModelError(f"no state {state_id!r}")
+        return chain
+
+    def state_ids(self) -> set[str]:
+        return {state.id for state in self.all_states()}
+
+    def transition_ids(self) -> set[str]:
+        return {transition.id for _, transition in self.all_transitions()}
+
+    def unique_id(self, prefix: str, taken: set[str] | None = None) -> str:
+        """A fresh id ``prefix``, ``prefix1``, ``prefix2``... unused by states and transitions."""
+        used = self.state_ids() | self.transition_ids() | (taken or set())
+        if prefix not in used:
+            return prefix
+        n = 1
+        while f"{prefix}{n}" in used:
+            n += 1
+        return f"{prefix}{n}"
+
+    # ---- editing: states -----------------------------------------------------------------
+
+    def _require_new_state_ids(self, state: State) -> None:
+        existing = self.state_ids()
+        seen: set[str] = set()
+        for s in state.walk():
+            require_identifier(s.id, "state id")
+            if s.id in existing or s.id in seen:
+                raise ModelError(f"a state with id {s.id!r} already exists")
+            seen.add(s.id)
+        transition_ids = self.transition_ids()
+        for s in state.walk():
+            for t in s.transitions:
+                require_identifier(t.id, "transition id")
+                if t.id in transition_ids:
+                    raise ModelError(f"a transition with id {t.id!r} already exists")
+                transition_ids.add(t.id)
+
+    def add_state(self, state: State, parent_id: str | None = None,
+                  index: int | None = None) -> State:
+        """Insert ``state`` (with its subtree) at top level or into ``parent_id``."""
+        self._require_new_state_ids(state)
+        siblings = self.siblings_of(parent_id)
+        siblings.insert(len(siblings) if index is None else index, state)
+        return state
+
+    def remove_state(self, state_id: str) -> RemovedState:
+        """Remove a state and its subtree, and every transition into it from outside."""
+        state = self.state(state_id)
+        parent = self.parent_of(state_id)
+        siblings = self.siblings_of(parent.id if parent else None)
+        index = siblings.index(state)
+        removed_ids = {s.id for s in state.walk()}
+        incoming: list[tuple[str, int, Transition]] = []
+        for source in list(self.all_states()):
+            if source.id in removed_ids:
+                continue
+            for i in range(len(source.transitions) - 1, -1, -1):
+                t = source.transitions[i]
+                if t.target in removed_ids:
+                    incoming.append((source.id, i, t))
+                    del source.transitions[i]
+        record = RemovedState(
+            state=state,
+            parent_id=parent.id if parent else None,
+            index=index,
+            incoming=incoming,
+            was_initial=(self.initial == state_id),
+            parent_initial=parent.initial if parent else None,
+        )
+        del siblings[index]
+        if self.initial == state_id:
+            self.initial = None
+        if parent is not None and parent.initial == state_id:
+            parent.initial = None
+        return record
+
+    def restore_state(self, record: RemovedState) -> None:
+        """Undo :meth:`remove_state` exactly."""
+        self.siblings_of(record.parent_id).insert(record.index, record.state)
+        for source_id, i, t in reversed(record.incoming):
+            self.state(source_id).transitions.insert(i, t)
+        if record.was_initial:
+            self.initial = record.state.id
+        if record.parent_id is not None:
+            self.state(record.parent_id).initial = record.parent_initial
+
+    def rename_state(self, old_id: str, new_id: str) -> None:
+        """Rename a state; every transition into it and every ``initial`` follow."""
+        state = self.state(old_id)
+        if new_id == old_id:
+            return
+        require_identifier(new_id, "state id")
+        if self.find_state(new_id) is not None:
+            raise ModelError(f"a state with id {new_id!r} already exists")
+        state.id = new_id
+        for _, t in self.all_transitions():
+            if t.target == old_id:
+                t.target = new_id
+        if self.initial == old_id:
+            self.initial = new_id
+        for s in self.all_states():
+            if s.initial == old_id:
+                s.initial = new_id
+
+    def move_state(self, state_id: str, x: float, y: float) -> tuple[float, float]:
+        """Move a state (its children move with it); returns the old position."""
+        state = self.state(state_id)
+        old = (state.x, state.y)
+        dx, dy = x - state.x, y - state.y
+        for s in state.walk():
+            s.x += dx
+            s.y += dy
+        return old
+
+    def resize_state(self, state_id: str, w: float | None, h: float | None
+                     ) -> tuple[float | None, float | None]:
+        state = self.state(state_id)
+        old = (state.w, state.h)
+        state.w, state.h = w, h
+        return old
+
+    def reparent_state(self, state_id: str, new_parent_id: str | None,
+                       index: int | None = None) -> tuple[str | None, int]:
+        """Move a state into a composite state (or to top level); returns (old parent, index).
+
+        Transitions keep their targets: ids are unique machine-wide, so nothing dangles.
+        """
+        state = self.state(state_id)
+        if new_parent_id is not None:
+            new_parent = self.state(new_parent_id)
+            if any(s.id == new_parent_id for s in state.walk()):
+                raise ModelError(f"cannot move {state_id!r} into itself or its own descendant")
+        old_parent = self.parent_of(state_id)
+        old_siblings = self.siblings_of(old_parent.id if old_parent else None)
+        old_index = old_siblings.index(state)
+        del old_siblings[old_index]
+        new_siblings = self.states if new_parent_id is None else new_parent.children
+        new_siblings.insert(len(new_siblings) if index is None else index, state)
+        if self.initial == state_id and new_parent_id is not None:
+            self.initial = None
+        if old_parent is not None and old_parent.initial == state_id:
+            old_parent.initial = None
+        return (old_parent.id if old_parent else None), old_index
+
+    def set_initial(self, state_id: str | None, parent_id: str | None = None) -> str | None:
+        """Make ``state_id`` the initial state of the machine or of ``parent_id``; returns the
+        previous value. ``state_id`` None means "the first one"."""
+        if state_id is not None:
+            parent = self.parent_of(state_id)
+            self.state(state_id)
+            actual_parent = parent.id if parent else None
+            if parent_id is None:
+                parent_id = actual_parent
+            elif parent_id != actual_parent:
+                raise ModelError(f"{state_id!r} is not a child of {parent_id!r}")
+        if parent_id is None:
+            old, self.initial = self.initial, state_id
+        else:
+            parent_state = self.state(parent_id)
+            old, parent_state.initial = parent_state.initial, state_id
+        return old
+
+    # ---- editing: transitions ------------------------------------------------------------
+
+    def add_transition(self, source_id: str, transition: Transition,
+                       index: int | None = None) -> Transition:
+        """Add an outgoing transition; by default it goes last (lowest priority)."""
+        source = self.state(source_id)
+        require_identifier(transition.id, "transition id")
+        if self.find_transition(transition.id) is not None:
+            raise ModelError(f"a transition with id {transition.id!r} already exists")
+        if transition.target is not None:
+            self.state(transition.target)
+        source.transitions.insert(len(source.transitions) if index is None else index,
+                                  transition)
+        return transition
+
+    def remove_transition(self, transition_id: str) -> tuple[str, int, Transition]:
+        """Remove a transition; returns (source id, index, transition) for undo."""
+        source, transition = self.transition(transition_id)
+        index = source.transitions.index(transition)
+        del source.transitions[index]
+        return source.id, index, transition
+
+    def rename_transition(self, old_id: str, new_id: str) -> None:
+        _, transition = self.transition(old_id)
+        if new_id == old_id:
+            return
+        require_identifier(new_id, "transition id")
+        if self.find_transition(new_id) is not None:
+            raise ModelError(f"a transition with id {new_id!r} already exists")
+        transition.id = new_id
+
+    def move_transition(self, transition_id: str, new_index: int) -> int:
+        """Change a transition's priority (its index in the source's list); returns the old."""
+        source, transition = self.transition(transition_id)
+        if not 0 <= new_index < len(source.transitions):
+            raise ModelError(f"priority {new_index + 1} is out of range 1..{len(source.transitions)}")
+        old = source.transitions.index(transition)
+        source.transitions.insert(new_index, source.transitions.pop(old))
+        return old
+
+    def set_transition_target(self, transition_id: str, target: str | None) -> str | None:
+        _, transition = self.transition(transition_id)
+        if target is not None:
+            self.state(target)
+        old, transition.target = transition.target, target
+        return old
+
+    def set_condition(self, transition_id: str, cond: str, lang: str | None = None
+                      ) -> tuple[str, str | None]:
+        """Set a transition's condition text (checked elsewhere); returns the old (cond, lang)."""
+        _, transition = self.transition(transition_id)
+        old = (transition.cond, transition.lang)
+        transition.cond, transition.lang = cond, lang
+        return old
+
+    # ---- editing: actions ----------------------------------------------------------------
+
+    def add_action(self, state_id: str, action_id: str, index: int | None = None) -> int:
+        """Append (or insert) an action reference; returns its index."""
+        require_identifier(action_id, "action id")
+        actions = self.state(state_id).actions
+        i = len(actions) if index is None else index
+        actions.insert(i, Action(action_id))
+        return i
+
+    def remove_action(self, state_id: str, index: int) -> Action:
+        actions = self.state(state_id).actions
+        if not 0 <= index < len(actions):
+            raise ModelError(f"state {state_id!r} has no action at position {index + 1}")
+        return actions.pop(index)
+
+    def move_action(self, state_id: str, old_index: int, new_index: int) -> None:
+        actions = self.state(state_id).actions
+        if not (0 <= old_index < len(actions) and 0 <= new_index < len(actions)):
+            raise ModelError(f"action position out of range 1..{len(actions)}")
+        actions.insert(new_index, actions.pop(old_index))
+
+    # ---- editing: constants --------------------------------------------------------------
+
+    def set_constant(self, constant_id: str, expr: str) -> str | None:
+        """Add or change a design constant; returns the old expr (None: it was new)."""
+        require_identifier(constant_id, "constant id")
+        parse_literal(expr)
+        for c in self.constants:
+            if c.id == constant_id:
+                old, c.expr = c.expr, expr
+                return old
+        self.constants.append(Constant(constant_id, expr))
+        return None
+
+    def remove_constant(self, constant_id: str) -> tuple[int, Constant]:
+        for i, c in enumerate(self.constants):
+            if c.id == constant_id:
+                return i, self.constants.pop(i)
+        raise ModelError(f"no constant {constant_id!r}")
