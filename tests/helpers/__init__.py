@@ -1,0 +1,1 @@
+"""Shared test helpers: random designs (machines.py), random conditions (conditions.py)."""
