@@ -1,0 +1,215 @@
+"""The object browser: the machine as a tree, with a filter, in step with the selection.
+
+The tree shows the machine, its states (composite states holding their children), and under
+each state its actions (in order) and its outgoing transitions (in priority order). The filter
+keeps the rows whose name or details match, with their ancestors. Selecting rows selects their
+elements through ``Document.select`` (an action row selects its state); when the document's
+selection changes (the scene, the problems panel...), the tree follows.
+
+The tree is rebuilt from the model after a change only when what it shows changed: moving
+states, which happens on every step of a drag, costs one cheap comparison.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QItemSelection, QItemSelectionModel, QSortFilterProxyModel, Qt
+from PySide6.QtGui import QStandardItem, QStandardItemModel
+from PySide6.QtWidgets import QAbstractItemView, QLineEdit, QTreeView, QVBoxLayout, QWidget
+
+ID_ROLE = Qt.ItemDataRole.UserRole + 1
+"""The element a row selects: a state or transition id ("" for the machine)."""
+KIND_ROLE = Qt.ItemDataRole.UserRole + 2
+"""``"machine"``, ``"state"``, ``"action"`` or ``"transition"``."""
+
+
+def _outline(machine) -> tuple:
+    """What the tree shows, as a comparable value (positions excluded)."""
+
+    def state(s) -> tuple:
+        return (s.id, s.initial, tuple(a.id for a in s.actions),
+                tuple((t.id, t.target, t.cond, t.lang) for t in s.transitions),
+                tuple(state(c) for c in s.children))
+
+    return (machine.name, machine.initial, tuple(state(s) for s in machine.states))
+
+
+class ObjectBrowser(QWidget):
+    """A filterable tree of the machine whose selection is the document's selection."""
+
+    def __init__(self, document=None, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = None
+        self._outline = None
+        self._syncing = False
+        self._collapsed: set[str] = set()
+        self._items: dict[str, QStandardItem] = {}
+
+        self.filter_edit = QLineEdit()
+        self.filter_edit.setPlaceholderText("Filter states, transitions, actions")
+        self.filter_edit.setClearButtonEnabled(True)
+        self.model = QStandardItemModel(0, 2, self)
+        self.model.setHorizontalHeaderLabels(["Element", "Details"])
+        self.proxy = QSortFilterProxyModel(self)
+        self.proxy.setSourceModel(self.model)
+        self.proxy.setRecursiveFilteringEnabled(True)  # keep ancestors of matching rows
+        self.proxy.setFilterCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
+        self.proxy.setFilterKeyColumn(-1)
+        self.view = QTreeView()
+        self.view.setModel(self.proxy)
+        self.view.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
+        self.view.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.view.setUniformRowHeights(True)
+        self.view.setColumnWidth(0, 200)
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.filter_edit)
+        layout.addWidget(self.view, 1)
+
+        self.filter_edit.textChanged.connect(self._filter)
+        self.view.selectionModel().selectionChanged.connect(self._view_selection_changed)
+        self.view.collapsed.connect(lambda index: self._collapsed.add(index.data(ID_ROLE)))
+        self.view.expanded.connect(lambda index: self._collapsed.discard(index.data(ID_ROLE)))
+        self.set_document(document)
+
+    # ---- document ------------------------------------------------------------------------
+
+    def set_document(self, document) -> None:
+        if self.document is not None:
+            self.document.changed.disconnect(self.refresh)
+            self.document.selectionChanged.disconnect(self.sync_selection)
+        self.document = document
+        self._outline = None
+        self._collapsed.clear()
+        if document is not None:
+            document.changed.connect(self.refresh)
+            document.selectionChanged.connect(self.sync_selection)
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Rebuild the tree if what it shows changed, then show the document's selection."""
+        if self.document is None:
+            self.model.removeRows(0, self.model.rowCount())
+            self._items.clear()
+            self._outline = None
+            return
+        outline = _outline(self.document.machine)
+        if outline != self._outline:
+            self._outline = outline
+            self._rebuild()
+        self.sync_selection()
+
+    def _rebuild(self) -> None:
+        machine = self.document.machine
+        self._syncing = True
+        try:
+            self.model.removeRows(0, self.model.rowCount())
+            self._items = {}
+            root = self._row(self.model.invisibleRootItem(), machine.name or "(unnamed machine)",
+                             "machine", "", "", "machine")
+            initial = machine.initial_state
+            for state in machine.states:
+                self._add_state(root, state, state is initial)
+            self._apply_expansion()
+        finally:
+            self._syncing = False
+
+    def _row(self, parent: QStandardItem, text: str, details: str, element: str,
+             tooltip: str, kind: str) -> QStandardItem:
+        item = QStandardItem(text)
+        item.setData(element, ID_ROLE)
+        item.setData(kind, KIND_ROLE)
+        item.setToolTip(tooltip or text)
+        item.setEditable(False)
+        detail = QStandardItem(details)
+        detail.setEditable(False)
+        detail.setToolTip(tooltip or details)
+        parent.appendRow([item, detail])
+        if kind in ("machine", "state", "transition"):
+            self._items[element] = item
+        return item
+
+    def _add_state(self, parent: QStandardItem, state, initial: bool) -> None:
+        details = ("composite " if state.is_composite else "") + "state" + \
+            (", initial" if initial else "")
+        item = self._row(parent, state.id, details, state.id, "", "state")
+        if initial:
+            font = item.font()
+            font.setBold(True)
+            item.setFont(font)
+        for action in state.actions:
+            self._row(item, action.id, "action", state.id, f"action {action.id} of {state.id}",
+                      "action")
+        for priority, transition in enumerate(state.transitions, start=1):
+            target = transition.target or "(no target)"
+            cond = f"[{transition.lang}] {transition.cond}" if transition.lang else \
+                transition.cond or "always"
+            self._row(item, f"{transition.id} \u2192 {target}", f"#{priority}  {cond}",
+                      transition.id, f"{transition.id}: {state.id} \u2192 {target}, "
+                      f"priority {priority}, when {cond}", "transition")
+        child_initial = state.initial_child
+        for child in state.children:
+            self._add_state(item, child, child is child_initial)
+
+    def _apply_expansion(self) -> None:
+        self.view.expandAll()
+        for element in self._collapsed:
+            item = self._items.get(element)
+            if item is not None:
+                self.view.collapse(self.proxy.mapFromSource(item.index()))
+
+    def _filter(self, text: str) -> None:
+        self.proxy.setFilterFixedString(text.strip())
+        self.view.expandAll()  # show every match, wherever it is
+        self.sync_selection()
+
+    # ---- selection, both ways ------------------------------------------------------------
+
+    def selected_elements(self) -> list[str]:
+        """Element ids of the selected rows, in tree order, each once."""
+        ids: list[str] = []
+        for index in self.view.selectionModel().selectedRows(0):
+            element = index.data(ID_ROLE)
+            if element is not None and element not in ids:
+                ids.append(element)
+        return ids
+
+    def _view_selection_changed(self, *_args) -> None:
+        if self._syncing or self.document is None:
+            return
+        ids = self.selected_elements()
+        if len(ids) > 1 and "" in ids:
+            ids.remove("")  # the machine row with others selected: the others count
+        if ids != self.document.selected_ids():
+            self._syncing = True
+            try:
+                self.document.select(ids)
+            finally:
+                self._syncing = False
+
+    def sync_selection(self) -> None:
+        """Select the rows of the document's selected elements (not an action row)."""
+        if self._syncing or self.document is None:
+            return
+        selection = QItemSelection()
+        first = None
+        for element in self.document.selected_ids():
+            item = self._items.get(element)
+            if item is None:
+                continue
+            index = self.proxy.mapFromSource(item.index())
+            if not index.isValid():
+                continue  # filtered out
+            last = index.siblingAtColumn(self.proxy.columnCount() - 1)
+            selection.select(index, last)
+            first = first or index
+        self._syncing = True
+        try:
+            self.view.selectionModel().select(
+                selection, QItemSelectionModel.SelectionFlag.ClearAndSelect)
+            if first is not None:
+                self.view.selectionModel().setCurrentIndex(
+                    first, QItemSelectionModel.SelectionFlag.NoUpdate)
+                self.view.scrollTo(first)
+        finally:
+            self._syncing = False

@@ -1,0 +1,128 @@
+"""The Problems panel: the checker's diagnostics of the open design.
+
+Lists ``Document.diagnostics()`` (errors first, then warnings and notes, each in file order)
+with severity, message, element and line; a summary says how many of each. Clicking a row
+selects its element through ``Document.select`` (a diagnostic about the machine or the file
+selects the machine) and emits :attr:`ProblemsPanel.diagnosticActivated`, so the main window can
+bring the element into view.
+
+After a change the list is refreshed on a short timer, so a drag that changes the model many
+times a second runs the checker once it pauses, not on every step.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QModelIndex, Qt, QTimer, Signal
+from PySide6.QtGui import QStandardItem, QStandardItemModel
+from PySide6.QtWidgets import QLabel, QStyle, QTreeView, QVBoxLayout, QWidget
+
+from fsc.diagnostics import Diagnostic, Severity
+
+DIAGNOSTIC_ROLE = Qt.ItemDataRole.UserRole + 1
+_ORDER = {Severity.ERROR: 0, Severity.WARNING: 1, Severity.NOTE: 2}
+_ICONS = {
+    Severity.ERROR: QStyle.StandardPixmap.SP_MessageBoxCritical,
+    Severity.WARNING: QStyle.StandardPixmap.SP_MessageBoxWarning,
+    Severity.NOTE: QStyle.StandardPixmap.SP_MessageBoxInformation,
+}
+
+
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}" + ("" if n == 1 else "s")
+
+
+def summary(diagnostics: list[Diagnostic]) -> str:
+    """``"2 errors, 1 warning"``; ``"No problems"`` when there are none."""
+    counts = {s: sum(1 for d in diagnostics if d.severity is s) for s in _ORDER}
+    parts = [_plural(counts[Severity.ERROR], "error"),
+             _plural(counts[Severity.WARNING], "warning")]
+    if counts[Severity.NOTE]:
+        parts.append(_plural(counts[Severity.NOTE], "note"))
+    return ", ".join(parts) if diagnostics else "No problems"
+
+
+class ProblemsPanel(QWidget):
+    """The diagnostics of the document; a click selects the element concerned."""
+
+    diagnosticActivated = Signal(object)
+    """The :class:`~fsc.diagnostics.Diagnostic` the user clicked."""
+
+    REFRESH_DELAY_MS = 150
+
+    def __init__(self, document=None, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = None
+        self._diagnostics: list[Diagnostic] = []
+        self.summary = QLabel()
+        self.summary.setObjectName("problemsSummary")
+        self.model = QStandardItemModel(0, 4, self)
+        self.model.setHorizontalHeaderLabels(["Severity", "Message", "Element", "Line"])
+        self.view = QTreeView()
+        self.view.setModel(self.model)
+        self.view.setRootIsDecorated(False)
+        self.view.setAlternatingRowColors(True)
+        self.view.setUniformRowHeights(True)
+        self.view.setColumnWidth(0, 90)
+        self.view.setColumnWidth(1, 420)
+        self.view.setColumnWidth(2, 140)
+        self.view.clicked.connect(self._activate)
+        self.view.activated.connect(self._activate)  # Enter on a row, as a click
+
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(self.REFRESH_DELAY_MS)
+        self._timer.timeout.connect(self.refresh)
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.summary)
+        layout.addWidget(self.view, 1)
+        self.set_document(document)
+
+    def set_document(self, document) -> None:
+        if self.document is not None:
+            self.document.changed.disconnect(self.schedule_refresh)
+        self.document = document
+        if document is not None:
+            document.changed.connect(self.schedule_refresh)
+        self.refresh()
+
+    def schedule_refresh(self) -> None:
+        self._timer.start()  # restarts: one refresh after the last change of a burst
+
+    def diagnostics(self) -> list[Diagnostic]:
+        """The diagnostics shown, in the order shown."""
+        return list(self._diagnostics)
+
+    def refresh(self) -> None:
+        self._timer.stop()
+        found = self.document.diagnostics() if self.document is not None else []
+        self._diagnostics = sorted(
+            found, key=lambda d: (_ORDER.get(d.severity, 3), d.line or 0, d.column or 0))
+        self.model.removeRows(0, self.model.rowCount())
+        style = self.style()
+        for d in self._diagnostics:
+            severity = QStandardItem(style.standardIcon(_ICONS[d.severity]), str(d.severity))
+            severity.setData(d, DIAGNOSTIC_ROLE)
+            message = QStandardItem(d.message)
+            message.setToolTip(d.format())
+            element = QStandardItem(d.element or "")
+            where = "" if d.line is None else \
+                f"{d.line}" + (f":{d.column}" if d.column is not None else "")
+            line = QStandardItem(where)
+            row = [severity, message, element, line]
+            for item in row:
+                item.setEditable(False)
+            self.model.appendRow(row)
+        self.summary.setText(summary(self._diagnostics))
+
+    def _activate(self, index: QModelIndex) -> None:
+        if not index.isValid() or self.document is None:
+            return
+        diagnostic = index.siblingAtColumn(0).data(DIAGNOSTIC_ROLE)
+        element = diagnostic.element
+        if element and self.document.kind_of(element) in ("state", "transition"):
+            self.document.select([element])
+        else:
+            self.document.select([""])
+        self.diagnosticActivated.emit(diagnostic)

@@ -1,0 +1,468 @@
+"""The property browser: the properties of the selected state, transition or the machine.
+
+A form per kind of element, on a stacked widget:
+
+- state: id, initial, parent, actions (the Action Selector edits them), position, size
+  (composite states);
+- transition: id, source, target (a choice of states, or none), condition (the Code Editor
+  edits it), priority with up/down buttons;
+- machine: name, platform, constants (add, edit, remove).
+
+The browser holds no truth: it fills its fields from ``document.machine`` whenever the document
+or its selection changes, and every edit goes through a ``Document`` method (one undoable
+command). An edit the model refuses (``ModelError``: a duplicate or invalid id, a value that is
+not a literal...) shows the model's message under the form and puts the field back; nothing
+changes.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QFormLayout,
+    QHBoxLayout,
+    QHeaderView,
+    QLabel,
+    QLineEdit,
+    QListWidget,
+    QPushButton,
+    QStackedWidget,
+    QTableWidget,
+    QTableWidgetItem,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fsc.errors import FscError, ModelError
+from fsc.model import is_identifier
+
+NO_TARGET = "(none: stay in the state)"
+
+
+def _spin() -> QDoubleSpinBox:
+    spin = QDoubleSpinBox()
+    spin.setRange(-1e6, 1e6)
+    spin.setDecimals(1)
+    spin.setKeyboardTracking(False)  # one edit per value, not one per digit typed
+    return spin
+
+
+def _row(*widgets: QWidget) -> QWidget:
+    box = QWidget()
+    layout = QHBoxLayout(box)
+    layout.setContentsMargins(0, 0, 0, 0)
+    for widget in widgets:
+        layout.addWidget(widget)
+    return box
+
+
+class PropertyBrowser(QWidget):
+    """Shows and edits the selected element's properties through the document.
+
+    ``exec_dialog``, when set, runs the Action Selector and Code Editor dialogs instead of
+    ``QDialog.exec`` (tests drive the dialogs with it).
+    """
+
+    def __init__(self, document=None, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = None
+        self.element_id: str = ""
+        self.kind: str = "machine"
+        self.exec_dialog = None
+        self._filling = False
+
+        self.title = QLabel()
+        self.title.setObjectName("propertyTitle")
+        font = self.title.font()
+        font.setBold(True)
+        self.title.setFont(font)
+        self.stack = QStackedWidget()
+        self.message = QLabel()
+        self.message.setObjectName("propertyMessage")
+        self.message.setWordWrap(True)
+        self.message.setStyleSheet("color: #c62828;")
+        self.message.setTextFormat(Qt.TextFormat.PlainText)
+
+        self._build_state_page()
+        self._build_transition_page()
+        self._build_machine_page()
+        self.multi_page = QLabel()
+        self.multi_page.setAlignment(Qt.AlignmentFlag.AlignTop | Qt.AlignmentFlag.AlignLeft)
+        self.stack.addWidget(self.multi_page)
+
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.title)
+        layout.addWidget(self.stack, 1)
+        layout.addWidget(self.message)
+        self.set_document(document)
+
+    # ---- pages ---------------------------------------------------------------------------
+
+    def _build_state_page(self) -> None:
+        self.state_page = QWidget()
+        form = QFormLayout(self.state_page)
+        self.state_id = QLineEdit()
+        self.state_initial = QCheckBox("initial state")
+        self.state_initial.setToolTip("Entered first (of the machine, or of its parent state). "
+                                      "To change it, make another state initial.")
+        self.state_parent = QLabel()
+        self.state_actions = QListWidget()
+        self.state_actions.setMaximumHeight(110)
+        self.state_actions.setSelectionMode(QAbstractItemView.SelectionMode.NoSelection)
+        self.edit_actions_button = QPushButton("Edit actions\u2026")
+        self.state_x, self.state_y = _spin(), _spin()
+        self.state_w, self.state_h = _spin(), _spin()
+        self.state_w.setRange(0, 1e6)
+        self.state_h.setRange(0, 1e6)
+        self.state_size_label = QLabel("Size:")
+        self.state_size = _row(QLabel("w"), self.state_w, QLabel("h"), self.state_h)
+        form.addRow("Id:", self.state_id)
+        form.addRow("", self.state_initial)
+        form.addRow("Parent:", self.state_parent)
+        form.addRow("Actions:", self.state_actions)
+        form.addRow("", self.edit_actions_button)
+        form.addRow("Position:", _row(QLabel("x"), self.state_x, QLabel("y"), self.state_y))
+        form.addRow(self.state_size_label, self.state_size)
+        self.stack.addWidget(self.state_page)
+
+        self.state_id.editingFinished.connect(self._rename_from(self.state_id))
+        self.state_initial.toggled.connect(self._initial_toggled)
+        self.edit_actions_button.clicked.connect(self.open_action_selector)
+        for spin in (self.state_x, self.state_y):
+            spin.editingFinished.connect(self._position_edited)
+        for spin in (self.state_w, self.state_h):
+            spin.editingFinished.connect(self._size_edited)
+
+    def _build_transition_page(self) -> None:
+        self.transition_page = QWidget()
+        form = QFormLayout(self.transition_page)
+        self.transition_id = QLineEdit()
+        self.transition_source = QLabel()
+        self.transition_target = QComboBox()
+        self.transition_target.setMaxVisibleItems(20)
+        self.transition_condition = QLineEdit()
+        self.transition_condition.setReadOnly(True)
+        self.transition_condition.setPlaceholderText("(empty: always true)")
+        self.edit_condition_button = QToolButton()
+        self.edit_condition_button.setText("\u2026")
+        self.edit_condition_button.setToolTip("Edit the condition in the Code Editor")
+        self.transition_priority = QLabel()
+        self.priority_up = QToolButton()
+        self.priority_up.setArrowType(Qt.ArrowType.UpArrow)
+        self.priority_up.setToolTip("Higher priority (checked earlier)")
+        self.priority_down = QToolButton()
+        self.priority_down.setArrowType(Qt.ArrowType.DownArrow)
+        self.priority_down.setToolTip("Lower priority (checked later)")
+        form.addRow("Id:", self.transition_id)
+        form.addRow("Source:", self.transition_source)
+        form.addRow("Target:", self.transition_target)
+        form.addRow("Condition:", _row(self.transition_condition, self.edit_condition_button))
+        priority = _row(self.transition_priority, self.priority_up, self.priority_down)
+        priority.layout().insertStretch(1, 1)
+        form.addRow("Priority:", priority)
+        self.stack.addWidget(self.transition_page)
+
+        self.transition_id.editingFinished.connect(self._rename_from(self.transition_id))
+        self.transition_target.activated.connect(self._target_chosen)
+        self.edit_condition_button.clicked.connect(self.open_code_editor)
+        self.priority_up.clicked.connect(lambda: self.shift_priority(-1))
+        self.priority_down.clicked.connect(lambda: self.shift_priority(+1))
+
+    def _build_machine_page(self) -> None:
+        self.machine_page = QWidget()
+        form = QFormLayout(self.machine_page)
+        self.machine_name = QLineEdit()
+        self.machine_platform = QComboBox()
+        self.machine_platform.setEditable(True)
+        self.machine_platform.lineEdit().setPlaceholderText("(none) or a .platform.toml path")
+        self.constants = QTableWidget(0, 2)
+        self.constants.setHorizontalHeaderLabels(["Constant", "Value"])
+        self.constants.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+        self.constants.verticalHeader().hide()
+        self.constants.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.constants.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+        self.add_constant_button = QPushButton("Add")
+        self.remove_constant_button = QPushButton("Remove")
+        form.addRow("Name:", self.machine_name)
+        form.addRow("Platform:", self.machine_platform)
+        form.addRow("Constants:", self.constants)
+        form.addRow("", _row(self.add_constant_button, self.remove_constant_button))
+        self.stack.addWidget(self.machine_page)
+
+        self.machine_name.editingFinished.connect(self._name_edited)
+        self.machine_platform.activated.connect(lambda _i: self._platform_edited())
+        self.machine_platform.lineEdit().editingFinished.connect(self._platform_edited)
+        self.constants.cellChanged.connect(self._constant_cell_changed)
+        self.add_constant_button.clicked.connect(self.add_constant)
+        self.remove_constant_button.clicked.connect(self.remove_constant)
+
+    # ---- document ------------------------------------------------------------------------
+
+    def set_document(self, document) -> None:
+        if self.document is not None:
+            self.document.changed.disconnect(self.refresh)
+            self.document.selectionChanged.disconnect(self._selection_changed)
+        self.document = document
+        if document is not None:
+            document.changed.connect(self.refresh)
+            document.selectionChanged.connect(self._selection_changed)
+        self.message.clear()
+        self.refresh()
+
+    def _selection_changed(self) -> None:
+        self.message.clear()
+        self.refresh()
+
+    def _current(self) -> tuple[str, str]:
+        """(kind, id) of what the form shows: one selected element, else the machine."""
+        ids = self.document.selected_ids() if self.document is not None else []
+        if len(ids) > 1:
+            return "multiple", ""
+        if len(ids) == 1 and ids[0]:
+            kind = self.document.kind_of(ids[0])
+            if kind in ("state", "transition"):
+                return kind, ids[0]
+        return "machine", ""
+
+    def refresh(self) -> None:
+        """Fill the form from the model (after any change or selection change)."""
+        self._filling = True
+        try:
+            if self.document is None:
+                self.setEnabled(False)
+                self.title.setText("No design")
+                return
+            self.setEnabled(True)
+            self.kind, self.element_id = self._current()
+            if self.kind == "state":
+                self._fill_state()
+            elif self.kind == "transition":
+                self._fill_transition()
+            elif self.kind == "multiple":
+                count = len(self.document.selected_ids())
+                self.title.setText(f"{count} elements selected")
+                self.multi_page.setText("Select one element to see its properties.")
+                self.stack.setCurrentWidget(self.multi_page)
+            else:
+                self._fill_machine()
+        finally:
+            self._filling = False
+
+    def _fill_state(self) -> None:
+        machine = self.document.machine
+        state = machine.state(self.element_id)
+        parent = machine.parent_of(state.id)
+        self.title.setText(f"State {state.id}")
+        self.state_id.setText(state.id)
+        initial = (parent.initial_child if parent else machine.initial_state)
+        is_initial = initial is state
+        self.state_initial.setChecked(is_initial)
+        self.state_initial.setEnabled(not is_initial)
+        self.state_parent.setText(parent.id if parent else "(top level)")
+        self.state_actions.clear()
+        self.state_actions.addItems([a.id for a in state.actions] or ["(no actions)"])
+        self.state_x.setValue(state.x)
+        self.state_y.setValue(state.y)
+        composite = state.is_composite or state.w is not None
+        self.state_size_label.setVisible(composite)
+        self.state_size.setVisible(composite)
+        self.state_w.setValue(state.w or 0.0)
+        self.state_h.setValue(state.h or 0.0)
+        self.stack.setCurrentWidget(self.state_page)
+
+    def _fill_transition(self) -> None:
+        machine = self.document.machine
+        source, transition = machine.transition(self.element_id)
+        self.title.setText(f"Transition {transition.id}")
+        self.transition_id.setText(transition.id)
+        self.transition_source.setText(source.id)
+        combo = self.transition_target
+        combo.clear()
+        combo.addItem(NO_TARGET, None)
+        for state_id in sorted(machine.state_ids(), key=str.lower):
+            combo.addItem(state_id, state_id)
+        combo.setCurrentIndex(max(0, combo.findData(transition.target)))
+        lang = f"[{transition.lang}] " if transition.lang else ""
+        self.transition_condition.setText(lang + transition.cond)
+        self.transition_condition.setToolTip(transition.cond)
+        index = source.transitions.index(transition)
+        count = len(source.transitions)
+        rank = " (highest)" if index == 0 and count > 1 else ""
+        self.transition_priority.setText(f"{index + 1} of {count}{rank}")
+        self.priority_up.setEnabled(index > 0)
+        self.priority_down.setEnabled(index < count - 1)
+        self.stack.setCurrentWidget(self.transition_page)
+
+    def _fill_machine(self) -> None:
+        machine = self.document.machine
+        self.title.setText("Machine")
+        self.machine_name.setText(machine.name)
+        combo = self.machine_platform
+        combo.clear()
+        combo.addItem("", None)
+        for name in _builtin_profiles():
+            combo.addItem(name, name)
+        if machine.platform and combo.findText(machine.platform) < 0:
+            combo.addItem(machine.platform, machine.platform)
+        combo.setCurrentIndex(combo.findText(machine.platform or ""))
+        self.constants.setRowCount(len(machine.constants))
+        for row, constant in enumerate(machine.constants):
+            self.constants.setItem(row, 0, QTableWidgetItem(constant.id))
+            self.constants.setItem(row, 1, QTableWidgetItem(constant.expr))
+        self.remove_constant_button.setEnabled(bool(machine.constants))
+        self.stack.setCurrentWidget(self.machine_page)
+
+    # ---- applying edits ------------------------------------------------------------------
+
+    def _apply(self, edit, *args) -> bool:
+        """Run one document edit; on refusal show why and put the form back."""
+        try:
+            edit(*args)
+        except FscError as exc:
+            self.message.setText(str(exc))
+            self.refresh()
+            return False
+        self.message.clear()
+        return True
+
+    def _rename_from(self, line_edit: QLineEdit):
+        def rename() -> None:
+            if self._filling or self.document is None:
+                return
+            old, new = self.element_id, line_edit.text().strip()
+            if not old or new == old:
+                return
+            if self._apply(self.document.rename, old, new):
+                # Keep showing the renamed element if the document kept the old id selected.
+                if old in self.document.selected_ids():
+                    self.document.select([new if i == old else i
+                                          for i in self.document.selected_ids()])
+        return rename
+
+    def _initial_toggled(self, checked: bool) -> None:
+        if self._filling or self.kind != "state":
+            return
+        if checked:
+            self._apply(self.document.set_initial, self.element_id)
+        else:
+            self.refresh()
+
+    def _position_edited(self) -> None:
+        if self._filling or self.kind != "state":
+            return
+        state = self.document.machine.state(self.element_id)
+        x, y = self.state_x.value(), self.state_y.value()
+        if (x, y) != (state.x, state.y):
+            self._apply(self.document.move_states, {self.element_id: (x, y)})
+
+    def _size_edited(self) -> None:
+        if self._filling or self.kind != "state":
+            return
+        state = self.document.machine.state(self.element_id)
+        w, h = self.state_w.value(), self.state_h.value()
+        if (w, h) != (state.w, state.h):
+            self._apply(self.document.resize_state, self.element_id, w, h)
+
+    def _target_chosen(self, index: int) -> None:
+        if self._filling or self.kind != "transition":
+            return
+        _, transition = self.document.machine.transition(self.element_id)
+        target = self.transition_target.itemData(index)
+        if target != transition.target:
+            self._apply(self.document.set_target, self.element_id, target)
+
+    def shift_priority(self, step: int) -> None:
+        """Move the selected transition up (-1: higher priority) or down (+1)."""
+        if self.kind != "transition":
+            return
+        source, transition = self.document.machine.transition(self.element_id)
+        new_index = source.transitions.index(transition) + step
+        self._apply(self.document.move_transition, self.element_id, new_index)
+
+    def open_code_editor(self) -> None:
+        if self.kind != "transition":
+            return
+        from fsc.designer.code_editor import edit_condition
+
+        self._apply(edit_condition, self.document, self.element_id, self,
+                    exec_dialog=self.exec_dialog)
+
+    def open_action_selector(self) -> None:
+        if self.kind != "state":
+            return
+        from fsc.designer.action_selector import edit_actions
+
+        self._apply(edit_actions, self.document, self.element_id, self,
+                    exec_dialog=self.exec_dialog)
+
+    def _name_edited(self) -> None:
+        if self._filling or self.document is None:
+            return
+        name = self.machine_name.text().strip()
+        if name != self.document.machine.name:
+            self._apply(self.document.set_machine_name, name)
+
+    def _platform_edited(self) -> None:
+        if self._filling or self.document is None:
+            return
+        ref = self.machine_platform.currentText().strip() or None
+        if ref != self.document.machine.platform:
+            self._apply(self.document.set_platform, ref)
+
+    def _constant_cell_changed(self, row: int, column: int) -> None:
+        if self._filling:
+            return
+        machine = self.document.machine
+        constant = machine.constants[row]
+        text = self.constants.item(row, column).text().strip()
+        if column == 1:
+            if text != constant.expr:
+                self._apply(self.document.set_constant, constant.id, text)
+            return
+        if text != constant.id:
+            self._apply(self._rename_constant, constant.id, text, constant.expr)
+
+    def _rename_constant(self, old: str, new: str, expr: str) -> None:
+        """No model operation renames a constant: remove and re-add, as one undo step."""
+        if not is_identifier(new):
+            raise ModelError(f"constant id {new!r} is not a valid identifier: use letters, "
+                             "digits and '_', not starting with a digit")
+        if any(c.id == new for c in self.document.machine.constants):
+            raise ModelError(f"a constant with id {new!r} already exists")
+        stack = self.document.undo_stack
+        stack.beginMacro(f"Rename constant {old} to {new}")
+        try:
+            self.document.remove_constant(old)
+            self.document.set_constant(new, expr)
+        finally:
+            stack.endMacro()
+
+    def add_constant(self) -> None:
+        machine = self.document.machine
+        taken = {c.id for c in machine.constants}
+        n = 1
+        while f"constant{n}" in taken:
+            n += 1
+        if self._apply(self.document.set_constant, f"constant{n}", "0"):
+            row = len(self.document.machine.constants) - 1
+            self.constants.setCurrentCell(row, 0)
+            self.constants.editItem(self.constants.item(row, 0))
+
+    def remove_constant(self) -> None:
+        row = self.constants.currentRow()
+        constants = self.document.machine.constants
+        if 0 <= row < len(constants):
+            self._apply(self.document.remove_constant, constants[row].id)
+
+
+def _builtin_profiles() -> list[str]:
+    try:
+        from fsc.platform import builtin_profile_names
+    except ImportError:  # the platform package is optional for the browser
+        return []
+    return builtin_profile_names()
