@@ -37,6 +37,11 @@ def require_identifier(text: str, what: str) -> None:
         )
 
 
+# An entity or character reference inside an XML attribute value (`&lt;`, `&#10;`, `&#x3c;`).
+# The reader repairs a bare `&` that does not start one, so offsets agree with this pattern.
+ENTITY_REFERENCE = re.compile(r"&(?:#[0-9]+|#x[0-9A-Fa-f]+|[A-Za-z_][A-Za-z0-9_.-]*);")
+
+
 @dataclass
 class Source:
     """Where an element stands in the file it was read from (1-based line and column)."""
@@ -46,9 +51,39 @@ class Source:
     attributes: dict[str, tuple[int, int]] = field(default_factory=dict)
     """Attribute name -> (line, column) of the attribute's value (first character inside
     the quotes), so a condition diagnostic can add its offset."""
+    raw: dict[str, str] = field(default_factory=dict)
+    """Attribute name -> the value's text as written in the file (entity references not yet
+    decoded, line ends normalised to ``\\n``), for :meth:`locate`."""
 
     def of(self, attribute: str) -> tuple[int, int]:
         return self.attributes.get(attribute, (self.line, self.column))
+
+    def locate(self, attribute: str, offset: int) -> tuple[int, int]:
+        """(line, column) in the file of character ``offset`` (0-based) of the *decoded*
+        value of ``attribute``.
+
+        Each entity reference (``&lt;``, ``&#10;``) stands for one decoded character, and a
+        newline written inside the value moves to the next line. An offset at or past the end
+        gives the position just after the value; without the raw text (a design not read from
+        a file) the offset is added to the value's column.
+        """
+        line, column = self.of(attribute)
+        raw = self.raw.get(attribute)
+        if raw is None:
+            return line, column + max(offset, 0)
+        i = 0
+        for _ in range(max(offset, 0)):
+            if i >= len(raw):
+                break
+            m = ENTITY_REFERENCE.match(raw, i) if raw[i] == "&" else None
+            end = m.end() if m else i + 1
+            for ch in raw[i:end]:
+                if ch == "\n":
+                    line, column = line + 1, 1
+                else:
+                    column += 1
+            i = end
+        return line, column
 
 
 def _source_field():

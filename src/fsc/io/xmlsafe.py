@@ -1,0 +1,268 @@
+"""Hardened XML loading with source positions, shared by the design-file readers.
+
+A design file is data from anywhere, so loading one must never read another file, reach the
+network, expand entities or run for ever:
+
+- the bytes must be UTF-8 (a BOM is allowed); the first bad byte is reported with its line;
+- any ``<!DOCTYPE`` is refused before the XML parser sees the text, so no entity can be
+  declared (entity-expansion bombs, external entities) and no DTD is loaded; lxml is run with
+  entity resolution, DTD loading and network access off as a second fence;
+- the paper's Figure 3 holds a bare ``<`` inside an attribute value, which is not well-formed:
+  it is escaped in a pre-pass and reported as a warning with its line (so is a bare ``&``).
+
+lxml gives element lines but no columns, so :func:`parse_xml` also scans the raw text tag by
+tag, in document order, and records each start tag's position and each attribute value's
+position and raw text (for :meth:`fsc.model.Source.locate`).
+"""
+
+from __future__ import annotations
+
+import bisect
+import re
+from dataclasses import dataclass, field
+
+from lxml import etree
+
+from fsc.diagnostics import Diagnostic, warning
+from fsc.errors import DesignLoadError
+from fsc.model import ENTITY_REFERENCE, Source
+
+_NAME = re.compile(r"[A-Za-z_:][-A-Za-z0-9_:.]*")
+_SPACE = re.compile(r"[ \t\n]*")
+_LXML_WHERE = re.compile(r", line \d+, column \d+$")
+
+
+@dataclass
+class ParsedXml:
+    """A parsed document: the root element and one :class:`Source` per element."""
+
+    root: etree._Element
+    sources: dict[etree._Element, Source]
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    """Warnings about repairs made to the text before parsing."""
+
+    def source(self, element: etree._Element) -> Source:
+        found = self.sources.get(element)
+        return found if found is not None else Source(element.sourceline or 1)
+
+
+@dataclass
+class _Tag:
+    name: str
+    offset: int
+    attributes: dict[str, tuple[int, str]]
+    """name -> (offset of the value's first character, raw value text)."""
+
+
+class _Text:
+    """The decoded text with offset -> (line, column) conversion."""
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def position(self, offset: int) -> tuple[int, int]:
+        line = bisect.bisect_right(self.line_starts, offset)
+        return line, offset - self.line_starts[line - 1] + 1
+
+    def offset(self, line: int, column: int) -> int:
+        line = min(max(line, 1), len(self.line_starts))
+        return self.line_starts[line - 1] + max(column, 1) - 1
+
+
+def decode(data: bytes, file: str | None = None) -> str:
+    """UTF-8 text with XML's line-end normalisation (CR LF and lone CR become LF)."""
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        start = data.rfind(b"\n", 0, exc.start) + 1
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = len(data[start:exc.start].decode("utf-8", "replace")) + 1
+        raise DesignLoadError(
+            f"not UTF-8 text: byte 0x{data[exc.start]:02x} cannot be decoded "
+            "(design files must be saved as UTF-8)",
+            file=file, line=line, column=column,
+        ) from None
+    return text.replace("\r\n", "\n").replace("\r", "\n")
+
+
+def _scan(text: _Text, file: str | None) -> tuple[list[_Tag], list[int]]:
+    """Start tags in document order, and offsets of characters that need escaping.
+
+    Stops quietly at anything it cannot follow: lxml then reports the real syntax error.
+    """
+    s = text.text
+    tags: list[_Tag] = []
+    repairs: list[int] = []
+    i = 0
+    while (j := s.find("<", i)) >= 0:
+        if s.startswith("<!--", j):
+            end = s.find("-->", j + 4)
+            if end < 0:
+                break
+            i = end + 3
+        elif s.startswith("<?", j):
+            end = s.find("?>", j + 2)
+            if end < 0:
+                break
+            i = end + 2
+        elif s.startswith("<![CDATA[", j):
+            end = s.find("]]>", j + 9)
+            if end < 0:
+                break
+            i = end + 3
+        elif s.startswith("<!", j):
+            _refuse_declaration(s, j, text, file)
+            break
+        elif s.startswith("</", j):
+            end = s.find(">", j)
+            if end < 0:
+                break
+            i = end + 1
+        else:
+            parsed = _start_tag(s, j, file, text)
+            if parsed is None:
+                break
+            tag, tag_repairs, i = parsed
+            tags.append(tag)
+            repairs.extend(tag_repairs)
+    return tags, repairs
+
+
+def _refuse_declaration(s: str, j: int, text: _Text, file: str | None) -> None:
+    line, column = text.position(j)
+    if not s.startswith("<!DOCTYPE", j):
+        return  # not a declaration we know: leave the error to the XML parser
+    head = s[j:j + 4096]
+    if "<!ENTITY" in s[j:]:
+        why = "it declares entities, which are never expanded (entity-expansion attacks)"
+    elif re.match(r"<!DOCTYPE\s+\S+\s+(SYSTEM|PUBLIC)\b", head):
+        why = "it names an external DTD, and a design file never makes us read another file"
+    else:
+        why = "design files have no DTD"
+    raise DesignLoadError(f"DOCTYPE declarations are not allowed: {why}",
+                          file=file, line=line, column=column)
+
+
+def _start_tag(s: str, j: int, file: str | None, text: _Text
+               ) -> tuple[_Tag, list[int], int] | None:
+    m = _NAME.match(s, j + 1)
+    if not m:
+        return None
+    tag = _Tag(m.group(), j, {})
+    repairs: list[int] = []
+    p = m.end()
+    while True:
+        gap = _SPACE.match(s, p)
+        p = gap.end()
+        if s.startswith("/>", p):
+            return tag, repairs, p + 2
+        if s.startswith(">", p):
+            return tag, repairs, p + 1
+        if p == gap.start() and tag.attributes:
+            return None  # attributes must be separated by white space
+        name = _NAME.match(s, p)
+        if not name:
+            return None
+        p = _SPACE.match(s, name.end()).end()
+        if not s.startswith("=", p):
+            return None
+        p = _SPACE.match(s, p + 1).end()
+        quote = s[p:p + 1]
+        if quote not in ("'", '"'):
+            return None
+        end = s.find(quote, p + 1)
+        if end < 0:
+            line, column = text.position(p)
+            raise DesignLoadError(
+                f"the value of attribute {name.group()!r} opened here is never closed "
+                f"(missing {quote})", file=file, line=line, column=column)
+        raw = s[p + 1:end]
+        for k, ch in enumerate(raw):
+            if ch == "<" or (ch == "&" and not ENTITY_REFERENCE.match(raw, k)):
+                repairs.append(p + 1 + k)
+        tag.attributes[name.group()] = (p + 1, raw)
+        p = end + 1
+
+
+_ESCAPES = {"<": "&lt;", "&": "&amp;"}
+
+
+def _repair(s: str, repairs: list[int]) -> str:
+    pieces = []
+    last = 0
+    for r in repairs:
+        pieces.append(s[last:r])
+        pieces.append(_ESCAPES[s[r]])
+        last = r + 1
+    pieces.append(s[last:])
+    return "".join(pieces)
+
+
+def _parser() -> etree.XMLParser:
+    return etree.XMLParser(
+        resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
+        huge_tree=False, collect_ids=False, encoding="utf-8",
+    )
+
+
+def parse_xml(data: bytes, file: str | None = None) -> ParsedXml:
+    """Parse a design file's bytes safely; raise :class:`DesignLoadError` when unusable."""
+    text = _Text(decode(data, file))
+    if not text.text.strip():
+        raise DesignLoadError("the file is empty", file=file, line=1, column=1)
+    tags, repairs = _scan(text, file)
+    diagnostics = []
+    for r in repairs:
+        line, column = text.position(r)
+        ch = text.text[r]
+        diagnostics.append(warning(
+            f"repaired a bare {ch!r} inside an attribute value (not well-formed XML); "
+            f"it is read as {_ESCAPES[ch]!r}",
+            file=file, line=line, column=column, code="xml-repair"))
+    fixed = _repair(text.text, repairs)
+    try:
+        root = etree.fromstring(fixed.encode("utf-8"), _parser())
+    except etree.XMLSyntaxError as exc:
+        line, column = exc.position if exc.position else (exc.lineno or 1, 1)
+        line, column = _original_position(text, fixed, repairs, line, column)
+        message = _LXML_WHERE.sub("", exc.msg or "malformed XML")
+        if "Start tag expected" in message or "Document is empty" in message:
+            message = f"not an XML document ({message})"
+        else:
+            message = f"malformed XML: {message}"
+        raise DesignLoadError(message, file=file, line=line, column=column) from None
+    if root.getroottree().docinfo.doctype:  # the scan above refuses these; never trust one
+        raise DesignLoadError("DOCTYPE declarations are not allowed", file=file, line=1)
+    elements = [e for e in root.iter() if isinstance(e.tag, str)]
+    sources: dict[etree._Element, Source] = {}
+    names_agree = len(elements) == len(tags) and all(
+        etree.QName(e).localname == t.name.rpartition(":")[2] for e, t in zip(elements, tags))
+    for index, element in enumerate(elements):
+        if names_agree:
+            tag = tags[index]
+            line, column = text.position(tag.offset)
+            sources[element] = Source(
+                line, column,
+                {n: text.position(off) for n, (off, _) in tag.attributes.items()},
+                {n: raw for n, (_, raw) in tag.attributes.items()},
+            )
+        else:  # cannot happen for a document lxml accepted; keep lxml's lines at least
+            sources[element] = Source(element.sourceline or 1)
+    return ParsedXml(root, sources, diagnostics)
+
+
+def _original_position(text: _Text, fixed: str, repairs: list[int], line: int, column: int
+                       ) -> tuple[int, int]:
+    """Map a position in the repaired text back to the file (each repair added characters)."""
+    if not repairs:
+        return line, column
+    fixed_text = _Text(fixed)
+    offset = fixed_text.offset(line, column)
+    shift = 0
+    for r in repairs:
+        grown = len(_ESCAPES[text.text[r]]) - 1
+        if r + shift >= offset:
+            break
+        shift += grown
+    return text.position(max(offset - shift, 0))
