@@ -1,0 +1,586 @@
+"""Undo commands: every edit the designer makes is one of these, pushed on the document's stack.
+
+Each command is named ``<Verb><Noun>Command`` (as in Qt Creator's scxmleditor) and changes the
+model only through the :class:`~fsc.model.Machine` editing methods, which validate and return
+what is needed to undo exactly.
+
+Validation happens *before* a command reaches the stack: :meth:`EditCommand.apply` does the
+change (raising :class:`~fsc.errors.ModelError` with nothing changed), the document then pushes
+the already applied command, and the stack's first ``redo()`` only announces the change.
+An exception raised inside ``redo()`` would be swallowed by Qt, so the order matters.
+
+A command also says what it touched (:class:`Change`) so the scene can update only those items.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from PySide6.QtGui import QUndoCommand
+
+from fsc.model import Machine, RemovedState, State, Transition
+
+if TYPE_CHECKING:
+    from fsc.designer.document import Document
+
+
+@dataclass
+class Change:
+    """What an edit touched, so that views can update incrementally.
+
+    ``geometry``: state ids whose position or size changed (descendants included).
+    ``content``: element ids whose drawn content (label, condition, actions...) changed.
+    ``structure``: elements were added, removed, renamed or re-parented, or the machine changed:
+    views must reconcile with the model.
+    """
+
+    geometry: set[str] = field(default_factory=set)
+    content: set[str] = field(default_factory=set)
+    structure: bool = False
+    renamed: dict[str, str] = field(default_factory=dict)
+    """old id -> new id of every element renamed by the edit (applied direction)."""
+
+    def merge(self, other: Change) -> Change:
+        renamed = dict(self.renamed)
+        for old, new in other.renamed.items():
+            # a -> b then b -> c is a -> c
+            for k, v in list(renamed.items()):
+                if v == old:
+                    renamed[k] = new
+                    break
+            else:
+                renamed[old] = new
+        return Change(self.geometry | other.geometry, self.content | other.content,
+                      self.structure or other.structure, renamed)
+
+    def inverse(self) -> Change:
+        return Change(set(self.geometry), set(self.content), self.structure,
+                      {new: old for old, new in self.renamed.items()})
+
+
+class EditCommand(QUndoCommand):
+    """Base class: ``apply()`` does the change (may raise), ``revert()`` undoes it exactly."""
+
+    def __init__(self, document: Document, text: str) -> None:
+        super().__init__(text)
+        self.document = document
+        self._applied = False
+
+    @property
+    def machine(self) -> Machine:
+        return self.document.machine
+
+    # subclasses implement these three
+    def apply(self) -> None:
+        raise NotImplementedError
+
+    def revert(self) -> None:
+        raise NotImplementedError
+
+    def change(self) -> Change:
+        return Change(structure=True)
+
+    def apply_first(self) -> None:
+        """Apply before pushing: raises ModelError with the model unchanged."""
+        self.apply()
+        self._applied = True
+
+    def redo(self) -> None:
+        if self._applied:
+            self._applied = False  # first redo() of push(): already done by apply_first()
+        else:
+            self.apply()
+        self.document._notify(self.change())
+
+    def undo(self) -> None:
+        self.revert()
+        self.document._notify(self.change().inverse())
+
+
+class MacroCommand(EditCommand):
+    """Several commands applied as one undo step; all or nothing.
+
+    The children are kept in a Python list (not parented QUndoCommands), so their Python
+    objects stay alive and the document is told about the change once, not once per child.
+    """
+
+    def __init__(self, document: Document, text: str, commands: list[EditCommand]) -> None:
+        super().__init__(document, text)
+        self.commands = commands
+
+    def apply(self) -> None:
+        done: list[EditCommand] = []
+        try:
+            for command in self.commands:
+                command.apply()
+                done.append(command)
+        except Exception:
+            for command in reversed(done):
+                command.revert()
+            raise
+
+    def revert(self) -> None:
+        for command in reversed(self.commands):
+            command.revert()
+
+    def change(self) -> Change:
+        result = Change()
+        for command in self.commands:
+            result = result.merge(command.change())
+        return result
+
+
+class StepMacroCommand(MacroCommand):
+    """A macro whose children must each see the model as the previous ones left it while they
+    are being built (paste, remove): children are appended one by one with :meth:`add`, each
+    applied at once, so a failing child undoes the others."""
+
+    def __init__(self, document: Document, text: str) -> None:
+        super().__init__(document, text, [])
+
+    def add(self, command: EditCommand) -> None:
+        try:
+            command.apply()
+        except Exception:
+            for done in reversed(self.commands):
+                done.revert()
+            self.commands.clear()
+            raise
+        self.commands.append(command)
+
+    def apply_first(self) -> None:
+        # the children were applied as they were added
+        self._applied = True
+
+
+# ---- states ------------------------------------------------------------------------------
+
+
+class AddStateCommand(EditCommand):
+    def __init__(self, document: Document, state: State, parent_id: str | None = None,
+                 index: int | None = None) -> None:
+        super().__init__(document, f"Add state {state.id}")
+        self.state = state
+        self.parent_id = parent_id
+        self.index = index
+
+    def apply(self) -> None:
+        self.machine.add_state(self.state, self.parent_id, self.index)
+
+    def revert(self) -> None:
+        self.machine.remove_state(self.state.id)
+
+
+class RemoveStateCommand(EditCommand):
+    def __init__(self, document: Document, state_id: str) -> None:
+        super().__init__(document, f"Remove state {state_id}")
+        self.state_id = state_id
+        self.record: RemovedState | None = None
+
+    def apply(self) -> None:
+        self.record = self.machine.remove_state(self.state_id)
+
+    def revert(self) -> None:
+        assert self.record is not None
+        self.machine.restore_state(self.record)
+
+
+class RenameStateCommand(EditCommand):
+    def __init__(self, document: Document, old_id: str, new_id: str) -> None:
+        super().__init__(document, f"Rename state {old_id} to {new_id}")
+        self.old_id, self.new_id = old_id, new_id
+
+    def apply(self) -> None:
+        self.machine.rename_state(self.old_id, self.new_id)
+
+    def revert(self) -> None:
+        self.machine.rename_state(self.new_id, self.old_id)
+
+    def change(self) -> Change:
+        return Change(structure=True, renamed={self.old_id: self.new_id})
+
+
+class MoveStatesCommand(EditCommand):
+    """Move states to new centres. One drag is one undo step: commands with the same
+    ``merge_key`` merge. Positions of every affected state (descendants too) are recorded before
+    and after, so undo and redo restore them exactly."""
+
+    ID = 1001
+
+    def __init__(self, document: Document, positions: dict[str, tuple[float, float]],
+                 merge_key: object = None) -> None:
+        n = len(positions)
+        super().__init__(document, "Move state" if n == 1 else f"Move {n} states")
+        self.positions = dict(positions)
+        self.merge_key = merge_key
+        self.before: dict[str, tuple[float, float]] = {}
+        self.after: dict[str, tuple[float, float]] = {}
+
+    def _affected(self) -> list[State]:
+        # parents before descendants (document order), so setting a parent then its child
+        # leaves each exactly where recorded
+        seen: dict[str, State] = {}
+        for state_id in self.positions:
+            for s in self.machine.state(state_id).walk():
+                seen[s.id] = s
+        return list(seen.values())
+
+    def apply(self) -> None:
+        if not self.after:
+            for state_id in self.positions:  # raises for an unknown id before any change
+                self.machine.state(state_id)
+            affected = self._affected()
+            self.before = {s.id: (s.x, s.y) for s in affected}
+            for state_id, (x, y) in self.positions.items():
+                self.machine.move_state(state_id, x, y)
+            self.after = {s.id: (s.x, s.y) for s in affected}
+        else:
+            self._restore(self.after)
+
+    def revert(self) -> None:
+        self._restore(self.before)
+
+    def _restore(self, positions: dict[str, tuple[float, float]]) -> None:
+        for state_id, (x, y) in positions.items():
+            self.machine.move_state(state_id, x, y)
+
+    def change(self) -> Change:
+        return Change(geometry=set(self.before) | set(self.after))
+
+    def id(self) -> int:
+        return self.ID
+
+    def mergeWith(self, other: QUndoCommand) -> bool:
+        if not isinstance(other, MoveStatesCommand) or self.merge_key is None:
+            return False
+        if other.merge_key != self.merge_key:
+            return False
+        for k, v in other.before.items():
+            self.before.setdefault(k, v)
+        self.after.update(other.after)
+        self.positions.update(other.positions)
+        return True
+
+
+class ResizeStateCommand(EditCommand):
+    ID = 1002
+
+    def __init__(self, document: Document, state_id: str, w: float | None, h: float | None,
+                 merge_key: object = None) -> None:
+        super().__init__(document, f"Resize state {state_id}")
+        self.state_id, self.size, self.merge_key = state_id, (w, h), merge_key
+        self.old: tuple[float | None, float | None] | None = None
+
+    def apply(self) -> None:
+        old = self.machine.resize_state(self.state_id, *self.size)
+        if self.old is None:
+            self.old = old
+
+    def revert(self) -> None:
+        assert self.old is not None
+        self.machine.resize_state(self.state_id, *self.old)
+
+    def change(self) -> Change:
+        return Change(geometry={self.state_id})
+
+    def id(self) -> int:
+        return self.ID
+
+    def mergeWith(self, other: QUndoCommand) -> bool:
+        if (not isinstance(other, ResizeStateCommand) or self.merge_key is None
+                or other.merge_key != self.merge_key or other.state_id != self.state_id):
+            return False
+        self.size = other.size
+        return True
+
+
+class ReparentStateCommand(EditCommand):
+    def __init__(self, document: Document, state_id: str, parent_id: str | None,
+                 index: int | None = None) -> None:
+        where = parent_id if parent_id else "top level"
+        super().__init__(document, f"Move state {state_id} into {where}")
+        self.state_id, self.parent_id, self.index = state_id, parent_id, index
+        self.old_parent: str | None = None
+        self.old_index = 0
+        self.old_initials: dict[str | None, str | None] = {}
+
+    def apply(self) -> None:
+        m = self.machine
+        old_parent = m.parent_of(self.state_id)
+        # remember every `initial` the model may clear, to restore them exactly
+        self.old_initials = {None: m.initial}
+        if old_parent is not None:
+            self.old_initials[old_parent.id] = old_parent.initial
+        self.old_parent, self.old_index = m.reparent_state(self.state_id, self.parent_id,
+                                                           self.index)
+
+    def revert(self) -> None:
+        m = self.machine
+        m.reparent_state(self.state_id, self.old_parent, self.old_index)
+        for parent_id, initial in self.old_initials.items():
+            m.set_initial(initial, parent_id)
+
+
+class SetInitialCommand(EditCommand):
+    def __init__(self, document: Document, state_id: str | None,
+                 parent_id: str | None = None) -> None:
+        super().__init__(document, f"Make {state_id} initial")
+        self.state_id, self.parent_id = state_id, parent_id
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        if self.state_id is not None and self.parent_id is None:
+            parent = self.machine.parent_of(self.state_id)
+            self.parent_id = parent.id if parent else None
+        self.old = self.machine.set_initial(self.state_id, self.parent_id)
+
+    def revert(self) -> None:
+        self.machine.set_initial(self.old, self.parent_id)
+
+    def change(self) -> Change:
+        ids = {i for i in (self.state_id, self.old) if i}
+        if self.parent_id is None and not ids:
+            first = self.machine.initial_state
+            ids = {first.id} if first else set()
+        # initial markers of the old and the new initial state change
+        return Change(content=ids | ({self.parent_id} if self.parent_id else set()),
+                      structure=True)
+
+
+# ---- transitions -------------------------------------------------------------------------
+
+
+class AddTransitionCommand(EditCommand):
+    def __init__(self, document: Document, source_id: str, transition: Transition,
+                 index: int | None = None) -> None:
+        super().__init__(document, f"Add transition {transition.id}")
+        self.source_id, self.transition, self.index = source_id, transition, index
+
+    def apply(self) -> None:
+        self.machine.add_transition(self.source_id, self.transition, self.index)
+
+    def revert(self) -> None:
+        self.machine.remove_transition(self.transition.id)
+
+
+class RemoveTransitionCommand(EditCommand):
+    def __init__(self, document: Document, transition_id: str) -> None:
+        super().__init__(document, f"Remove transition {transition_id}")
+        self.transition_id = transition_id
+        self.record: tuple[str, int, Transition] | None = None
+
+    def apply(self) -> None:
+        self.record = self.machine.remove_transition(self.transition_id)
+
+    def revert(self) -> None:
+        assert self.record is not None
+        source_id, index, transition = self.record
+        self.machine.add_transition(source_id, transition, index)
+
+
+class RenameTransitionCommand(EditCommand):
+    def __init__(self, document: Document, old_id: str, new_id: str) -> None:
+        super().__init__(document, f"Rename transition {old_id} to {new_id}")
+        self.old_id, self.new_id = old_id, new_id
+
+    def apply(self) -> None:
+        self.machine.rename_transition(self.old_id, self.new_id)
+
+    def revert(self) -> None:
+        self.machine.rename_transition(self.new_id, self.old_id)
+
+    def change(self) -> Change:
+        return Change(structure=True, renamed={self.old_id: self.new_id})
+
+
+class SetTargetCommand(EditCommand):
+    def __init__(self, document: Document, transition_id: str, target: str | None) -> None:
+        super().__init__(document, f"Set target of {transition_id}")
+        self.transition_id, self.target = transition_id, target
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        self.old = self.machine.set_transition_target(self.transition_id, self.target)
+
+    def revert(self) -> None:
+        self.machine.set_transition_target(self.transition_id, self.old)
+
+
+class SetConditionCommand(EditCommand):
+    """Set a condition; a run of typing with one ``merge_key`` is one undo step."""
+
+    ID = 1003
+
+    def __init__(self, document: Document, transition_id: str, cond: str,
+                 lang: str | None = None, merge_key: object = None) -> None:
+        super().__init__(document, f"Set condition of {transition_id}")
+        self.transition_id, self.new, self.merge_key = transition_id, (cond, lang), merge_key
+        self.old: tuple[str, str | None] | None = None
+
+    def apply(self) -> None:
+        old = self.machine.set_condition(self.transition_id, *self.new)
+        if self.old is None:
+            self.old = old
+
+    def revert(self) -> None:
+        assert self.old is not None
+        self.machine.set_condition(self.transition_id, *self.old)
+
+    def change(self) -> Change:
+        return Change(content={self.transition_id})
+
+    def id(self) -> int:
+        return self.ID
+
+    def mergeWith(self, other: QUndoCommand) -> bool:
+        if (not isinstance(other, SetConditionCommand) or self.merge_key is None
+                or other.merge_key != self.merge_key
+                or other.transition_id != self.transition_id):
+            return False
+        self.new = other.new
+        return True
+
+
+class MoveTransitionCommand(EditCommand):
+    """Change a transition's priority (its index among its source's transitions)."""
+
+    def __init__(self, document: Document, transition_id: str, new_index: int) -> None:
+        super().__init__(document, f"Change priority of {transition_id}")
+        self.transition_id, self.new_index = transition_id, new_index
+        self.old_index = 0
+
+    def apply(self) -> None:
+        self.old_index = self.machine.move_transition(self.transition_id, self.new_index)
+
+    def revert(self) -> None:
+        self.machine.move_transition(self.transition_id, self.old_index)
+
+    def change(self) -> Change:
+        source, _ = self.machine.transition(self.transition_id)
+        return Change(content={t.id for t in source.transitions})
+
+
+# ---- actions -----------------------------------------------------------------------------
+
+
+class AddActionCommand(EditCommand):
+    def __init__(self, document: Document, state_id: str, action_id: str,
+                 index: int | None = None) -> None:
+        super().__init__(document, f"Add action {action_id} to {state_id}")
+        self.state_id, self.action_id, self.index = state_id, action_id, index
+        self.at = 0
+
+    def apply(self) -> None:
+        self.at = self.machine.add_action(self.state_id, self.action_id, self.index)
+
+    def revert(self) -> None:
+        self.machine.remove_action(self.state_id, self.at)
+
+    def change(self) -> Change:
+        return Change(content={self.state_id})
+
+
+class RemoveActionCommand(EditCommand):
+    def __init__(self, document: Document, state_id: str, index: int) -> None:
+        super().__init__(document, f"Remove action from {state_id}")
+        self.state_id, self.index = state_id, index
+        self.action_id = ""
+
+    def apply(self) -> None:
+        self.action_id = self.machine.remove_action(self.state_id, self.index).id
+
+    def revert(self) -> None:
+        self.machine.add_action(self.state_id, self.action_id, self.index)
+
+    def change(self) -> Change:
+        return Change(content={self.state_id})
+
+
+class MoveActionCommand(EditCommand):
+    def __init__(self, document: Document, state_id: str, old_index: int,
+                 new_index: int) -> None:
+        super().__init__(document, f"Reorder actions of {state_id}")
+        self.state_id, self.old_index, self.new_index = state_id, old_index, new_index
+
+    def apply(self) -> None:
+        self.machine.move_action(self.state_id, self.old_index, self.new_index)
+
+    def revert(self) -> None:
+        self.machine.move_action(self.state_id, self.new_index, self.old_index)
+
+    def change(self) -> Change:
+        return Change(content={self.state_id})
+
+
+# ---- the machine -------------------------------------------------------------------------
+
+
+class SetMachineNameCommand(EditCommand):
+    def __init__(self, document: Document, name: str) -> None:
+        super().__init__(document, "Rename machine")
+        self.name = name
+        self.old = ""
+
+    def apply(self) -> None:
+        self.old, self.machine.name = self.machine.name, self.name
+
+    def revert(self) -> None:
+        self.machine.name = self.old
+
+    def change(self) -> Change:
+        return Change(content={""})
+
+
+class SetPlatformCommand(EditCommand):
+    def __init__(self, document: Document, platform: str | None) -> None:
+        super().__init__(document, "Set platform")
+        self.platform = platform
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        self.old, self.machine.platform = self.machine.platform, self.platform
+        self.document._reload_profile()
+
+    def revert(self) -> None:
+        self.machine.platform = self.old
+        self.document._reload_profile()
+
+    def change(self) -> Change:
+        return Change(content={""})
+
+
+class SetConstantCommand(EditCommand):
+    def __init__(self, document: Document, constant_id: str, expr: str) -> None:
+        super().__init__(document, f"Set constant {constant_id}")
+        self.constant_id, self.expr = constant_id, expr
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        self.old = self.machine.set_constant(self.constant_id, self.expr)
+
+    def revert(self) -> None:
+        if self.old is None:
+            self.machine.remove_constant(self.constant_id)
+        else:
+            self.machine.set_constant(self.constant_id, self.old)
+
+    def change(self) -> Change:
+        return Change(content={""})
+
+
+class RemoveConstantCommand(EditCommand):
+    def __init__(self, document: Document, constant_id: str) -> None:
+        super().__init__(document, f"Remove constant {constant_id}")
+        self.constant_id = constant_id
+        self.record = None
+
+    def apply(self) -> None:
+        self.record = self.machine.remove_constant(self.constant_id)
+
+    def revert(self) -> None:
+        index, constant = self.record
+        self.machine.constants.insert(index, constant)
+
+    def change(self) -> Change:
+        return Change(content={""})

@@ -1,0 +1,373 @@
+"""The designer's document: owns the machine, its platform profile, its file and its undo stack.
+
+Every edit goes through a method here. Each method validates (the model's editing methods raise
+:class:`~fsc.errors.ModelError` before changing anything) and then pushes exactly one command
+on :attr:`Document.undo_stack`; a refused edit changes nothing and pushes nothing. Views (scene,
+property browser, object browser, problems panel) draw from :attr:`Document.machine` and react
+to :attr:`Document.changed` / :attr:`Document.modelChanged` and
+:attr:`Document.selectionChanged`; they never hold the truth.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from pathlib import Path
+from typing import Literal
+
+from PySide6.QtCore import QObject, Signal
+from PySide6.QtGui import QUndoStack
+
+from fsc.designer import commands as cmd
+from fsc.designer.commands import Change, EditCommand
+from fsc.diagnostics import Diagnostic, warning
+from fsc.errors import FscError, ModelError
+from fsc.model import Machine, State, Transition
+
+CLIPBOARD_MIME = "application/x-fsc-fragment"
+"""Mime type of copied states: an .fsc document holding copies of them."""
+
+
+class Document(QObject):
+    """One open design."""
+
+    changed = Signal()
+    """After any command's redo or undo: the model changed."""
+    modelChanged = Signal(object)
+    """Like ``changed``, with a :class:`~fsc.designer.commands.Change` saying what changed."""
+    selectionChanged = Signal()
+    modifiedChanged = Signal(bool)
+    pathChanged = Signal()
+    profileChanged = Signal()
+
+    def __init__(self, machine: Machine | None = None, path: Path | None = None,
+                 load_diagnostics: list[Diagnostic] | None = None,
+                 parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.machine = machine if machine is not None else Machine(name="Untitled")
+        self.path = Path(path) if path is not None else None
+        self.undo_stack = QUndoStack(self)
+        self.undo_stack.cleanChanged.connect(self._on_clean_changed)
+        self.profile = None
+        self._profile_problem: Diagnostic | None = None
+        self._load_diagnostics = list(load_diagnostics or [])
+        self._diagnostics: list[Diagnostic] | None = None
+        self._selection: list[str] = []
+        self._reload_profile()
+
+    # ---- files ---------------------------------------------------------------------------
+
+    @classmethod
+    def open(cls, path: str | os.PathLike, parent: QObject | None = None) -> Document:
+        """Read a design; raises DesignLoadError when the file cannot be used at all."""
+        from fsc.io.fsc_format import read_fsc
+
+        result = read_fsc(Path(path))
+        return cls(result.machine, Path(path), list(result.diagnostics), parent)
+
+    def save(self, path: str | os.PathLike | None = None) -> None:
+        """Write the design atomically (to ``path``, or where it came from)."""
+        from fsc.io.fsc_format import save_fsc
+
+        target = Path(path) if path is not None else self.path
+        if target is None:
+            raise FscError("the design has no file yet: choose where to save it")
+        save_fsc(self.machine, target)
+        moved = target != self.path
+        self.path = target
+        self._load_diagnostics = []  # the file now holds the repaired design
+        self._diagnostics = None
+        self.undo_stack.setClean()
+        if moved:
+            self._reload_profile()  # a relative platform path depends on the file's folder
+            self.pathChanged.emit()
+
+    def _on_clean_changed(self, clean: bool) -> None:
+        self.modifiedChanged.emit(not clean)
+
+    def is_modified(self) -> bool:
+        return not self.undo_stack.isClean()
+
+    def display_name(self) -> str:
+        return self.path.name if self.path is not None else "untitled.fsc"
+
+    # ---- profile and diagnostics ---------------------------------------------------------
+
+    def _reload_profile(self) -> None:
+        self.profile = None
+        self._profile_problem = None
+        ref = self.machine.platform
+        if ref:
+            try:
+                from fsc.platform import load_profile
+
+                self.profile = load_profile(ref, design_path=self.path)
+            except ImportError:
+                pass  # platform support not installed yet: checked as platform-less
+            except (FscError, OSError, ValueError) as exc:
+                self._profile_problem = warning(
+                    f"platform {ref!r} cannot be loaded: {exc}", code="platform-unavailable")
+        self._diagnostics = None
+        self.profileChanged.emit()
+
+    def diagnostics(self) -> list[Diagnostic]:
+        """What the checker says about the design now (cached until the next change)."""
+        if self._diagnostics is None:
+            found: list[Diagnostic] = list(self._load_diagnostics)
+            if self._profile_problem is not None:
+                found.append(self._profile_problem)
+            try:
+                from fsc.checker import check
+            except ImportError:
+                check = None
+            if check is not None:
+                file = str(self.path) if self.path else None
+                found.extend(check(self.machine, profile=self.profile, file=file))
+            self._diagnostics = found
+        return self._diagnostics
+
+    # ---- selection -----------------------------------------------------------------------
+
+    def selected_ids(self) -> list[str]:
+        return list(self._selection)
+
+    def select(self, ids: list[str]) -> None:
+        """Select states and transitions by id ("" is the machine itself)."""
+        ids = list(dict.fromkeys(ids))
+        if ids != self._selection:
+            self._selection = ids
+            self.selectionChanged.emit()
+
+    def kind_of(self, element_id: str) -> Literal["state", "transition", "machine"] | None:
+        if element_id == "":
+            return "machine"
+        if self.machine.find_state(element_id) is not None:
+            return "state"
+        if self.machine.find_transition(element_id) is not None:
+            return "transition"
+        return None
+
+    # ---- the command plumbing ------------------------------------------------------------
+
+    def _push(self, command: EditCommand) -> None:
+        command.apply_first()  # raises ModelError with nothing changed
+        self.undo_stack.push(command)
+
+    def _notify(self, change: Change) -> None:
+        """Called by every command after its redo or undo."""
+        self._diagnostics = None
+        if change.renamed or change.structure:
+            selection = [change.renamed.get(i, i) for i in self._selection]
+            selection = [i for i in selection if self.kind_of(i) is not None]
+            if selection != self._selection:
+                self._selection = selection
+                self.selectionChanged.emit()
+        self.modelChanged.emit(change)
+        self.changed.emit()
+
+    # ---- edits: states -------------------------------------------------------------------
+
+    def add_state(self, x: float, y: float, parent_id: str | None = None,
+                  state_id: str | None = None) -> str:
+        """Add a state centred at (x, y), at top level or inside ``parent_id``."""
+        if parent_id is not None:
+            self.machine.state(parent_id)
+        new_id = state_id if state_id is not None else self.machine.unique_id("State")
+        if self.kind_of(new_id) == "transition":
+            raise ModelError(f"the id {new_id!r} is already used by a transition")
+        self._push(cmd.AddStateCommand(self, State(new_id, float(x), float(y)), parent_id))
+        return new_id
+
+    def remove_elements(self, ids: list[str]) -> None:
+        """Delete states (with their subtrees and incoming transitions) and transitions."""
+        ids = [i for i in dict.fromkeys(ids) if i]
+        kinds = {i: self.kind_of(i) for i in ids}
+        unknown = [i for i, k in kinds.items() if k is None]
+        if unknown:
+            raise ModelError(f"nothing with id {unknown[0]!r} to delete")
+        states = [i for i in ids if kinds[i] == "state"]
+        inside = {s.id for i in states for s in self.machine.state(i).walk()}
+        # a state inside another deleted state goes with it; so do transitions from inside
+        top_states = [i for i in states
+                      if not any(a.id in states for a in self.machine.ancestors(i)[:-1])]
+        transitions = [i for i in ids if kinds[i] == "transition"
+                       and self.machine.transition(i)[0].id not in inside]
+        if not top_states and not transitions:
+            return
+        macro = cmd.StepMacroCommand(self, "Delete" if len(ids) != 1 else f"Delete {ids[0]}")
+        for t in transitions:
+            macro.add(cmd.RemoveTransitionCommand(self, t))
+        for s in top_states:
+            macro.add(cmd.RemoveStateCommand(self, s))
+        self._push(macro)
+
+    def rename(self, element_id: str, new_id: str) -> None:
+        """Rename a state (transitions into it follow) or a transition."""
+        kind = self.kind_of(element_id)
+        if kind == "state":
+            command: EditCommand = cmd.RenameStateCommand(self, element_id, new_id)
+        elif kind == "transition":
+            command = cmd.RenameTransitionCommand(self, element_id, new_id)
+        else:
+            raise ModelError(f"nothing with id {element_id!r} to rename")
+        if element_id == new_id:
+            return
+        # ids are unique across states and transitions together: generated code uses both
+        if self.kind_of(new_id) is not None:
+            raise ModelError(f"the id {new_id!r} is already used by a {self.kind_of(new_id)}")
+        self._push(command)
+
+    def move_states(self, positions: dict[str, tuple[float, float]],
+                    merge_key: object = None) -> None:
+        """Move states to new centres (children move along); one ``merge_key`` = one undo."""
+        if positions:
+            self._push(cmd.MoveStatesCommand(self, positions, merge_key))
+
+    def resize_state(self, state_id: str, w: float | None, h: float | None,
+                     merge_key: object = None) -> None:
+        if w is not None and w <= 0 or h is not None and h <= 0:
+            raise ModelError("a state's size must be positive")
+        self._push(cmd.ResizeStateCommand(self, state_id, w, h, merge_key))
+
+    def reparent_state(self, state_id: str, parent_id: str | None,
+                       index: int | None = None) -> None:
+        """Move a state into a composite state (``None``: to top level)."""
+        parent = self.machine.parent_of(state_id)
+        if (parent.id if parent else None) == parent_id and index is None:
+            self.machine.state(state_id)
+            return
+        self._push(cmd.ReparentStateCommand(self, state_id, parent_id, index))
+
+    def set_initial(self, state_id: str) -> None:
+        """Make a state the initial state of its parent (or of the machine)."""
+        self._push(cmd.SetInitialCommand(self, state_id))
+
+    # ---- edits: transitions --------------------------------------------------------------
+
+    def _fresh_transition_id(self, taken: set[str] | None = None) -> str:
+        used = self.machine.state_ids() | self.machine.transition_ids() | (taken or set())
+        n = 1
+        while f"T{n}" in used:
+            n += 1
+        return f"T{n}"
+
+    def add_transition(self, source_id: str, target_id: str | None, cond: str = "",
+                       transition_id: str | None = None) -> str:
+        """Add a transition (lowest priority); returns its id."""
+        new_id = transition_id or self._fresh_transition_id()
+        if transition_id and self.kind_of(transition_id) == "state":
+            raise ModelError(f"the id {transition_id!r} is already used by a state")
+        self._push(cmd.AddTransitionCommand(self, source_id, Transition(new_id, target_id, cond)))
+        return new_id
+
+    def set_target(self, transition_id: str, target: str | None) -> None:
+        self._push(cmd.SetTargetCommand(self, transition_id, target or None))
+
+    def set_condition(self, transition_id: str, cond: str, lang: str | None = None,
+                      merge_key: object = None) -> None:
+        self._push(cmd.SetConditionCommand(self, transition_id, cond, lang or None, merge_key))
+
+    def move_transition(self, transition_id: str, new_index: int) -> None:
+        """Give a transition another priority: its 0-based index among its source's."""
+        source, transition = self.machine.transition(transition_id)
+        if source.transitions.index(transition) != new_index:
+            self._push(cmd.MoveTransitionCommand(self, transition_id, new_index))
+
+    # ---- edits: actions ------------------------------------------------------------------
+
+    def add_action(self, state_id: str, action_id: str, index: int | None = None) -> None:
+        self._push(cmd.AddActionCommand(self, state_id, action_id, index))
+
+    def remove_action(self, state_id: str, index: int) -> None:
+        self._push(cmd.RemoveActionCommand(self, state_id, index))
+
+    def move_action(self, state_id: str, old_index: int, new_index: int) -> None:
+        if old_index != new_index:
+            self._push(cmd.MoveActionCommand(self, state_id, old_index, new_index))
+
+    def set_actions(self, state_id: str, action_ids: list[str]) -> None:
+        """Replace a state's actions with ``action_ids`` as one undo step."""
+        state = self.machine.state(state_id)
+        if [a.id for a in state.actions] == action_ids:
+            return
+        macro = cmd.StepMacroCommand(self, f"Set actions of {state_id}")
+        for i in range(len(state.actions) - 1, -1, -1):
+            macro.add(cmd.RemoveActionCommand(self, state_id, i))
+        for action_id in action_ids:
+            macro.add(cmd.AddActionCommand(self, state_id, action_id))
+        self._push(macro)
+
+    # ---- edits: the machine --------------------------------------------------------------
+
+    def set_machine_name(self, name: str) -> None:
+        if name != self.machine.name:
+            self._push(cmd.SetMachineNameCommand(self, name))
+
+    def set_platform(self, ref: str | None) -> None:
+        ref = ref or None
+        if ref != self.machine.platform:
+            self._push(cmd.SetPlatformCommand(self, ref))
+
+    def set_constant(self, constant_id: str, expr: str) -> None:
+        self._push(cmd.SetConstantCommand(self, constant_id, expr))
+
+    def remove_constant(self, constant_id: str) -> None:
+        self._push(cmd.RemoveConstantCommand(self, constant_id))
+
+    # ---- clipboard -----------------------------------------------------------------------
+
+    def copy_fragment(self, ids: list[str]) -> bytes | None:
+        """The selected states (with subtrees, actions, and the transitions among them) as an
+        .fsc document, for the clipboard; None when no state is among ``ids``."""
+        from fsc.io.fsc_format import write_fsc
+
+        states = [i for i in ids if self.kind_of(i) == "state"]
+        top = [i for i in states
+               if not any(a.id in states for a in self.machine.ancestors(i)[:-1])]
+        if not top:
+            return None
+        copies = [copy.deepcopy(self.machine.state(i)) for i in top]
+        kept = {s.id for c in copies for s in c.walk()}
+        for c in copies:
+            for s in c.walk():
+                # a transition to a state left behind would dangle in another design
+                s.transitions = [t for t in s.transitions if t.target is None or t.target in kept]
+        return write_fsc(Machine(name="fragment", states=copies))
+
+    def paste_fragment(self, data: bytes, offset: tuple[float, float] = (20.0, 20.0)
+                       ) -> list[str]:
+        """Paste copied states with fresh unique ids, shifted by ``offset``; one undo step.
+        Returns the ids of the pasted top-level states."""
+        from fsc.io.fsc_format import read_fsc_bytes
+
+        fragment = read_fsc_bytes(data).machine
+        if not fragment.states:
+            return []
+        taken: set[str] = set()
+        renames: dict[str, str] = {}
+        for s in fragment.all_states():
+            renames[s.id] = self.machine.unique_id(_stem(s.id), taken)
+            taken.add(renames[s.id])
+        for s in fragment.all_states():
+            s.id = renames[s.id]
+            s.x += offset[0]
+            s.y += offset[1]
+            if s.initial is not None:
+                s.initial = renames.get(s.initial)
+            for t in s.transitions:
+                stem = _stem(t.id)
+                t.id = (self._fresh_transition_id(taken) if stem == "T"
+                        else self.machine.unique_id(stem, taken))
+                taken.add(t.id)
+                if t.target is not None:
+                    t.target = renames.get(t.target)
+        macro = cmd.StepMacroCommand(self, "Paste")
+        for s in fragment.states:
+            macro.add(cmd.AddStateCommand(self, s))
+        self._push(macro)
+        return [s.id for s in fragment.states]
+
+
+def _stem(element_id: str) -> str:
+    """``State12`` -> ``State``: pasted copies are numbered afresh."""
+    return element_id.rstrip("0123456789") or element_id
