@@ -476,7 +476,8 @@ class Machine:
         """Change a transition's priority (its index in the source's list); returns the old."""
         source, transition = self.transition(transition_id)
         if not 0 <= new_index < len(source.transitions):
-            raise ModelError(f"priority {new_index + 1} is out of range 1..{len(source.transitions)}")
+            raise ModelError(
+                f"priority {new_index + 1} is out of range 1..{len(source.transitions)}")
         old = source.transitions.index(transition)
         source.transitions.insert(new_index, source.transitions.pop(old))
         return old

@@ -226,7 +226,9 @@ def format_number(value: float) -> str:
 
 def write_fsc(machine: Machine) -> bytes:
     """The ``.fsc`` bytes of ``machine``: the same machine always gives the same bytes."""
-    tag = (lambda name: f"{{{SCXML_NS}}}{name}")
+    def tag(name: str) -> str:
+        return f"{{{SCXML_NS}}}{name}"
+
     root = etree.Element(tag("scxml"), nsmap={None: SCXML_NS})
     _set(root, "version", "1.0")
     _set(root, "initial", machine.initial)

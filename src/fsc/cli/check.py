@@ -1,0 +1,92 @@
+"""``fsc check FILE...``: parse and check designs (SPEC section 7).
+
+Prints one line per diagnostic, ``FILE:LINE:COL: error|warning: message``, sorted by position,
+then exits 0 (clean or warnings only), 1 (errors in a design) or 2 (a file that cannot be used
+at all: unreadable, not UTF-8, not XML, wrong root, refused DOCTYPE). With several files the
+worst outcome wins. Colour only when writing to a terminal.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import click
+
+from fsc.checker import check
+from fsc.diagnostics import Diagnostic, Severity, error, has_errors, sort_key
+from fsc.errors import DesignLoadError, FscError
+from fsc.io.fsc_format import read_fsc
+
+EXIT_OK, EXIT_ERRORS, EXIT_UNUSABLE = 0, 1, 2
+
+
+def load_profile_for(machine: Any, design: Path, file: str) -> tuple[Any | None, list[Diagnostic]]:
+    """The platform profile the design names, if the platform part is installed."""
+    if machine.platform is None:
+        return None, []
+    try:
+        from fsc.platform import load_profile
+    except ImportError:  # the platform part is not there yet: check without a profile
+        return None, []
+    try:
+        return load_profile(machine.platform, design_path=design), []
+    except FscError as exc:
+        source = machine.source
+        line, column = source.of("platform") if source else (None, None)
+        return None, [error(f"platform {machine.platform!r}: {exc}", file=file, line=line,
+                            column=column, code="unknown-platform")]
+
+
+def check_file(path: str) -> tuple[list[Diagnostic], int]:
+    """All diagnostics for one file and the exit code it deserves."""
+    try:
+        loaded = read_fsc(path)
+    except DesignLoadError as exc:
+        return [error(exc.message, file=path, line=exc.line, column=exc.column,
+                      code="unusable-input")], EXIT_UNUSABLE
+    profile, found = load_profile_for(loaded.machine, Path(path), path)
+    found += [d.at(path) for d in loaded.diagnostics]
+    found += check(loaded.machine, profile=profile, file=path)
+    found.sort(key=sort_key)
+    return found, EXIT_ERRORS if has_errors(found) else EXIT_OK
+
+
+STYLES = {Severity.ERROR: "bold red", Severity.WARNING: "yellow", Severity.NOTE: "cyan"}
+
+
+def _printer(color: bool | None):
+    if color is None:
+        color = sys.stdout.isatty()
+    if not color:
+        return lambda d: click.echo(d.format())
+    from rich.console import Console
+    from rich.markup import escape
+
+    console = Console(highlight=False, soft_wrap=True)
+
+    def show(d: Diagnostic) -> None:
+        where = ":".join(str(p) for p in (d.file, d.line, d.column) if p is not None)
+        console.print(f"[bold]{escape(where)}:[/bold] "
+                      f"[{STYLES[d.severity]}]{d.severity}:[/] {escape(d.message)}")
+
+    return show
+
+
+@click.command("check")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=True))
+@click.option("--color/--no-color", default=None,
+              help="Colour the output (default: only on a terminal).")
+@click.option("--quiet", "-q", is_flag=True, help="Print errors only.")
+def command(files: tuple[str, ...], color: bool | None, quiet: bool) -> None:
+    """Parse and check designs; exit 0 clean/warnings, 1 errors, 2 unusable input."""
+    show = _printer(color)
+    worst = EXIT_OK
+    for path in files:
+        diagnostics, code = check_file(path)
+        worst = max(worst, code)
+        for d in diagnostics:
+            if not quiet or d.is_error:
+                show(d)
+    sys.exit(worst)
