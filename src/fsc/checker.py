@@ -228,8 +228,8 @@ def rule_unreachable(ctx: Context) -> Iterator[Diagnostic]:
                 inside = " (nor any state inside it)" if state.children else ""
                 yield warning(
                     f"state {state.id!r} is unreachable: no sequence of transitions leads "
-                    f"to it from the initial state {start.id!r}{inside}", element=state.id, code="unreachable-state",
-                    **ctx.where(state))
+                    f"to it from the initial state {start.id!r}{inside}",
+                    element=state.id, code="unreachable-state", **ctx.where(state))
             else:
                 yield from visit(state.children)
 
