@@ -1,0 +1,109 @@
+"""Unusable or hostile input: a clear DesignLoadError with a line, never a traceback or a hang."""
+
+import time
+
+import pytest
+
+from fsc.errors import DesignLoadError
+from fsc.io.fsc_format import read_fsc, read_fsc_bytes
+
+HEAD = b'<?xml version="1.0" encoding="UTF-8"?>\n'
+ROOT = b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">\n'
+
+BOMB = HEAD + b"""<!DOCTYPE scxml [
+  <!ENTITY a "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa">
+  <!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;">
+  <!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;">
+  <!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;">
+  <!ENTITY e "&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;">
+  <!ENTITY f "&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;">
+  <!ENTITY g "&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;">
+]>
+<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" name="&g;">
+  <state id="A"/>
+</scxml>
+"""
+
+CASES = {
+    "truncated": (HEAD + ROOT + b'  <state id="A" x="1" y="2">\n    <transition id="T', 4,
+                  "never closed"),
+    "truncated-after-tag": (HEAD + ROOT + b'  <state id="A" x="1" y="2">\n', 4, "malformed XML"),
+    "mismatched-tags": (HEAD + ROOT + b'  <state id="A">\n  </action>\n</scxml>\n', 4,
+                        "malformed XML"),
+    "not-utf8": (HEAD + ROOT + b'  <state id="Caf\xe9"/>\n</scxml>\n', 3, "not UTF-8"),
+    "utf16": ('<?xml version="1.0"?><scxml/>'.encode("utf-16"), 1, "not UTF-8"),
+    "not-xml": (b"This is a shopping list:\n- milk\n", 1, "not an XML document"),
+    "binary": (bytes(range(1, 9)) + b"\x00\x00", 1, "not an XML document"),
+    "empty": (b"", 1, "empty"),
+    "blank": (b"  \n\n", 1, "empty"),
+    "wrong-root": (HEAD + b"<html>\n<body/>\n</html>\n", 2, "root element is <html>"),
+    "entity-bomb": (BOMB, 2, "declares entities"),
+    "external-entity": (HEAD + b'<!DOCTYPE scxml [<!ENTITY x SYSTEM "file:///etc/passwd">]>\n'
+                        b'<scxml name="&x;"/>\n', 2, "declares entities"),
+    "parameter-entity": (HEAD + b'<!DOCTYPE scxml [<!ENTITY % p SYSTEM "http://example.com/x">'
+                         b'%p;]>\n<scxml/>\n', 2, "declares entities"),
+    "external-dtd": (HEAD + b'<!DOCTYPE scxml SYSTEM "http://example.com/scxml.dtd">\n<scxml/>\n',
+                     2, "external DTD"),
+    "plain-doctype": (HEAD + b"<!DOCTYPE scxml>\n<scxml/>\n", 2, "no DTD"),
+    "undefined-entity": (HEAD + ROOT + b'  <state id="&nbsp;"/>\n</scxml>\n', 3,
+                         "Entity 'nbsp' not defined"),
+    "unclosed-quote": (HEAD + ROOT + b'  <state id="A x="1"/>\n</scxml>\n', 3, "malformed XML"),
+    "xinclude": (HEAD + ROOT + b'  <xi:include xmlns:xi="http://www.w3.org/2001/XInclude" '
+                 b'href="/etc/passwd" parse="text"/>\n</scxml>\n', None, None),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_bad_input_is_a_clear_error_with_a_line(name):
+    data, line, words = CASES[name]
+    start = time.monotonic()
+    if words is None:
+        # Well-formed, but a trick: loads, warns, and reads nothing.
+        result = read_fsc_bytes(data, file="x.fsc")
+        assert result.machine.states == []
+        assert [d.code for d in result.diagnostics] == ["unknown-element"]
+        return
+    with pytest.raises(DesignLoadError) as info:
+        read_fsc_bytes(data, file="x.fsc")
+    assert time.monotonic() - start < 5  # refused at once, not after expanding anything
+    exc = info.value
+    assert words in exc.message
+    assert exc.file == "x.fsc"
+    assert exc.line == line
+    assert str(exc).startswith(f"x.fsc:{line}:")
+    assert "Traceback" not in str(exc)
+
+
+def test_not_utf8_points_at_the_bad_byte():
+    with pytest.raises(DesignLoadError) as info:
+        read_fsc_bytes(HEAD + ROOT + b'  <state id="Caf\xe9"/>\n</scxml>\n')
+    assert (info.value.line, info.value.column) == (3, 17)
+    assert "0xe9" in info.value.message
+
+
+def test_error_column_after_a_repair_refers_to_the_file():
+    # The bare '<' on line 3 is repaired into "&lt;" (3 characters longer); an error after it
+    # on the same line is reported at its column in the file, not in the repaired text.
+    line3 = b'  <state id="A"><transition id="T" cond="a %s b"/></bad>\n'
+    with pytest.raises(DesignLoadError) as escaped:
+        read_fsc_bytes(HEAD + ROOT + line3 % b"&lt;" + b"</scxml>\n")
+    with pytest.raises(DesignLoadError) as repaired:
+        read_fsc_bytes(HEAD + ROOT + line3 % b"<" + b"</scxml>\n")
+    assert escaped.value.line == repaired.value.line == 3
+    assert repaired.value.column == escaped.value.column - 3
+
+
+def test_unreadable_paths(tmp_path):
+    with pytest.raises(DesignLoadError, match="No such file"):
+        read_fsc(tmp_path / "missing.fsc")
+    with pytest.raises(DesignLoadError, match="folder"):
+        read_fsc(tmp_path)
+
+
+def test_bare_ampersand_is_repaired_with_a_warning():
+    data = HEAD + ROOT + b'  <state id="A">\n    <transition id="T" cond="a && b"/>\n  </state>\n' \
+        b'</scxml>\n'
+    result = read_fsc_bytes(data)
+    assert result.machine.transition("T")[1].cond == "a && b"
+    assert [(d.code, d.line, d.column) for d in result.diagnostics] == [
+        ("xml-repair", 4, 32), ("xml-repair", 4, 33)]
