@@ -1,23 +1,23 @@
 """The Action Selector (the paper's Fig. 2, left): choose and order the actions of a state.
 
 Left, the platform's actions with their descriptions and a filter box; right, the state's
-actions in the order they run. Add (button, Enter or double-click on the left), Remove (button,
-Delete on the right), Up/Down (buttons, Ctrl+Up / Ctrl+Down on the right). An action the
+actions in the order they run. Add (button, Enter or double-click on the left; Down leaves the
+filter box for the list), Remove (button, Delete on the right), Up/Down (buttons, Ctrl+Up /
+Ctrl+Down on the right). An action the
 platform does not declare (or any action, in a design without a platform) can be added by typing
 its id into the filter box and pressing Enter.
 
-The dialog only edits a list of ids; :func:`apply_actions` turns the difference into
-``Document.remove_action/add_action/move_action`` calls inside one undo macro, so OK is one
-undoable step. :func:`edit_actions` does both for a state of a document.
+The dialog only edits a list of ids; :func:`apply_actions` hands the chosen list to
+``Document.set_actions``, so OK is one undoable step. :func:`edit_actions` does both for a
+state of a document.
 """
 
 from __future__ import annotations
 
-from collections import Counter
 from collections.abc import Mapping
 
-from PySide6.QtCore import QSortFilterProxyModel, Qt
-from PySide6.QtGui import QKeySequence, QShortcut, QStandardItem, QStandardItemModel
+from PySide6.QtCore import QEvent, QSortFilterProxyModel, Qt
+from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QDialog,
@@ -122,7 +122,6 @@ class ActionSelectorDialog(QDialog):
         layout.addWidget(self.buttons)
 
         self.filter_edit.textChanged.connect(self._filter)
-        self.filter_edit.returnPressed.connect(self._add_from_filter)
         self.available_view.doubleClicked.connect(lambda _index: self.add_selected())
         self.add_button.clicked.connect(self.add_selected)
         self.remove_button.clicked.connect(self.remove_current)
@@ -131,21 +130,30 @@ class ActionSelectorDialog(QDialog):
         self.current_list.currentRowChanged.connect(lambda _row: self._update_buttons())
         self.available_view.selectionModel().selectionChanged.connect(
             lambda *_: self._update_buttons())
-        self._shortcut(self.available_view, Qt.Key.Key_Return, self.add_selected)
-        self._shortcut(self.available_view, Qt.Key.Key_Enter, self.add_selected)
-        self._shortcut(self.current_list, Qt.Key.Key_Delete, self.remove_current)
-        self._shortcut(self.current_list, Qt.Key.Key_Backspace, self.remove_current)
-        self._shortcut(self.current_list, QKeySequence("Ctrl+Up"), lambda: self.move_current(-1))
-        self._shortcut(self.current_list, QKeySequence("Ctrl+Down"),
-                       lambda: self.move_current(+1))
+        # Keys are taken in an event filter: the dialog would otherwise treat Enter as OK.
+        for widget in (self.filter_edit, self.available_view, self.current_list):
+            widget.installEventFilter(self)
         self._update_buttons()
         self.filter_edit.setFocus()
 
-    @staticmethod
-    def _shortcut(widget: QWidget, key, slot) -> None:
-        shortcut = QShortcut(QKeySequence(key), widget)
-        shortcut.setContext(Qt.ShortcutContext.WidgetShortcut)
-        shortcut.activated.connect(slot)
+    def eventFilter(self, watched, event) -> bool:  # noqa: N802 (Qt's name)
+        if event.type() != QEvent.Type.KeyPress:
+            return False
+        key, ctrl = event.key(), bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier)
+        enter = key in (Qt.Key.Key_Return, Qt.Key.Key_Enter)
+        if watched is self.filter_edit and enter:
+            self._add_from_filter()
+        elif watched is self.filter_edit and key == Qt.Key.Key_Down:
+            self.available_view.setFocus()  # from the filter down into the list, as in a menu
+        elif watched is self.available_view and enter:
+            self.add_selected()
+        elif watched is self.current_list and key in (Qt.Key.Key_Delete, Qt.Key.Key_Backspace):
+            self.remove_current()
+        elif watched is self.current_list and ctrl and key in (Qt.Key.Key_Up, Qt.Key.Key_Down):
+            self.move_current(-1 if key == Qt.Key.Key_Up else +1)
+        else:
+            return False
+        return True
 
     # ---- the state's list ----------------------------------------------------------------
 
@@ -236,66 +244,14 @@ class ActionSelectorDialog(QDialog):
         self.down_button.setEnabled(0 <= row < self.current_list.count() - 1)
 
 
-def edit_script(old: list[str], new: list[str]) -> list[tuple]:
-    """Model edits turning the action list ``old`` into ``new``.
-
-    Returns ``("remove", index)``, ``("move", old_index, new_index)`` and ``("add", id,
-    index)`` steps, applied in order: remove what is gone, reorder what stays, add what is new.
-    Actions that merely move keep their identity (a move, not a remove + add).
-    """
-    steps: list[tuple] = []
-    wanted = Counter(new)
-    seen: Counter[str] = Counter()
-    kept = []
-    for action_id in old:
-        seen[action_id] += 1
-        kept.append(seen[action_id] <= wanted[action_id])
-    work = list(old)
-    for i in range(len(work) - 1, -1, -1):  # from the end, so earlier indexes stay valid
-        if not kept[i]:
-            steps.append(("remove", i))
-            del work[i]
-    # What stays, in the order it has in ``new``; then bring ``work`` into that order.
-    available = Counter(work)
-    order = []
-    for action_id in new:
-        if available[action_id] > 0:
-            available[action_id] -= 1
-            order.append(action_id)
-    for i, action_id in enumerate(order):
-        j = work.index(action_id, i)
-        if j != i:
-            steps.append(("move", j, i))
-            work.insert(i, work.pop(j))
-    # ``work`` is now a subsequence of ``new``: insert the rest where it belongs.
-    for i, action_id in enumerate(new):
-        if i >= len(work) or work[i] != action_id:
-            steps.append(("add", action_id, i))
-            work.insert(i, action_id)
-    return steps
-
-
 def apply_actions(document, state_id: str, new: list[str]) -> bool:
     """Give ``state_id`` the actions ``new`` as one undoable step; False if nothing changed."""
     for action_id in new:
         if not is_identifier(action_id):
             raise ModelError(f"action id {action_id!r} is not a valid identifier")
-    old = [action.id for action in document.machine.state(state_id).actions]
-    steps = edit_script(old, new)
-    if not steps:
+    if [action.id for action in document.machine.state(state_id).actions] == new:
         return False
-    stack = document.undo_stack
-    stack.beginMacro(f"Change actions of {state_id}")
-    try:
-        for step in steps:
-            if step[0] == "remove":
-                document.remove_action(state_id, step[1])
-            elif step[0] == "move":
-                document.move_action(state_id, step[1], step[2])
-            else:
-                document.add_action(state_id, step[1], step[2])
-    finally:
-        stack.endMacro()
+    document.set_actions(state_id, new)
     return True
 
 

@@ -207,10 +207,12 @@ class PropertyBrowser(QWidget):
         if self.document is not None:
             self.document.changed.disconnect(self.refresh)
             self.document.selectionChanged.disconnect(self._selection_changed)
+            self.document.profileChanged.disconnect(self.refresh)
         self.document = document
         if document is not None:
             document.changed.connect(self.refresh)
             document.selectionChanged.connect(self._selection_changed)
+            document.profileChanged.connect(self.refresh)
         self.message.clear()
         self.refresh()
 
@@ -319,10 +321,10 @@ class PropertyBrowser(QWidget):
 
     # ---- applying edits ------------------------------------------------------------------
 
-    def _apply(self, edit, *args) -> bool:
+    def _apply(self, edit, *args, **kwargs) -> bool:
         """Run one document edit; on refusal show why and put the form back."""
         try:
-            edit(*args)
+            edit(*args, **kwargs)
         except FscError as exc:
             self.message.setText(str(exc))
             self.refresh()
@@ -337,11 +339,7 @@ class PropertyBrowser(QWidget):
             old, new = self.element_id, line_edit.text().strip()
             if not old or new == old:
                 return
-            if self._apply(self.document.rename, old, new):
-                # Keep showing the renamed element if the document kept the old id selected.
-                if old in self.document.selected_ids():
-                    self.document.select([new if i == old else i
-                                          for i in self.document.selected_ids()])
+            self._apply(self.document.rename, old, new)  # the document renames the selection
         return rename
 
     def _initial_toggled(self, checked: bool) -> None:

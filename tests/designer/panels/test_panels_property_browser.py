@@ -1,0 +1,153 @@
+"""The property browser, driven as a user would: type ids, pick targets, click priorities."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+from PySide6.QtCore import QPoint, Qt
+
+from fsc.designer.property_browser import NO_TARGET, PropertyBrowser
+
+
+@pytest.fixture
+def browser(doc, qtbot):
+    widget = PropertyBrowser(doc)
+    qtbot.addWidget(widget)
+    widget.show()
+    return widget
+
+
+def retype(qtbot, line_edit, text: str) -> None:
+    line_edit.setFocus()
+    line_edit.selectAll()
+    qtbot.keyClicks(line_edit, text)
+    qtbot.keyClick(line_edit, Qt.Key.Key_Return)
+
+
+def test_the_form_follows_the_selection(doc, browser):
+    assert browser.stack.currentWidget() is browser.machine_page
+    assert browser.machine_name.text() == "Striker"
+    doc.select(["GoTo"])
+    assert browser.stack.currentWidget() is browser.state_page
+    assert browser.state_id.text() == "GoTo"
+    assert not browser.state_initial.isChecked()
+    assert (browser.state_x.value(), browser.state_y.value()) == (300, 100)
+    doc.select(["LostT"])
+    assert browser.stack.currentWidget() is browser.transition_page
+    assert browser.transition_source.text() == "GoTo"
+    assert browser.transition_target.currentText() == "Search"
+    assert browser.transition_condition.text() == "!robot.ballknown"
+    assert browser.transition_priority.text() == "2 of 2"
+    doc.select(["LostT", "Kick"])
+    assert browser.stack.currentWidget() is browser.multi_page
+    assert browser.title.text() == "2 elements selected"
+
+
+@pytest.mark.parametrize(("new_id", "says"), [
+    ("GoTo", "already used by a state"),
+    ("LostT", "already used by a transition"),
+    ("9lives", "not a valid identifier"),
+    ("has space", "not a valid identifier"),
+])
+def test_refused_rename_says_why_and_changes_nothing(doc, browser, qtbot, new_id, says):
+    doc.select(["Kick"])
+    before = copy.deepcopy(doc.machine)
+    retype(qtbot, browser.state_id, new_id)
+    assert says in browser.message.text()
+    assert doc.machine == before
+    assert doc.undo_stack.count() == 0
+    assert browser.state_id.text() == "Kick"  # the field is put back
+
+
+def test_rename_a_state_and_a_transition(doc, browser, qtbot):
+    doc.select(["Kick"])
+    retype(qtbot, browser.state_id, "KickBall")
+    assert doc.machine.find_state("KickBall") is not None
+    assert doc.machine.transition("CloseT")[1].target == "KickBall"  # transitions follow
+    assert browser.title.text() == "State KickBall"
+    assert browser.message.text() == ""
+    doc.select(["CloseT"])
+    retype(qtbot, browser.transition_id, "NearT")
+    assert doc.machine.find_transition("NearT") is not None
+    assert doc.undo_stack.count() == 2
+    doc.undo_stack.undo()
+    doc.undo_stack.undo()
+    assert doc.machine.find_state("Kick") is not None
+    assert browser.stack.currentWidget() is browser.transition_page
+    assert browser.transition_id.text() == "CloseT"  # the selection followed the undo
+
+
+def test_reorder_priority_with_the_arrows(doc, browser, qtbot):
+    doc.select(["LostT"])
+    assert not browser.priority_down.isEnabled()
+    qtbot.mouseClick(browser.priority_up, Qt.MouseButton.LeftButton)
+    assert [t.id for t in doc.machine.state("GoTo").transitions] == ["LostT", "CloseT"]
+    assert browser.transition_priority.text() == "1 of 2 (highest)"
+    assert not browser.priority_up.isEnabled() and browser.priority_down.isEnabled()
+    qtbot.mouseClick(browser.priority_down, Qt.MouseButton.LeftButton)
+    assert [t.id for t in doc.machine.state("GoTo").transitions] == ["CloseT", "LostT"]
+    doc.undo_stack.undo()
+    assert [t.id for t in doc.machine.state("GoTo").transitions] == ["LostT", "CloseT"]
+    assert browser.transition_priority.text() == "1 of 2 (highest)"
+
+
+def test_target_is_a_choice_of_states(doc, browser, qtbot):
+    doc.select(["DoneT"])
+    combo = browser.transition_target
+    choices = [combo.itemText(i) for i in range(combo.count())]
+    assert choices == [NO_TARGET, "GoTo", "Kick", "Search"]
+    combo.setFocus()
+    # keyboard: choose "Kick" then the no-target entry
+    combo.setCurrentIndex(combo.findText("Kick"))
+    combo.activated.emit(combo.currentIndex())
+    assert doc.machine.transition("DoneT")[1].target == "Kick"
+    combo.setCurrentIndex(0)
+    combo.activated.emit(0)
+    assert doc.machine.transition("DoneT")[1].target is None
+    assert doc.undo_stack.count() == 2
+    doc.undo_stack.undo()
+    assert combo.currentText() == "Kick"
+
+
+def test_initial_and_position(doc, browser, qtbot):
+    doc.select(["GoTo"])
+    box = browser.state_initial
+    qtbot.mouseClick(box, Qt.MouseButton.LeftButton, pos=QPoint(8, box.height() // 2))
+    assert doc.machine.initial_state.id == "GoTo"
+    assert not browser.state_initial.isEnabled()  # the initial state stays initial
+    browser.state_x.setFocus()
+    browser.state_x.selectAll()
+    qtbot.keyClicks(browser.state_x, "420")
+    qtbot.keyClick(browser.state_x, Qt.Key.Key_Return)
+    assert (doc.machine.state("GoTo").x, doc.machine.state("GoTo").y) == (420, 100)
+    doc.undo_stack.undo()
+    assert doc.machine.state("GoTo").x == 300
+    assert browser.state_x.value() == 300
+
+
+def test_machine_name_and_constants(doc, browser, qtbot):
+    retype(qtbot, browser.machine_name, "Goalie")
+    assert doc.machine.name == "Goalie"
+    qtbot.mouseClick(browser.add_constant_button, Qt.MouseButton.LeftButton)
+    assert [(c.id, c.expr) for c in doc.machine.constants] == [("constant1", "0")]
+    table = browser.constants
+    table.item(0, 1).setText("0.3")  # as the cell editor commits a value
+    assert doc.machine.constants[0].expr == "0.3"
+    table.item(0, 1).setText("far")
+    assert "not a literal" in browser.message.text()
+    assert doc.machine.constants[0].expr == "0.3"
+    assert table.item(0, 1).text() == "0.3"
+    table.item(0, 0).setText("threshold")
+    assert [(c.id, c.expr) for c in doc.machine.constants] == [("threshold", "0.3")]
+    count = doc.undo_stack.count()
+    table.item(0, 0).setText("2far")
+    assert "not a valid identifier" in browser.message.text()
+    assert doc.undo_stack.count() == count
+    table.setCurrentCell(0, 0)
+    qtbot.mouseClick(browser.remove_constant_button, Qt.MouseButton.LeftButton)
+    assert doc.machine.constants == []
+    doc.undo_stack.undo()  # remove
+    doc.undo_stack.undo()  # rename: one step
+    assert [(c.id, c.expr) for c in doc.machine.constants] == [("constant1", "0.3")]
+    assert browser.constants.item(0, 0).text() == "constant1"
