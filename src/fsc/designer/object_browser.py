@@ -41,6 +41,7 @@ class ObjectBrowser(QWidget):
         self.document = None
         self._outline = None
         self._syncing = False
+        self._restoring = False
         self._collapsed: set[str] = set()
         self._items: dict[str, QStandardItem] = {}
 
@@ -68,8 +69,8 @@ class ObjectBrowser(QWidget):
 
         self.filter_edit.textChanged.connect(self._filter)
         self.view.selectionModel().selectionChanged.connect(self._view_selection_changed)
-        self.view.collapsed.connect(lambda index: self._collapsed.add(index.data(ID_ROLE)))
-        self.view.expanded.connect(lambda index: self._collapsed.discard(index.data(ID_ROLE)))
+        self.view.collapsed.connect(lambda index: self._expansion_changed(index, False))
+        self.view.expanded.connect(lambda index: self._expansion_changed(index, True))
         self.set_document(document)
 
     # ---- document ------------------------------------------------------------------------
@@ -151,16 +152,33 @@ class ObjectBrowser(QWidget):
         for child in state.children:
             self._add_state(item, child, child is child_initial)
 
+    def _expansion_changed(self, index, expanded: bool) -> None:
+        """Remember what the user collapsed, to keep it so across rebuilds."""
+        if self._restoring:
+            return
+        (self._collapsed.discard if expanded else self._collapsed.add)(index.data(ID_ROLE))
+
     def _apply_expansion(self) -> None:
-        self.view.expandAll()
-        for element in self._collapsed:
-            item = self._items.get(element)
-            if item is not None:
-                self.view.collapse(self.proxy.mapFromSource(item.index()))
+        self._restoring = True  # expandAll reports every row as expanded
+        try:
+            self.view.expandAll()
+            for element in self._collapsed:
+                item = self._items.get(element)
+                if item is not None:
+                    self.view.collapse(self.proxy.mapFromSource(item.index()))
+        finally:
+            self._restoring = False
 
     def _filter(self, text: str) -> None:
         self.proxy.setFilterFixedString(text.strip())
-        self.view.expandAll()  # show every match, wherever it is
+        if text.strip():
+            self._restoring = True  # show every match, wherever it is, without forgetting
+            try:
+                self.view.expandAll()
+            finally:
+                self._restoring = False
+        else:
+            self._apply_expansion()
         self.sync_selection()
 
     # ---- selection, both ways ------------------------------------------------------------
