@@ -100,8 +100,8 @@ class _Reader:
         self.unknown_attributes(root, source, ROOT_ATTRIBUTES)
         machine = Machine(
             name=root.get("name", ""),
-            initial=root.get("initial") or None,
-            platform=root.get("platform") or None,
+            initial=root.get("initial"),
+            platform=root.get("platform"),
             source=source,
         )
         readers: dict[str, Callable] = {
@@ -160,7 +160,7 @@ class _Reader:
             y=self.number(element, source, "y") or 0.0,
             w=self.number(element, source, "w"),
             h=self.number(element, source, "h"),
-            initial=element.get("initial") or None,
+            initial=element.get("initial"),
             source=source,
         )
         self.children(element, {
@@ -175,9 +175,9 @@ class _Reader:
         self.unknown_attributes(element, source, TRANSITION_ATTRIBUTES)
         transition = Transition(
             id=element.get("id", ""),
-            target=element.get("target") or None,
+            target=element.get("target"),
             cond=element.get("cond", ""),
-            lang=element.get("lang") or None,
+            lang=element.get("lang"),
             source=source,
         )
         event = element.get("event", "")
