@@ -1,0 +1,243 @@
+"""``fsc run FILE --inputs INPUTS.jsonl``: run a design, print or write its trace (SPEC §7).
+
+Each mode is one function, so another mode (a simulator) is one more function and one more
+branch in :func:`command`:
+
+* :func:`run_engine`: the Python planner engine (``--backend engine``, the default);
+* :func:`run_other_backend`: generated Python or C++, through
+  ``fsc.codegen.backends.run_backend`` (the code generation part provides it).
+
+Inputs are one JSON object per step (dotted names or nested objects); a field keeps its last
+value when a line omits it, and with ``--steps`` beyond the last line the last values hold.
+Without a platform, actions are recorded in the trace and not run; ``--actions
+MODULE:REGISTRY`` binds Python callables (``MODULE`` a module name or a ``.py`` path).
+
+Exit status: 0 ran; 1 the design cannot run (errors in it) or a step failed; 2 unusable input
+(an unreadable design, inputs or actions module).
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import logging
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import click
+
+from fsc.diagnostics import Diagnostic, sort_key
+from fsc.engine import Engine, EngineLoadError, StepError, load_design_profile
+from fsc.errors import DesignLoadError, FscError
+from fsc.model import Machine
+from fsc.trace import StepRecord, TraceError, read_inputs, write_trace
+
+EXIT_OK, EXIT_ERRORS, EXIT_UNUSABLE = 0, 1, 2
+
+
+class RunFailed(Exception):
+    """Stop ``fsc run`` with a message and an exit status (records: the steps done)."""
+
+    def __init__(self, message: str, status: int, records: list[StepRecord] | None = None):
+        super().__init__(message)
+        self.status = status
+        self.records = records or []
+
+
+# ---- loading ----------------------------------------------------------------------------
+
+
+def load_design(path: str) -> tuple[Machine, Any, list[Diagnostic]]:
+    """The machine, its profile and the warnings; RunFailed when it cannot run."""
+    from fsc.io.fsc_format import read_fsc
+
+    try:
+        loaded = read_fsc(path)
+    except DesignLoadError as exc:
+        raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
+    try:
+        profile = load_design_profile(loaded.machine, path)
+    except EngineLoadError as exc:
+        raise RunFailed(f"{exc}", EXIT_ERRORS) from None
+    found = [d.at(path) for d in loaded.diagnostics]
+    try:
+        from fsc.checker import check
+    except ImportError:  # checker not installed: the engine's own load checks still apply
+        check = None
+    if check is not None:
+        found += check(loaded.machine, profile=profile, file=path)
+    found.sort(key=sort_key)
+    errors = [d for d in found if d.is_error]
+    if errors:
+        raise RunFailed("\n".join(d.format() for d in errors), EXIT_ERRORS)
+    return loaded.machine, profile, [d for d in found if not d.is_error]
+
+
+def load_actions(ref: str) -> Mapping[str, Any]:
+    """``MODULE:NAME`` -> the mapping (an ActionRegistry or a dict) it names."""
+    module_name, sep, attribute = ref.rpartition(":")
+    if not sep or not module_name or not attribute:
+        raise RunFailed(f"--actions {ref!r}: expected MODULE:REGISTRY", EXIT_UNUSABLE)
+    try:
+        if module_name.endswith(".py") or "/" in module_name:
+            path = Path(module_name)
+            spec = importlib.util.spec_from_file_location(path.stem, path)
+            if spec is None or not path.is_file():
+                raise RunFailed(f"--actions: no file {module_name}", EXIT_UNUSABLE)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+        else:
+            if "" not in sys.path:
+                sys.path.insert(0, "")  # like `python -m`: modules beside the user resolve
+            module = importlib.import_module(module_name)
+    except RunFailed:
+        raise
+    except Exception as exc:
+        raise RunFailed(f"--actions: cannot import {module_name}: "
+                        f"{type(exc).__name__}: {exc}", EXIT_UNUSABLE) from None
+    registry = getattr(module, attribute, None)
+    if not isinstance(registry, Mapping):
+        raise RunFailed(f"--actions: {module_name} has no mapping named {attribute!r} "
+                        "(an ActionRegistry or a dict of action id -> callable)", EXIT_UNUSABLE)
+    return registry
+
+
+# ---- modes ------------------------------------------------------------------------------
+
+
+def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
+               *, file: str, explain: bool = False, actions: Mapping | None = None,
+               on_error: str = "raise") -> list[StepRecord]:
+    """Run ``steps`` steps on the Python engine, feeding ``inputs`` line by line."""
+    try:
+        engine = Engine(machine, profile=profile, actions=actions, explain=explain,
+                        on_error=on_error, file=file)
+    except EngineLoadError as exc:
+        raise RunFailed(f"{exc}", EXIT_ERRORS) from None
+    robot = engine.robot
+    records: list[StepRecord] = []
+    for i in range(steps):
+        if i < len(inputs):
+            try:
+                robot.apply(inputs[i])
+            except ValueError as exc:
+                raise RunFailed(f"inputs line {i + 1}: {exc}", EXIT_UNUSABLE, records) from None
+        try:
+            engine.step()
+        except StepError as exc:
+            raise RunFailed(f"{file}: {exc}", EXIT_ERRORS, records) from None
+        records.append(engine.last_record)
+    return records
+
+
+def run_other_backend(backend: str, machine: Machine, profile: Any,
+                      inputs: list[dict[str, Any]], steps: int, *, file: str,
+                      explain: bool = False) -> list[StepRecord]:
+    """Run on generated code: ``fsc.codegen.backends.run_backend`` returns trace dicts."""
+    try:
+        from fsc.codegen.backends import run_backend
+    except ImportError:
+        raise RunFailed(f"--backend {backend} is not available in this version yet "
+                        "(fsc.codegen.backends is missing); use --backend engine",
+                        EXIT_UNUSABLE) from None
+    try:
+        lines = run_backend(backend, machine, profile, inputs, steps, Path(file), explain)
+        return [StepRecord.from_json_dict(line) for line in lines]
+    except FscError as exc:
+        raise RunFailed(f"{file}: --backend {backend}: {exc}", EXIT_ERRORS) from None
+    except ValueError as exc:
+        raise RunFailed(f"--backend {backend} gave a bad trace line: {exc}",
+                        EXIT_ERRORS) from None
+
+
+# ---- output -----------------------------------------------------------------------------
+
+
+def emit(records: list[StepRecord], trace: str | None, pretty: bool) -> None:
+    if trace is not None:
+        write_trace(records, trace)
+    elif pretty:
+        print_table(records)
+    else:
+        write_trace(records, sys.stdout)
+
+
+def print_table(records: list[StepRecord]) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    explain = any(r.checked is not None for r in records)
+    table = Table("step", "state", "active", "actions", "transition")
+    if explain:
+        table.add_column("checked")
+    for r in records:
+        row = [str(r.step), r.state, " > ".join(r.active), ", ".join(r.actions),
+               r.transition or "-"]
+        if explain:
+            row.append(", ".join(f"{t}={'?' if v is None else str(v).lower()}"
+                                 for t, v in r.checked or ()))
+        table.add_row(*row)
+    Console().print(table)
+
+
+# ---- the command ------------------------------------------------------------------------
+
+
+@click.command("run")
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--inputs", "inputs_path", type=click.Path(dir_okay=False),
+              help="JSON Lines: one object of robot field values per step.")
+@click.option("--steps", type=click.IntRange(min=0),
+              help="Number of steps (default: one per input line; last values hold).")
+@click.option("--trace", "trace_path", type=click.Path(dir_okay=False),
+              help="Write the trace here instead of printing it.")
+@click.option("--explain", is_flag=True,
+              help="Record every condition evaluated in each step, with its value.")
+@click.option("--actions", "actions_ref", metavar="MODULE:REGISTRY",
+              help="Bind Python actions (an ActionRegistry or a dict in MODULE).")
+@click.option("--backend", type=click.Choice(["engine", "python", "cpp"]), default="engine",
+              show_default=True, help="Run on the engine or on generated code.")
+@click.option("--on-error", type=click.Choice(["raise", "log"]), default="raise",
+              show_default=True, help="A failing action or condition: stop, or log and go on.")
+@click.option("--pretty", is_flag=True, help="Print a table instead of JSON Lines.")
+def command(file: str, inputs_path: str | None, steps: int | None, trace_path: str | None,
+            explain: bool, actions_ref: str | None, backend: str, on_error: str,
+            pretty: bool) -> None:
+    """Run FILE on robot inputs and print (or write) the trace, one JSON line per step."""
+    logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
+    records: list[StepRecord] = []
+    try:
+        machine, profile, warnings = load_design(file)
+        for w in warnings:
+            click.echo(w.format(), err=True)
+        inputs = read_inputs(inputs_path) if inputs_path else []
+        if steps is None:
+            if not inputs_path:
+                raise RunFailed("nothing to run: give --inputs INPUTS.jsonl or --steps N",
+                                EXIT_UNUSABLE)
+            steps = len(inputs)
+        if backend == "engine":
+            actions = load_actions(actions_ref) if actions_ref else None
+            records = run_engine(machine, profile, inputs, steps, file=file,
+                                 explain=explain, actions=actions, on_error=on_error)
+        else:
+            if actions_ref:
+                raise RunFailed(f"--actions binds Python actions for --backend engine only, "
+                                f"not --backend {backend}", EXIT_UNUSABLE)
+            records = run_other_backend(backend, machine, profile, inputs, steps, file=file,
+                                        explain=explain)
+    except TraceError as exc:
+        click.echo(f"fsc run: {exc}", err=True)
+        sys.exit(EXIT_UNUSABLE)
+    except RunFailed as exc:
+        if exc.records:  # the steps before the failure, for debugging it
+            emit(exc.records, trace_path, pretty)
+        click.echo(f"fsc run: {exc}", err=True)
+        sys.exit(exc.status)
+    emit(records, trace_path, pretty)
+    if trace_path is not None:
+        last = records[-1].state if records else "-"
+        click.echo(f"fsc run: {len(records)} steps written to {trace_path} (last state {last})",
+                   err=True)

@@ -1,0 +1,74 @@
+"""Conditions for the engine: checked by the condition translator, then Python source.
+
+Every condition goes through :func:`fsc.conditions.analyse_condition` (parse + type check)
+and :func:`fsc.conditions.to_python` (re-emitted from the syntax tree); only that output is
+ever compiled. A raw-code condition (``lang="cpp"``) cannot run here and is refused at load,
+as is any condition with an error; both with the file, line and column of the condition.
+"""
+
+from __future__ import annotations
+
+import ast
+from typing import Any
+
+from fsc.engine.errors import EngineLoadError
+from fsc.model import Machine, Transition
+
+
+def _position(transition: Transition, offset: int | None) -> dict[str, Any]:
+    source = transition.source
+    if source is None:
+        return {}
+    if offset is None:
+        line, column = source.of("cond")
+    else:
+        line, column = source.locate("cond", offset)
+    return {"line": line, "column": column}
+
+
+def translate_conditions(machine: Machine, context, file: str | None = None
+                         ) -> dict[str, str | None]:
+    """Transition id -> Python expression source (None: empty condition, always true)."""
+    from fsc.conditions.analysis import analyse_condition
+    from fsc.conditions.translate import to_python
+
+    translated: dict[str, str | None] = {}
+    for state, t in machine.all_transitions():
+        if t.lang:
+            raise EngineLoadError(
+                f"transition {t.id} (state {state.id}): its condition is raw {t.lang} code, "
+                f"which only the {t.lang} generator can use; the Python engine cannot run it. "
+                "Write it in the condition language to run this design here",
+                file=file, element=t.id, **_position(t, None))
+        analysis = analyse_condition(t.cond, lang=None, context=context)
+        errors = [i for i in analysis.issues if str(i.severity) == "error"]
+        if errors:
+            first = errors[0]
+            raise EngineLoadError(
+                f"transition {t.id} (state {state.id}): condition {t.cond.strip()!r}: "
+                f"{first.message}", file=file, element=t.id, **_position(t, first.start))
+        if analysis.kind == "raw":
+            raise EngineLoadError(
+                f"transition {t.id} (state {state.id}): condition {t.cond.strip()!r} is not in "
+                "the condition language and cannot run on the Python engine",
+                file=file, element=t.id, **_position(t, None))
+        if analysis.kind == "empty" or analysis.expr is None:
+            translated[t.id] = None
+            continue
+        source = to_python(analysis.expr, context)
+        _require_expression(source, t)
+        translated[t.id] = source
+    return translated
+
+
+def _require_expression(source: str, t: Transition) -> None:
+    """Defence in depth: the translator's output must be one plain expression."""
+    try:
+        tree = ast.parse(source, mode="eval")
+    except SyntaxError as exc:  # a translator bug, not a design error
+        raise AssertionError(f"condition of {t.id} translated to invalid Python: {exc}") from exc
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
+            raise AssertionError(f"condition of {t.id} translated to {source!r}")
+    if "\n" in source:
+        raise AssertionError(f"condition of {t.id} translated to several lines: {source!r}")

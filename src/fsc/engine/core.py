@@ -1,0 +1,331 @@
+"""The planner engine: runs a design exactly as SPEC section 2 says, compiled once.
+
+::
+
+    engine = Engine.from_file("striker.fsc", actions=registry, robot=my_robot)
+    while playing:
+        update(my_robot)           # sensors
+        engine.step()              # one planner cycle: actions, then at most one transition
+    engine.active_state, engine.active_chain, engine.last_transition, engine.last_record
+
+``step()`` is the hot call: it returns the id of the transition taken (None when none) and
+allocates nothing. The full SPEC section 7 line of the last step is :attr:`last_record`
+(rebuilt on demand from the compiled step's outcome); :meth:`step_record` and :meth:`run` step
+and return records. Explain mode and listeners swap in a different step function, so the plain
+one never pays for them.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+from fsc.engine.actions import ActionRegistry
+from fsc.engine.compiler import CHAIN_LIMIT, Site, generate
+from fsc.engine.conditions import translate_conditions
+from fsc.engine.errors import EngineLoadError, StepError
+from fsc.engine.plan import Plan, build_plan, validate_structure
+from fsc.engine.robots import condition_view
+from fsc.model import Machine
+from fsc.trace import InputRobot, StepRecord
+
+log = logging.getLogger("fsc.engine")
+
+Listener = Callable[[StepRecord], Any]
+
+
+class _Compiled:
+    """One generated step function with its own state cells."""
+
+    def __init__(self, code, namespace: dict[str, Any], sites: list[Site]) -> None:
+        exec(code, namespace)  # source built by fsc.engine.compiler; see its docstring
+        self.step, self.get, self.put = namespace.pop("_factory")()
+        self.sites = sites
+
+
+class Engine:
+    """Runs one design on one robot. See the module docstring."""
+
+    def __init__(self, machine: Machine, *, profile=None,
+                 actions: ActionRegistry | Mapping[str, Callable] | None = None,
+                 robot: Any = None, functions: Mapping[str, Callable] | None = None,
+                 explain: bool = False, on_error: str = "raise",
+                 file: str | None = None, chain_limit: int = CHAIN_LIMIT) -> None:
+        if on_error not in ("raise", "log"):
+            raise ValueError(f"on_error must be 'raise' or 'log', not {on_error!r}")
+        self.machine = machine
+        self.profile = profile
+        self.on_error = on_error
+        self.file = file
+        self.error_count = 0
+        """How many action or condition failures were logged (``on_error="log"``)."""
+        validate_structure(machine, file)
+        self._context = _condition_context(machine, profile)
+        self.plan: Plan = build_plan(machine, translate_conditions(machine, self._context, file))
+        self._action_functions = _bind_actions(machine, actions, file)
+        self._bound = {a: f"_a{i}" for i, a in enumerate(self._action_functions)}
+        self._chain_limit = chain_limit
+        self._namespace = self._make_namespace(functions)
+        self._variants: dict[bool, _Compiled] = {}
+        self._on_step: list[Listener] = []
+        self._on_transition: list[Listener] = []
+        self._explain = bool(explain)
+        self._compiled = self._variant(self._explain)
+        self.robot = robot if robot is not None else self.default_robot()
+        self._install()
+
+    @classmethod
+    def from_file(cls, path: str | Path, **kw) -> Engine:
+        """Load a ``.fsc`` design and its platform (``platform="..."``) and build the engine.
+
+        A design with errors raises :class:`EngineLoadError` naming the first one.
+        """
+        from fsc.diagnostics import has_errors
+        from fsc.io.fsc_format import read_fsc
+
+        result = read_fsc(path)
+        if has_errors(result.diagnostics):
+            first = next(d for d in result.diagnostics if d.is_error)
+            raise EngineLoadError(first.message, file=str(path), line=first.line,
+                                  column=first.column, element=first.element)
+        if "profile" not in kw:
+            kw["profile"] = load_design_profile(result.machine, path)
+        return cls(result.machine, file=str(path), **kw)
+
+    # ---- the robot ---------------------------------------------------------------------
+
+    def default_robot(self) -> InputRobot:
+        """A robot with every profile field at its type's default (no profile: no field)."""
+        fields = None if self.profile is None else {
+            name: f.type for name, f in self.profile.fields.items()}
+        return InputRobot(fields)
+
+    @property
+    def robot(self) -> Any:
+        return self._robot
+
+    @robot.setter
+    def robot(self, robot: Any) -> None:
+        """Attach any robot: an object with attributes (nested objects), or a dict."""
+        self._robot = robot
+        # Conditions read a view (dicts get attribute access); actions get the robot itself.
+        self._namespace["robot"] = condition_view(robot)
+        self._namespace["_raw"] = robot
+
+    # ---- stepping ----------------------------------------------------------------------
+
+    def step(self) -> str | None:  # replaced per instance by the compiled step
+        """Run one planner step; return the id of the transition taken, or None."""
+        raise AssertionError("unreachable: __init__ installs the compiled step")
+
+    def step_record(self) -> StepRecord:
+        """Run one planner step and return its trace record."""
+        self.step()
+        return self.last_record
+
+    def run(self, steps: int | None = None, inputs: Iterable[Mapping[str, Any]] | None = None
+            ) -> list[StepRecord]:
+        """Step ``steps`` times (default: once per input line), applying each input line
+        (flattened, dotted names) to the robot before its step; fields keep their values."""
+        lines = list(inputs or [])
+        count = len(lines) if steps is None else steps
+        apply = getattr(self._robot, "apply", None)
+        records = []
+        for i in range(count):
+            if i < len(lines):
+                if apply is None:
+                    raise TypeError("run(inputs=...) needs an InputRobot (the default robot)")
+                apply(lines[i])
+            self.step()
+            records.append(self.last_record)
+        return records
+
+    def reset(self) -> None:
+        """Back to before the first step: the initial configuration, step 0."""
+        for variant in self._variants.values():
+            variant.put(0, self.plan.initial_leaf, -1)
+
+    # ---- what is active ----------------------------------------------------------------
+
+    @property
+    def steps_done(self) -> int:
+        return self._compiled.get()[0]
+
+    @property
+    def active_state(self) -> str:
+        """The active leaf (from the next step on, if a transition was just taken)."""
+        return self.plan.leaves[self._compiled.get()[1]].id
+
+    @property
+    def active_chain(self) -> tuple[str, ...]:
+        """The whole active configuration, outermost state first."""
+        return self.plan.leaves[self._compiled.get()[1]].chain
+
+    @property
+    def last_transition(self) -> str | None:
+        """The transition taken at the end of the last step (None: none, or no step yet)."""
+        o = self._compiled.get()[2]
+        return None if o < 0 else self.plan.outcomes[o].transition
+
+    @property
+    def last_record(self) -> StepRecord | None:
+        """The SPEC section 7 record of the last step (None before the first step)."""
+        n, _, o, checked = self._compiled.get()
+        if o < 0:
+            return None
+        outcome = self.plan.outcomes[o]
+        leaf = self.plan.leaves[outcome.leaf]
+        return StepRecord(
+            step=n - 1,
+            state=leaf.id,
+            active=leaf.chain,
+            actions=tuple(a for _, a in leaf.actions),
+            transition=outcome.transition,
+            checked=tuple(checked) if self._explain else None,
+        )
+
+    # ---- explain and listeners ---------------------------------------------------------
+
+    @property
+    def explain(self) -> bool:
+        """Record every condition evaluated in each step (``StepRecord.checked``)."""
+        return self._explain
+
+    @explain.setter
+    def explain(self, on: bool) -> None:
+        on = bool(on)
+        if on == self._explain:
+            return
+        position = self._compiled.get()[:3]
+        self._explain = on
+        self._compiled = self._variant(on)
+        self._compiled.put(*position)
+        self._install()
+
+    def add_listener(self, on_step: Listener | None = None,
+                     on_transition: Listener | None = None) -> Callable[[], None]:
+        """Call ``on_step(record)`` after every step and ``on_transition(record)`` after every
+        step that took a transition (the engine is already in the new configuration).
+        Returns a function that removes these listeners."""
+        if on_step is not None:
+            self._on_step.append(on_step)
+        if on_transition is not None:
+            self._on_transition.append(on_transition)
+        self._install()
+
+        def remove() -> None:
+            for listeners, listener in ((self._on_step, on_step),
+                                        (self._on_transition, on_transition)):
+                if listener is not None and listener in listeners:
+                    listeners.remove(listener)
+            self._install()
+
+        return remove
+
+    # ---- internals ---------------------------------------------------------------------
+
+    def _install(self) -> None:
+        """Make ``self.step`` the plain compiled step, or a wrapper when someone listens."""
+        fast = self._compiled.step
+        if not (self._on_step or self._on_transition):
+            self.step = fast
+            return
+        on_step, on_transition = self._on_step, self._on_transition
+
+        def step() -> str | None:
+            taken = fast()
+            record = self.last_record
+            for listener in list(on_step):
+                listener(record)
+            if record.transition is not None:
+                for listener in list(on_transition):
+                    listener(record)
+            return taken
+
+        self.step = step
+
+    def _variant(self, explain: bool) -> _Compiled:
+        if explain not in self._variants:
+            source, sites = generate(self.plan, self._bound, explain=explain,
+                                     chain_limit=self._chain_limit)
+            code = compile(source, f"<fsc engine: {self.machine.name or 'machine'}>", "exec")
+            variant = _Compiled(code, self._namespace, sites)
+            self._variants[explain] = variant
+        return self._variants[explain]
+
+    def _make_namespace(self, functions: Mapping[str, Callable] | None) -> dict[str, Any]:
+        from fsc.conditions.runtime import runtime_globals
+
+        # No built-ins: conditions reach only what the translator emits and the condition
+        # runtime provides; the generated code itself names `_bool` and `_Exception`.
+        declared = [name for name, f in self._context.functions.items() if not f.builtin]
+        namespace = runtime_globals(functions, declared)
+        namespace["_bool"] = bool
+        namespace["_Exception"] = Exception
+        for outcome_index, outcome in enumerate(self.plan.outcomes):
+            if outcome.transition is not None:
+                namespace[f"_t{outcome_index}"] = outcome.transition
+        for action_id, name in self._bound.items():
+            namespace[name] = self._action_functions[action_id]
+        namespace["_fail"] = self._fail
+        return namespace
+
+    def _fail(self, exc: Exception, site_index: int, n: int) -> None:
+        """A condition or an action raised: raise a StepError, or log it and go on."""
+        site = self._compiled.sites[site_index]
+        error = StepError(step=n - 1, state=site.leaf, kind=site.kind, element=site.element,
+                          owner=site.owner, detail=site.detail.strip(), cause=exc)
+        if self.on_error == "raise":
+            raise error from exc
+        self.error_count += 1
+        log.error("%s", error)
+        return None
+
+
+def _condition_context(machine: Machine, profile):
+    from fsc.conditions.context import ConditionContext
+
+    return ConditionContext.for_design(machine, profile)
+
+
+def load_design_profile(machine: Machine, path: str | Path | None):
+    """The profile the design names (``platform="..."``), or None when it names none."""
+    if not machine.platform:
+        return None
+    from fsc.platform import load_profile
+
+    try:
+        return load_profile(machine.platform, design_path=Path(path) if path else None)
+    except EngineLoadError:
+        raise
+    except Exception as exc:  # the profile loader's own error, made a load error here
+        raise EngineLoadError(f"platform {machine.platform!r}: {exc}",
+                              file=str(path) if path else None) from exc
+
+
+def _bind_actions(machine: Machine, actions, file: str | None) -> dict[str, Callable]:
+    """Action id -> callable for every action the design uses (none without bindings).
+
+    Given bindings must cover every action of the design: a missing one is a load error
+    rather than a silent no-op on the field.
+    """
+    if actions is None:
+        return {}
+    bound: dict[str, Callable] = {}
+    for state in machine.all_states():
+        for action in state.actions:
+            function = actions.get(action.id)
+            if function is None:
+                where = action.source
+                raise EngineLoadError(
+                    f"state {state.id}: action {action.id} has no Python binding "
+                    f"(bound: {', '.join(sorted(actions)) or 'none'})", file=file,
+                    line=where.line if where else None, column=where.column if where else None,
+                    element=state.id)
+            if not callable(function):
+                raise EngineLoadError(f"action {action.id}: {function!r} is not callable",
+                                      file=file, element=state.id)
+            bound[action.id] = function
+    return bound
