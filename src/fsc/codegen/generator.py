@@ -1,0 +1,116 @@
+"""``generate()``: render a target's templates for a design into an output folder.
+
+Output is deterministic (no timestamps, stable order), is written only inside the output folder
+(every path is checked after rendering), and follows the generation-gap pattern: files the target
+marks ``user_owned`` (action implementations, the Makefile) are created once and never
+overwritten. Files whose content did not change are not rewritten, so ``make`` rebuilds only
+what changed.
+"""
+
+from __future__ import annotations
+
+import shutil
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fsc.codegen.environment import render, render_string
+from fsc.codegen.targets import CodegenError, Target, load_target
+from fsc.codegen.viewmodel import LINE_RESET, build_view
+from fsc.model import Machine
+
+
+@dataclass
+class GenerateResult:
+    outdir: Path
+    target: Target
+    written: list[Path] = field(default_factory=list)
+    """Files created or changed by this run."""
+    unchanged: list[Path] = field(default_factory=list)
+    kept: list[Path] = field(default_factory=list)
+    """User-owned files that already existed and were left alone (generation gap)."""
+    view: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def files(self) -> list[Path]:
+        return sorted(self.written + self.unchanged + self.kept)
+
+    @property
+    def program(self) -> str:
+        return self.view["program"]
+
+
+def inside(outdir: Path, relative: str) -> Path:
+    """``outdir / relative``, refusing anything that would land outside ``outdir``."""
+    rel = Path(relative)
+    if rel.is_absolute() or not relative.strip() or ".." in rel.parts:
+        raise CodegenError(f"output path {relative!r} is not a path inside the output folder")
+    path = outdir / rel
+    root = outdir.resolve()
+    if not path.resolve().is_relative_to(root):
+        raise CodegenError(f"output path {relative!r} leads outside the output folder {outdir}")
+    return path
+
+
+def resolve_line_resets(text: str, relative: str) -> str:
+    """Replace each ``LINE_RESET`` marker by ``#line`` to the line after it in this file."""
+    if LINE_RESET not in text:
+        return text
+    lines = text.split("\n")
+    for i, line in enumerate(lines):
+        if line.strip() == LINE_RESET:
+            lines[i] = f'#line {i + 2} "{relative}"'
+    return "\n".join(lines)
+
+
+def render_outputs(machine: Machine, target: Target, outdir: Path, *, profile=None,
+                   design_path: Path | None = None, namespace: str | None = None
+                   ) -> tuple[dict, list[tuple[str, str, bool]]]:
+    """The view and every (relative path, text, user_owned) without writing anything."""
+    view = build_view(machine, target, profile=profile, design_path=design_path, outdir=outdir,
+                      namespace=namespace)
+    rendered = []
+    for output in target.outputs:
+        relative = render_string(target.folder, output.path, view).strip()
+        inside(outdir, relative)
+        text = render(target.folder, output.template, view)
+        rendered.append((relative, resolve_line_resets(text, relative), output.user_owned))
+    return view, rendered
+
+
+def generate(machine: Machine, target: Target | str | Path, outdir: str | Path, *,
+             design_path: str | Path | None = None, profile=None,
+             namespace: str | None = None) -> GenerateResult:
+    """Generate ``machine`` for ``target`` (a Target, a built-in name or a folder) into
+    ``outdir``; raises :class:`CodegenError` when the design cannot be generated."""
+    if not isinstance(target, Target):
+        target = load_target(target)
+    outdir = Path(outdir)
+    design = Path(design_path) if design_path is not None else None
+    view, rendered = render_outputs(machine, target, outdir, profile=profile,
+                                    design_path=design, namespace=namespace)
+    result = GenerateResult(outdir, target, view=view)
+    outdir.mkdir(parents=True, exist_ok=True)
+    for relative, text, user_owned in rendered:
+        path = inside(outdir, relative)
+        if user_owned and path.exists():
+            result.kept.append(path)
+            continue
+        _write(path, text.encode("utf-8"), result)
+    if target.static is not None and target.static.is_dir():
+        for source in sorted(p for p in target.static.rglob("*") if p.is_file()):
+            relative = source.relative_to(target.static).as_posix()
+            _write(inside(outdir, relative), source.read_bytes(), result)
+    return result
+
+
+def _write(path: Path, data: bytes, result: GenerateResult) -> None:
+    if path.is_file() and path.read_bytes() == data:
+        result.unchanged.append(path)
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".fsc-tmp")
+    tmp.write_bytes(data)
+    if path.exists():
+        shutil.copymode(path, tmp)
+    tmp.replace(path)
+    result.written.append(path)

@@ -1,0 +1,300 @@
+"""Preparing the view model that the templates render.
+
+All decisions are made here, in Python: class names, leaf numbering, each leaf's active chain
+and the order in which transitions are selected (SPEC section 2), each transition's resulting
+leaf, translated conditions with their ``.fsc`` line and column, the robot's fields as a tree.
+Templates only loop over this data.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import re
+from pathlib import Path
+
+from fsc.codegen.names import snake, target_names
+from fsc.codegen.targets import CodegenError, Target
+from fsc.diagnostics import error
+from fsc.model import Machine, State
+
+LINE_RESET = "#line @FSC_LINE_RESET@"
+"""Templates write ``{{ line_reset }}`` after design code under a ``#line``; the generator
+replaces it with a ``#line`` back to the generated file's own next line."""
+
+_RETURN = re.compile(r"\breturn\b")
+
+CTYPES = {"bool": ("bool", "false", "as_bool"), "int": ("std::int64_t", "0", "as_int"),
+          "float": ("double", "0.0", "as_double")}
+PYZERO = {"bool": "False", "int": "0", "float": "0.0"}
+
+
+def header_line(design_name: str) -> str:
+    return f"generated from {design_name} by fsc — do not edit"
+
+
+def user_header_line(design_name: str) -> str:
+    return (f"created by fsc from {design_name} once; this file is yours: fsc never "
+            "overwrites it")
+
+
+def build_view(machine: Machine, target: Target, *, profile=None, design_path: Path | None,
+               outdir: Path, namespace: str | None = None) -> dict:
+    """The template variables for ``machine`` on ``target``; raises CodegenError."""
+    if not machine.states:
+        raise CodegenError("the design has no states: nothing to generate")
+    lang = target.keywords
+    design_name = design_path.name if design_path else f"{machine.name or 'design'}.fsc"
+    if design_path is not None:
+        line_file = Path(os.path.relpath(Path(design_path).resolve(), Path(outdir).resolve()))
+        line_file_text = line_file.as_posix()
+    else:
+        line_file_text = design_name
+    machine_name = machine.name or (design_path.stem if design_path else "Controller")
+    cls = re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9_]", "_", machine_name)).strip("_")
+    if not cls or cls[0].isdigit():
+        cls = "Fsc" + cls
+    cls = target_names([cls], lang, "machine")[cls]
+
+    all_states = list(machine.all_states())
+    all_transitions = list(machine.all_transitions())
+    state_cls = target_names([s.id for s in all_states], lang, "state")
+    transition_cls = target_names([t.id for _, t in all_transitions], lang, "transition")
+
+    conditions, inferred = _conditions(machine, profile, target)
+    robot = _robot(profile, inferred)
+    actions = _actions(machine, profile, lang)
+
+    # leaves, numbered in document order; a transition's resulting leaf is its target's
+    # initial descendant (re-entering when the target is the source or an ancestor)
+    parents: dict[str, State | None] = {}
+    for s in all_states:
+        for c in s.children:
+            parents[c.id] = s
+    leaf_index: dict[str, int] = {}
+    for s in all_states:
+        if not s.children:
+            leaf_index[s.id] = len(leaf_index)
+
+    def descend(state: State) -> State:
+        while state.children:
+            state = state.initial_child
+        return state
+
+    state_views: dict[str, dict] = {}
+    transition_views: list[dict] = []
+    for index, (source, t) in enumerate(all_transitions):
+        target_state = machine.find_state(t.target) if t.target is not None else None
+        if t.target is not None and target_state is None:
+            raise CodegenError(f"transition {t.id!r} targets {t.target!r}, which does not exist")
+        kind, code = conditions[t.id]
+        line, column = t.source.of("cond") if t.source is not None else (None, 1)
+        transition_views.append({
+            "id": t.id, "cls": transition_cls[t.id], "index": index, "source": source.id,
+            "target": t.target,
+            "target_leaf": leaf_index[descend(target_state).id] if target_state else -1,
+            "kind": kind, "code": code,
+            "raw_body": kind == "raw" and bool(_RETURN.search(code)),
+            "line": line if t.cond.strip() else None,
+            "pad": " " * max(column - 1, 0) if line else "    ",
+        })
+    by_source: dict[str, list[dict]] = {}
+    for view in transition_views:
+        by_source.setdefault(view["source"], []).append(view)
+    for s in all_states:
+        parent = parents.get(s.id)
+        state_views[s.id] = {
+            "id": s.id, "cls": state_cls[s.id], "parent": parent.id if parent else None,
+            "parent_cls": state_cls[parent.id] if parent else None,
+            "leaf_index": leaf_index.get(s.id),
+            "children": [c.id for c in s.children],
+            "actions": [{"id": a.id, "cls": actions["names"][a.id],
+                         "line": a.source.line if a.source is not None else None}
+                        for a in s.actions],
+            "transitions": by_source.get(s.id, []),
+        }
+
+    leaves = []
+    for s in all_states:
+        if s.children:
+            continue
+        chain = []
+        node: State | None = s
+        while node is not None:
+            chain.append(state_views[node.id])
+            node = parents.get(node.id)
+        chain.reverse()
+        leaves.append({
+            "index": leaf_index[s.id], "id": s.id, "cls": state_cls[s.id],
+            "path": " > ".join(v["id"] for v in chain),
+            "chain": chain,
+            "selecting": [v for v in reversed(chain) if v["transitions"]],
+            "actions": [a["id"] for v in chain for a in v["actions"]],
+        })
+
+    initial = machine.initial_state
+    if initial is None:
+        raise CodegenError(f"the initial state {machine.initial!r} does not exist")
+    program = snake(machine_name)
+    return {
+        "header": header_line(design_name),
+        "user_header": user_header_line(design_name),
+        "design_file": design_name,
+        "line_file": line_file_text,
+        "line_reset": LINE_RESET,
+        "machine": {"name": machine_name, "cls": cls},
+        "namespace": namespace or f"{program}_fsc",
+        "program": program,
+        "states": list(state_views.values()),
+        "transitions": transition_views,
+        "leaves": leaves,
+        "initial_leaf": leaf_index[descend(initial).id],
+        "robot": robot,
+        "actions": actions["decls"],
+        "actions_header": actions["header"],
+        "constants": [{"id": c.id, "expr": c.expr} for c in machine.constants],
+        "templates": dict(target.templates),
+        "target": {"name": target.name, "description": target.description},
+        "condition_prelude": _condition_prelude(target),
+    }
+
+
+def _condition_prelude(target: Target) -> str:
+    """The helpers translated Python conditions call, for modules that run without fsc."""
+    if target.conditions != "python":
+        return ""
+    from fsc.conditions.runtime import python_prelude
+
+    return python_prelude()
+
+
+# ---- conditions --------------------------------------------------------------------------------
+
+def _context(machine: Machine, profile):
+    from fsc.conditions import ConditionContext
+
+    return ConditionContext.for_design(machine, profile)
+
+
+def _conditions(machine: Machine, profile, target: Target
+                ) -> tuple[dict[str, tuple[str, str]], dict[str, str]]:
+    """(transition id -> (kind, code in the target language), robot field types inferred for a
+    design without a platform); raises CodegenError on any error."""
+    from fsc.conditions import analyse_condition, to_cpp, to_python
+
+    translate = to_cpp if target.conditions == "cpp" else to_python
+    context = _context(machine, profile)
+    analyses = {}
+    problems = []
+    for _state, t in machine.all_transitions():
+        where = _where(t)
+        analysis = analyse_condition(t.cond, lang=t.lang, context=context)
+        for issue in analysis.errors:
+            at = dict(where)
+            if "column" in at:
+                at["column"] += issue.start
+            problems.append(error(f"transition {t.id}: {issue.message}", element=t.id, **at))
+        if analysis.kind == "raw" and t.lang != target.conditions:
+            problems.append(error(
+                f"transition {t.id} has a raw {t.lang} condition, which the {target.name} "
+                f"target cannot run; write it in the condition language instead",
+                element=t.id, **where))
+        analyses[t.id] = analysis
+    if problems:
+        raise CodegenError(problems[0].message, problems)
+    if context.dynamic and target.conditions == "cpp":
+        # C++ needs types: infer them from how each field is used (bool where used as one,
+        # float otherwise; integers are exact in a double up to 2**53)
+        fields = _infer_fields([a.expr for a in analyses.values() if a.expr is not None])
+        context = dataclasses.replace(context, fields=fields)
+    else:
+        fields = {}
+    out = {}
+    for t_id, analysis in analyses.items():
+        if analysis.kind == "empty":
+            out[t_id] = ("empty", "")
+        elif analysis.kind == "raw":
+            out[t_id] = ("raw", analysis.expr_text or analysis.text.strip())
+        else:
+            out[t_id] = ("expr", translate(analysis.expr, context))
+    return out, fields
+
+
+def _where(t) -> dict:
+    if t.source is None:
+        return {}
+    line, column = t.source.of("cond")
+    return {"line": line, "column": column}
+
+
+def _infer_fields(exprs) -> dict[str, str]:
+    from fsc.conditions.nodes import Binary, Name, Unary, walk
+
+    fields: dict[str, str] = {}
+    for expr in exprs:
+        boolean = {id(expr)}
+        for node in walk(expr):
+            if isinstance(node, Unary) and node.op == "!":
+                boolean.add(id(node.operand))
+            elif isinstance(node, Binary) and node.op in ("&&", "||"):
+                boolean.update((id(node.left), id(node.right)))
+            elif isinstance(node, Name) and node.is_robot:
+                kind = "bool" if id(node) in boolean else "float"
+                if fields.get(node.field) != "bool":
+                    fields[node.field] = kind
+    return dict(sorted(fields.items()))
+
+
+# ---- robot and actions ---------------------------------------------------------------------
+
+def _robot(profile, inferred: dict[str, str]) -> dict:
+    if profile is not None:
+        fields = {name: (f.type, f.description) for name, f in profile.fields.items()}
+        platform = profile.name
+    else:
+        fields = {name: (kind, "") for name, kind in inferred.items()}
+        platform = "(none: fields inferred from the conditions)"
+    flat = []
+    tree: list[dict] = []
+    for name, (kind, description) in fields.items():
+        ctype, zero, getter = CTYPES[kind]
+        flat.append({"name": name, "type": kind, "ctype": ctype, "zero": zero,
+                     "pyzero": PYZERO[kind], "getter": getter, "description": description})
+        level = tree
+        parts = name.split(".")
+        for part in parts[:-1]:
+            node = next((n for n in level if n["name"] == part and n["children"]), None)
+            if node is None:
+                node = {"name": part, "children": []}
+                level.append(node)
+            level = node["children"]
+        level.append({"name": parts[-1], "children": [], "ctype": ctype, "zero": zero,
+                      "description": description})
+    return {"platform": platform, "fields": flat, "tree": tree}
+
+
+def _actions(machine: Machine, profile, lang: str) -> dict:
+    decls: dict[str, str] = {}
+    if profile is not None:
+        decls.update({a.id: a.description for a in profile.actions.values()})
+    for s in machine.all_states():
+        for a in s.actions:
+            decls.setdefault(a.id, "")
+    names = target_names(list(decls), lang, "action")
+    codegen = _profile_codegen(profile)
+    return {
+        "decls": [{"id": i, "cls": names[i], "description": d} for i, d in decls.items()],
+        "names": names,
+        "header": str(codegen.get("actions_header", "actions.hpp")),
+    }
+
+
+def _profile_codegen(profile) -> dict:
+    """The profile's ``[codegen]`` table (extra keys such as ``actions_header``)."""
+    if profile is None:
+        return {}
+    for attribute in ("codegen", "extra"):
+        value = getattr(profile, attribute, None)
+        if isinstance(value, dict):
+            return value.get("codegen", value) if attribute == "extra" else value
+    return {}
