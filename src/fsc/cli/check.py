@@ -64,7 +64,7 @@ def _printer(color: bool | None):
     from rich.console import Console
     from rich.markup import escape
 
-    console = Console(highlight=False, soft_wrap=True)
+    console = Console(highlight=False, soft_wrap=True, force_terminal=True)
 
     def show(d: Diagnostic) -> None:
         where = ":".join(str(p) for p in (d.file, d.line, d.column) if p is not None)
