@@ -20,7 +20,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QModelIndex, Qt, Signal
 from PySide6.QtGui import (
     QColor,
     QFont,
@@ -57,6 +57,8 @@ _NAME_CHARS = re.compile(r"[A-Za-z0-9_.]*\Z")
 
 COMPLETION_ROLE = Qt.ItemDataRole.UserRole + 1
 """Role of the completion model holding the text to insert (display shows label + detail)."""
+START_ROLE = Qt.ItemDataRole.UserRole + 2
+"""Role holding where the replaced word begins (an offset into the text)."""
 
 
 @dataclass(frozen=True)
@@ -130,10 +132,11 @@ class ConditionHighlighter(QSyntaxHighlighter):
             return "keyword"
         if name.startswith("robot."):
             return "field"
+        if name == "robot":
+            return "field"
         if followed_by_paren:
             return "function"
-        constants = getattr(self._context, "constants", None) or {}
-        if name in constants:
+        if self._context is not None and name in self._context.constants:
             return "constant"
         return "unknown"
 
@@ -174,8 +177,7 @@ class ConditionEdit(QPlainTextEdit):
         # completions() already chose what fits at the cursor: show them all.
         self.completer.setCompletionMode(QCompleter.CompletionMode.UnfilteredPopupCompletion)
         self.completer.setCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
-        self.completer.activated[str].connect(self.insert_completion)
-        self._replace_length = 0
+        self.completer.activated[QModelIndex].connect(self.insert_completion)
 
         self.textChanged.connect(self.check)
 
@@ -250,61 +252,45 @@ class ConditionEdit(QPlainTextEdit):
         from fsc.conditions import completions
 
         text = self.toPlainText()
-        cursor = self.textCursor().position()
-        # The cursor position counts UTF-16 units; map it back to a Python offset.
-        offset = len(text.encode("utf-16-le")[: cursor * 2].decode("utf-16-le"))
-        typed = _NAME_CHARS.search(text[:offset]).group()
-        if not force and not typed:
+        offset = self._python_offset(self.textCursor())
+        if not force and not _NAME_CHARS.search(text[:offset]).group():
             self.completer.popup().hide()
             return []
-        items = completions(text, offset, self._context)
         self.completion_model.clear()
         labels = []
-        for item in items:
-            row = QStandardItem(f"{item.label}    {item.detail}".rstrip() if item.detail
-                                else item.label)
+        for item in completions(text, offset, self._context):
+            shown = f"{item.label}    {item.detail}" if item.detail else item.label
+            row = QStandardItem(shown)
             row.setData(item.label, COMPLETION_ROLE)
+            row.setData(item.start, START_ROLE)
             row.setToolTip(f"{item.kind}: {item.detail}" if item.detail else item.kind)
             row.setEditable(False)
             self.completion_model.appendRow(row)
             labels.append(item.label)
-        if not labels:
-            self.completer.popup().hide()
-            return []
-        self._replace_length = self._replaced_length(typed, labels)
         popup = self.completer.popup()
-        popup.setCurrentIndex(self.completion_model.index(0, 0))
+        if not labels:
+            popup.hide()
+            return []
+        popup.setCurrentIndex(self.completer.completionModel().index(0, 0))
         rect = self.cursorRect()
-        rect.setWidth(max(240, popup.sizeHintForColumn(0)
+        rect.setWidth(max(260, popup.sizeHintForColumn(0)
                           + popup.verticalScrollBar().sizeHint().width()))
         self.completer.complete(rect)
         return labels
 
-    @staticmethod
-    def _replaced_length(typed: str, labels: list[str]) -> int:
-        """How much of the name before the cursor a completion replaces.
-
-        A label may be the whole dotted name (``robot.ball.distance``) or only its last part
-        (``ball.distance`` after ``robot.``): replace the longest tail of what was typed that
-        begins a label.
-        """
-        for i in range(len(typed) + 1):
-            tail = typed[i:]
-            if any(label.lower().startswith(tail.lower()) for label in labels):
-                return len(tail)
-        return 0
-
-    def insert_completion(self, label: str) -> None:
+    def insert_completion(self, index) -> None:
+        """Replace the word being typed (from the completion's start to the cursor)."""
+        label, start = index.data(COMPLETION_ROLE), index.data(START_ROLE)
+        text = self.toPlainText()
         cursor = self.textCursor()
-        typed = _NAME_CHARS.search(self.toPlainText()[: self._python_offset(cursor)]).group()
-        length = self._replaced_length(typed, [label])
-        cursor.movePosition(QTextCursor.MoveOperation.Left,
-                            QTextCursor.MoveMode.KeepAnchor, length)
+        cursor.setPosition(_utf16_index(text, start))
+        cursor.setPosition(self.textCursor().position(), QTextCursor.MoveMode.KeepAnchor)
         cursor.insertText(label)
         self.setTextCursor(cursor)
         self.completer.popup().hide()
 
     def _python_offset(self, cursor: QTextCursor) -> int:
+        """The cursor's position (UTF-16 units) as an offset into the Python string."""
         text = self.toPlainText()
         return len(text.encode("utf-16-le")[: cursor.position() * 2].decode("utf-16-le"))
 
