@@ -1,0 +1,712 @@
+"""Standard W3C SCXML 1.0 out and in (docs/scxml.md has the mapping and its caveat).
+
+Export (:func:`export_scxml`) writes a document that any SCXML processor with the ECMAScript
+data model runs with SPEC section 2's step semantics, under one fixed host contract: before each
+planner step the host assigns the data model variable ``robot`` and raises the external event
+``fsc.step``. Each leaf state's first transition (``fsc:role="actions"``) is taken on that
+event in whatever configuration is active: it sends the actions of the whole active chain,
+outermost first, as ``fsc.action.ID`` events to the host, then raises the internal event
+``fsc.step.select``. The design's transitions, all on event ``fsc.step`` (which matches
+``fsc.step.select`` by SCXML's prefix rule), are selected on that internal event, in SCXML's
+document order with descendants first, which is SPEC section 2's priority. A transition taken
+sends ``fsc.transition.ID`` so the host can write SPEC section 7's trace. Constants are
+``<data>``; layout is kept twice, in our own namespace (``fsc:x``...) for a lossless round trip
+and in Qt Creator's ``qt:editorinfo`` so that its editor shows the same diagram.
+
+Import (:func:`import_scxml`) reads our own export back into an equal machine, and general
+SCXML by taking what maps onto an FSC (states, nesting, initial states, transitions with their
+conditions, constants with literal values, layout) and reporting everything else as a
+diagnostic with its line. Only a file that cannot be read as SCXML at all raises
+:class:`~fsc.errors.DesignLoadError`.
+"""
+
+from __future__ import annotations
+
+import codecs
+import math
+import os
+import re
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from lxml import etree
+
+from fsc.conditions.analysis import analyse_condition
+from fsc.conditions.context import ConditionContext
+from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary
+from fsc.diagnostics import Diagnostic, error, note, warning
+from fsc.errors import DesignLoadError, FscError, ModelError
+from fsc.io.fsc_format import LoadResult, format_number
+from fsc.io.xmlsafe import ParsedXml, parse_xml
+from fsc.layout import apply_layout, auto_layout, design_boxes
+from fsc.model import Action, Constant, Machine, Source, State, Transition, is_identifier
+
+SCXML_NS = "http://www.w3.org/2005/07/scxml"
+FSC_NS = "https://fsc-designer.org/ns/scxml/1"
+"""Our attribute namespace: what standard SCXML has no place for (ids, positions, roles)."""
+QT_NS = "http://www.qt.io/2015/02/scxml-ext"
+"""Qt Creator's namespace (``qt:editorinfo``)."""
+
+STEP_EVENT = "fsc.step"
+SELECT_EVENT = "fsc.step.select"
+ACTION_EVENT = "fsc.action."
+TRANSITION_EVENT = "fsc.transition."
+ROBOT = "robot"
+ACTIONS_COND = f"_event.name == '{STEP_EVENT}'"
+"""Guard of the actions transition: only the host's event, not our internal one."""
+RAW_LANGS = ("ecmascript", "js", "javascript")
+"""Raw conditions in these languages are passed to the SCXML ``cond`` verbatim."""
+
+# Names the ECMAScript data model or the language itself already uses: a constant with one of
+# these ids would break the document.
+_JS_RESERVED = frozenset("""
+break case catch class const continue debugger default delete do else enum export extends
+false finally for function if import in instanceof new null return super switch this throw
+true try typeof var void while with yield let static implements interface package private
+protected public await arguments eval undefined NaN Infinity Math In robot
+""".split())
+
+
+class ScxmlExportError(FscError):
+    """A design that cannot be exported to SCXML (raw C++ conditions, unknown functions)."""
+
+
+# ---- conditions to ECMAScript ---------------------------------------------------------------
+
+_JS_FUNCTIONS = {"abs": "Math.abs", "min": "Math.min", "max": "Math.max"}
+
+
+def to_ecmascript(expr: Expr, context: ConditionContext | None = None) -> str:
+    """ECMAScript source of a condition tree, fully parenthesised.
+
+    The shared semantics hold in JavaScript as written: ``/`` is real division, ``%``
+    truncates toward zero with the sign of the dividend (C's ``fmod``), ``&&``/``||``
+    short-circuit, and ``==`` compares int with float by value. Names are read as written:
+    ``robot.ball.distance`` from the ``robot`` object, constants from their ``<data>``.
+    """
+    if isinstance(expr, Literal):
+        if isinstance(expr.value, bool):
+            return "true" if expr.value else "false"
+        if isinstance(expr.value, int):
+            return str(expr.value)
+        return repr(float(expr.value))
+    if isinstance(expr, Name):
+        return expr.dotted
+    if isinstance(expr, Unary):
+        return f"({expr.op}{to_ecmascript(expr.operand, context)})"
+    if isinstance(expr, Binary):
+        return f"({to_ecmascript(expr.left, context)} {expr.op} " \
+               f"{to_ecmascript(expr.right, context)})"
+    if isinstance(expr, Call):
+        callee = _JS_FUNCTIONS.get(expr.func)
+        if callee is None and context is not None:
+            decl = context.functions.get(expr.func)
+            if decl is not None:
+                callee = decl.extra.get("ecmascript") or None
+        if callee is None:
+            raise ScxmlExportError(
+                f"function {expr.func!r} has no ECMAScript spelling: give it one in the "
+                "platform profile (ecmascript = \"...\") to export this design to SCXML")
+        args = ", ".join(to_ecmascript(a, context) for a in expr.args)
+        return f"{callee}({args})"
+    raise TypeError(f"not a condition node: {expr!r}")
+
+
+# ---- export ---------------------------------------------------------------------------------
+
+
+def _q(ns: str, name: str) -> str:
+    return f"{{{ns}}}{name}"
+
+
+def _num(value: float) -> str:
+    return format_number(value)
+
+
+def export_scxml(machine: Machine, profile=None) -> bytes:
+    """The W3C SCXML document of ``machine`` (deterministic bytes).
+
+    ``profile`` supplies platform constants (written as ``<data>`` after the design's own)
+    and the functions' ECMAScript spellings. Raises :class:`ScxmlExportError` listing every
+    condition that cannot run in ECMAScript.
+    """
+    context = ConditionContext.for_design(machine, profile)
+    problems: list[str] = []
+    root = etree.Element(_q(SCXML_NS, "scxml"),
+                         nsmap={None: SCXML_NS, "fsc": FSC_NS, "qt": QT_NS})
+    root.set("version", "1.0")
+    root.set("datamodel", "ecmascript")
+    if machine.name:
+        root.set("name", machine.name)
+    if machine.initial is not None:
+        root.set("initial", machine.initial)
+    if machine.platform is not None:
+        root.set(_q(FSC_NS, "platform"), machine.platform)
+
+    datamodel = etree.SubElement(root, _q(SCXML_NS, "datamodel"))
+    robot = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=ROBOT, expr="({})")
+    robot.set(_q(FSC_NS, "role"), "robot")
+    design_ids = set()
+    for constant in machine.constants:
+        if constant.id in _JS_RESERVED or constant.id.startswith("_"):
+            problems.append(f"constant {constant.id!r}: the name is reserved in SCXML's "
+                            "ECMAScript data model; rename it")
+        design_ids.add(constant.id)
+        etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=constant.id, expr=constant.expr)
+    if profile is not None:
+        for decl in profile.constants.values():
+            if decl.name in design_ids:
+                continue  # the design's constant overrides the platform's
+            data = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=decl.name,
+                                    expr=_literal(decl.value))
+            data.set(_q(FSC_NS, "role"), "platform")
+
+    boxes = design_boxes(machine)
+
+    def state(parent: etree._Element, s: State, chain: list[State],
+              origin: tuple[float, float]) -> None:
+        e = etree.SubElement(parent, _q(SCXML_NS, "state"), id=s.id)
+        if s.initial is not None:
+            e.set("initial", s.initial)
+        e.set(_q(FSC_NS, "x"), _num(s.x))
+        e.set(_q(FSC_NS, "y"), _num(s.y))
+        if s.w is not None:
+            e.set(_q(FSC_NS, "w"), _num(s.w))
+        if s.h is not None:
+            e.set(_q(FSC_NS, "h"), _num(s.h))
+        box = boxes[s.id]
+        # Qt Creator: item position relative to the parent item, then the box around it.
+        info = etree.SubElement(e, _q(QT_NS, "editorinfo"))
+        info.set("geometry", ";".join(_num(round(v, 2)) for v in (
+            box.x - origin[0], box.y - origin[1], -box.w / 2, -box.h / 2, box.w, box.h)))
+        info.set("scenegeometry", ";".join(_num(round(v, 2)) for v in (
+            box.x, box.y, box.x - box.w / 2, box.y - box.h / 2, box.w, box.h)))
+        chain = chain + [s]
+        if not s.children:
+            actions = etree.SubElement(e, _q(SCXML_NS, "transition"), event=STEP_EVENT,
+                                       cond=ACTIONS_COND)
+            actions.set(_q(FSC_NS, "role"), "actions")
+            for owner in chain:
+                for a in owner.actions:
+                    send = etree.SubElement(actions, _q(SCXML_NS, "send"),
+                                            event=ACTION_EVENT + a.id)
+                    send.set(_q(FSC_NS, "state"), owner.id)
+            etree.SubElement(actions, _q(SCXML_NS, "raise"), event=SELECT_EVENT)
+        for t in s.transitions:
+            te = etree.SubElement(e, _q(SCXML_NS, "transition"), event=STEP_EVENT)
+            cond = _transition_cond(s, t, context, problems)
+            if cond:
+                te.set("cond", cond)
+            if t.target is not None:
+                te.set("target", t.target)
+            te.set(_q(FSC_NS, "id"), t.id)
+            if t.cond and t.cond != cond:
+                te.set(_q(FSC_NS, "cond"), t.cond)
+            if t.lang is not None:
+                te.set(_q(FSC_NS, "lang"), t.lang)
+            etree.SubElement(te, _q(SCXML_NS, "send"), event=TRANSITION_EVENT + t.id)
+        for child in s.children:
+            state(e, child, chain, (box.x, box.y))
+
+    for s in machine.states:
+        state(root, s, [], (0.0, 0.0))
+    if problems:
+        raise ScxmlExportError("cannot export to SCXML:\n  " + "\n  ".join(problems))
+    etree.indent(root, space="  ")
+    return (b'<?xml version="1.0" encoding="UTF-8"?>\n'
+            + etree.tostring(root, encoding="utf-8") + b"\n")
+
+
+def _literal(value: bool | int | float) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return format_number(value) if isinstance(value, float) else str(value)
+
+
+def _transition_cond(source: State, t: Transition, context: ConditionContext,
+                     problems: list[str]) -> str:
+    where = f"transition {t.id!r} of state {source.id!r}"
+    if t.lang is not None:
+        if t.lang.lower() in RAW_LANGS:
+            return t.cond
+        problems.append(f"{where}: its condition is raw {t.lang} code, which no SCXML "
+                        "processor runs; write it in the condition language")
+        return ""
+    analysis = analyse_condition(t.cond, context=context)
+    if analysis.kind == "empty":
+        return ""
+    if analysis.expr is None:
+        message = analysis.errors[0].message if analysis.errors else "it does not parse"
+        problems.append(f"{where}: condition {t.cond!r}: {message}")
+        return ""
+    try:
+        return to_ecmascript(analysis.expr, context)
+    except ScxmlExportError as exc:
+        problems.append(f"{where}: {exc}")
+        return ""
+
+
+# ---- import ---------------------------------------------------------------------------------
+
+
+def import_scxml(path: str | os.PathLike[str]) -> LoadResult:
+    """Import an SCXML file; raises DesignLoadError only when it is not usable SCXML."""
+    file = str(path)
+    try:
+        data = Path(path).read_bytes()
+    except IsADirectoryError:
+        raise DesignLoadError("cannot read: it is a folder, not an SCXML file",
+                              file=file) from None
+    except OSError as exc:
+        raise DesignLoadError(f"cannot read: {exc.strerror or exc}", file=file) from None
+    result = import_scxml_bytes(data, file=file)
+    result.path = Path(path)
+    return result
+
+
+def import_scxml_bytes(data: bytes, file: str | None = None) -> LoadResult:
+    """Import SCXML from bytes (``file`` names it in diagnostics)."""
+    return _Importer(_parse(data, file), file).read()
+
+
+_DECLARED_ENCODING = re.compile(rb"""^<\?xml[^>]*?encoding\s*=\s*["']([A-Za-z0-9._-]+)["']""")
+
+
+def _parse(data: bytes, file: str | None) -> ParsedXml:
+    """The hardened parser of design files, also for SCXML in encodings other than UTF-8
+    (the corpus has UTF-16, ISO-8859-1 and Windows-1252): re-encoded to UTF-8 first."""
+    encoding = None
+    if data.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        encoding = "utf-16"
+    else:
+        m = _DECLARED_ENCODING.match(data.lstrip())
+        if m and m.group(1).decode().lower().replace("_", "-") not in ("utf-8", "utf8"):
+            encoding = m.group(1).decode()
+    if encoding is not None:
+        try:
+            text = data.decode(encoding)
+        except (LookupError, UnicodeDecodeError) as exc:
+            raise DesignLoadError(f"cannot decode the file as {encoding}: {exc}",
+                                  file=file, line=1) from None
+        text = re.sub(r"""^(\s*<\?xml[^>]*?encoding\s*=\s*["'])[^"']*""", r"\g<1>UTF-8",
+                      text.lstrip("\ufeff"))
+        data = text.encode("utf-8")
+    return parse_xml(data, file)
+
+
+def _local(element: etree._Element) -> tuple[str | None, str]:
+    q = etree.QName(element)
+    return q.namespace, q.localname
+
+
+_EXECUTABLE = frozenset({"raise", "if", "elseif", "else", "foreach", "log", "assign",
+                         "script", "send", "cancel"})
+
+
+@dataclass
+class _Pending:
+    """A transition read before all state ids are known (targets are renamed afterwards)."""
+
+    transition: Transition
+    targets: list[str]
+    element: etree._Element
+    source_id: str
+
+
+@dataclass
+class _Importer:
+    parsed: ParsedXml
+    file: str | None
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    renamed: dict[str, str] = field(default_factory=dict)
+    """SCXML id -> our id, for every state (most are unchanged)."""
+    history: dict[str, str] = field(default_factory=dict)
+    """Id of a history pseudo-state -> our id of its parent state."""
+    pending: list[_Pending] = field(default_factory=list)
+    ours: bool = False
+    """True when the file is our own export (it carries ``fsc:`` markup)."""
+    positioned: dict[str, bool] = field(default_factory=dict)
+    actions_of: dict[str, list[Action]] = field(default_factory=dict)
+    chain_actions: dict[str, list[tuple[str, Action]]] = field(default_factory=dict)
+    """Leaf (SCXML id) -> (owner state, action) of its actions transition, in order."""
+    first_lister: dict[str, str] = field(default_factory=dict)
+    extra_constants: list[Constant] = field(default_factory=list)
+    """Constants from states' own <datamodel>."""
+
+    # -- helpers --
+
+    def source(self, element: etree._Element) -> Source:
+        return self.parsed.source(element)
+
+    def say(self, make, message: str, element: etree._Element, code: str,
+            state: str | None = None, attribute: str | None = None) -> None:
+        src = self.source(element)
+        line, column = src.of(attribute) if attribute else (src.line, src.column)
+        self.diagnostics.append(make(message, file=self.file, line=line, column=column,
+                                     element=state, code=code))
+
+    def unsupported(self, element: etree._Element, what: str, state: str | None,
+                    consequence: str) -> None:
+        self.say(warning, f"{what} has no FSC equivalent: {consequence}", element,
+                 "scxml-unsupported", state)
+
+    def new_id(self, wanted: str | None, element: etree._Element, kind: str) -> str:
+        """A valid, unused id for a state read from SCXML (reporting any change)."""
+        taken = set(self.renamed.values()) | set(self.history)
+        base = wanted or ""
+        if not is_identifier(base):
+            base = re.sub(r"[^A-Za-z0-9_]", "_", base) or kind
+            if base[0].isdigit():
+                base = "_" + base
+        new, n = base, 1
+        while new in taken:
+            n += 1
+            new = f"{base}_{n}"
+        if wanted is None:
+            self.say(note, f"{kind} without an id: named {new!r}", element, "scxml-id")
+        elif new != wanted:
+            self.say(warning, f"id {wanted!r} is not an identifier (letters, digits, '_') "
+                     f"or is taken: imported as {new!r}", element, "scxml-id", new, "id")
+        return new
+
+    # -- reading --
+
+    def read(self) -> LoadResult:
+        root = self.parsed.root
+        namespace, name = _local(root)
+        src = self.source(root)
+        if name != "scxml" or namespace not in (SCXML_NS, None):
+            raise DesignLoadError(
+                f"the root element is <{root.tag}>, not SCXML's <scxml> "
+                f"(namespace {SCXML_NS})", file=self.file, line=src.line, column=src.column)
+        self.diagnostics.extend(self.parsed.diagnostics)
+        self.ours = any(k.startswith(f"{{{FSC_NS}}}") for e in root.iter()
+                        if isinstance(e.tag, str) for k in e.attrib)
+        machine = Machine(name=root.get("name", ""), source=src)
+        machine.platform = root.get(_q(FSC_NS, "platform"))
+        datamodel = root.get("datamodel")
+        if datamodel not in (None, "ecmascript", "null"):
+            self.say(warning, f"datamodel {datamodel!r}: conditions are kept as written and "
+                     "may not be ECMAScript or FSC conditions", root, "scxml-datamodel",
+                     attribute="datamodel")
+        for child in root:
+            if not isinstance(child.tag, str):
+                continue
+            ns, local = _local(child)
+            if ns == QT_NS and local == "editorinfo":
+                continue
+            if ns not in (SCXML_NS, None):
+                self.say(note, f"element <{child.tag}> of another namespace ignored", child,
+                         "scxml-foreign")
+            elif local in ("state", "parallel", "final"):
+                machine.states.append(self.state(child, None, (0.0, 0.0)))
+            elif local == "datamodel":
+                machine.constants.extend(self.datamodel(child))
+            elif local == "script":
+                self.unsupported(child, "<script>", None, "it is not imported")
+            else:
+                self.say(warning, f"unknown element <{local}> ignored", child,
+                         "scxml-unknown")
+        initial = root.get("initial")
+        if initial:
+            machine.initial = self.initial_ref(initial, root)
+        self.resolve(machine)
+        if not machine.states:
+            self.say(warning, "the document has no states", root, "scxml-empty")
+        for state in machine.all_states():
+            state.actions = self.actions_of.get(state.id, [])
+        if machine.states and not all(self.positioned.values()):
+            apply_layout(machine, auto_layout(machine))
+            missing = sum(1 for v in self.positioned.values() if not v)
+            self.say(note, f"{missing} state(s) without a position: laid out automatically",
+                     root, "scxml-layout")
+        return LoadResult(machine, self.diagnostics)
+
+    def initial_ref(self, value: str, element: etree._Element) -> str | None:
+        ids = value.split()
+        if len(ids) > 1:
+            self.say(warning, f"initial {value!r} names several states (parallel entry): "
+                     f"only {ids[0]!r} is kept", element, "scxml-unsupported",
+                     attribute="initial")
+        # States are renamed after reading; record the SCXML id and map it in resolve().
+        return ids[0] if ids else None
+
+    def state(self, element: etree._Element, parent_id: str | None,
+              parent_pos: tuple[float, float]) -> State:
+        _, kind = _local(element)
+        sid = self.new_id(element.get("id"), element, "State")
+        if element.get("id") is not None:
+            self.renamed[element.get("id")] = sid
+        else:
+            self.renamed[f"\0{id(element)}"] = sid
+        state = State(sid, source=self.source(element))
+        if kind == "parallel":
+            self.unsupported(element, f"parallel state {sid!r}", sid,
+                             "imported as an ordinary composite state, whose regions no "
+                             "longer run at the same time (only the first is entered)")
+        elif kind == "final":
+            self.unsupported(element, f"final state {sid!r}", sid,
+                             "imported as an ordinary state; no done event is raised")
+        pos = self.position(element, state, parent_pos)
+        initial = element.get("initial")
+        if initial:
+            state.initial = self.initial_ref(initial, element)
+        for child in element:
+            if not isinstance(child.tag, str):
+                continue
+            ns, local = _local(child)
+            if ns == QT_NS:
+                continue  # layout: read by position()
+            if ns not in (SCXML_NS, None):
+                self.say(note, f"element <{child.tag}> of another namespace ignored", child,
+                         "scxml-foreign", sid)
+            elif local in ("state", "parallel", "final"):
+                state.children.append(self.state(child, sid, pos))
+            elif local == "transition":
+                self.transition(child, state)
+            elif local == "initial":
+                self.initial_element(child, state)
+            elif local == "history":
+                hid = child.get("id") or f"\0{id(child)}"
+                self.history[hid] = sid
+                self.unsupported(child, f"history state {hid!r}", sid,
+                                 "transitions to it enter its parent's initial state instead")
+            elif local in ("onentry", "onexit"):
+                for content in child:
+                    if isinstance(content.tag, str):
+                        self.unsupported(content, f"<{_local(content)[1]}> in <{local}>", sid,
+                                         "executable content is not imported")
+            elif local == "invoke":
+                self.unsupported(child, "<invoke>", sid, "it is not imported")
+            elif local == "datamodel":
+                self.say(note, "a state's <datamodel> is imported as design constants",
+                         child, "scxml-datamodel", sid)
+                self.local_constants(child)
+            elif local == "donedata":
+                self.unsupported(child, "<donedata>", sid, "it is not imported")
+            else:
+                self.say(warning, f"unknown element <{local}> ignored", child,
+                         "scxml-unknown", sid)
+        return state
+
+    def position(self, element: etree._Element, state: State,
+                 parent_pos: tuple[float, float]) -> tuple[float, float]:
+        """Read the layout: our own attributes first, then Qt Creator's; returns the Qt item
+        position (children's geometry is relative to it)."""
+        x, y = element.get(_q(FSC_NS, "x")), element.get(_q(FSC_NS, "y"))
+        info = next((c for c in element if isinstance(c.tag, str)
+                     and c.tag == _q(QT_NS, "editorinfo")), None)
+        item_pos = parent_pos
+        geometry = _numbers(info.get("geometry")) if info is not None else None
+        if geometry is not None:
+            item_pos = (parent_pos[0] + geometry[0], parent_pos[1] + geometry[1])
+        try:
+            if x is not None and y is not None:
+                state.x, state.y = _finite(x), _finite(y)
+                w, h = element.get(_q(FSC_NS, "w")), element.get(_q(FSC_NS, "h"))
+                state.w = None if w is None else _finite(w)
+                state.h = None if h is None else _finite(h)
+                self.positioned[state.id] = True
+                return item_pos
+        except ValueError:
+            self.say(warning, "fsc:x/fsc:y are not numbers: ignored", element, "scxml-layout",
+                     state.id)
+        if geometry is not None:
+            _, _, rx, ry, w, h = geometry
+            state.x, state.y = item_pos[0] + rx + w / 2, item_pos[1] + ry + h / 2
+            if any(isinstance(c.tag, str) and _local(c)[1] in ("state", "parallel", "final")
+                   for c in element):
+                state.w, state.h = w, h
+            self.positioned[state.id] = True
+        else:
+            if info is not None and info.get("geometry") is not None:
+                self.say(warning, "qt:editorinfo geometry is not 'x;y;rx;ry;w;h': ignored",
+                         info, "scxml-layout", state.id)
+            self.positioned[state.id] = False
+        return item_pos
+
+    def initial_element(self, element: etree._Element, state: State) -> None:
+        transition = next((c for c in element if isinstance(c.tag, str)
+                           and _local(c)[1] == "transition"), None)
+        if transition is None or not transition.get("target"):
+            self.say(warning, "<initial> without a transition target ignored", element,
+                     "scxml-initial", state.id)
+            return
+        state.initial = self.initial_ref(transition.get("target"), transition)
+        for content in transition:
+            if isinstance(content.tag, str):
+                self.unsupported(content, f"<{_local(content)[1]}> in the initial transition",
+                                 state.id, "executable content is not imported")
+
+    def transition(self, element: etree._Element, state: State) -> None:
+        if element.get(_q(FSC_NS, "role")) == "actions":
+            self.actions_transition(element, state)
+            return
+        event = element.get("event")
+        tid = element.get(_q(FSC_NS, "id"))
+        if tid is None or not is_identifier(tid):
+            tid = None
+        cond = element.get(_q(FSC_NS, "cond"), element.get("cond", ""))
+        lang = element.get(_q(FSC_NS, "lang"))
+        t = Transition(tid or "", cond=cond, lang=lang, source=self.source(element))
+        if event is not None and event.strip() not in ("", STEP_EVENT):
+            self.unsupported(element, f"event trigger {event!r}", state.id,
+                             "the transition is imported without it and is taken whenever "
+                             "its condition holds")
+        if t.cond and t.lang is None and not self.ours:
+            analysis = analyse_condition(t.cond)
+            if analysis.expr is None:
+                t.lang = "ecmascript"
+                self.say(warning, f"condition {t.cond!r} is not in the FSC condition language: "
+                         "kept as raw ECMAScript (lang=\"ecmascript\"), which only the SCXML "
+                         "export can run", element, "scxml-condition", state.id, "cond")
+        if element.get("type") not in (None, "external", "internal"):
+            self.say(warning, f"transition type {element.get('type')!r} ignored", element,
+                     "scxml-unknown", state.id, "type")
+        for content in element:
+            if not isinstance(content.tag, str):
+                continue
+            ns, local = _local(content)
+            if ns == QT_NS:
+                continue
+            if (self.ours and local == "send"
+                    and (content.get("event") or "").startswith(TRANSITION_EVENT)):
+                continue  # our own report of the taken transition
+            self.unsupported(content, f"<{local}> in a transition", state.id,
+                             "executable content is not imported")
+        targets = (element.get("target") or "").split()
+        if len(targets) > 1:
+            self.say(warning, f"target {element.get('target')!r} names several states "
+                     f"(parallel entry): only {targets[0]!r} is kept", element,
+                     "scxml-unsupported", state.id, "target")
+        self.pending.append(_Pending(t, targets[:1], element, state.id))
+        state.transitions.append(t)
+
+    def actions_transition(self, element: etree._Element, state: State) -> None:
+        """Our export's per-leaf transition: its sends are the actions of the leaf's chain."""
+        for send in element:
+            if not isinstance(send.tag, str) or _local(send)[1] != "send":
+                continue
+            event = send.get("event") or ""
+            owner = send.get(_q(FSC_NS, "state"))
+            if not event.startswith(ACTION_EVENT) or owner is None:
+                continue
+            action = Action(event[len(ACTION_EVENT):], source=self.source(send))
+            self.chain_actions.setdefault(state.id, []).append((owner, action))
+
+    def datamodel(self, element: etree._Element) -> list[Constant]:
+        constants = []
+        for data in element:
+            if not isinstance(data.tag, str):
+                continue
+            if _local(data)[1] != "data":
+                self.say(warning, f"unknown element <{_local(data)[1]}> in <datamodel> ignored",
+                         data, "scxml-unknown")
+                continue
+            role = data.get(_q(FSC_NS, "role"))
+            if role in ("robot", "platform"):
+                continue  # written by our export for the host; not part of the design
+            constant = self.constant(data)
+            if constant is not None:
+                constants.append(constant)
+        return constants
+
+    def local_constants(self, element: etree._Element) -> None:
+        self.extra_constants.extend(self.datamodel(element))
+
+    def constant(self, data: etree._Element) -> Constant | None:
+        did = data.get("id") or ""
+        expr = data.get("expr")
+        if data.get("src") is not None or len([c for c in data if isinstance(c.tag, str)]) \
+                or (data.text or "").strip():
+            self.unsupported(data, f"data {did!r} with src or content", None,
+                             "only data with a literal expr become constants")
+            return None
+        if expr is None:
+            self.unsupported(data, f"data {did!r} without a value", None,
+                             "it is not imported (a constant needs a literal expr)")
+            return None
+        if not is_identifier(did):
+            self.say(warning, f"data id {did!r} is not an identifier: not imported", data,
+                     "scxml-id", attribute="id")
+            return None
+        text = expr.strip()
+        if text.startswith(("'", '"')) or not _is_literal(text):
+            self.unsupported(data, f"data {did!r} = {expr!r}", None,
+                             "only numbers and true/false become constants")
+            return None
+        return Constant(did, text, source=self.source(data))
+
+    def resolve(self, machine: Machine) -> None:
+        """Rename targets and initial references now that every state id is known; name the
+        transitions that have no id of ours; hand the actions to their states."""
+        for p in self.pending:
+            if p.targets:
+                target = p.targets[0]
+                if target in self.history:
+                    p.transition.target = self.history[target]
+                elif target in self.renamed:
+                    p.transition.target = self.renamed[target]
+                else:
+                    p.transition.target = target
+                    self.say(error, f"target {target!r} is not a state of this document",
+                             p.element, "scxml-target", p.source_id, "target")
+        if machine.initial is not None:
+            machine.initial = self.renamed.get(machine.initial, machine.initial)
+        for state in machine.all_states():
+            if state.initial is not None:
+                state.initial = self.renamed.get(state.initial, state.initial)
+        uses = Counter(p.transition.id for p in self.pending if p.transition.id)
+        taken = set(uses)
+        counters: dict[str, int] = {}
+        for p in self.pending:
+            if p.transition.id and uses[p.transition.id] == 1:
+                continue
+            n = counters.get(p.source_id, 0)
+            while True:
+                n += 1
+                candidate = f"{p.source_id}_T{n}"
+                if candidate not in taken and candidate not in self.renamed.values():
+                    break
+            counters[p.source_id] = n
+            p.transition.id = candidate
+            taken.add(candidate)
+        machine.constants.extend(self.extra_constants)
+        for leaf, pairs in self.chain_actions.items():
+            for owner, action in pairs:
+                owner_id = self.renamed.get(owner, owner)
+                # Each leaf lists its whole chain: take a state's actions from the first leaf.
+                if owner_id not in self.first_lister:
+                    self.first_lister[owner_id] = leaf
+                if self.first_lister[owner_id] == leaf:
+                    self.actions_of.setdefault(owner_id, []).append(action)
+
+
+def _numbers(text: str | None) -> tuple[float, ...] | None:
+    if not text:
+        return None
+    try:
+        values = tuple(float(v) for v in text.split(";"))
+    except ValueError:
+        return None
+    if len(values) != 6 or not all(math.isfinite(v) for v in values):
+        return None
+    return values
+
+
+def _finite(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise ValueError(text)
+    return value
+
+
+def _is_literal(text: str) -> bool:
+    from fsc.model import parse_literal
+
+    try:
+        parse_literal(text)
+    except ModelError:
+        return False
+    return True
