@@ -503,9 +503,18 @@ class Machine:
         """Append (or insert) an action reference; returns its index."""
         require_identifier(action_id, "action id")
         actions = self.state(state_id).actions
-        i = len(actions) if index is None else index
+        i = len(actions) if index is None else min(max(index, 0), len(actions))
         actions.insert(i, Action(action_id))
         return i
+
+    def set_action(self, state_id: str, index: int, action_id: str) -> str:
+        """Replace the action at ``index`` by ``action_id``; returns the old id."""
+        require_identifier(action_id, "action id")
+        actions = self.state(state_id).actions
+        if not 0 <= index < len(actions):
+            raise ModelError(f"state {state_id!r} has no action at position {index + 1}")
+        old, actions[index].id = actions[index].id, action_id
+        return old
 
     def remove_action(self, state_id: str, index: int) -> Action:
         actions = self.state(state_id).actions
@@ -518,6 +527,20 @@ class Machine:
         if not (0 <= old_index < len(actions) and 0 <= new_index < len(actions)):
             raise ModelError(f"action position out of range 1..{len(actions)}")
         actions.insert(new_index, actions.pop(old_index))
+
+    # ---- editing: the machine -----------------------------------------------------------
+
+    def set_name(self, name: str) -> str:
+        """Rename the machine (free text, e.g. "Striker"); returns the old name."""
+        old, self.name = self.name, name
+        return old
+
+    def set_platform(self, platform: str | None) -> str | None:
+        """Name the platform profile (built-in name or relative path); returns the old one."""
+        if platform is not None and not platform.strip():
+            raise ModelError("a platform reference cannot be blank (use None for no platform)")
+        old, self.platform = self.platform, platform
+        return old
 
     # ---- editing: constants --------------------------------------------------------------
 
