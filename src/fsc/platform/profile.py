@@ -1,0 +1,427 @@
+"""Platform profiles (SPEC section 5): what one robot offers to a design, read from TOML.
+
+A profile is a ``*.platform.toml`` file::
+
+    name = "soccer"
+    description = "A humanoid soccer robot"
+
+    [robot]                      # typed fields; nested tables give dotted names
+    ballknown = { type = "bool", description = "the ball is seen" }
+    fallen = "bool"              # short form: just the type
+    [robot.ball]
+    distance = { type = "float", description = "metres", default = 10.0 }
+
+    [constants]
+    threshold = { type = "float", value = 0.3, description = "..." }
+    kicks = 3                    # short form: the type follows the value
+
+    [functions.angle_diff]       # abs, min and max are built in
+    params = ["float", "float"]
+    returns = "float"
+    cpp = "fsc::angle_diff"
+
+    [actions]
+    Kick = "kick the ball"       # or { description = "...", any = "extra keys" }
+
+    [codegen]                    # extra keys are kept for the generator (codegen dict)
+    target = "cpp"               # "cpp", "python" or a folder relative to the profile
+    output = "generated"
+
+    [build]
+    command = "make"
+    cwd = "generated"
+
+Errors are :class:`ProfileError` with the file, line and column: tomllib's own syntax errors
+carry them, and for schema errors the line of the offending key is looked up in the text.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from dataclasses import dataclass, field
+from functools import cache
+from importlib import resources
+from pathlib import Path
+
+from fsc.errors import FscError
+from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
+
+TYPES = ("bool", "int", "float")
+BUILTIN_TARGETS = ("cpp", "python")
+SUFFIX = ".platform.toml"
+_TOP_KEYS = ("name", "description", "robot", "constants", "functions", "actions", "codegen",
+             "build")
+_PUBLIC_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+class ProfileError(FscError):
+    """A profile that cannot be used; names the file and, when known, the line and column."""
+
+    def __init__(self, message: str, *, file: str | None = None, line: int | None = None,
+                 column: int | None = None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.file = file
+        self.line = line
+        self.column = column
+
+    def __str__(self) -> str:
+        where = ":".join(str(p) for p in (self.file, self.line, self.column) if p is not None)
+        return f"{where}: {self.message}" if where else self.message
+
+
+@dataclass(frozen=True)
+class Field:
+    name: str
+    """Dotted, without ``robot.``: ``ball.distance``."""
+    type: str
+    description: str = ""
+    default: bool | int | float | None = None
+    """The value before any input sets it; None: false, 0 or 0.0."""
+
+    @property
+    def initial(self) -> bool | int | float:
+        if self.default is not None:
+            return self.default
+        return {"bool": False, "int": 0, "float": 0.0}[self.type]
+
+
+@dataclass(frozen=True)
+class ConstantDecl:
+    name: str
+    type: str
+    value: bool | int | float
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class ActionDecl:
+    id: str
+    description: str = ""
+    extra: dict = field(default_factory=dict, compare=False, hash=False)
+    """Keys besides ``description`` (generator details such as a C++ class name)."""
+
+
+@dataclass(frozen=True)
+class Profile:
+    name: str
+    description: str = ""
+    fields: dict[str, Field] = field(default_factory=dict)
+    constants: dict[str, ConstantDecl] = field(default_factory=dict)
+    functions: dict[str, FunctionDecl] = field(default_factory=lambda: dict(BUILTIN_FUNCTIONS))
+    """The profile's own functions and the built-in ones (``FunctionDecl.builtin``)."""
+    actions: dict[str, ActionDecl] = field(default_factory=dict)
+    target: str = "cpp"
+    """``cpp``, ``python`` or a template folder (see :attr:`target_dir`)."""
+    output: str = "generated"
+    """Output folder as written (the generator resolves it against the design's folder)."""
+    build_command: str = "make"
+    build_dir: str | None = None
+    """Working folder of the build as written; None: the output folder."""
+    path: Path | None = None
+    """The file it was read from."""
+    builtin: bool = False
+    codegen: dict = field(default_factory=dict, compare=False, hash=False)
+    """The whole ``[codegen]`` table, extra keys included."""
+    build: dict = field(default_factory=dict, compare=False, hash=False)
+
+    @property
+    def target_dir(self) -> Path | None:
+        """The user's template folder (relative to the profile file); None for built-ins."""
+        if self.target in BUILTIN_TARGETS:
+            return None
+        base = self.path.parent if self.path is not None else Path.cwd()
+        return (base / self.target).resolve()
+
+
+def builtin_profile_names() -> list[str]:
+    folder = resources.files("fsc.platform").joinpath("profiles")
+    return sorted(p.name[: -len(SUFFIX)] for p in folder.iterdir() if p.name.endswith(SUFFIX))
+
+
+def load_profile(ref: str, *, design_path: Path | str | None = None) -> Profile:
+    """A built-in profile by name, or a profile file by path (relative to the design file)."""
+    if ref in builtin_profile_names():
+        return _builtin(ref)
+    path = Path(ref)
+    if not path.is_absolute() and design_path is not None:
+        path = Path(design_path).parent / path
+    candidates = [path] if path.name.endswith(".toml") else [path, path.with_name(path.name +
+                                                                                  SUFFIX)]
+    for candidate in candidates:
+        if candidate.is_file():
+            return read_profile(candidate)
+    names = builtin_profile_names()
+    raise ProfileError(f"no platform '{ref}': not a built-in profile ({', '.join(names)}) and "
+                       f"no file {path}{_hint(ref, names)}")
+
+
+@cache
+def _builtin(name: str) -> Profile:
+    resource = resources.files("fsc.platform").joinpath("profiles", name + SUFFIX)
+    with resources.as_file(resource) as path:
+        return parse_profile(path.read_text("utf-8"), path=path, builtin=True)
+
+
+def read_profile(path: Path | str) -> Profile:
+    path = Path(path)
+    try:
+        text = path.read_text("utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ProfileError(f"cannot read platform profile: {exc}", file=str(path)) from None
+    return parse_profile(text, path=path)
+
+
+def parse_profile(text: str, *, path: Path | None = None, builtin: bool = False) -> Profile:
+    """Validate and build a profile from TOML text; raises ProfileError with a line."""
+    file = str(path) if path is not None else None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise _toml_error(exc, file) from None
+    return _Reader(text, file).profile(data, path, builtin)
+
+
+def _toml_error(exc: tomllib.TOMLDecodeError, file: str | None) -> ProfileError:
+    message = str(exc)
+    match = re.search(r"\s*\(at line (\d+), column (\d+)\)\s*$", message)
+    if match:
+        return ProfileError(f"invalid TOML: {message[:match.start()]}", file=file,
+                            line=int(match.group(1)), column=int(match.group(2)))
+    match = re.search(r"\s*\(at end of document\)\s*$", message)
+    if match:
+        return ProfileError(f"invalid TOML: {message[:match.start()]} at the end of the file",
+                            file=file)
+    return ProfileError(f"invalid TOML: {message}", file=file)
+
+
+class _KeyLines:
+    """Finds the line that defines a key path (tomllib reports no positions for values)."""
+
+    _HEADER = re.compile(r"\s*\[\[?\s*([^\]]*?)\s*\]\]?\s*(#.*)?$")
+    _KEY = re.compile(r"\s*((?:[A-Za-z0-9_\-]+|\"[^\"]*\"|'[^']*')(?:\s*\.\s*(?:[A-Za-z0-9_\-]+|"
+                      r"\"[^\"]*\"|'[^']*'))*)\s*=")
+    _INLINE_KEY = re.compile(r"[{,]\s*([A-Za-z0-9_\-]+|\"[^\"]*\")\s*=")
+
+    def __init__(self, text: str) -> None:
+        self.lines: dict[tuple[str, ...], tuple[int, int]] = {}
+        table: tuple[str, ...] = ()
+        for number, line in enumerate(text.splitlines(), 1):
+            header = self._HEADER.match(line)
+            if header:
+                table = self._split(header.group(1))
+                self.lines.setdefault(table, (number, line.index("[") + 1))
+                continue
+            key = self._KEY.match(line)
+            if key:
+                path = table + self._split(key.group(1))
+                self.lines.setdefault(path, (number, key.start(1) + 1))
+                for inner in self._INLINE_KEY.finditer(line, key.end()):
+                    self.lines.setdefault(path + self._split(inner.group(1)),
+                                          (number, inner.start(1) + 1))
+
+    @staticmethod
+    def _split(dotted: str) -> tuple[str, ...]:
+        parts = re.findall(r"\"[^\"]*\"|'[^']*'|[^.\s]+", dotted)
+        return tuple(p.strip("\"'") for p in parts)
+
+    def find(self, path: tuple[str, ...]) -> tuple[int | None, int | None]:
+        for n in range(len(path), 0, -1):
+            if path[:n] in self.lines:
+                return self.lines[path[:n]]
+        return None, None
+
+
+class _Reader:
+    def __init__(self, text: str, file: str | None) -> None:
+        self.keys = _KeyLines(text)
+        self.file = file
+
+    def fail(self, path: tuple[str, ...], message: str) -> ProfileError:
+        line, column = self.keys.find(path)
+        where = ".".join(path)
+        return ProfileError(f"{where}: {message}" if where else message, file=self.file,
+                            line=line, column=column)
+
+    def table(self, data, path: tuple[str, ...]) -> dict:
+        if not isinstance(data, dict):
+            raise self.fail(path, f"must be a table, not {_kind(data)}")
+        return data
+
+    def string(self, data, path: tuple[str, ...]) -> str:
+        if not isinstance(data, str):
+            raise self.fail(path, f"must be a string, not {_kind(data)}")
+        return data
+
+    def type_name(self, data, path: tuple[str, ...]) -> str:
+        if data not in TYPES:
+            raise self.fail(path, f"unknown type {data!r}: use bool, int or float"
+                            f"{_hint(str(data), TYPES)}")
+        return data
+
+    def name(self, key: str, path: tuple[str, ...], what: str, pattern=_PUBLIC_NAME) -> None:
+        if not pattern.match(key):
+            raise self.fail(path, f"{what} {key!r} is not a valid name (letters, digits and "
+                            "'_', starting with a letter)")
+
+    def value(self, value, type_: str, path: tuple[str, ...]):
+        ok = {"bool": isinstance(value, bool),
+              "int": isinstance(value, int) and not isinstance(value, bool),
+              "float": isinstance(value, int | float) and not isinstance(value, bool)}[type_]
+        if not ok:
+            raise self.fail(path, f"value {value!r} is not a {type_}")
+        if type_ == "int" and not -(2**63) <= value < 2**63:
+            raise self.fail(path, f"value {value} does not fit a 64-bit int")
+        if type_ == "float":
+            value = float(value)
+            if value != value or value in (float("inf"), float("-inf")):
+                raise self.fail(path, "value must be a finite number")
+        return value
+
+    def unknown_keys(self, table: dict, allowed, path: tuple[str, ...]) -> None:
+        for key in table:
+            if key not in allowed:
+                raise self.fail(path + (key,), f"unknown key (expected one of "
+                                f"{', '.join(allowed)}){_hint(key, allowed)}")
+
+    # ---- sections ----------------------------------------------------------------------
+
+    def profile(self, data: dict, path: Path | None, builtin: bool) -> Profile:
+        self.unknown_keys(data, _TOP_KEYS, ())
+        if "name" not in data:
+            raise ProfileError("a platform profile needs a name (name = \"...\")",
+                               file=self.file, line=1)
+        name = self.string(data["name"], ("name",))
+        description = self.string(data.get("description", ""), ("description",))
+        fields: dict[str, Field] = {}
+        self.fields(self.table(data.get("robot", {}), ("robot",)), ("robot",), fields)
+        constants = self.constants(self.table(data.get("constants", {}), ("constants",)))
+        functions = dict(BUILTIN_FUNCTIONS)
+        functions.update(self.functions(self.table(data.get("functions", {}), ("functions",))))
+        actions = self.actions(self.table(data.get("actions", {}), ("actions",)))
+        codegen = self.table(data.get("codegen", {}), ("codegen",))
+        target = self.string(codegen.get("target", "cpp"), ("codegen", "target"))
+        output = self.string(codegen.get("output", "generated"), ("codegen", "output"))
+        build = self.table(data.get("build", {}), ("build",))
+        self.unknown_keys(build, ("command", "cwd"), ("build",))
+        command = self.string(build.get("command", "make"), ("build", "command"))
+        cwd = build.get("cwd")
+        if cwd is not None:
+            self.string(cwd, ("build", "cwd"))
+        for const in constants:
+            if const in functions:
+                raise self.fail(("constants", const), f"constant {const!r} has the name of a "
+                                "function")
+        return Profile(name, description, fields, constants, functions, actions, target,
+                       output, command, cwd, path, builtin, dict(codegen), dict(build))
+
+    def fields(self, table: dict, path: tuple[str, ...], out: dict[str, Field]) -> None:
+        for key, spec in table.items():
+            here = path + (key,)
+            self.name(key, here, "field")
+            dotted = ".".join(here[1:])
+            if isinstance(spec, str):
+                out[dotted] = Field(dotted, self.type_name(spec, here))
+            elif isinstance(spec, dict) and "type" in spec:
+                self.unknown_keys(spec, ("type", "description", "default"), here)
+                type_ = self.type_name(spec["type"], here + ("type",))
+                default = spec.get("default")
+                if default is not None:
+                    default = self.value(default, type_, here + ("default",))
+                out[dotted] = Field(dotted, type_,
+                                    self.string(spec.get("description", ""),
+                                                here + ("description",)), default)
+            elif isinstance(spec, dict):
+                if not spec:
+                    raise self.fail(here, "empty group of fields")
+                self.fields(spec, here, out)
+            else:
+                raise self.fail(here, f"a field is a type (\"bool\", \"int\", \"float\") or a "
+                                f"table with a type, not {_kind(spec)}")
+
+    def constants(self, table: dict) -> dict[str, ConstantDecl]:
+        out = {}
+        for key, spec in table.items():
+            here = ("constants", key)
+            self.name(key, here, "constant")
+            if isinstance(spec, dict):
+                self.unknown_keys(spec, ("type", "value", "description"), here)
+                if "value" not in spec:
+                    raise self.fail(here, "a constant needs a value")
+                type_ = (self.type_name(spec["type"], here + ("type",)) if "type" in spec
+                         else _type_of(spec["value"]))
+                if type_ is None:
+                    raise self.fail(here + ("value",), "value must be a number or a bool")
+                value = self.value(spec["value"], type_, here + ("value",))
+                description = self.string(spec.get("description", ""), here + ("description",))
+            else:
+                type_ = _type_of(spec)
+                if type_ is None:
+                    raise self.fail(here, f"a constant is a number, a bool or a table with "
+                                    f"type and value, not {_kind(spec)}")
+                value, description = self.value(spec, type_, here), ""
+            out[key] = ConstantDecl(key, type_, value, description)
+        return out
+
+    def functions(self, table: dict) -> dict[str, FunctionDecl]:
+        out = {}
+        for key, spec in table.items():
+            here = ("functions", key)
+            self.name(key, here, "function")
+            if key in BUILTIN_FUNCTIONS:
+                raise self.fail(here, f"'{key}' is a built-in function; choose another name")
+            spec = self.table(spec, here)
+            params = spec.get("params", [])
+            if not isinstance(params, list):
+                raise self.fail(here + ("params",), "params must be a list of types")
+            types = tuple(self.type_name(p, here + ("params",)) for p in params)
+            if "returns" not in spec:
+                raise self.fail(here, "a function needs a return type (returns = \"...\")")
+            returns = self.type_name(spec["returns"], here + ("returns",))
+            description = self.string(spec.get("description", ""), here + ("description",))
+            cpp = self.string(spec.get("cpp", key), here + ("cpp",))
+            extra = {k: v for k, v in spec.items()
+                     if k not in ("params", "returns", "description", "cpp")}
+            out[key] = FunctionDecl(key, types, returns, description, cpp=cpp,
+                                    python=f"_fsc_fn_{key}", extra=extra)
+        return out
+
+    def actions(self, table: dict) -> dict[str, ActionDecl]:
+        out = {}
+        for key, spec in table.items():
+            here = ("actions", key)
+            self.name(key, here, "action", _IDENTIFIER)
+            if isinstance(spec, str):
+                out[key] = ActionDecl(key, spec)
+            elif isinstance(spec, dict):
+                description = self.string(spec.get("description", ""), here + ("description",))
+                extra = {k: v for k, v in spec.items() if k != "description"}
+                out[key] = ActionDecl(key, description, extra)
+            else:
+                raise self.fail(here, f"an action is a description or a table, not "
+                                f"{_kind(spec)}")
+        return out
+
+
+def _hint(word: str, candidates) -> str:
+    from fsc.conditions.analysis import suggest  # late: fsc.conditions imports this package
+
+    best = suggest(word, candidates)
+    return f"; did you mean '{best}'?" if best else ""
+
+
+def _type_of(value) -> str | None:
+    if isinstance(value, bool):
+        return "bool"
+    if isinstance(value, int):
+        return "int"
+    if isinstance(value, float):
+        return "float"
+    return None
+
+
+def _kind(value) -> str:
+    return {bool: "a bool", int: "an integer", float: "a number", str: "a string",
+            list: "a list", dict: "a table"}.get(type(value), type(value).__name__)
