@@ -261,7 +261,8 @@ class _TypeChecker:
             return None
         if ctx.dynamic and len(node.parts) == 1:
             self.warn(node, f"unknown constant '{node.dotted}': without a platform it has no "
-                      f"value; declare it in the design (<data id=\"{node.dotted}\" expr=\"...\"/>)",
+                      f"value; declare it in the design "
+                      f"(<data id=\"{node.dotted}\" expr=\"...\"/>)",
                       "unknown-constant")
             return DYNAMIC
         names = list(ctx.constants) + [f"robot.{f}" for f in ctx.fields or ()]
