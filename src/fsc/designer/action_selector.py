@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from PySide6.QtCore import QEvent, QSortFilterProxyModel, Qt
+from PySide6.QtCore import QEvent, QItemSelectionModel, QSortFilterProxyModel, Qt
 from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -108,7 +108,9 @@ class ActionSelectorDialog(QDialog):
             middle.addWidget(button)
         middle.addStretch(1)
         grid = QGridLayout()
-        grid.addWidget(QLabel("Platform actions:"), 0, 0)
+        self.available_label = QLabel("Platform actions:" if declared else
+                                      "Actions used in this design (no platform):")
+        grid.addWidget(self.available_label, 0, 0)
         grid.addWidget(QLabel("Actions of the state, in order:"), 0, 2)
         grid.addWidget(self.filter_edit, 1, 0)
         grid.addWidget(self.available_view, 2, 0)
@@ -232,8 +234,10 @@ class ActionSelectorDialog(QDialog):
 
     def _filter(self, text: str) -> None:
         self.proxy.setFilterFixedString(text.strip())
-        if self.proxy.rowCount():
-            self.available_view.setCurrentIndex(self.proxy.index(0, 0))
+        if self.proxy.rowCount():  # the first match is the one Enter adds: select it
+            self.available_view.selectionModel().setCurrentIndex(
+                self.proxy.index(0, 0), QItemSelectionModel.SelectionFlag.ClearAndSelect
+                | QItemSelectionModel.SelectionFlag.Rows)
         self._update_buttons()
 
     def _update_buttons(self) -> None:

@@ -112,6 +112,7 @@ class ObjectBrowser(QWidget):
             for state in machine.states:
                 self._add_state(root, state, state is initial)
             self._apply_expansion()
+            self.view.resizeColumnToContents(0)
         finally:
             self._syncing = False
 

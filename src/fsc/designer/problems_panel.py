@@ -56,15 +56,15 @@ class ProblemsPanel(QWidget):
         self.summary = QLabel()
         self.summary.setObjectName("problemsSummary")
         self.model = QStandardItemModel(0, 4, self)
-        self.model.setHorizontalHeaderLabels(["Severity", "Message", "Element", "Line"])
+        self.model.setHorizontalHeaderLabels(["Severity", "Element", "Line", "Message"])
         self.view = QTreeView()
         self.view.setModel(self.model)
         self.view.setRootIsDecorated(False)
         self.view.setAlternatingRowColors(True)
         self.view.setUniformRowHeights(True)
         self.view.setColumnWidth(0, 90)
-        self.view.setColumnWidth(1, 420)
-        self.view.setColumnWidth(2, 140)
+        self.view.setColumnWidth(1, 140)
+        self.view.setColumnWidth(2, 60)  # the message, last, takes the rest
         self.view.clicked.connect(self._activate)
         self.view.activated.connect(self._activate)  # Enter on a row, as a click
 
@@ -110,7 +110,7 @@ class ProblemsPanel(QWidget):
             where = "" if d.line is None else \
                 f"{d.line}" + (f":{d.column}" if d.column is not None else "")
             line = QStandardItem(where)
-            row = [severity, message, element, line]
+            row = [severity, element, line, message]
             for item in row:
                 item.setEditable(False)
             self.model.appendRow(row)

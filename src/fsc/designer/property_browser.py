@@ -52,6 +52,17 @@ def _spin() -> QDoubleSpinBox:
     return spin
 
 
+def _form(page: QWidget) -> QFormLayout:
+    """A form at the top of ``page``; the space below stays empty instead of spreading it."""
+    outer = QVBoxLayout(page)
+    outer.setContentsMargins(0, 0, 0, 0)
+    form = QFormLayout()
+    form.setLabelAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+    outer.addLayout(form)
+    outer.addStretch(1)
+    return form
+
+
 def _row(*widgets: QWidget) -> QWidget:
     box = QWidget()
     layout = QHBoxLayout(box)
@@ -105,7 +116,7 @@ class PropertyBrowser(QWidget):
 
     def _build_state_page(self) -> None:
         self.state_page = QWidget()
-        form = QFormLayout(self.state_page)
+        form = _form(self.state_page)
         self.state_id = QLineEdit()
         self.state_initial = QCheckBox("initial state")
         self.state_initial.setToolTip("Entered first (of the machine, or of its parent state). "
@@ -140,7 +151,7 @@ class PropertyBrowser(QWidget):
 
     def _build_transition_page(self) -> None:
         self.transition_page = QWidget()
-        form = QFormLayout(self.transition_page)
+        form = _form(self.transition_page)
         self.transition_id = QLineEdit()
         self.transition_source = QLabel()
         self.transition_target = QComboBox()
@@ -163,7 +174,7 @@ class PropertyBrowser(QWidget):
         form.addRow("Target:", self.transition_target)
         form.addRow("Condition:", _row(self.transition_condition, self.edit_condition_button))
         priority = _row(self.transition_priority, self.priority_up, self.priority_down)
-        priority.layout().insertStretch(1, 1)
+        priority.layout().addStretch(1)
         form.addRow("Priority:", priority)
         self.stack.addWidget(self.transition_page)
 
@@ -175,7 +186,7 @@ class PropertyBrowser(QWidget):
 
     def _build_machine_page(self) -> None:
         self.machine_page = QWidget()
-        form = QFormLayout(self.machine_page)
+        form = _form(self.machine_page)
         self.machine_name = QLineEdit()
         self.machine_platform = QComboBox()
         self.machine_platform.setEditable(True)
@@ -190,6 +201,9 @@ class PropertyBrowser(QWidget):
         self.remove_constant_button = QPushButton("Remove")
         form.addRow("Name:", self.machine_name)
         form.addRow("Platform:", self.machine_platform)
+        self.platform_info = QLabel()
+        self.platform_info.setWordWrap(True)
+        form.addRow("", self.platform_info)
         form.addRow("Constants:", self.constants)
         form.addRow("", _row(self.add_constant_button, self.remove_constant_button))
         self.stack.addWidget(self.machine_page)
@@ -312,6 +326,13 @@ class PropertyBrowser(QWidget):
         if machine.platform and combo.findText(machine.platform) < 0:
             combo.addItem(machine.platform, machine.platform)
         combo.setCurrentIndex(combo.findText(machine.platform or ""))
+        profile = self.document.profile
+        if profile is not None:
+            self.platform_info.setText(profile.description or profile.name)
+        elif machine.platform:
+            self.platform_info.setText("not loaded: see the Problems panel")
+        else:
+            self.platform_info.setText("none: conditions are checked for syntax only")
         self.constants.setRowCount(len(machine.constants))
         for row, constant in enumerate(machine.constants):
             self.constants.setItem(row, 0, QTableWidgetItem(constant.id))

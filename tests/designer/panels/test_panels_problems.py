@@ -34,7 +34,7 @@ def test_follows_edits_once_they_pause(doc, qtbot):
     targetless = doc.add_transition("Lonely", None)
     assert rows(panel) == []  # not on every change: after a short pause
     qtbot.waitUntil(lambda: len(rows(panel)) == 2, timeout=2000)
-    assert {(r[0], r[2]) for r in rows(panel)} == {("warning", "Lonely"),
+    assert {(r[0], r[1]) for r in rows(panel)} == {("warning", "Lonely"),
                                                   ("warning", targetless)}
     assert panel.summary.text() == "0 errors, 2 warnings"
     doc.undo_stack.undo()
@@ -50,16 +50,16 @@ def test_click_selects_the_element(qapp, qtbot):
     panel.show()
     shown = rows(panel)
     # the file's repair (line 13) and the checker's findings, in line order
-    assert [(r[2], r[3]) for r in shown] == [
+    assert [(r[1], r[2]) for r in shown] == [
         ("BallKnownT", "4:5"), ("KickState", "7:3"), ("GoToBallState", "12:3"), ("", "13:74")]
     with qtbot.waitSignal(panel.diagnosticActivated) as activated:
-        click_index(qtbot, panel.view, find_row(panel.model, "GoToBallState", column=2))
+        click_index(qtbot, panel.view, find_row(panel.model, "GoToBallState", column=1))
     assert doc.selected_ids() == ["GoToBallState"]
     assert activated.args[0].code == "unreachable-state"
-    click_index(qtbot, panel.view, find_row(panel.model, "BallKnownT", column=2))
+    click_index(qtbot, panel.view, find_row(panel.model, "BallKnownT", column=1))
     assert doc.selected_ids() == ["BallKnownT"]
     # a diagnostic about the file as a whole selects the machine
-    click_index(qtbot, panel.view, panel.model.index(3, 1))
+    click_index(qtbot, panel.view, panel.model.index(3, 3))
     assert doc.selected_ids() == [""]
     QApplication.processEvents()
 
@@ -70,5 +70,5 @@ def test_errors_come_first(qapp, qtbot, doc):
         warning("late warning", line=9), error("bad thing", line=20, element="Kick")])
     panel = ProblemsPanel(loaded)
     qtbot.addWidget(panel)
-    assert [r[1] for r in rows(panel)] == ["bad thing", "late warning"]
+    assert [r[3] for r in rows(panel)] == ["bad thing", "late warning"]
     assert panel.summary.text() == "1 error, 1 warning"
