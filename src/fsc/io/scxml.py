@@ -554,13 +554,6 @@ class _Importer:
             self.unsupported(element, f"event trigger {event!r}", state.id,
                              "the transition is imported without it and is taken whenever "
                              "its condition holds")
-        if t.cond and t.lang is None and not self.ours:
-            analysis = analyse_condition(t.cond)
-            if analysis.expr is None:
-                t.lang = "ecmascript"
-                self.say(warning, f"condition {t.cond!r} is not in the FSC condition language: "
-                         "kept as raw ECMAScript (lang=\"ecmascript\"), which only the SCXML "
-                         "export can run", element, "scxml-condition", state.id, "cond")
         if element.get("type") not in (None, "external", "internal"):
             self.say(warning, f"transition type {element.get('type')!r} ignored", element,
                      "scxml-unknown", state.id, "type")
@@ -673,6 +666,23 @@ class _Importer:
             p.transition.id = candidate
             taken.add(candidate)
         machine.constants.extend(self.extra_constants)
+        if not self.ours:
+            # A condition of another SCXML document is ECMAScript over its own data model
+            # (In(), _event, variables): unless it is a valid FSC condition over the imported
+            # constants and robot fields, keep it as raw ECMAScript.
+            context = ConditionContext.for_design(machine, None)
+            for p in self.pending:
+                t = p.transition
+                if not t.cond or t.lang is not None:
+                    continue
+                analysis = analyse_condition(t.cond, context=context)
+                if analysis.ok:
+                    continue
+                t.lang = "ecmascript"
+                why = analysis.errors[0].message
+                self.say(warning, f"condition {t.cond!r} is not an FSC condition ({why}): "
+                         "kept as raw ECMAScript (lang=\"ecmascript\"), which only the SCXML "
+                         "export runs", p.element, "scxml-condition", p.source_id, "cond")
         for leaf, pairs in self.chain_actions.items():
             for owner, action in pairs:
                 owner_id = self.renamed.get(owner, owner)
