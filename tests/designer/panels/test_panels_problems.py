@@ -49,9 +49,13 @@ def test_click_selects_the_element(qapp, qtbot):
     panel.resize(900, 300)
     panel.show()
     shown = rows(panel)
-    # the file's repair (line 13) and the checker's findings, in line order
-    assert [(r[1], r[2]) for r in shown] == [
-        ("BallKnownT", "4:5"), ("KickState", "7:3"), ("GoToBallState", "12:3"), ("", "13:74")]
+    # the file's repair and the checker's findings: warnings before notes, each in line order
+    warnings = [(r[1], r[2]) for r in shown if r[0] == "warning"]
+    assert {("BallKnownT", "4:5"), ("KickState", "7:3"), ("GoToBallState", "12:3"),
+            ("", "13:74")} <= set(warnings)
+    ranks = [({"error": 0, "warning": 1, "note": 2}[r[0]], int(r[2].split(":")[0]))
+             for r in shown]
+    assert ranks == sorted(ranks)
     with qtbot.waitSignal(panel.diagnosticActivated) as activated:
         click_index(qtbot, panel.view, find_row(panel.model, "GoToBallState", column=1))
     assert doc.selected_ids() == ["GoToBallState"]
@@ -59,7 +63,8 @@ def test_click_selects_the_element(qapp, qtbot):
     click_index(qtbot, panel.view, find_row(panel.model, "BallKnownT", column=1))
     assert doc.selected_ids() == ["BallKnownT"]
     # a diagnostic about the file as a whole selects the machine
-    click_index(qtbot, panel.view, panel.model.index(3, 3))
+    click_index(qtbot, panel.view, panel.model.index(
+        [(r[1], r[2]) for r in shown].index(("", "13:74")), 3))
     assert doc.selected_ids() == [""]
     QApplication.processEvents()
 
