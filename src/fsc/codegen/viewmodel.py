@@ -26,7 +26,21 @@ _RETURN = re.compile(r"\breturn\b")
 
 CTYPES = {"bool": ("bool", "false", "as_bool"), "int": ("std::int64_t", "0", "as_int"),
           "float": ("double", "0.0", "as_double")}
-PYZERO = {"bool": "False", "int": "0", "float": "0.0"}
+
+
+def _python_value(value, kind: str):
+    if value is None:
+        value = {"bool": False, "int": 0, "float": 0.0}[kind]
+    return float(value) if kind == "float" else value
+
+
+def _cpp_literal(value, kind: str) -> str:
+    if kind == "bool":
+        return "true" if value else "false"
+    if kind == "int":
+        return str(int(value))
+    text = repr(float(value))  # shortest text that reads back as the same double
+    return text if any(c in text for c in ".en") else text + ".0"
 
 
 def header_line(design_name: str) -> str:
@@ -180,7 +194,7 @@ def _conditions(machine: Machine, profile, target: Target
                 ) -> tuple[dict[str, tuple[str, str]], dict[str, str]]:
     """(transition id -> (kind, code in the target language), robot field types inferred for a
     design without a platform); raises CodegenError on any error."""
-    from fsc.conditions import analyse_condition, to_cpp, to_python
+    from fsc.conditions import ConditionError, analyse_condition, to_cpp, to_python
 
     translate = to_cpp if target.conditions == "cpp" else to_python
     context = _context(machine, profile)
@@ -210,13 +224,21 @@ def _conditions(machine: Machine, profile, target: Target
     else:
         fields = {}
     out = {}
-    for t_id, analysis in analyses.items():
+    for _state, t in machine.all_transitions():
+        analysis = analyses[t.id]
         if analysis.kind == "empty":
-            out[t_id] = ("empty", "")
+            out[t.id] = ("empty", "")
         elif analysis.kind == "raw":
-            out[t_id] = ("raw", analysis.expr_text or analysis.text.strip())
+            out[t.id] = ("raw", analysis.expr_text or analysis.text.strip())
         else:
-            out[t_id] = ("expr", translate(analysis.expr, context))
+            try:
+                out[t.id] = ("expr", translate(analysis.expr, context))
+            except ConditionError as exc:
+                where = _where(t)
+                if "column" in where:
+                    where["column"] += exc.start
+                problem = error(f"transition {t.id}: {exc.message}", element=t.id, **where)
+                raise CodegenError(problem.message, [problem]) from None
     return out, fields
 
 
@@ -249,17 +271,21 @@ def _infer_fields(exprs) -> dict[str, str]:
 
 def _robot(profile, inferred: dict[str, str]) -> dict:
     if profile is not None:
-        fields = {name: (f.type, f.description) for name, f in profile.fields.items()}
+        fields = {name: (f.type, f.description, getattr(f, "initial", None))
+                  for name, f in profile.fields.items()}
         platform = profile.name
     else:
-        fields = {name: (kind, "") for name, kind in inferred.items()}
+        fields = {name: (kind, "", None) for name, kind in inferred.items()}
         platform = "(none: fields inferred from the conditions)"
     flat = []
     tree: list[dict] = []
-    for name, (kind, description) in fields.items():
+    for name, (kind, description, initial) in fields.items():
         ctype, zero, getter = CTYPES[kind]
+        if initial is not None:  # the profile's value before any input sets the field
+            zero = _cpp_literal(initial, kind)
         flat.append({"name": name, "type": kind, "ctype": ctype, "zero": zero,
-                     "pyzero": PYZERO[kind], "getter": getter, "description": description})
+                     "pyinitial": repr(_python_value(initial, kind)), "getter": getter,
+                     "description": description})
         level = tree
         parts = name.split(".")
         for part in parts[:-1]:

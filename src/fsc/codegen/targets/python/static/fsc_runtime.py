@@ -43,11 +43,12 @@ class Robot(Fields):
     """The abstract robot: typed fields start at false/0/0.0; without types (no platform) any
     dotted name is accepted and reading one never set is an error."""
 
-    def __init__(self, fields=None):
+    def __init__(self, fields=None, initial=None):
         super().__init__("")
         object.__setattr__(self, "_types", dict(fields) if fields is not None else None)
+        initial = initial or {}
         for name, kind in (fields or {}).items():
-            self.set(name, _DEFAULTS[kind])
+            self.set(name, initial.get(name, _DEFAULTS[kind]))
 
     def set(self, name, value):
         types = self._types
@@ -117,9 +118,10 @@ class Controller:
     leaves = ()
     initial_leaf = 0
     fields = None
+    initial = {}
 
     def __init__(self, actions=None, robot=None):
-        self.robot = robot if robot is not None else Robot(self.fields)
+        self.robot = robot if robot is not None else Robot(self.fields, self.initial)
         self._plan = [self._plan_leaf(chain, actions) for chain in self.leaves]
         self.reset()
 

@@ -1,0 +1,90 @@
+"""``fsc build FILE``: generate, then run the platform's build command (push-button build).
+
+The command is ``--command``, else the profile's ``[build] command``, else the target's (``make``
+for C++); it runs in the profile's build folder, else the output folder. Output streams as it
+comes; at the end every compiler diagnostic that points into the design is printed again as
+``FILE.fsc:LINE:COL: error: in transition ID: message``. Exit 0 on success, 1 when the design
+has errors or the build fails, times out or is interrupted, 2 when the input is unusable or the
+command cannot start.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from fsc.cli.generate import (
+    EXIT_ERRORS,
+    EXIT_OK,
+    EXIT_UNUSABLE,
+    Stop,
+    outdir_option,
+    prepare,
+    report,
+    run_generate,
+    target_option,
+)
+
+
+def build_command(prepared, result, override: str | None) -> tuple[str, Path]:
+    """(shell command, working folder) for the build."""
+    from fsc.codegen.environment import render_string
+
+    profile = prepared.profile
+    command = override or getattr(profile, "build_command", None) or result.target.build
+    command = render_string(result.target.folder, command, dict(result.view,
+                                                                python=sys.executable))
+    cwd = result.outdir
+    build_dir = getattr(profile, "build_dir", None)
+    if build_dir:
+        cwd = prepared.design.parent / build_dir
+    return command, cwd
+
+
+@click.command("build")
+@click.argument("file", type=click.Path(dir_okay=False))
+@target_option
+@outdir_option
+@click.option("--command", "command_override", metavar="CMD",
+              help="Build command (default: the profile's, else the target's: make).")
+@click.option("--timeout", type=float, default=600.0, show_default=True,
+              help="Seconds before the build is stopped.")
+def command(file: str, target_ref: str | None, outdir: str | None,
+            command_override: str | None, timeout: float) -> None:
+    """Generate code for FILE, then build it, mapping compiler errors back to FILE."""
+    from fsc.codegen import Build
+
+    try:
+        prepared = prepare(file, target_ref, outdir)
+        for d in prepared.warnings:
+            click.echo(d.format(), err=True)
+        result = run_generate(prepared)
+    except Stop as stop:
+        for line in stop.lines:
+            click.echo(line, err=True)
+        sys.exit(stop.status)
+    click.echo(report(result))
+    shell_command, cwd = build_command(prepared, result, command_override)
+    if not shell_command.strip():
+        click.echo("the target has nothing to build")
+        sys.exit(EXIT_OK)
+    click.echo(f"$ {shell_command}  (in {cwd})")
+    build = Build(shell_command, cwd, timeout=timeout, design_path=prepared.design,
+                  machine=prepared.machine)
+    try:
+        for line in build.lines():
+            click.echo(line)
+    except KeyboardInterrupt:
+        build.cancel()
+        build.wait()
+    outcome = build.result
+    design_diagnostics = [d for d in outcome.diagnostics if d.element is not None
+                          or d.code == "missing-action"]
+    for d in design_diagnostics:
+        click.echo(d.format(), err=True)
+    click.echo(outcome.summary(), err=not outcome.ok)
+    if outcome.status == "error":
+        sys.exit(EXIT_UNUSABLE)
+    sys.exit(EXIT_OK if outcome.ok else EXIT_ERRORS)

@@ -1,0 +1,116 @@
+"""``fsc generate FILE [--target cpp|python|DIR] [-o OUTDIR]``: generate code (SPEC section 6).
+
+The target is ``--target``, else the platform profile's, else ``cpp``; the output folder is
+``-o``, else the profile's ``output`` (relative to the design), else ``FILE-TARGET`` beside the
+design. The design is checked first: errors stop generation (exit 1); an unusable file exits 2.
+User-owned files (actions, Makefile) that exist already are kept (generation gap).
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import click
+
+from fsc.diagnostics import Diagnostic, sort_key
+from fsc.errors import DesignLoadError, FscError
+from fsc.model import Machine
+
+EXIT_OK, EXIT_ERRORS, EXIT_UNUSABLE = 0, 1, 2
+
+
+class Stop(Exception):
+    def __init__(self, status: int, lines: list[str]) -> None:
+        super().__init__("\n".join(lines))
+        self.status = status
+        self.lines = lines
+
+
+@dataclass
+class Prepared:
+    machine: Machine
+    profile: Any
+    target: Any
+    outdir: Path
+    design: Path
+    warnings: list[Diagnostic]
+
+
+def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
+    """Load and check the design, choose target and output folder; Stop on failure."""
+    from fsc.checker import check
+    from fsc.cli.check import load_profile_for
+    from fsc.codegen import load_target
+    from fsc.io.fsc_format import read_fsc
+
+    design = Path(file)
+    try:
+        loaded = read_fsc(design)
+    except DesignLoadError as exc:
+        raise Stop(EXIT_UNUSABLE, [f"error: {exc}" if not exc.file else str(exc)]) from None
+    profile, found = load_profile_for(loaded.machine, design, file)
+    found += [d.at(file) for d in loaded.diagnostics]
+    found += check(loaded.machine, profile=profile, file=file)
+    found.sort(key=sort_key)
+    errors = [d for d in found if d.is_error]
+    if errors:
+        raise Stop(EXIT_ERRORS, [d.format() for d in errors])
+    base = Path(getattr(profile, "path", None) or design).parent if profile else design.parent
+    ref = target_ref or getattr(profile, "target", None) or "cpp"
+    try:
+        target = load_target(ref, base=Path.cwd() if target_ref else base)
+    except FscError as exc:
+        raise Stop(EXIT_UNUSABLE, [f"error: {exc}"]) from None
+    if outdir is None:
+        output = getattr(profile, "output", None)
+        outdir = str(design.parent / output) if output else \
+            str(design.parent / f"{design.stem}-{target.name}")
+    return Prepared(loaded.machine, profile, target, Path(outdir), design,
+                    [d for d in found if not d.is_error])
+
+
+def run_generate(prepared: Prepared):
+    from fsc.codegen import CodegenError, generate
+
+    try:
+        return generate(prepared.machine, prepared.target, prepared.outdir,
+                        design_path=prepared.design, profile=prepared.profile)
+    except CodegenError as exc:
+        lines = [d.at(str(prepared.design)).format() for d in exc.diagnostics] or \
+            [f"{prepared.design}: error: {exc}"]
+        raise Stop(EXIT_ERRORS, lines) from None
+
+
+def report(result) -> str:
+    parts = [f"{len(result.written)} written", f"{len(result.unchanged)} unchanged"]
+    if result.kept:
+        parts.append(f"{len(result.kept)} yours, kept ({', '.join(p.name for p in result.kept)})")
+    return f"generated {result.target.name} code in {result.outdir}: {', '.join(parts)}"
+
+
+target_option = click.option(
+    "--target", "target_ref", metavar="cpp|python|DIR",
+    help="Built-in target or a folder with target.toml (default: the profile's, else cpp).")
+outdir_option = click.option("-o", "--output", "outdir", metavar="OUTDIR",
+                             help="Output folder (default: the profile's, else FILE-TARGET).")
+
+
+@click.command("generate")
+@click.argument("file", type=click.Path(dir_okay=False))
+@target_option
+@outdir_option
+def command(file: str, target_ref: str | None, outdir: str | None) -> None:
+    """Generate code for FILE from a target's templates."""
+    try:
+        prepared = prepare(file, target_ref, outdir)
+        for d in prepared.warnings:
+            click.echo(d.format(), err=True)
+        result = run_generate(prepared)
+    except Stop as stop:
+        for line in stop.lines:
+            click.echo(line, err=True)
+        sys.exit(stop.status)
+    click.echo(report(result))
