@@ -35,6 +35,7 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
+from fsc.conditions.design import rules as condition_rules
 from fsc.diagnostics import Diagnostic, Severity, error, sort_key, warning
 from fsc.errors import ModelError
 from fsc.model import Machine, Source, State, Transition, is_identifier, parse_literal
@@ -245,7 +246,7 @@ RULES: list[Rule] = [
     rule_constants,
     rule_shadowed,
     rule_unreachable,
-    # condition and action rules are appended here by fsc.conditions / fsc.platform
+    condition_rules,  # conditions, actions and constant types (fsc.conditions.design)
 ]
 
 

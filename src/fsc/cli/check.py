@@ -33,6 +33,10 @@ def load_profile_for(machine: Any, design: Path, file: str) -> tuple[Any | None,
     try:
         return load_profile(machine.platform, design_path=design), []
     except FscError as exc:
+        if getattr(exc, "line", None) is not None and getattr(exc, "file", None):
+            # An error inside the profile file: point at its line there.
+            return None, [error(f"platform {machine.platform!r}: {exc.message}", file=exc.file,
+                                line=exc.line, column=exc.column, code="bad-profile")]
         source = machine.source
         line, column = source.of("platform") if source else (None, None)
         return None, [error(f"platform {machine.platform!r}: {exc}", file=file, line=line,

@@ -260,10 +260,8 @@ class _TypeChecker:
                        f"'robot.{node.dotted}'", "unknown-name")
             return None
         if ctx.dynamic and len(node.parts) == 1:
-            self.warn(node, f"unknown constant '{node.dotted}': without a platform it has no "
-                      f"value; declare it in the design "
-                      f"(<data id=\"{node.dotted}\" expr=\"...\"/>)",
-                      "unknown-constant")
+            # SPEC section 5: without a platform, syntax only. Run, it fails clearly
+            # (runtime._fsc_unknown) unless the design declares it.
             return DYNAMIC
         names = list(ctx.constants) + [f"robot.{f}" for f in ctx.fields or ()]
         self.error(node, f"unknown name '{node.dotted}'{_did_you_mean(node.dotted, names)}",
