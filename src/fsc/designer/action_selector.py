@@ -48,12 +48,12 @@ class ActionSelectorDialog(QDialog):
     """
 
     def __init__(self, available: Mapping[str, str], current: list[str], *,
-                 declared: bool = True, title: str = "Actions",
-                 parent: QWidget | None = None) -> None:
+                 declared: bool = True, platform: str | None = None,
+                 title: str = "Actions", parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self._declared = declared
         self.setWindowTitle(title)
-        self.resize(720, 420)
+        self.resize(860, 440)
         self._descriptions = dict(available)
 
         self.filter_edit = QLineEdit()
@@ -80,7 +80,9 @@ class ActionSelectorDialog(QDialog):
         self.available_view.setRootIsDecorated(False)
         self.available_view.setAlternatingRowColors(True)
         self.available_view.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
-        self.available_view.setColumnWidth(0, 150)
+        self.available_view.header().setStretchLastSection(True)
+        self.available_view.resizeColumnToContents(0)
+        self.available_view.setColumnWidth(0, self.available_view.columnWidth(0) + 16)
         self.available_view.setAccessibleName("Platform actions")
 
         self.current_list = QListWidget()
@@ -108,15 +110,18 @@ class ActionSelectorDialog(QDialog):
             middle.addWidget(button)
         middle.addStretch(1)
         grid = QGridLayout()
-        self.available_label = QLabel("Platform actions:" if declared else
-                                      "Actions used in this design (no platform):")
+        if not declared:
+            heading = "Actions used in this design (no platform):"
+        else:
+            heading = f"Actions of platform {platform!r}:" if platform else "Platform actions:"
+        self.available_label = QLabel(heading)
         grid.addWidget(self.available_label, 0, 0)
         grid.addWidget(QLabel("Actions of the state, in order:"), 0, 2)
         grid.addWidget(self.filter_edit, 1, 0)
         grid.addWidget(self.available_view, 2, 0)
         grid.addLayout(middle, 2, 1)
         grid.addWidget(self.current_list, 1, 2, 2, 1)
-        grid.setColumnStretch(0, 3)
+        grid.setColumnStretch(0, 5)
         grid.setColumnStretch(2, 2)
         layout = QVBoxLayout(self)
         layout.addLayout(grid, 1)
@@ -282,7 +287,9 @@ def edit_actions(document, state_id: str, parent: QWidget | None = None,
         used = {a.id for s in document.machine.all_states() for a in s.actions}
         available = {action_id: "" for action_id in used}
     dialog = ActionSelectorDialog(available, [a.id for a in state.actions],
-                                  declared=declared, title=f"Actions of {state_id}", parent=parent)
+                                  declared=declared,
+                                  platform=getattr(document.profile, "name", None),
+                                  title=f"Actions of {state_id}", parent=parent)
     accepted = exec_dialog(dialog) if exec_dialog else dialog.exec() == QDialog.DialogCode.Accepted
     if not accepted:
         return False

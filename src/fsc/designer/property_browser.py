@@ -40,6 +40,7 @@ from PySide6.QtWidgets import (
 
 from fsc.errors import FscError, ModelError
 from fsc.model import is_identifier
+from fsc.platform import builtin_profile_names
 
 NO_TARGET = "(none: stay in the state)"
 
@@ -321,7 +322,7 @@ class PropertyBrowser(QWidget):
         combo = self.machine_platform
         combo.clear()
         combo.addItem("", None)
-        for name in _builtin_profiles():
+        for name in builtin_profile_names():
             combo.addItem(name, name)
         if machine.platform and combo.findText(machine.platform) < 0:
             combo.addItem(machine.platform, machine.platform)
@@ -477,11 +478,3 @@ class PropertyBrowser(QWidget):
         constants = self.document.machine.constants
         if 0 <= row < len(constants):
             self._apply(self.document.remove_constant, constants[row].id)
-
-
-def _builtin_profiles() -> list[str]:
-    try:
-        from fsc.platform import builtin_profile_names
-    except ImportError:  # the platform package is optional for the browser
-        return []
-    return builtin_profile_names()

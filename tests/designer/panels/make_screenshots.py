@@ -34,10 +34,13 @@ def action_selector(document, app) -> Path:
     state = document.machine.state("GoToBallState")
     dialog = ActionSelectorDialog(platform_actions(document.profile),
                                   [a.id for a in state.actions],
+                                  platform=document.profile.name,
                                   title=f"Actions of {state.id}")
     dialog.show()
-    QTest.keyClicks(dialog.filter_edit, "o")
-    dialog.current_list.setCurrentRow(0)
+    QTest.keyClicks(dialog.filter_edit, "look")  # add LookAtBall, as a user would
+    QTest.keyClick(dialog.filter_edit, Qt.Key.Key_Return)
+    QTest.keyClicks(dialog.filter_edit, "ball")
+    dialog.current_list.setCurrentRow(1)
     settle(app)
     path = OUT / "action-selector.png"
     dialog.grab().save(str(path))

@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import copy
+from pathlib import Path
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QKeySequence
 from PySide6.QtWidgets import QDialog
 
 from fsc.designer.action_selector import ActionSelectorDialog, edit_actions
+from fsc.designer.document import Document
 from fsc.designer.property_browser import PropertyBrowser
 
+EXAMPLES = Path(__file__).parents[3] / "examples"
 SOCCER = {
     "SearchObject": "Turn on the spot until the ball is seen",
     "GoToPose": "Walk to the target pose",
@@ -129,3 +132,21 @@ def test_cancel_changes_nothing(doc, qtbot):
     assert not edit_actions(doc, "Search", exec_dialog=cancel)
     assert [a.id for a in doc.machine.state("Search").actions] == ["SearchObject"]
     assert doc.undo_stack.count() == 0
+
+
+def test_soccer_platform_actions_with_descriptions(qapp, qtbot):
+    doc = Document.open(EXAMPLES / "striker.fsc")
+
+    def pick(dialog: ActionSelectorDialog) -> bool:
+        assert dialog.available_label.text() == "Actions of platform 'soccer':"
+        assert set(visible_actions(dialog)) == set(doc.profile.actions)
+        descriptions = {dialog.proxy.index(r, 0).data(): dialog.proxy.index(r, 1).data()
+                        for r in range(dialog.proxy.rowCount())}
+        assert descriptions["Kick"] == doc.profile.actions["Kick"].description
+        qtbot.keyClicks(dialog.filter_edit, "goalkeeper")  # found by its description
+        assert visible_actions(dialog) == ["Dive"]
+        qtbot.keyClick(dialog.filter_edit, Qt.Key.Key_Return)
+        return True
+
+    assert edit_actions(doc, "KickState", exec_dialog=pick)
+    assert [a.id for a in doc.machine.state("KickState").actions] == ["Kick", "Dive"]

@@ -3,15 +3,23 @@
 from __future__ import annotations
 
 import copy
+from pathlib import Path
 
 import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QTextCharFormat
 
 from fsc.conditions import ConditionContext
-from fsc.designer.code_editor import CodeEditorDialog, ConditionEdit, edit_condition
+from fsc.designer.code_editor import (
+    COMPLETION_ROLE,
+    CodeEditorDialog,
+    ConditionEdit,
+    edit_condition,
+)
+from fsc.designer.document import Document
 from fsc.designer.property_browser import PropertyBrowser
 
+EXAMPLES = Path(__file__).parents[3] / "examples"
 CONTEXT = ConditionContext.typed(
     {"ballknown": "bool", "ball.distance": "float", "ball.angle": "float"},
     {"threshold": 0.3})
@@ -169,3 +177,31 @@ def test_cancel_or_unchanged_pushes_nothing(doc, qtbot):
     assert not edit_condition(doc, "CloseT", exec_dialog=lambda d: d.reject() or False)
     assert not edit_condition(doc, "CloseT", exec_dialog=lambda d: True)  # OK, unchanged
     assert doc.undo_stack.count() == 0
+
+
+def test_on_the_striker_example_with_its_soccer_platform(qapp, qtbot):
+    doc = Document.open(EXAMPLES / "striker.fsc")
+    assert doc.profile is not None and doc.profile.name == "soccer"
+
+    def complete(dialog: CodeEditorDialog) -> bool:
+        dialog.editor.selectAll()
+        qtbot.keyClicks(dialog.editor, "robot.ba")
+        offered = [dialog.editor.completion_model.item(r).data(COMPLETION_ROLE)
+                   for r in range(dialog.editor.completion_model.rowCount())]
+        assert "ball.distance" in offered and "ballknown" in offered
+        assert "goal.distance" not in offered
+        popup = dialog.editor.completer.popup()
+        while popup.currentIndex().data(COMPLETION_ROLE) != "ball.distance":
+            qtbot.keyClick(popup, Qt.Key.Key_Down)
+        qtbot.keyClick(popup, Qt.Key.Key_Return)
+        qtbot.keyClicks(dialog.editor, " < kick")  # a typo'd constant: marked at once
+        assert "unknown name 'kick'" in dialog.message.text()
+        qtbot.keyClicks(dialog.editor, "_angle")
+        dialog.editor.completer.popup().hide()
+        assert dialog.message.text() == "No problems."
+        return True
+
+    assert edit_condition(doc, "CloseEnoughT", exec_dialog=complete)
+    assert doc.machine.transition("CloseEnoughT")[1].cond == "robot.ball.distance < kick_angle"
+    doc.undo_stack.undo()
+    assert doc.machine.transition("CloseEnoughT")[1].cond == "robot.ball.distance < threshold"
