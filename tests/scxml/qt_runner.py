@@ -75,11 +75,13 @@ class QtScxmlRun:
         self.engine = QQmlEngine()
         self.engine.rootContext().setContextProperty("sink", self.sink)
         self.engine.rootContext().setContextProperty("machine", self.machine)
-        component = QQmlComponent(self.engine)
+        self.component = component = QQmlComponent(self.engine)
         component.setData(_CONNECTION, QUrl())
         self.connection = component.create()
         if self.connection is None:
             raise AssertionError([e.toString() for e in component.errors()])
+        # Ours to delete, not the QML garbage collector's (it would drop it mid-run).
+        QQmlEngine.setObjectOwnership(self.connection, QQmlEngine.ObjectOwnership.CppOwnership)
         self.stable = 0
         self.machine.reachedStableState.connect(self._stable)
         self.machine.start()
@@ -126,6 +128,6 @@ class QtScxmlRun:
 
     def close(self) -> None:
         self.machine.stop()
-        self.connection.deleteLater()
-        self.machine.deleteLater()
+        for obj in (self.connection, self.engine, self.machine):
+            obj.deleteLater()
         self.app.processEvents()
