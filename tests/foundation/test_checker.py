@@ -10,20 +10,31 @@ from fsc.model import Action, Constant, Machine, State, Transition
 DATA = Path(__file__).parent.parent / "data"
 
 
+# The structural rules tested here; condition and action rules (fsc.conditions) have their own
+# tests, so their diagnostics are left out of these comparisons.
+STRUCTURAL = {"no-states", "invalid-id", "duplicate-id", "unknown-target", "unknown-initial",
+              "initial-on-atomic", "bad-constant", "targetless-transition",
+              "shadowed-transition", "unreachable-state", "no-kick"}
+
+
+def structural(diagnostics):
+    return [d for d in diagnostics if d.code in STRUCTURAL]
+
+
 def codes(diagnostics):
-    return sorted((d.code, d.element, d.severity.value) for d in diagnostics)
+    return sorted((d.code, d.element, d.severity.value) for d in structural(diagnostics))
 
 
 def design(body: str, root_attributes: str = "") -> tuple[Machine, list]:
     text = ('<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0"'
             f'{root_attributes}>\n{body}</scxml>\n')
     loaded = read_fsc_bytes(text.encode(), file="d.fsc")
-    return loaded.machine, check(loaded.machine, file="d.fsc")
+    return loaded.machine, structural(check(loaded.machine, file="d.fsc"))
 
 
 def test_figure3_warnings_exactly():
     path = DATA / "figure3.fsc"
-    found = check(read_fsc(path).machine, file=str(path))
+    found = structural(check(read_fsc(path).machine, file=str(path)))
     assert codes(found) == [
         ("targetless-transition", "BallKnownT", "warning"),
         ("unreachable-state", "GoToBallState", "warning"),
@@ -36,7 +47,7 @@ def test_figure3_warnings_exactly():
 
 def test_clean_designs_have_no_diagnostics():
     for name in ("flat.fsc",):
-        assert check(read_fsc(DATA / name).machine) == []
+        assert structural(check(read_fsc(DATA / name).machine)) == []
 
 
 def test_no_states():
@@ -145,14 +156,14 @@ def test_unreachable_with_hierarchy():
     m4 = Machine(states=[State("A", transitions=[Transition("T", "C1")]),
                          State("C", children=[State("C0"), State("C1", transitions=[
                              Transition("U", "C0")])])])
-    assert check(m4) == []
+    assert codes(check(m4)) == []
 
 
 def test_diagnostics_without_a_file_have_no_positions():
     m = Machine(states=[State("A", actions=[Action("x y")],
                               transitions=[Transition("T", "Q")])],
                 constants=[Constant("c", "1")])
-    found = check(m)
+    found = structural(check(m))
     assert codes(found) == [("invalid-id", "A", "error"), ("unknown-target", "T", "error")]
     assert all(d.line is None and d.file is None for d in found)
     assert all(d.severity is Severity.ERROR for d in found)

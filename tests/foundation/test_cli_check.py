@@ -22,7 +22,10 @@ def test_figure3_prints_the_three_warnings_and_exits_0():
     result = run(FIGURE3)
     assert result.exit_code == 0
     lines = result.output.splitlines()
-    assert lines == [
+    assert not any(": error: " in line for line in lines)
+    # The condition checker adds its notes and warnings about the legacy conditions; these
+    # are the foundation's, in this order among them.
+    assert [line for line in lines if "legacy" not in line and "constant" not in line] == [
         f"{FIGURE3}:4:5: warning: transition 'BallKnownT' of state 'SearchBallState' has no "
         "target: taken, it leaves the state unchanged and later transitions are not tried",
         f"{FIGURE3}:7:3: warning: state 'KickState' is unreachable: no sequence of transitions "
@@ -75,12 +78,13 @@ def test_worst_exit_code_of_several_files_wins(tmp_path):
     broken.write_bytes(b"<scxml")
     result = run(FIGURE3, broken, DATA / "flat.fsc")
     assert result.exit_code == 2
-    assert sum(line.startswith(str(FIGURE3)) for line in result.output.splitlines()) == 4
+    assert sum(line.startswith(str(FIGURE3)) for line in result.output.splitlines()) >= 4
     assert f"{broken}:1:" in result.output
 
 
 def test_quiet_shows_errors_only(tmp_path):
-    assert run("--quiet", FIGURE3).output == ""
+    result = run("--quiet", FIGURE3)
+    assert (result.exit_code, result.output) == (0, "")
 
 
 def test_colour_on_request_keeps_the_text():

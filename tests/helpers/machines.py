@@ -44,20 +44,22 @@ def random_machine(rng: random.Random, *, n_states: int = 6, nested: bool = True
         raise ValueError("a machine needs at least one state")
     condition = condition or simple_condition
     machine = Machine(name=f"Random{rng.randrange(1000)}")
-    depth: dict[str, int] = {}
+    chain: dict[str, list[str]] = {}  # state id -> ancestor ids, outermost first, itself last
     states: list[State] = []
+    parents: list[State] = []  # states that may still take children (not too deep)
     for i in range(n_states):
         state = State(f"S{i}", x=rng.randrange(0, 2000), y=rng.randrange(0, 2000))
         if rng.random() < 0.2:
             state.x += 0.5  # not every coordinate is integral
-        parents = [s for s in states if depth[s.id] < max_depth - 1]
         if nested and parents and rng.random() < 0.45:
             parent = rng.choice(parents)
             parent.children.append(state)
-            depth[state.id] = depth[parent.id] + 1
+            chain[state.id] = chain[parent.id] + [state.id]
         else:
             machine.states.append(state)
-            depth[state.id] = 0
+            chain[state.id] = [state.id]
+        if len(chain[state.id]) < max_depth:
+            parents.append(state)
         states.append(state)
         state.actions = [Action(rng.choice(ACTIONS)) for _ in range(rng.randint(0, 2))]
     for state in states:
@@ -68,7 +70,7 @@ def random_machine(rng: random.Random, *, n_states: int = 6, nested: bool = True
     ids = [s.id for s in states]
     n_transitions = 0
     for state in states:
-        ancestors = [s.id for s in machine.ancestors(state.id)]
+        ancestors = chain[state.id]
         for _ in range(rng.randint(0, 3)):
             r = rng.random()
             if r < p_targetless:

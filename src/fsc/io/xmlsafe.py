@@ -144,8 +144,36 @@ def _refuse_declaration(s: str, j: int, text: _Text, file: str | None) -> None:
                           file=file, line=line, column=column)
 
 
+# A whole well-formed start tag and its attributes (the fast path; `_start_tag_slowly` finds
+# out what is wrong with one that does not match).
+_START_TAG = re.compile(
+    r"""<([A-Za-z_:][-A-Za-z0-9_:.]*)((?:[ \t\n]+[A-Za-z_:][-A-Za-z0-9_:.]*[ \t\n]*=[ \t\n]*"""
+    r"""(?:"[^"]*"|'[^']*'))*)[ \t\n]*/?>""")
+_ATTRIBUTE = re.compile(
+    r"""[ \t\n]+([A-Za-z_:][-A-Za-z0-9_:.]*)[ \t\n]*=[ \t\n]*(?:"([^"]*)"|'([^']*)')""")
+_NEEDS_REPAIR = re.compile(r"<|&")
+
+
 def _start_tag(s: str, j: int, file: str | None, text: _Text
                ) -> tuple[_Tag, list[int], int] | None:
+    m = _START_TAG.match(s, j)
+    if m is None:
+        return _start_tag_slowly(s, j, file, text)
+    tag = _Tag(m.group(1), j, {})
+    repairs: list[int] = []
+    for a in _ATTRIBUTE.finditer(s, m.start(2), m.end(2)):
+        group = 2 if a.start(2) >= 0 else 3
+        start, raw = a.start(group), a.group(group)
+        if _NEEDS_REPAIR.search(raw):
+            for k, ch in enumerate(raw):
+                if ch == "<" or (ch == "&" and not ENTITY_REFERENCE.match(raw, k)):
+                    repairs.append(start + k)
+        tag.attributes[a.group(1)] = (start, raw)
+    return tag, repairs, m.end()
+
+
+def _start_tag_slowly(s: str, j: int, file: str | None, text: _Text
+                      ) -> tuple[_Tag, list[int], int] | None:
     m = _NAME.match(s, j + 1)
     if not m:
         return None
@@ -239,15 +267,17 @@ def parse_xml(data: bytes, file: str | None = None) -> ParsedXml:
     names_agree = len(elements) == len(tags) and all(
         etree.QName(e).localname == t.name.rpartition(":")[2]
         for e, t in zip(elements, tags, strict=False))
+    starts = text.line_starts
     for index, element in enumerate(elements):
         if names_agree:
             tag = tags[index]
             line, column = text.position(tag.offset)
+            positions = {}
+            for n, (off, _) in tag.attributes.items():
+                at = bisect.bisect_right(starts, off)  # inlined text.position: 10^5 calls
+                positions[n] = (at, off - starts[at - 1] + 1)
             sources[element] = Source(
-                line, column,
-                {n: text.position(off) for n, (off, _) in tag.attributes.items()},
-                {n: raw for n, (_, raw) in tag.attributes.items()},
-            )
+                line, column, positions, {n: raw for n, (_, raw) in tag.attributes.items()})
         else:  # cannot happen for a document lxml accepted; keep lxml's lines at least
             sources[element] = Source(element.sourceline or 1)
     return ParsedXml(root, sources, diagnostics)
