@@ -202,20 +202,28 @@ class RenameStateCommand(EditCommand):
 
 
 class MoveStatesCommand(EditCommand):
-    """Move states to new centres. One drag is one undo step: commands with the same
-    ``merge_key`` merge. Positions of every affected state (descendants too) are recorded before
-    and after, so undo and redo restore them exactly."""
+    """Move states to new centres and, optionally, into other containers (a drop).
+
+    One drag is one undo step: commands with the same ``merge_key`` merge. Positions of every
+    affected state (descendants too) are recorded before and after, so undo and redo restore
+    them exactly; re-parentings are kept as :class:`ReparentStateCommand` steps, applied after
+    the moves and undone before them.
+    """
 
     ID = 1001
 
     def __init__(self, document: Document, positions: dict[str, tuple[float, float]],
-                 merge_key: object = None) -> None:
+                 merge_key: object = None,
+                 parents: dict[str, str | None] | None = None) -> None:
         n = len(positions)
         super().__init__(document, "Move state" if n == 1 else f"Move {n} states")
         self.positions = dict(positions)
+        self.parents = dict(parents or {})
         self.merge_key = merge_key
         self.before: dict[str, tuple[float, float]] = {}
         self.after: dict[str, tuple[float, float]] = {}
+        self.reparents: list[ReparentStateCommand] = []
+        self._done_once = False
 
     def _affected(self) -> list[State]:
         # parents before descendants (document order), so setting a parent then its child
@@ -227,18 +235,34 @@ class MoveStatesCommand(EditCommand):
         return list(seen.values())
 
     def apply(self) -> None:
-        if not self.after:
-            for state_id in self.positions:  # raises for an unknown id before any change
-                self.machine.state(state_id)
-            affected = self._affected()
-            self.before = {s.id: (s.x, s.y) for s in affected}
-            for state_id, (x, y) in self.positions.items():
-                self.machine.move_state(state_id, x, y)
-            self.after = {s.id: (s.x, s.y) for s in affected}
-        else:
+        if self._done_once:
             self._restore(self.after)
+            for step in self.reparents:
+                step.apply()
+            return
+        for state_id in self.positions:  # raises for an unknown id before any change
+            self.machine.state(state_id)
+        affected = self._affected()
+        self.before = {s.id: (s.x, s.y) for s in affected}
+        for state_id, (x, y) in self.positions.items():
+            self.machine.move_state(state_id, x, y)
+        self.after = {s.id: (s.x, s.y) for s in affected}
+        try:
+            for state_id, parent_id in self.parents.items():
+                step = ReparentStateCommand(self.document, state_id, parent_id)
+                step.apply()
+                self.reparents.append(step)
+        except Exception:
+            for step in reversed(self.reparents):
+                step.revert()
+            self.reparents.clear()
+            self._restore(self.before)
+            raise
+        self._done_once = True
 
     def revert(self) -> None:
+        for step in reversed(self.reparents):
+            step.revert()
         self._restore(self.before)
 
     def _restore(self, positions: dict[str, tuple[float, float]]) -> None:
@@ -246,7 +270,8 @@ class MoveStatesCommand(EditCommand):
             self.machine.move_state(state_id, x, y)
 
     def change(self) -> Change:
-        return Change(geometry=set(self.before) | set(self.after))
+        return Change(geometry=set(self.before) | set(self.after),
+                      structure=bool(self.reparents))
 
     def id(self) -> int:
         return self.ID
@@ -260,6 +285,7 @@ class MoveStatesCommand(EditCommand):
             self.before.setdefault(k, v)
         self.after.update(other.after)
         self.positions.update(other.positions)
+        self.reparents.extend(other.reparents)
         return True
 
 
@@ -523,10 +549,10 @@ class SetMachineNameCommand(EditCommand):
         self.old = ""
 
     def apply(self) -> None:
-        self.old, self.machine.name = self.machine.name, self.name
+        self.old = self.machine.set_name(self.name)
 
     def revert(self) -> None:
-        self.machine.name = self.old
+        self.machine.set_name(self.old)
 
     def change(self) -> Change:
         return Change(content={""})
@@ -539,11 +565,11 @@ class SetPlatformCommand(EditCommand):
         self.old: str | None = None
 
     def apply(self) -> None:
-        self.old, self.machine.platform = self.machine.platform, self.platform
+        self.old = self.machine.set_platform(self.platform)
         self.document._reload_profile()
 
     def revert(self) -> None:
-        self.machine.platform = self.old
+        self.machine.set_platform(self.old)
         self.document._reload_profile()
 
     def change(self) -> Change:

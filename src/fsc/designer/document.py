@@ -218,10 +218,14 @@ class Document(QObject):
         self._push(command)
 
     def move_states(self, positions: dict[str, tuple[float, float]],
-                    merge_key: object = None) -> None:
-        """Move states to new centres (children move along); one ``merge_key`` = one undo."""
-        if positions:
-            self._push(cmd.MoveStatesCommand(self, positions, merge_key))
+                    merge_key: object = None,
+                    parents: dict[str, str | None] | None = None) -> None:
+        """Move states to new centres (children move along); one ``merge_key`` = one undo.
+
+        ``parents`` re-parents states after the move (a drop into a container, or out of one
+        with ``None``), in the same undo step."""
+        if positions or parents:
+            self._push(cmd.MoveStatesCommand(self, positions, merge_key, parents))
 
     def resize_state(self, state_id: str, w: float | None, h: float | None,
                      merge_key: object = None) -> None:

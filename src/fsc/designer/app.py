@@ -1,0 +1,71 @@
+"""Starting the designer: the QApplication, the main window, the crash-recovery offer, and the
+offscreen screenshot mode used by ``fsc designer FILE --screenshot OUT.png``."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+HEADLESS_PLATFORMS = {"offscreen", "minimal", "vnc", "eglfs", "linuxfb", "vkkhrdisplay"}
+
+
+def display_available() -> bool:
+    """Whether Qt can open windows here (it aborts the process otherwise)."""
+    platform = os.environ.get("QT_QPA_PLATFORM", "").split(":")[0]
+    if platform in HEADLESS_PLATFORMS or platform in {"windows", "cocoa"}:
+        return True
+    if sys.platform in ("win32", "darwin"):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def application():
+    """The running QApplication, created on first use."""
+    from PySide6.QtWidgets import QApplication
+
+    app = QApplication.instance()
+    if app is None:
+        app = QApplication(sys.argv[:1])
+        app.setApplicationName("FSC Designer")
+        app.setOrganizationName("FSC Designer")
+    return app
+
+
+def screenshot(window, out: Path, size: tuple[int, int] = (1400, 880)) -> bool:
+    """Render the whole window (menus, docks, scene fitted) to an image file."""
+    app = application()
+    window.resize(*size)
+    window.show()
+    for _ in range(3):
+        app.processEvents()
+    window.view.fit()
+    app.processEvents()
+    return window.grab().save(str(out))
+
+
+def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLike | None = None,
+         *, recovery_dir: Path | None = None, settings=None) -> int:
+    """Open the designer (on ``path``); with ``screenshot_path``, render offscreen and exit.
+
+    Returns the process exit status: 0, or 2 when the design cannot be opened for a
+    screenshot.
+    """
+    if screenshot_path is not None and not display_available():
+        os.environ["QT_QPA_PLATFORM"] = "offscreen"
+    app = application()
+    from fsc.designer.mainwindow import MainWindow
+
+    window = MainWindow(settings=settings, recovery_dir=recovery_dir)
+    if screenshot_path is not None:
+        if path is not None and not window.open_file(Path(path)):
+            return 2
+        ok = screenshot(window, Path(screenshot_path))
+        window.autosaver.timer.stop()
+        window.deleteLater()
+        return 0 if ok else 2
+    window.show()
+    restored = window.offer_recovery()
+    if path is not None and not restored:
+        window.open_file(Path(path))
+    return app.exec()

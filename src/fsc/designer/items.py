@@ -1,0 +1,371 @@
+"""Scene items: a state box and a transition arrow. Each holds only its element's id.
+
+An item draws from the model through its scene (:class:`~fsc.designer.scene.DiagramScene`),
+which keeps an id -> model object index and the geometry of every state box. When the model
+changes, the scene calls :meth:`StateItem.sync` / :meth:`TransitionItem.sync` on the items
+concerned; items never hold the truth and never edit the model themselves.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import (
+    QBrush,
+    QColor,
+    QFont,
+    QFontMetricsF,
+    QPainter,
+    QPainterPath,
+    QPainterPathStroker,
+    QPen,
+    QPolygonF,
+)
+from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
+
+if TYPE_CHECKING:
+    from fsc.designer.scene import DiagramScene
+
+GRID = 10.0
+"""Positions snap to this grid (scene units)."""
+STATE_MIN_W = 120.0
+TITLE_H = 26.0
+ACTION_H = 15.0
+MAX_ACTION_LINES = 4
+BORDER_BAND = 7.0
+"""Pressing this close to a state's edge starts drawing a transition instead of a move."""
+HANDLE = 10.0
+"""Size of a composite state's resize handle (bottom-right corner)."""
+COMPOSITE_MIN = (220.0, 140.0)
+COMPOSITE_MARGIN = 24.0
+LANE = 34.0
+"""Distance between parallel transitions between one pair of states."""
+
+STATE_FILL = QColor("#eaf2fb")
+COMPOSITE_FILL = QColor("#f6f8fa")
+TITLE_FILL = QColor("#d5e3f3")
+STATE_PEN = QColor("#2f5f8f")
+SELECTED = QColor("#e06c00")
+TEXT = QColor("#1b1f23")
+ACTION_TEXT = QColor("#4a5560")
+EDGE = QColor("#3c4650")
+LABEL_BG = QColor(255, 255, 255, 215)
+
+TITLE_FONT = QFont()
+TITLE_FONT.setPointSizeF(10.0)
+TITLE_FONT.setBold(True)
+SMALL_FONT = QFont()
+SMALL_FONT.setPointSizeF(8.5)
+
+
+def snap(value: float) -> float:
+    return round(value / GRID) * GRID
+
+
+class StateItem(QGraphicsItem):
+    """A state's box: title, actions, initial marker; a container when composite."""
+
+    Type = QGraphicsItem.UserType + 1
+
+    def __init__(self, state_id: str) -> None:
+        super().__init__()
+        self.element_id = state_id
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIsSelectable)
+        self.setAcceptHoverEvents(True)
+        self._size = (STATE_MIN_W, TITLE_H)
+        self._composite = False
+        self._initial = False
+        self._actions: list[str] = []
+
+    def type(self) -> int:
+        return self.Type
+
+    # ---- geometry, from the scene's index of the model ----------------------------------
+
+    def sync(self, scene: DiagramScene) -> None:
+        state = scene.state_model(self.element_id)
+        rect = scene.state_rect(self.element_id)
+        self.prepareGeometryChange()
+        self._size = (rect.width(), rect.height())
+        self._composite = state.is_composite
+        self._initial = scene.is_initial(self.element_id)
+        self._actions = [a.id for a in state.actions]
+        self.setPos(rect.topLeft())
+        self.setZValue(scene.depth(self.element_id) * 10.0)
+        self.setToolTip(self._tooltip())
+        self.update()
+
+    def _tooltip(self) -> str:
+        lines = [self.element_id]
+        if self._actions:
+            lines.append("actions: " + ", ".join(self._actions))
+        return "\n".join(lines)
+
+    def box(self) -> QRectF:
+        return QRectF(0, 0, *self._size)
+
+    def title_rect(self) -> QRectF:
+        return QRectF(0, 0, self._size[0], TITLE_H)
+
+    def handle_rect(self) -> QRectF:
+        w, h = self._size
+        return QRectF(w - HANDLE, h - HANDLE, HANDLE, HANDLE)
+
+    def boundingRect(self) -> QRectF:
+        # room for the pen and, on the left, the initial-state marker
+        return self.box().adjusted(-34, -3, 3, 3)
+
+    def shape(self) -> QPainterPath:
+        path = QPainterPath()
+        path.addRect(self.box().adjusted(-1, -1, 1, 1))
+        return path
+
+    def in_border_band(self, local: QPointF) -> bool:
+        """Whether ``local`` is on the edge band where a drag draws a transition."""
+        inner = self.box().adjusted(BORDER_BAND, BORDER_BAND, -BORDER_BAND, -BORDER_BAND)
+        return self.box().contains(local) and not inner.contains(local)
+
+    def on_handle(self, local: QPointF) -> bool:
+        return self._composite and self.handle_rect().adjusted(-3, -3, 3, 3).contains(local)
+
+    # ---- painting ------------------------------------------------------------------------
+
+    def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
+              widget: QWidget | None = None) -> None:
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        box = self.box()
+        selected = self.isSelected()
+        pen = QPen(SELECTED if selected else STATE_PEN, 2.4 if selected else 1.4)
+        painter.setPen(pen)
+        if self._composite:
+            painter.setBrush(COMPOSITE_FILL)
+            painter.drawRoundedRect(box, 8, 8)
+            title = QPainterPath()
+            title.addRoundedRect(self.title_rect(), 8, 8)
+            painter.fillPath(title, TITLE_FILL)
+            painter.drawLine(QPointF(0, TITLE_H), QPointF(box.width(), TITLE_H))
+            # resize handle: three short diagonal strokes in the corner
+            painter.setPen(QPen(STATE_PEN, 1))
+            w, h = self._size
+            for d in (3.0, 6.0, 9.0):
+                painter.drawLine(QPointF(w - d, h - 2), QPointF(w - 2, h - d))
+        else:
+            painter.setBrush(STATE_FILL)
+            painter.drawRoundedRect(box, 10, 10)
+        painter.setPen(TEXT)
+        painter.setFont(TITLE_FONT)
+        painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
+                         Qt.AlignmentFlag.AlignCenter, self.element_id)
+        painter.setFont(SMALL_FONT)
+        painter.setPen(ACTION_TEXT)
+        lines = _action_lines(self._actions)
+        if lines and not self._composite:
+            y = TITLE_H - 4
+            for line in lines:
+                painter.drawText(QRectF(8, y, box.width() - 16, ACTION_H),
+                                 Qt.AlignmentFlag.AlignCenter, line)
+                y += ACTION_H
+        elif lines:
+            # a container lists its own actions in its title bar, after the id
+            painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
+                             Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
+                             ", ".join(self._actions))
+        if self._initial:
+            self._paint_initial_marker(painter)
+
+    def _paint_initial_marker(self, painter: QPainter) -> None:
+        y = min(TITLE_H / 2, self._size[1] / 2) if self._composite else self._size[1] / 2
+        painter.setPen(QPen(TEXT, 1.6))
+        painter.setBrush(TEXT)
+        painter.drawEllipse(QPointF(-26, y), 5, 5)
+        painter.drawLine(QPointF(-21, y), QPointF(-4, y))
+        painter.drawPolygon(QPolygonF([QPointF(-1, y), QPointF(-8, y - 4), QPointF(-8, y + 4)]))
+
+    # ---- interaction: the scene handles gestures, the item only reports ------------------
+
+    def hoverMoveEvent(self, event) -> None:
+        local = event.pos()
+        if self.on_handle(local):
+            self.setCursor(Qt.CursorShape.SizeFDiagCursor)
+        elif self.in_border_band(local):
+            self.setCursor(Qt.CursorShape.CrossCursor)
+        else:
+            self.unsetCursor()
+        super().hoverMoveEvent(event)
+
+
+def _action_lines(actions: list[str]) -> list[str]:
+    if len(actions) <= MAX_ACTION_LINES:
+        return list(actions)
+    return actions[:MAX_ACTION_LINES - 1] + [f"+{len(actions) - MAX_ACTION_LINES + 1} more"]
+
+
+def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, float]:
+    """Size of an atomic state's box: wide enough for its id and actions."""
+    title = metrics or QFontMetricsF(TITLE_FONT)
+    small = QFontMetricsF(SMALL_FONT)
+    lines = _action_lines([a.id for a in state.actions])
+    width = max([title.horizontalAdvance(state.id) + 28]
+                + [small.horizontalAdvance(line) + 24 for line in lines] + [STATE_MIN_W])
+    height = TITLE_H + 8 + ACTION_H * len(lines) if lines else TITLE_H + 14
+    return snap(width + GRID / 2), height
+
+
+class TransitionItem(QGraphicsItem):
+    """A transition's arrow with its label ``id (priority)``; self-transitions are loops."""
+
+    Type = QGraphicsItem.UserType + 2
+
+    def __init__(self, transition_id: str) -> None:
+        super().__init__()
+        self.element_id = transition_id
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIsSelectable)
+        self.setZValue(100000.0)  # arrows stay visible over containers and states
+        self._path = QPainterPath()
+        self._arrow = QPolygonF()
+        self._label = ""
+        self._label_rect = QRectF()
+        self._targetless = False
+        self._bounds = QRectF()
+        self._shape = QPainterPath()
+
+    def type(self) -> int:
+        return self.Type
+
+    def label_rect(self) -> QRectF:
+        return QRectF(self._label_rect)
+
+    def path(self) -> QPainterPath:
+        return QPainterPath(self._path)
+
+    def sync(self, scene: DiagramScene) -> None:
+        source, transition, priority, lane, lanes = scene.transition_info(self.element_id)
+        self.prepareGeometryChange()
+        self._label = f"{transition.id} ({priority})"
+        self._targetless = transition.target is None
+        a = scene.state_rect(source.id)
+        if transition.target is None:
+            start, end, ctrl = _stub(a, lane)
+        elif transition.target == source.id:
+            start, end, ctrl = None, None, None
+        else:
+            b = scene.state_rect(transition.target)
+            start, end, ctrl = _edge(a, b, lane, lanes, source.id < transition.target)
+        path = QPainterPath()
+        if start is None:
+            path, end, tangent_from, label_at = _loop(a, lane)
+        else:
+            path.moveTo(start)
+            path.quadTo(ctrl, end)
+            tangent_from = ctrl
+            label_at = 0.25 * start + 0.5 * ctrl + 0.25 * end
+        self._path = path
+        self._arrow = _arrow_head(tangent_from, end) if not self._targetless else QPolygonF()
+        metrics = QFontMetricsF(SMALL_FONT)
+        w = metrics.horizontalAdvance(self._label) + 8
+        h = metrics.height() + 2
+        self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
+        stroker = QPainterPathStroker()
+        stroker.setWidth(10)
+        shape = stroker.createStroke(path)
+        shape.addRect(self._label_rect)
+        shape.addPolygon(self._arrow)
+        self._shape = shape
+        self._bounds = shape.boundingRect().adjusted(-2, -2, 2, 2)
+        self.setToolTip(f"{transition.id}: {transition.cond or '(always)'}"
+                        + ("" if transition.target else "\n(no target)"))
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        return self._bounds
+
+    def shape(self) -> QPainterPath:
+        return self._shape
+
+    def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
+              widget: QWidget | None = None) -> None:
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        color = SELECTED if self.isSelected() else EDGE
+        pen = QPen(color, 2.2 if self.isSelected() else 1.3)
+        if self._targetless:
+            pen.setStyle(Qt.PenStyle.DashLine)
+        painter.setPen(pen)
+        painter.setBrush(Qt.BrushStyle.NoBrush)
+        painter.drawPath(self._path)
+        painter.setBrush(color)
+        if self._targetless:
+            end = self._path.currentPosition()
+            painter.drawEllipse(end, 3.5, 3.5)
+        else:
+            painter.setPen(QPen(color, 1))
+            painter.drawPolygon(self._arrow)
+        painter.setPen(Qt.PenStyle.NoPen)
+        painter.setBrush(QBrush(LABEL_BG))
+        painter.drawRoundedRect(self._label_rect, 3, 3)
+        painter.setPen(color if self.isSelected() else TEXT)
+        painter.setFont(SMALL_FONT)
+        painter.drawText(self._label_rect, Qt.AlignmentFlag.AlignCenter, self._label)
+
+
+# ---- transition geometry -----------------------------------------------------------------
+
+
+def _clip(rect: QRectF, towards: QPointF) -> QPointF:
+    """Where the ray from the rect's centre towards ``towards`` leaves the rect."""
+    c = rect.center()
+    dx, dy = towards.x() - c.x(), towards.y() - c.y()
+    if dx == 0 and dy == 0:
+        return QPointF(c.x(), rect.top())
+    tx = (rect.width() / 2) / abs(dx) if dx else math.inf
+    ty = (rect.height() / 2) / abs(dy) if dy else math.inf
+    t = min(tx, ty)
+    return QPointF(c.x() + dx * t, c.y() + dy * t)
+
+
+def _edge(a: QRectF, b: QRectF, lane: int, lanes: int, forward: bool
+          ) -> tuple[QPointF, QPointF, QPointF]:
+    ca, cb = a.center(), b.center()
+    # a perpendicular that is the same for A->B and B->A, so opposite arrows separate
+    first, second = (ca, cb) if forward else (cb, ca)
+    dx, dy = second.x() - first.x(), second.y() - first.y()
+    length = math.hypot(dx, dy) or 1.0
+    nx, ny = -dy / length, dx / length
+    offset = (lane - (lanes - 1) / 2) * LANE
+    mid = QPointF((ca.x() + cb.x()) / 2, (ca.y() + cb.y()) / 2)
+    # the curve's apex sits at `offset` from the straight line: the control point at twice it
+    ctrl = QPointF(mid.x() + nx * offset * 2, mid.y() + ny * offset * 2)
+    return _clip(a, ctrl), _clip(b, ctrl), ctrl
+
+
+def _loop(a: QRectF, lane: int) -> tuple[QPainterPath, QPointF, QPointF, QPointF]:
+    """A self-transition: a loop over the top-right corner, parallel loops nested."""
+    reach = 34.0 + 20.0 * lane
+    start = QPointF(a.right() - 22.0, a.top())
+    end = QPointF(a.right(), a.top() + 14.0)
+    c1 = QPointF(start.x(), start.y() - reach)
+    c2 = QPointF(end.x() + reach, end.y())
+    path = QPainterPath()
+    path.moveTo(start)
+    path.cubicTo(c1, c2, end)
+    label_at = path.pointAtPercent(0.5) + QPointF(10, -8)
+    return path, end, c2, label_at
+
+
+def _stub(a: QRectF, lane: int) -> tuple[QPointF, QPointF, QPointF]:
+    """A targetless transition: a short dashed stub out of the bottom-right corner."""
+    start = QPointF(a.right() - 10.0 - lane * 14.0, a.bottom())
+    end = QPointF(start.x() + 26.0, start.y() + 34.0 + lane * 6.0)
+    ctrl = QPointF((start.x() + end.x()) / 2, (start.y() + end.y()) / 2)
+    return start, end, ctrl
+
+
+def _arrow_head(tail: QPointF, tip: QPointF, size: float = 10.0) -> QPolygonF:
+    dx, dy = tip.x() - tail.x(), tip.y() - tail.y()
+    length = math.hypot(dx, dy) or 1.0
+    ux, uy = dx / length, dy / length
+    base = QPointF(tip.x() - ux * size, tip.y() - uy * size)
+    left = QPointF(base.x() - uy * size * 0.45, base.y() + ux * size * 0.45)
+    right = QPointF(base.x() + uy * size * 0.45, base.y() - ux * size * 0.45)
+    return QPolygonF([tip, left, right])

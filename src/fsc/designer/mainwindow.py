@@ -1,0 +1,577 @@
+"""The main window (the paper's Fig. 1): menu bar, toolbox, scene, property browser, object
+browser, and a Problems panel.
+
+The window owns one :class:`~fsc.designer.document.Document` at a time; New and Open replace it
+(after asking about unsaved work). Menus follow Qt's standard shortcuts (QKeySequence).
+Dialogs that would block a test are reached through small methods (``ask_save_changes``,
+``ask_open_path``, ``ask_save_path``, ``ask_restore``) that tests replace.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6.QtCore import QMimeData, QPointF, QRectF, QSize, Qt
+from PySide6.QtGui import (
+    QAction,
+    QCloseEvent,
+    QImage,
+    QKeySequence,
+    QPainter,
+    QUndoGroup,
+)
+from PySide6.QtWidgets import (
+    QApplication,
+    QDockWidget,
+    QFileDialog,
+    QLabel,
+    QLineEdit,
+    QMainWindow,
+    QMessageBox,
+    QToolBar,
+    QWidget,
+)
+
+from fsc.designer.document import CLIPBOARD_MIME, Document
+from fsc.designer.items import GRID
+from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
+from fsc.designer.scene import DiagramScene
+from fsc.designer.settings import DesignerSettings
+from fsc.designer.toolbox import Toolbox
+from fsc.designer.view import DiagramView
+from fsc.errors import FscError, ModelError
+
+APP_NAME = "FSC Designer"
+FILE_FILTER = "FSC designs (*.fsc);;All files (*)"
+
+
+class MainWindow(QMainWindow):
+    def __init__(self, document: Document | None = None, *, settings=None,
+                 recovery_dir: Path | None = None, autosave_ms: int = 30_000,
+                 parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.settings = DesignerSettings(settings)
+        self.undo_group = QUndoGroup(self)
+        self.document = document if document is not None else Document()
+        self.scene = DiagramScene(self.document, self)
+        self.view = DiagramView(self.scene)
+        self.view.setObjectName("diagramView")
+        self.setCentralWidget(self.view)
+        self.toolbox = Toolbox(self.scene)
+        self.panels: dict[str, QWidget] = {}
+        self.docks: dict[str, QDockWidget] = {}
+        self.actions: dict[str, QAction] = {}
+        self._paste_count = 0
+        self.zoom_label = QLabel("100 %")
+        self.problems_label = QLabel("")
+
+        self._create_actions()
+        self._create_menus()
+        self._create_toolbar()
+        self._dock("toolbox", "Toolbox", self.toolbox, Qt.DockWidgetArea.LeftDockWidgetArea)
+        self._create_panels()
+        self.statusBar().addPermanentWidget(self.problems_label)
+        self.statusBar().addPermanentWidget(self.zoom_label)
+
+        self.recovery_store = RecoveryStore(recovery_dir)
+        self.autosaver = Autosaver(self.recovery_store, autosave_ms, self)
+
+        self.scene.message.connect(self.show_message)
+        self.scene.transitionActivated.connect(self.edit_condition)
+        self.scene.stateActivated.connect(self.edit_actions)
+        self.view.zoomChanged.connect(lambda z: self.zoom_label.setText(f"{z * 100:.0f} %"))
+        self.resize(1400, 880)
+        self._restore_layout()
+        self._attach(self.document)
+
+    # ---- building the window -------------------------------------------------------------
+
+    def _action(self, key: str, text: str, slot, shortcut=None, tip: str = "") -> QAction:
+        action = QAction(text, self)
+        if shortcut is not None:
+            action.setShortcut(QKeySequence(shortcut))
+        if tip:
+            action.setStatusTip(tip)
+        action.triggered.connect(lambda checked=False: slot())
+        self.actions[key] = action
+        return action
+
+    def _create_actions(self) -> None:
+        S = QKeySequence.StandardKey
+        a = self._action
+        a("new", "&New", self.new_file, S.New, "Start a new design")
+        a("open", "&Open…", self.open_file, S.Open, "Open a design")
+        a("save", "&Save", self.save, S.Save, "Save the design")
+        a("save_as", "Save &As…", self.save_as, S.SaveAs, "Save the design under a new name")
+        a("export", "&Export Image…", self.export_image, "Ctrl+E", "Save the diagram as PNG/SVG")
+        a("quit", "&Quit", self.close, S.Quit)
+        undo = self.undo_group.createUndoAction(self, "&Undo")
+        undo.setShortcut(QKeySequence(S.Undo))
+        redo = self.undo_group.createRedoAction(self, "&Redo")
+        redo.setShortcut(QKeySequence(S.Redo))
+        self.actions["undo"], self.actions["redo"] = undo, redo
+        a("cut", "Cu&t", self.cut, S.Cut)
+        a("copy", "&Copy", self.copy, S.Copy)
+        a("paste", "&Paste", self.paste, S.Paste)
+        a("delete", "&Delete", self.delete_selection, S.Delete)
+        a("select_all", "Select &All", self.scene.select_all, S.SelectAll)
+        a("find", "&Find…", self.focus_find, S.Find)
+        a("zoom_in", "Zoom &In", self.view.zoom_in, S.ZoomIn)
+        a("zoom_out", "Zoom &Out", self.view.zoom_out, S.ZoomOut)
+        a("zoom_reset", "&Actual Size", self.view.reset_zoom, "Ctrl+0")
+        a("fit", "&Fit to Window", self.view.fit, "Ctrl+1")
+        a("check", "&Check", self.check, "F7", "Check the design and list its problems")
+        # wired by the design-code-test issue through register_design_hook()
+        for key, text, shortcut in (("generate", "&Generate", "Ctrl+G"),
+                                    ("build", "&Build", "Ctrl+B"), ("run", "&Run", "F5")):
+            action = a(key, text, lambda k=key: self._design_hook(k), shortcut)
+            action.setEnabled(False)
+            action.setStatusTip(f"{text.replace('&', '')}: not available in this version yet")
+        self._design_hooks: dict[str, object] = {}
+
+    def _create_menus(self) -> None:
+        bar = self.menuBar()
+        acts = self.actions
+        file_menu = bar.addMenu("&File")
+        file_menu.addActions([acts["new"], acts["open"]])
+        self.recent_menu = file_menu.addMenu("Open &Recent")
+        file_menu.addSeparator()
+        file_menu.addActions([acts["save"], acts["save_as"], acts["export"]])
+        file_menu.addSeparator()
+        file_menu.addAction(acts["quit"])
+        edit = bar.addMenu("&Edit")
+        edit.addActions([acts["undo"], acts["redo"]])
+        edit.addSeparator()
+        edit.addActions([acts["cut"], acts["copy"], acts["paste"], acts["delete"]])
+        edit.addSeparator()
+        edit.addActions([acts["select_all"], acts["find"]])
+        view = bar.addMenu("&View")
+        view.addActions([acts["zoom_in"], acts["zoom_out"], acts["zoom_reset"], acts["fit"]])
+        view.addSeparator()
+        self.panels_menu = view.addMenu("&Panels")
+        design = bar.addMenu("&Design")
+        design.addActions([acts["check"], acts["generate"], acts["build"], acts["run"]])
+        self._rebuild_recent_menu()
+
+    def _create_toolbar(self) -> None:
+        bar = QToolBar("Main", self)
+        bar.setObjectName("mainToolbar")
+        bar.setIconSize(QSize(16, 16))
+        for key in ("new", "open", "save", None, "undo", "redo", None, "zoom_in", "zoom_out",
+                    "fit", None, "check"):
+            if key is None:
+                bar.addSeparator()
+            else:
+                bar.addAction(self.actions[key])
+        bar.addSeparator()
+        self.find_edit = QLineEdit()
+        self.find_edit.setObjectName("findEdit")
+        self.find_edit.setPlaceholderText("Find state or transition")
+        self.find_edit.setClearButtonEnabled(True)
+        self.find_edit.setMaximumWidth(240)
+        self.find_edit.returnPressed.connect(lambda: self.find(self.find_edit.text()))
+        bar.addWidget(self.find_edit)
+        self.addToolBar(bar)
+
+    def _dock(self, key: str, title: str, widget: QWidget, area: Qt.DockWidgetArea
+              ) -> QDockWidget:
+        dock = QDockWidget(title, self)
+        dock.setObjectName(f"{key}Dock")
+        dock.setWidget(widget)
+        self.addDockWidget(area, dock)
+        self.docks[key] = dock
+        self.panels_menu.addAction(dock.toggleViewAction())
+        return dock
+
+    def _create_panels(self) -> None:
+        """The panels engineer's widgets, each as a dock; one that cannot load is left out
+        rather than taking the whole window down."""
+        Area = Qt.DockWidgetArea
+        specs = [
+            ("object_browser", "Object Browser", "fsc.designer.object_browser",
+             "ObjectBrowser", Area.LeftDockWidgetArea),
+            ("property_browser", "Properties", "fsc.designer.property_browser",
+             "PropertyBrowser", Area.RightDockWidgetArea),
+            ("problems", "Problems", "fsc.designer.problems_panel", "ProblemsPanel",
+             Area.BottomDockWidgetArea),
+        ]
+        import importlib
+
+        for key, title, module_name, class_name, area in specs:
+            try:
+                cls = getattr(importlib.import_module(module_name), class_name)
+            except (ImportError, AttributeError):
+                continue
+            widget = cls(self.document)
+            self.panels[key] = widget
+            self._dock(key, title, widget, area)
+        problems = self.panels.get("problems")
+        if problems is not None and hasattr(problems, "diagnosticActivated"):
+            problems.diagnosticActivated.connect(lambda d: self.reveal(d.element))
+
+    # ---- the document --------------------------------------------------------------------
+
+    def _attach(self, document: Document) -> None:
+        old = getattr(self, "_attached", None)
+        if old is not None:
+            old.modifiedChanged.disconnect(self._update_title)
+            old.pathChanged.disconnect(self._update_title)
+            old.changed.disconnect(self._update_problem_count)
+            self.undo_group.removeStack(old.undo_stack)
+        self.document = document
+        self._attached = document
+        self.undo_group.addStack(document.undo_stack)
+        self.undo_group.setActiveStack(document.undo_stack)
+        if self.scene.document is not document:
+            self.scene.set_document(document)
+        for panel in self.panels.values():
+            if getattr(panel, "document", None) is not document and hasattr(panel,
+                                                                             "set_document"):
+                panel.set_document(document)
+        document.modifiedChanged.connect(self._update_title)
+        document.pathChanged.connect(self._update_title)
+        document.changed.connect(self._update_problem_count)
+        self.autosaver.set_document(document)
+        self._paste_count = 0
+        self._update_title()
+        self._update_problem_count()
+        self.view.fit()
+
+    def _update_title(self, *_) -> None:
+        self.setWindowTitle(f"{self.document.display_name()}[*] — {APP_NAME}")
+        self.setWindowModified(self.document.is_modified())
+
+    def _update_problem_count(self) -> None:
+        diagnostics = self.document.diagnostics()
+        errors = sum(1 for d in diagnostics if d.is_error)
+        warnings = len(diagnostics) - errors
+        self.problems_label.setText(f"{errors} errors, {warnings} warnings")
+
+    def show_message(self, text: str) -> None:
+        self.statusBar().showMessage(text, 6000)
+
+    # ---- files ---------------------------------------------------------------------------
+
+    def ask_save_changes(self) -> QMessageBox.StandardButton:
+        buttons = (QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
+                   | QMessageBox.StandardButton.Cancel)
+        return QMessageBox.question(
+            self, APP_NAME, f"{self.document.display_name()} has unsaved changes. Save them?",
+            buttons, QMessageBox.StandardButton.Save)
+
+    def ask_open_path(self) -> Path | None:
+        name, _ = QFileDialog.getOpenFileName(self, "Open design", self._dialog_folder(),
+                                              FILE_FILTER)
+        return Path(name) if name else None
+
+    def ask_save_path(self, title: str = "Save design as", filters: str = FILE_FILTER
+                      ) -> Path | None:
+        start = str(self.document.path) if self.document.path else self._dialog_folder()
+        name, _ = QFileDialog.getSaveFileName(self, title, start, filters)
+        return Path(name) if name else None
+
+    def show_error(self, text: str) -> None:
+        QMessageBox.warning(self, APP_NAME, text)
+
+    def _dialog_folder(self) -> str:
+        recent = self.settings.recent_files()
+        return str(recent[0].parent) if recent else str(Path.cwd())
+
+    def maybe_save(self) -> bool:
+        """Before unsaved work is closed: ask; True when it is fine to go on."""
+        if not self.document.is_modified():
+            return True
+        answer = self.ask_save_changes()
+        if answer == QMessageBox.StandardButton.Save:
+            return self.save()
+        return answer == QMessageBox.StandardButton.Discard
+
+    def new_file(self) -> bool:
+        if not self.maybe_save():
+            return False
+        self.autosaver.discard()
+        self._attach(Document())
+        return True
+
+    def open_file(self, path: Path | str | None = None) -> bool:
+        if not self.maybe_save():
+            return False
+        path = Path(path) if path is not None else self.ask_open_path()
+        if path is None:
+            return False
+        try:
+            document = Document.open(path)
+        except (FscError, OSError) as exc:
+            self.show_error(f"Cannot open {path}:\n{exc}")
+            return False
+        self.autosaver.discard()
+        self._attach(document)
+        self._remember(path)
+        repairs = [d for d in document.diagnostics() if d.line is not None]
+        self.show_message(f"Opened {path}" + (f" ({len(repairs)} notes)" if repairs else ""))
+        return True
+
+    def save(self) -> bool:
+        if self.document.path is None:
+            return self.save_as()
+        return self._save_to(self.document.path)
+
+    def save_as(self, path: Path | str | None = None) -> bool:
+        path = Path(path) if path is not None else self.ask_save_path()
+        if path is None:
+            return False
+        if path.suffix == "":
+            path = path.with_suffix(".fsc")
+        return self._save_to(path)
+
+    def _save_to(self, path: Path) -> bool:
+        try:
+            self.document.save(path)
+        except (FscError, OSError) as exc:
+            self.show_error(f"Cannot save {path}:\n{exc}\nThe file on disk is unchanged.")
+            return False
+        self.autosaver.discard()
+        self._remember(path)
+        self._update_title()
+        self.show_message(f"Saved {path}")
+        return True
+
+    def _remember(self, path: Path) -> None:
+        self.settings.add_recent(path)
+        self._rebuild_recent_menu()
+
+    def _rebuild_recent_menu(self) -> None:
+        self.recent_menu.clear()
+        files = self.settings.recent_files()
+        for i, path in enumerate(files, 1):
+            action = self.recent_menu.addAction(f"&{i} {path.name}")
+            action.setStatusTip(str(path))
+            action.setData(str(path))
+            action.triggered.connect(lambda checked=False, p=path: self.open_file(p))
+        self.recent_menu.setEnabled(bool(files))
+        if files:
+            self.recent_menu.addSeparator()
+            clear = self.recent_menu.addAction("Clear Recent Files")
+            clear.triggered.connect(lambda: (self.settings.clear_recent(),
+                                             self._rebuild_recent_menu()))
+
+    def render_image(self, scale: float = 2.0) -> QImage:
+        """The whole diagram as an image (selection not drawn)."""
+        rect = self.scene.items_rect().adjusted(-20, -20, 20, 20)
+        if rect.isEmpty():
+            rect = QRectF(0, 0, 200, 100)
+        image = QImage(int(rect.width() * scale), int(rect.height() * scale),
+                       QImage.Format.Format_ARGB32)
+        image.fill(Qt.GlobalColor.white)
+        selection = self.document.selected_ids()
+        self.document.select([])
+        painter = QPainter(image)
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        self.scene.render(painter, QRectF(image.rect()), rect)
+        painter.end()
+        self.document.select(selection)
+        return image
+
+    def export_image(self, path: Path | str | None = None) -> bool:
+        path = Path(path) if path is not None else self.ask_save_path(
+            "Export image", "PNG image (*.png);;SVG drawing (*.svg)")
+        if path is None:
+            return False
+        if path.suffix.lower() == ".svg":
+            ok = self._export_svg(path)
+        else:
+            ok = self.render_image().save(str(path))
+        if not ok:
+            self.show_error(f"Cannot write {path}")
+            return False
+        self.show_message(f"Exported {path}")
+        return True
+
+    def _export_svg(self, path: Path) -> bool:
+        from PySide6.QtSvg import QSvgGenerator
+
+        rect = self.scene.items_rect().adjusted(-20, -20, 20, 20)
+        generator = QSvgGenerator()
+        generator.setFileName(str(path))
+        generator.setSize(rect.size().toSize())
+        generator.setViewBox(QRectF(0, 0, rect.width(), rect.height()))
+        generator.setTitle(self.document.machine.name or self.document.display_name())
+        painter = QPainter(generator)
+        self.scene.render(painter, QRectF(0, 0, rect.width(), rect.height()), rect)
+        painter.end()
+        return path.is_file()
+
+    # ---- recovery ------------------------------------------------------------------------
+
+    def ask_restore(self, recovery: Recovery) -> QMessageBox.StandardButton:
+        buttons = (QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No
+                   | QMessageBox.StandardButton.Discard)
+        return QMessageBox.question(
+            self, APP_NAME,
+            "FSC Designer did not close properly last time.\n"
+            f"A recovery copy of {recovery.describe()} exists.\n\nRestore it?",
+            buttons, QMessageBox.StandardButton.Yes)
+
+    def offer_recovery(self) -> bool:
+        """At start: offer each copy left by a crashed designer; True when one was restored.
+        "No" keeps the copy for next time; "Discard" deletes it."""
+        for recovery in self.recovery_store.pending():
+            answer = self.ask_restore(recovery)
+            if answer == QMessageBox.StandardButton.Discard:
+                self.recovery_store.discard(recovery.key)
+            elif answer == QMessageBox.StandardButton.Yes:
+                if self.restore(recovery):
+                    return True
+        return False
+
+    def restore(self, recovery: Recovery) -> bool:
+        from fsc.io.fsc_format import read_fsc_bytes
+
+        try:
+            result = read_fsc_bytes(recovery.design.read_bytes(), file=str(recovery.design))
+        except (FscError, OSError) as exc:
+            self.show_error(f"Cannot restore {recovery.describe()}:\n{exc}")
+            return False
+        document = Document(result.machine, recovery.original)
+        document.undo_stack.resetClean()  # it differs from the file on disk: unsaved
+        self._attach(document)
+        self.recovery_store.discard(recovery.key)
+        self.autosaver.autosave()  # keep a copy until the user saves
+        self.show_message(f"Restored {recovery.describe()}; save it to keep it")
+        return True
+
+    # ---- editing -------------------------------------------------------------------------
+
+    def delete_selection(self) -> None:
+        try:
+            self.document.remove_elements(self.document.selected_ids())
+        except ModelError as exc:
+            self.show_message(str(exc))
+
+    def copy(self) -> bool:
+        data = self.document.copy_fragment(self.document.selected_ids())
+        if data is None:
+            self.show_message("Select states to copy")
+            return False
+        mime = QMimeData()
+        mime.setData(CLIPBOARD_MIME, data)
+        mime.setText(data.decode("utf-8"))
+        QApplication.clipboard().setMimeData(mime)
+        self._paste_count = 0
+        return True
+
+    def cut(self) -> None:
+        if self.copy():
+            self.delete_selection()
+
+    def paste(self) -> list[str]:
+        mime = QApplication.clipboard().mimeData()
+        if mime is None or not mime.hasFormat(CLIPBOARD_MIME):
+            self.show_message("Nothing to paste")
+            return []
+        self._paste_count += 1
+        offset = GRID * 4 * self._paste_count
+        try:
+            ids = self.document.paste_fragment(bytes(mime.data(CLIPBOARD_MIME)),
+                                               (offset, offset))
+        except (FscError, ValueError) as exc:
+            self.show_message(f"Cannot paste: {exc}")
+            return []
+        self.document.select(ids)
+        return ids
+
+    def focus_find(self) -> None:
+        self.find_edit.setFocus()
+        self.find_edit.selectAll()
+
+    def find(self, text: str) -> str | None:
+        """Select the next state or transition whose id contains ``text``; returns its id."""
+        needle = text.strip().lower()
+        if not needle:
+            return None
+        ids = [s.id for s in self.document.machine.all_states()]
+        ids += [t.id for _, t in self.document.machine.all_transitions()]
+        matches = [i for i in ids if needle in i.lower()]
+        if not matches:
+            self.show_message(f"No state or transition matches {text!r}")
+            return None
+        current = self.document.selected_ids()
+        start = matches.index(current[0]) + 1 if current and current[0] in matches else 0
+        found = matches[start % len(matches)]
+        self.reveal(found)
+        return found
+
+    def reveal(self, element_id: str | None) -> None:
+        """Select an element and scroll it into view."""
+        if not element_id or self.document.kind_of(element_id) in (None, "machine"):
+            return
+        self.document.select([element_id])
+        item = (self.scene.state_items.get(element_id)
+                or self.scene.transition_items.get(element_id))
+        if item is not None:
+            self.view.ensureVisible(item.sceneBoundingRect(), 40, 40)
+
+    def edit_condition(self, transition_id: str) -> None:
+        try:
+            from fsc.designer.code_editor import edit_condition
+        except ImportError:
+            return
+        try:
+            edit_condition(self.document, transition_id, self)
+        except ModelError as exc:
+            self.show_message(str(exc))
+
+    def edit_actions(self, state_id: str) -> None:
+        try:
+            from fsc.designer.action_selector import edit_actions
+        except ImportError:
+            return
+        try:
+            edit_actions(self.document, state_id, self)
+        except ModelError as exc:
+            self.show_message(str(exc))
+
+    # ---- design --------------------------------------------------------------------------
+
+    def check(self) -> None:
+        diagnostics = self.document.diagnostics()
+        self._update_problem_count()
+        dock = self.docks.get("problems")
+        if dock is not None:
+            dock.show()
+            dock.raise_()
+        errors = sum(1 for d in diagnostics if d.is_error)
+        self.show_message("The design is clean" if not diagnostics
+                          else f"{errors} errors, {len(diagnostics) - errors} warnings")
+
+    def register_design_hook(self, key: str, callback) -> None:
+        """Wire Generate, Build or Run (``key``) to ``callback(window)``."""
+        self._design_hooks[key] = callback
+        self.actions[key].setEnabled(True)
+        self.actions[key].setStatusTip("")
+
+    def _design_hook(self, key: str) -> None:
+        callback = self._design_hooks.get(key)
+        if callback is not None:
+            callback(self)
+
+    # ---- layout and closing --------------------------------------------------------------
+
+    def _restore_layout(self) -> None:
+        geometry, state = self.settings.layout()
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        if state is not None:
+            self.restoreState(state)
+
+    def closeEvent(self, event: QCloseEvent) -> None:
+        if not self.maybe_save():
+            event.ignore()
+            return
+        self.settings.save_layout(self.saveGeometry(), self.saveState())
+        self.autosaver.discard()
+        self.autosaver.timer.stop()
+        event.accept()
+
+    def centre_of_view(self) -> QPointF:
+        return self.view.mapToScene(self.view.viewport().rect().center())

@@ -1,0 +1,652 @@
+"""The diagram: a QGraphicsScene that draws the document's machine and turns gestures into edits.
+
+The scene keeps an index of the model (id -> state, parent, depth, box) and an id -> item dict.
+On :attr:`Document.modelChanged` it updates incrementally: a move re-lays only the states moved
+(and the containers around them) and the transitions touching them; any structural change is
+reconciled against the model (items added, removed or re-synced; nothing rebuilt needlessly).
+
+Gestures: drag a state to move it (snapped to the grid, pushed as commands sharing one merge key,
+so one drag is one undo step; dropped inside a composite state it is nested there); drag from a
+state's edge (or with Shift, or with the Transition tool) to another state to draw a transition,
+or with the Transition tool click the source and then the target; double-click a state or a
+transition's label to rename it inline; drag a composite's corner to resize it; drop the
+toolbox's State on the canvas (inside a state: nested).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections import defaultdict
+
+from PySide6.QtCore import QLineF, QPointF, QRectF, Qt, Signal
+from PySide6.QtGui import QColor, QFocusEvent, QKeyEvent, QPainter, QPen, QTextCursor
+from PySide6.QtWidgets import (
+    QGraphicsLineItem,
+    QGraphicsScene,
+    QGraphicsSceneDragDropEvent,
+    QGraphicsSceneMouseEvent,
+    QGraphicsTextItem,
+)
+
+from fsc.designer.document import Document
+from fsc.designer.items import (
+    COMPOSITE_MARGIN,
+    COMPOSITE_MIN,
+    GRID,
+    TITLE_FONT,
+    TITLE_H,
+    StateItem,
+    TransitionItem,
+    snap,
+    state_size,
+)
+from fsc.errors import ModelError
+from fsc.model import State, Transition
+
+TOOL_MIME = "application/x-fsc-tool"
+"""Mime type of a toolbox drag; the payload names the tool (``b"state"``)."""
+
+_drag_keys = itertools.count(1)
+
+
+class RenameEditor(QGraphicsTextItem):
+    """The inline editor over a state's title or a transition's label."""
+
+    def __init__(self, scene: DiagramScene, element_id: str, rect: QRectF) -> None:
+        super().__init__(element_id)
+        self._scene = scene
+        self.element_id = element_id
+        self._done = False
+        self.setFont(TITLE_FONT)
+        self.setDefaultTextColor(QColor("#1b1f23"))
+        self.setTextInteractionFlags(Qt.TextInteractionFlag.TextEditorInteraction)
+        self.setZValue(1e9)
+        width = max(rect.width(), self.boundingRect().width() + 20)
+        self.setTextWidth(width)
+        self.setPos(rect.center().x() - width / 2,
+                    rect.center().y() - self.boundingRect().height() / 2)
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        painter.fillRect(self.boundingRect(), QColor("white"))
+        painter.setPen(QPen(QColor("#e06c00"), 1.5))
+        painter.drawRect(self.boundingRect().adjusted(0.5, 0.5, -0.5, -0.5))
+        super().paint(painter, option, widget)
+
+    def text(self) -> str:
+        return self.toPlainText().strip()
+
+    def keyPressEvent(self, event: QKeyEvent) -> None:
+        if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
+            self._scene.finish_rename(commit=True)
+        elif event.key() == Qt.Key.Key_Escape:
+            self._scene.finish_rename(commit=False)
+        else:
+            super().keyPressEvent(event)
+
+    def focusOutEvent(self, event: QFocusEvent) -> None:
+        super().focusOutEvent(event)
+        if not self._done:
+            self._scene.finish_rename(commit=True)
+
+
+class DiagramScene(QGraphicsScene):
+    """Draws a :class:`Document`'s machine; every gesture becomes a Document edit."""
+
+    message = Signal(str)
+    """A short message for the status bar (a refused edit says why)."""
+    transitionActivated = Signal(str)
+    """The user double-clicked a transition's arrow (open its condition in the Code Editor)."""
+    stateActivated = Signal(str)
+    """The user asked to edit a state's actions (double-click on its action list)."""
+    modeChanged = Signal(str)
+
+    SELECT, TRANSITION = "select", "transition"
+
+    def __init__(self, document: Document, parent=None) -> None:
+        super().__init__(parent)
+        self.document: Document | None = None
+        self.state_items: dict[str, StateItem] = {}
+        self.transition_items: dict[str, TransitionItem] = {}
+        self._states: dict[str, State] = {}
+        self._parent: dict[str, str | None] = {}
+        self._depth: dict[str, int] = {}
+        self._rects: dict[str, QRectF] = {}
+        self._trans: dict[str, tuple[State, Transition, int, int, int]] = {}
+        self._adjacent: dict[str, set[str]] = defaultdict(set)
+        self._syncing_selection = False
+        self._mode = self.SELECT
+        self._gesture: dict | None = None
+        self._pending_source: str | None = None
+        self._rubber_line: QGraphicsLineItem | None = None
+        self._editor: RenameEditor | None = None
+        self.setSceneRect(QRectF(-2000, -2000, 6000, 5000))
+        self.selectionChanged.connect(self._scene_selection_changed)
+        self.set_document(document)
+
+    # ---- the document --------------------------------------------------------------------
+
+    def set_document(self, document: Document) -> None:
+        if self.document is not None:
+            self.document.modelChanged.disconnect(self._model_changed)
+            self.document.selectionChanged.disconnect(self._document_selection_changed)
+        self.document = document
+        document.modelChanged.connect(self._model_changed)
+        document.selectionChanged.connect(self._document_selection_changed)
+        self.reconcile()
+        self._document_selection_changed()
+
+    # ---- the model index -----------------------------------------------------------------
+
+    def state_model(self, state_id: str) -> State:
+        return self._states[state_id]
+
+    def state_rect(self, state_id: str) -> QRectF:
+        return QRectF(self._rects[state_id])
+
+    def depth(self, state_id: str) -> int:
+        return self._depth[state_id]
+
+    def parent_id(self, state_id: str) -> str | None:
+        return self._parent[state_id]
+
+    def is_initial(self, state_id: str) -> bool:
+        parent = self._parent[state_id]
+        siblings = (self.document.machine.states if parent is None
+                    else self._states[parent].children)
+        initial = (self.document.machine.initial if parent is None
+                   else self._states[parent].initial)
+        if initial is None:
+            return bool(siblings) and siblings[0].id == state_id
+        return initial == state_id
+
+    def transition_info(self, transition_id: str) -> tuple[State, Transition, int, int, int]:
+        """(source state, transition, priority 1.., lane, number of lanes) of a transition."""
+        return self._trans[transition_id]
+
+    def _index_states(self) -> None:
+        self._states.clear()
+        self._parent.clear()
+        self._depth.clear()
+
+        def visit(states: list[State], parent: str | None, depth: int) -> None:
+            for s in states:
+                self._states[s.id] = s
+                self._parent[s.id] = parent
+                self._depth[s.id] = depth
+                visit(s.children, s.id, depth + 1)
+
+        visit(self.document.machine.states, None, 0)
+
+    def _index_transitions(self) -> None:
+        self._trans.clear()
+        self._adjacent = defaultdict(set)
+        groups: dict[tuple, list[tuple[State, Transition, int]]] = defaultdict(list)
+        for s in self._states.values():
+            for i, t in enumerate(s.transitions):
+                if t.target is not None and t.target not in self._states:
+                    continue  # a dangling target (the checker reports it): not drawable
+                if t.target is None:
+                    key: tuple = ("stub", s.id)
+                elif t.target == s.id:
+                    key = ("loop", s.id)
+                else:
+                    key = ("pair", *sorted((s.id, t.target)))
+                groups[key].append((s, t, i))
+                self._adjacent[s.id].add(t.id)
+                if t.target is not None:
+                    self._adjacent[t.target].add(t.id)
+        for members in groups.values():
+            for lane, (s, t, i) in enumerate(members):
+                self._trans[t.id] = (s, t, i + 1, lane, len(members))
+
+    def _layout(self, state: State) -> QRectF:
+        """Compute (and store) the box of a state and, first, of its children."""
+        if state.children:
+            child_rects = [self._layout(c) for c in state.children]
+            if state.w is not None and state.h is not None:
+                w, h = state.w, state.h
+            else:
+                # centred on (x, y) and wide enough to hold every child with a margin
+                half_w = max(max(abs(r.left() - state.x), abs(r.right() - state.x))
+                             for r in child_rects) + COMPOSITE_MARGIN
+                top = min(r.top() for r in child_rects) - TITLE_H - COMPOSITE_MARGIN
+                bottom = max(r.bottom() for r in child_rects) + COMPOSITE_MARGIN
+                half_h = max(abs(top - state.y), abs(bottom - state.y))
+                w = max(COMPOSITE_MIN[0], 2 * half_w)
+                h = max(COMPOSITE_MIN[1], 2 * half_h)
+        else:
+            w, h = state_size(state)
+        rect = QRectF(state.x - w / 2, state.y - h / 2, w, h)
+        self._rects[state.id] = rect
+        return rect
+
+    # ---- reacting to the document --------------------------------------------------------
+
+    def reconcile(self) -> None:
+        """Bring the items in line with the model: add, remove, re-sync."""
+        self.cancel_gesture()
+        self._index_states()
+        self._rects.clear()
+        for s in self.document.machine.states:
+            self._layout(s)
+        self._index_transitions()
+        for state_id in [i for i in self.state_items if i not in self._states]:
+            self.removeItem(self.state_items.pop(state_id))
+        for tid in [i for i in self.transition_items if i not in self._trans]:
+            self.removeItem(self.transition_items.pop(tid))
+        for state_id in self._states:
+            item = self.state_items.get(state_id)
+            if item is None:
+                item = self.state_items[state_id] = StateItem(state_id)
+                self.addItem(item)
+            item.sync(self)
+        for tid in self._trans:
+            item = self.transition_items.get(tid)
+            if item is None:
+                item = self.transition_items[tid] = TransitionItem(tid)
+                self.addItem(item)
+            item.sync(self)
+        self._document_selection_changed()
+
+    def _model_changed(self, change) -> None:
+        if change.structure:
+            self.reconcile()
+            return
+        state_ids = {i for i in change.geometry | change.content if i in self._states}
+        transition_ids = {i for i in change.content if i in self._trans}
+        if transition_ids:
+            self._index_transitions()  # priorities and labels
+        if state_ids:
+            self._relayout(state_ids)
+        for tid in transition_ids:
+            self.transition_items[tid].sync(self)
+
+    def _relayout(self, state_ids: set[str]) -> None:
+        """Re-lay the given states, their subtrees and the containers around them."""
+        touched: set[str] = set()
+        tops: set[str] = set()
+        for state_id in state_ids:
+            top = state_id
+            while self._parent[top] is not None:
+                top = self._parent[top]
+            tops.add(top)
+        for top in tops:
+            self._layout(self._states[top])
+            touched.update(s.id for s in self._states[top].walk())
+        for state_id in touched:
+            self.state_items[state_id].sync(self)
+        edges: set[str] = set()
+        for state_id in touched:
+            edges |= self._adjacent.get(state_id, set())
+        for tid in edges:
+            self.transition_items[tid].sync(self)
+
+    # ---- selection, both ways ------------------------------------------------------------
+
+    def _scene_selection_changed(self) -> None:
+        if self._syncing_selection or self.document is None:
+            return
+        ids = [item.element_id for item in self.selectedItems()
+               if isinstance(item, (StateItem, TransitionItem))]
+        # keep the document's order for what stays selected, then the new ones
+        current = self.document.selected_ids()
+        ordered = [i for i in current if i in ids] + [i for i in ids if i not in current]
+        self._syncing_selection = True
+        try:
+            self.document.select(ordered)
+        finally:
+            self._syncing_selection = False
+
+    def _document_selection_changed(self) -> None:
+        if self._syncing_selection:
+            return
+        wanted = set(self.document.selected_ids())
+        self._syncing_selection = True
+        try:
+            for items in (self.state_items, self.transition_items):
+                for element_id, item in items.items():
+                    selected = element_id in wanted
+                    if item.isSelected() != selected:
+                        item.setSelected(selected)
+        finally:
+            self._syncing_selection = False
+
+    def select_all(self) -> None:
+        self.document.select(list(self._states) + list(self._trans))
+
+    # ---- modes ---------------------------------------------------------------------------
+
+    @property
+    def mode(self) -> str:
+        return self._mode
+
+    def set_mode(self, mode: str) -> None:
+        if mode != self._mode:
+            self.cancel_gesture()
+            self._mode = mode
+            self.modeChanged.emit(mode)
+
+    # ---- hit testing ---------------------------------------------------------------------
+
+    def state_item_at(self, pos: QPointF, exclude: set[str] = frozenset()) -> StateItem | None:
+        """The innermost state whose box holds ``pos``."""
+        best: StateItem | None = None
+        for item in self.items(pos):
+            if isinstance(item, StateItem) and item.element_id not in exclude:
+                if item.box().contains(item.mapFromScene(pos)):
+                    if best is None or self._depth[item.element_id] > self._depth[best.element_id]:
+                        best = item
+        return best
+
+    def container_at(self, pos: QPointF, exclude: set[str]) -> str | None:
+        """The innermost composite state holding ``pos``, other than the excluded ones."""
+        best: str | None = None
+        for state_id, rect in self._rects.items():
+            if state_id in exclude or not self._states[state_id].is_composite:
+                continue
+            if rect.contains(pos) and (best is None or self._depth[state_id] > self._depth[best]):
+                best = state_id
+        return best
+
+    def _top_selected_states(self) -> list[str]:
+        selected = [i for i in self.document.selected_ids() if i in self._states]
+        chosen = set(selected)
+
+        def has_selected_ancestor(state_id: str) -> bool:
+            parent = self._parent[state_id]
+            while parent is not None:
+                if parent in chosen:
+                    return True
+                parent = self._parent[parent]
+            return False
+
+        return [i for i in selected if not has_selected_ancestor(i)]
+
+    # ---- mouse gestures ------------------------------------------------------------------
+
+    def mousePressEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        if self._editor is not None and not self._editor.sceneBoundingRect().contains(
+                event.scenePos()):
+            self.finish_rename(commit=True)
+        if event.button() != Qt.MouseButton.LeftButton:
+            super().mousePressEvent(event)
+            return
+        pos = event.scenePos()
+        item = self.state_item_at(pos)
+        if self._pending_source is not None:
+            # Transition tool, second click: the target
+            source = self._pending_source
+            self.cancel_gesture()
+            if item is not None:
+                self._add_transition(source, item.element_id)
+            event.accept()
+            return
+        if item is not None:
+            local = item.mapFromScene(pos)
+            shift = bool(event.modifiers() & Qt.KeyboardModifier.ShiftModifier)
+            if self._mode == self.TRANSITION or shift or (
+                    item.in_border_band(local) and not item.on_handle(local)):
+                self._begin_connect(item.element_id, pos)
+                event.accept()
+                return
+            if item.on_handle(local):
+                rect = self.state_rect(item.element_id)
+                self._gesture = {"kind": "resize", "id": item.element_id, "start": pos,
+                                 "size": (rect.width(), rect.height()),
+                                 "key": ("resize", next(_drag_keys))}
+                event.accept()
+                return
+        super().mousePressEvent(event)  # selection (Ctrl toggles) and rubber band
+        if item is not None and self._mode == self.SELECT:
+            if not item.isSelected():
+                # the item under a press is always part of what is dragged
+                self.document.select([item.element_id])
+            moving = self._top_selected_states()
+            self._gesture = {
+                "kind": "move", "start": pos, "key": ("move", next(_drag_keys)),
+                "origins": {i: (self._states[i].x, self._states[i].y) for i in moving},
+                "moved": False,
+            }
+
+    def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        g = self._gesture
+        pos = event.scenePos()
+        if g is None:
+            if self._rubber_line is not None and self._pending_source is not None:
+                self._update_rubber_line(pos)
+            super().mouseMoveEvent(event)
+            return
+        if g["kind"] == "move":
+            dx, dy = snap(pos.x() - g["start"].x()), snap(pos.y() - g["start"].y())
+            positions = {i: (snap(x + dx) if dx else x, snap(y + dy) if dy else y)
+                         for i, (x, y) in g["origins"].items()}
+            current = {i: (self._states[i].x, self._states[i].y) for i in g["origins"]}
+            if positions != current:
+                g["moved"] = True
+                try:
+                    self.document.move_states(positions, merge_key=g["key"])
+                except ModelError as exc:
+                    self.message.emit(str(exc))
+        elif g["kind"] == "resize":
+            w = max(COMPOSITE_MIN[0] / 2, snap(g["size"][0] + 2 * (pos.x() - g["start"].x())))
+            h = max(COMPOSITE_MIN[1] / 2, snap(g["size"][1] + 2 * (pos.y() - g["start"].y())))
+            state = self._states[g["id"]]
+            if (w, h) != (state.w, state.h):
+                self.document.resize_state(g["id"], w, h, merge_key=g["key"])
+        elif g["kind"] == "connect":
+            self._update_rubber_line(pos)
+        event.accept()
+
+    def mouseReleaseEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        g = self._gesture
+        if g is None:
+            super().mouseReleaseEvent(event)
+            return
+        self._gesture = None
+        pos = event.scenePos()
+        if g["kind"] == "move":
+            if g["moved"]:
+                self._nest_after_move(list(g["origins"]), g["key"])
+            super().mouseReleaseEvent(event)
+        elif g["kind"] == "connect":
+            target = self.state_item_at(pos)
+            moved = QLineF(g["start"], pos).length() >= 4
+            if not moved and self._mode == self.TRANSITION:
+                # a click on the source: the next click picks the target
+                self._pending_source = g["source"]
+                self.message.emit(f"Transition from {g['source']}: click the target state "
+                                  "(Esc cancels)")
+                return
+            self._remove_rubber_line()
+            if target is not None and (moved or target.element_id != g["source"]):
+                self._add_transition(g["source"], target.element_id)
+            elif moved:
+                self.message.emit("A transition must end on a state")
+        event.accept()
+
+    def mouseDoubleClickEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        pos = event.scenePos()
+        for item in self.items(pos):
+            if isinstance(item, TransitionItem):
+                if item.label_rect().contains(pos):
+                    self.start_rename(item.element_id)
+                else:
+                    self.transitionActivated.emit(item.element_id)
+                event.accept()
+                return
+        item = self.state_item_at(pos)
+        if item is not None:
+            local = item.mapFromScene(pos)
+            if local.y() > TITLE_H and not self._states[item.element_id].is_composite:
+                self.stateActivated.emit(item.element_id)
+            else:
+                self.start_rename(item.element_id)
+            event.accept()
+            return
+        super().mouseDoubleClickEvent(event)
+
+    def keyPressEvent(self, event: QKeyEvent) -> None:
+        if event.key() == Qt.Key.Key_Escape and (self._gesture or self._pending_source):
+            self.cancel_gesture()
+            event.accept()
+            return
+        super().keyPressEvent(event)
+
+    def cancel_gesture(self) -> None:
+        self._gesture = None
+        self._pending_source = None
+        self._remove_rubber_line()
+
+    def _nest_after_move(self, moved: list[str], key: object) -> None:
+        """After a drag, a state whose centre lies in another container moves into it."""
+        parents: dict[str, str | None] = {}
+        for state_id in moved:
+            state = self._states[state_id]
+            exclude = {s.id for s in state.walk()}
+            container = self.container_at(QPointF(state.x, state.y), exclude)
+            if container != self._parent[state_id]:
+                parents[state_id] = container
+        if parents:
+            positions = {i: (self._states[i].x, self._states[i].y) for i in moved}
+            try:
+                self.document.move_states(positions, merge_key=key, parents=parents)
+            except ModelError as exc:
+                self.message.emit(str(exc))
+
+    # ---- drawing a transition ------------------------------------------------------------
+
+    def _begin_connect(self, source_id: str, pos: QPointF) -> None:
+        self._gesture = {"kind": "connect", "source": source_id, "start": pos}
+        self._rubber_line = QGraphicsLineItem(QLineF(self.state_rect(source_id).center(), pos))
+        pen = QPen(QColor("#e06c00"), 1.5, Qt.PenStyle.DashLine)
+        self._rubber_line.setPen(pen)
+        self._rubber_line.setZValue(1e8)
+        self.addItem(self._rubber_line)
+
+    def _update_rubber_line(self, pos: QPointF) -> None:
+        if self._rubber_line is not None:
+            line = self._rubber_line.line()
+            self._rubber_line.setLine(QLineF(line.p1(), pos))
+
+    def _remove_rubber_line(self) -> None:
+        if self._rubber_line is not None:
+            self.removeItem(self._rubber_line)
+            self._rubber_line = None
+
+    def _add_transition(self, source: str, target: str) -> None:
+        try:
+            tid = self.document.add_transition(source, target)
+        except ModelError as exc:
+            self.message.emit(str(exc))
+            return
+        self.document.select([tid])
+        self.message.emit(f"Added transition {tid}: {source} -> {target}")
+
+    # ---- inline rename -------------------------------------------------------------------
+
+    def start_rename(self, element_id: str) -> RenameEditor:
+        self.finish_rename(commit=True)
+        if element_id in self.state_items:
+            item = self.state_items[element_id]
+            rect = item.mapRectToScene(item.title_rect())
+        else:
+            rect = self.transition_items[element_id].label_rect()
+        editor = RenameEditor(self, element_id, rect)
+        self._editor = editor
+        self.addItem(editor)
+        cursor = editor.textCursor()
+        cursor.select(QTextCursor.SelectionType.Document)
+        editor.setTextCursor(cursor)
+        editor.setFocus(Qt.FocusReason.MouseFocusReason)
+        self.setFocusItem(editor)
+        return editor
+
+    @property
+    def rename_editor(self) -> RenameEditor | None:
+        return self._editor
+
+    def finish_rename(self, commit: bool) -> None:
+        editor = self._editor
+        if editor is None:
+            return
+        self._editor = None
+        editor._done = True
+        new_id = editor.text()
+        self.removeItem(editor)
+        if commit and new_id and new_id != editor.element_id:
+            try:
+                self.document.rename(editor.element_id, new_id)
+            except ModelError as exc:
+                self.message.emit(f"Rename refused: {exc}")
+
+    # ---- drops from the toolbox ----------------------------------------------------------
+
+    def _accepts(self, event: QGraphicsSceneDragDropEvent) -> bool:
+        return event.mimeData().hasFormat(TOOL_MIME)
+
+    def dragEnterEvent(self, event: QGraphicsSceneDragDropEvent) -> None:
+        if self._accepts(event):
+            event.acceptProposedAction()
+        else:
+            event.ignore()
+
+    def dragMoveEvent(self, event: QGraphicsSceneDragDropEvent) -> None:
+        if self._accepts(event):
+            event.acceptProposedAction()
+        else:
+            event.ignore()
+
+    def dropEvent(self, event: QGraphicsSceneDragDropEvent) -> None:
+        if not self._accepts(event):
+            event.ignore()
+            return
+        tool = bytes(event.mimeData().data(TOOL_MIME)).decode()
+        if tool == "state":
+            pos = event.scenePos()
+            self.add_state_at(pos)
+            event.acceptProposedAction()
+        else:
+            event.ignore()
+
+    def add_state_at(self, pos: QPointF) -> str | None:
+        """Add a state at ``pos`` (snapped); inside a state, as its child."""
+        container = self.state_item_at(pos)
+        parent_id = container.element_id if container is not None else None
+        x, y = snap(pos.x()), snap(pos.y())
+        if parent_id is not None:
+            # not under the container's title bar
+            top = self.state_rect(parent_id).top() + TITLE_H + 30
+            y = max(y, snap(top + GRID))
+        try:
+            new_id = self.document.add_state(x, y, parent_id)
+        except ModelError as exc:
+            self.message.emit(str(exc))
+            return None
+        self.document.select([new_id])
+        return new_id
+
+    # ---- the picture ---------------------------------------------------------------------
+
+    def items_rect(self) -> QRectF:
+        """The bounding box of the diagram (states and transitions), for fit and export."""
+        rect = QRectF()
+        for item in itertools.chain(self.state_items.values(), self.transition_items.values()):
+            rect = rect.united(item.sceneBoundingRect())
+        return rect
+
+    def drawBackground(self, painter: QPainter, rect: QRectF) -> None:
+        painter.fillRect(rect, QColor("#fcfcfd"))
+        step = GRID * 5
+        left = int(rect.left() // step) * step
+        top = int(rect.top() // step) * step
+        painter.setPen(QPen(QColor("#eceef1"), 0))
+        lines = []
+        x = left
+        while x < rect.right():
+            lines.append(QLineF(x, rect.top(), x, rect.bottom()))
+            x += step
+        y = top
+        while y < rect.bottom():
+            lines.append(QLineF(rect.left(), y, rect.right(), y))
+            y += step
+        painter.drawLines(lines)
