@@ -12,7 +12,13 @@ states, which happens on every step of a drag, costs one cheap comparison.
 
 from __future__ import annotations
 
-from PySide6.QtCore import QItemSelection, QItemSelectionModel, QSortFilterProxyModel, Qt
+from PySide6.QtCore import (
+    QItemSelection,
+    QItemSelectionModel,
+    QSortFilterProxyModel,
+    Qt,
+    Signal,
+)
 from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import QAbstractItemView, QLineEdit, QTreeView, QVBoxLayout, QWidget
 
@@ -35,6 +41,10 @@ def _outline(machine) -> tuple:
 
 class ObjectBrowser(QWidget):
     """A filterable tree of the machine whose selection is the document's selection."""
+
+    elementActivated = Signal(str)
+    """A row was double-clicked or Enter pressed on it: the element's id ("" the machine), so
+    the main window can bring it into view."""
 
     def __init__(self, document=None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -69,6 +79,8 @@ class ObjectBrowser(QWidget):
 
         self.filter_edit.textChanged.connect(self._filter)
         self.view.selectionModel().selectionChanged.connect(self._view_selection_changed)
+        self.view.activated.connect(lambda index: self.elementActivated.emit(
+            index.siblingAtColumn(0).data(ID_ROLE)))
         self.view.collapsed.connect(lambda index: self._expansion_changed(index, False))
         self.view.expanded.connect(lambda index: self._expansion_changed(index, True))
         self.set_document(document)

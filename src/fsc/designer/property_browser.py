@@ -87,6 +87,7 @@ class PropertyBrowser(QWidget):
         self.kind: str = "machine"
         self.exec_dialog = None
         self._filling = False
+        self._target_choices: list[str] | None = None
 
         self.title = QLabel()
         self.title.setObjectName("propertyTitle")
@@ -299,10 +300,13 @@ class PropertyBrowser(QWidget):
         self.transition_id.setText(transition.id)
         self.transition_source.setText(source.id)
         combo = self.transition_target
-        combo.clear()
-        combo.addItem(NO_TARGET, None)
-        for state_id in sorted(machine.state_ids(), key=str.lower):
-            combo.addItem(state_id, state_id)
+        choices = sorted(machine.state_ids(), key=str.lower)
+        if choices != self._target_choices:  # refilled only when states come or go
+            self._target_choices = choices
+            combo.clear()
+            combo.addItem(NO_TARGET, None)
+            for state_id in choices:
+                combo.addItem(state_id, state_id)
         combo.setCurrentIndex(max(0, combo.findData(transition.target)))
         lang = f"[{transition.lang}] " if transition.lang else ""
         self.transition_condition.setText(lang + transition.cond)

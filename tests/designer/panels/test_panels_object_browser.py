@@ -98,3 +98,12 @@ def test_moves_do_not_rebuild_and_collapsed_rows_stay_collapsed(doc, browser):
     assert browser.model.item(0).child(1) is not model_before
     assert not browser.view.isExpanded(find_row(browser.proxy, "GoTo"))
     assert browser.view.isExpanded(find_row(browser.proxy, "Kick"))
+
+
+def test_enter_on_a_row_asks_to_show_its_element(doc, browser, qtbot):
+    index = find_row(browser.proxy, "CloseT \u2192 Kick")
+    browser.view.setFocus()
+    browser.view.setCurrentIndex(index)
+    with qtbot.waitSignal(browser.elementActivated) as activated:
+        qtbot.keyClick(browser.view, Qt.Key.Key_Return)
+    assert activated.args == ["CloseT"]
