@@ -24,7 +24,7 @@ from lxml import etree
 from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError, ModelError
 from fsc.io.atomic import atomic_write
-from fsc.io.xmlsafe import ParsedXml, parse_xml
+from fsc.io.xmlsafe import ParsedXml, parse_xml, read_bytes
 from fsc.model import Action, Constant, Machine, Source, State, Transition
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
@@ -50,15 +50,7 @@ class LoadResult:
 
 def read_fsc(path: str | os.PathLike[str]) -> LoadResult:
     """Read a ``.fsc`` file; raises DesignLoadError when it cannot be used at all."""
-    file = str(path)
-    try:
-        data = Path(path).read_bytes()
-    except IsADirectoryError:
-        raise DesignLoadError("cannot read: it is a folder, not a design file",
-                              file=file) from None
-    except OSError as exc:
-        raise DesignLoadError(f"cannot read: {exc.strerror or exc}", file=file) from None
-    result = read_fsc_bytes(data, file=file)
+    result = read_fsc_bytes(read_bytes(path), file=str(path))
     result.path = Path(path)
     return result
 

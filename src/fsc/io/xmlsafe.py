@@ -18,8 +18,10 @@ position and raw text (for :meth:`fsc.model.Source.locate`).
 from __future__ import annotations
 
 import bisect
+import os
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from lxml import etree
 
@@ -68,6 +70,17 @@ class _Text:
     def offset(self, line: int, column: int) -> int:
         line = min(max(line, 1), len(self.line_starts))
         return self.line_starts[line - 1] + max(column, 1) - 1
+
+
+def read_bytes(path: str | os.PathLike[str], what: str = "design file") -> bytes:
+    """The bytes of ``path``; DesignLoadError (naming the file) when it cannot be read."""
+    file = str(path)
+    try:
+        return Path(path).read_bytes()
+    except IsADirectoryError:
+        raise DesignLoadError(f"cannot read: it is a folder, not a {what}", file=file) from None
+    except OSError as exc:
+        raise DesignLoadError(f"cannot read: {exc.strerror or exc}", file=file) from None
 
 
 def decode(data: bytes, file: str | None = None) -> str:
