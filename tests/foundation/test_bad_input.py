@@ -1,11 +1,15 @@
 """Unusable or hostile input: a clear DesignLoadError with a line, never a traceback or a hang."""
 
 import time
+from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from fsc.checker import check
 from fsc.errors import DesignLoadError
-from fsc.io.fsc_format import read_fsc, read_fsc_bytes
+from fsc.io.fsc_format import read_fsc, read_fsc_bytes, write_fsc
 
 HEAD = b'<?xml version="1.0" encoding="UTF-8"?>\n'
 ROOT = b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">\n'
@@ -107,3 +111,32 @@ def test_bare_ampersand_is_repaired_with_a_warning():
     assert result.machine.transition("T")[1].cond == "a && b"
     assert [(d.code, d.line, d.column) for d in result.diagnostics] == [
         ("xml-repair", 4, 32), ("xml-repair", 4, 33)]
+
+
+def test_declared_encoding_other_than_utf8_is_read_as_utf8_with_a_warning():
+    data = ('<?xml version="1.0" encoding="ISO-8859-1"?>\n'
+            '<scxml xmlns="http://www.w3.org/2005/07/scxml" name="Café"><state id="A"/></scxml>')
+    result = read_fsc_bytes(data.encode("utf-8"))
+    assert result.machine.name == "Café"
+    assert [(d.code, d.line, d.column) for d in result.diagnostics] == [("xml-encoding", 1, 31)]
+    assert read_fsc_bytes(HEAD + ROOT + b"</scxml>").diagnostics == []
+
+
+FIGURE3 = (Path(__file__).parent.parent / "data" / "figure3.fsc").read_bytes()
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, len(FIGURE3)), st.integers(0, 8), st.binary(max_size=6)),
+                min_size=1, max_size=4))
+def test_mangled_files_never_escape_as_anything_but_a_load_error(edits):
+    data = FIGURE3
+    for at, drop, insert in edits:
+        data = data[:at] + insert + data[at + drop:]
+    try:
+        loaded = read_fsc_bytes(data, file="m.fsc")
+    except DesignLoadError as exc:
+        assert exc.line is not None and exc.message
+        return
+    check(loaded.machine, file="m.fsc")
+    # Whatever loads can be saved and loads back the same.
+    assert read_fsc_bytes(write_fsc(loaded.machine)).machine == loaded.machine

@@ -32,6 +32,7 @@ from fsc.model import ENTITY_REFERENCE, Source
 _NAME = re.compile(r"[A-Za-z_:][-A-Za-z0-9_:.]*")
 _SPACE = re.compile(r"[ \t\n]*")
 _LXML_WHERE = re.compile(r", line \d+, column \d+$")
+_DECLARED_ENCODING = re.compile(r"""<\?xml[^>]*?\bencoding[ \t\n]*=[ \t\n]*["']([^"']*)["']""")
 
 
 @dataclass
@@ -254,6 +255,13 @@ def parse_xml(data: bytes, file: str | None = None) -> ParsedXml:
         raise DesignLoadError("the file is empty", file=file, line=1, column=1)
     tags, repairs = _scan(text, file)
     diagnostics = []
+    declared = _DECLARED_ENCODING.match(text.text)
+    if declared and declared.group(1).lower().replace("_", "-") not in ("utf-8", "utf8"):
+        line, column = text.position(declared.start(1))
+        diagnostics.append(warning(
+            f"the file declares encoding {declared.group(1)!r}, but design files are UTF-8: "
+            "read as UTF-8 (saving writes encoding=\"UTF-8\")",
+            file=file, line=line, column=column, code="xml-encoding"))
     for r in repairs:
         line, column = text.position(r)
         ch = text.text[r]
