@@ -296,7 +296,7 @@ def _robot(profile, inferred: dict[str, str]) -> dict:
             level = node["children"]
         level.append({"name": parts[-1], "children": [], "ctype": ctype, "zero": zero,
                       "description": description})
-    return {"platform": platform, "fields": flat, "tree": tree}
+    return {"platform": platform, "fields": flat, "tree": tree, "dynamic": profile is None}
 
 
 def _actions(machine: Machine, profile, lang: str) -> dict:

@@ -275,12 +275,14 @@ int run_jsonl(std::istream& in, const char* in_name, std::ostream& out, long ste
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
         try {
           JsonLine(line).parse([&](const std::string& name, const Value& value) {
+            bool known = false;
             try {
-              if (!set_field(robot, name, value)) {
-                throw std::runtime_error("the platform declares no robot field '" + name + "'");
-              }
+              known = set_field(robot, name, value);
             } catch (const std::runtime_error& e) {
               throw std::runtime_error("field '" + name + "': " + e.what());
+            }
+            if (!known) {
+              throw std::runtime_error("the platform declares no robot field '" + name + "'");
             }
           });
         } catch (const std::exception& e) {

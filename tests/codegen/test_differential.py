@@ -1,0 +1,127 @@
+"""Differential tests: the engine, the generated Python module and the generated C++ program
+give identical traces (explain mode: every condition checked, in order, with its value) for
+every design in tests/data and for 200+ random designs, flat and nested, with random inputs.
+
+All C++ designs of a run are compiled into one program (see cpp_bundle.py)."""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+from cpp_bundle import build_bundle, run_bundle
+
+from fsc.codegen import generate
+from fsc.codegen.backends import load_python_controller
+from fsc.engine import Engine
+from fsc.io.fsc_format import read_fsc
+from fsc.platform import load_profile
+from helpers.machines import BOOL_FIELDS, random_machine
+
+DATA = Path(__file__).parents[1] / "data"
+N_RANDOM = 220
+PAPER_PLATFORM = {"figure3": "soccer"}
+"""The paper's figure names no platform but reads ``threshold``, a soccer constant."""
+
+
+def engine_trace(machine, profile, inputs, steps):
+    engine = Engine(machine, profile=profile, explain=True)
+    return [r.to_json_dict() for r in engine.run(steps, inputs)]
+
+
+def python_trace(machine, profile, inputs, steps, outdir, design_path=None):
+    result = generate(machine, "python", outdir, design_path=design_path, profile=profile)
+    controller_class, actions = load_python_controller(result)
+    return controller_class(actions).run(inputs, steps, explain=True)
+
+
+def random_inputs(rng: random.Random, fields: dict[str, callable], n: int) -> list[dict]:
+    """First line sets every field; later lines change a random few (the rest keep their
+    values, SPEC section 7)."""
+    lines = [{name: make(rng) for name, make in fields.items()}]
+    for _ in range(n - 1):
+        chosen = rng.sample(sorted(fields), rng.randint(0, len(fields)))
+        lines.append({name: fields[name](rng) for name in chosen})
+    return lines
+
+
+def _bool(rng):
+    return rng.random() < 0.5
+
+
+def data_designs():
+    """(name, machine, profile, path, input generators) for each test design that runs."""
+    out = []
+    for path in sorted(DATA.glob("*.fsc")):
+        loaded = read_fsc(path)
+        machine = loaded.machine
+        platform = machine.platform or PAPER_PLATFORM.get(path.stem)
+        profile = load_profile(platform, design_path=path) if platform else None
+        if any(t.lang for _, t in machine.all_transitions()):
+            continue  # raw target code runs on its own target only (test_build covers it)
+        try:
+            Engine(machine, profile=profile)
+        except Exception:  # noqa: BLE001 - designs with errors on purpose (figure 3 w/o platform)
+            continue
+        if profile is not None:
+            makers = {name: (_bool if f.type == "bool" else
+                             (lambda r: r.randint(-3, 3)) if f.type == "int" else
+                             (lambda r: round(r.uniform(-1, 2), 2)))
+                      for name, f in profile.fields.items()}
+        else:
+            from fsc.conditions import analyse_condition
+            from fsc.conditions.nodes import Name, walk
+
+            names = set()
+            for _, t in machine.all_transitions():
+                expr = analyse_condition(t.cond).expr
+                if expr is not None:
+                    names |= {n.field for n in walk(expr) if isinstance(n, Name) and n.is_robot}
+            # platform-less test designs read bool flags and ball.distance
+            makers = {n: (lambda r: round(r.uniform(0, 1), 2)) if "distance" in n else _bool
+                      for n in sorted(names)}
+        out.append((path.stem, machine, profile, path, makers))
+    return out
+
+
+def test_test_data_designs_agree(tmp_path):
+    designs = data_designs()
+    assert len(designs) >= 3, [d[0] for d in designs]
+    rng = random.Random(5)
+    binary, namespaces = build_bundle([(m, p, path) for _, m, p, path, _ in designs], tmp_path)
+    for (name, machine, profile, path, makers), ns in zip(designs, namespaces, strict=True):
+        for _ in range(5):
+            inputs = random_inputs(rng, makers, 20)
+            steps = 25
+            expected = engine_trace(machine, profile, inputs, steps)
+            assert python_trace(machine, profile, inputs, steps, tmp_path / f"py_{name}",
+                                path) == expected, name
+            assert run_bundle(binary, ns, inputs, steps) == expected, name
+
+
+def _random_designs(seed: int, n: int):
+    rng = random.Random(seed)
+    designs = []
+    for i in range(n):
+        machine = random_machine(rng, n_states=rng.randint(1, 14), nested=(i % 2 == 1))
+        machine.name = f"Random{i}"
+        designs.append(machine)
+    return designs
+
+
+@pytest.mark.slow
+def test_random_designs_agree(tmp_path):
+    designs = _random_designs(2026, N_RANDOM)
+    assert sum(any(s.children for s in m.states) for m in designs) >= N_RANDOM // 3
+    binary, namespaces = build_bundle([(m, None, None) for m in designs], tmp_path)
+    rng = random.Random(7)
+    fields = {name.removeprefix("robot."): _bool for name in BOOL_FIELDS}
+    for k, (machine, ns) in enumerate(zip(designs, namespaces, strict=True)):
+        inputs = random_inputs(rng, fields, 12)
+        steps = 15
+        expected = engine_trace(machine, None, inputs, steps)
+        got_py = python_trace(machine, None, inputs, steps, tmp_path / f"py{k}")
+        assert got_py == expected, f"design {k} (seed 2026): generated Python differs"
+        got_cpp = run_bundle(binary, ns, inputs, steps)
+        assert got_cpp == expected, f"design {k} (seed 2026): generated C++ differs"
