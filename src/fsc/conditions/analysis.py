@@ -299,6 +299,10 @@ class _TypeChecker:
                 and not left.parens:
             self.warn(node, f"this reads (... {left.spelling} ...) {spelled} ... as in C, not "
                       "as a chained comparison in Python; add parentheses", "chained-comparison")
+        if op in COMPARISON and left == right and not isinstance(left, Literal):
+            what = f"'{left.dotted}'" if isinstance(left, Name) else "an expression"
+            self.warn(node, f"compares {what} with itself: the result never changes",
+                      "self-comparison")
         if lt is None or rt is None:
             return None
         if op in LOGICAL:

@@ -13,6 +13,7 @@ code                           level    what
 ``not-bool``                   error    a condition whose value is not bool
 ``not-precedence``             warning  ``not a == b``: C precedence, ``(not a) == b``
 ``chained-comparison``         warning  ``a == b == c`` reads ``(a == b) == c``
+``self-comparison``            warning  ``x == x``: never changes (and g++ -Werror refuses it)
 ``raw-condition``              warning  raw target code (``lang="cpp"``): not checked
 ``legacy-condition``           note     ``if (EXPR) return true;`` read as ``EXPR``
 ``unknown-action``             error    an action the platform does not offer
