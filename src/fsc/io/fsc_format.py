@@ -105,13 +105,17 @@ class _Reader:
 
     def children(self, element: etree._Element, readers: dict[str, Callable], where: str
                  ) -> None:
+        prefix = f"{{{self.namespace}}}" if self.namespace else ""
         for child in element:
-            if not isinstance(child.tag, str):
+            tag = child.tag
+            if not isinstance(tag, str):
                 continue  # comments and processing instructions
-            namespace, name = _local(child)
-            if namespace == self.namespace and name in readers:
-                readers[name](child)
+            # Plain string tests: this runs once per element of designs with 10^4 states.
+            if tag.startswith(prefix) and tag[len(prefix):] in readers and "}" not in \
+                    tag[len(prefix):]:
+                readers[tag[len(prefix):]](child)
             else:
+                namespace, name = _local(child)
                 shown = name if namespace == self.namespace else child.tag
                 hint = " (SCXML's <final>, <parallel>, <history> and executable content " \
                     "are not part of the .fsc dialect)" if namespace == self.namespace else ""

@@ -286,7 +286,7 @@ def parse_xml(data: bytes, file: str | None = None) -> ParsedXml:
     elements = [e for e in root.iter() if isinstance(e.tag, str)]
     sources: dict[etree._Element, Source] = {}
     names_agree = len(elements) == len(tags) and all(
-        etree.QName(e).localname == t.name.rpartition(":")[2]
+        e.tag.rpartition("}")[2] == t.name.rpartition(":")[2]
         for e, t in zip(elements, tags, strict=False))
     starts = text.line_starts
     for index, element in enumerate(elements):
