@@ -33,6 +33,9 @@ def translate_conditions(machine: Machine, context, file: str | None = None
     from fsc.conditions.translate import to_python
 
     translated: dict[str, str | None] = {}
+    # One analysis and one translation per distinct text: the context is the same for all.
+    analysed: dict[str, object] = {}
+    python: dict[str, str] = {}
     for state, t in machine.all_transitions():
         if t.lang:
             raise EngineLoadError(
@@ -40,7 +43,9 @@ def translate_conditions(machine: Machine, context, file: str | None = None
                 f"which only the {t.lang} generator can use; the Python engine cannot run it. "
                 "Write it in the condition language to run this design here",
                 file=file, element=t.id, **_position(t, None))
-        analysis = analyse_condition(t.cond, lang=None, context=context)
+        analysis = analysed.get(t.cond)
+        if analysis is None:
+            analysis = analysed[t.cond] = analyse_condition(t.cond, lang=None, context=context)
         errors = [i for i in analysis.issues if str(i.severity) == "error"]
         if errors:
             first = errors[0]
@@ -55,8 +60,10 @@ def translate_conditions(machine: Machine, context, file: str | None = None
         if analysis.kind == "empty" or analysis.expr is None:
             translated[t.id] = None
             continue
-        source = to_python(analysis.expr, context)
-        _require_expression(source, t)
+        source = python.get(t.cond)
+        if source is None:
+            source = python[t.cond] = to_python(analysis.expr, context)
+            _require_expression(source, t)
         translated[t.id] = source
     return translated
 

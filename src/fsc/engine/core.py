@@ -46,7 +46,17 @@ class _Compiled:
 
 
 class Engine:
-    """Runs one design on one robot. See the module docstring."""
+    """Runs one design on one robot. See the module docstring.
+
+    Each engine is an instance of its own subclass, whose ``step`` method is the compiled step
+    of its design (a method call is Python's cheapest call); explain mode and listeners swap
+    that method.
+    """
+
+    def __new__(cls, *args, **kwargs):
+        own = type(cls.__name__, (cls,), {"__module__": cls.__module__,
+                                          "__qualname__": cls.__qualname__})
+        return super().__new__(own)
 
     def __init__(self, machine: Machine, *, profile=None,
                  actions: ActionRegistry | Mapping[str, Callable] | None = None,
@@ -145,7 +155,7 @@ class Engine:
     def reset(self) -> None:
         """Back to before the first step: the initial configuration, step 0."""
         for variant in self._variants.values():
-            variant.put(0, self.plan.initial_leaf, -1)
+            variant.put(0, self.plan.initial_leaf, -1, -1)
 
     # ---- what is active ----------------------------------------------------------------
 
@@ -166,23 +176,26 @@ class Engine:
     @property
     def last_transition(self) -> str | None:
         """The transition taken at the end of the last step (None: none, or no step yet)."""
-        o = self._compiled.get()[2]
-        return None if o < 0 else self.plan.outcomes[o].transition
+        n, _, o, tn, _ = self._compiled.get()
+        return self.plan.outcomes[o].transition if n > 0 and tn == n else None
 
     @property
     def last_record(self) -> StepRecord | None:
         """The SPEC section 7 record of the last step (None before the first step)."""
-        n, _, o, checked = self._compiled.get()
-        if o < 0:
+        n, s, o, tn, checked = self._compiled.get()
+        if n == 0:
             return None
-        outcome = self.plan.outcomes[o]
-        leaf = self.plan.leaves[outcome.leaf]
+        if tn == n:  # the last step took a transition: it ran in the outcome's leaf
+            outcome = self.plan.outcomes[o]
+            leaf, transition = self.plan.leaves[outcome.leaf], outcome.transition
+        else:  # it took none, so it ran in the leaf still active
+            leaf, transition = self.plan.leaves[s], None
         return StepRecord(
             step=n - 1,
             state=leaf.id,
             active=leaf.chain,
-            actions=tuple(a for _, a in leaf.actions),
-            transition=outcome.transition,
+            actions=leaf.action_ids,
+            transition=transition,
             checked=tuple(checked) if self._explain else None,
         )
 
@@ -198,7 +211,7 @@ class Engine:
         on = bool(on)
         if on == self._explain:
             return
-        position = self._compiled.get()[:3]
+        position = self._compiled.get()[:4]
         self._explain = on
         self._compiled = self._variant(on)
         self._compiled.put(*position)
@@ -230,12 +243,12 @@ class Engine:
         """Make ``self.step`` the plain compiled step, or a wrapper when someone listens."""
         fast = self._compiled.step
         if not (self._on_step or self._on_transition):
-            self.step = fast
+            type(self).step = fast
             return
         on_step, on_transition = self._on_step, self._on_transition
 
-        def step() -> str | None:
-            taken = fast()
+        def step(engine: Engine) -> str | None:
+            taken = fast(engine)
             record = self.last_record
             for listener in list(on_step):
                 listener(record)
@@ -244,7 +257,7 @@ class Engine:
                     listener(record)
             return taken
 
-        self.step = step
+        type(self).step = step
 
     def _variant(self, explain: bool) -> _Compiled:
         if explain not in self._variants:

@@ -45,6 +45,10 @@ class Leaf:
     none_outcome: int
     """The outcome of a step that takes no transition."""
 
+    @property
+    def action_ids(self) -> tuple[str, ...]:
+        return tuple(a for _, a in self.actions)
+
 
 @dataclass(frozen=True)
 class Outcome:
@@ -100,7 +104,7 @@ def validate_structure(machine: Machine, file: str | None = None) -> None:
             if not is_identifier(action.id):
                 raise EngineLoadError(f"state {state.id}: action id {action.id!r} is not an "
                                       "identifier", element=state.id, **_where(action, file))
-    for state, transition in machine.all_transitions():
+    for _, transition in machine.all_transitions():
         if not is_identifier(transition.id):
             raise EngineLoadError(f"transition id {transition.id!r} is not an identifier",
                                   element=transition.id, **_where(transition, file, "id"))
@@ -116,12 +120,22 @@ def validate_structure(machine: Machine, file: str | None = None) -> None:
 
 def build_plan(machine: Machine, conditions: dict[str, str | None]) -> Plan:
     """Flatten a validated machine; ``conditions`` maps transition id -> Python source."""
+    by_id: dict[str, State] = {}
+    chains: dict[str, list[State]] = {}
+
+    def visit(states: list[State], above: list[State]) -> None:
+        for state in states:
+            by_id[state.id] = state
+            chains[state.id] = above + [state]
+            visit(state.children, chains[state.id])
+
+    visit(machine.states, [])
     leaf_states = [s for s in machine.all_states() if not s.children]
     index = {s.id: i for i, s in enumerate(leaf_states)}
     leaves: list[Leaf] = []
     outcomes: list[Outcome] = []
     for i, leaf in enumerate(leaf_states):
-        chain = machine.ancestors(leaf.id)
+        chain = chains[leaf.id]
         checks: list[Check] = []
         for owner in reversed(chain):
             if checks and checks[-1].python is None:
@@ -129,7 +143,7 @@ def build_plan(machine: Machine, conditions: dict[str, str | None]) -> Plan:
             for t in owner.transitions:
                 # Targetless: the configuration stays; a target: enter it, down to a leaf
                 # (re-entering the source or an ancestor lands on its initial leaf again).
-                nxt = i if t.target is None else index[initial_leaf(machine.state(t.target)).id]
+                nxt = i if t.target is None else index[initial_leaf(by_id[t.target]).id]
                 checks.append(Check(t.id, owner.id, t.cond, conditions[t.id],
                                     len(outcomes), nxt))
                 outcomes.append(Outcome(i, t.id, nxt))
