@@ -1,7 +1,8 @@
 """``fsc build FILE``: generate, then run the platform's build command (push-button build).
 
-The command is ``--command``, else the profile's ``[build] command``, else the target's (``make``
-for C++); it runs in the profile's build folder, else the output folder. Output streams as it
+The command is ``--command``, else the profile's ``[build] command`` (when the target is the
+profile's own), else the target's (``make`` for C++, byte-compiling for Python); it runs in the
+profile's build folder, else the output folder. Output streams as it
 comes; at the end every compiler diagnostic that points into the design is printed again as
 ``FILE.fsc:LINE:COL: error: in transition ID: message``. Exit 0 on success, 1 when the design
 has errors or the build fails, times out or is interrupted, 2 when the input is unusable or the
@@ -32,7 +33,7 @@ def build_command(prepared, result, override: str | None) -> tuple[str, Path]:
     """(shell command, working folder) for the build."""
     from fsc.codegen.environment import render_string
 
-    profile = prepared.profile
+    profile = prepared.profile if prepared.profile_target else None
     command = override or getattr(profile, "build_command", None) or result.target.build
     command = render_string(result.target.folder, command, dict(result.view,
                                                                 python=sys.executable))

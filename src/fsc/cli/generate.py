@@ -37,6 +37,8 @@ class Prepared:
     outdir: Path
     design: Path
     warnings: list[Diagnostic]
+    profile_target: bool = False
+    """True when the target is the profile's own, so the profile's build command applies."""
 
 
 def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
@@ -69,7 +71,8 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
         outdir = str(design.parent / output) if output else \
             str(design.parent / f"{design.stem}-{target.name}")
     return Prepared(loaded.machine, profile, target, Path(outdir), design,
-                    [d for d in found if not d.is_error])
+                    [d for d in found if not d.is_error],
+                    profile_target=profile is not None and not target_ref)
 
 
 def run_generate(prepared: Prepared):
