@@ -317,12 +317,14 @@ class _TypeChecker:
             self.error(node, f"cannot compare {lt} with {rt} using '{spelled}'",
                        "type-mismatch")
             return None
-        ok = True
-        for side, t in ((left, lt), (right, rt)):
-            if not _numeric(t):
-                self.error(side, f"'{spelled}' needs numbers, but this is {t}", "type-mismatch")
-                ok = False
-        if not ok:
+        bad = [(side, t) for side, t in ((left, lt), (right, rt)) if not _numeric(t)]
+        if len(bad) == 2:
+            self.error(node, f"'{spelled}' needs numbers, but both operands are "
+                       f"{lt if lt == rt else f'{lt} and {rt}'}", "type-mismatch")
+            return None
+        if bad:
+            side, t = bad[0]
+            self.error(side, f"'{spelled}' needs numbers, but this is {t}", "type-mismatch")
             return None
         if op in COMPARISON:
             return BOOL
