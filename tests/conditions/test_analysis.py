@@ -128,7 +128,8 @@ def test_legacy_form_is_read_as_its_condition():
     (note, err) = analyse_condition(text, context=CTX).issues
     assert text[err.start:err.end] == "robot.ball.distanse"
     for legacy in (" if (robot.ballknown) return true;", "if(!robot.ballknown)return true;",
-                   "if ( robot.ballknown )\n\treturn  true ;\n", "if (robot.ballknown) return true"):
+                   "if ( robot.ballknown )\n\treturn  true ;\n",
+                   "if (robot.ballknown) return true"):
         assert analyse_condition(legacy, context=CTX).legacy, legacy
 
 

@@ -4,7 +4,6 @@ clear syntax error (with offsets) for everything else."""
 from __future__ import annotations
 
 import pytest
-from helpers.conditions import CONSTANTS, FIELDS, generated
 from hypothesis import given, settings
 
 from fsc.conditions import (
@@ -17,6 +16,7 @@ from fsc.conditions import (
     parse_condition,
 )
 from fsc.conditions.nodes import walk
+from helpers.conditions import CONSTANTS, FIELDS, generated
 
 
 def show(e) -> str:
