@@ -12,8 +12,9 @@ hand-written ``if``/``elif`` step function costs instead of a walk over objects:
 * actions and transition ids are module globals of the compiled code (``_a3``, ``_t7``), so no
   design text is ever part of the source: the only design-derived source is the conditions,
   which the condition translator has parsed, checked and re-emitted;
-* each action call and each condition sits in its own ``try``: free on 3.11+ when nothing
-  raises, and on failure ``_fail`` knows exactly which action or transition it was;
+* failures: one ``try`` around the whole step, and the failing line says which action or
+  condition it was (``Generated.site_lines``); with ``on_error="log"`` (and in explain mode)
+  each action and condition has its own ``try`` instead, so the step can go on after it;
 * explain mode is a different generated function (it records every condition evaluated), so
   the fast one never tests a flag.
 """
@@ -41,28 +42,50 @@ class Site:
     detail: str = ""
 
 
+@dataclass
+class Generated:
+    source: str
+    sites: list[Site]
+    site_lines: dict[int, int]
+    """Source line (1-based) -> site, for failures caught by a whole-step ``try``."""
+
+
 class _Writer:
     def __init__(self) -> None:
         self.lines: list[str] = []
+        self.sites: list[Site] = []
+        self.site_lines: dict[int, int] = {}
 
     def __call__(self, indent: int, line: str) -> None:
         self.lines.append("    " * indent + line)
 
+    def site(self, site: Site) -> int:
+        """Register a site; the next line written is the one that can raise for it."""
+        self.sites.append(site)
+        self.site_lines[len(self.lines) + 1] = len(self.sites) - 1
+        return len(self.sites) - 1
 
-def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool,
-             chain_limit: int = CHAIN_LIMIT) -> tuple[str, list[Site]]:
-    """Source defining ``_factory() -> (_step, _get, _put)`` and the failure sites.
+
+def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: bool,
+             chain_limit: int = CHAIN_LIMIT) -> Generated:
+    """Source defining ``_factory() -> (_step, _get, _put)``, with its failure sites.
 
     ``_step(self)`` is installed as the ``step`` method of the engine's own class (a method
     call is the cheapest call Python has); it ignores ``self`` and keeps its state in cells.
+    It returns the id of the transition taken (None when none); ``_get()`` returns
+    ``(_n, _s, _o, _tn, checked)``, ``_put(n, s, o, tn)`` restores a position (reset,
+    switching explain on or off).
 
     ``bound`` maps each action id that has a callable to its global name (``_a0``...);
-    unbound actions are recorded in the trace and not called. It returns the id of
-    the transition taken (None when none); ``_get()`` returns ``(_n, _s, _o, _tn, checked)``,
-    ``_put(n, s, o, tn)`` restores a position (reset, switching explain on or off).
+    unbound actions are recorded in the trace and not called.
+
+    ``resume``: each action and condition gets its own ``try``, so that after ``_fail``
+    (which logs) the step goes on with the next one. Otherwise one ``try`` guards the whole
+    step and ``_fail_at`` finds the site from the failing line; explain mode always resumes
+    (a failed condition is recorded as None).
     """
+    resume = resume or explain
     out = _Writer()
-    sites: list[Site] = []
     dispatch = len(plan.leaves) > chain_limit
     cells = "_n, _s, _o, _tn, _ck" if explain else "_n, _s, _o, _tn"
     out(0, "def _factory():")
@@ -75,7 +98,8 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool,
         for leaf in plan.leaves:
             out(1, f"def _f{leaf.index}():")
             out(2, "nonlocal _s, _o, _tn" + (", _ck" if explain else ""))
-            _leaf_body(out, 2, leaf, bound, sites, explain)
+            _guarded(out, 2, resume, lambda i, leaf=leaf: _leaf_body(
+                out, i, leaf, bound, explain, resume))
         out(1, "_table = (" + "".join(f"_f{leaf.index}, " for leaf in plan.leaves) + ")")
         out(1, "def _step(self):")
         out(2, "nonlocal _n")
@@ -85,12 +109,16 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool,
         out(1, "def _step(self):")
         out(2, f"nonlocal {cells}")
         out(2, "_n += 1")
-        if len(plan.leaves) > 1:
-            out(2, "_c = _s")
-        for leaf in plan.leaves[:-1]:
-            out(2, f"if _c == {leaf.index}:")
-            _leaf_body(out, 3, leaf, bound, sites, explain)
-        _leaf_body(out, 2, plan.leaves[-1], bound, sites, explain)
+
+        def chain(i: int) -> None:
+            if len(plan.leaves) > 1:
+                out(i, "_c = _s")
+            for leaf in plan.leaves[:-1]:
+                out(i, f"if _c == {leaf.index}:")
+                _leaf_body(out, i + 1, leaf, bound, explain, resume)
+            _leaf_body(out, i, plan.leaves[-1], bound, explain, resume)
+
+        _guarded(out, 2, resume, chain)
     out(1, "def _get():")
     out(2, "return _n, _s, _o, _tn, _ck")
     out(1, "def _put(n, s, o, tn):")
@@ -100,27 +128,40 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool,
     out(2, "_o = o")
     out(2, "_tn = tn")
     out(1, "return _step, _get, _put")
-    return "\n".join(out.lines) + "\n", sites
+    return Generated("\n".join(out.lines) + "\n", out.sites, out.site_lines)
 
 
-def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], sites: list[Site],
-               explain: bool) -> None:
+def _guarded(out: _Writer, i: int, resume: bool, body) -> None:
+    """``body`` inside one ``try`` for the whole step, unless every site has its own."""
+    if resume:
+        body(i)
+        return
+    out(i, "try:")
+    body(i + 1)
+    out(i, "except _Exception as _e:")
+    out(i + 1, "_fail_at(_e, _n)")
+
+
+def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], explain: bool,
+               resume: bool) -> None:
     """Run the leaf's actions, check its transitions in order; every path ends in return."""
     for owner, action in leaf.actions:
         name = bound.get(action)
         if name is None:
             continue  # no callable: recorded in the trace only
-        site = len(sites)
-        sites.append(Site("action", action, owner, leaf.id))
-        out(i, "try:")
-        out(i + 1, f"{name}(_raw)")
-        out(i, "except _Exception as _e:")
-        out(i + 1, f"_fail(_e, {site}, _n)")
+        if resume:
+            out(i, "try:")
+            site = out.site(Site("action", action, owner, leaf.id))
+            out(i + 1, f"{name}(_raw)")
+            out(i, "except _Exception as _e:")
+            out(i + 1, f"_fail(_e, {site}, _n)")
+        else:
+            out.site(Site("action", action, owner, leaf.id))
+            out(i, f"{name}(_raw)")
     if explain:
         out(i, "_k = []")
     for check in leaf.checks:
-        site = len(sites)
-        sites.append(Site("transition", check.transition, check.owner, leaf.id, check.cond))
+        site_info = Site("transition", check.transition, check.owner, leaf.id, check.cond)
         take = [f"_o = {check.outcome}", "_tn = _n"]
         if check.next_leaf != leaf.index:
             take.append(f"_s = {check.next_leaf}")
@@ -129,9 +170,11 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], sites
         take.append(f"return _t{check.outcome}")
         if explain:
             if check.python is None:
+                out.site(site_info)
                 out(i, "_v = True")
             else:
                 out(i, "try:")
+                site = out.site(site_info)
                 out(i + 1, f"_v = _bool({check.python})")
                 out(i, "except _Exception as _e:")
                 out(i + 1, f"_v = _fail(_e, {site}, _n)")
@@ -139,17 +182,24 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], sites
             out(i, "if _v:")
             for line in take:
                 out(i + 1, line)
-        elif check.python is None:
+            continue
+        if check.python is None:
             for line in take:
                 out(i, line)
             return  # unconditional: nothing after it can run
-        else:
+        if resume:
             out(i, "try:")
+            site = out.site(site_info)
             out(i + 1, f"if {check.python}:")
             for line in take:
                 out(i + 2, line)
             out(i, "except _Exception as _e:")
             out(i + 1, f"_fail(_e, {site}, _n)")
+        else:
+            out.site(site_info)
+            out(i, f"if {check.python}:")
+            for line in take:
+                out(i + 1, line)
     if explain:
         out(i, "_ck = _k")
     out(i, "return None")

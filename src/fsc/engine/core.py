@@ -17,13 +17,14 @@ one never pays for them.
 
 from __future__ import annotations
 
+import itertools
 import logging
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 from fsc.engine.actions import ActionRegistry
-from fsc.engine.compiler import CHAIN_LIMIT, Site, generate
+from fsc.engine.compiler import CHAIN_LIMIT, Generated, generate
 from fsc.engine.conditions import translate_conditions
 from fsc.engine.errors import EngineLoadError, StepError
 from fsc.engine.plan import Plan, build_plan, validate_structure
@@ -36,13 +37,30 @@ log = logging.getLogger("fsc.engine")
 Listener = Callable[[StepRecord], Any]
 
 
+_serial = itertools.count()
+
+
 class _Compiled:
     """One generated step function with its own state cells."""
 
-    def __init__(self, code, namespace: dict[str, Any], sites: list[Site]) -> None:
+    def __init__(self, generated: Generated, name: str, namespace: dict[str, Any]) -> None:
+        # A file name of its own, so a traceback frame is known to be this code's.
+        self.filename = f"<fsc engine {name} #{next(_serial)}>"
+        code = compile(generated.source, self.filename, "exec")
         exec(code, namespace)  # source built by fsc.engine.compiler; see its docstring
         self.step, self.get, self.put = namespace.pop("_factory")()
-        self.sites = sites
+        self.sites = generated.sites
+        self.site_lines = generated.site_lines
+
+    def site_of(self, exc: BaseException) -> int:
+        """The site of the innermost line of this code that ``exc`` passed through."""
+        line = None
+        tb = exc.__traceback__
+        while tb is not None:
+            if tb.tb_frame.f_code.co_filename == self.filename:
+                line = tb.tb_lineno
+            tb = tb.tb_next
+        return self.site_lines[line]
 
 
 class Engine:
@@ -67,7 +85,7 @@ class Engine:
             raise ValueError(f"on_error must be 'raise' or 'log', not {on_error!r}")
         self.machine = machine
         self.profile = profile
-        self.on_error = on_error
+        self._on_error = on_error
         self.file = file
         self.error_count = 0
         """How many action or condition failures were logged (``on_error="log"``)."""
@@ -103,6 +121,12 @@ class Engine:
         if "profile" not in kw:
             kw["profile"] = load_design_profile(result.machine, path)
         return cls(result.machine, file=str(path), **kw)
+
+    @property
+    def on_error(self) -> str:
+        """``"raise"``: a failing action or condition raises StepError; ``"log"``: it is
+        logged (logger ``fsc.engine``) and the step goes on (a failed condition is false)."""
+        return self._on_error
 
     # ---- the robot ---------------------------------------------------------------------
 
@@ -261,11 +285,10 @@ class Engine:
 
     def _variant(self, explain: bool) -> _Compiled:
         if explain not in self._variants:
-            source, sites = generate(self.plan, self._bound, explain=explain,
-                                     chain_limit=self._chain_limit)
-            code = compile(source, f"<fsc engine: {self.machine.name or 'machine'}>", "exec")
-            variant = _Compiled(code, self._namespace, sites)
-            self._variants[explain] = variant
+            generated = generate(self.plan, self._bound, explain=explain,
+                                 resume=self._on_error == "log", chain_limit=self._chain_limit)
+            self._variants[explain] = _Compiled(generated, self.machine.name or "machine",
+                                                self._namespace)
         return self._variants[explain]
 
     def _make_namespace(self, functions: Mapping[str, Callable] | None) -> dict[str, Any]:
@@ -283,14 +306,19 @@ class Engine:
         for action_id, name in self._bound.items():
             namespace[name] = self._action_functions[action_id]
         namespace["_fail"] = self._fail
+        namespace["_fail_at"] = self._fail_at
         return namespace
+
+    def _fail_at(self, exc: Exception, n: int) -> None:
+        """The whole-step ``try`` caught ``exc``: find where from the line, then fail."""
+        self._fail(exc, self._compiled.site_of(exc), n)
 
     def _fail(self, exc: Exception, site_index: int, n: int) -> None:
         """A condition or an action raised: raise a StepError, or log it and go on."""
         site = self._compiled.sites[site_index]
         error = StepError(step=n - 1, state=site.leaf, kind=site.kind, element=site.element,
                           owner=site.owner, detail=site.detail.strip(), cause=exc)
-        if self.on_error == "raise":
+        if self._on_error == "raise":
             raise error from exc
         self.error_count += 1
         log.error("%s", error)
