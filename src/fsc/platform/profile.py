@@ -50,6 +50,7 @@ from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
 TYPES = ("bool", "int", "float")
 BUILTIN_TARGETS = ("cpp", "python")
 SUFFIX = ".platform.toml"
+_ARTICLE = {"bool": "a", "int": "an", "float": "a"}
 _TOP_KEYS = ("name", "description", "robot", "constants", "functions", "actions", "codegen",
              "build")
 _PUBLIC_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
@@ -271,7 +272,7 @@ class _Reader:
               "int": isinstance(value, int) and not isinstance(value, bool),
               "float": isinstance(value, int | float) and not isinstance(value, bool)}[type_]
         if not ok:
-            raise self.fail(path, f"value {value!r} is not a {type_}")
+            raise self.fail(path, f"value {value!r} is not {_ARTICLE[type_]} {type_}")
         if type_ == "int" and not -(2**63) <= value < 2**63:
             raise self.fail(path, f"value {value} does not fit a 64-bit int")
         if type_ == "float":
