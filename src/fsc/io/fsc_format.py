@@ -24,7 +24,7 @@ from lxml import etree
 from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError, ModelError
 from fsc.io.atomic import atomic_write
-from fsc.io.xmlsafe import ParsedXml, parse_xml, read_bytes
+from fsc.io.xmlsafe import ParsedXml, gc_paused, parse_xml, read_bytes
 from fsc.model import Action, Constant, Machine, Source, State, Transition
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
@@ -57,8 +57,9 @@ def read_fsc(path: str | os.PathLike[str]) -> LoadResult:
 
 def read_fsc_bytes(data: bytes, file: str | None = None) -> LoadResult:
     """Read a design from the bytes of a ``.fsc`` file (``file`` names it in diagnostics)."""
-    parsed = parse_xml(data, file)
-    return _Reader(parsed, file).read()
+    with gc_paused():
+        parsed = parse_xml(data, file)
+        return _Reader(parsed, file).read()
 
 
 def _local(element: etree._Element) -> tuple[str | None, str]:

@@ -18,8 +18,11 @@ position and raw text (for :meth:`fsc.model.Source.locate`).
 from __future__ import annotations
 
 import bisect
+import gc
 import os
 import re
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -71,6 +74,19 @@ class _Text:
     def offset(self, line: int, column: int) -> int:
         line = min(max(line, 1), len(self.line_starts))
         return self.line_starts[line - 1] + max(column, 1) - 1
+
+
+@contextmanager
+def gc_paused() -> Iterator[None]:
+    """Pause the cyclic garbage collector: reading builds ~10 objects per element and none of
+    them is garbage, so its repeated passes over them cost 40% of a large load for nothing."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def read_bytes(path: str | os.PathLike[str], what: str = "design file") -> bytes:
@@ -250,6 +266,11 @@ def _parser() -> etree.XMLParser:
 
 def parse_xml(data: bytes, file: str | None = None) -> ParsedXml:
     """Parse a design file's bytes safely; raise :class:`DesignLoadError` when unusable."""
+    with gc_paused():
+        return _parse_xml(data, file)
+
+
+def _parse_xml(data: bytes, file: str | None) -> ParsedXml:
     text = _Text(decode(data, file))
     if not text.text.strip():
         raise DesignLoadError("the file is empty", file=file, line=1, column=1)
