@@ -1,0 +1,178 @@
+"""Top-down pictures of a soccer episode: field, goals, the ball's path and the robot's path
+coloured by the design's active state.
+
+:func:`paint_frame` draws a :class:`~fsc.sim.frame.Frame` with any ``QPainter`` (the designer's
+live view paints a widget with it); :func:`save_png` paints a ``QImage`` and writes a PNG. Qt is
+imported only here and only when drawing, and no display is needed: without one the offscreen
+platform is used.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+from fsc.errors import FscError
+from fsc.sim.frame import Frame, state_colour
+
+GRASS = "#3f8f3f"
+GRASS_DARK = "#357a35"
+LINE = "#f4f4f4"
+HOME = "#2a6fdb"  # dm-control's home team is blue, attacks +x
+AWAY = "#d23c3c"
+BALL = "#ffffff"
+LEGEND_H = 34
+
+
+def _qt():
+    from PySide6 import QtCore, QtGui
+
+    return QtCore, QtGui
+
+
+def ensure_gui_application():
+    """A QGuiApplication for fonts and images; offscreen when there is no display."""
+    _, QtGui = _qt()
+    app = QtGui.QGuiApplication.instance()
+    if app is None:
+        if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+            os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+        app = QtGui.QGuiApplication([])
+    return app
+
+
+def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
+    """Draw ``frame`` into the rectangle (0, 0, width, height) of ``painter``'s device."""
+    QtCore, QtGui = _qt()
+    painter.save()
+    painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, True)
+    painter.fillRect(QtCore.QRectF(0, 0, width, height), QtGui.QColor("#202020"))
+
+    pitch_h = max(1.0, height - LEGEND_H)
+    margin = 8.0
+    span_x = 2.0 * frame.half_length
+    span_y = 2.0 * frame.half_width
+    scale = min((width - 2 * margin) / span_x, (pitch_h - 2 * margin) / span_y)
+    cx, cy = width / 2.0, pitch_h / 2.0
+
+    def pt(x: float, y: float):
+        # World y points up on the picture.
+        return QtCore.QPointF(cx + x * scale, cy - y * scale)
+
+    def rect(x0: float, y0: float, x1: float, y1: float):
+        return QtCore.QRectF(pt(x0, y1), pt(x1, y0))
+
+    # Grass with mowing stripes, walls, field lines.
+    painter.fillRect(rect(-frame.half_length, -frame.half_width, frame.half_length,
+                          frame.half_width), QtGui.QColor(GRASS))
+    stripes = 12
+    stripe_w = span_x / stripes
+    for i in range(0, stripes, 2):
+        x0 = -frame.half_length + i * stripe_w
+        painter.fillRect(rect(x0, -frame.half_width, x0 + stripe_w, frame.half_width),
+                         QtGui.QColor(GRASS_DARK))
+    pen = QtGui.QPen(QtGui.QColor(LINE), max(1.5, scale * 0.15))
+    painter.setPen(pen)
+    painter.setBrush(QtCore.Qt.BrushStyle.NoBrush)
+    painter.drawRect(rect(-frame.field_x, -frame.field_y, frame.field_x, frame.field_y))
+    painter.drawLine(pt(0, -frame.field_y), pt(0, frame.field_y))
+    radius = min(frame.field_x, frame.field_y) * 0.2
+    painter.drawEllipse(pt(0, 0), radius * scale, radius * scale)
+
+    # Goals: home (the design defends it) at -x, away (it attacks) at +x.
+    for sign, colour in ((-1.0, HOME), (1.0, AWAY)):
+        front = sign * frame.field_x
+        back = sign * (frame.field_x + frame.goal_depth)
+        goal = rect(min(front, back), -frame.goal_half_width, max(front, back),
+                    frame.goal_half_width)
+        painter.setPen(QtGui.QPen(QtGui.QColor(colour), max(2.0, scale * 0.25)))
+        fill = QtGui.QColor(colour)
+        fill.setAlpha(70)
+        painter.setBrush(fill)
+        painter.drawRect(goal)
+
+    def polyline(points, colour: str, width_m: float, dashed: bool = False):
+        if len(points) < 2:
+            return
+        p = QtGui.QPen(QtGui.QColor(colour), max(1.0, width_m * scale))
+        p.setCapStyle(QtCore.Qt.PenCapStyle.RoundCap)
+        if dashed:
+            p.setStyle(QtCore.Qt.PenStyle.DashLine)
+        painter.setPen(p)
+        painter.drawPolyline(QtGui.QPolygonF([pt(q.x, q.y) for q in points]))
+
+    def marker(x: float, y: float, theta: float | None, colour: str, r_m: float):
+        painter.setPen(QtGui.QPen(QtGui.QColor("#111111"), 1.5))
+        painter.setBrush(QtGui.QColor(colour))
+        r = max(3.0, r_m * scale)
+        painter.drawEllipse(pt(x, y), r, r)
+        if theta is not None:
+            painter.setPen(QtGui.QPen(QtGui.QColor("#111111"), 2.0))
+            tip = pt(x + math.cos(theta) * r_m * 2.2, y + math.sin(theta) * r_m * 2.2)
+            painter.drawLine(pt(x, y), tip)
+
+    polyline(frame.opponent_path, AWAY, 0.12, dashed=True)
+    polyline(frame.ball_path, BALL, 0.1, dashed=True)
+    # The robot's path, one run of segments per stretch in the same state.
+    path = frame.robot_path
+    start = 0
+    for i in range(1, len(path) + 1):
+        if i == len(path) or path[i].state != path[start].state:
+            segment = path[start:min(i + 1, len(path))]
+            polyline(segment, state_colour(frame, path[start].state), 0.3)
+            start = i
+    if frame.opponent_path:
+        last = frame.opponent_path[-1]
+        marker(last.x, last.y, frame.opponent_theta, AWAY, 0.5)
+    if frame.ball_path:
+        last = frame.ball_path[-1]
+        marker(last.x, last.y, None, BALL, 0.35)
+    if path:
+        last = path[-1]
+        marker(last.x, last.y, frame.robot_theta, HOME, 0.5)
+
+    _legend(painter, frame, width, pitch_h)
+    painter.restore()
+
+
+def _legend(painter, frame: Frame, width: int, top: float) -> None:
+    QtCore, QtGui = _qt()
+    font = painter.font()
+    font.setPixelSize(14)
+    painter.setFont(font)
+    metrics = QtGui.QFontMetrics(font)
+    y = top + LEGEND_H / 2.0
+    x = 10.0
+    painter.setPen(QtGui.QColor("#f0f0f0"))
+    head = f"{frame.title}   {frame.goals_for}:{frame.goals_against}   t={frame.time:.1f} s"
+    painter.drawText(QtCore.QPointF(x, y + 5), head)
+    x += metrics.horizontalAdvance(head) + 24
+    for state in frame.states:
+        colour = QtGui.QColor(state_colour(frame, state))
+        painter.setPen(QtCore.Qt.PenStyle.NoPen)
+        painter.setBrush(colour)
+        painter.drawRect(QtCore.QRectF(x, y - 6, 22, 12))
+        painter.setPen(QtGui.QColor("#f0f0f0"))
+        label = state + ("  ◀" if state == frame.state else "")
+        painter.drawText(QtCore.QPointF(x + 28, y + 5), label)
+        x += 28 + metrics.horizontalAdvance(label) + 18
+        if x > width - 40:
+            break
+
+
+def save_png(frame: Frame, path: str | os.PathLike[str], *, width: int = 1200) -> Path:
+    """Write ``frame`` as a PNG ``width`` pixels wide (height follows the pitch's shape)."""
+    _, QtGui = _qt()
+    ensure_gui_application()
+    height = int(round(width * frame.half_width / frame.half_length)) + LEGEND_H
+    image = QtGui.QImage(width, height, QtGui.QImage.Format.Format_ARGB32)
+    painter = QtGui.QPainter(image)
+    try:
+        paint_frame(painter, frame, width, height)
+    finally:
+        painter.end()
+    out = Path(path)
+    if not image.save(str(out), "PNG"):
+        raise FscError(f"{out}: could not write the picture (is the folder writable?)")
+    return out
