@@ -119,12 +119,27 @@ def decode(data: bytes, file: str | None = None) -> str:
 def _scan(text: _Text, file: str | None) -> tuple[list[_Tag], list[int]]:
     """Start tags in document order, and offsets of characters that need escaping.
 
-    Stops quietly at anything it cannot follow: lxml then reports the real syntax error.
+    One regular expression walks the usual markup (start and end tags, comments, processing
+    instructions, CDATA); at anything else it hands over to :func:`_scan_slowly`.
     """
     s = text.text
     tags: list[_Tag] = []
     repairs: list[int] = []
-    i = 0
+    for m in _TOKEN.finditer(s):
+        kind = m.lastgroup
+        if kind == "skip":
+            continue
+        if kind is None:
+            _scan_slowly(s, m.start(), text, file, tags, repairs)
+            break
+        tags.append(_tag(m, 3, s, repairs))
+    return tags, repairs
+
+
+def _scan_slowly(s: str, i: int, text: _Text, file: str | None, tags: list[_Tag],
+                 repairs: list[int]) -> None:
+    """The careful walk: refuses DOCTYPEs, explains unclosed attribute values, and stops
+    quietly at anything else it cannot follow (lxml then reports the real syntax error)."""
     while (j := s.find("<", i)) >= 0:
         if s.startswith("<!--", j):
             end = s.find("-->", j + 4)
@@ -156,7 +171,6 @@ def _scan(text: _Text, file: str | None) -> tuple[list[_Tag], list[int]]:
             tag, tag_repairs, i = parsed
             tags.append(tag)
             repairs.extend(tag_repairs)
-    return tags, repairs
 
 
 def _refuse_declaration(s: str, j: int, text: _Text, file: str | None) -> None:
@@ -181,7 +195,25 @@ _START_TAG = re.compile(
     r"""(?:"[^"]*"|'[^']*'))*)[ \t\n]*/?>""")
 _ATTRIBUTE = re.compile(
     r"""[ \t\n]+([A-Za-z_:][-A-Za-z0-9_:.]*)[ \t\n]*=[ \t\n]*(?:"([^"]*)"|'([^']*)')""")
-_NEEDS_REPAIR = re.compile(r"<|&")
+
+
+_TOKEN = re.compile(
+    r"<(?:(?P<skip>!--.*?-->|\?.*?\?>|!\[CDATA\[.*?\]\]>|/[^>]*>)|(?P<start>"
+    + _START_TAG.pattern[1:] + r")|)", re.S)
+
+
+def _tag(m: re.Match, name_group: int, s: str, repairs: list[int]) -> _Tag:
+    """The start tag matched by ``m`` (name in ``name_group``, attributes in the next)."""
+    tag = _Tag(m.group(name_group), m.start(), {})
+    for a in _ATTRIBUTE.finditer(s, m.start(name_group + 1), m.end(name_group + 1)):
+        group = 2 if a.start(2) >= 0 else 3
+        start, raw = a.start(group), a.group(group)
+        if "<" in raw or "&" in raw:
+            for k, ch in enumerate(raw):
+                if ch == "<" or (ch == "&" and not ENTITY_REFERENCE.match(raw, k)):
+                    repairs.append(start + k)
+        tag.attributes[a.group(1)] = (start, raw)
+    return tag
 
 
 def _start_tag(s: str, j: int, file: str | None, text: _Text
@@ -189,17 +221,8 @@ def _start_tag(s: str, j: int, file: str | None, text: _Text
     m = _START_TAG.match(s, j)
     if m is None:
         return _start_tag_slowly(s, j, file, text)
-    tag = _Tag(m.group(1), j, {})
     repairs: list[int] = []
-    for a in _ATTRIBUTE.finditer(s, m.start(2), m.end(2)):
-        group = 2 if a.start(2) >= 0 else 3
-        start, raw = a.start(group), a.group(group)
-        if _NEEDS_REPAIR.search(raw):
-            for k, ch in enumerate(raw):
-                if ch == "<" or (ch == "&" and not ENTITY_REFERENCE.match(raw, k)):
-                    repairs.append(start + k)
-        tag.attributes[a.group(1)] = (start, raw)
-    return tag, repairs, m.end()
+    return _tag(m, 1, s, repairs), repairs, m.end()
 
 
 def _start_tag_slowly(s: str, j: int, file: str | None, text: _Text
