@@ -202,9 +202,20 @@ def print_table(records: list[StepRecord]) -> None:
 @click.option("--on-error", type=click.Choice(["raise", "log"]), default="raise",
               show_default=True, help="A failing action or condition: stop, or log and go on.")
 @click.option("--pretty", is_flag=True, help="Print a table instead of JSON Lines.")
+@click.option("--sim", type=click.Choice(["soccer"]),
+              help="Play episodes on a simulated robot (MuJoCo soccer) instead of inputs; "
+                   "--steps is then the episode length (default 1800 = 45 s).")
+@click.option("--episodes", type=click.IntRange(min=1), default=1, show_default=True,
+              help="--sim: how many episodes (seeds S, S+1, ...).")
+@click.option("--seed", type=int, default=0, show_default=True, help="--sim: the first seed.")
+@click.option("--opponent", type=click.Choice(["still", "baseline"]), default="still",
+              show_default=True, help="--sim: the opponent stands still or plays a baseline.")
+@click.option("--picture", "picture_path", type=click.Path(dir_okay=False),
+              help="--sim: write a top-down PNG of the episode (paths coloured by state).")
 def command(file: str, inputs_path: str | None, steps: int | None, trace_path: str | None,
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
-            pretty: bool) -> None:
+            pretty: bool, sim: str | None = None, episodes: int = 1, seed: int = 0,
+            opponent: str = "still", picture_path: str | None = None) -> None:
     """Run FILE on robot inputs and print (or write) the trace, one JSON line per step."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
@@ -212,6 +223,10 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         machine, profile, warnings = load_design(file)
         for w in warnings:
             click.echo(w.format(), err=True)
+        if sim is not None:
+            _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace_path,
+                     picture_path)
+            return
         inputs = read_inputs(inputs_path) if inputs_path else []
         if steps is None:
             if not inputs_path:
@@ -241,3 +256,19 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         last = records[-1].state if records else "-"
         click.echo(f"fsc run: {len(records)} steps written to {trace_path} (last state {last})",
                    err=True)
+
+
+def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace, picture):
+    """``--sim``: delegated to fsc.sim (the simulator part owns it)."""
+    from fsc.sim.cli import run_simulation
+    from fsc.sim.episode import SimulatorUnavailable
+
+    try:
+        run_simulation(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
+                       opponent=opponent, steps=steps, trace=trace, picture=picture)
+    except SimulatorUnavailable as exc:
+        raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
+    except (EngineLoadError, StepError) as exc:
+        raise RunFailed(f"{exc}", EXIT_ERRORS) from None
+    except FscError as exc:
+        raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
