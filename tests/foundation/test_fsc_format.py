@@ -150,3 +150,19 @@ def test_unknown_elements_and_attributes_warn_and_event_is_ignored():
         ("unknown-element", 6, "warning"),
     ]
     assert [s.id for s in result.machine.states] == ["A"]
+
+
+def test_bom_and_crlf_line_ends_keep_positions_right():
+    text = ('<?xml version="1.0" encoding="UTF-8"?>\r\n'
+            '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">\r\n'
+            '\t<state id="A">\r\n'
+            '\t\t<transition id="T" cond="robot.a &amp;&amp;\r\n robot.b" target="Nope"/>\r\n'
+            '\t</state>\r\n</scxml>\r\n')
+    result = read_fsc_bytes(b"\xef\xbb\xbf" + text.encode())
+    t = result.machine.transition("T")[1]
+    assert t.cond == "robot.a &&  robot.b"  # the line break inside the value reads as a space
+    assert (t.source.line, t.source.column) == (4, 3)
+    assert t.source.of("cond") == (4, 28)
+    assert t.source.locate("cond", 8) == (4, 36)  # the first '&'
+    assert t.source.locate("cond", 12) == (5, 2)  # 'r' of the second "robot"
+    assert t.source.of("target") == (5, 19)
