@@ -198,23 +198,26 @@ class _Fields:
         raise UnsetFieldError(self._path + name)
 
     def __repr__(self) -> str:
-        items = ", ".join(f"{k}={v!r}" for k, v in vars(self).items() if k != "_path")
+        items = ", ".join(f"{k}={v!r}" for k, v in vars(self).items() if k[0] != "_")
         return f"{type(self).__name__}({items})"
 
 
 class InputRobot(_Fields):
     """The abstract robot of ``fsc run``: plain attributes, nested objects for dotted names.
 
-    With a profile's field types (``{"ball.distance": "float"}``), every field starts at the
-    type's default (false, 0, 0.0), unknown names and wrong types are refused. Without, any
-    dotted name is accepted and reading a field never set raises :class:`UnsetFieldError`.
+    With a profile's field types (``{"ball.distance": "float"}``), every field starts at its
+    value in ``initial`` or else at the type's default (false, 0, 0.0), and unknown names and
+    wrong types are refused. Without, any dotted name is accepted and reading a field never
+    set raises :class:`UnsetFieldError`.
     """
 
-    def __init__(self, fields: Mapping[str, str] | None = None) -> None:
+    def __init__(self, fields: Mapping[str, str] | None = None,
+                 initial: Mapping[str, Any] | None = None) -> None:
         super().__init__("")
         object.__setattr__(self, "_types", dict(fields) if fields is not None else None)
+        initial = initial or {}
         for name, type_ in (fields or {}).items():
-            self.set(name, _DEFAULTS.get(type_, 0))
+            self.set(name, initial.get(name, _DEFAULTS.get(type_, 0)))
 
     def set(self, name: str, value: Any) -> None:
         """Set a dotted field, creating the nested levels it needs."""

@@ -131,10 +131,11 @@ class Engine:
     # ---- the robot ---------------------------------------------------------------------
 
     def default_robot(self) -> InputRobot:
-        """A robot with every profile field at its type's default (no profile: no field)."""
-        fields = None if self.profile is None else {
-            name: f.type for name, f in self.profile.fields.items()}
-        return InputRobot(fields)
+        """A robot with every profile field at its initial value (no profile: no field)."""
+        if self.profile is None:
+            return InputRobot()
+        fields = self.profile.fields.values()
+        return InputRobot({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
 
     @property
     def robot(self) -> Any:
