@@ -377,9 +377,10 @@ class _Importer:
         namespace, name = _local(root)
         src = self.source(root)
         if name != "scxml" or namespace not in (SCXML_NS, None):
+            where = f" in namespace {namespace}" if namespace else ""
             raise DesignLoadError(
-                f"the root element is <{root.tag}>, not SCXML's <scxml> "
-                f"(namespace {SCXML_NS})", file=self.file, line=src.line, column=src.column)
+                f"not an SCXML document: the root element is <{name}>{where}, not <scxml> "
+                f"in namespace {SCXML_NS}", file=self.file, line=src.line, column=src.column)
         self.diagnostics.extend(self.parsed.diagnostics)
         self.ours = any(k.startswith(f"{{{FSC_NS}}}") for e in root.iter()
                         if isinstance(e.tag, str) for k in e.attrib)
