@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 from fsc.errors import ModelError
 from fsc.model import parse_literal
 from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
+from fsc.platform.profile import value_type
 
 if TYPE_CHECKING:
     from fsc.model import Machine
@@ -28,11 +29,7 @@ TYPES = (BOOL, INT, FLOAT)
 
 
 def type_of_value(value: object) -> str:
-    if isinstance(value, bool):
-        return BOOL
-    if isinstance(value, int):
-        return INT
-    return FLOAT
+    return value_type(value) or FLOAT
 
 
 @dataclass(frozen=True)

@@ -44,7 +44,7 @@ from functools import cache
 from importlib import resources
 from pathlib import Path
 
-from fsc.errors import FscError
+from fsc.errors import DesignLoadError
 from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
 
 TYPES = ("bool", "int", "float")
@@ -57,20 +57,9 @@ _PUBLIC_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
-class ProfileError(FscError):
-    """A profile that cannot be used; names the file and, when known, the line and column."""
-
-    def __init__(self, message: str, *, file: str | None = None, line: int | None = None,
-                 column: int | None = None) -> None:
-        super().__init__(message)
-        self.message = message
-        self.file = file
-        self.line = line
-        self.column = column
-
-    def __str__(self) -> str:
-        where = ":".join(str(p) for p in (self.file, self.line, self.column) if p is not None)
-        return f"{where}: {self.message}" if where else self.message
+class ProfileError(DesignLoadError):
+    """A platform profile that cannot be used; names the profile file and, when known, the
+    line and column (``message``, ``file``, ``line``, ``column`` as for design files)."""
 
 
 @dataclass(frozen=True)
@@ -352,13 +341,13 @@ class _Reader:
                 if "value" not in spec:
                     raise self.fail(here, "a constant needs a value")
                 type_ = (self.type_name(spec["type"], here + ("type",)) if "type" in spec
-                         else _type_of(spec["value"]))
+                         else value_type(spec["value"]))
                 if type_ is None:
                     raise self.fail(here + ("value",), "value must be a number or a bool")
                 value = self.value(spec["value"], type_, here + ("value",))
                 description = self.string(spec.get("description", ""), here + ("description",))
             else:
-                type_ = _type_of(spec)
+                type_ = value_type(spec)
                 if type_ is None:
                     raise self.fail(here, f"a constant is a number, a bool or a table with "
                                     f"type and value, not {_kind(spec)}")
@@ -413,7 +402,8 @@ def _hint(word: str, candidates) -> str:
     return f"; did you mean '{best}'?" if best else ""
 
 
-def _type_of(value) -> str | None:
+def value_type(value) -> str | None:
+    """``"bool"``, ``"int"`` or ``"float"`` for a literal value; None for anything else."""
     if isinstance(value, bool):
         return "bool"
     if isinstance(value, int):
