@@ -135,3 +135,15 @@ def test_fsc_check_unknown_platform(tmp_path):
     assert result.exit_code == 1
     assert f"{path}:2:72: error: platform 'socer'" in result.output
     assert "did you mean 'soccer'?" in result.output
+
+
+def test_fsc_check_platform_option_checks_the_paper_figure_on_soccer():
+    figure = DATA / "figure3.fsc"
+    result = CliRunner().invoke(check_command, [str(figure), "--platform", "soccer"])
+    assert result.exit_code == 0
+    assert result.output.count("legacy C++ form") == 3
+    assert " error: " not in result.output
+    result = CliRunner().invoke(check_command, [str(figure), "--platform", "empty"])
+    assert result.exit_code == 1
+    assert "unknown robot field 'robot.ballknown' on platform 'empty'" in result.output
+    assert "unknown action 'Kick' on platform 'empty'" in result.output

@@ -43,13 +43,16 @@ def load_profile_for(machine: Any, design: Path, file: str) -> tuple[Any | None,
                             column=column, code="unknown-platform")]
 
 
-def check_file(path: str) -> tuple[list[Diagnostic], int]:
-    """All diagnostics for one file and the exit code it deserves."""
+def check_file(path: str, platform: str | None = None) -> tuple[list[Diagnostic], int]:
+    """All diagnostics for one file and the exit code it deserves; ``platform`` overrides
+    the design's own platform (a built-in name or a profile path)."""
     try:
         loaded = read_fsc(path)
     except DesignLoadError as exc:
         return [error(exc.message, file=path, line=exc.line, column=exc.column,
                       code="unusable-input")], EXIT_UNUSABLE
+    if platform is not None:
+        loaded.machine.platform = platform
     profile, found = load_profile_for(loaded.machine, Path(path), path)
     found += [d.at(path) for d in loaded.diagnostics]
     found += check(loaded.machine, profile=profile, file=path)
@@ -83,12 +86,15 @@ def _printer(color: bool | None):
 @click.option("--color/--no-color", default=None,
               help="Colour the output (default: only on a terminal).")
 @click.option("--quiet", "-q", is_flag=True, help="Print errors only.")
-def command(files: tuple[str, ...], color: bool | None, quiet: bool) -> None:
+@click.option("--platform", "platform", metavar="NAME|PATH", default=None,
+              help="Check against this platform profile instead of the design's own.")
+def command(files: tuple[str, ...], color: bool | None, quiet: bool,
+            platform: str | None) -> None:
     """Parse and check designs; exit 0 clean/warnings, 1 errors, 2 unusable input."""
     show = _printer(color)
     worst = EXIT_OK
     for path in files:
-        diagnostics, code = check_file(path)
+        diagnostics, code = check_file(path, platform)
         worst = max(worst, code)
         for d in diagnostics:
             if not quiet or d.is_error:
