@@ -1,0 +1,1 @@
+"""Condition language tests (a package, so module names do not clash with other folders)."""
