@@ -140,3 +140,16 @@ def test_mangled_files_never_escape_as_anything_but_a_load_error(edits):
     check(loaded.machine, file="m.fsc")
     # Whatever loads can be saved and loads back the same.
     assert read_fsc_bytes(write_fsc(loaded.machine)).machine == loaded.machine
+
+
+def test_many_repairs_are_summarised_and_deep_nesting_is_refused_clearly():
+    cond = b"a < b && " * 30
+    data = HEAD + ROOT + b'  <state id="A"><transition id="T" cond="' + cond + b'"/></state>\n' \
+        b"</scxml>\n"
+    result = read_fsc_bytes(data)
+    assert result.machine.transition("T")[1].cond == cond.decode()
+    assert len(result.diagnostics) == 21
+    assert result.diagnostics[-1].message.startswith("... and 70 more")
+    deep = ROOT + b"<state>" * 300 + b"</state>" * 300 + b"</scxml>"
+    with pytest.raises(DesignLoadError, match="nested more than 256 deep"):
+        read_fsc_bytes(deep)

@@ -267,6 +267,8 @@ def _start_tag_slowly(s: str, j: int, file: str | None, text: _Text
 
 
 _ESCAPES = {"<": "&lt;", "&": "&amp;"}
+MAX_REPAIR_WARNINGS = 20
+"""Each repair is a warning with its line; past this many, one more warning says how many."""
 
 
 def _repair(s: str, repairs: list[int]) -> str:
@@ -306,13 +308,18 @@ def _parse_xml(data: bytes, file: str | None) -> ParsedXml:
             f"the file declares encoding {declared.group(1)!r}, but design files are UTF-8: "
             "read as UTF-8 (saving writes encoding=\"UTF-8\")",
             file=file, line=line, column=column, code="xml-encoding"))
-    for r in repairs:
+    for r in repairs[:MAX_REPAIR_WARNINGS]:
         line, column = text.position(r)
         ch = text.text[r]
         diagnostics.append(warning(
             f"repaired a bare {ch!r} inside an attribute value (not well-formed XML); "
             f"it is read as {_ESCAPES[ch]!r}",
             file=file, line=line, column=column, code="xml-repair"))
+    if len(repairs) > MAX_REPAIR_WARNINGS:
+        line, column = text.position(repairs[MAX_REPAIR_WARNINGS])
+        diagnostics.append(warning(
+            f"... and {len(repairs) - MAX_REPAIR_WARNINGS} more bare '<' or '&' repaired "
+            "from here on", file=file, line=line, column=column, code="xml-repair"))
     fixed = _repair(text.text, repairs)
     try:
         root = etree.fromstring(fixed.encode("utf-8"), _parser())
@@ -322,6 +329,8 @@ def _parse_xml(data: bytes, file: str | None) -> ParsedXml:
         message = _LXML_WHERE.sub("", exc.msg or "malformed XML")
         if "Start tag expected" in message or "Document is empty" in message:
             message = f"not an XML document ({message})"
+        elif "Excessive depth" in message:
+            message = "malformed XML: elements nested more than 256 deep are not supported"
         else:
             message = f"malformed XML: {message}"
         raise DesignLoadError(message, file=file, line=line, column=column) from None
