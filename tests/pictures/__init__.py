@@ -1,0 +1,1 @@
+"""Pictures (dot, mermaid, svg, png), layout and the export/import commands."""

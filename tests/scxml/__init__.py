@@ -1,0 +1,1 @@
+"""SCXML export/import tests and the Qt SCXML differential test."""
