@@ -188,3 +188,12 @@ def test_check_condition_is_the_editor_call():
     found = check_condition("robot.ball.distanse < threshold", CTX)
     assert [(i.start, i.end, i.code) for i in found] == [(0, 19, "unknown-name")]
     assert check_condition("robot.ballknown", CTX) == []
+
+
+def test_hostile_nesting_is_an_error_not_a_crash():
+    for text in ("!" * 5000 + "robot.ballknown", " + ".join(["1"] * 5000) + " > 0"):
+        a = analyse_condition(text, context=CTX)
+        assert [i.code for i in a.issues] == ["too-deep"]
+        assert a.expr is None
+    # Deep parentheses alone add no depth to the tree.
+    assert analyse_condition("(" * 3000 + "robot.ballknown" + ")" * 3000, context=CTX).ok

@@ -113,8 +113,12 @@ def analyse_condition(text: str, *, lang: str | None = None,
         issues.append(ConditionIssue(Severity.ERROR, "empty condition inside 'if ( )'",
                                      0, len(text), "condition-syntax"))
         return analysis
+    try:
+        analysis.type = check_expr(expr, context, issues)
+    except RecursionError:  # a hostile file: thousands of nested operators
+        issues.append(_too_deep(text))
+        return analysis
     analysis.expr = expr
-    analysis.type = check_expr(expr, context, issues)
     issues.sort(key=lambda i: i.start)  # stable: the legacy note stays first
     return analysis
 
@@ -137,6 +141,11 @@ def _analyse_raw(text: str, lang: str, context: ConditionContext) -> ConditionAn
             Severity.NOTE, f"this is also a valid portable condition: remove lang=\"{lang}\" to "
             "run it on every back end", 0, len(text), "raw-condition-portable"))
     return ConditionAnalysis(text, "raw", issues=issues, expr_text=text.strip())
+
+
+def _too_deep(text: str | None, start: int = 0, end: int | None = None) -> ConditionIssue:
+    return ConditionIssue(Severity.ERROR, "the condition is nested too deeply to check",
+                          start, len(text or "") if end is None else end, "too-deep")
 
 
 def _squash(text: str) -> str:
@@ -182,7 +191,10 @@ def infer_types(expr: Expr, context: ConditionContext) -> dict[int, str | None]:
     (translators use this: nothing unchecked is ever translated)."""
     issues: list[ConditionIssue] = []
     types: dict[int, str | None] = {}
-    check_expr(expr, context, issues, types)
+    try:
+        check_expr(expr, context, issues, types)
+    except RecursionError:
+        issues.append(_too_deep(None, expr.start, expr.end))
     for issue in issues:
         if issue.is_error:
             raise ConditionError(issue.message, issue.start, issue.end, issue.code)

@@ -11,6 +11,7 @@ code                           level    what
 ``arity``                      error    a call with the wrong number of arguments
 ``type-mismatch``              error    an operand or argument of the wrong type
 ``not-bool``                   error    a condition whose value is not bool
+``too-deep``                   error    thousands of nested operators (a hostile file)
 ``not-precedence``             warning  ``not a == b``: C precedence, ``(not a) == b``
 ``chained-comparison``         warning  ``a == b == c`` reads ``(a == b) == c``
 ``self-comparison``            warning  ``x == x``: never changes (and g++ -Werror refuses it)

@@ -35,7 +35,11 @@ def evaluate(expr: Expr | None, robot, context: ConditionContext | None = None,
     ``functions``: Python implementations of the platform's own functions."""
     if expr is None:
         return True
-    return _Evaluator(robot, context or ConditionContext(), functions or {}).value(expr)
+    try:
+        return _Evaluator(robot, context or ConditionContext(), functions or {}).value(expr)
+    except RecursionError:
+        raise ConditionRuntimeError("the condition is nested too deeply to evaluate",
+                                    expr.start, expr.end, "too-deep") from None
 
 
 def read_field(robot, parts: tuple[str, ...]):

@@ -38,12 +38,21 @@ _INT_ARITHMETIC = frozenset({"+", "-", "*", "%"})
 
 def to_python(expr: Expr, context: ConditionContext) -> str:
     """Python source of ``expr`` (one expression; names it uses: fsc.conditions.runtime)."""
-    return _Python(infer_types(expr, context), context).emit(expr)[0]
+    return _emit(_Python, expr, context)
 
 
 def to_cpp(expr: Expr, context: ConditionContext) -> str:
     """C++17 source of ``expr`` (one expression over ``robot``)."""
-    return _Cpp(infer_types(expr, context), context).emit(expr)[0]
+    return _emit(_Cpp, expr, context)
+
+
+def _emit(printer: type[_Printer], expr: Expr, context: ConditionContext) -> str:
+    types = infer_types(expr, context)  # raises on any error, "too-deep" included
+    try:
+        return printer(types, context).emit(expr)[0]
+    except RecursionError:
+        raise ConditionError("the condition is nested too deeply to translate", expr.start,
+                             expr.end, "too-deep") from None
 
 
 def compile_condition(expr: Expr | None, context: ConditionContext,
