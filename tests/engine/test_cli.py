@@ -17,7 +17,8 @@ STRIKER = REPO / "examples" / "striker.fsc"
 FLAT = """<?xml version="1.0" encoding="UTF-8"?>
 <scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" initial="Idle" name="Flat">
   <state id="Idle" x="0" y="0">
-    <transition id="Start" event="" cond="robot.go &amp;&amp; robot.power.level &gt; 1" target="Busy"/>
+    <transition id="Start" event="" cond="robot.go &amp;&amp; robot.power.level &gt; 1"
+                target="Busy"/>
     <action id="Beep"/>
   </state>
   <state id="Busy" x="0" y="0">
