@@ -157,7 +157,7 @@ def test_raw_condition_design_cannot_run(tmp_path):
     path.write_text(FLAT.replace('cond="!robot.go"', 'cond="!robot.go()" lang="cpp"'))
     result = invoke(str(path), "--steps", "1")
     assert result.exit_code == 1
-    assert f"{path}:8:" in result.stderr and "raw cpp code" in result.stderr
+    assert f"{path}:9:" in result.stderr and "raw cpp code" in result.stderr
 
 
 def test_unreadable_design_and_nothing_to_run(tmp_path, flat):
