@@ -30,6 +30,13 @@ from fsc.model import Action, Constant, Machine, Source, State, Transition
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
 XML_DECLARATION = b'<?xml version="1.0" encoding="UTF-8"?>\n'
 
+# Standard SCXML elements the dialect leaves out (named in the warning when found).
+SCXML_ONLY = frozenset({
+    "final", "parallel", "history", "initial", "onentry", "onexit", "invoke", "finalize",
+    "donedata", "content", "param", "script", "assign", "log", "raise", "send", "cancel", "if",
+    "elseif", "else", "foreach",
+})
+
 # Attributes each element may carry, in the order the writer emits them.
 ROOT_ATTRIBUTES = ("version", "initial", "name", "platform")
 STATE_ATTRIBUTES = ("id", "x", "y", "w", "h", "initial")
@@ -112,14 +119,15 @@ class _Reader:
             if not isinstance(tag, str):
                 continue  # comments and processing instructions
             # Plain string tests: this runs once per element of designs with 10^4 states.
-            if tag.startswith(prefix) and tag[len(prefix):] in readers and "}" not in \
-                    tag[len(prefix):]:
-                readers[tag[len(prefix):]](child)
+            reader = readers.get(tag[len(prefix):]) if tag.startswith(prefix) else None
+            if reader is not None:
+                reader(child)
             else:
                 namespace, name = _local(child)
-                shown = name if namespace == self.namespace else child.tag
-                hint = " (SCXML's <final>, <parallel>, <history> and executable content " \
-                    "are not part of the .fsc dialect)" if namespace == self.namespace else ""
+                ours = namespace == self.namespace
+                shown = name if ours or not child.prefix else f"{child.prefix}:{name}"
+                hint = " (SCXML's executable content, <final>, <parallel> and <history> are " \
+                    "not part of the .fsc dialect)" if ours and name in SCXML_ONLY else ""
                 self.diagnostics.append(warning(
                     f"unknown element <{shown}> in {where} ignored{hint}",
                     code="unknown-element", **self.where(self.parsed.source(child))))
