@@ -95,10 +95,11 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             state = state.initial_child
         return state
 
+    by_id = {s.id: s for s in all_states}
     state_views: dict[str, dict] = {}
     transition_views: list[dict] = []
     for index, (source, t) in enumerate(all_transitions):
-        target_state = machine.find_state(t.target) if t.target is not None else None
+        target_state = by_id.get(t.target) if t.target is not None else None
         if t.target is not None and target_state is None:
             raise CodegenError(f"transition {t.id!r} targets {t.target!r}, which does not exist")
         kind, code = conditions[t.id]
@@ -200,9 +201,13 @@ def _conditions(machine: Machine, profile, target: Target
     context = _context(machine, profile)
     analyses = {}
     problems = []
+    seen: dict[tuple[str, str | None], object] = {}  # designs repeat conditions: parse once
     for _state, t in machine.all_transitions():
         where = _where(t)
-        analysis = analyse_condition(t.cond, lang=t.lang, context=context)
+        key = (t.cond, t.lang)
+        analysis = seen.get(key)
+        if analysis is None:
+            analysis = seen[key] = analyse_condition(t.cond, lang=t.lang, context=context)
         for issue in analysis.errors:
             at = dict(where)
             if "column" in at:

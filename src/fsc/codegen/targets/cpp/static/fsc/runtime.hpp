@@ -84,14 +84,18 @@ class Controller {
   explicit Controller(Robot& robot) : robot_(robot), leaf_(Derived::initial_leaf) {}
 
   // One planner step (SPEC section 2); returns the index of the transition taken, or -1.
+  // (the leaf is copied to a local so the compiler can keep it in a register)
   template <class Trace>
   int step(Trace& trace) {
-    return Derived::dispatch(leaf_, robot_, trace);
+    int leaf = leaf_;
+    const int taken = Derived::dispatch(leaf, robot_, trace);
+    leaf_ = leaf;
+    return taken;
   }
 
   int step() {
     NoTrace trace;
-    return Derived::dispatch(leaf_, robot_, trace);
+    return step(trace);
   }
 
   void reset() { leaf_ = Derived::initial_leaf; }
