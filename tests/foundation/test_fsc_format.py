@@ -166,3 +166,13 @@ def test_bom_and_crlf_line_ends_keep_positions_right():
     assert t.source.locate("cond", 8) == (4, 36)  # the first '&'
     assert t.source.locate("cond", 12) == (5, 2)  # 'r' of the second "robot"
     assert t.source.of("target") == (5, 19)
+
+
+def test_figure3_is_the_paper_byte_for_byte():
+    paper = Path(__file__).parents[3] / "shared" / "000_099c130abde02726.txt"
+    if not paper.exists():
+        pytest.skip("the seed paper travels in ../shared")
+    text = paper.read_text(encoding="utf-8")
+    start = text.index('```\n<?xml version="1.0"') + 4
+    figure = text[start:text.index("```", start)]
+    assert (DATA / "figure3.fsc").read_text(encoding="utf-8") == figure
