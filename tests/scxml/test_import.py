@@ -220,3 +220,14 @@ def test_every_corpus_file_imports_or_is_refused() -> None:
     imported = [o for o in outcomes if o.refused is None]
     assert len(imported) >= 240
     assert sum(o.states for o in imported) > 1000
+
+
+def test_states_the_file_does_not_place_go_beside_the_ones_it_does() -> None:
+    path = CORPUS / "qt" / "namespaces1.scxml"
+    if not path.exists():
+        pytest.skip("corpus not present")
+    result = import_scxml(path)
+    one, two = result.machine.states
+    assert (one.x, one.y) == (135, 218)  # 134 - 60 + 122 / 2: the box's centre
+    assert two.x > one.x + 100 and two.y == one.y
+    assert [d.code for d in result.diagnostics].count("scxml-layout") == 1

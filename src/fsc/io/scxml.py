@@ -406,6 +406,9 @@ class _Importer:
                 machine.constants.extend(self.datamodel(child))
             elif local == "script":
                 self.unsupported(child, "<script>", None, "it is not imported")
+            elif local == "transition":
+                self.say(warning, "a <transition> directly in <scxml> is not SCXML "
+                         "(transitions belong to states): ignored", child, "scxml-invalid")
             else:
                 self.say(warning, f"unknown element <{local}> ignored", child,
                          "scxml-unknown")
@@ -417,12 +420,32 @@ class _Importer:
             self.say(warning, "the document has no states", root, "scxml-empty")
         for state in machine.all_states():
             state.actions = self.actions_of.get(state.id, [])
-        if machine.states and not all(self.positioned.values()):
-            apply_layout(machine, auto_layout(machine))
-            missing = sum(1 for v in self.positioned.values() if not v)
-            self.say(note, f"{missing} state(s) without a position: laid out automatically",
-                     root, "scxml-layout")
+        missing = [i for i, placed in self.positioned.items() if not placed]
+        if machine.states and missing:
+            self.place(machine, missing)
+            self.say(note, f"{len(missing)} state(s) without a position: laid out "
+                     "automatically", root, "scxml-layout")
         return LoadResult(machine, self.diagnostics)
+
+    def place(self, machine: Machine, missing: list[str]) -> None:
+        """Positions for states the file does not place: the whole design is laid out when
+        nothing is placed; otherwise the unplaced states get their auto-layout positions,
+        moved to the right of what the file placed, so nothing placed moves."""
+        boxes = auto_layout(machine)
+        if len(missing) == len(self.positioned):
+            apply_layout(machine, boxes)
+            return
+        placed = [s for s in machine.all_states() if self.positioned.get(s.id)]
+        right = max(s.x + (s.w or 0) / 2 for s in placed) + 200
+        left = min(boxes[i].x - boxes[i].w / 2 for i in missing)
+        top = min(s.y for s in placed)
+        first = min(boxes[i].y for i in missing)
+        for i in missing:
+            box = boxes[i]
+            state = machine.state(i)
+            state.x, state.y = box.x - left + right, box.y - first + top
+            if state.is_composite and state.w is None:
+                state.w, state.h = box.w, box.h
 
     def initial_ref(self, value: str, element: etree._Element) -> str | None:
         ids = value.split()
@@ -536,7 +559,7 @@ class _Importer:
             return
         state.initial = self.initial_ref(transition.get("target"), transition)
         for content in transition:
-            if isinstance(content.tag, str):
+            if isinstance(content.tag, str) and _local(content)[0] != QT_NS:
                 self.unsupported(content, f"<{_local(content)[1]}> in the initial transition",
                                  state.id, "executable content is not imported")
 
