@@ -109,9 +109,12 @@ class SoccerEpisode:
         soccer = _load_dm_soccer()
         self.seed = seed
         self.opponent = opponent
+        self.max_steps = int(round(time_limit / CONTROL_TIMESTEP))
+        # The episode's length is counted here in steps: dm-control's own limit adds up float
+        # seconds and can give one step more.
         self.env = soccer.load(
             team_size=1,
-            time_limit=time_limit,
+            time_limit=float("inf"),
             random_state=seed,
             walker_type=soccer.WalkerType.BOXHEAD,
             terminate_on_goal=False,
@@ -180,7 +183,7 @@ class SoccerEpisode:
 
     @property
     def done(self) -> bool:
-        return self.timestep.last()
+        return self.step_count >= self.max_steps or self.timestep.last()
 
     def _percept(self):
         obs_home, obs_away = self.timestep.observation

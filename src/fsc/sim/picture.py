@@ -32,13 +32,18 @@ def _qt():
 
 
 def ensure_gui_application():
-    """A QGuiApplication for fonts and images; offscreen when there is no display."""
+    """The Qt application fonts and images need; offscreen when there is no display.
+
+    A QApplication (not a mere QGuiApplication), so that widgets made later in the same
+    process (the designer, a test's) still work."""
     _, QtGui = _qt()
     app = QtGui.QGuiApplication.instance()
     if app is None:
+        from PySide6 import QtWidgets
+
         if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
             os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-        app = QtGui.QGuiApplication([])
+        app = QtWidgets.QApplication([])
     return app
 
 
@@ -92,10 +97,10 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
         painter.setBrush(fill)
         painter.drawRect(goal)
 
-    def polyline(points, colour: str, width_m: float, dashed: bool = False):
+    def polyline(points, colour: str, width_m: float, dashed: bool = False, min_px=1.0):
         if len(points) < 2:
             return
-        p = QtGui.QPen(QtGui.QColor(colour), max(1.0, width_m * scale))
+        p = QtGui.QPen(QtGui.QColor(colour), max(min_px, width_m * scale))
         p.setCapStyle(QtCore.Qt.PenCapStyle.RoundCap)
         if dashed:
             p.setStyle(QtCore.Qt.PenStyle.DashLine)
@@ -120,7 +125,7 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
     for i in range(1, len(path) + 1):
         if i == len(path) or path[i].state != path[start].state:
             segment = path[start:min(i + 1, len(path))]
-            polyline(segment, state_colour(frame, path[start].state), 0.3)
+            polyline(segment, state_colour(frame, path[start].state), 0.3, min_px=3.0)
             start = i
     if frame.opponent_path:
         last = frame.opponent_path[-1]
