@@ -17,6 +17,7 @@ from collections.abc import Callable
 
 from hypothesis import strategies as st
 
+from fsc.io.fsc_format import is_xml_char
 from fsc.model import Action, Constant, Machine, State, Transition
 
 ACTIONS = ("SearchObject", "GoToPose", "Kick", "TurnHead", "Wait")
@@ -94,17 +95,11 @@ def random_machine(rng: random.Random, *, n_states: int = 6, nested: bool = True
 # ---- Hypothesis --------------------------------------------------------------------------------
 
 
-def _xml_char(c: str) -> bool:
-    n = ord(c)
-    return n in (0x9, 0xA, 0xD) or 0x20 <= n <= 0xD7FF or 0xE000 <= n <= 0xFFFD \
-        or n >= 0x10000
-
-
 def xml_text(max_size: int = 30) -> st.SearchStrategy[str]:
     """Any text an XML attribute can hold: markup characters, newlines, tabs, Unicode."""
     return st.text(
         st.one_of(st.sampled_from('<>&"\'\n\t\r ;#'), st.characters(codec="utf-8")
-                  .filter(_xml_char)),
+                  .filter(is_xml_char)),
         max_size=max_size)
 
 

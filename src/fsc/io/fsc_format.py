@@ -280,13 +280,14 @@ def _set(element: etree._Element, name: str, value: str | None) -> None:
     except ValueError:
         # lxml refuses text XML 1.0 cannot hold (control characters, lone surrogates).
         what = element.get("id")
-        bad = next((c for c in value if not _xml_char(c)), "?")
+        bad = next((c for c in value if not is_xml_char(c)), "?")
         raise ModelError(
             f"{name} of {what or etree.QName(element).localname!r} contains character "
             f"U+{ord(bad):04X}, which an XML file cannot hold") from None
 
 
-def _xml_char(c: str) -> bool:
+def is_xml_char(c: str) -> bool:
+    """True for a character XML 1.0 can hold (as itself or as a character reference)."""
     n = ord(c)
     return n in (0x9, 0xA, 0xD) or 0x20 <= n <= 0xD7FF or 0xE000 <= n <= 0xFFFD \
         or 0x10000 <= n <= 0x10FFFF
