@@ -152,6 +152,8 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
         if constant.id in _JS_RESERVED or constant.id.startswith("_"):
             problems.append(f"constant {constant.id!r}: the name is reserved in SCXML's "
                             "ECMAScript data model; rename it")
+        if constant.id in design_ids:
+            problems.append(f"constant {constant.id!r} is defined twice")
         design_ids.add(constant.id)
         etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=constant.id, expr=constant.expr)
     if profile is not None:
