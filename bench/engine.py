@@ -335,6 +335,15 @@ def bench(spec: Spec, check_steps: int, timed_steps: int, lib_steps: int, repeat
     e_loop = timed_loop(spec, robot, "engine.step()", {"engine": engine})
     results.append(("engine step()", best_ns(e_loop, timed_rows, repeats, engine.reset),
                     "engine"))
+    # For information: what explain mode and a listener cost when they are on.
+    engine.explain = True
+    results.append(("  engine, explain on", best_ns(e_loop, timed_rows, repeats, engine.reset),
+                    None))
+    engine.explain = False
+    remove = engine.add_listener(on_step=lambda record: None)
+    results.append(("  engine, one listener", best_ns(e_loop, timed_rows, repeats,
+                                                      engine.reset), None))
+    remove()
 
     for label, build in (("hand if/elif step()", hand_chain_step),
                          ("hand table step()", hand_table_step)):
@@ -390,11 +399,15 @@ def main() -> None:
               f"{'net of loop':>12}")
         for label, ns, _ in results:
             ratio = ns / floor
-            net = (ns - empty) / (floor - empty) if label != results[0][0] else float("nan")
-            print(f"  {label:30} {ns:10.0f} {ratio:13.2f}x {net:11.2f}x")
+            net = f"{(ns - empty) / (floor - empty):11.2f}x" if label != results[0][0] else ""
+            print(f"  {label:30} {ns:10.0f} {ratio:13.2f}x {net:>12}")
         engine_ratio = by["engine step()"] / floor
         worst = max(worst, engine_ratio)
         print(f"  engine vs fastest library: {fastest_lib / by['engine step()']:.0f}x faster\n")
+    print("'/ hand step()': ns/step over the faster of the two hand-written step() functions "
+          "(the if/elif chain is\nO(states): a good programmer switches to the table); "
+          "'net of loop': the same ratio after\nsubtracting the loop's own cost, i.e. step "
+          "against step.")
     print(f"worst engine / hand-written step(): {worst:.2f}x (target <= 1.3x)")
 
 

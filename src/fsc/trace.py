@@ -19,9 +19,8 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable, Iterator, Mapping
-from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, NamedTuple
 
 from fsc.errors import FscError
 
@@ -41,9 +40,12 @@ class UnsetFieldError(AttributeError):
         self.field = field
 
 
-@dataclass(frozen=True, slots=True)
-class StepRecord:
-    """What happened in one planner step (SPEC section 7)."""
+class StepRecord(NamedTuple):
+    """What happened in one planner step (SPEC section 7).
+
+    A named tuple: immutable and four times cheaper to build than a frozen dataclass, which
+    matters to listeners and explain mode, which get one record per step.
+    """
 
     step: int
     state: str

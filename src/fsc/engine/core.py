@@ -35,6 +35,7 @@ from fsc.trace import InputRobot, StepRecord
 log = logging.getLogger("fsc.engine")
 
 Listener = Callable[[StepRecord], Any]
+_new_record = tuple.__new__  # StepRecord is a named tuple: skip its keyword-parsing __new__
 
 
 _serial = itertools.count()
@@ -92,6 +93,8 @@ class Engine:
         validate_structure(machine, file)
         self._context = _condition_context(machine, profile)
         self.plan: Plan = build_plan(machine, translate_conditions(machine, self._context, file))
+        self._leaf_rows = [(leaf.id, leaf.chain, leaf.action_ids) for leaf in self.plan.leaves]
+        self._outcome_rows = [(o.leaf, o.transition) for o in self.plan.outcomes]
         self._action_functions = _bind_actions(machine, actions, file)
         self._bound = {a: f"_a{i}" for i, a in enumerate(self._action_functions)}
         self._chain_limit = chain_limit
@@ -210,19 +213,15 @@ class Engine:
         n, s, o, tn, checked = self._compiled.get()
         if n == 0:
             return None
+        # (state, active, actions) per leaf, and (leaf, transition) per outcome, precomputed:
+        # listeners get a record every step, so building one must be cheap.
         if tn == n:  # the last step took a transition: it ran in the outcome's leaf
-            outcome = self.plan.outcomes[o]
-            leaf, transition = self.plan.leaves[outcome.leaf], outcome.transition
+            leaf, transition = self._outcome_rows[o]
         else:  # it took none, so it ran in the leaf still active
-            leaf, transition = self.plan.leaves[s], None
-        return StepRecord(
-            step=n - 1,
-            state=leaf.id,
-            active=leaf.chain,
-            actions=leaf.action_ids,
-            transition=transition,
-            checked=tuple(checked) if self._explain else None,
-        )
+            leaf, transition = s, None
+        state, active, actions = self._leaf_rows[leaf]
+        return _new_record(StepRecord, (n - 1, state, active, actions, transition,
+                                        tuple(checked) if self._explain else None))
 
     # ---- explain and listeners ---------------------------------------------------------
 
