@@ -1,0 +1,169 @@
+// generated from striker.fsc by fsc — do not edit
+// Controller Striker: 3 states, 3 transitions.
+#pragma once
+
+#include "fsc/runtime.hpp"
+#include "robot.hpp"
+#include "soccer_actions.hpp"
+
+namespace striker_fsc {
+namespace transitions {
+// transition BallKnownT: SearchBallState -> GoToBallState
+struct BallKnownT final : ::fsc::Transition<::striker_fsc::Robot, BallKnownT> {
+  static constexpr const char* id = "BallKnownT";
+  static constexpr int index = 0;
+  static constexpr int target_leaf = 2;
+
+  static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
+    return (
+#line 4 "../striker.fsc"
+                                               robot.ballknown
+#line 22 "controller.hpp"
+    );
+  }
+};
+// transition BallUnknownT: KickState -> SearchBallState
+struct BallUnknownT final : ::fsc::Transition<::striker_fsc::Robot, BallUnknownT> {
+  static constexpr const char* id = "BallUnknownT";
+  static constexpr int index = 1;
+  static constexpr int target_leaf = 0;
+
+  static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
+    return (
+#line 8 "../striker.fsc"
+                                                 !robot.ballknown
+#line 36 "controller.hpp"
+    );
+  }
+};
+// transition CloseEnoughT: GoToBallState -> KickState
+struct CloseEnoughT final : ::fsc::Transition<::striker_fsc::Robot, CloseEnoughT> {
+  static constexpr const char* id = "CloseEnoughT";
+  static constexpr int index = 2;
+  static constexpr int target_leaf = 1;
+
+  static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
+    return (
+#line 12 "../striker.fsc"
+                                                 robot.ball.distance < 0.3
+#line 50 "controller.hpp"
+    );
+  }
+};
+}  // namespace transitions
+
+namespace states {
+// state SearchBallState
+struct SearchBallState final : ::fsc::State<::striker_fsc::Robot, SearchBallState> {
+  static constexpr const char* id = "SearchBallState";
+
+  static void actions(::striker_fsc::Robot& robot) {
+#line 5 "../striker.fsc"
+    ::striker_fsc::actions::SearchObject(robot);
+#line 64 "controller.hpp"
+  }
+
+  template <class Trace>
+  static int select(const ::striker_fsc::Robot& robot, Trace& trace, int& leaf) {
+    if (::striker_fsc::transitions::BallKnownT::check(robot, trace)) {
+      ::striker_fsc::transitions::BallKnownT::take(leaf);
+      return ::striker_fsc::transitions::BallKnownT::index;
+    }
+    return -1;
+  }
+};
+// state KickState
+struct KickState final : ::fsc::State<::striker_fsc::Robot, KickState> {
+  static constexpr const char* id = "KickState";
+
+  static void actions(::striker_fsc::Robot& robot) {
+#line 9 "../striker.fsc"
+    ::striker_fsc::actions::Kick(robot);
+#line 83 "controller.hpp"
+  }
+
+  template <class Trace>
+  static int select(const ::striker_fsc::Robot& robot, Trace& trace, int& leaf) {
+    if (::striker_fsc::transitions::BallUnknownT::check(robot, trace)) {
+      ::striker_fsc::transitions::BallUnknownT::take(leaf);
+      return ::striker_fsc::transitions::BallUnknownT::index;
+    }
+    return -1;
+  }
+};
+// state GoToBallState
+struct GoToBallState final : ::fsc::State<::striker_fsc::Robot, GoToBallState> {
+  static constexpr const char* id = "GoToBallState";
+
+  static void actions(::striker_fsc::Robot& robot) {
+#line 13 "../striker.fsc"
+    ::striker_fsc::actions::GoToPose(robot);
+#line 102 "controller.hpp"
+  }
+
+  template <class Trace>
+  static int select(const ::striker_fsc::Robot& robot, Trace& trace, int& leaf) {
+    if (::striker_fsc::transitions::CloseEnoughT::check(robot, trace)) {
+      ::striker_fsc::transitions::CloseEnoughT::take(leaf);
+      return ::striker_fsc::transitions::CloseEnoughT::index;
+    }
+    return -1;
+  }
+};
+}  // namespace states
+
+class Striker final : public ::fsc::Controller<::striker_fsc::Robot, Striker> {
+ public:
+  using Robot = ::striker_fsc::Robot;
+  static constexpr const char* name = "Striker";
+  static constexpr int initial_leaf = 0;
+  static constexpr int leaf_count = 3;
+  static constexpr int transition_count = 3;
+
+  using ::fsc::Controller<Robot, Striker>::Controller;
+
+  // One step for the active leaf: actions of the chain outermost first, then transitions from
+  // the leaf outward (SPEC section 2). Returns the transition taken or -1.
+  template <class Trace>
+  static int dispatch(int& leaf, [[maybe_unused]] Robot& robot, [[maybe_unused]] Trace& trace) {
+    switch (leaf) {
+      case 0: {  // SearchBallState
+        ::striker_fsc::states::SearchBallState::actions(robot);
+        int taken = ::striker_fsc::states::SearchBallState::select(robot, trace, leaf);
+        return taken;
+      }
+      case 1: {  // KickState
+        ::striker_fsc::states::KickState::actions(robot);
+        int taken = ::striker_fsc::states::KickState::select(robot, trace, leaf);
+        return taken;
+      }
+      case 2: {  // GoToBallState
+        ::striker_fsc::states::GoToBallState::actions(robot);
+        int taken = ::striker_fsc::states::GoToBallState::select(robot, trace, leaf);
+        return taken;
+      }
+      default:
+        return -1;
+    }
+  }
+
+  static const ::fsc::LeafInfo& leaf_info(int leaf) {
+    static const ::fsc::LeafInfo table[] = {
+        {"SearchBallState", {"SearchBallState"}, {"SearchObject"}},
+        {"KickState", {"KickState"}, {"Kick"}},
+        {"GoToBallState", {"GoToBallState"}, {"GoToPose"}},
+    };
+    return table[leaf];
+  }
+
+  static const char* transition_id(int transition) {
+    static const char* const ids[] = {
+        "BallKnownT",
+        "BallUnknownT",
+        "CloseEnoughT",
+        nullptr};
+    return ids[transition];
+  }
+};
+
+}  // namespace striker_fsc

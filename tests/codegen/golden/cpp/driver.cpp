@@ -1,0 +1,9 @@
+// generated from striker.fsc by fsc — do not edit
+// Reads INPUTS.jsonl (one object of robot field values per step) and prints the trace of
+// SPEC section 7: ./striker [--inputs INPUTS.jsonl] [--steps N] [--explain]
+#include "controller.hpp"
+
+int main(int argc, char** argv) {
+  return ::fsc::jsonl_main<::striker_fsc::Striker, ::striker_fsc::Robot>(
+      argc, argv, ::striker_fsc::set_field);
+}
