@@ -231,3 +231,25 @@ def test_states_the_file_does_not_place_go_beside_the_ones_it_does() -> None:
     assert (one.x, one.y) == (135, 218)  # 134 - 60 + 122 / 2: the box's centre
     assert two.x > one.x + 100 and two.y == one.y
     assert [d.code for d in result.diagnostics].count("scxml-layout") == 1
+
+
+def test_imported_corpus_designs_export_again_or_are_refused_with_a_reason() -> None:
+    if not (CORPUS / "schema" / "scxml.xsd").exists():
+        pytest.skip("corpus not present")
+    from lxml import etree
+
+    from fsc.io.scxml import ScxmlExportError
+
+    schema = etree.XMLSchema(file=str(CORPUS / "schema" / "scxml.xsd"))
+    exported = 0
+    for path in sorted((CORPUS / "qt").glob("*.scxml")) + sorted(
+            (CORPUS / "robotics").glob("*.scxml")):
+        machine = import_scxml(path).machine
+        try:
+            document = export_scxml(machine)
+        except ScxmlExportError as exc:
+            assert "cannot export to SCXML" in str(exc)
+            continue
+        assert schema.validate(etree.fromstring(document)), (path, schema.error_log)
+        exported += 1
+    assert exported >= 30

@@ -141,3 +141,25 @@ def test_random_designs_run_the_same_on_qt_scxml(chunk: int) -> None:
             compare(machine, None, random_inputs(rng, types, 25))
         except AssertionError as exc:
             raise AssertionError(f"random design seed {seed}: {exc}") from None
+
+
+def test_the_comparison_notices_a_wrong_action_order() -> None:
+    # The test has teeth: the same design with its chain's actions sent innermost first
+    # (one swap in the exported document) no longer matches the engine.
+    from fsc.model import Action, Machine, State
+
+    machine = Machine("m", [State("P", actions=[Action("Outer")], children=[
+        State("C", actions=[Action("Inner")])])])
+    good = export_scxml(machine)
+    swapped = good.replace(b'event="fsc.action.Outer" fsc:state="P"', b"@@").replace(
+        b'event="fsc.action.Inner" fsc:state="C"', b'event="fsc.action.Outer" fsc:state="P"'
+    ).replace(b"@@", b'event="fsc.action.Inner" fsc:state="C"')
+    assert swapped != good
+    engine = [r.to_json_dict() for r in Engine(machine).run(inputs=[{}, {}])]
+    for document, same in ((good, True), (swapped, False)):
+        qt = QtScxmlRun(document, machine)
+        try:
+            got = [qt.step({}) for _ in range(2)]
+        finally:
+            qt.close()
+        assert (got == engine) is same, got
