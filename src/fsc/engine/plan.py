@@ -86,16 +86,9 @@ def validate_structure(machine: Machine, file: str | None = None) -> None:
     if machine.initial_state is None:
         raise EngineLoadError(f"the initial state {machine.initial!r} does not exist",
                               **_where(machine, file, "initial"))
-    seen_states: set[str] = set()
-    seen_transitions: set[str] = set()
+    seen_states = _unique_ids(machine.all_states(), "state", file)
+    _unique_ids((t for _, t in machine.all_transitions()), "transition", file)
     for state in machine.all_states():
-        if not is_identifier(state.id):
-            raise EngineLoadError(f"state id {state.id!r} is not an identifier",
-                                  element=state.id, **_where(state, file, "id"))
-        if state.id in seen_states:
-            raise EngineLoadError(f"two states have the id {state.id!r}",
-                                  element=state.id, **_where(state, file, "id"))
-        seen_states.add(state.id)
         if state.initial is not None and all(c.id != state.initial for c in state.children):
             raise EngineLoadError(
                 f"state {state.id}: initial child {state.initial!r} is not one of its children",
@@ -105,17 +98,24 @@ def validate_structure(machine: Machine, file: str | None = None) -> None:
                 raise EngineLoadError(f"state {state.id}: action id {action.id!r} is not an "
                                       "identifier", element=state.id, **_where(action, file))
     for _, transition in machine.all_transitions():
-        if not is_identifier(transition.id):
-            raise EngineLoadError(f"transition id {transition.id!r} is not an identifier",
-                                  element=transition.id, **_where(transition, file, "id"))
-        if transition.id in seen_transitions:
-            raise EngineLoadError(f"two transitions have the id {transition.id!r}",
-                                  element=transition.id, **_where(transition, file, "id"))
-        seen_transitions.add(transition.id)
         if transition.target is not None and transition.target not in seen_states:
             raise EngineLoadError(
                 f"transition {transition.id}: target {transition.target!r} does not exist",
                 element=transition.id, **_where(transition, file, "target"))
+
+
+def _unique_ids(elements, kind: str, file: str | None) -> set[str]:
+    """The ids of ``elements``; raises at the first invalid or repeated one."""
+    seen: set[str] = set()
+    for element in elements:
+        if not is_identifier(element.id):
+            raise EngineLoadError(f"{kind} id {element.id!r} is not an identifier",
+                                  element=element.id, **_where(element, file, "id"))
+        if element.id in seen:
+            raise EngineLoadError(f"two {kind}s have the id {element.id!r}",
+                                  element=element.id, **_where(element, file, "id"))
+        seen.add(element.id)
+    return seen
 
 
 def build_plan(machine: Machine, conditions: dict[str, str | None]) -> Plan:
