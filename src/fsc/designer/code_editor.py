@@ -158,6 +158,8 @@ class ConditionEdit(QPlainTextEdit):
     """
 
     issuesChanged = Signal(list)
+    submitted = Signal()
+    """Ctrl+Enter: the user is done (the dialog takes it as OK)."""
 
     def __init__(self, parent: QWidget | None = None, *, context=None,
                  lang: str | None = None) -> None:
@@ -302,9 +304,11 @@ class ConditionEdit(QPlainTextEdit):
         ):
             event.ignore()  # the completer's popup takes these
             return
-        ctrl_space = (event.key() == Qt.Key.Key_Space
-                      and event.modifiers() & Qt.KeyboardModifier.ControlModifier)
-        if ctrl_space:
+        ctrl = bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier)
+        if ctrl and event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
+            self.submitted.emit()
+            return
+        if ctrl and event.key() == Qt.Key.Key_Space:
             self.update_completions(force=True)
             return
         super().keyPressEvent(event)
@@ -333,6 +337,7 @@ class CodeEditorDialog(QDialog):
         self.lang_combo.setCurrentIndex(self.lang_combo.findData(lang))
 
         self.editor = ConditionEdit(context=context, lang=lang)
+        self.editor.setToolTip("Ctrl+Space: completions; Ctrl+Enter: OK")
         self.message = QLabel()
         self.message.setObjectName("conditionMessage")
         self.message.setWordWrap(True)
@@ -353,6 +358,7 @@ class CodeEditorDialog(QDialog):
         layout.addWidget(self.buttons)
 
         self.editor.issuesChanged.connect(self._show_issues)
+        self.editor.submitted.connect(self.accept)
         self.lang_combo.currentIndexChanged.connect(
             lambda _i: self.editor.set_lang(self.lang_combo.currentData()))
         self.editor.setPlainText(cond)  # checks it, which fills the message line

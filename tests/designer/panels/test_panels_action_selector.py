@@ -106,6 +106,10 @@ def test_ok_from_the_property_browser_is_one_undoable_step(doc, qtbot):
         assert "not declared" not in dialog.current_list.item(2).toolTip()
         dialog.current_list.setCurrentRow(2)
         qtbot.mouseClick(dialog.up_button, Qt.MouseButton.LeftButton)
+        qtbot.keyClicks(dialog.filter_edit, "kick")  # add Kick, then think better of it
+        qtbot.keyClick(dialog.filter_edit, Qt.Key.Key_Return)
+        assert dialog.actions()[-1] == "Kick"
+        qtbot.keyClick(dialog.current_list, Qt.Key.Key_Delete)
         qtbot.mouseClick(dialog.buttons.button(dialog.buttons.StandardButton.Ok),
                          Qt.MouseButton.LeftButton)
         return dialog.result() == QDialog.DialogCode.Accepted

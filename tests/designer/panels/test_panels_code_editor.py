@@ -158,8 +158,7 @@ def test_ok_sets_the_condition_through_the_document(doc, qtbot):
         dialog.editor.selectAll()
         qtbot.keyClicks(dialog.editor, "robot.ball.distance < 0.5 && robot.ballknown")
         dialog.editor.completer.popup().hide()
-        qtbot.mouseClick(dialog.buttons.button(dialog.buttons.StandardButton.Ok),
-                         Qt.MouseButton.LeftButton)
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Return, Qt.KeyboardModifier.ControlModifier)
         return dialog.result() == dialog.DialogCode.Accepted
 
     browser.exec_dialog = retype
