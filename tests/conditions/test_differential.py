@@ -1,6 +1,7 @@
 """The back ends agree: direct evaluation, the Python translation (executed) and the C++
 translation (compiled once with g++ for every expression) give the same value for the same
-condition and robot, on more than 1,000 Hypothesis-generated conditions and robots."""
+condition and robot: 1,000 distinct Hypothesis-generated conditions with Hypothesis robots, plus
+more random robots and deeper random conditions, about 1,800 pairs, all in one g++ program."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import shutil
 import subprocess
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 
 from fsc.conditions import (
     ConditionContext,
@@ -30,7 +31,7 @@ from helpers.conditions import (
 )
 
 CONTEXT = ConditionContext.typed(FIELDS, CONSTANTS)
-N_EXAMPLES = 1100
+N_EXAMPLES = 1000
 
 
 def _cpp_struct(fields: dict[str, str]) -> str:
@@ -116,12 +117,17 @@ def _python_and_evaluate(text: str, values: dict) -> bool:
 
 
 def _collect_hypothesis_examples() -> list[tuple[str, dict, bool]]:
+    """N_EXAMPLES distinct Hypothesis conditions, each with a Hypothesis robot, checked in
+    Python on the way (so a disagreement there shrinks to a small example)."""
     found: list[tuple[str, dict, bool]] = []
+    seen: set[str] = set()
 
     @settings(max_examples=N_EXAMPLES, database=None, derandomize=True, deadline=None,
               suppress_health_check=list(HealthCheck))
     @given(generated(FIELDS, CONSTANTS, max_depth=4), robots(FIELDS))
     def check(example, values):
+        assume(example.text not in seen)  # Hypothesis repeats small trees; count distinct
+        seen.add(example.text)
         found.append((example.text, values, _python_and_evaluate(example.text, values)))
 
     check()
@@ -131,12 +137,12 @@ def _collect_hypothesis_examples() -> list[tuple[str, dict, bool]]:
 @pytest.mark.skipif(shutil.which("g++") is None, reason="g++ is not installed")
 def test_python_cpp_and_evaluate_agree(tmp_path):
     examples = _collect_hypothesis_examples()
-    # Hypothesis repeats small conditions; plain random ones (three robots each) bring the
-    # number of distinct conditions over 1,000.
+    assert len({text for text, _, _ in examples}) == N_EXAMPLES
+    # More robots for some conditions, and some deeper plain-random conditions.
     rng = random.Random(20260)
-    while len({text for text, _, _ in examples}) < 1200:
-        text = random_condition(rng, FIELDS, CONSTANTS, max_depth=5)
-        for _ in range(3):
+    for text in [t for t, _, _ in examples[:300]] + [
+            random_condition(rng, FIELDS, CONSTANTS, max_depth=6) for _ in range(100)]:
+        for _ in range(2):
             values = random_robot(rng, FIELDS)
             examples.append((text, values, _python_and_evaluate(text, values)))
     texts = sorted({text for text, _, _ in examples})

@@ -150,10 +150,11 @@ class _Gen:
             return self.paren(self.num(t, depth - 1))
         return self.leaf(t)
 
-    def boolean(self, depth: int):
-        if depth <= 0 or self.ch.chance(0.15):
+    def boolean(self, depth: int, top: bool = False):
+        # The top is always an operator (&&, ||, a comparison): fewer trivial conditions.
+        if not top and (depth <= 0 or self.ch.chance(0.15)):
             return self.leaf("bool")
-        kind = self.ch.randint(0, 6)
+        kind = self.ch.randint(1, 4) if top else self.ch.randint(0, 6)
         if kind == 0:
             return self.unary("!", self.boolean(depth - 1))
         if kind in (1, 2):
@@ -174,7 +175,7 @@ class _Gen:
 def generate(ch: _Chooser, fields=None, constants=None, max_depth: int = 4) -> Generated:
     gen = _Gen(ch, FIELDS if fields is None else fields,
                CONSTANTS if constants is None else constants)
-    text, full, _ = gen.boolean(max_depth)
+    text, full, _ = gen.boolean(max_depth, top=True)
     return Generated(text, full)
 
 
