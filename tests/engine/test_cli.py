@@ -178,3 +178,22 @@ def test_pretty_prints_a_table(tmp_path, flat):
 def test_actions_are_for_the_engine_back_end_only(flat):
     result = invoke(str(flat), "--steps", "1", "--backend", "python", "--actions", "x:y")
     assert result.exit_code == 2 and "--backend engine only" in result.stderr
+
+
+def test_python_back_end_gives_the_engines_trace(tmp_path):
+    pytest.importorskip("fsc.codegen.backends")  # the code generation part provides it
+    import random
+
+    rng = random.Random(7)
+    fields = ("whistle", "ballknown", "restart", "stumbled")
+    steps = [{**{f: False for f in fields}, "ball.distance": 1.0}] + [
+        {f: rng.random() < 0.3 for f in fields if rng.random() < 0.5}
+        | {"ball": {"distance": rng.random() * 2}} for _ in range(30)]
+    inputs = tmp_path / "in.jsonl"
+    inputs.write_text(lines(*steps))
+    design = str(REPO / "tests" / "data" / "nested.fsc")
+    engine = invoke(design, "--inputs", str(inputs), "--explain")
+    python = invoke(design, "--inputs", str(inputs), "--explain", "--backend", "python")
+    assert engine.exit_code == python.exit_code == 0, python.stderr
+    assert engine.stdout == python.stdout
+    assert len({json.loads(line)["state"] for line in engine.stdout.splitlines()}) > 2
