@@ -162,7 +162,7 @@ def test_designs_that_cannot_run_in_ecmascript_are_refused_with_every_reason() -
     message = str(caught.value)
     assert "transition 'Found' of state 'Search'" in message and "raw cpp" in message
     assert "transition 'Done' of state 'Kick'" in message
-    assert "'mystery' has no ECMAScript spelling" in message
+    assert "unknown function 'mystery'" in message
 
 
 def test_raw_ecmascript_conditions_pass_verbatim() -> None:
@@ -182,3 +182,4 @@ def test_constants_that_clash_with_ecmascript_are_refused() -> None:
 
 def test_export_is_deterministic() -> None:
     assert export_scxml(striker()) == export_scxml(striker())
+

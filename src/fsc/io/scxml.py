@@ -238,7 +238,9 @@ def _transition_cond(source: State, t: Transition, context: ConditionContext,
     analysis = analyse_condition(t.cond, context=context)
     if analysis.kind == "empty":
         return ""
-    if analysis.expr is None:
+    if analysis.expr is None or not analysis.ok:
+        # What the checker calls an error in this context (unknown names and functions,
+        # type errors) would not run in any SCXML processor either.
         message = analysis.errors[0].message if analysis.errors else "it does not parse"
         problems.append(f"{where}: condition {t.cond!r}: {message}")
         return ""
