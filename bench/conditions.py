@@ -4,7 +4,7 @@
 
 The conditions come from the test suite's random generator (tests/helpers/conditions.py) over
 the ``soccer`` profile's fields and constants: well-typed bool expressions up to depth 5 with
-every operator, about 50 characters on average (the paper's conditions are 15-35). Each one
+every operator, about 75 characters on average (the paper's are 15-35). Each one
 is checked with ``analyse_condition`` (parse + type check) in the design's context, timed on
 its own; also timed: completion at the end of the text, and the Python and C++ translations.
 No assertions on speed: this prints figures. On a shared machine the wall-clock p99 and max
