@@ -30,6 +30,9 @@ CHAIN_LIMIT = 8
 """Up to this many leaves the step is one ``if`` chain; beyond, a dispatch table (measured
 in bench/engine.py: the chain wins while it is short, the table's one call wins after)."""
 
+CHUNK = 32
+"""Leaf functions per nested chunk in table mode (keeps compiling linear in the states)."""
+
 
 @dataclass(frozen=True)
 class Site:
@@ -95,12 +98,18 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     out(1, "_tn = -1")
     out(1, "_ck = None")
     if dispatch:
-        for leaf in plan.leaves:
-            out(1, f"def _f{leaf.index}():")
-            out(2, "nonlocal _s, _o, _tn" + (", _ck" if explain else ""))
-            _guarded(out, 2, resume, lambda i, leaf=leaf: _leaf_body(
-                out, i, leaf, bound, explain, resume))
-        out(1, "_table = (" + "".join(f"_f{leaf.index}, " for leaf in plan.leaves) + ")")
+        # Leaf functions in chunks: CPython's compiler copies the names of the enclosing
+        # scope for every nested function, so 1,000 siblings would cost O(n^2) to compile.
+        chunks = [plan.leaves[i:i + CHUNK] for i in range(0, len(plan.leaves), CHUNK)]
+        for c, chunk in enumerate(chunks):
+            out(1, f"def _chunk{c}():")
+            for leaf in chunk:
+                out(2, f"def _f{leaf.index}():")
+                out(3, "nonlocal _s, _o, _tn" + (", _ck" if explain else ""))
+                _guarded(out, 3, resume, lambda i, leaf=leaf: _leaf_body(
+                    out, i, leaf, bound, explain, resume))
+            out(2, "return (" + "".join(f"_f{leaf.index}, " for leaf in chunk) + ")")
+        out(1, "_table = " + " + ".join(f"_chunk{c}()" for c in range(len(chunks))))
         out(1, "def _step(self):")
         out(2, "nonlocal _n")
         out(2, "_n += 1")
