@@ -11,8 +11,8 @@
 ``step()`` is the hot call: it returns the id of the transition taken (None when none) and
 allocates nothing. The full SPEC section 7 line of the last step is :attr:`last_record`
 (rebuilt on demand from the compiled step's outcome); :meth:`step_record` and :meth:`run` step
-and return records. Explain mode and listeners swap in a different step function, so the plain
-one never pays for them.
+and return records. Explain mode, listeners and ``on_error="log"`` each use a differently
+generated step function, so the plain one never pays for them.
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ class _Compiled:
         self.sites = generated.sites
         self.site_lines = generated.site_lines
 
-    def site_of(self, exc: BaseException) -> int:
+    def site_of(self, exc: BaseException) -> int | None:
         """The site of the innermost line of this code that ``exc`` passed through."""
         line = None
         tb = exc.__traceback__
@@ -61,7 +61,7 @@ class _Compiled:
             if tb.tb_frame.f_code.co_filename == self.filename:
                 line = tb.tb_lineno
             tb = tb.tb_next
-        return self.site_lines[line]
+        return self.site_lines.get(line)
 
 
 class Engine:
@@ -311,7 +311,10 @@ class Engine:
 
     def _fail_at(self, exc: Exception, n: int) -> None:
         """The whole-step ``try`` caught ``exc``: find where from the line, then fail."""
-        self._fail(exc, self._compiled.site_of(exc), n)
+        site = self._compiled.site_of(exc)
+        if site is None:  # not an action or a condition: an engine bug, shown as it is
+            raise exc
+        self._fail(exc, site, n)
 
     def _fail(self, exc: Exception, site_index: int, n: int) -> None:
         """A condition or an action raised: raise a StepError, or log it and go on."""
