@@ -17,10 +17,13 @@ from fsc.codegen.backends import load_python_controller
 from fsc.engine import Engine
 from fsc.io.fsc_format import read_fsc
 from fsc.platform import load_profile
+from fsc.platform.profile import parse_profile
+from helpers.conditions import CONSTANTS, FIELDS, random_condition, random_robot
 from helpers.machines import BOOL_FIELDS, random_machine
 
 DATA = Path(__file__).parents[1] / "data"
 N_RANDOM = 220
+N_TYPED = 100
 PAPER_PLATFORM = {"figure3": "soccer"}
 """The paper's figure names no platform but reads ``threshold``, a soccer constant."""
 
@@ -125,3 +128,41 @@ def test_random_designs_agree(tmp_path):
         assert got_py == expected, f"design {k} (seed 2026): generated Python differs"
         got_cpp = run_bundle(binary, ns, inputs, steps)
         assert got_cpp == expected, f"design {k} (seed 2026): generated C++ differs"
+
+
+def typed_profile():
+    """A platform with the typed fields and constants of helpers.conditions."""
+    toml = {"bool": "bool", "int": "int", "float": "float"}
+    lines = ['name = "difftest"', "[robot]"]
+    lines += [f'{name} = {{ type = "{toml[t]}" }}' for name, t in FIELDS.items()]
+    lines.append("[constants]")
+    for name, value in CONSTANTS.items():
+        kind = "bool" if isinstance(value, bool) else "int" if isinstance(value, int) else "float"
+        literal = str(value).lower() if kind == "bool" else repr(value)
+        lines.append(f'{name} = {{ type = "{kind}", value = {literal} }}')
+    return parse_profile("\n".join(lines) + "\n")
+
+
+@pytest.mark.slow
+def test_random_typed_designs_agree(tmp_path):
+    """Conditions over bool, int and float fields and constants: every operator and precedence
+    level, C and Python spellings, abs/min/max, real division and C's %."""
+    profile = typed_profile()
+    rng = random.Random(99)
+    designs = []
+    for i in range(N_TYPED):
+        machine = random_machine(rng, n_states=rng.randint(1, 10), nested=(i % 2 == 0),
+                                 condition=lambda r: random_condition(r, max_depth=3))
+        machine.name = f"Typed{i}"
+        designs.append(machine)
+    binary, namespaces = build_bundle([(m, profile, None) for m in designs], tmp_path)
+    for k, (machine, ns) in enumerate(zip(designs, namespaces, strict=True)):
+        first = random_robot(rng)
+        inputs = [first] + [{n: v for n, v in random_robot(rng).items() if rng.random() < 0.4}
+                            for _ in range(10)]
+        steps = 13
+        expected = engine_trace(machine, profile, inputs, steps)
+        assert python_trace(machine, profile, inputs, steps, tmp_path / f"py{k}") == expected, \
+            f"typed design {k} (seed 99): generated Python differs"
+        assert run_bundle(binary, ns, inputs, steps) == expected, \
+            f"typed design {k} (seed 99): generated C++ differs"

@@ -7,6 +7,15 @@
 #include "soccer_actions.hpp"
 
 namespace striker_fsc {
+
+// A condition such as `robot.x == robot.x` is the design's business (fsc check looks at the
+// design); it must not stop a -Wall -Wextra -Werror build of correct generated code.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wtautological-compare"
+#pragma GCC diagnostic ignored "-Wparentheses"
+#pragma GCC diagnostic ignored "-Wlogical-not-parentheses"
+#pragma GCC diagnostic ignored "-Wint-in-bool-context"
+
 namespace transitions {
 // transition BallKnownT: SearchBallState -> GoToBallState
 struct BallKnownT final : ::fsc::Transition<::striker_fsc::Robot, BallKnownT> {
@@ -18,7 +27,7 @@ struct BallKnownT final : ::fsc::Transition<::striker_fsc::Robot, BallKnownT> {
     return (
 #line 4 "../striker.fsc"
                                                robot.ballknown
-#line 22 "controller.hpp"
+#line 31 "controller.hpp"
     );
   }
 };
@@ -32,7 +41,7 @@ struct BallUnknownT final : ::fsc::Transition<::striker_fsc::Robot, BallUnknownT
     return (
 #line 8 "../striker.fsc"
                                                  !robot.ballknown
-#line 36 "controller.hpp"
+#line 45 "controller.hpp"
     );
   }
 };
@@ -46,11 +55,13 @@ struct CloseEnoughT final : ::fsc::Transition<::striker_fsc::Robot, CloseEnoughT
     return (
 #line 12 "../striker.fsc"
                                                  robot.ball.distance < 0.3
-#line 50 "controller.hpp"
+#line 59 "controller.hpp"
     );
   }
 };
 }  // namespace transitions
+
+#pragma GCC diagnostic pop
 
 namespace states {
 // state SearchBallState
@@ -60,7 +71,7 @@ struct SearchBallState final : ::fsc::State<::striker_fsc::Robot, SearchBallStat
   static void actions(::striker_fsc::Robot& robot) {
 #line 5 "../striker.fsc"
     ::striker_fsc::actions::SearchObject(robot);
-#line 64 "controller.hpp"
+#line 75 "controller.hpp"
   }
 
   template <class Trace>
@@ -79,7 +90,7 @@ struct KickState final : ::fsc::State<::striker_fsc::Robot, KickState> {
   static void actions(::striker_fsc::Robot& robot) {
 #line 9 "../striker.fsc"
     ::striker_fsc::actions::Kick(robot);
-#line 83 "controller.hpp"
+#line 94 "controller.hpp"
   }
 
   template <class Trace>
@@ -98,7 +109,7 @@ struct GoToBallState final : ::fsc::State<::striker_fsc::Robot, GoToBallState> {
   static void actions(::striker_fsc::Robot& robot) {
 #line 13 "../striker.fsc"
     ::striker_fsc::actions::GoToPose(robot);
-#line 102 "controller.hpp"
+#line 113 "controller.hpp"
   }
 
   template <class Trace>
