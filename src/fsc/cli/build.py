@@ -20,11 +20,8 @@ from fsc.cli.generate import (
     EXIT_ERRORS,
     EXIT_OK,
     EXIT_UNUSABLE,
-    Stop,
+    generate_or_exit,
     outdir_option,
-    prepare,
-    report,
-    run_generate,
     target_option,
 )
 
@@ -57,16 +54,7 @@ def command(file: str, target_ref: str | None, outdir: str | None,
     """Generate code for FILE, then build it, mapping compiler errors back to FILE."""
     from fsc.codegen import Build
 
-    try:
-        prepared = prepare(file, target_ref, outdir)
-        for d in prepared.warnings:
-            click.echo(d.format(), err=True)
-        result = run_generate(prepared)
-    except Stop as stop:
-        for line in stop.lines:
-            click.echo(line, err=True)
-        sys.exit(stop.status)
-    click.echo(report(result))
+    prepared, result = generate_or_exit(file, target_ref, outdir)
     shell_command, cwd = build_command(prepared, result, command_override)
     if not shell_command.strip():
         click.echo("the target has nothing to build")

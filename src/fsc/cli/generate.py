@@ -107,6 +107,12 @@ outdir_option = click.option("-o", "--output", "outdir", metavar="OUTDIR",
 @outdir_option
 def command(file: str, target_ref: str | None, outdir: str | None) -> None:
     """Generate code for FILE from a target's templates."""
+    generate_or_exit(file, target_ref, outdir)
+
+
+def generate_or_exit(file: str, target_ref: str | None, outdir: str | None):
+    """Check and generate, printing warnings and the outcome; exits on failure.
+    Returns (Prepared, GenerateResult) for ``fsc build``."""
     try:
         prepared = prepare(file, target_ref, outdir)
         for d in prepared.warnings:
@@ -117,3 +123,4 @@ def command(file: str, target_ref: str | None, outdir: str | None) -> None:
             click.echo(line, err=True)
         sys.exit(stop.status)
     click.echo(report(result))
+    return prepared, result
