@@ -71,3 +71,12 @@ def test_sim_view_draws_the_frame_it_is_given(qtbot):
     assert colour_count(empty, go, pitch) == 0
     assert colour_count(drawn, go, pitch) > 10
     assert "GoToBallState" in view.toolTip()
+
+
+def test_paths_are_not_joined_across_a_reset():
+    from fsc.sim.picture import _runs
+
+    points = [PathPoint(0.0, 0.0), PathPoint(0.3, 0.0), PathPoint(20.0, 5.0),
+              PathPoint(20.3, 5.0), PathPoint(-9.0, 0.0)]
+    runs = [[(p.x, p.y) for p in run] for run in _runs(points)]
+    assert runs == [[(0.0, 0.0), (0.3, 0.0)], [(20.0, 5.0), (20.3, 5.0)]]

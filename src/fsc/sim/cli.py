@@ -17,6 +17,7 @@ from fsc.sim.episode import (
     OPPONENTS,
     EpisodeResult,
     SoccerEpisode,
+    run_episodes,
     summary_lines,
 )
 
@@ -55,7 +56,6 @@ def run_simulation(
         raise FscError(f"--episodes must be at least 1, not {episodes}")
     time_limit = DEFAULT_TIME_LIMIT if steps is None else steps * CONTROL_TIMESTEP
     per_episode = int(round(time_limit / CONTROL_TIMESTEP))
-    results: list[EpisodeResult] = []
 
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
@@ -70,27 +70,22 @@ def run_simulation(
         disable=not progress,
         transient=True,
     )
+
+    def on_step(episode: SoccerEpisode) -> None:
+        if episode.step_count % 20 == 0 or episode.done:
+            index = episode.seed - seed
+            bar.update(task, completed=index * per_episode + episode.step_count,
+                       description=f"episode {index + 1}/{episodes} (seed {episode.seed})")
+
+    def on_episode(result: EpisodeResult) -> None:
+        click.echo(summary_lines([result])[0])
+        _write_outputs(result, result.seed - seed, episodes, trace, picture)
+
     with bar:
-        task = bar.add_task("", total=episodes * per_episode)
-        for i in range(episodes):
-            episode = SoccerEpisode(
-                machine,
-                profile=profile,
-                seed=seed + i,
-                opponent=opponent,
-                time_limit=time_limit,
-                file=file,
-            )
-            bar.update(task, description=f"episode {i + 1}/{episodes} (seed {seed + i})")
-            while not episode.done:
-                episode.step()
-                if episode.step_count % 20 == 0:
-                    bar.update(task, completed=i * per_episode + episode.step_count)
-            result = episode.result()
-            results.append(result)
-            bar.update(task, completed=(i + 1) * per_episode)
-            click.echo(summary_lines([result])[0])
-            _write_outputs(result, i, episodes, trace, picture)
+        task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
+        results = run_episodes(machine, episodes=episodes, seed=seed, profile=profile,
+                               opponent=opponent, time_limit=time_limit, file=file,
+                               on_step=on_step, on_episode=on_episode)
     if episodes > 1:
         click.echo(summary_lines(results)[-1])
     return results

@@ -278,8 +278,10 @@ def run_episodes(
     on_step: Callable[[SoccerEpisode], None] | None = None,
     engine_factory: Callable[..., Any] | None = None,
     file: str | None = None,
+    on_episode: Callable[[EpisodeResult], None] | None = None,
 ) -> list[EpisodeResult]:
-    """Episodes with seeds ``seed``, ``seed + 1``, ...; ``on_step`` is called after each step."""
+    """Episodes with seeds ``seed``, ``seed + 1``, ...; ``on_step(episode)`` is called after
+    each step, ``on_episode(result)`` after each episode."""
     if episodes < 1:
         raise FscError(f"episodes must be at least 1, not {episodes}")
     results = []
@@ -294,6 +296,8 @@ def run_episodes(
             file=file,
         )
         results.append(episode.run(on_step))
+        if on_episode is not None:
+            on_episode(results[-1])
     return results
 
 

@@ -98,14 +98,13 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
         painter.drawRect(goal)
 
     def polyline(points, colour: str, width_m: float, dashed: bool = False, min_px=1.0):
-        if len(points) < 2:
-            return
         p = QtGui.QPen(QtGui.QColor(colour), max(min_px, width_m * scale))
         p.setCapStyle(QtCore.Qt.PenCapStyle.RoundCap)
         if dashed:
             p.setStyle(QtCore.Qt.PenStyle.DashLine)
         painter.setPen(p)
-        painter.drawPolyline(QtGui.QPolygonF([pt(q.x, q.y) for q in points]))
+        for run in _runs(points):
+            painter.drawPolyline(QtGui.QPolygonF([pt(q.x, q.y) for q in run]))
 
     def marker(x: float, y: float, theta: float | None, colour: str, r_m: float):
         painter.setPen(QtGui.QPen(QtGui.QColor("#111111"), 1.5))
@@ -139,6 +138,24 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
 
     _legend(painter, frame, width, pitch_h)
     painter.restore()
+
+
+JUMP = 2.5
+"""Metres between two path points (0.1 s apart) that no robot or ball covers: the simulator
+placed it anew (after a goal, or a throw-in), so the path is not joined across."""
+
+
+def _runs(points):
+    """``points`` cut where they jump; runs of fewer than two points are dropped."""
+    run = []
+    for q in points:
+        if run and math.dist((run[-1].x, run[-1].y), (q.x, q.y)) > JUMP:
+            if len(run) > 1:
+                yield run
+            run = []
+        run.append(q)
+    if len(run) > 1:
+        yield run
 
 
 def _legend(painter, frame: Frame, width: int, top: float) -> None:
