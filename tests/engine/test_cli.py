@@ -197,3 +197,11 @@ def test_python_back_end_gives_the_engines_trace(tmp_path):
     assert engine.exit_code == python.exit_code == 0, python.stderr
     assert engine.stdout == python.stdout
     assert len({json.loads(line)["state"] for line in engine.stdout.splitlines()}) > 2
+
+
+def test_unknown_platform_is_a_design_error_at_its_attribute(tmp_path):
+    path = tmp_path / "nope.fsc"
+    path.write_text(STRIKER.read_text().replace('platform="soccer"', 'platform="nope"'))
+    result = invoke(str(path), "--steps", "1")
+    assert result.exit_code == 1
+    assert f"{path}:2:" in result.stderr and "no platform 'nope'" in result.stderr

@@ -345,8 +345,9 @@ def load_design_profile(machine: Machine, path: str | Path | None):
     except EngineLoadError:
         raise
     except Exception as exc:  # the profile loader's own error, made a load error here
-        raise EngineLoadError(f"platform {machine.platform!r}: {exc}",
-                              file=str(path) if path else None) from exc
+        line, column = machine.source.of("platform") if machine.source else (None, None)
+        raise EngineLoadError(f"{exc}", file=str(path) if path else None, line=line,
+                              column=column) from exc
 
 
 def _bind_actions(machine: Machine, actions, file: str | None) -> dict[str, Callable]:
