@@ -27,8 +27,9 @@ from dataclasses import dataclass
 from fsc.engine.plan import Leaf, Plan
 
 CHAIN_LIMIT = 8
-"""Up to this many leaves the step is one ``if`` chain; beyond, a dispatch table (measured
-in bench/engine.py: the chain wins while it is short, the table's one call wins after)."""
+"""Up to this many leaves the step is one ``if`` chain; beyond, a dispatch table. Measured
+on bench/engine.py's synthetic machines: the chain is faster up to about 8 leaves (it saves a
+call), the table from about 12 on (the chain's comparisons grow with the leaves)."""
 
 CHUNK = 32
 """Leaf functions per nested chunk in table mode (keeps compiling linear in the states)."""
