@@ -117,7 +117,6 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
             painter.drawLine(pt(x, y), tip)
 
     polyline(frame.opponent_path, AWAY, 0.12, dashed=True)
-    polyline(frame.ball_path, BALL, 0.1, dashed=True)
     # The robot's path, one run of segments per stretch in the same state.
     path = frame.robot_path
     start = 0
@@ -126,6 +125,14 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
             segment = path[start:min(i + 1, len(path))]
             polyline(segment, state_colour(frame, path[start].state), 0.3, min_px=3.0)
             start = i
+    # The ball over the robot (it mostly rolls just ahead of it), and a ring where each run of
+    # the robot's path starts (kick-off, and again after each goal).
+    polyline(frame.ball_path, BALL, 0.1, dashed=True)
+    for run in _runs(path):
+        painter.setPen(QtGui.QPen(QtGui.QColor(HOME), 2.0))
+        painter.setBrush(QtCore.Qt.BrushStyle.NoBrush)
+        r = max(4.0, 0.6 * scale)
+        painter.drawEllipse(pt(run[0].x, run[0].y), r, r)
     if frame.opponent_path:
         last = frame.opponent_path[-1]
         marker(last.x, last.y, frame.opponent_theta, AWAY, 0.5)
