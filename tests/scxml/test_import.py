@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from fsc.errors import DesignLoadError
 from fsc.io.fsc_format import read_fsc
@@ -253,3 +254,66 @@ def test_imported_corpus_designs_export_again_or_are_refused_with_a_reason() -> 
         assert schema.validate(etree.fromstring(document)), (path, schema.error_log)
         exported += 1
     assert exported >= 30
+
+
+# ---- never a crash -------------------------------------------------------------------------
+
+# States and transitions are drawn more often, so that there is something to map.
+_TAGS = ("state",) * 5 + ("transition",) * 5 + (
+    "parallel", "final", "history", "initial", "onentry", "onexit", "datamodel", "data", "send",
+    "raise", "log", "script", "invoke", "donedata", "unknown", "{http://www.qt.io/2015/02/scxml-ext}editorinfo",
+         "{urn:other}thing")
+_ATTRIBUTES = ("id", "target", "event", "cond", "initial", "expr", "type", "src", "geometry",
+               "{https://fsc-designer.org/ns/scxml/1}id",
+               "{https://fsc-designer.org/ns/scxml/1}x",
+               "{https://fsc-designer.org/ns/scxml/1}role",
+               "{https://fsc-designer.org/ns/scxml/1}state")
+_VALUES = ("", "A", "B", "A B", "a.b", "1", "robot.x > 1", "In('A')", "fsc.step", "actions",
+           "1;2;3;4;5;6", "x;y", "nan", "'s'", "true", "_event.name", "é", "-3.5")
+
+
+def _elements():
+    from fsc.io.scxml import SCXML_NS
+
+    def build(tag, attributes, children):
+        name = tag if tag.startswith("{") else f"{{{SCXML_NS}}}{tag}"
+        return (name, attributes, children)
+
+    leaf = st.builds(build, st.sampled_from(_TAGS),
+                     st.dictionaries(st.sampled_from(_ATTRIBUTES), st.sampled_from(_VALUES),
+                                     max_size=4), st.just([]))
+    return st.recursive(leaf, lambda inner: st.builds(
+        build, st.sampled_from(_TAGS),
+        st.dictionaries(st.sampled_from(_ATTRIBUTES), st.sampled_from(_VALUES), max_size=4),
+        st.lists(inner, max_size=4)), max_leaves=25)
+
+
+def _document(children) -> bytes:
+    from lxml import etree
+
+    from fsc.io.scxml import SCXML_NS
+
+    def make(parent, node):
+        tag, attributes, kids = node
+        element = etree.SubElement(parent, tag)
+        for key, value in attributes.items():
+            element.set(key, value)
+        for kid in kids:
+            make(element, kid)
+
+    root = etree.Element(f"{{{SCXML_NS}}}scxml", version="1.0")
+    for child in children:
+        make(root, child)
+    return etree.tostring(root)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(_elements(), max_size=5))
+def test_any_scxml_imports_with_diagnostics_and_never_crashes(children) -> None:
+    result = import_scxml_bytes(_document(children), file="fuzz.scxml")
+    for d in result.diagnostics:
+        assert d.line is not None
+    ids = [s.id for s in result.machine.all_states()]
+    assert len(set(ids)) == len(ids)
+    tids = [t.id for _, t in result.machine.all_transitions()]
+    assert all(tids) and len(set(tids)) == len(tids)

@@ -325,6 +325,8 @@ class _Importer:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     renamed: dict[str, str] = field(default_factory=dict)
     """SCXML id -> our id, for every state (most are unchanged)."""
+    used: set[str] = field(default_factory=set)
+    """Every state id given out so far."""
     history: dict[str, str] = field(default_factory=dict)
     """Id of a history pseudo-state -> our id of its parent state."""
     pending: list[_Pending] = field(default_factory=list)
@@ -357,7 +359,7 @@ class _Importer:
 
     def new_id(self, wanted: str | None, element: etree._Element, kind: str) -> str:
         """A valid, unused id for a state read from SCXML (reporting any change)."""
-        taken = set(self.renamed.values()) | set(self.history)
+        taken = self.used | set(self.history)
         base = wanted or ""
         if not is_identifier(base):
             base = re.sub(r"[^A-Za-z0-9_]", "_", base) or kind
@@ -367,7 +369,8 @@ class _Importer:
         while new in taken:
             n += 1
             new = f"{base}_{n}"
-        if wanted is None:
+        self.used.add(new)
+        if not wanted:
             self.say(note, f"{kind} without an id: named {new!r}", element, "scxml-id")
         elif new != wanted:
             self.say(warning, f"id {wanted!r} is not an identifier (letters, digits, '_') "
@@ -463,11 +466,9 @@ class _Importer:
     def state(self, element: etree._Element, parent_id: str | None,
               parent_pos: tuple[float, float]) -> State:
         _, kind = _local(element)
-        sid = self.new_id(element.get("id"), element, "State")
-        if element.get("id") is not None:
-            self.renamed[element.get("id")] = sid
-        else:
-            self.renamed[f"\0{id(element)}"] = sid
+        sid = self.new_id(element.get("id") or None, element, "State")
+        if element.get("id") and element.get("id") not in self.renamed:
+            self.renamed[element.get("id")] = sid  # the first of duplicate ids is the target
         state = State(sid, source=self.source(element))
         if kind == "parallel":
             self.unsupported(element, f"parallel state {sid!r}", sid,
@@ -688,7 +689,7 @@ class _Importer:
             while True:
                 n += 1
                 candidate = f"{p.source_id}_T{n}"
-                if candidate not in taken and candidate not in self.renamed.values():
+                if candidate not in taken and candidate not in self.used:
                     break
             counters[p.source_id] = n
             p.transition.id = candidate
