@@ -261,8 +261,8 @@ def test_imported_corpus_designs_export_again_or_are_refused_with_a_reason() -> 
 # States and transitions are drawn more often, so that there is something to map.
 _TAGS = ("state",) * 5 + ("transition",) * 5 + (
     "parallel", "final", "history", "initial", "onentry", "onexit", "datamodel", "data", "send",
-    "raise", "log", "script", "invoke", "donedata", "unknown", "{http://www.qt.io/2015/02/scxml-ext}editorinfo",
-         "{urn:other}thing")
+    "raise", "log", "script", "invoke", "donedata", "unknown",
+    "{http://www.qt.io/2015/02/scxml-ext}editorinfo", "{urn:other}thing")
 _ATTRIBUTES = ("id", "target", "event", "cond", "initial", "expr", "type", "src", "geometry",
                "{https://fsc-designer.org/ns/scxml/1}id",
                "{https://fsc-designer.org/ns/scxml/1}x",
