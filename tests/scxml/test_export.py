@@ -183,3 +183,24 @@ def test_constants_that_clash_with_ecmascript_are_refused() -> None:
 def test_export_is_deterministic() -> None:
     assert export_scxml(striker()) == export_scxml(striker())
 
+
+
+def test_platform_functions_need_an_ecmascript_spelling() -> None:
+    from fsc.platform.profile import parse_profile
+
+    text = """
+name = "arena"
+[robot]
+x = "float"
+[functions.clamp]
+params = ["float"]
+returns = "float"
+cpp = "arena::clamp"
+%s
+"""
+    machine = Machine("m", [State("A", transitions=[Transition("t", "A", "clamp(robot.x) > 1")])])
+    with pytest.raises(ScxmlExportError, match="'clamp' has no ECMAScript spelling"):
+        export_scxml(machine, parse_profile(text % ""))
+    profile = parse_profile(text % 'ecmascript = "arena.clamp"')
+    doc = etree.fromstring(export_scxml(machine, profile))
+    assert doc.find(".//s:transition[@fsc:id='t']", NS).get("cond") == "(arena.clamp(robot.x) > 1)"
