@@ -104,3 +104,46 @@ def test_unknown_opponent_is_a_clear_error():
 
     with pytest.raises(FscError, match="unknown opponent 'goalie'"):
         SoccerEpisode(None, opponent="goalie")
+
+
+def test_fsc_run_sim_explain_records_the_conditions_checked(tmp_path):
+    trace = tmp_path / "t.jsonl"
+    result = CliRunner().invoke(cli, [
+        "run", str(PAPER), "--sim", "soccer", "--steps", "40", "--explain", "--trace",
+        str(trace)])
+    assert result.exit_code == 0, result.output
+    first = json.loads(trace.read_text().splitlines()[0])
+    assert first["checked"] == [["BallKnownT", False]]  # searching: the ball not in view yet
+
+
+@pytest.mark.parametrize("extra", [["--inputs", "x.jsonl"], ["--backend", "python"]])
+def test_fsc_run_sim_refuses_options_of_the_other_modes(extra, tmp_path):
+    result = CliRunner().invoke(cli, ["run", str(PAPER), "--sim", "soccer", *extra])
+    assert result.exit_code == 2
+    assert "--sim drives the design from the simulator" in result.output
+
+
+def test_fsc_run_sim_many_episodes_numbers_the_outputs(tmp_path):
+    trace = tmp_path / "t.jsonl"
+    result = CliRunner().invoke(cli, [
+        "run", str(PAPER), "--sim", "soccer", "--steps", "20", "--episodes", "2",
+        "--seed", "7", "--trace", str(trace)])
+    assert result.exit_code == 0, result.output
+    assert "episode seed 7:" in result.output and "episode seed 8:" in result.output
+    assert "total over 2 episode(s)" in result.output
+    assert len(trace.read_text().splitlines()) == 20
+    assert len((tmp_path / "t-2.jsonl").read_text().splitlines()) == 20
+
+
+def test_sim_runner_plays_an_episode_into_the_live_view(qtbot):
+    from fsc.designer.sim_view import SimRunner, SimView
+
+    view = SimView()
+    qtbot.addWidget(view)
+    episode = SoccerEpisode(machine(PAPER), seed=0, time_limit=1.0)
+    runner = SimRunner(episode, view, steps_per_tick=10, interval_ms=1)
+    with qtbot.waitSignal(runner.finished, timeout=20000) as finished:
+        runner.start()
+    assert finished.args[0].steps == 40
+    assert not runner.running
+    assert view.frame is episode.frame and view.frame.robot_path

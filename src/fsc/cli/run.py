@@ -224,8 +224,11 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         for w in warnings:
             click.echo(w.format(), err=True)
         if sim is not None:
+            if inputs_path or backend != "engine" or actions_ref:
+                raise RunFailed("--sim drives the design from the simulator, on the engine: "
+                                "leave out --inputs, --actions and --backend", EXIT_UNUSABLE)
             _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace_path,
-                     picture_path)
+                     picture_path, explain)
             return
         inputs = read_inputs(inputs_path) if inputs_path else []
         if steps is None:
@@ -258,14 +261,16 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
                    err=True)
 
 
-def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace, picture):
+def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace, picture,
+             explain):
     """``--sim``: delegated to fsc.sim (the simulator part owns it)."""
     from fsc.sim.cli import run_simulation
     from fsc.sim.episode import SimulatorUnavailable
 
     try:
         run_simulation(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
-                       opponent=opponent, steps=steps, trace=trace, picture=picture)
+                       opponent=opponent, steps=steps, trace=trace, picture=picture,
+                       explain=explain)
     except SimulatorUnavailable as exc:
         raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
     except (EngineLoadError, StepError) as exc:

@@ -46,6 +46,7 @@ def run_simulation(
     trace: str | None = None,
     picture: str | None = None,
     progress: bool = True,
+    explain: bool = False,
 ) -> list[EpisodeResult]:
     """Run the episodes, print one summary line each, write traces and pictures."""
     if sim not in SIMULATORS:
@@ -85,7 +86,7 @@ def run_simulation(
         task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
         results = run_episodes(machine, episodes=episodes, seed=seed, profile=profile,
                                opponent=opponent, time_limit=time_limit, file=file,
-                               on_step=on_step, on_episode=on_episode)
+                               on_step=on_step, on_episode=on_episode, explain=explain)
     if episodes > 1:
         click.echo(summary_lines(results)[-1])
     return results

@@ -72,11 +72,12 @@ class EpisodeResult:
     frame: Frame | None = None
 
 
-def make_engine(machine, *, profile, actions, robot, file=None):
+def make_engine(machine, *, profile, actions, robot, file=None, explain=False):
     """The default planner: the Python engine."""
     from fsc.engine import Engine
 
-    return Engine(machine, profile=profile, actions=actions, robot=robot, file=file)
+    return Engine(machine, profile=profile, actions=actions, robot=robot, file=file,
+                  explain=explain)
 
 
 def default_profile():
@@ -89,8 +90,8 @@ class SoccerEpisode:
     """One episode, stepped by the caller (the CLI loops; the designer's Run panel ticks).
 
     ``machine`` is a :class:`fsc.model.Machine` or ``None`` for a robot that does nothing
-    (the do-nothing baseline). ``engine_factory(machine, profile=, actions=, robot=, file=)``
-    builds the planner; the default is :class:`fsc.engine.Engine`.
+    (the do-nothing baseline). ``engine_factory(machine, profile=, actions=, robot=, file=,
+    explain=)`` builds the planner; the default is :class:`fsc.engine.Engine`.
     """
 
     def __init__(
@@ -103,6 +104,7 @@ class SoccerEpisode:
         time_limit: float = DEFAULT_TIME_LIMIT,
         engine_factory: Callable[..., Any] | None = None,
         file: str | None = None,
+        explain: bool = False,
     ):
         if opponent not in OPPONENTS:
             raise FscError(f"unknown opponent {opponent!r}: choose one of {', '.join(OPPONENTS)}")
@@ -137,6 +139,7 @@ class SoccerEpisode:
                 actions=self.controls.actions(),
                 robot=self.robot,
                 file=file,
+                explain=explain,
             )
         self.timestep = self.env.reset()
         self.step_count = 0
@@ -279,6 +282,7 @@ def run_episodes(
     engine_factory: Callable[..., Any] | None = None,
     file: str | None = None,
     on_episode: Callable[[EpisodeResult], None] | None = None,
+    explain: bool = False,
 ) -> list[EpisodeResult]:
     """Episodes with seeds ``seed``, ``seed + 1``, ...; ``on_step(episode)`` is called after
     each step, ``on_episode(result)`` after each episode."""
@@ -294,6 +298,7 @@ def run_episodes(
             time_limit=time_limit,
             engine_factory=engine_factory,
             file=file,
+            explain=explain,
         )
         results.append(episode.run(on_step))
         if on_episode is not None:
