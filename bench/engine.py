@@ -279,15 +279,22 @@ def timed_loop(spec: Spec, robot: Robot, call: str, names: dict) -> callable:
 
 
 def best_ns(loop, rows, repeats: int, reset=None) -> float:
-    best = float("inf")
+    return interleaved_best([(loop, reset)], rows, repeats)[0]
+
+
+def interleaved_best(contestants: list[tuple], rows, repeats: int) -> list[float]:
+    """Best ns/step of each ``(loop, reset)``, repeats taken in turns, so that a burst of
+    load on the machine hits every contestant alike instead of one of them."""
+    best = [float("inf")] * len(contestants)
     gc.disable()
     try:
         for _ in range(repeats):
-            if reset:
-                reset()
-            t0 = time.perf_counter_ns()
-            loop(rows)
-            best = min(best, (time.perf_counter_ns() - t0) / len(rows))
+            for i, (loop, reset) in enumerate(contestants):
+                if reset:
+                    reset()
+                t0 = time.perf_counter_ns()
+                loop(rows)
+                best[i] = min(best[i], (time.perf_counter_ns() - t0) / len(rows))
     finally:
         gc.enable()
     return best
@@ -320,8 +327,6 @@ def bench(spec: Spec, check_steps: int, timed_steps: int, lib_steps: int, repeat
     engine.reset()
     names = spec.states
 
-    results = []
-
     def check(label: str, trace: list) -> None:
         n = len(trace)
         if trace != reference[:n]:
@@ -329,21 +334,19 @@ def bench(spec: Spec, check_steps: int, timed_steps: int, lib_steps: int, repeat
             sys.exit(f"{spec.name}: {label} differs from the engine at step {bad}: "
                      f"{trace[bad]} != {reference[bad]}")
 
-    empty = best_ns(timed_loop(spec, robot, "", {}), timed_rows, repeats)
-    results.append(("loop alone (feeding inputs)", empty, None))
-
-    e_loop = timed_loop(spec, robot, "engine.step()", {"engine": engine})
-    results.append(("engine step()", best_ns(e_loop, timed_rows, repeats, engine.reset),
-                    "engine"))
+    # (label, kind, loop, reset) of every fast contestant, timed in turns below.
+    fast: list[tuple] = [("loop alone (feeding inputs)", None, timed_loop(spec, robot, "", {}),
+                          None)]
+    fast.append(("engine step()", "engine",
+                 timed_loop(spec, robot, "engine.step()", {"engine": engine}), engine.reset))
     # For information: what explain mode and a listener cost when they are on.
-    engine.explain = True
-    results.append(("  engine, explain on", best_ns(e_loop, timed_rows, repeats, engine.reset),
-                    None))
-    engine.explain = False
-    remove = engine.add_listener(on_step=lambda record: None)
-    results.append(("  engine, one listener", best_ns(e_loop, timed_rows, repeats,
-                                                      engine.reset), None))
-    remove()
+    explaining = Engine(machine, actions=actions, robot=robot, explain=True)
+    listened = Engine(machine, actions=actions, robot=robot)
+    listened.add_listener(on_step=lambda record: None)
+    for label, other in (("  engine, explain on", explaining),
+                         ("  engine, one listener", listened)):
+        fast.append((label, None, timed_loop(spec, robot, "engine.step()", {"engine": other}),
+                     other.reset))
 
     for label, build in (("hand if/elif step()", hand_chain_step),
                          ("hand table step()", hand_table_step)):
@@ -354,15 +357,17 @@ def bench(spec: Spec, check_steps: int, timed_steps: int, lib_steps: int, repeat
         def reset(ns=ns) -> None:
             ns["state"] = 0
 
-        reset()
-        loop = timed_loop(spec, robot, "step()", {"step": ns["step"]})
-        results.append((label, best_ns(loop, timed_rows, repeats, reset), "hand"))
+        fast.append((label, "hand", timed_loop(spec, robot, "step()", {"step": ns["step"]}),
+                     reset))
 
     inline = inline_chain_loop(spec, robot)["loop"]
     trace: list[int] = []
     inline(rows, trace)
     check("inline chain", [names[s] for s in trace])
-    results.append(("inline chain", best_ns(inline, timed_rows, repeats), None))
+    fast.append(("inline chain", None, inline, None))
+    timings = interleaved_best([(loop, reset) for _, _, loop, reset in fast], timed_rows,
+                               repeats)
+    results = [(label, ns, kind) for (label, kind, _, _), ns in zip(fast, timings, strict=True)]
 
     for label, build in (("transitions", lib_transitions),
                          ("python-statemachine", lib_statemachine), ("sismic", lib_sismic)):
