@@ -107,3 +107,34 @@ def test_baseline_opponent_searches_until_it_sees_the_ball_then_goes_for_it():
     sees = controls_for(ball=(10.0, 0.0), time=5.0)
     baseline_policy(sees)
     assert sees.command.forward > 0.5
+
+
+def test_turn_head_sweeps_both_ways_on_the_spot():
+    perception = Perception()
+    c = BoxHeadControls()
+    turns = []
+    for step in range(160):  # 4 s: several half sweeps
+        t = step * 0.025
+        c.begin_step(perception.update(observation(ball=(-9.0, 0.0)), ORIGIN, t), t)
+        c.turn_head()
+        assert c.command.forward == pytest.approx(0.0)
+        turns.append(c.command.turn)
+    assert max(turns) > 0.3 and min(turns) < -0.3
+
+
+def test_look_at_ball_turns_only_and_combines_with_a_walk():
+    c = controls_for(ball=(6.0, 1.5))
+    c.go_to_pose()
+    forward = c.command.forward
+    c.command.turn = 0.0
+    c.look_at_ball()  # a second action in the same state: keeps the roll, sets the turn
+    assert c.command.forward == forward > 0.0
+    assert c.command.turn > 0.0
+
+
+def test_stand_brakes_and_stops_spinning():
+    perception = Perception()
+    c = BoxHeadControls()
+    c.begin_step(perception.update(observation(gyro_z=2.0, speed=1.5), ORIGIN, 0.0), 0.0)
+    c.stand()
+    assert c.command.forward < 0.0 and c.command.turn < 0.0

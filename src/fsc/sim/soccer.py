@@ -304,6 +304,12 @@ class BoxHeadControls:
         self.command.turn = self._turn_to(bearing)
         self.command.forward = self._speed(wanted)
 
+    def _spin(self, side: float) -> None:
+        """Turn on the spot at the search rate, counter-clockwise for ``side`` 1, else -1."""
+        rate_error = side * self.gains.search_rate - self._p().yaw_rate
+        self.command.forward = self._speed(0.0)
+        self.command.turn = _clip(0.8 * rate_error + 0.3 * side)
+
     def _behind_ball(self) -> tuple[tuple[float, float], tuple[float, float], float]:
         """The spot behind the ball on the goal-ball line, the unit vector ball→goal, and how
         well the robot is lined up (cosine of robot→ball against ball→goal, 1 = behind)."""
@@ -334,10 +340,7 @@ class BoxHeadControls:
             self._search_started = self._time
             self._search_side = 1.0 if p.ball_ego[1] >= 0.0 else -1.0
         if self._time - self._search_started < self.gains.search_turn_time:
-            side = self._search_side
-            rate_error = side * self.gains.search_rate - p.yaw_rate
-            self.command.forward = self._speed(0.0)
-            self.command.turn = _clip(0.8 * rate_error + 0.3 * side)
+            self._spin(self._search_side)
             return
         goal_x = p.pose.to_world(*p.goal_ego)[0]
         own_x = p.pose.to_world(*p.own_goal_ego)[0]
@@ -352,10 +355,7 @@ class BoxHeadControls:
 
     def turn_head(self, robot=None) -> None:
         """The camera is fixed to the head: sweep the whole BoxHead left and right."""
-        side = 1.0 if int(self._time / self.gains.sweep_time) % 2 == 0 else -1.0
-        rate_error = side * self.gains.search_rate - self._p().yaw_rate
-        self.command.forward = self._speed(0.0)
-        self.command.turn = _clip(0.8 * rate_error + 0.3 * side)
+        self._spin(1.0 if int(self._time / self.gains.sweep_time) % 2 == 0 else -1.0)
 
     def turn_to_ball(self, robot=None) -> None:
         bx, by = self._p().ball_ego
