@@ -167,6 +167,8 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "robot": robot,
         "actions": actions["decls"],
         "actions_header": actions["header"],
+        "includes": [str(i) for i in _profile_codegen(profile).get("includes", [])],
+        "functions": _functions(profile, lang),
         "constants": [{"id": c.id, "expr": c.expr} for c in machine.constants],
         "templates": dict(target.templates),
         "target": {"name": target.name, "description": target.description},
@@ -318,6 +320,25 @@ def _actions(machine: Machine, profile, lang: str) -> dict:
         "names": names,
         "header": str(codegen.get("actions_header", "actions.hpp")),
     }
+
+
+def _functions(profile, lang: str) -> list[dict]:
+    """The platform's own functions (not abs/min/max): declared in the actions header with
+    stubs in the user's actions file, unless their C++ spelling names something qualified
+    that a header of ``[codegen] includes`` declares."""
+    if profile is None:
+        return []
+    out = []
+    for f in profile.functions.values():
+        if f.builtin:
+            continue
+        params = [{"name": f"a{i}", "ctype": CTYPES[t][0]} for i, t in enumerate(f.params)]
+        out.append({"name": f.name, "cpp": f.cpp or f.name, "python": f.python,
+                    "declare": re.fullmatch(r"[A-Za-z_]\w*", f.cpp or f.name) is not None,
+                    "ctype": CTYPES[f.returns][0], "zero": CTYPES[f.returns][1],
+                    "params": params, "description": f.description,
+                    "pyname": target_names([f.name], lang, "function")[f.name]})
+    return out
 
 
 def _profile_codegen(profile) -> dict:

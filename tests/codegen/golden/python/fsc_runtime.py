@@ -119,9 +119,18 @@ class Controller:
     initial_leaf = 0
     fields = None
     initial = {}
+    functions = ()
 
     def __init__(self, actions=None, robot=None):
         self.robot = robot if robot is not None else Robot(self.fields, self.initial)
+        # the conditions call platform functions as globals of the generated module
+        generated = sys.modules[type(self).__module__]
+        for name, function in self.functions:
+            implementation = getattr(actions, function, None)
+            if implementation is None:
+                raise ControllerError(f"platform function {function} has no implementation "
+                                      f"in {getattr(actions, '__file__', actions)}")
+            setattr(generated, name, implementation)
         self._plan = [self._plan_leaf(chain, actions) for chain in self.leaves]
         self.reset()
 

@@ -101,6 +101,8 @@ class State_GoToBallState(State):
 class Striker(Controller):
     name = "Striker"
     initial_leaf = 0
+    # platform functions the conditions call, as (name in the conditions, name in actions)
+    functions = ()
     # per leaf (document order): the active chain, outermost first
     leaves = (
         (State_SearchBallState, ),
