@@ -125,6 +125,10 @@ class Engine:
             kw["profile"] = load_design_profile(result.machine, path)
         return cls(result.machine, file=str(path), **kw)
 
+    def __repr__(self) -> str:
+        return (f"Engine({self.machine.name or 'machine'!r}, state={self.active_state}, "
+                f"steps={self.steps_done})")
+
     @property
     def on_error(self) -> str:
         """``"raise"``: a failing action or condition raises StepError; ``"log"``: it is
