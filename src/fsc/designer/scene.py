@@ -398,7 +398,10 @@ class DiagramScene(QGraphicsScene):
                 return
         super().mousePressEvent(event)  # selection (Ctrl toggles) and rubber band
         if item is not None and self._mode == self.SELECT:
+            ctrl = bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier)
             if not item.isSelected():
+                if ctrl:
+                    return  # Ctrl-click adds it on release; nothing to drag yet
                 # the item under a press is always part of what is dragged
                 self.document.select([item.element_id])
             moving = self._top_selected_states()

@@ -1,0 +1,46 @@
+"""Acting on the canvas as a user: presses, drags and double-clicks at scene positions,
+sent with QTest to the view's viewport (so the view, the scene and the items all take part)."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QPoint, QPointF, Qt
+from PySide6.QtTest import QTest
+
+LEFT = Qt.MouseButton.LeftButton
+NONE = Qt.KeyboardModifier.NoModifier
+
+
+def vp(window, x: float, y: float) -> QPoint:
+    """The viewport pixel showing scene point (x, y)."""
+    return window.view.mapFromScene(QPointF(x, y))
+
+
+def click(window, x, y, modifiers=NONE) -> None:
+    QTest.mouseClick(window.view.viewport(), LEFT, modifiers, vp(window, x, y))
+
+
+def double_click(window, x, y) -> None:
+    QTest.mouseDClick(window.view.viewport(), LEFT, NONE, vp(window, x, y))
+
+
+def drag(window, start: tuple[float, float], end: tuple[float, float], steps: int = 6,
+         modifiers=NONE) -> None:
+    """Press at ``start``, move in ``steps`` to ``end``, release (all scene coordinates)."""
+    viewport = window.view.viewport()
+    a, b = vp(window, *start), vp(window, *end)
+    QTest.mousePress(viewport, LEFT, modifiers, a)
+    for i in range(1, steps + 1):
+        p = a + (b - a) * (i / steps)
+        QTest.mouseMove(viewport, p)
+    QTest.mouseRelease(viewport, LEFT, modifiers, b)
+
+
+def state_centre(window, state_id: str) -> tuple[float, float]:
+    c = window.scene.state_rect(state_id).center()
+    return c.x(), c.y()
+
+
+def state_edge(window, state_id: str) -> tuple[float, float]:
+    """A point on the state's border band (where a drag draws a transition)."""
+    r = window.scene.state_rect(state_id)
+    return r.center().x(), r.bottom() - 3
