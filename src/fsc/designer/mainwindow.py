@@ -62,6 +62,9 @@ class MainWindow(QMainWindow):
         self.docks: dict[str, QDockWidget] = {}
         self.actions: dict[str, QAction] = {}
         self._paste_count = 0
+        self.exec_dialog = None
+        """When set, runs the Code Editor and Action Selector dialogs instead of their modal
+        ``exec()`` (tests type into them with it)."""
         self.zoom_label = QLabel("100 %")
         self.problems_label = QLabel("")
 
@@ -517,7 +520,7 @@ class MainWindow(QMainWindow):
         except ImportError:
             return
         try:
-            edit_condition(self.document, transition_id, self)
+            edit_condition(self.document, transition_id, self, exec_dialog=self.exec_dialog)
         except ModelError as exc:
             self.show_message(str(exc))
 
@@ -527,7 +530,7 @@ class MainWindow(QMainWindow):
         except ImportError:
             return
         try:
-            edit_actions(self.document, state_id, self)
+            edit_actions(self.document, state_id, self, exec_dialog=self.exec_dialog)
         except ModelError as exc:
             self.show_message(str(exc))
 

@@ -28,7 +28,7 @@ def recovery_dir(tmp_path):
 @pytest.fixture
 def make_window(qtbot, settings, recovery_dir):
 
-    def make(path: Path | None = None, **kw) -> MainWindow:
+    def make(path: Path | None = None, size=(1200, 800), **kw) -> MainWindow:
         kw.setdefault("settings", settings)
         kw.setdefault("recovery_dir", recovery_dir)
         kw.setdefault("autosave_ms", 3_600_000)  # tests call autosave() themselves
@@ -39,7 +39,8 @@ def make_window(qtbot, settings, recovery_dir):
         window.ask_restore = lambda recovery: QMessageBox.StandardButton.No
         window.show_error = window.errors.append
         qtbot.addWidget(window)
-        window.resize(1200, 800)
+        if size is not None:  # None: keep the size the settings restored
+            window.resize(*size)
         window.show()
         qtbot.waitExposed(window)
         if path is not None:
