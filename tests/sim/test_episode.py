@@ -147,3 +147,23 @@ def test_sim_runner_plays_an_episode_into_the_live_view(qtbot):
     assert finished.args[0].steps == 40
     assert not runner.running
     assert view.frame is episode.frame and view.frame.robot_path
+
+
+def test_fsc_run_sim_without_the_soccer_extra_says_how_to_install_it(monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "dm_control.locomotion", None)  # as if not installed
+    result = CliRunner().invoke(cli, ["run", str(PAPER), "--sim", "soccer", "--steps", "5"])
+    assert result.exit_code == 2
+    assert "pip install 'fsc-designer[soccer]'" in result.output
+
+
+def test_fsc_run_sim_refuses_a_design_for_another_platform(tmp_path):
+    other = tmp_path / "other.fsc"
+    other.write_text('<?xml version="1.0" encoding="UTF-8"?>\n'
+                     '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" '
+                     'initial="Idle" name="Other" platform="empty">\n'
+                     '  <state id="Idle" x="0" y="0"/>\n</scxml>\n')
+    result = CliRunner().invoke(cli, ["run", str(other), "--sim", "soccer", "--steps", "5"])
+    assert result.exit_code == 2, result.output
+    assert "plays designs for the soccer platform" in result.output

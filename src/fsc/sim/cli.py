@@ -51,6 +51,9 @@ def run_simulation(
     """Run the episodes, print one summary line each, write traces and pictures."""
     if sim not in SIMULATORS:
         raise FscError(f"--sim {sim!r}: unknown simulator (available: {', '.join(SIMULATORS)})")
+    if machine.platform not in (None, "soccer"):
+        raise FscError(f"{file}: --sim soccer plays designs for the soccer platform, and this "
+                       f"one is for {machine.platform!r}")
     if opponent not in OPPONENTS:
         raise FscError(f"--opponent {opponent!r}: choose one of {', '.join(OPPONENTS)}")
     if episodes < 1:
