@@ -106,7 +106,8 @@ class ObjectBrowser(QWidget):
             self._items.clear()
             self._outline = None
             return
-        outline = _outline(self.document.machine)
+        # the profile gives the actions' descriptions: a new one means a rebuild too
+        outline = (_outline(self.document.machine), id(self.document.profile))
         if outline != self._outline:
             self._outline = outline
             self._rebuild()
@@ -151,9 +152,15 @@ class ObjectBrowser(QWidget):
             font = item.font()
             font.setBold(True)
             item.setFont(font)
+        declared = getattr(self.document.profile, "actions", None)
         for action in state.actions:
-            self._row(item, action.id, "action", state.id, f"action {action.id} of {state.id}",
-                      "action")
+            description = ""
+            if declared is not None:
+                decl = declared.get(action.id)
+                description = decl.description if decl else "not declared by the platform"
+            self._row(item, action.id, f"action: {description}" if description else "action",
+                      state.id, f"action {action.id} of {state.id}"
+                      + (f": {description}" if description else ""), "action")
         for priority, transition in enumerate(state.transitions, start=1):
             target = transition.target or "(no target)"
             cond = f"[{transition.lang}] {transition.cond}" if transition.lang else \

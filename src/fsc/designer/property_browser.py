@@ -340,8 +340,12 @@ class PropertyBrowser(QWidget):
             self.platform_info.setText("none: conditions are checked for syntax only")
         self.constants.setRowCount(len(machine.constants))
         for row, constant in enumerate(machine.constants):
-            self.constants.setItem(row, 0, QTableWidgetItem(constant.id))
-            self.constants.setItem(row, 1, QTableWidgetItem(constant.expr))
+            for column, text in ((0, constant.id), (1, constant.expr)):
+                item = self.constants.item(row, column)
+                if item is None:
+                    self.constants.setItem(row, column, QTableWidgetItem(text))
+                else:  # reuse: this may run inside the item's own setData (a cell edit)
+                    item.setText(text)
         self.remove_constant_button.setEnabled(bool(machine.constants))
         self.stack.setCurrentWidget(self.machine_page)
 

@@ -107,3 +107,16 @@ def test_enter_on_a_row_asks_to_show_its_element(doc, browser, qtbot):
     with qtbot.waitSignal(browser.elementActivated) as activated:
         qtbot.keyClick(browser.view, Qt.Key.Key_Return)
     assert activated.args == ["CloseT"]
+
+
+def test_actions_show_the_platforms_descriptions(doc, browser, qtbot):
+    assert find_row(browser.proxy, "SearchObject").siblingAtColumn(1).data() == "action"
+    doc.set_platform("soccer")
+    details = find_row(browser.proxy, "SearchObject").siblingAtColumn(1).data()
+    assert details == "action: " + doc.profile.actions["SearchObject"].description
+    doc.add_action("Kick", "Moonwalk")
+    assert find_row(browser.proxy, "Moonwalk").siblingAtColumn(1).data() == \
+        "action: not declared by the platform"
+    qtbot.keyClicks(browser.filter_edit, "body")  # finds actions by their description
+    assert find_row(browser.proxy, "SearchObject") is not None
+    assert find_row(browser.proxy, "Kick") is None

@@ -6,6 +6,7 @@ import copy
 
 import pytest
 from PySide6.QtCore import QPoint, Qt
+from PySide6.QtWidgets import QApplication, QLineEdit
 
 from fsc.designer.property_browser import NO_TARGET, PropertyBrowser
 
@@ -126,22 +127,38 @@ def test_initial_and_position(doc, browser, qtbot):
     assert browser.state_x.value() == 300
 
 
+def edit_cell(qtbot, table, row: int, column: int, text: str) -> None:
+    """Click a cell, F2 to edit it, type over its value and press Enter, as a user does."""
+    table.scrollToItem(table.item(row, column))
+    rect = table.visualItemRect(table.item(row, column))
+    qtbot.mouseClick(table.viewport(), Qt.MouseButton.LeftButton, pos=rect.center())
+    qtbot.keyClick(table, Qt.Key.Key_F2)
+    editor = QApplication.focusWidget()
+    assert isinstance(editor, QLineEdit), "no cell editor opened"
+    editor.selectAll()
+    qtbot.keyClicks(editor, text)
+    qtbot.keyClick(editor, Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: table.state() != table.State.EditingState)  # commits queued
+
+
 def test_machine_name_and_constants(doc, browser, qtbot):
     retype(qtbot, browser.machine_name, "Goalie")
     assert doc.machine.name == "Goalie"
     qtbot.mouseClick(browser.add_constant_button, Qt.MouseButton.LeftButton)
     assert [(c.id, c.expr) for c in doc.machine.constants] == [("constant1", "0")]
+    # the new constant's id is open for editing: close that editor first
+    qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_Escape)
     table = browser.constants
-    table.item(0, 1).setText("0.3")  # as the cell editor commits a value
+    edit_cell(qtbot, table, 0, 1, "0.3")
     assert doc.machine.constants[0].expr == "0.3"
-    table.item(0, 1).setText("far")
+    edit_cell(qtbot, table, 0, 1, "far")
     assert "not a literal" in browser.message.text()
     assert doc.machine.constants[0].expr == "0.3"
     assert table.item(0, 1).text() == "0.3"
-    table.item(0, 0).setText("threshold")
+    edit_cell(qtbot, table, 0, 0, "threshold")
     assert [(c.id, c.expr) for c in doc.machine.constants] == [("threshold", "0.3")]
     count = doc.undo_stack.count()
-    table.item(0, 0).setText("2far")
+    edit_cell(qtbot, table, 0, 0, "2far")
     assert "not a valid identifier" in browser.message.text()
     assert doc.undo_stack.count() == count
     table.setCurrentCell(0, 0)
@@ -151,3 +168,21 @@ def test_machine_name_and_constants(doc, browser, qtbot):
     doc.undo_stack.undo()  # rename: one step
     assert [(c.id, c.expr) for c in doc.machine.constants] == [("constant1", "0.3")]
     assert browser.constants.item(0, 0).text() == "constant1"
+
+
+def test_choosing_a_platform_loads_it(doc, browser, qtbot):
+    assert "syntax only" in browser.platform_info.text()
+    combo = browser.machine_platform
+    assert [combo.itemText(i) for i in range(combo.count())] == ["", "empty", "soccer"]
+    combo.setCurrentIndex(combo.findText("soccer"))
+    combo.activated.emit(combo.currentIndex())
+    assert doc.machine.platform == "soccer" and doc.profile.name == "soccer"
+    assert browser.platform_info.text() == doc.profile.description
+    # a path typed in that does not load: the design keeps it, the info line says so
+    retype(qtbot, combo.lineEdit(), "nowhere.platform.toml")
+    assert doc.machine.platform == "nowhere.platform.toml"
+    assert "not loaded" in browser.platform_info.text()
+    doc.undo_stack.undo()
+    doc.undo_stack.undo()
+    assert doc.machine.platform is None and doc.profile is None
+    assert combo.currentText() == ""
