@@ -204,3 +204,20 @@ def test_on_the_striker_example_with_its_soccer_platform(qapp, qtbot):
     assert doc.machine.transition("CloseEnoughT")[1].cond == "robot.ball.distance < kick_angle"
     doc.undo_stack.undo()
     assert doc.machine.transition("CloseEnoughT")[1].cond == "robot.ball.distance < threshold"
+
+
+def test_positions_after_characters_outside_the_bmp(dialog, qtbot):
+    # Qt counts UTF-16 units, Python code points: the mark must still cover the culprit
+    editor = dialog.editor
+    editor.setPlainText("\U0001f600 < 1")
+    [(start, end, _)] = underlines(editor)
+    cursor = editor.textCursor()
+    cursor.setPosition(start)
+    cursor.setPosition(end, cursor.MoveMode.KeepAnchor)
+    assert cursor.selectedText() == "\U0001f600"
+    editor.setPlainText("\U0001f600 < robot.ba")
+    editor.moveCursor(editor.textCursor().MoveOperation.End)
+    assert "ball.distance" in editor.update_completions(force=True)
+    qtbot.keyClick(editor.completer.popup(), Qt.Key.Key_Down)
+    qtbot.keyClick(editor.completer.popup(), Qt.Key.Key_Return)
+    assert editor.toPlainText() == "\U0001f600 < robot.ball.distance"
