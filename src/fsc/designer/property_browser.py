@@ -17,7 +17,7 @@ changes.
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QEvent, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QCheckBox,
@@ -112,7 +112,17 @@ class PropertyBrowser(QWidget):
         layout.addWidget(self.title)
         layout.addWidget(self.stack, 1)
         layout.addWidget(self.message)
+        for line_edit in (self.state_id, self.transition_id, self.machine_name):
+            line_edit.installEventFilter(self)  # Escape puts back the model's value
         self.set_document(document)
+
+    def eventFilter(self, watched, event) -> bool:  # noqa: N802 (Qt's name)
+        if event.type() == QEvent.Type.KeyPress and event.key() == Qt.Key.Key_Escape:
+            self.message.clear()
+            self.refresh()
+            watched.selectAll()
+            return True
+        return False
 
     # ---- pages ---------------------------------------------------------------------------
 

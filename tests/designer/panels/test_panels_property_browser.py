@@ -61,6 +61,17 @@ def test_refused_rename_says_why_and_changes_nothing(doc, browser, qtbot, new_id
     assert browser.state_id.text() == "Kick"  # the field is put back
 
 
+def test_escape_puts_the_id_back(doc, browser, qtbot):
+    doc.select(["Kick"])
+    browser.state_id.setFocus()
+    browser.state_id.selectAll()
+    qtbot.keyClicks(browser.state_id, "Oops")
+    qtbot.keyClick(browser.state_id, Qt.Key.Key_Escape)
+    assert browser.state_id.text() == "Kick"
+    browser.state_id.clearFocus()  # leaving the field now renames nothing
+    assert doc.undo_stack.count() == 0
+
+
 def test_rename_a_state_and_a_transition(doc, browser, qtbot):
     doc.select(["Kick"])
     retype(qtbot, browser.state_id, "KickBall")
