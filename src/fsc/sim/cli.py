@@ -6,6 +6,7 @@ mode does (progress bar, per-episode summary, traces, pictures) lives here.
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import click
@@ -65,13 +66,22 @@ def run_simulation(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     console = Console(stderr=True)
+    # A bar only on a screen (stderr and stdout both terminals): never in logs and pipes.
+    live = progress and console.is_terminal and sys.stdout.isatty()
+
+    def say(line: str, err: bool = False) -> None:
+        if live:  # above the bar, not through it (same screen either way)
+            console.print(line, markup=False, highlight=False, soft_wrap=True)
+        else:
+            click.echo(line, err=err)
+
     bar = Progress(
         TextColumn("[bold]soccer[/] {task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
         TextColumn("steps"),
         console=console,
-        disable=not progress,
+        disable=not live,
         transient=True,
     )
 
@@ -82,8 +92,8 @@ def run_simulation(
                        description=f"episode {index + 1}/{episodes} (seed {episode.seed})")
 
     def on_episode(result: EpisodeResult) -> None:
-        click.echo(summary_lines([result])[0])
-        _write_outputs(result, result.seed - seed, episodes, trace, picture)
+        say(summary_lines([result])[0])
+        _write_outputs(result, result.seed - seed, episodes, trace, picture, say)
 
     with bar:
         task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
@@ -95,15 +105,15 @@ def run_simulation(
     return results
 
 
-def _write_outputs(result: EpisodeResult, index: int, count: int, trace, picture) -> None:
+def _write_outputs(result: EpisodeResult, index: int, count: int, trace, picture, say) -> None:
     if trace is not None:
         from fsc.trace import write_trace
 
         out = numbered(trace, index, count)
         write_trace(result.records, out)
-        click.echo(f"fsc run: {len(result.records)} steps written to {out}", err=True)
+        say(f"fsc run: {len(result.records)} steps written to {out}", err=True)
     if picture is not None:
         from fsc.sim.picture import save_png
 
         out = save_png(result.frame, numbered(picture, index, count))
-        click.echo(f"fsc run: picture written to {out}", err=True)
+        say(f"fsc run: picture written to {out}", err=True)
