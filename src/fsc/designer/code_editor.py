@@ -45,6 +45,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fsc.conditions import ConditionContext, analyse_condition, completions
+
 # Raw-code languages offered besides the checked condition language (SPEC section 4).
 LANGUAGES: list[tuple[str, str | None]] = [
     ("Condition (checked)", None),
@@ -204,8 +206,6 @@ class ConditionEdit(QPlainTextEdit):
 
     def check(self) -> list[Issue]:
         """Analyse the text, underline its issues and emit ``issuesChanged``."""
-        from fsc.conditions import analyse_condition
-
         text = self.toPlainText()
         analysis = analyse_condition(text, lang=self._lang, context=self._context)
         issues = []
@@ -251,8 +251,6 @@ class ConditionEdit(QPlainTextEdit):
         Returns the labels offered. Without ``force`` the popup opens only while a name is
         being typed (so it does not pop up after an operator or a space).
         """
-        from fsc.conditions import completions
-
         text = self.toPlainText()
         offset = self._python_offset(self.textCursor())
         if not force and not _NAME_CHARS.search(text[:offset]).group():
@@ -387,8 +385,6 @@ class CodeEditorDialog(QDialog):
 
 def condition_context(document):
     """The condition context of a document's design and platform profile."""
-    from fsc.conditions import ConditionContext
-
     return ConditionContext.for_design(document.machine, document.profile)
 
 

@@ -38,6 +38,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fsc.designer.action_selector import edit_actions
+from fsc.designer.code_editor import edit_condition
 from fsc.errors import FscError, ModelError
 from fsc.model import is_identifier
 from fsc.platform import builtin_profile_names
@@ -425,16 +427,12 @@ class PropertyBrowser(QWidget):
     def open_code_editor(self) -> None:
         if self.kind != "transition":
             return
-        from fsc.designer.code_editor import edit_condition
-
         self._apply(edit_condition, self.document, self.element_id, self,
                     exec_dialog=self.exec_dialog)
 
     def open_action_selector(self) -> None:
         if self.kind != "state":
             return
-        from fsc.designer.action_selector import edit_actions
-
         self._apply(edit_actions, self.document, self.element_id, self,
                     exec_dialog=self.exec_dialog)
 
