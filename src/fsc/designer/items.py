@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtCore import QLineF, QPointF, QRectF, Qt
 from PySide6.QtGui import (
     QBrush,
     QColor,
@@ -42,6 +42,9 @@ COMPOSITE_MIN = (220.0, 140.0)
 COMPOSITE_MARGIN = 24.0
 LANE = 34.0
 """Distance between parallel transitions between one pair of states."""
+LONG_EDGE_PX = 1500.0
+FAR_OUT = 0.5
+"""Below this zoom, arrows are drawn without antialiasing (and below half of it, unlabelled)."""
 
 STATE_FILL = QColor("#eaf2fb")
 COMPOSITE_FILL = QColor("#f6f8fa")
@@ -134,7 +137,8 @@ class StateItem(QGraphicsItem):
 
     def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
               widget: QWidget | None = None) -> None:
-        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        lod = QStyleOptionGraphicsItem.levelOfDetailFromTransform(painter.worldTransform())
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing, lod >= FAR_OUT)
         box = self.box()
         selected = self.isSelected()
         pen = QPen(SELECTED if selected else STATE_PEN, 2.4 if selected else 1.4)
@@ -158,6 +162,10 @@ class StateItem(QGraphicsItem):
         painter.setFont(TITLE_FONT)
         painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
                          Qt.AlignmentFlag.AlignCenter, self.element_id)
+        if self._initial:
+            self._paint_initial_marker(painter)
+        if lod < FAR_OUT / 2:
+            return  # action lines would be unreadable
         painter.setFont(SMALL_FONT)
         painter.setPen(ACTION_TEXT)
         lines = _action_lines(self._actions)
@@ -172,8 +180,6 @@ class StateItem(QGraphicsItem):
             painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
                              Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
                              ", ".join(self._actions))
-        if self._initial:
-            self._paint_initial_marker(painter)
 
     def _paint_initial_marker(self, painter: QPainter) -> None:
         y = min(TITLE_H / 2, self._size[1] / 2) if self._composite else self._size[1] / 2
@@ -229,7 +235,9 @@ class TransitionItem(QGraphicsItem):
         self._label_rect = QRectF()
         self._targetless = False
         self._bounds = QRectF()
-        self._shape = QPainterPath()
+        self._shape: QPainterPath | None = None
+        self._line: QLineF | None = None
+        """Set when the arrow is straight: painted as a line, far cheaper than a path."""
 
     def type(self) -> int:
         return self.Type
@@ -254,26 +262,30 @@ class TransitionItem(QGraphicsItem):
             b = scene.state_rect(transition.target)
             start, end, ctrl = _edge(a, b, lane, lanes, source.id < transition.target)
         path = QPainterPath()
+        self._line = None
         if start is None:
             path, end, tangent_from, label_at = _loop(a, lane)
         else:
             path.moveTo(start)
-            path.quadTo(ctrl, end)
+            straight = QLineF(start, end)
+            if QLineF(straight.center(), ctrl).length() < 0.5:
+                path.lineTo(end)
+                self._line = straight
+            else:
+                path.quadTo(ctrl, end)
             tangent_from = ctrl
-            label_at = 0.25 * start + 0.5 * ctrl + 0.25 * end
+            label_at = start * 0.25 + ctrl * 0.5 + end * 0.25
         self._path = path
         self._arrow = _arrow_head(tangent_from, end) if not self._targetless else QPolygonF()
         metrics = QFontMetricsF(SMALL_FONT)
         w = metrics.horizontalAdvance(self._label) + 8
         h = metrics.height() + 2
         self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
-        stroker = QPainterPathStroker()
-        stroker.setWidth(10)
-        shape = stroker.createStroke(path)
-        shape.addRect(self._label_rect)
-        shape.addPolygon(self._arrow)
-        self._shape = shape
-        self._bounds = shape.boundingRect().adjusted(-2, -2, 2, 2)
+        # the hit shape (a stroke around the path) is built on first use: most arrows of a big
+        # design are never hovered or clicked
+        self._shape = None
+        self._bounds = (path.boundingRect().united(self._label_rect)
+                        .united(self._arrow.boundingRect()).adjusted(-6, -6, 6, 6))
         self.setToolTip(f"{transition.id}: {transition.cond or '(always)'}"
                         + ("" if transition.target else "\n(no target)"))
         self.update()
@@ -282,18 +294,33 @@ class TransitionItem(QGraphicsItem):
         return self._bounds
 
     def shape(self) -> QPainterPath:
+        if self._shape is None:
+            stroker = QPainterPathStroker()
+            stroker.setWidth(10)
+            shape = stroker.createStroke(self._path)
+            shape.addRect(self._label_rect)
+            shape.addPolygon(self._arrow)
+            self._shape = shape
         return self._shape
 
     def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
               widget: QWidget | None = None) -> None:
-        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        # antialiasing an arrow costs ~0.2 ms in the raster engine: long ones (rare in hand-made
+        # designs) and all of them when zoomed far out (a big design seen whole) are aliased
+        lod = QStyleOptionGraphicsItem.levelOfDetailFromTransform(painter.worldTransform())
+        extent = max(self._bounds.width(), self._bounds.height()) * lod
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing,
+                              extent < LONG_EDGE_PX and lod >= FAR_OUT)
         color = SELECTED if self.isSelected() else EDGE
         pen = QPen(color, 2.2 if self.isSelected() else 1.3)
         if self._targetless:
             pen.setStyle(Qt.PenStyle.DashLine)
         painter.setPen(pen)
         painter.setBrush(Qt.BrushStyle.NoBrush)
-        painter.drawPath(self._path)
+        if self._line is not None:
+            painter.drawLine(self._line)
+        else:
+            painter.drawPath(self._path)
         painter.setBrush(color)
         if self._targetless:
             end = self._path.currentPosition()
@@ -301,6 +328,8 @@ class TransitionItem(QGraphicsItem):
         else:
             painter.setPen(QPen(color, 1))
             painter.drawPolygon(self._arrow)
+        if lod < FAR_OUT / 2:
+            return  # labels would be a few pixels high: unreadable
         painter.setPen(Qt.PenStyle.NoPen)
         painter.setBrush(QBrush(LABEL_BG))
         painter.drawRoundedRect(self._label_rect, 3, 3)
