@@ -81,6 +81,8 @@ class StateItem(QGraphicsItem):
         self._composite = False
         self._initial = False
         self._actions: list[str] = []
+        self.signature: tuple | None = None
+        """What the item was last drawn from (the scene skips re-syncing an unchanged item)."""
 
     def type(self) -> int:
         return self.Type
@@ -238,6 +240,7 @@ class TransitionItem(QGraphicsItem):
         self._shape: QPainterPath | None = None
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
+        self.signature: tuple | None = None
 
     def type(self) -> int:
         return self.Type

@@ -234,17 +234,32 @@ class DiagramScene(QGraphicsScene):
             self.removeItem(self.state_items.pop(state_id))
         for tid in [i for i in self.transition_items if i not in self._trans]:
             self.removeItem(self.transition_items.pop(tid))
-        for state_id in self._states:
+        # re-sync only the items whose drawing inputs changed: a structural edit of a big
+        # design then costs a walk over the model, not a redraw of every item
+        signatures: dict[str, tuple] = {}
+        for state_id, state in self._states.items():
+            signatures[state_id] = sig = (self._rects[state_id].getRect(), state.is_composite,
+                                          self.is_initial(state_id),
+                                          tuple(a.id for a in state.actions),
+                                          self._depth[state_id])
             item = self.state_items.get(state_id)
             if item is None:
                 item = self.state_items[state_id] = StateItem(state_id)
                 self.addItem(item)
+            elif item.signature == sig:
+                continue
+            item.signature = sig
             item.sync(self)
-        for tid in self._trans:
+        for tid, (source, t, priority, lane, lanes) in self._trans.items():
+            sig = (signatures[source.id], signatures.get(t.target), t.target, t.cond, priority,
+                   lane, lanes)
             item = self.transition_items.get(tid)
             if item is None:
                 item = self.transition_items[tid] = TransitionItem(tid)
                 self.addItem(item)
+            elif item.signature == sig:
+                continue
+            item.signature = sig
             item.sync(self)
         self._document_selection_changed()
 
