@@ -23,7 +23,7 @@ def build_bundle(designs, workdir: Path, *, optimise: str = "-O0") -> tuple[Path
         cls = result.view["machine"]["cls"]
         includes.append(f'#include "{ns}/controller.hpp"\n#include "{ns}/actions.cpp"\n')
         cases.append(f'  if (which == "{ns}") return ::fsc::jsonl_main<::{ns}::{cls}, '
-                     f"::{ns}::Robot>(argc - 1, argv + 1, ::{ns}::set_field);\n")
+                     f"::{ns}::Robot, ::{ns}::set_field>(argc - 1, argv + 1);\n")
         namespaces.append(ns)
     source = ("".join(includes) + "#include <string>\n\nint main(int argc, char** argv) {\n"
               "  if (argc < 2) return 2;\n  const std::string which = argv[1];\n"

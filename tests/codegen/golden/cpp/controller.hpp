@@ -159,10 +159,16 @@ class Striker final : public ::fsc::Controller<::striker_fsc::Robot, Striker> {
   }
 
   static const ::fsc::LeafInfo& leaf_info(int leaf) {
-    static const ::fsc::LeafInfo table[] = {
-        {"SearchBallState", {"SearchBallState"}, {"SearchObject"}},
-        {"KickState", {"KickState"}, {"Kick"}},
-        {"GoToBallState", {"GoToBallState"}, {"GoToPose"}},
+    static constexpr const char* active0[] = {"SearchBallState", nullptr};
+    static constexpr const char* actions0[] = {"SearchObject", nullptr};
+    static constexpr const char* active1[] = {"KickState", nullptr};
+    static constexpr const char* actions1[] = {"Kick", nullptr};
+    static constexpr const char* active2[] = {"GoToBallState", nullptr};
+    static constexpr const char* actions2[] = {"GoToPose", nullptr};
+    static constexpr ::fsc::LeafInfo table[] = {
+        {"SearchBallState", active0, actions0},
+        {"KickState", active1, actions1},
+        {"GoToBallState", active2, actions2},
     };
     return table[leaf];
   }

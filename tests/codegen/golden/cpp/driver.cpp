@@ -4,6 +4,6 @@
 #include "controller.hpp"
 
 int main(int argc, char** argv) {
-  return ::fsc::jsonl_main<::striker_fsc::Striker, ::striker_fsc::Robot>(
-      argc, argv, ::striker_fsc::set_field);
+  return ::fsc::jsonl_main<::striker_fsc::Striker, ::striker_fsc::Robot,
+                          ::striker_fsc::set_field>(argc, argv);
 }

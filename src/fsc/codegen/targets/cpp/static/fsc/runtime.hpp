@@ -67,11 +67,12 @@ struct Transition {
   }
 };
 
-// What the driver prints about a leaf: its id, the active chain and the actions run.
+// What the driver prints about a leaf: its id, the active chain and the actions run (lists
+// end with nullptr: plain constant data, no code to run or compile).
 struct LeafInfo {
   const char* id;
-  std::vector<const char*> active;
-  std::vector<const char*> actions;
+  const char* const* active;
+  const char* const* actions;
 };
 
 // The controller: Derived provides `initial_leaf`, `dispatch(int& leaf, Robot&, Trace&)`,
@@ -131,15 +132,18 @@ struct Value {
   }
 };
 
+// Stores one input value into a robot; false: the robot has no field of that name.
+using SetField = bool (*)(void* robot, std::string_view name, const Value& value);
+
 class JsonLine {
  public:
   explicit JsonLine(std::string_view text) : s_(text) {}
 
-  // Calls sink(dotted_name, value) for every number or boolean; nested objects give dotted names.
-  template <class Sink>
-  void parse(Sink&& sink) {
+  // Stores every number or boolean of the object into the robot; nested objects give dotted
+  // names (`{"ball": {"distance": 1}}` sets `ball.distance`).
+  void parse(SetField set, void* robot) {
     skip();
-    object(std::string(), sink);
+    object(std::string(), set, robot);
     skip();
     if (p_ != s_.size()) fail("unexpected text after the object");
   }
@@ -181,28 +185,35 @@ class JsonLine {
     }
     return false;
   }
-  template <class Sink>
-  void object(const std::string& prefix, Sink& sink) {
+  static void store(SetField set, void* robot, const std::string& name, const Value& value) {
+    bool known = false;
+    try {
+      known = set(robot, name, value);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("field '" + name + "': " + e.what());
+    }
+    if (!known) throw std::runtime_error("the platform declares no robot field '" + name + "'");
+  }
+  void object(const std::string& prefix, SetField set, void* robot) {
     if (!eat('{')) fail("expected '{'");
     if (eat('}')) return;
     do {
       const std::string name = prefix.empty() ? key() : prefix + "." + key();
       if (!eat(':')) fail("expected ':'");
       skip();
+      Value v;
       if (p_ < s_.size() && s_[p_] == '{') {
-        object(name, sink);
+        object(name, set, robot);
+        continue;
       } else if (word("true")) {
-        Value v;
         v.kind = Value::Bool;
         v.b = true;
-        sink(name, v);
       } else if (word("false")) {
-        Value v;
         v.kind = Value::Bool;
-        sink(name, v);
       } else {
-        sink(name, number());
+        v = number();
       }
+      store(set, robot, name, v);
     } while (eat(','));
     if (!eat('}')) fail("expected ',' or '}'");
   }
@@ -230,30 +241,42 @@ class JsonLine {
   }
 };
 
-// ---- trace lines (SPEC section 7) -------------------------------------------------------------
+// ---- the driver: inputs in, trace lines (SPEC section 7) out ------------------------------------
 
-template <class C>
-void write_trace_line(std::ostream& out, long step, int leaf, int taken,
-                      const ExplainTrace* explain) {
-  const LeafInfo& info = C::leaf_info(leaf);
+// One controller as the driver sees it. Type-erased so that reading, writing and the command
+// line are compiled once per program, not once per controller (many designs can share one
+// program; stepping itself stays statically dispatched).
+struct Program {
+  void* robot;
+  void* controller;
+  SetField set;
+  int (*leaf)(void* controller);
+  int (*step)(void* controller, ExplainTrace* explain);  // explain null: no tracing
+  const LeafInfo& (*leaf_info)(int leaf);
+  const char* (*transition_id)(int transition);
+};
+
+inline void write_trace_line(std::ostream& out, const Program& p, long step, int leaf, int taken,
+                             const ExplainTrace* explain) {
+  const LeafInfo& info = p.leaf_info(leaf);
   out << "{\"step\": " << step << ", \"state\": \"" << info.id << "\", \"active\": [";
-  for (std::size_t k = 0; k < info.active.size(); ++k) {
+  for (std::size_t k = 0; info.active[k] != nullptr; ++k) {
     out << (k ? ", \"" : "\"") << info.active[k] << '"';
   }
   out << "], \"actions\": [";
-  for (std::size_t k = 0; k < info.actions.size(); ++k) {
+  for (std::size_t k = 0; info.actions[k] != nullptr; ++k) {
     out << (k ? ", \"" : "\"") << info.actions[k] << '"';
   }
   out << "], \"transition\": ";
   if (taken >= 0) {
-    out << '"' << C::transition_id(taken) << '"';
+    out << '"' << p.transition_id(taken) << '"';
   } else {
     out << "null";
   }
   if (explain != nullptr) {
     out << ", \"checked\": [";
     for (std::size_t k = 0; k < explain->checks.size(); ++k) {
-      out << (k ? ", [\"" : "[\"") << C::transition_id(explain->checks[k].first) << "\", "
+      out << (k ? ", [\"" : "[\"") << p.transition_id(explain->checks[k].first) << "\", "
           << (explain->checks[k].second ? "true" : "false") << ']';
     }
     out << ']';
@@ -261,13 +284,10 @@ void write_trace_line(std::ostream& out, long step, int leaf, int taken,
   out << "}\n";
 }
 
-// Runs controller C over the inputs and prints one trace line per step. `set_field` stores a
-// dotted input name into the robot (false: the robot has no such field).
-template <class C, class Robot, class SetField>
-int run_jsonl(std::istream& in, const char* in_name, std::ostream& out, long steps, bool explain,
-              SetField set_field) {
-  Robot robot{};
-  C controller(robot);
+// Steps the controller once per input line (or `steps` times: later steps keep the last
+// values) and prints one trace line per step. 0: done; 2: bad input.
+inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ostream& out,
+                     long steps, bool explain) {
   std::string line;
   long number = 0;
   bool more = true;
@@ -278,17 +298,7 @@ int run_jsonl(std::istream& in, const char* in_name, std::ostream& out, long ste
         ++number;
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
         try {
-          JsonLine(line).parse([&](const std::string& name, const Value& value) {
-            bool known = false;
-            try {
-              known = set_field(robot, name, value);
-            } catch (const std::runtime_error& e) {
-              throw std::runtime_error("field '" + name + "': " + e.what());
-            }
-            if (!known) {
-              throw std::runtime_error("the platform declares no robot field '" + name + "'");
-            }
-          });
+          JsonLine(line).parse(p.set, p.robot);
         } catch (const std::exception& e) {
           std::cerr << in_name << ":" << number << ": error: " << e.what() << "\n";
           return 2;
@@ -298,23 +308,17 @@ int run_jsonl(std::istream& in, const char* in_name, std::ostream& out, long ste
       }
       if (!more && steps < 0) break;  // without --steps: one step per input line
     }
-    const int leaf = controller.leaf();
-    if (explain) {
-      ExplainTrace trace;
-      const int taken = controller.step(trace);
-      write_trace_line<C>(out, step, leaf, taken, &trace);
-    } else {
-      const int taken = controller.step();
-      write_trace_line<C>(out, step, leaf, taken, nullptr);
-    }
+    const int leaf = p.leaf(p.controller);
+    ExplainTrace trace;
+    const int taken = p.step(p.controller, explain ? &trace : nullptr);
+    write_trace_line(out, p, step, leaf, taken, explain ? &trace : nullptr);
   }
   out.flush();
   return 0;
 }
 
 // The command line of a generated driver: [--inputs FILE] [--steps N] [--explain].
-template <class C, class Robot, class SetField>
-int jsonl_main(int argc, char** argv, SetField set_field) {
+inline int program_main(int argc, char** argv, Program& p) {
   const char* inputs = nullptr;
   long steps = -1;
   bool explain = false;
@@ -332,14 +336,34 @@ int jsonl_main(int argc, char** argv, SetField set_field) {
     }
   }
   if (inputs == nullptr || std::string(inputs) == "-") {
-    return run_jsonl<C, Robot>(std::cin, "<stdin>", std::cout, steps, explain, set_field);
+    return run_jsonl(p, std::cin, "<stdin>", std::cout, steps, explain);
   }
   std::ifstream file(inputs);
   if (!file) {
     std::cerr << inputs << ": error: cannot open the inputs\n";
     return 2;
   }
-  return run_jsonl<C, Robot>(file, inputs, std::cout, steps, explain, set_field);
+  return run_jsonl(p, file, inputs, std::cout, steps, explain);
+}
+
+// main() of a generated driver: controller C over robot type Robot, inputs stored by Set.
+template <class C, class Robot, bool (*Set)(Robot&, std::string_view, const Value&)>
+int jsonl_main(int argc, char** argv) {
+  Robot robot{};
+  C controller(robot);
+  Program p{&robot,
+            &controller,
+            [](void* r, std::string_view name, const Value& value) {
+              return Set(*static_cast<Robot*>(r), name, value);
+            },
+            [](void* c) { return static_cast<C*>(c)->leaf(); },
+            [](void* c, ExplainTrace* explain) {
+              return explain != nullptr ? static_cast<C*>(c)->step(*explain)
+                                        : static_cast<C*>(c)->step();
+            },
+            &C::leaf_info,
+            &C::transition_id};
+  return program_main(argc, argv, p);
 }
 
 }  // namespace fsc
