@@ -56,6 +56,14 @@ def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLi
     app = application()
     from fsc.designer.mainwindow import MainWindow
 
+    if screenshot_path is not None and settings is None:
+        # a screenshot neither follows nor changes the user's saved layout and recent files
+        import tempfile
+
+        from PySide6.QtCore import QSettings
+
+        scratch = tempfile.mkdtemp(prefix="fsc-designer-shot-")
+        settings = QSettings(str(Path(scratch) / "settings.ini"), QSettings.Format.IniFormat)
     window = MainWindow(settings=settings, recovery_dir=recovery_dir)
     if screenshot_path is not None:
         if path is not None and not window.open_file(Path(path)):

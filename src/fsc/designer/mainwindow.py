@@ -84,6 +84,7 @@ class MainWindow(QMainWindow):
         self.scene.stateActivated.connect(self.edit_actions)
         self.view.zoomChanged.connect(lambda z: self.zoom_label.setText(f"{z * 100:.0f} %"))
         self.resize(1400, 880)
+        self._default_layout()
         self._restore_layout()
         self._attach(self.document)
 
@@ -559,6 +560,17 @@ class MainWindow(QMainWindow):
             callback(self)
 
     # ---- layout and closing --------------------------------------------------------------
+
+    def _default_layout(self) -> None:
+        """Dock sizes for a first start (a saved layout replaces them)."""
+        vertical, horizontal = Qt.Orientation.Vertical, Qt.Orientation.Horizontal
+        left = [d for k, d in self.docks.items() if k in ("toolbox", "object_browser")]
+        if len(left) == 2:
+            self.resizeDocks(left, [150, 600], vertical)
+        sides = [d for k, d in self.docks.items() if k in ("toolbox", "property_browser")]
+        self.resizeDocks(sides, [260, 330][:len(sides)], horizontal)
+        if "problems" in self.docks:
+            self.resizeDocks([self.docks["problems"]], [150], vertical)
 
     def _restore_layout(self) -> None:
         geometry, state = self.settings.layout()
