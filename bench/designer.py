@@ -10,7 +10,9 @@ Prints (no assertions on speed):
 - move one state: one ``Document.move_states`` (what a drag step pushes) with the scene's
   incremental update of that state and its transitions; then the same followed by Qt's repaint
   of the changed region, at 100 % zoom (editing) and with the whole design in view (fit);
-- full reconcile: a structural edit (add a state) that re-syncs every item, for comparison.
+- full reconcile: a structural edit (add a state), reconciled against the model;
+- the main window with every panel (object browser, property browser, problems): building it
+  on the design, and moving the selected state there (every panel listening).
 
 The design is a grid of states, each with K transitions to states picked by a seeded random
 generator (self-loops and parallel transitions included), so every run is the same: by default
@@ -142,6 +144,28 @@ def main() -> None:
         app.processEvents()
         t_far = moves(True)
         t_reconcile, _ = best(args.repeat, lambda: doc.add_state(-500, -500))
+        view.hide()
+
+        # the same in the whole main window: object browser, property browser and problems
+        # panel listen to the document too
+        from PySide6.QtCore import QSettings
+
+        from fsc.designer.mainwindow import MainWindow
+
+        t_window, window = best(1, lambda: MainWindow(
+            Document.open(path),
+            settings=QSettings(str(Path(tmp) / "s.ini"), QSettings.Format.IniFormat),
+            recovery_dir=Path(tmp) / "recovery"))
+        window.show()
+        app.processEvents()
+        doc = window.document
+        window.view.reset_zoom()
+        window.view.centerOn(window.scene.state_rect(target).center())
+        doc.select([target])
+        app.processEvents()
+        t_window_move = moves(True)
+        window.document.undo_stack.setClean()
+        window.close()
 
     print(f"designer bench: {args.states} states, {len(scene.transition_items)} transitions "
           f"({size_kb:.0f} KiB, {'far' if args.far else 'local'} targets), "
@@ -155,6 +179,8 @@ def main() -> None:
     print(f"    ... and repaint, 100 % zoom       {ms(t_near)}")
     print(f"    ... and repaint, whole design fit {ms(t_far)}")
     print(f"  structural edit, full reconcile    {t_reconcile * 1000:8.1f} ms")
+    print(f"  main window with every panel: open {t_window * 1000:8.1f} ms; "
+          f"move the selected state and repaint {ms(t_window_move)}")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QMimeData, QPointF, QRectF, QSize, Qt
+from PySide6.QtCore import QMimeData, QPointF, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import (
     QAction,
     QCloseEvent,
@@ -67,6 +67,11 @@ class MainWindow(QMainWindow):
         ``exec()`` (tests type into them with it)."""
         self.zoom_label = QLabel("100 %")
         self.problems_label = QLabel("")
+        # the checker runs on the whole design: count problems once typing or a drag pauses
+        self._problem_timer = QTimer(self)
+        self._problem_timer.setSingleShot(True)
+        self._problem_timer.setInterval(200)
+        self._problem_timer.timeout.connect(self._update_problem_count)
 
         self._create_actions()
         self._create_menus()
@@ -82,6 +87,9 @@ class MainWindow(QMainWindow):
         self.scene.message.connect(self.show_message)
         self.scene.transitionActivated.connect(self.edit_condition)
         self.scene.stateActivated.connect(self.edit_actions)
+        # a click (no drag) on the toolbox's State adds one where the user is looking
+        self.toolbox.state_button.clicked.connect(
+            lambda: self.scene.add_state_at(self.centre_of_view()))
         self.view.zoomChanged.connect(lambda z: self.zoom_label.setText(f"{z * 100:.0f} %"))
         self.resize(1400, 880)
         self._default_layout()
@@ -220,7 +228,7 @@ class MainWindow(QMainWindow):
         if old is not None:
             old.modifiedChanged.disconnect(self._update_title)
             old.pathChanged.disconnect(self._update_title)
-            old.changed.disconnect(self._update_problem_count)
+            old.changed.disconnect(self._problem_timer.start)
             self.undo_group.removeStack(old.undo_stack)
         self.document = document
         self._attached = document
@@ -234,7 +242,7 @@ class MainWindow(QMainWindow):
                 panel.set_document(document)
         document.modifiedChanged.connect(self._update_title)
         document.pathChanged.connect(self._update_title)
-        document.changed.connect(self._update_problem_count)
+        document.changed.connect(self._problem_timer.start)
         self.autosaver.set_document(document)
         self._paste_count = 0
         self._update_title()

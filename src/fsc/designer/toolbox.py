@@ -92,8 +92,8 @@ class Toolbox(QWidget):
         self.pointer_button = self._button(QToolButton(), "Pointer", "pointer",
                                            "Select, move and resize (Esc)")
         self.state_button = self._button(StateToolButton(), "State", "state",
-                                         "Drag onto the canvas to add a state; drop it on a "
-                                         "state to nest it there")
+                                         "Drag onto the canvas to add a state (drop it on a "
+                                         "state to nest it there); click to add one in view")
         self.transition_button = self._button(
             QToolButton(), "Transition", "transition",
             "Click a source state, then its target; or drag from one to the other")

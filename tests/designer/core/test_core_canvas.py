@@ -50,6 +50,7 @@ def test_toolbox_state_button_starts_a_drag_with_the_state_tool(window, monkeypa
     QTest.mouseMove(button, QPoint(10 + QApplication.startDragDistance() + 5, 14))
     QTest.mouseRelease(button, Qt.MouseButton.LeftButton)
     assert seen == [b"state"]
+    assert window.document.machine.states == []  # the drop adds it; the release does not
 
 
 def test_dropping_a_state_adds_it_snapped_and_undo_removes_it(window):
