@@ -373,15 +373,15 @@ def _edge(a: QRectF, b: QRectF, lane: int, lanes: int, forward: bool
 
 def _loop(a: QRectF, lane: int) -> tuple[QPainterPath, QPointF, QPointF, QPointF]:
     """A self-transition: a loop over the top-right corner, parallel loops nested."""
-    reach = 34.0 + 20.0 * lane
-    start = QPointF(a.right() - 22.0, a.top())
-    end = QPointF(a.right(), a.top() + 14.0)
-    c1 = QPointF(start.x(), start.y() - reach)
-    c2 = QPointF(end.x() + reach, end.y())
+    reach = 52.0 + 24.0 * lane
+    start = QPointF(a.right() - 34.0, a.top())
+    end = QPointF(a.right(), a.top() + min(20.0, a.height() / 2))
+    c1 = QPointF(start.x() + 4.0, start.y() - reach)
+    c2 = QPointF(end.x() + reach, end.y() - 4.0)
     path = QPainterPath()
     path.moveTo(start)
     path.cubicTo(c1, c2, end)
-    label_at = path.pointAtPercent(0.5) + QPointF(10, -8)
+    label_at = path.pointAtPercent(0.5) + QPointF(14, -10)
     return path, end, c2, label_at
 
 

@@ -388,6 +388,11 @@ class DiagramScene(QGraphicsScene):
             return
         pos = event.scenePos()
         item = self.state_item_at(pos)
+        top = self.itemAt(pos, self.views()[0].transform()) if self.views() else None
+        if isinstance(top, TransitionItem) and self._pending_source is None:
+            # an arrow (or its label) drawn over a state: the click is for the arrow
+            super().mousePressEvent(event)
+            return
         if self._pending_source is not None:
             # Transition tool, second click: the target
             source = self._pending_source

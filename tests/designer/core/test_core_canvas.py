@@ -369,3 +369,17 @@ def test_select_all_and_find(window):
     QTest.keyClick(window.find_edit, Qt.Key.Key_Return)
     assert doc.selected_ids() == ["T1"]
     assert window.find("zzz") is None
+
+
+def test_a_click_on_an_arrow_over_a_container_selects_the_arrow(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Box")
+    doc.add_state(-100, 40, parent_id="Box", state_id="In1")
+    doc.add_state(100, 40, parent_id="Box", state_id="In2")
+    doc.resize_state("Box", 500, 300)
+    doc.add_transition("In1", "In2")
+    label = window.scene.transition_items["T1"].label_rect().center()
+    click(window, label.x(), label.y())
+    assert doc.selected_ids() == ["T1"]
+    drag(window, (label.x(), label.y()), (label.x() + 50, label.y() + 50))
+    assert (doc.machine.state("Box").x, doc.machine.state("Box").y) == (0, 0)  # not moved
