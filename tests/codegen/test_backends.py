@@ -159,3 +159,13 @@ def test_profile_defaults_hold_before_any_input(tmp_path):
         traces[backend] = [json.loads(x) for x in result.stdout.splitlines()]
     assert traces["python"] == traces["engine"] == traces["cpp"]
     assert traces["engine"][1]["transition"] == "ApproachLostT"
+
+
+def test_fsc_run_never_runs_raw_code_from_a_design(tmp_path):
+    machine = Machine(name="Raw", states=[State("A", transitions=[
+        Transition("RawT", "A", "system(\"rm -rf /\") == 0", lang="cpp")])])
+    for backend in ("cpp", "python"):
+        with pytest.raises(BackendError, match="RawT holds raw cpp code, which fsc run does "
+                                               "not run"):
+            run_backend(backend, machine, None, [{}], 1, None, workdir=tmp_path)
+    assert not any(tmp_path.iterdir())  # refused before generating anything

@@ -176,3 +176,40 @@ def test_condition_errors_name_the_transition(tmp_path):
     assert "threshold" in str(info.value)
     with pytest.raises(CodegenError, match="no states"):
         generate(Machine(name="Empty"), "cpp", tmp_path / "out2")
+
+
+def test_free_text_cannot_inject_code(tmp_path):
+    """The machine name and profile descriptions are free text: they reach generated comments
+    and strings only as a safe one-line label."""
+    from fsc.codegen.viewmodel import label
+
+    evil = 'X"; int injected = 1; //\n#include </etc/passwd>\n"""; import os #'
+    safe = label(evil)
+    assert "\n" not in safe and '"' not in safe and "#" not in safe
+    machine = Machine(name=evil, states=[State("A", transitions=[Transition("T", "A", "")])])
+    cpp = generate(machine, "cpp", tmp_path / "cpp")
+    text = (cpp.outdir / "controller.hpp").read_text()
+    assert f'static constexpr const char* name = "{safe}";' in text
+    assert "#include </etc" not in text
+    done = subprocess.run(["make", "-s", "CXXFLAGS=-std=c++17 -O0 -Wall -Wextra -Werror"],
+                          cwd=cpp.outdir, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    py = generate(machine, "python", tmp_path / "py")
+    source = (py.outdir / f"{py.program}_controller.py").read_text()
+    assert '"""; import os' not in source
+    controller_class, _ = load_python_controller(py)
+    assert controller_class.name == safe
+
+
+def test_ids_that_are_not_identifiers_are_refused(tmp_path):
+    machine = Machine(name="M", states=[State("A", actions=[Action("Kick(); evil")])])
+    with pytest.raises(CodegenError, match="action id 'Kick\\(\\); evil' is not an identifier"):
+        generate(machine, "cpp", tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+
+
+def test_python_target_refuses_raw_python_condition(tmp_path):
+    machine = Machine(name="M", states=[State("A", transitions=[
+        Transition("RawT", "A", "__import__('os').system('true') == 0", lang="python")])])
+    with pytest.raises(CodegenError, match="RawT has a raw python condition"):
+        generate(machine, "python", tmp_path / "out")

@@ -35,6 +35,13 @@ def run_backend(name: str, machine: Machine, profile, inputs: list[dict], steps:
     """Trace lines of the generated ``name`` program for ``inputs`` (flattened dicts)."""
     if name not in BACKENDS:
         raise BackendError(f"unknown back end {name!r}: choose one of {', '.join(BACKENDS)}")
+    raw = [t for _, t in machine.all_transitions() if t.lang]
+    if raw:
+        # running a design must not run code taken from it: raw target code is compiled by
+        # `fsc build` when asked, never run behind the user's back
+        raise BackendError(f"transition {raw[0].id} holds raw {raw[0].lang} code, which fsc run "
+                           "does not run: build it with `fsc build` and run the program "
+                           "yourself, or write the condition in the condition language")
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix=f"fsc-{name}-") as tmp:
             return run_backend(name, machine, profile, inputs, steps, design_path, explain,

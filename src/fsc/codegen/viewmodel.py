@@ -16,7 +16,7 @@ from pathlib import Path
 from fsc.codegen.names import snake, target_names
 from fsc.codegen.targets import CodegenError, Target
 from fsc.diagnostics import error
-from fsc.model import Machine, State
+from fsc.model import Machine, State, is_identifier
 
 LINE_RESET = "#line @FSC_LINE_RESET@"
 """Templates write ``{{ line_reset }}`` after design code under a ``#line``; the generator
@@ -43,6 +43,32 @@ def _cpp_literal(value, kind: str) -> str:
     return text if any(c in text for c in ".en") else text + ".0"
 
 
+_UNSAFE = re.compile(r"[^A-Za-z0-9 _.,:;()+\-'/=<>!&|%*]")
+
+
+def label(text: str) -> str:
+    """Free text (names, descriptions) made safe to print inside generated comments, strings
+    and docstrings of any target: one line, no quotes, backslashes or control characters."""
+    return _UNSAFE.sub("_", " ".join(str(text).split()))
+
+
+def _c_string_body(text: str) -> str:
+    """``text`` inside a C string literal (the ``#line`` file name must stay exact)."""
+    if any(ord(c) < 32 or ord(c) == 127 for c in text):
+        raise CodegenError(f"the design's path {text!r} holds control characters; rename it")
+    return text.replace("\\", "\\\\").replace('"', '\\"')
+
+
+def _require_identifiers(machine: Machine) -> None:
+    """Ids become class, function and file names: anything but an identifier is refused."""
+    for state in machine.all_states():
+        for what, ident in ([("state", state.id)] + [("action", a.id) for a in state.actions]
+                            + [("transition", t.id) for t in state.transitions]):
+            if not is_identifier(ident):
+                raise CodegenError(f"{what} id {ident!r} is not an identifier "
+                                   "([A-Za-z_][A-Za-z0-9_]*): it cannot become a name in code")
+
+
 def header_line(design_name: str) -> str:
     return f"generated from {design_name} by fsc — do not edit"
 
@@ -57,14 +83,15 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
     """The template variables for ``machine`` on ``target``; raises CodegenError."""
     if not machine.states:
         raise CodegenError("the design has no states: nothing to generate")
+    _require_identifiers(machine)
     lang = target.keywords
-    design_name = design_path.name if design_path else f"{machine.name or 'design'}.fsc"
+    design_name = label(design_path.name if design_path else f"{machine.name or 'design'}.fsc")
     if design_path is not None:
         line_file = Path(os.path.relpath(Path(design_path).resolve(), Path(outdir).resolve()))
-        line_file_text = line_file.as_posix()
+        line_file_text = _c_string_body(line_file.as_posix())
     else:
         line_file_text = design_name
-    machine_name = machine.name or (design_path.stem if design_path else "Controller")
+    machine_name = label(machine.name or (design_path.stem if design_path else "Controller"))
     cls = re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9_]", "_", machine_name)).strip("_")
     if not cls or cls[0].isdigit():
         cls = "Fsc" + cls
@@ -171,7 +198,7 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "functions": _functions(profile, lang),
         "constants": [{"id": c.id, "expr": c.expr} for c in machine.constants],
         "templates": dict(target.templates),
-        "target": {"name": target.name, "description": target.description},
+        "target": {"name": label(target.name), "description": label(target.description)},
         "condition_prelude": _condition_prelude(target),
     }
 
@@ -215,7 +242,13 @@ def _conditions(machine: Machine, profile, target: Target
             if "column" in at:
                 at["column"] += issue.start
             problems.append(error(f"transition {t.id}: {issue.message}", element=t.id, **at))
-        if analysis.kind == "raw" and t.lang != target.conditions:
+        if analysis.kind == "raw" and target.conditions == "python":
+            # a design file is data: no text of it ever becomes Python code unchecked
+            problems.append(error(
+                f"transition {t.id} has a raw {t.lang} condition: generated Python runs only "
+                "conditions of the condition language; write it in the language instead",
+                element=t.id, **where))
+        elif analysis.kind == "raw" and t.lang != target.conditions:
             problems.append(error(
                 f"transition {t.id} has a raw {t.lang} condition, which the {target.name} "
                 f"target cannot run; write it in the condition language instead",
@@ -278,9 +311,9 @@ def _infer_fields(exprs) -> dict[str, str]:
 
 def _robot(profile, inferred: dict[str, str]) -> dict:
     if profile is not None:
-        fields = {name: (f.type, f.description, getattr(f, "initial", None))
+        fields = {name: (f.type, label(f.description), getattr(f, "initial", None))
                   for name, f in profile.fields.items()}
-        platform = profile.name
+        platform = label(profile.name)
     else:
         fields = {name: (kind, "", None) for name, kind in inferred.items()}
         platform = "(none: fields inferred from the conditions)"
@@ -309,7 +342,7 @@ def _robot(profile, inferred: dict[str, str]) -> dict:
 def _actions(machine: Machine, profile, lang: str) -> dict:
     decls: dict[str, str] = {}
     if profile is not None:
-        decls.update({a.id: a.description for a in profile.actions.values()})
+        decls.update({a.id: label(a.description) for a in profile.actions.values()})
     for s in machine.all_states():
         for a in s.actions:
             decls.setdefault(a.id, "")
@@ -336,7 +369,7 @@ def _functions(profile, lang: str) -> list[dict]:
         out.append({"name": f.name, "cpp": f.cpp or f.name, "python": f.python,
                     "declare": re.fullmatch(r"[A-Za-z_]\w*", f.cpp or f.name) is not None,
                     "ctype": CTYPES[f.returns][0], "zero": CTYPES[f.returns][1],
-                    "params": params, "description": f.description,
+                    "params": params, "description": label(f.description),
                     "pyname": target_names([f.name], lang, "function")[f.name]})
     return out
 
