@@ -55,6 +55,10 @@ TEXT = QColor("#1b1f23")
 ACTION_TEXT = QColor("#4a5560")
 EDGE = QColor("#3c4650")
 LABEL_BG = QColor(255, 255, 255, 215)
+ACTIVE = QColor("#2e7d32")
+ACTIVE_FILL = QColor("#dcf2de")
+CHECKED_TRUE = QColor("#c8ecc9")
+CHECKED_FALSE = QColor("#f8d2d0")
 
 TITLE_FONT = QFont()
 TITLE_FONT.setPointSizeF(10.0)
@@ -83,6 +87,8 @@ class StateItem(QGraphicsItem):
         self._actions: list[str] = []
         self.signature: tuple | None = None
         """What the item was last drawn from (the scene skips re-syncing an unchanged item)."""
+        self.run_mark: str | None = None
+        """``"active"`` while a run shows this state in the active chain (not model data)."""
 
     def type(self) -> int:
         return self.Type
@@ -143,10 +149,12 @@ class StateItem(QGraphicsItem):
         painter.setRenderHint(QPainter.RenderHint.Antialiasing, lod >= FAR_OUT)
         box = self.box()
         selected = self.isSelected()
-        pen = QPen(SELECTED if selected else STATE_PEN, 2.4 if selected else 1.4)
+        active = self.run_mark == "active"
+        border = SELECTED if selected else ACTIVE if active else STATE_PEN
+        pen = QPen(border, 2.4 if selected or active else 1.4)
         painter.setPen(pen)
         if self._composite:
-            painter.setBrush(COMPOSITE_FILL)
+            painter.setBrush(ACTIVE_FILL if active else COMPOSITE_FILL)
             painter.drawRoundedRect(box, 8, 8)
             title = QPainterPath()
             title.addRoundedRect(self.title_rect(), 8, 8)
@@ -158,7 +166,7 @@ class StateItem(QGraphicsItem):
             for d in (3.0, 6.0, 9.0):
                 painter.drawLine(QPointF(w - d, h - 2), QPointF(w - 2, h - d))
         else:
-            painter.setBrush(STATE_FILL)
+            painter.setBrush(ACTIVE_FILL if active else STATE_FILL)
             painter.drawRoundedRect(box, 10, 10)
         painter.setPen(TEXT)
         painter.setFont(TITLE_FONT)
@@ -241,6 +249,8 @@ class TransitionItem(QGraphicsItem):
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
         self.signature: tuple | None = None
+        self.run_mark: str | bool | None = None
+        """While a run is shown: ``"taken"``, or the value its condition had (True/False)."""
 
     def type(self) -> int:
         return self.Type
@@ -314,8 +324,9 @@ class TransitionItem(QGraphicsItem):
         extent = max(self._bounds.width(), self._bounds.height()) * lod
         painter.setRenderHint(QPainter.RenderHint.Antialiasing,
                               extent < LONG_EDGE_PX and lod >= FAR_OUT)
-        color = SELECTED if self.isSelected() else EDGE
-        pen = QPen(color, 2.2 if self.isSelected() else 1.3)
+        taken = self.run_mark == "taken"
+        color = SELECTED if self.isSelected() else ACTIVE if taken else EDGE
+        pen = QPen(color, 2.2 if self.isSelected() or taken else 1.3)
         if self._targetless:
             pen.setStyle(Qt.PenStyle.DashLine)
         painter.setPen(pen)
@@ -334,7 +345,8 @@ class TransitionItem(QGraphicsItem):
         if lod < FAR_OUT / 2:
             return  # labels would be a few pixels high: unreadable
         painter.setPen(Qt.PenStyle.NoPen)
-        painter.setBrush(QBrush(LABEL_BG))
+        background = {True: CHECKED_TRUE, False: CHECKED_FALSE, "taken": CHECKED_TRUE}
+        painter.setBrush(QBrush(background.get(self.run_mark, LABEL_BG)))
         painter.drawRoundedRect(self._label_rect, 3, 3)
         painter.setPen(color if self.isSelected() else TEXT)
         painter.setFont(SMALL_FONT)

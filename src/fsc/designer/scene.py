@@ -47,6 +47,9 @@ TOOL_MIME = "application/x-fsc-tool"
 """Mime type of a toolbox drag; the payload names the tool (``b"state"``)."""
 
 _drag_keys = itertools.count(1)
+DEFAULT_RECT = QRectF(-2000, -2000, 6000, 5000)
+"""The canvas at least; it grows (never shrinks while editing) to hold every state."""
+MARGIN = 1000.0
 
 
 class RenameEditor(QGraphicsTextItem):
@@ -119,7 +122,7 @@ class DiagramScene(QGraphicsScene):
         self._pending_source: str | None = None
         self._rubber_line: QGraphicsLineItem | None = None
         self._editor: RenameEditor | None = None
-        self.setSceneRect(QRectF(-2000, -2000, 6000, 5000))
+        self.setSceneRect(DEFAULT_RECT)
         self.selectionChanged.connect(self._scene_selection_changed)
         self.set_document(document)
 
@@ -262,6 +265,18 @@ class DiagramScene(QGraphicsScene):
             item.signature = sig
             item.sync(self)
         self._document_selection_changed()
+        self._fit_scene_rect(reset=True)
+
+    def _fit_scene_rect(self, ids=None, reset: bool = False) -> None:
+        """Make room on the canvas for every state (or the given ones), with a margin."""
+        rects = self._rects.values() if ids is None else (self._rects[i] for i in ids)
+        wanted = QRectF(DEFAULT_RECT) if reset else self.sceneRect()
+        grown = QRectF(wanted)
+        for rect in rects:
+            if not grown.contains(rect):
+                grown = grown.united(rect.adjusted(-MARGIN, -MARGIN, MARGIN, MARGIN))
+        if grown != self.sceneRect():
+            self.setSceneRect(grown)
 
     def _model_changed(self, change) -> None:
         if change.structure:
@@ -290,6 +305,7 @@ class DiagramScene(QGraphicsScene):
             touched.update(s.id for s in self._states[top].walk())
         for state_id in touched:
             self.state_items[state_id].sync(self)
+        self._fit_scene_rect(touched)
         edges: set[str] = set()
         for state_id in touched:
             edges |= self._adjacent.get(state_id, set())
@@ -647,6 +663,33 @@ class DiagramScene(QGraphicsScene):
             return None
         self.document.select([new_id])
         return new_id
+
+    # ---- showing a run (the design-code-test issue drives this) --------------------------
+
+    def show_run(self, active: list[str], taken: str | None = None,
+                 checked: list[tuple[str, bool]] | None = None) -> None:
+        """Highlight the active chain, the transition taken and the conditions evaluated
+        (an engine step's ``active``, ``transition`` and ``checked``). View state only."""
+        self.clear_run()
+        for state_id in active:
+            item = self.state_items.get(state_id)
+            if item is not None:
+                item.run_mark = "active"
+                item.update()
+        for tid, value in checked or []:
+            item = self.transition_items.get(tid)
+            if item is not None:
+                item.run_mark = bool(value)
+                item.update()
+        if taken is not None and taken in self.transition_items:
+            self.transition_items[taken].run_mark = "taken"
+            self.transition_items[taken].update()
+
+    def clear_run(self) -> None:
+        for item in itertools.chain(self.state_items.values(), self.transition_items.values()):
+            if item.run_mark is not None:
+                item.run_mark = None
+                item.update()
 
     # ---- the picture ---------------------------------------------------------------------
 

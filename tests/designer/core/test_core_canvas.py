@@ -383,3 +383,38 @@ def test_a_click_on_an_arrow_over_a_container_selects_the_arrow(window):
     assert doc.selected_ids() == ["T1"]
     drag(window, (label.x(), label.y()), (label.x() + 50, label.y() + 50))
     assert (doc.machine.state("Box").x, doc.machine.state("Box").y) == (0, 0)  # not moved
+
+
+def test_the_canvas_grows_to_hold_far_states(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Near")
+    doc.add_state(9000, 7000, state_id="Far")
+    assert window.scene.sceneRect().contains(window.scene.state_rect("Far"))
+    doc.move_states({"Far": (-9000, -7000)})
+    assert window.scene.sceneRect().contains(window.scene.state_rect("Far"))
+    window.view.fit()
+    visible = window.view.mapToScene(window.view.viewport().rect()).boundingRect()
+    assert visible.contains(window.scene.state_rect("Far"))
+
+
+def test_show_run_marks_the_active_chain_and_the_conditions(window):
+    from PySide6.QtGui import QColor
+
+    from fsc.designer.items import ACTIVE_FILL
+
+    doc = two_states(window)
+    doc.add_transition("A", "B", "robot.x > 1")
+    doc.add_transition("A", "A", "robot.y")
+    scene = window.scene
+    scene.show_run(["A"], taken="T1", checked=[("T1", True)])
+    assert scene.state_items["A"].run_mark == "active"
+    assert scene.transition_items["T1"].run_mark == "taken"
+    scene.show_run(["B"], checked=[("T2", False)])
+    assert scene.state_items["A"].run_mark is None
+    assert scene.transition_items["T2"].run_mark is False
+    window.view.centerOn(state_centre(window, "B")[0], 0)
+    image = window.view.viewport().grab().toImage()
+    p = vp(window, *state_centre(window, "B"))
+    assert QColor(image.pixel(p.x() + 30, p.y() + 10)) == ACTIVE_FILL  # painted, not just set
+    scene.clear_run()
+    assert scene.state_items["B"].run_mark is None
