@@ -265,9 +265,10 @@ class TransitionItem(QGraphicsItem):
         source, transition, priority, lane, lanes = scene.transition_info(self.element_id)
         self.prepareGeometryChange()
         self._label = f"{transition.id} ({priority})"
-        self._targetless = transition.target is None
+        dangling = transition.target is not None and not scene.has_state(transition.target)
+        self._targetless = transition.target is None or dangling
         a = scene.state_rect(source.id)
-        if transition.target is None:
+        if self._targetless:
             start, end, ctrl = _stub(a, lane)
         elif transition.target == source.id:
             start, end, ctrl = None, None, None
@@ -300,7 +301,8 @@ class TransitionItem(QGraphicsItem):
         self._bounds = (path.boundingRect().united(self._label_rect)
                         .united(self._arrow.boundingRect()).adjusted(-6, -6, 6, 6))
         self.setToolTip(f"{transition.id}: {transition.cond or '(always)'}"
-                        + ("" if transition.target else "\n(no target)"))
+                        + ("\n(no target)" if transition.target is None else
+               f"\n(target {transition.target!r} does not exist)" if dangling else ""))
         self.update()
 
     def boundingRect(self) -> QRectF:

@@ -143,6 +143,9 @@ class DiagramScene(QGraphicsScene):
     def state_model(self, state_id: str) -> State:
         return self._states[state_id]
 
+    def has_state(self, state_id: str) -> bool:
+        return state_id in self._states
+
     def state_rect(self, state_id: str) -> QRectF:
         return QRectF(self._rects[state_id])
 
@@ -186,9 +189,9 @@ class DiagramScene(QGraphicsScene):
         groups: dict[tuple, list[tuple[State, Transition, int]]] = defaultdict(list)
         for s in self._states.values():
             for i, t in enumerate(s.transitions):
-                if t.target is not None and t.target not in self._states:
-                    continue  # a dangling target (the checker reports it): not drawable
-                if t.target is None:
+                if t.target is None or t.target not in self._states:
+                    # targetless, or a target that does not exist (the checker reports it):
+                    # drawn as a stub, so it can still be selected and fixed
                     key: tuple = ("stub", s.id)
                 elif t.target == s.id:
                     key = ("loop", s.id)
@@ -196,7 +199,7 @@ class DiagramScene(QGraphicsScene):
                     key = ("pair", *sorted((s.id, t.target)))
                 groups[key].append((s, t, i))
                 self._adjacent[s.id].add(t.id)
-                if t.target is not None:
+                if t.target in self._states:
                     self._adjacent[t.target].add(t.id)
         for members in groups.values():
             for lane, (s, t, i) in enumerate(members):
@@ -524,11 +527,30 @@ class DiagramScene(QGraphicsScene):
             return
         super().mouseDoubleClickEvent(event)
 
+    NUDGE = {Qt.Key.Key_Left: (-1, 0), Qt.Key.Key_Right: (1, 0), Qt.Key.Key_Up: (0, -1),
+             Qt.Key.Key_Down: (0, 1)}
+
     def keyPressEvent(self, event: QKeyEvent) -> None:
+        if self._editor is not None:
+            super().keyPressEvent(event)  # the inline editor has the keys
+            return
         if event.key() == Qt.Key.Key_Escape and (self._gesture or self._pending_source):
             self.cancel_gesture()
             event.accept()
             return
+        if event.key() in self.NUDGE and self._gesture is None:
+            moving = self._top_selected_states()
+            if moving:
+                # arrow keys move the selection one grid step (Shift: five); a run of
+                # presses on one selection is one undo step
+                dx, dy = self.NUDGE[event.key()]
+                step = GRID * (5 if event.modifiers() & Qt.KeyboardModifier.ShiftModifier
+                               else 1)
+                positions = {i: (self._states[i].x + dx * step, self._states[i].y + dy * step)
+                             for i in moving}
+                self.document.move_states(positions, merge_key=("nudge", tuple(moving)))
+                event.accept()
+                return
         super().keyPressEvent(event)
 
     def cancel_gesture(self) -> None:
@@ -716,3 +738,26 @@ class DiagramScene(QGraphicsScene):
             lines.append(QLineF(rect.left(), y, rect.right(), y))
             y += step
         painter.drawLines(lines)
+
+    # ---- a run's state (design-code-test; drawn by fsc.designer.run_overlay) ----------------
+
+    def run_overlay(self):
+        """The overlay that shows a run on this diagram (created on first use)."""
+        if getattr(self, "_run_overlay", None) is None:
+            from fsc.designer.run_overlay import RunOverlay
+
+            self._run_overlay = RunOverlay(self)
+        return self._run_overlay
+
+    def show_run_state(self, active_ids, taken_id=None, checked=None, *,
+                       flash: bool = False) -> None:
+        """Highlight the active chain and the taken transition (``flash``: animate it), and
+        show each evaluated condition's value (``checked`` of an explain-mode StepRecord)."""
+        self.run_overlay().show(active_ids, taken_id, checked, flash=flash)
+
+    def clear_run_state(self) -> None:
+        self.run_overlay().clear()
+
+    def set_breakpoints(self, element_ids) -> None:
+        """Mark the states and transitions that have a breakpoint."""
+        self.run_overlay().set_breakpoints(element_ids)

@@ -418,3 +418,32 @@ def test_show_run_marks_the_active_chain_and_the_conditions(window):
     assert QColor(image.pixel(p.x() + 30, p.y() + 10)) == ACTIVE_FILL  # painted, not just set
     scene.clear_run()
     assert scene.state_items["B"].run_mark is None
+
+
+def test_arrow_keys_nudge_the_selection_as_one_undo_step(window):
+    doc = two_states(window)
+    doc.select(["A", "B"])
+    window.view.setFocus()
+    viewport = window.view.viewport()
+    for _ in range(3):
+        QTest.keyClick(viewport, Qt.Key.Key_Right)
+    QTest.keyClick(viewport, Qt.Key.Key_Down, Qt.KeyboardModifier.ShiftModifier)
+    a, b = doc.machine.state("A"), doc.machine.state("B")
+    assert (a.x, a.y, b.x, b.y) == (-120, 50, 180, 50)
+    assert doc.undo_stack.count() == 1
+    doc.undo_stack.undo()
+    assert (a.x, a.y, b.x, b.y) == (-150, 0, 150, 0)
+
+
+def test_a_transition_to_a_missing_state_is_drawn_as_a_stub(make_window, tmp_path):
+    design = tmp_path / "dangling.fsc"
+    design.write_text('<?xml version="1.0" encoding="UTF-8"?>\n'
+                      '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">\n'
+                      '  <state id="A" x="0" y="0">\n'
+                      '    <transition id="Lost" event="" cond="" target="Nowhere"/>\n'
+                      '  </state>\n</scxml>\n')
+    window = make_window(design)
+    item = window.scene.transition_items["Lost"]
+    assert item._targetless and "does not exist" in item.toolTip()
+    window.document.set_target("Lost", "A")
+    assert not window.scene.transition_items["Lost"]._targetless
