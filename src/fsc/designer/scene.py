@@ -751,11 +751,14 @@ class DiagramScene(QGraphicsScene):
 
     def show_run_state(self, active_ids, taken_id=None, checked=None, *,
                        flash: bool = False) -> None:
-        """Highlight the active chain and the taken transition (``flash``: animate it), and
-        show each evaluated condition's value (``checked`` of an explain-mode StepRecord)."""
+        """:meth:`show_run` (the items' own marks) plus the overlay: the taken transition
+        flashes (``flash``) and each condition of the active states says whether it was
+        evaluated and with what value (``checked`` of an explain-mode StepRecord)."""
+        self.show_run(list(active_ids), taken_id, list(checked or []))
         self.run_overlay().show(active_ids, taken_id, checked, flash=flash)
 
     def clear_run_state(self) -> None:
+        self.clear_run()
         self.run_overlay().clear()
 
     def set_breakpoints(self, element_ids) -> None:

@@ -1,0 +1,261 @@
+"""The Build panel: Generate and Build from the designer, without freezing the window.
+
+:class:`BuildJob` is a ``QThread`` that does what ``fsc generate`` / ``fsc build`` do (the same
+check-and-generate step, the same build command, :class:`fsc.codegen.Build` for streaming,
+cancel and mapping compiler errors back to the design) and reports each output line through a
+signal, so the event loop goes on while gcc runs. :class:`BuildPanel` streams that output,
+has Cancel, shows the exit status and lists the diagnostics; clicking one emits
+:attr:`BuildPanel.diagnosticActivated` (the window selects the element and opens the Code
+Editor at the error, see :mod:`fsc.designer.dct`).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from PySide6.QtCore import Qt, QThread, Signal
+from PySide6.QtGui import QBrush, QColor, QFontDatabase, QTextCursor
+from PySide6.QtWidgets import (
+    QHBoxLayout,
+    QLabel,
+    QPlainTextEdit,
+    QPushButton,
+    QSplitter,
+    QTreeWidget,
+    QTreeWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fsc.diagnostics import Diagnostic
+
+GENERATE, BUILD = "generate", "build"
+
+
+@dataclass
+class JobResult:
+    kind: str
+    status: str
+    """``ok``, ``failed``, ``design-errors`` (nothing generated), ``cancelled``, ``timeout``,
+    ``error`` (could not start)."""
+    summary: str
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    machine: object = None
+    """The design as the generator read it (its source positions match the file compiled)."""
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+def run_job(kind: str, design: Path, emit: Callable[[str], None],
+            cancelled: threading.Event, on_build: Callable[[object], None] | None = None
+            ) -> JobResult:
+    """Generate (and, for ``build``, build) ``design`` as the command line does; Qt-free.
+    Output lines go to ``emit`` as they come; ``on_build`` receives the running Build."""
+    from fsc.cli.build import build_command
+    from fsc.cli.generate import Stop, prepare, report, run_generate
+    from fsc.codegen import Build
+
+    try:
+        prepared = prepare(str(design), None, None)
+        for d in prepared.warnings:
+            emit(d.format())
+        generated = run_generate(prepared)
+    except Stop as stop:
+        for line in stop.lines:
+            emit(line)
+        return JobResult(kind, "design-errors", "not generated: the design has errors")
+    emit(report(generated))
+    if kind == GENERATE:
+        return JobResult(kind, "ok", f"generated {len(generated.written)} file(s) in "
+                         f"{generated.outdir}", machine=prepared.machine)
+    if cancelled.is_set():
+        return JobResult(kind, "cancelled", "build cancelled", machine=prepared.machine)
+    command, cwd = build_command(prepared, generated, None)
+    if not command.strip():
+        return JobResult(kind, "ok", "the target has nothing to build", machine=prepared.machine)
+    emit(f"$ {command}  (in {cwd})")
+    build = Build(command, cwd, design_path=prepared.design, machine=prepared.machine)
+    if on_build is not None:
+        on_build(build)
+    if cancelled.is_set():
+        build.cancel()
+    for line in build.lines():
+        emit(line)
+    result = build.result
+    return JobResult(kind, result.status, result.summary(), list(result.diagnostics),
+                     prepared.machine)
+
+
+def condition_offset(machine, diagnostic: Diagnostic) -> int | None:
+    """Where in its transition's condition text a diagnostic points (0-based), if it does."""
+    if machine is None or not diagnostic.element or diagnostic.line is None:
+        return None
+    found = machine.find_transition(diagnostic.element)
+    transition = found[1] if found is not None else None
+    if transition is None or transition.source is None \
+            or "cond" not in transition.source.attributes:
+        return None
+    wanted = (diagnostic.line, diagnostic.column or transition.source.of("cond")[1])
+    for offset in range(len(transition.cond) + 1):
+        if transition.source.locate("cond", offset) == wanted:
+            return offset
+    return None
+
+
+class BuildJob(QThread):
+    """Runs :func:`run_job` off the GUI thread."""
+
+    output = Signal(str)
+    done = Signal(object)
+
+    def __init__(self, kind: str, design: Path, parent=None) -> None:
+        super().__init__(parent)
+        self.kind = kind
+        self.design = design
+        self.result: JobResult | None = None
+        self._cancelled = threading.Event()
+        self._build = None
+
+    def run(self) -> None:  # the worker thread
+        try:
+            self.result = run_job(self.kind, self.design, self.output.emit, self._cancelled,
+                                  self._set_build)
+        except Exception as exc:  # reported in the panel rather than lost in a thread
+            self.result = JobResult(self.kind, "error", f"{self.kind} failed: {exc}")
+        self.done.emit(self.result)
+
+    def _set_build(self, build) -> None:
+        self._build = build
+
+    def cancel(self) -> None:
+        self._cancelled.set()
+        build = self._build
+        if build is not None:
+            build.cancel()  # Build.cancel is safe from any thread
+
+
+_STATUS_COLOURS = {"ok": "#2e7d32", "running": "#0b5cad", "cancelled": "#9a6700"}
+
+
+class BuildPanel(QWidget):
+    """Output, status, Cancel and the list of diagnostics of the last Generate or Build."""
+
+    diagnosticActivated = Signal(object)
+    """A :class:`Diagnostic` the user clicked."""
+    finished = Signal(object)
+    """The :class:`JobResult` of a job that ended."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.job: BuildJob | None = None
+        self.result: JobResult | None = None
+        self.status = QLabel("Nothing built yet: Design ▸ Generate (Ctrl+G) or Build (Ctrl+B)")
+        self.status.setObjectName("buildStatus")
+        self.status.setWordWrap(True)
+        self.cancel_button = QPushButton("Cancel")
+        self.cancel_button.setObjectName("buildCancel")
+        self.cancel_button.setEnabled(False)
+        self.cancel_button.clicked.connect(self.cancel)
+        self.errors = QTreeWidget()
+        self.errors.setObjectName("buildErrors")
+        self.errors.setHeaderLabels(["", "Location", "Element", "Message"])
+        self.errors.setRootIsDecorated(False)
+        self.errors.setColumnWidth(0, 60)
+        self.errors.setColumnWidth(1, 150)
+        self.errors.setColumnWidth(2, 120)
+        self.errors.itemClicked.connect(self._activated)
+        self.errors.itemActivated.connect(self._activated)
+        self.output = QPlainTextEdit()
+        self.output.setObjectName("buildOutput")
+        self.output.setReadOnly(True)
+        self.output.setMaximumBlockCount(20_000)
+        self.output.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
+        self.output.setFont(QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont))
+
+        top = QHBoxLayout()
+        top.addWidget(self.status, 1)
+        top.addWidget(self.cancel_button)
+        split = QSplitter(Qt.Orientation.Vertical)
+        split.addWidget(self.errors)
+        split.addWidget(self.output)
+        split.setSizes([120, 200])
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addLayout(top)
+        layout.addWidget(split, 1)
+
+    # ---- running ---------------------------------------------------------------------------
+
+    @property
+    def running(self) -> bool:
+        return self.job is not None
+
+    def start(self, kind: str, design: Path) -> BuildJob:
+        """Start generating or building ``design`` (saved already) in a worker thread."""
+        if self.job is not None:
+            raise RuntimeError("a build is running")
+        self.output.clear()
+        self.errors.clear()
+        self.result = None
+        self._set_status("running", f"{'Building' if kind == BUILD else 'Generating'} "
+                         f"{design.name}…")
+        job = BuildJob(kind, design, self)
+        job.output.connect(self.append_line)
+        job.done.connect(self._done)
+        self.job = job
+        self.cancel_button.setEnabled(True)
+        job.start()
+        return job
+
+    def cancel(self) -> None:
+        if self.job is not None:
+            self.job.cancel()
+            self._set_status("running", "Cancelling…")
+
+    def append_line(self, line: str) -> None:
+        self.output.appendPlainText(line)
+        self.output.moveCursor(QTextCursor.MoveOperation.End)
+
+    def _done(self, result: JobResult) -> None:
+        job, self.job = self.job, None
+        if job is not None:
+            job.wait()
+            job.deleteLater()
+        self.result = result
+        self.cancel_button.setEnabled(False)
+        self._set_status(result.status, result.summary[:1].upper() + result.summary[1:])
+        self.show_diagnostics(result.diagnostics)
+        self.finished.emit(result)
+
+    def show_diagnostics(self, diagnostics: list[Diagnostic]) -> None:
+        """List diagnostics (those in the design first); each row keeps its Diagnostic."""
+        self.errors.clear()
+        ordered = sorted(diagnostics, key=lambda d: (d.element is None, not d.is_error))
+        for d in ordered:
+            where = Path(d.file).name if d.file else ""
+            if d.line is not None:
+                where += f":{d.line}" + (f":{d.column}" if d.column else "")
+            item = QTreeWidgetItem([str(d.severity), where, d.element or "", d.message])
+            item.setData(0, Qt.ItemDataRole.UserRole, d)
+            item.setToolTip(3, d.message)
+            if d.is_error:
+                item.setForeground(0, QBrush(QColor("#c62828")))
+            self.errors.addTopLevelItem(item)
+
+    def diagnostic_items(self) -> list[QTreeWidgetItem]:
+        return [self.errors.topLevelItem(i) for i in range(self.errors.topLevelItemCount())]
+
+    def _activated(self, item: QTreeWidgetItem, _column: int = 0) -> None:
+        diagnostic = item.data(0, Qt.ItemDataRole.UserRole)
+        if diagnostic is not None:
+            self.diagnosticActivated.emit(diagnostic)
+
+    def _set_status(self, status: str, text: str) -> None:
+        colour = _STATUS_COLOURS.get(status, "#c62828")
+        self.status.setStyleSheet(f"color: {colour}; font-weight: bold;")
+        self.status.setText(text)

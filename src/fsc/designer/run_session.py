@@ -1,0 +1,186 @@
+"""One run of a design on the engine, stepped by the Run panel. Qt-free.
+
+A :class:`RunSession` owns the engine (always in explain mode, so every step's record says which
+conditions were evaluated with what value), the trace of the steps made so far and the
+breakpoints. A :class:`~fsc.designer.robot_sources.RobotSource` makes each step.
+
+Editing while paused: :meth:`RunSession.update_design` rebuilds the engine from the edited
+model on the same robot and puts it back in the active state (renames followed), so the run
+goes on where it stopped. When that cannot be done (a condition the engine cannot run, the
+active state deleted), it raises :class:`RunBlocked` saying why; the session keeps its old
+engine and refuses to step until the design can run again or the run is reset.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from fsc.designer.robot_sources import RobotSource
+from fsc.errors import FscError
+from fsc.trace import StepRecord, write_trace
+
+
+class RunBlocked(FscError):
+    """The run cannot go on with the design as it is now; the message says why."""
+
+
+@dataclass(frozen=True)
+class StepOutcome:
+    record: StepRecord | None
+    """The step's trace record; None when the source had nothing left."""
+    breakpoint: str | None = None
+    """The state entered or the transition taken that has a breakpoint."""
+
+    @property
+    def finished(self) -> bool:
+        return self.record is None
+
+
+def place_engine(engine, state_id: str, steps: int) -> None:
+    """Put a fresh engine in the configuration of leaf ``state_id`` after ``steps`` steps.
+
+    The engine has no public call for this yet: it is what :meth:`Engine.reset` does, with
+    another leaf and step count (every compiled variant keeps its own position)."""
+    index = next(leaf.index for leaf in engine.plan.leaves if leaf.id == state_id)
+    for variant in engine._variants.values():
+        variant.put(steps, index, -1, -1)
+
+
+class RunSession:
+    """See the module docstring."""
+
+    def __init__(self, machine, profile, source: RobotSource, *, file: str | None = None
+                 ) -> None:
+        self.machine = machine
+        self.profile = profile
+        self.source = source
+        self.file = file
+        self.records: list[StepRecord] = []
+        self.breakpoints: set[str] = set()
+        self.blocked: str | None = None
+        """Why the run cannot go on (None: it can)."""
+        self._robot = None
+        self._actions = None
+        self.engine = None
+        self.reset()
+
+    # ---- engine ----------------------------------------------------------------------------
+
+    def _build(self, robot, actions):
+        from fsc.engine import Engine
+
+        self._robot, self._actions = robot, actions
+        return Engine(self.machine, profile=self.profile, actions=actions, robot=robot,
+                      explain=True, file=self.file)
+
+    def reset(self) -> None:
+        """Back to the start: a fresh engine in the initial state, an empty trace.
+        Raises :class:`RunBlocked` when the design cannot run at all."""
+        from fsc.engine import EngineLoadError
+
+        self.records.clear()
+        try:
+            self.engine = self.source.open(self.machine, self.profile, self._build)
+        except (EngineLoadError, FscError) as exc:
+            self.engine = None
+            self.blocked = _why(exc)
+            raise RunBlocked(self.blocked) from exc
+        self.blocked = None
+
+    def update_design(self, machine, profile, renamed: dict[str, str] | None = None) -> None:
+        """The design changed while paused: rebuild the engine on it, keeping the active
+        state (``renamed``: old id -> new id). Raises :class:`RunBlocked` when it cannot."""
+        from fsc.engine import Engine, EngineLoadError
+        from fsc.engine.plan import initial_leaf
+
+        old = self.engine
+        self.machine, self.profile = machine, profile
+        if old is None:  # never started: try from the beginning
+            self.reset()
+            return
+        active = old.active_state
+        for before, after in (renamed or {}).items():
+            if active == before:
+                active = after
+        state = machine.find_state(active)
+        if state is None:
+            self.blocked = (f"the active state {active} no longer exists: "
+                            "Reset to start again from the initial state")
+            raise RunBlocked(self.blocked)
+        try:
+            engine = Engine(machine, profile=profile, actions=self._actions, robot=self._robot,
+                            explain=True, file=self.file)
+        except (EngineLoadError, FscError) as exc:
+            self.blocked = f"cannot resume: {_why(exc)}"
+            raise RunBlocked(self.blocked) from exc
+        # a state that became composite is entered: its initial leaf becomes active
+        place_engine(engine, initial_leaf(state).id, old.steps_done)
+        self.engine = engine
+        self.source.rebind(engine)
+        self.blocked = None
+
+    # ---- stepping --------------------------------------------------------------------------
+
+    @property
+    def active_chain(self) -> tuple[str, ...]:
+        return self.engine.active_chain if self.engine is not None else ()
+
+    @property
+    def last_record(self) -> StepRecord | None:
+        return self.records[-1] if self.records else None
+
+    def step(self) -> StepOutcome:
+        """One planner step; says which breakpoint (if any) it hit."""
+        if self.blocked is not None:
+            raise RunBlocked(self.blocked)
+        from fsc.engine import StepError
+
+        try:
+            if not self.source.step(self.engine):
+                return StepOutcome(None)
+        except StepError as exc:  # e.g. a field read before any input gave it
+            raise RunBlocked(str(exc)) from exc
+        record = self.engine.last_record
+        self.records.append(record)
+        hit = None
+        if record.transition in self.breakpoints:
+            hit = record.transition
+        elif record.transition is not None:
+            hit = next((s for s in self.entered(record.transition) if s in self.breakpoints),
+                       None)
+        return StepOutcome(record, hit)
+
+    def entered(self, transition_id: str) -> tuple[str, ...]:
+        """The states that taking ``transition_id`` has just entered: the target and its
+        active descendants (nothing for a targetless transition)."""
+        _, transition = self.machine.transition(transition_id)
+        chain = self.engine.active_chain
+        if transition.target is None or transition.target not in chain:
+            return ()
+        return chain[chain.index(transition.target):]
+
+    def toggle_breakpoint(self, element_id: str) -> bool:
+        """Set or clear a breakpoint on a state (pause when entered) or a transition (pause
+        when taken); returns whether it is set now."""
+        if element_id in self.breakpoints:
+            self.breakpoints.discard(element_id)
+            return False
+        self.breakpoints.add(element_id)
+        return True
+
+    def save_trace(self, path: str | Path) -> None:
+        """The steps so far as a SPEC section 7 trace (with ``checked``: explain mode)."""
+        write_trace(self.records, path)
+
+    def close(self) -> None:
+        self.source.close()
+
+
+def _why(exc: Exception) -> str:
+    """An engine or source error as one line with its place."""
+    element = getattr(exc, "element", None)
+    text = str(exc)
+    if element and element not in text:
+        text = f"{element}: {text}"
+    return text
