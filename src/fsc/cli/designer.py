@@ -14,7 +14,7 @@ import click
               help="Render the window offscreen to this PNG and exit.")
 def command(file: Path | None, screenshot: Path | None) -> None:
     """Open the visual designer, optionally on FILE."""
-    from fsc.designer.app import display_available
+    from fsc.designer.app import display_available, probe_platform
 
     if file is not None and not file.is_file():
         click.echo(f"fsc designer: {file}: no such file", err=True)
@@ -25,6 +25,13 @@ def command(file: Path | None, screenshot: Path | None) -> None:
             "Run it in a desktop session, set QT_QPA_PLATFORM=offscreen to run without one, "
             "or use --screenshot OUT.png to render the window to a picture.", err=True)
         sys.exit(2)
+    if screenshot is None:
+        problem = probe_platform()
+        if problem is not None:
+            click.echo(f"fsc designer: Qt cannot open a window here: {problem}\n"
+                       "Use --screenshot OUT.png to render the window offscreen instead.",
+                       err=True)
+            sys.exit(2)
     if file is not None and screenshot is not None:
         # a design that cannot be read: say why on the terminal, not in a dialog nobody sees
         from fsc.errors import DesignLoadError

@@ -4,6 +4,7 @@ offscreen screenshot mode used by ``fsc designer FILE --screenshot OUT.png``."""
 from __future__ import annotations
 
 import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -18,6 +19,28 @@ def display_available() -> bool:
     if sys.platform in ("win32", "darwin"):
         return True
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+_PROBE = "from PySide6.QtGui import QGuiApplication; QGuiApplication(['fsc-probe'])"
+
+
+def probe_platform(timeout: float = 30.0) -> str | None:
+    """Whether Qt can start its window system here; None if so, else what Qt said.
+
+    Qt aborts the whole process when its platform plugin cannot start (no X server, a missing
+    xcb library); a child process takes the abort instead, so the designer can say why.
+    """
+    try:
+        proc = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True,
+                              timeout=timeout)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        return f"the window system did not answer ({exc})"
+    if proc.returncode == 0:
+        return None
+    lines = [line.strip() for line in proc.stderr.splitlines() if line.strip()]
+    useful = [line for line in lines if "qt.qpa" in line or "platform plugin" in line
+              or "display" in line.lower()]
+    return " ".join(useful[:3] or lines[-2:]) or f"exit status {proc.returncode}"
 
 
 def application():

@@ -230,6 +230,17 @@ class DiagramScene(QGraphicsScene):
 
     def reconcile(self) -> None:
         """Bring the items in line with the model: add, remove, re-sync."""
+        # removing a selected item makes Qt report a selection change; that is not the user's
+        # choice and must not reach the document (which already knows the new selection)
+        self._syncing_selection = True
+        try:
+            self._reconcile()
+        finally:
+            self._syncing_selection = False
+        self._document_selection_changed()
+        self._fit_scene_rect(reset=True)
+
+    def _reconcile(self) -> None:
         self.cancel_gesture()
         self._index_states()
         self._rects.clear()
@@ -267,8 +278,6 @@ class DiagramScene(QGraphicsScene):
                 continue
             item.signature = sig
             item.sync(self)
-        self._document_selection_changed()
-        self._fit_scene_rect(reset=True)
 
     def _fit_scene_rect(self, ids=None, reset: bool = False) -> None:
         """Make room on the canvas for every state (or the given ones), with a margin."""
@@ -612,6 +621,7 @@ class DiagramScene(QGraphicsScene):
             rect = item.mapRectToScene(item.title_rect())
         else:
             rect = self.transition_items[element_id].label_rect()
+        self.document.select([element_id])  # what is being renamed is what is selected
         editor = RenameEditor(self, element_id, rect)
         self._editor = editor
         self.addItem(editor)
@@ -750,12 +760,14 @@ class DiagramScene(QGraphicsScene):
         return self._run_overlay
 
     def show_run_state(self, active_ids, taken_id=None, checked=None, *,
-                       flash: bool = False) -> None:
+                       flash: bool = False, evaluated_in=None) -> None:
         """:meth:`show_run` (the items' own marks) plus the overlay: the taken transition
-        flashes (``flash``) and each condition of the active states says whether it was
-        evaluated and with what value (``checked`` of an explain-mode StepRecord)."""
+        flashes (``flash``) and each transition of the states that stepped (``evaluated_in``,
+        default ``active_ids``) says whether its condition was evaluated and with what value
+        (``checked`` of an explain-mode StepRecord)."""
         self.show_run(list(active_ids), taken_id, list(checked or []))
-        self.run_overlay().show(active_ids, taken_id, checked, flash=flash)
+        self.run_overlay().show(active_ids, taken_id, checked, flash=flash,
+                                evaluated_in=evaluated_in)
 
     def clear_run_state(self) -> None:
         self.clear_run()

@@ -201,6 +201,9 @@ def test_inline_rename_by_double_click_and_refusal(window):
     assert scene.rename_editor is None
     assert doc.kind_of("Searching") == "state" and doc.kind_of("A") is None
     assert "Searching" in scene.state_items and "A" not in scene.state_items
+    # the renamed state stays selected, in the document and in the scene
+    assert doc.selected_ids() == ["Searching"]
+    assert scene.state_items["Searching"].isSelected()
     # a duplicate id is refused with a message and nothing changes
     messages = []
     scene.message.connect(messages.append)
