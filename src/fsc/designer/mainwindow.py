@@ -78,6 +78,9 @@ class MainWindow(QMainWindow):
         self._create_toolbar()
         self._dock("toolbox", "Toolbox", self.toolbox, Qt.DockWidgetArea.LeftDockWidgetArea)
         self._create_panels()
+        from fsc.designer.dct import install  # Generate, Build, Run, Auto layout: their docks
+
+        install(self)
         self.statusBar().addPermanentWidget(self.problems_label)
         self.statusBar().addPermanentWidget(self.zoom_label)
 

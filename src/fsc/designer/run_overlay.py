@@ -40,6 +40,7 @@ class RunOverlay:
         self.items: dict[str, list[QGraphicsItem]] = {"taken": [], "values": [],
                                                       "breakpoints": []}
         self.active_ids: tuple[str, ...] = ()
+        self.evaluated_in: tuple[str, ...] = ()
         self.taken_id: str | None = None
         self.values: dict[str, bool | None] = {}
         """transition id -> value of its condition in the step shown (None: failed)."""
@@ -50,31 +51,31 @@ class RunOverlay:
 
     # ---- what is shown ---------------------------------------------------------------------
 
-    def show(self, active_ids, taken_id=None, checked=None, *, flash: bool = False) -> None:
+    def show(self, active_ids, taken_id=None, checked=None, *, flash: bool = False,
+             evaluated_in=None) -> None:
+        """``evaluated_in``: the states whose transitions the step checked (default: the
+        active ones; after a transition they differ)."""
         self.active_ids = tuple(i for i in active_ids if i in self.scene.state_items)
+        self.evaluated_in = tuple(i for i in (evaluated_in or active_ids)
+                                  if i in self.scene.state_items)
         self.taken_id = taken_id if taken_id in self.scene.transition_items else None
         self.values = {tid: value for tid, value in (checked or ())}
         self.unchecked = []
         if checked is not None:
-            for state_id in self.active_ids:
+            for state_id in self.evaluated_in:
                 state = self.scene.state_model(state_id)
                 self.unchecked += [t.id for t in state.transitions if t.id not in self.values]
         self._draw_taken(flash)
         self._draw_values()
 
     def clear(self) -> None:
-        self.active_ids, self.taken_id, self.values, self.unchecked = (), None, {}, []
+        self.active_ids, self.evaluated_in = (), ()
+        self.taken_id, self.values, self.unchecked = None, {}, []
         for key in ("taken", "values"):
             self._remove(key)
 
     def set_breakpoints(self, ids) -> None:
         self.breakpoints = set(ids)
-        self._draw_breakpoints()
-
-    def refresh(self) -> None:
-        """Redraw from the scene's current geometry (after an edit)."""
-        checked = list(self.values.items()) if (self.values or self.unchecked) else None
-        self.show(self.active_ids, self.taken_id, checked)
         self._draw_breakpoints()
 
     # ---- drawing ---------------------------------------------------------------------------

@@ -1,0 +1,590 @@
+"""The Run panel: run the design on the engine, live, against a robot source.
+
+Sources (:mod:`fsc.designer.robot_sources`): manual controls made from the platform profile's
+robot fields (a check box per ``bool``, a spin box per number; changed while it runs), a
+recorded INPUTS.jsonl, or a simulator plug-in (the soccer simulator, with its live
+:class:`~fsc.designer.sim_view.SimView`). Step, Run at a chosen rate (a ``QTimer``), Pause,
+Reset. After each step the diagram highlights the active chain, the taken transition flashes
+and each evaluated condition shows its value; the trace table and the timeline
+(:mod:`fsc.designer.timeline`) keep every step, scrub back through them and save them as a
+SPEC section 7 trace. Breakpoints on states (pause when entered) and transitions (pause when
+taken).
+
+Edits made while paused take effect on resume: the engine is rebuilt from the current model in
+the active state (:meth:`RunSession.update_design`); when that is impossible the panel says why
+and does not step. File dialogs go through ``ask_*`` methods that tests replace.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QFileDialog,
+    QFormLayout,
+    QHBoxLayout,
+    QLabel,
+    QListWidget,
+    QListWidgetItem,
+    QPushButton,
+    QScrollArea,
+    QSpinBox,
+    QSplitter,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fsc.designer.robot_sources import (
+    ManualSource,
+    RecordedSource,
+    RobotSource,
+    make_simulator,
+    simulator_names,
+)
+from fsc.designer.run_session import RunBlocked, RunSession
+from fsc.designer.timeline import Timeline
+from fsc.errors import FscError
+
+MANUAL, RECORDED = "manual", "recorded"
+
+
+class RunPanel(QWidget):
+    """See the module docstring. ``document`` and ``scene`` are the window's."""
+
+    stepped = Signal(object)
+    """The StepRecord of each step made."""
+    paused = Signal(str)
+    """The run stopped (the reason: "paused", a breakpoint, the end, an error)."""
+
+    def __init__(self, document, scene, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = None
+        self.scene = scene
+        self.session: RunSession | None = None
+        self.source: RobotSource = ManualSource()
+        self.source_kind = MANUAL
+        self.breakpoints: set[str] = set()
+        self._pending_renames: dict[str, str] = {}
+        self._design_changed = False
+        self.field_widgets: dict[str, QWidget] = {}
+        self.sim_view = None
+        self.timer = QTimer(self)
+        self.timer.timeout.connect(self._tick)
+
+        # source
+        self.source_combo = QComboBox()
+        self.source_combo.setObjectName("runSource")
+        self.source_combo.addItem("Manual controls", MANUAL)
+        self.source_combo.addItem("Recorded inputs (JSONL)…", RECORDED)
+        for name in simulator_names():
+            self.source_combo.addItem(f"Simulator: {name}", f"sim:{name}")
+        self.source_combo.activated.connect(self._source_chosen)
+        self.source_info = QLabel("")
+        self.source_info.setObjectName("runSourceInfo")
+
+        # controls
+        self.step_button = QPushButton("Step")
+        self.step_button.setObjectName("runStep")
+        self.step_button.setToolTip("One planner step (F10)")
+        self.run_button = QPushButton("Run")
+        self.run_button.setObjectName("runRun")
+        self.run_button.setToolTip("Run at the chosen rate (F5)")
+        self.pause_button = QPushButton("Pause")
+        self.pause_button.setObjectName("runPause")
+        self.pause_button.setEnabled(False)
+        self.reset_button = QPushButton("Reset")
+        self.reset_button.setObjectName("runReset")
+        self.rate = QSpinBox()
+        self.rate.setObjectName("runRate")
+        self.rate.setRange(1, 200)
+        self.rate.setValue(5)
+        self.rate.setSuffix(" steps/s")
+        self.rate.valueChanged.connect(self._rate_changed)
+        self.step_button.clicked.connect(self.step)
+        self.run_button.clicked.connect(self.run)
+        self.pause_button.clicked.connect(self.pause)
+        self.reset_button.clicked.connect(self.reset)
+        self.status = QLabel("Not started: Step (F10) or Run (F5)")
+        self.status.setObjectName("runStatus")
+        self.status.setWordWrap(True)
+
+        # manual fields
+        self.fields_box = QWidget()
+        self.fields_form = QFormLayout(self.fields_box)
+        self.fields_form.setContentsMargins(2, 2, 2, 2)
+        fields_scroll = QScrollArea()
+        fields_scroll.setWidgetResizable(True)
+        fields_scroll.setWidget(self.fields_box)
+        self.fields_scroll = fields_scroll
+
+        # breakpoints
+        self.breakpoint_button = QPushButton("Toggle breakpoint on selection")
+        self.breakpoint_button.setObjectName("runBreakpoint")
+        self.breakpoint_button.setToolTip("Pause when the selected state is entered or the "
+                                          "selected transition is taken (F9)")
+        self.breakpoint_button.clicked.connect(self.toggle_breakpoint_on_selection)
+        self.breakpoint_list = QListWidget()
+        self.breakpoint_list.setObjectName("runBreakpoints")
+        self.breakpoint_list.setMaximumHeight(70)
+        self.breakpoint_list.itemDoubleClicked.connect(
+            lambda item: self.toggle_breakpoint(item.data(Qt.ItemDataRole.UserRole)))
+
+        # trace and timeline
+        self.timeline = Timeline()
+        self.timeline.stepShown.connect(self._show_record)
+        self.save_button = QPushButton("Save trace…")
+        self.save_button.setObjectName("runSaveTrace")
+        self.save_button.clicked.connect(lambda: self.save_trace())
+        self.open_button = QPushButton("Open trace…")
+        self.open_button.setObjectName("runOpenTrace")
+        self.open_button.clicked.connect(lambda: self.open_trace())
+
+        buttons = QHBoxLayout()
+        for w in (self.step_button, self.run_button, self.pause_button, self.reset_button):
+            buttons.addWidget(w)
+        buttons.addWidget(self.rate)
+        source_row = QHBoxLayout()
+        source_row.addWidget(QLabel("Robot:"))
+        source_row.addWidget(self.source_combo, 1)
+        trace_row = QHBoxLayout()
+        trace_row.addWidget(self.save_button)
+        trace_row.addWidget(self.open_button)
+        trace_row.addStretch(1)
+
+        top = QWidget()
+        top_layout = QVBoxLayout(top)
+        top_layout.setContentsMargins(0, 0, 0, 0)
+        top_layout.addLayout(source_row)
+        top_layout.addWidget(self.source_info)
+        top_layout.addWidget(fields_scroll, 1)
+        self.sim_holder = QVBoxLayout()
+        top_layout.addLayout(self.sim_holder, 2)
+        top_layout.addLayout(buttons)
+        top_layout.addWidget(self.status)
+        top_layout.addWidget(self.breakpoint_button)
+        top_layout.addWidget(self.breakpoint_list)
+        bottom = QWidget()
+        bottom_layout = QVBoxLayout(bottom)
+        bottom_layout.setContentsMargins(0, 0, 0, 0)
+        bottom_layout.addWidget(self.timeline, 1)
+        bottom_layout.addLayout(trace_row)
+        split = QSplitter(Qt.Orientation.Vertical)
+        split.addWidget(top)
+        split.addWidget(bottom)
+        split.setSizes([300, 260])
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(split)
+
+        self.set_document(document)
+
+    # ---- the document ----------------------------------------------------------------------
+
+    def set_document(self, document) -> None:
+        if self.document is document:
+            return
+        if self.document is not None:
+            self.document.modelChanged.disconnect(self._model_changed)
+            self.document.profileChanged.disconnect(self._profile_changed)
+        self.pause()
+        self._close_session()
+        self.document = document
+        document.modelChanged.connect(self._model_changed)
+        document.profileChanged.connect(self._profile_changed)
+        self.breakpoints.clear()
+        self._refresh_breakpoints()
+        self.source = ManualSource()
+        self.source_kind = MANUAL
+        self.source_combo.setCurrentIndex(0)
+        self._build_field_controls()
+        self._show_sim_view(False)
+        self.timeline.clear()
+        self.scene.clear_run_state()
+        self._set_status("Not started: Step (F10) or Run (F5)")
+
+    def _model_changed(self, change) -> None:
+        if self.session is not None:
+            self._design_changed = True
+            for old, new in change.renamed.items():
+                self._pending_renames[old] = new
+        if change.renamed:
+            renamed = {change.renamed.get(i, i) for i in self.breakpoints}
+            if renamed != self.breakpoints:
+                self.breakpoints = renamed
+        self.breakpoints = {i for i in self.breakpoints
+                            if self.document.kind_of(i) in ("state", "transition")}
+        self._refresh_breakpoints()
+        self._redraw(change.renamed)
+        if self.session is not None and self._design_changed and not self.running:
+            self._set_status("The design changed: the run goes on with it on Step or Run")
+
+    def _redraw(self, renamed: dict[str, str]) -> None:
+        """After an edit: the run marks again, where the (maybe renamed) elements are now."""
+        shown = self.scene.run_overlay()
+        if not shown.active_ids and not shown.values:
+            return
+
+        def ids(values):
+            return [renamed.get(i, i) for i in values]
+
+        checked = [(renamed.get(t, t), v) for t, v in shown.values.items()]
+        self.scene.show_run_state(ids(shown.active_ids),
+                                  renamed.get(shown.taken_id, shown.taken_id),
+                                  checked if (checked or shown.unchecked) else None,
+                                  evaluated_in=ids(shown.evaluated_in))
+
+    def _profile_changed(self) -> None:
+        self._build_field_controls()
+
+    # ---- sources ---------------------------------------------------------------------------
+
+    def ask_inputs_path(self) -> Path | None:
+        name, _ = QFileDialog.getOpenFileName(self, "Recorded inputs", "",
+                                              "Inputs (*.jsonl *.json);;All files (*)")
+        return Path(name) if name else None
+
+    def ask_trace_path(self, save: bool) -> Path | None:
+        filters = "Traces (*.jsonl);;All files (*)"
+        if save:
+            name, _ = QFileDialog.getSaveFileName(self, "Save trace", "trace.jsonl", filters)
+        else:
+            name, _ = QFileDialog.getOpenFileName(self, "Open trace", "", filters)
+        return Path(name) if name else None
+
+    def _source_chosen(self, index: int) -> None:
+        kind = self.source_combo.itemData(index)
+        if kind == MANUAL:
+            self.use_manual()
+        elif kind == RECORDED:
+            path = self.ask_inputs_path()
+            if path is None or not self.use_recorded(path):
+                self._select_combo(self.source_kind)
+        else:
+            if not self.use_simulator(kind.split(":", 1)[1]):
+                self._select_combo(self.source_kind)
+
+    def _select_combo(self, kind: str) -> None:
+        index = self.source_combo.findData(kind)
+        if index >= 0:
+            self.source_combo.setCurrentIndex(index)
+
+    def use_manual(self) -> None:
+        self._switch(ManualSource(), MANUAL, "Set the robot's fields; they hold until changed")
+
+    def use_recorded(self, path: str | Path) -> bool:
+        try:
+            source = RecordedSource(path)
+        except FscError as exc:
+            self._set_status(f"Cannot use {path}: {exc}", error=True)
+            return False
+        self._switch(source, RECORDED, f"{source.path.name}: {len(source.lines)} input lines")
+        return True
+
+    def use_simulator(self, name: str, **options) -> bool:
+        try:
+            source = make_simulator(name, **options)
+        except FscError as exc:
+            self._set_status(str(exc), error=True)
+            return False
+        self._switch(source, f"sim:{name}", source.label)
+        return True
+
+    def _switch(self, source: RobotSource, kind: str, info: str) -> None:
+        self.pause()
+        self._close_session()
+        self.source = source
+        self.source_kind = kind
+        self._select_combo(kind)
+        self.source_info.setText(info)
+        self.fields_scroll.setVisible(kind == MANUAL)
+        self._show_sim_view(kind.startswith("sim:"))
+        if kind == MANUAL:
+            self._build_field_controls()
+        self.timeline.clear()
+        self.scene.clear_run_state()
+        self._set_status("Ready: Step (F10) or Run (F5)")
+
+    def _show_sim_view(self, on: bool) -> None:
+        if on and self.sim_view is None:
+            from fsc.designer.sim_view import SimView
+
+            self.sim_view = SimView()
+            self.sim_holder.addWidget(self.sim_view)
+        if self.sim_view is not None:
+            self.sim_view.setVisible(on)
+            if not on:
+                self.sim_view.update_frame(None)
+
+    # ---- manual controls -------------------------------------------------------------------
+
+    def _build_field_controls(self) -> None:
+        while self.fields_form.rowCount():
+            self.fields_form.removeRow(0)
+        self.field_widgets.clear()
+        profile = self.document.profile if self.document is not None else None
+        if profile is None:
+            self.fields_form.addRow(QLabel("The design names no platform: no robot fields "
+                                           "to set (conditions read unset fields as errors)"))
+            return
+        for field in profile.fields.values():
+            if field.type == "bool":
+                widget = QCheckBox()
+                widget.setChecked(bool(field.initial))
+                widget.toggled.connect(lambda on, n=field.name: self.set_field(n, bool(on)))
+            elif field.type == "int":
+                widget = QSpinBox()
+                widget.setRange(-2_000_000_000, 2_000_000_000)
+                widget.setValue(int(field.initial))
+                widget.valueChanged.connect(lambda v, n=field.name: self.set_field(n, int(v)))
+            else:
+                widget = QDoubleSpinBox()
+                widget.setRange(-1e9, 1e9)
+                widget.setDecimals(3)
+                widget.setSingleStep(0.1)
+                widget.setValue(float(field.initial))
+                widget.valueChanged.connect(lambda v, n=field.name: self.set_field(n, float(v)))
+            widget.setObjectName(f"field:{field.name}")
+            widget.setToolTip(f"robot.{field.name} ({field.type}): {field.description}")
+            self.field_widgets[field.name] = widget
+            self.fields_form.addRow(f"{field.name}:", widget)
+
+    def set_field(self, name: str, value) -> None:
+        """A manual control changed: the robot has the new value from the next step on."""
+        if isinstance(self.source, ManualSource):
+            if self.source.robot is None:
+                return  # not opened yet: it starts with the controls' values
+            try:
+                self.source.set(name, value)
+            except (ValueError, FscError) as exc:
+                self._set_status(str(exc), error=True)
+
+    def _apply_controls(self) -> None:
+        """Give a freshly opened manual robot the values the controls show."""
+        if not isinstance(self.source, ManualSource) or self.source.robot is None:
+            return
+        for name, widget in self.field_widgets.items():
+            value = widget.isChecked() if isinstance(widget, QCheckBox) else widget.value()
+            try:
+                self.source.set(name, value)
+            except (ValueError, FscError):
+                pass  # a field the robot does not have (the profile changed): left out
+
+    # ---- running ---------------------------------------------------------------------------
+
+    @property
+    def running(self) -> bool:
+        return self.timer.isActive()
+
+    def _ensure_session(self) -> bool:
+        """A session to step, on the design as it is now; False (and why, shown) if none."""
+        document = self.document
+        if self.session is None:
+            try:
+                self.session = RunSession(copy.deepcopy(document.machine), document.profile,
+                                          self.source, file=_file(document))
+            except RunBlocked as exc:
+                self.session = None
+                self._set_status(f"Cannot run: {exc}", error=True)
+                return False
+            self.session.breakpoints = self.breakpoints
+            self._design_changed = False
+            self._pending_renames.clear()
+            self._apply_controls()
+        elif self._design_changed:
+            renames, self._pending_renames = dict(self._pending_renames), {}
+            self._design_changed = False
+            try:
+                self.session.update_design(copy.deepcopy(document.machine), document.profile,
+                                           renames)
+            except RunBlocked as exc:
+                self._design_changed = True  # try again on the next Step or Run
+                self._set_status(f"Cannot go on: {exc}", error=True)
+                return False
+        elif self.session.blocked is not None:
+            self._set_status(f"Cannot go on: {self.session.blocked}", error=True)
+            return False
+        return True
+
+    def step(self) -> bool:
+        """One planner step; False when none was made (the panel says why)."""
+        if not self._ensure_session():
+            self.pause()
+            return False
+        try:
+            outcome = self.session.step()
+        except (RunBlocked, FscError) as exc:
+            self.pause(f"Stopped: {exc}", error=True)
+            return False
+        if outcome.finished:
+            self.pause(f"The robot source has nothing left ({self.source.describe()}): "
+                       "Reset to run again")
+            return False
+        record = outcome.record
+        self.timeline.append([record])
+        self._show_live(record)
+        self.stepped.emit(record)
+        if outcome.breakpoint is not None:
+            what = "taken" if outcome.breakpoint == record.transition else "entered"
+            self.pause(f"Breakpoint: {outcome.breakpoint} {what} at step {record.step}")
+            return True
+        if not self.running:
+            self._set_status(self._describe(record))
+        return True
+
+    def run(self) -> None:
+        """Step at the chosen rate until Pause, a breakpoint, the end or an error."""
+        if self.running or not self._ensure_session():
+            return
+        self._rate_changed(self.rate.value())
+        self.timer.start()
+        self.run_button.setEnabled(False)
+        self.step_button.setEnabled(False)
+        self.pause_button.setEnabled(True)
+        self._set_status(f"Running at {self.rate.value()} steps/s")
+
+    def pause(self, reason: str = "", error: bool = False) -> None:
+        was_running = self.running
+        self.timer.stop()
+        self.run_button.setEnabled(True)
+        self.step_button.setEnabled(True)
+        self.pause_button.setEnabled(False)
+        if reason:
+            self._set_status(reason, error=error)
+        elif was_running and self.session is not None:
+            record = self.session.last_record
+            self._set_status("Paused" + (f" after {self._describe(record)}" if record else ""))
+        if was_running or reason:
+            self.paused.emit(reason or "paused")
+
+    def reset(self) -> None:
+        """Back to the initial state with an empty trace (the design as it is now)."""
+        self.pause()
+        self._close_session()
+        self.timeline.clear()
+        self.scene.clear_run_state()
+        if self._ensure_session():
+            self._show_live(None)
+            self._set_status("Reset: in the initial state")
+
+    def _tick(self) -> None:
+        if not self.step():
+            self.pause()
+
+    def _rate_changed(self, value: int) -> None:
+        self.timer.setInterval(max(1, round(1000 / value)))
+
+    def _close_session(self) -> None:
+        if self.session is not None:
+            self.session.close()
+            self.session = None
+
+    # ---- showing ---------------------------------------------------------------------------
+
+    def _show_live(self, record) -> None:
+        """The configuration now (after the last step): active chain, the transition just
+        taken (flashing) and the conditions the step evaluated."""
+        chain = self.session.active_chain if self.session is not None else ()
+        if record is None:
+            self.scene.show_run_state(chain)
+        else:
+            self.scene.show_run_state(chain, record.transition, record.checked, flash=True,
+                                      evaluated_in=record.active)
+        self.source_info.setText(self.source.describe() or self.source_info.text())
+        if self.sim_view is not None and self.sim_view.isVisible():
+            self.sim_view.update_frame(self.source.frame)
+
+    def _show_record(self, record) -> None:
+        """The timeline moved: show that step as it ran (its chain, its transition, its
+        evaluated conditions)."""
+        if record is None:
+            return
+        self.scene.show_run_state(record.active, record.transition, record.checked)
+        self._set_status(self._describe(record) + ("" if self.timeline.at_end else
+                                                    " (scrubbed back)"))
+
+    @staticmethod
+    def _describe(record) -> str:
+        if record is None:
+            return ""
+        took = f", took {record.transition}" if record.transition else ", no transition"
+        return f"Step {record.step}: in {record.state}{took}"
+
+    def _set_status(self, text: str, error: bool = False) -> None:
+        self.status.setStyleSheet("color: #c62828; font-weight: bold;" if error else "")
+        self.status.setText(text)
+
+    # ---- breakpoints -----------------------------------------------------------------------
+
+    def toggle_breakpoint(self, element_id: str) -> bool:
+        if element_id in self.breakpoints:
+            self.breakpoints.discard(element_id)
+        elif self.document.kind_of(element_id) in ("state", "transition"):
+            self.breakpoints.add(element_id)
+        self._refresh_breakpoints()
+        return element_id in self.breakpoints
+
+    def toggle_breakpoint_on_selection(self) -> None:
+        selected = [i for i in self.document.selected_ids() if i]
+        if not selected:
+            self._set_status("Select a state or a transition to put a breakpoint on it")
+            return
+        for element_id in selected:
+            self.toggle_breakpoint(element_id)
+
+    def _refresh_breakpoints(self) -> None:
+        if self.session is not None:
+            self.session.breakpoints = self.breakpoints
+        self.breakpoint_list.clear()
+        for element_id in sorted(self.breakpoints):
+            kind = self.document.kind_of(element_id) if self.document else None
+            what = "entered" if kind == "state" else "taken"
+            item = QListWidgetItem(f"● {element_id} ({kind}: pause when {what})")
+            item.setData(Qt.ItemDataRole.UserRole, element_id)
+            self.breakpoint_list.addItem(item)
+        self.scene.set_breakpoints(self.breakpoints)
+
+    # ---- traces ----------------------------------------------------------------------------
+
+    def save_trace(self, path: str | Path | None = None) -> bool:
+        records = self.timeline.records
+        if not records:
+            self._set_status("No steps to save yet")
+            return False
+        path = Path(path) if path is not None else self.ask_trace_path(save=True)
+        if path is None:
+            return False
+        from fsc.trace import write_trace
+
+        try:
+            write_trace(records, path)
+        except OSError as exc:
+            self._set_status(f"Cannot save {path}: {exc}", error=True)
+            return False
+        self._set_status(f"Saved {len(records)} steps to {path}")
+        return True
+
+    def open_trace(self, path: str | Path | None = None) -> bool:
+        """Show a saved trace in the timeline (the run, if any, is paused)."""
+        path = Path(path) if path is not None else self.ask_trace_path(save=False)
+        if path is None:
+            return False
+        self.pause()
+        try:
+            records = self.timeline.open_trace(path)
+        except FscError as exc:
+            self._set_status(str(exc), error=True)
+            return False
+        self._close_session()  # the trace replaces the run: Reset starts a new one
+        self._set_status(f"Opened {path.name}: {len(records)} steps; scrub the timeline")
+        if records:
+            self.timeline.show_step(0)
+        return True
+
+
+def _file(document) -> str | None:
+    return str(document.path) if document.path is not None else None

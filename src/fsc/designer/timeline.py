@@ -1,0 +1,195 @@
+"""The timeline: a run's trace as a table and a slider to scrub back through its steps.
+
+:class:`TraceModel` is a table model over :class:`~fsc.trace.StepRecord` rows (step, state,
+actions, transition; appended to as a run goes on, so a long run costs one row per step).
+:class:`Timeline` puts the table and a ``QSlider`` together: moving the slider (or clicking a
+row) emits :attr:`Timeline.stepShown` with that step's record, and the Run panel shows it on
+the diagram (the chain active during that step, the transition taken, each condition evaluated
+with its value). :meth:`Timeline.open_trace` loads a saved SPEC section 7 trace into the same
+view.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, Signal
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QHBoxLayout,
+    QHeaderView,
+    QLabel,
+    QSlider,
+    QTableView,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fsc.trace import StepRecord, read_trace
+
+COLUMNS = ("Step", "State", "Actions", "Transition")
+
+
+class TraceModel(QAbstractTableModel):
+    """Trace records as table rows."""
+
+    def __init__(self, parent=None) -> None:
+        super().__init__(parent)
+        self.records: list[StepRecord] = []
+
+    def rowCount(self, parent: QModelIndex = QModelIndex()) -> int:  # noqa: B008 (Qt's API)
+        return 0 if parent.isValid() else len(self.records)
+
+    def columnCount(self, parent: QModelIndex = QModelIndex()) -> int:  # noqa: B008
+        return 0 if parent.isValid() else len(COLUMNS)
+
+    def data(self, index: QModelIndex, role: int = Qt.ItemDataRole.DisplayRole):
+        if not index.isValid():
+            return None
+        record = self.records[index.row()]
+        if role == Qt.ItemDataRole.DisplayRole:
+            column = index.column()
+            if column == 0:
+                return record.step
+            if column == 1:
+                return " / ".join(record.active)
+            if column == 2:
+                return ", ".join(record.actions)
+            return record.transition or ""
+        if role == Qt.ItemDataRole.ToolTipRole and record.checked is not None:
+            return "\n".join(f"{tid}: {value}" for tid, value in record.checked) or \
+                "no condition evaluated"
+        return None
+
+    def headerData(self, section: int, orientation, role: int = Qt.ItemDataRole.DisplayRole):
+        if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole:
+            return COLUMNS[section]
+        return None
+
+    def set_records(self, records: list[StepRecord]) -> None:
+        self.beginResetModel()
+        self.records = list(records)
+        self.endResetModel()
+
+    def append(self, records: list[StepRecord]) -> None:
+        if not records:
+            return
+        first = len(self.records)
+        self.beginInsertRows(QModelIndex(), first, first + len(records) - 1)
+        self.records.extend(records)
+        self.endInsertRows()
+
+
+class Timeline(QWidget):
+    """Trace table and step slider; see the module docstring."""
+
+    stepShown = Signal(object)
+    """The record of the step the user scrubbed to (None: the trace is empty)."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.model = TraceModel(self)
+        self.source_label = "run"
+        """What the trace shows: ``run`` (the live run) or a trace file's name."""
+        self.slider = QSlider(Qt.Orientation.Horizontal)
+        self.slider.setObjectName("timelineSlider")
+        self.slider.setRange(0, 0)
+        self.slider.setEnabled(False)
+        self.slider.setPageStep(10)
+        self.slider.valueChanged.connect(self._slider_moved)
+        self.label = QLabel("no steps yet")
+        self.label.setObjectName("timelineLabel")
+        self.label.setMinimumWidth(130)
+        self.table = QTableView()
+        self.table.setObjectName("traceTable")
+        self.table.setModel(self.model)
+        self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.table.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+        self.table.verticalHeader().setVisible(False)
+        self.table.verticalHeader().setDefaultSectionSize(20)
+        header = self.table.horizontalHeader()
+        header.setSectionResizeMode(0, QHeaderView.ResizeMode.ResizeToContents)
+        header.setStretchLastSection(True)
+        self.table.clicked.connect(lambda index: self.show_step(index.row()))
+        self._following = True
+
+        row = QHBoxLayout()
+        row.addWidget(QLabel("Timeline:"))
+        row.addWidget(self.slider, 1)
+        row.addWidget(self.label)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addLayout(row)
+        layout.addWidget(self.table, 1)
+
+    @property
+    def records(self) -> list[StepRecord]:
+        return self.model.records
+
+    @property
+    def position(self) -> int | None:
+        """The step shown (an index into :attr:`records`), None when empty."""
+        return self.slider.value() if self.records else None
+
+    @property
+    def at_end(self) -> bool:
+        return not self.records or self.slider.value() == len(self.records) - 1
+
+    def set_records(self, records: list[StepRecord], source_label: str = "run") -> None:
+        self.source_label = source_label
+        self.model.set_records(records)
+        self._update_range(follow=True)
+
+    def append(self, records: list[StepRecord]) -> None:
+        """New steps of the live run; the view follows them unless scrubbed back."""
+        follow = self.at_end
+        self.model.append(records)
+        self._update_range(follow=follow)
+
+    def clear(self) -> None:
+        self.set_records([])
+
+    def open_trace(self, path: str | Path) -> list[StepRecord]:
+        """Show a saved trace; raises TraceError (with FILE:LINE) for a bad file."""
+        records = read_trace(path)
+        self.set_records(records, Path(path).name)
+        return records
+
+    def show_step(self, index: int) -> None:
+        """Scrub to step ``index`` (clamped)."""
+        if not self.records:
+            return
+        index = max(0, min(index, len(self.records) - 1))
+        if self.slider.value() != index:
+            self.slider.setValue(index)  # emits through _slider_moved
+        else:
+            self._slider_moved(index)
+
+    def _update_range(self, follow: bool) -> None:
+        n = len(self.records)
+        self.slider.blockSignals(True)
+        self.slider.setRange(0, max(0, n - 1))
+        self.slider.setEnabled(n > 0)
+        self.slider.blockSignals(False)
+        if n == 0:
+            self.label.setText("no steps yet")
+            self.stepShown.emit(None)
+        elif follow:
+            self.slider.blockSignals(True)
+            self.slider.setValue(n - 1)
+            self.slider.blockSignals(False)
+            self._label(n - 1)
+            self.table.scrollToBottom()
+        else:
+            self._label(self.slider.value())
+
+    def _label(self, index: int) -> None:
+        where = "" if self.source_label == "run" else f" ({self.source_label})"
+        self.label.setText(f"step {self.records[index].step} of {len(self.records)}{where}")
+
+    def _slider_moved(self, index: int) -> None:
+        if not self.records:
+            return
+        self._label(index)
+        self.table.selectRow(index)
+        self.stepShown.emit(self.records[index])
