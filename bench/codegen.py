@@ -118,8 +118,42 @@ double time_loop(Step&& step, long n, Robot& robot, const Input* in) {
 """
 
 
+def plain_virtual(machine: Machine, ns: str) -> str:
+    """For scale only: the plain object-oriented design the issue measured (virtual State and
+    Transition classes, each state with its list of transitions, a virtual call per state and
+    per condition). Objects are static, so the timing holds no allocation."""
+    context = ConditionContext.for_design(machine, PROFILE)
+    index = {s.id: i for i, s in enumerate(machine.states)}
+    lines = [f"namespace {ns}::virt {{",
+             "struct VTransition { virtual bool condition(const Robot& robot) const = 0; };",
+             "struct VState { virtual void actions(Robot& robot) const = 0; };",
+             "struct Out { const VTransition* t; int target; };"]
+    for s in machine.states:
+        calls = " ".join(f"actions::{a.id}(robot);" for a in s.actions)
+        lines.append(f"struct {s.id}_c final : VState {{ void actions(Robot& robot) const "
+                     f"override {{ {calls} }} }}; const {s.id}_c {s.id}{{}};")
+        for t in s.transitions:
+            cond = to_cpp(analyse_condition(t.cond, context=context).expr, context)
+            lines.append(f"struct {t.id}_c final : VTransition {{ bool condition(const Robot& "
+                         f"robot) const override {{ return {cond}; }} }};")
+            lines.append(f"const {t.id}_c {t.id}{{}};")
+        outs = ", ".join(f"{{&{t.id}, {index[t.target]}}}" for t in s.transitions)
+        lines.append(f"const Out out_{s.id}[] = {{{outs}, {{nullptr, 0}}}};")
+    states = ", ".join(f"{{&{s.id}, out_{s.id}}}" for s in machine.states)
+    lines += ["struct Entry { const VState* s; const Out* out; };",
+              f"const Entry table[] = {{{states}}};",
+              "struct Machine {", "  int state = 0;",
+              "  int step(Robot& robot) {", "    const Entry& e = table[state];",
+              "    e.s->actions(robot);",
+              "    for (int k = 0; e.out[k].t != nullptr; ++k) {",
+              "      if (e.out[k].t->condition(robot)) { state = e.out[k].target; return k; }",
+              "    }", "    return -1;", "  }", "};", f"}}  // namespace {ns}::virt"]
+    return "\n".join(lines) + "\n"
+
+
 def bench_source(cases: list[tuple[str, Machine, int]], repeats: int) -> str:
-    parts = ["#include <cstdint>\nstruct Input { std::int64_t x; double y; bool b; };\n"]
+    parts = ["#include <cstdint>\n"
+             "struct Input { std::int64_t x; double y; bool b; };\n"]
     for ns, _machine, _ in cases:
         parts.append(f'#include "{ns}/controller.hpp"\n')
         parts.append(f"namespace {ns}::actions {{\n" + "".join(
@@ -128,32 +162,38 @@ def bench_source(cases: list[tuple[str, Machine, int]], repeats: int) -> str:
     parts.append(DRIVER)
     for ns, machine, _ in cases:
         parts.append(hand_switch(machine, ns))
+        parts.append(plain_virtual(machine, ns))
     parts.append("int main() {\n  static Input in[4096];\n  std::mt19937_64 rng(42);\n"
                  "  for (auto& v : in) { v.x = static_cast<std::int64_t>(rng() % 16); "
                  "v.y = (rng() % 1000) / 1000.0; v.b = rng() % 2; }\n")
     for ns, machine, n in cases:
         cls = machine.name
         parts.append(f"""  {{
-    {ns}::Robot r1{{}}, r2{{}}, r3{{}};
+    {ns}::Robot r1{{}}, r2{{}}, r3{{}}, r4{{}};
     {ns}::{cls} gen(r1);
     {ns}::Hand hand;
+    {ns}::virt::Machine virt;
     for (long i = 0; i < 100000; ++i) {{  // same state sequence before timing
       const Input& v = in[i & 4095];
-      r1.x = r2.x = v.x; r1.y = r2.y = v.y; r1.b = r2.b = v.b;
-      gen.step(); hand.step(r2);
-      if (gen.leaf() != hand.state) {{ std::printf("MISMATCH {ns} at %ld\\n", i); return 1; }}
+      r1.x = r2.x = r4.x = v.x; r1.y = r2.y = r4.y = v.y; r1.b = r2.b = r4.b = v.b;
+      gen.step(); hand.step(r2); virt.step(r4);
+      if (gen.leaf() != hand.state || virt.state != hand.state) {{
+        std::printf("MISMATCH {ns} at %ld\\n", i);
+        return 1;
+      }}
     }}
     const long n = {n};
-    double loop = 1e30, g = 1e30, h = 1e30;
+    double loop = 1e30, g = 1e30, h = 1e30, vi = 1e30;
     for (int rep = 0; rep < {repeats}; ++rep) {{  // interleaved: load changes hit both alike
       loop = std::min(loop, time_loop([](auto& r) {{ (void)r; }}, n, r3, in));
       g = std::min(g, time_loop([&](auto& r) {{ (void)r; gen.step(); }}, n, r1, in));
       h = std::min(h, time_loop([&](auto& r) {{ hand.step(r); }}, n, r2, in));
+      vi = std::min(vi, time_loop([&](auto& r) {{ virt.step(r); }}, n, r4, in));
     }}
-    std::printf("%-9s %6zu states  generated %6.2f ns/step  hand switch %6.2f ns/step  "
-                "ratio %.2fx  (input loop alone %.2f ns)  [%lld]\\n", "{cls}",
-                (size_t){len(machine.states)}, g, h, g / h, loop,
-                (long long)(r1.ticks + r2.ticks + r3.ticks) % 10);
+    std::printf("%-9s %5zu states | generated %6.2f ns/step | hand switch %6.2f ns/step | "
+                "generated/hand %.2fx | (plain virtual classes %6.2f ns, %.2fx; input loop "
+                "alone %.2f ns) [%lld]\\n", "{cls}", (size_t){len(machine.states)}, g, h, g / h,
+                vi, vi / h, loop, (long long)(r1.ticks + r2.ticks + r3.ticks + r4.ticks) % 10);
   }}
 """)
     parts.append("  return 0;\n}\n")

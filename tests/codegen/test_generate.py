@@ -213,3 +213,18 @@ def test_python_target_refuses_raw_python_condition(tmp_path):
         Transition("RawT", "A", "__import__('os').system('true') == 0", lang="python")])])
     with pytest.raises(CodegenError, match="RawT has a raw python condition"):
         generate(machine, "python", tmp_path / "out")
+
+
+def test_generated_python_runs_with_the_standard_library_alone(tmp_path):
+    """No fsc, no engine, no designer: -S -E -s leaves only the standard library importable."""
+    machine, profile = striker()
+    py = generate(machine, "python", tmp_path / "py", design_path=STRIKER, profile=profile)
+    probe = subprocess.run([sys.executable, "-S", "-E", "-s", "-c", "import fsc"],
+                           capture_output=True, text=True)
+    assert probe.returncode != 0  # the check below really runs without the package
+    done = subprocess.run([sys.executable, "-S", "-E", "-s", "main.py", "--steps", "3"],
+                          cwd=py.outdir, input='{"ballknown": true}\n{"ball.distance": 0.1}\n',
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    states = [line.split('"state": "')[1].split('"')[0] for line in done.stdout.splitlines()]
+    assert states == ["SearchBallState", "GoToBallState", "KickState"]

@@ -134,27 +134,28 @@ class Striker final : public ::fsc::Controller<::striker_fsc::Robot, Striker> {
   using ::fsc::Controller<Robot, Striker>::Controller;
 
   // One step for the active leaf: actions of the chain outermost first, then transitions from
-  // the leaf outward (SPEC section 2). Returns the transition taken or -1.
+  // the leaf outward (SPEC section 2). Returns the next leaf and the transition taken or -1.
   template <class Trace>
-  static int dispatch(int& leaf, [[maybe_unused]] Robot& robot, [[maybe_unused]] Trace& trace) {
+  static ::fsc::StepResult dispatch(int leaf, [[maybe_unused]] Robot& robot,
+                                    [[maybe_unused]] Trace& trace) {
     switch (leaf) {
       case 0: {  // SearchBallState
         ::striker_fsc::states::SearchBallState::actions(robot);
         int taken = ::striker_fsc::states::SearchBallState::select(robot, trace, leaf);
-        return taken;
+        return {leaf, taken};
       }
       case 1: {  // KickState
         ::striker_fsc::states::KickState::actions(robot);
         int taken = ::striker_fsc::states::KickState::select(robot, trace, leaf);
-        return taken;
+        return {leaf, taken};
       }
       case 2: {  // GoToBallState
         ::striker_fsc::states::GoToBallState::actions(robot);
         int taken = ::striker_fsc::states::GoToBallState::select(robot, trace, leaf);
-        return taken;
+        return {leaf, taken};
       }
       default:
-        return -1;
+        return {leaf, -1};
     }
   }
 

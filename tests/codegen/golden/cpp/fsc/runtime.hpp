@@ -67,6 +67,13 @@ struct Transition {
   }
 };
 
+// What a controller's dispatch returns: the active leaf from the next step on, and the index
+// of the transition taken (-1: none).
+struct StepResult {
+  int leaf;
+  int taken;
+};
+
 // What the driver prints about a leaf: its id, the active chain and the actions run (lists
 // end with nullptr: plain constant data, no code to run or compile).
 struct LeafInfo {
@@ -75,7 +82,7 @@ struct LeafInfo {
   const char* const* actions;
 };
 
-// The controller: Derived provides `initial_leaf`, `dispatch(int& leaf, Robot&, Trace&)`,
+// The controller: Derived provides `initial_leaf`, `dispatch(int leaf, Robot&, Trace&)`,
 // `leaf_info(int)` and `transition_id(int)`.
 template <class Robot, class Derived>
 class Controller {
@@ -85,13 +92,13 @@ class Controller {
   explicit Controller(Robot& robot) : robot_(robot), leaf_(Derived::initial_leaf) {}
 
   // One planner step (SPEC section 2); returns the index of the transition taken, or -1.
-  // (the leaf is copied to a local so the compiler can keep it in a register)
+  // (dispatch takes the leaf by value and returns the next one with the transition, both in
+  // registers, whether or not the compiler inlines it)
   template <class Trace>
   int step(Trace& trace) {
-    int leaf = leaf_;
-    const int taken = Derived::dispatch(leaf, robot_, trace);
-    leaf_ = leaf;
-    return taken;
+    const StepResult r = Derived::dispatch(leaf_, robot_, trace);
+    leaf_ = r.leaf;
+    return r.taken;
   }
 
   int step() {
