@@ -11,12 +11,15 @@ with ``g++ -std=c++17 -O2`` and timed side by side on the same inputs:
   dispatch (a switch over the active leaf calling the classes' static members);
 * ``hand switch``: what a programmer would type: one ``switch (state)`` whose cases run the
   action and test the conditions with ``if (...) { state = N; }``, written by this script with
-  plain string formatting from the same transitions and the same condition text.
+  plain string formatting from the same transitions and the same condition text;
+* for scale, ``plain virtual classes``: the straightforward object-oriented design (virtual
+  State/Transition classes, one virtual call per state and per condition), the design the
+  issue measured at 2.2x and 3.8x the switch.
 
 Actions are the same inline functions for both (they count calls into the robot), so neither
 side pays an opaque call. Each step first copies the next input (from a precomputed table of
 4,096) into the robot; that loop cost is measured alone and included in both figures. Before
-timing, both controllers must produce the same state sequence. ns/step is the best of several
+timing, all three controllers must produce the same state sequence. ns/step is the best of several
 repeats. Finally: the time to generate (render and write) the C++ and Python code of a
 10,000-state machine.
 """
