@@ -182,13 +182,15 @@ def test_a_failed_save_keeps_the_file_and_the_modified_mark(make_window, tmp_pat
 def test_recent_files_and_window_layout_are_remembered(make_window, settings, tmp_path):
     first = make_window(DATA / "built_by_hand.fsc")
     first.docks["problems"].hide()
-    first.resize(760, 560)  # within the offscreen screen (800 x 600)
+    first.resize(760, 560)  # within the offscreen screen (800 x 600); docks may need more
+    size = (first.width(), first.height())
+    assert size != (1200, 800)
     first.close()
     second = make_window(size=None)
     recent = [a.data() for a in second.recent_menu.actions() if a.data()]
     assert recent == [str((DATA / "built_by_hand.fsc").resolve())]
     assert second.docks["problems"].isHidden()
-    assert (second.width(), second.height()) == (760, 560)
+    assert (second.width(), second.height()) == size
     # choosing the recent file opens it
     next(a for a in second.recent_menu.actions() if a.data()).trigger()
     assert second.document.path == (DATA / "built_by_hand.fsc").resolve()

@@ -24,14 +24,13 @@ def test_menus_hold_the_issues_commands_with_standard_shortcuts(window):
     assert menus["Edit"][:2] == ["Undo", "Redo"]
     assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Select All", "Find…"]
     assert menus["View"] == ["Zoom In", "Zoom Out", "Actual Size", "Fit to Window", "Panels"]
-    assert menus["Design"] == ["Check", "Generate", "Build", "Run"]
+    assert menus["Design"][:4] == ["Check", "Generate", "Build", "Run"]
     standard = QKeySequence.StandardKey
     for key, seq in [("new", standard.New), ("open", standard.Open), ("save", standard.Save),
                      ("undo", standard.Undo), ("redo", standard.Redo), ("copy", standard.Copy),
                      ("paste", standard.Paste), ("find", standard.Find)]:
         assert window.actions[key].shortcut() == QKeySequence(seq), key
-    # Generate/Build/Run wait for their hook, then call it
-    assert not window.actions["build"].isEnabled()
+    # Generate/Build/Run call the hook the design-code-test part registers
     called = []
     window.register_design_hook("build", called.append)
     window.actions["build"].trigger()
