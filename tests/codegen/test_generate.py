@@ -228,3 +228,16 @@ def test_generated_python_runs_with_the_standard_library_alone(tmp_path):
     assert done.returncode == 0, done.stderr
     states = [line.split('"state": "')[1].split('"')[0] for line in done.stdout.splitlines()]
     assert states == ["SearchBallState", "GoToBallState", "KickState"]
+
+
+def test_symlink_out_of_the_output_folder_is_refused(tmp_path):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "link").symlink_to(elsewhere)
+    target = load_target(_user_target(tmp_path / "t", "link/listing.txt"))
+    machine, profile = striker()
+    with pytest.raises(CodegenError, match="leads outside the output folder"):
+        generate(machine, target, out, design_path=STRIKER, profile=profile)
+    assert not any(elsewhere.iterdir())
