@@ -117,8 +117,10 @@ def test_build_that_cannot_start(tmp_path):
 
 
 def test_failed_command_status(tmp_path):
-    result = Build("echo oops >&2; exit 3", tmp_path).wait()
+    build = Build("echo oops >&2; exit 3", tmp_path)
+    result = build.wait()
     assert result.status == "failed" and result.returncode == 3 and result.output == ["oops"]
+    assert build.wait() is result and list(build.lines()) == []  # asking again is harmless
 
 
 def test_map_compiler_output_design_and_generated_files(tmp_path):

@@ -241,3 +241,22 @@ def test_symlink_out_of_the_output_folder_is_refused(tmp_path):
     with pytest.raises(CodegenError, match="leads outside the output folder"):
         generate(machine, target, out, design_path=STRIKER, profile=profile)
     assert not any(elsewhere.iterdir())
+
+
+def test_cli_exit_codes(tmp_path):
+    runner = CliRunner()
+    missing = runner.invoke(generate_command, [str(tmp_path / "none.fsc")])
+    assert missing.exit_code == 2
+    notxml = tmp_path / "bad.fsc"
+    notxml.write_text("this is not XML", encoding="utf-8")
+    assert runner.invoke(generate_command, [str(notxml)]).exit_code == 2
+    broken = tmp_path / "broken.fsc"
+    broken.write_text(STRIKER.read_text().replace('target="KickState"', 'target="Nowhere"'),
+                      encoding="utf-8")
+    result = runner.invoke(generate_command, [str(broken), "-o", str(tmp_path / "o")])
+    assert result.exit_code == 1 and "Nowhere" in result.output
+    assert not (tmp_path / "o").exists()
+    unknown = runner.invoke(generate_command, [str(STRIKER), "--target", "cobol"])
+    assert unknown.exit_code == 2 and "neither a built-in target" in unknown.output
+    ok = runner.invoke(generate_command, [str(STRIKER), "-o", str(tmp_path / "ok")])
+    assert ok.exit_code == 0 and "generated cpp code" in ok.output

@@ -79,6 +79,7 @@ class Build:
         self._timed_out = False
         self._started = 0.0
         self._lock = threading.Lock()
+        self._done = False
 
     # ---- running ---------------------------------------------------------------------------
 
@@ -113,16 +114,21 @@ class Build:
     def lines(self) -> Iterator[str]:
         """Output lines (stdout and stderr merged) as the command prints them."""
         self.start()
+        if self._done:  # iterated to the end before: nothing more will come
+            return
+        drain_until = None  # once stopped: how long the reader may still drain the pipe
         while True:
-            remaining = None
-            if self.timeout is not None and self.result is None:
-                remaining = self._started + self.timeout - time.monotonic()
-                if remaining <= 0:
-                    self._timed_out = True
-                    self._kill()
-                    remaining = 5.0  # the reader still drains what was printed
+            now = time.monotonic()
+            if drain_until is None and self.result is None and (
+                    self._cancelled.is_set() or (self.timeout is not None
+                                                 and now >= self._started + self.timeout)):
+                self._timed_out = not self._cancelled.is_set()
+                self._kill()
+                drain_until = now + 5.0  # a child that escaped the group may hold the pipe
+            if drain_until is not None and now >= drain_until:
+                break
             try:
-                line = self._queue.get(timeout=min(remaining, 0.2) if remaining else 0.2)
+                line = self._queue.get(timeout=0.1)
             except queue.Empty:
                 continue
             if line is None:
@@ -154,6 +160,7 @@ class Build:
                 pass
 
     def _finish(self) -> None:
+        self._done = True
         if self.result is not None:
             return
         assert self._process is not None
