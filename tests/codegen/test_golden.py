@@ -33,7 +33,15 @@ def test_striker_generated_code_matches_golden_files(tmp_path, target):
     assert loaded.machine.platform == "soccer"
     result = generate(loaded.machine, target, out, design_path=design,
                       profile=read_profile(PROFILE))
-    produced = {p.relative_to(out).as_posix(): p.read_bytes() for p in result.files}
+    static = result.target.static
+    produced = {}
+    for path in result.files:
+        rel = path.relative_to(out).as_posix()
+        if (static / rel).is_file():  # runtime files are copied verbatim, not generated
+            assert path.read_bytes() == (static / rel).read_bytes(), rel
+        else:
+            produced[rel] = path.read_bytes()
+    assert produced and len(produced) < len(result.files)
     golden = GOLDEN / target
     if os.environ.get("FSC_UPDATE_GOLDEN"):  # regenerate on purpose, then review the diff
         shutil.rmtree(golden, ignore_errors=True)
