@@ -96,6 +96,7 @@ class StateItem(QGraphicsItem):
     # ---- geometry, from the scene's index of the model ----------------------------------
 
     def sync(self, scene: DiagramScene) -> None:
+        self.signature = None  # whoever calls sync outside a reconcile: the next one re-syncs
         state = scene.state_model(self.element_id)
         rect = scene.state_rect(self.element_id)
         self.prepareGeometryChange()
@@ -262,6 +263,7 @@ class TransitionItem(QGraphicsItem):
         return QPainterPath(self._path)
 
     def sync(self, scene: DiagramScene) -> None:
+        self.signature = None  # as for states: only a reconcile vouches for the signature
         source, transition, priority, lane, lanes = scene.transition_info(self.element_id)
         self.prepareGeometryChange()
         self._label = f"{transition.id} ({priority})"

@@ -265,8 +265,8 @@ class DiagramScene(QGraphicsScene):
                 self.addItem(item)
             elif item.signature == sig:
                 continue
-            item.signature = sig
             item.sync(self)
+            item.signature = sig
         for tid, (source, t, priority, lane, lanes) in self._trans.items():
             sig = (signatures[source.id], signatures.get(t.target), t.target, t.cond, priority,
                    lane, lanes)
@@ -276,8 +276,8 @@ class DiagramScene(QGraphicsScene):
                 self.addItem(item)
             elif item.signature == sig:
                 continue
-            item.signature = sig
             item.sync(self)
+            item.signature = sig
 
     def _fit_scene_rect(self, ids=None, reset: bool = False) -> None:
         """Make room on the canvas for every state (or the given ones), with a margin."""
