@@ -103,7 +103,9 @@ class MainWindow(QMainWindow):
 
     def _action(self, key: str, text: str, slot, shortcut=None, tip: str = "") -> QAction:
         action = QAction(text, self)
-        if shortcut is not None:
+        if isinstance(shortcut, QKeySequence.StandardKey):
+            action.setShortcuts(shortcut)  # every binding of the platform (Ctrl+Y, Ctrl+Shift+Z)
+        elif shortcut is not None:
             action.setShortcut(QKeySequence(shortcut))
         if tip:
             action.setStatusTip(tip)
@@ -121,9 +123,9 @@ class MainWindow(QMainWindow):
         a("export", "&Export Image…", self.export_image, "Ctrl+E", "Save the diagram as PNG/SVG")
         a("quit", "&Quit", self.close, S.Quit)
         undo = self.undo_group.createUndoAction(self, "&Undo")
-        undo.setShortcut(QKeySequence(S.Undo))
+        undo.setShortcuts(S.Undo)
         redo = self.undo_group.createRedoAction(self, "&Redo")
-        redo.setShortcut(QKeySequence(S.Redo))
+        redo.setShortcuts(S.Redo)
         self.actions["undo"], self.actions["redo"] = undo, redo
         a("cut", "Cu&t", self.cut, S.Cut)
         a("copy", "&Copy", self.copy, S.Copy)
@@ -317,6 +319,9 @@ class MainWindow(QMainWindow):
         try:
             document = Document.open(path)
         except (FscError, OSError) as exc:
+            if not Path(path).exists():
+                self.settings.remove_recent(Path(path))  # a recent file since deleted
+                self._rebuild_recent_menu()
             self.show_error(f"Cannot open {path}:\n{exc}")
             return False
         self.autosaver.discard()

@@ -37,6 +37,12 @@ class DesignerSettings:
         self.qsettings.sync()
         return files
 
+    def remove_recent(self, path: Path) -> None:
+        path = Path(path).resolve()
+        files = [p for p in self.recent_files() if p != path]
+        self.qsettings.setValue("recentFiles", [str(p) for p in files])
+        self.qsettings.sync()
+
     def clear_recent(self) -> None:
         self.qsettings.setValue("recentFiles", [])
         self.qsettings.sync()

@@ -1,10 +1,11 @@
 """The canvas widget: a QGraphicsView over the diagram with zoom (wheel and shortcuts), fit,
-rubber-band selection and the toolbox's drops (forwarded to the scene)."""
+panning with the middle button, rubber-band selection and the toolbox's drops (forwarded to
+the scene)."""
 
 from __future__ import annotations
 
 from PySide6.QtCore import QRectF, Qt, Signal
-from PySide6.QtGui import QPainter, QWheelEvent
+from PySide6.QtGui import QMouseEvent, QPainter, QWheelEvent
 from PySide6.QtWidgets import QGraphicsView
 
 from fsc.designer.scene import DiagramScene
@@ -26,6 +27,7 @@ class DiagramView(QGraphicsView):
         self.setViewportUpdateMode(QGraphicsView.ViewportUpdateMode.SmartViewportUpdate)
         self.setAcceptDrops(True)
         self.setMouseTracking(True)
+        self._pan_from = None
 
     def zoom(self) -> float:
         return self.transform().m11()
@@ -56,6 +58,36 @@ class DiagramView(QGraphicsView):
             self.reset_zoom()
         self.centerOn(rect.center())
         self.zoomChanged.emit(self.zoom())
+
+    # the middle button drags the canvas (the left one selects and moves states)
+    def mousePressEvent(self, event: QMouseEvent) -> None:
+        if event.button() == Qt.MouseButton.MiddleButton:
+            self._pan_from = event.position()
+            self.viewport().setCursor(Qt.CursorShape.ClosedHandCursor)
+            event.accept()
+            return
+        super().mousePressEvent(event)
+
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:
+        start = self._pan_from
+        if start is not None:
+            delta = event.position() - start
+            self._pan_from = event.position()
+            self.horizontalScrollBar().setValue(self.horizontalScrollBar().value()
+                                                - round(delta.x()))
+            self.verticalScrollBar().setValue(self.verticalScrollBar().value()
+                                              - round(delta.y()))
+            event.accept()
+            return
+        super().mouseMoveEvent(event)
+
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:
+        if event.button() == Qt.MouseButton.MiddleButton and self._pan_from is not None:
+            self._pan_from = None
+            self.viewport().unsetCursor()
+            event.accept()
+            return
+        super().mouseReleaseEvent(event)
 
     def wheelEvent(self, event: QWheelEvent) -> None:
         delta = event.angleDelta().y()

@@ -3,8 +3,10 @@ scene, Check, export, and keys typed into editors not stolen by the window's sho
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from core_ui import click, double_click, state_centre
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPoint, Qt
 from PySide6.QtGui import QImage, QKeySequence
 from PySide6.QtTest import QTest
 
@@ -135,3 +137,31 @@ def test_clicking_the_state_tool_adds_a_state_in_view(window):
     centre = window.centre_of_view()
     s = window.document.machine.states[0]
     assert abs(s.x - centre.x()) <= 10 and abs(s.y - centre.y()) <= 10
+
+
+def test_middle_button_pans_the_canvas(striker_window):
+    w = striker_window
+    viewport = w.view.viewport()
+    before = w.centre_of_view()
+    QTest.mousePress(viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier,
+                     viewport.rect().center())
+    QTest.mouseMove(viewport, viewport.rect().center() + QPoint(-120, -80))
+    QTest.mouseRelease(viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier,
+                       viewport.rect().center() + QPoint(-120, -80))
+    after = w.centre_of_view()
+    assert (after.x() - before.x(), after.y() - before.y()) == (120, 80)
+    assert w.document.undo_stack.count() == 0  # nothing in the design moved
+
+
+def test_redo_has_every_platform_binding_and_a_vanished_recent_file_is_dropped(
+        make_window, tmp_path):
+    w = make_window()
+    assert len(w.actions["redo"].shortcuts()) >= 1
+    assert w.actions["redo"].shortcuts() == QKeySequence.keyBindings(
+        QKeySequence.StandardKey.Redo)
+    gone = tmp_path / "gone.fsc"
+    gone.write_bytes((Path(__file__).parent / "data" / "built_by_hand.fsc").read_bytes())
+    assert w.open_file(gone)
+    gone.unlink()
+    assert not w.open_file(gone)
+    assert w.settings.recent_files() == []
