@@ -74,8 +74,12 @@ def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLi
     Returns the process exit status: 0, or 2 when the design cannot be opened for a
     screenshot.
     """
-    if screenshot_path is not None and not display_available():
-        os.environ["QT_QPA_PLATFORM"] = "offscreen"
+    if screenshot_path is not None:
+        from PySide6.QtWidgets import QApplication
+
+        if QApplication.instance() is None:
+            # a screenshot never opens a window on the user's screen
+            os.environ["QT_QPA_PLATFORM"] = "offscreen"
     app = application()
     from fsc.designer.mainwindow import MainWindow
 

@@ -290,6 +290,7 @@ def test_fsc_designer_screenshot_renders_offscreen(tmp_path):
     out = tmp_path / "shot.png"
     env = {k: v for k, v in os.environ.items()
            if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    env["DISPLAY"] = ":97"  # no X server there: a screenshot must not need one
     env["FSC_DESIGNER_RECOVERY_DIR"] = str(tmp_path / "rec")
     env["XDG_CONFIG_HOME"] = str(tmp_path / "config")
     proc = subprocess.run([sys.executable, "-m", "fsc.cli.main", "designer",
