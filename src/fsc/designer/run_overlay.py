@@ -81,6 +81,9 @@ class RunOverlay:
     # ---- drawing ---------------------------------------------------------------------------
 
     def _remove(self, key: str) -> None:
+        if key == "taken" and self._flash is not None:
+            self._flash.stop()  # it animates the item about to go
+            self._flash = None
         for item in self.items[key]:
             if item.scene() is self.scene:
                 self.scene.removeItem(item)
@@ -93,9 +96,6 @@ class RunOverlay:
 
     def _draw_taken(self, flash: bool) -> None:
         self._remove("taken")
-        if self._flash is not None:
-            self._flash.stop()
-            self._flash = None
         if self.taken_id is None:
             return
         arrow = self.scene.transition_items[self.taken_id]
@@ -107,7 +107,7 @@ class RunOverlay:
         self._add("taken", item, Z_MARKS - 20)  # under the arrow it marks
         if flash:
             # a flash, then it stays faintly marked as the last transition taken
-            self._flash = QVariantAnimation()
+            self._flash = QVariantAnimation(self.scene)
             self._flash.setStartValue(1.0)
             self._flash.setEndValue(0.35)
             self._flash.setDuration(700)
