@@ -93,11 +93,12 @@ class Controller {
 
   // One planner step (SPEC section 2); returns the index of the transition taken, or -1.
   // (dispatch takes the leaf by value and returns the next one with the transition, both in
-  // registers, whether or not the compiler inlines it)
+  // registers whether or not the compiler inlines it; the leaf is stored only when a
+  // transition was taken, as a hand-written switch does)
   template <class Trace>
   int step(Trace& trace) {
     const StepResult r = Derived::dispatch(leaf_, robot_, trace);
-    leaf_ = r.leaf;
+    if (r.taken >= 0) leaf_ = r.leaf;
     return r.taken;
   }
 
