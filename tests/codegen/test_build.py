@@ -140,6 +140,12 @@ def test_map_compiler_output_design_and_generated_files(tmp_path):
         (6, "TypoT", "error"), (7, "A", "error"), (12, None, "warning")]
     assert found[0].format().startswith(f"{design}:6:49: error: in transition TypoT:")
     assert found[2].file == str((out / "controller.hpp").resolve())
+    # a build that runs in another folder (the profile's build folder) still maps
+    elsewhere = tmp_path / "build"
+    elsewhere.mkdir()
+    again = map_compiler_output(lines[:1], cwd=elsewhere, design_path=design, machine=machine,
+                                generated=out)
+    assert again[0].element == "TypoT"
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs make")

@@ -61,7 +61,7 @@ def command(file: str, target_ref: str | None, outdir: str | None,
         sys.exit(EXIT_OK)
     click.echo(f"$ {shell_command}  (in {cwd})")
     build = Build(shell_command, cwd, timeout=timeout, design_path=prepared.design,
-                  machine=prepared.machine)
+                  machine=prepared.machine, generated=result.outdir)
     try:
         for line in build.lines():
             click.echo(line)

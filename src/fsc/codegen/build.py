@@ -64,9 +64,13 @@ class Build:
 
     def __init__(self, command: str | list[str], cwd: str | Path, *, timeout: float | None = 600,
                  design_path: str | Path | None = None, machine: Machine | None = None,
-                 env: dict[str, str] | None = None) -> None:
+                 env: dict[str, str] | None = None, generated: str | Path | None = None
+                 ) -> None:
+        """``generated``: the output folder, when the build runs elsewhere (the profile's
+        build folder): ``#line`` paths are relative to it."""
         self.command = command
         self.cwd = Path(cwd)
+        self.generated = Path(generated) if generated is not None else None
         self.timeout = timeout
         self.design_path = Path(design_path) if design_path is not None else None
         self.machine = machine
@@ -177,7 +181,8 @@ class Build:
         else:
             status = "ok" if returncode == 0 else "failed"
         diagnostics = map_compiler_output(self._output, cwd=self.cwd,
-                                          design_path=self.design_path, machine=self.machine)
+                                          design_path=self.design_path, machine=self.machine,
+                                          generated=self.generated)
         self.result = BuildResult(status, returncode, diagnostics, list(self._output),
                                   time.monotonic() - self._started, self._command_text())
 
@@ -220,10 +225,12 @@ def element_at(machine: Machine | None, line: int) -> tuple[str, str] | None:
 
 
 def map_compiler_output(lines: Iterable[str], *, cwd: str | Path,
-                        design_path: str | Path | None = None, machine: Machine | None = None
-                        ) -> list[Diagnostic]:
-    """gcc/clang diagnostics as Diagnostics; those in the design name the element concerned."""
+                        design_path: str | Path | None = None, machine: Machine | None = None,
+                        generated: str | Path | None = None) -> list[Diagnostic]:
+    """gcc/clang diagnostics as Diagnostics; those in the design name the element concerned.
+    Relative file names are looked up in ``cwd``, then in ``generated``."""
     cwd = Path(cwd)
+    bases = [cwd] + ([Path(generated)] if generated is not None else [])
     design = Path(design_path).resolve() if design_path is not None else None
     out: list[Diagnostic] = []
     for line in lines:
@@ -234,7 +241,8 @@ def map_compiler_output(lines: Iterable[str], *, cwd: str | Path,
                 out.extend(_missing_action(undefined.group(1), design, machine))
             continue
         file = match["file"]
-        path = (cwd / file).resolve()
+        candidates = [(base / file).resolve() for base in bases]
+        path = next((c for c in candidates if c == design or c.exists()), candidates[0])
         severity = _SEVERITY[match["sev"]]
         column = int(match["col"]) if match["col"] else None
         number = int(match["line"])
