@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from PySide6.QtCore import Qt, QThread, Signal
-from PySide6.QtGui import QBrush, QColor, QFontDatabase, QTextCursor
+from PySide6.QtGui import QBrush, QColor, QFontDatabase
 from PySide6.QtWidgets import (
     QHBoxLayout,
     QLabel,
@@ -219,7 +219,9 @@ class BuildPanel(QWidget):
 
     def append_line(self, line: str) -> None:
         self.output.appendPlainText(line)
-        self.output.moveCursor(QTextCursor.MoveOperation.End)
+        # follow the output down, but keep the line starts in view (not the last line's end)
+        self.output.verticalScrollBar().setValue(self.output.verticalScrollBar().maximum())
+        self.output.horizontalScrollBar().setValue(0)
 
     def _done(self, result: JobResult) -> None:
         job, self.job = self.job, None

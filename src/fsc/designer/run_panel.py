@@ -130,7 +130,7 @@ class RunPanel(QWidget):
         self.breakpoint_button.clicked.connect(self.toggle_breakpoint_on_selection)
         self.breakpoint_list = QListWidget()
         self.breakpoint_list.setObjectName("runBreakpoints")
-        self.breakpoint_list.setMaximumHeight(70)
+        self.breakpoint_list.setMaximumHeight(56)
         self.breakpoint_list.itemDoubleClicked.connect(
             lambda item: self.toggle_breakpoint(item.data(Qt.ItemDataRole.UserRole)))
 
@@ -176,7 +176,9 @@ class RunPanel(QWidget):
         split = QSplitter(Qt.Orientation.Vertical)
         split.addWidget(top)
         split.addWidget(bottom)
-        split.setSizes([300, 260])
+        split.setSizes([480, 220])
+        split.setStretchFactor(0, 3)
+        split.setStretchFactor(1, 2)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
         layout.addWidget(split)
