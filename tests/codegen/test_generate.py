@@ -130,10 +130,10 @@ def test_missing_template_and_bad_description_are_clear(tmp_path):
         load_target(tmp_path / "nowhere")
 
 
-def keyword_machine() -> Machine:
+def keyword_machine(name: str = "class") -> Machine:
     """Ids that are keywords of C++ (int, class) and Python (if, None), a state and a
     transition sharing an id, and the machine's own name as a state id."""
-    return Machine(name="class", states=[
+    return Machine(name=name, states=[
         State("int", actions=[Action("delete")],
               transitions=[Transition("if", "None", "robot.b0"), Transition("int", "class")]),
         State("None", transitions=[Transition("class", "int", "!robot.b0")]),
@@ -141,8 +141,9 @@ def keyword_machine() -> Machine:
     ])
 
 
-def test_keyword_ids_compile_in_cpp_and_import_in_python(tmp_path):
-    machine = keyword_machine()
+@pytest.mark.parametrize("name", ["class", "Robot", "Controller"])
+def test_keyword_ids_compile_in_cpp_and_import_in_python(tmp_path, name):
+    machine = keyword_machine(name)
     cpp = generate(machine, "cpp", tmp_path / "cpp")
     done = subprocess.run(["make", "-s", "CXXFLAGS=-std=c++17 -O0 -Wall -Wextra -Werror"],
                           cwd=cpp.outdir, capture_output=True, text=True)

@@ -24,6 +24,12 @@ replaces it with a ``#line`` back to the generated file's own next line."""
 
 _RETURN = re.compile(r"\breturn\b")
 
+_RESERVED_CLASS_NAMES = frozenset({
+    "Robot", "states", "transitions", "actions", "set_field", "fsc", "std",  # C++ target
+    "Controller", "State", "Transition", "math", "fsc_runtime",  # Python target
+})
+"""Names the generated code defines or imports beside the controller class."""
+
 CTYPES = {"bool": ("bool", "false", "as_bool"), "int": ("std::int64_t", "0", "as_int"),
           "float": ("double", "0.0", "as_double")}
 
@@ -96,6 +102,8 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
     if not cls or cls[0].isdigit():
         cls = "Fsc" + cls
     cls = target_names([cls], lang, "machine")[cls]
+    if cls in _RESERVED_CLASS_NAMES or cls.startswith(("State_", "Transition_", "_fsc")):
+        cls += "Controller"  # would clash with a name the generated code itself defines
 
     all_states = list(machine.all_states())
     all_transitions = list(machine.all_transitions())
