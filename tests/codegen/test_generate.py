@@ -134,7 +134,7 @@ def keyword_machine(name: str = "class") -> Machine:
     """Ids that are keywords of C++ (int, class) and Python (if, None), a state and a
     transition sharing an id, and the machine's own name as a state id."""
     return Machine(name=name, states=[
-        State("int", actions=[Action("delete")],
+        State("int", actions=[Action("delete"), Action("Robot")],
               transitions=[Transition("if", "None", "robot.b0"), Transition("int", "class")]),
         State("None", transitions=[Transition("class", "int", "!robot.b0")]),
         State("class", transitions=[Transition("None", "int")]),
