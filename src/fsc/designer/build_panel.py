@@ -11,6 +11,7 @@ Editor at the error, see :mod:`fsc.designer.dct`).
 
 from __future__ import annotations
 
+import atexit
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -139,6 +140,19 @@ class BuildJob(QThread):
             build.cancel()  # Build.cancel is safe from any thread
 
 
+_LIVE_JOBS: set[BuildJob] = set()
+"""Jobs whose thread still runs: a job outlives a closed panel until its thread ends (Qt
+aborts the process when a running QThread is destroyed)."""
+
+
+@atexit.register
+def stop_all_jobs(timeout_ms: int = 10_000) -> None:
+    """Cancel every running job and wait for its thread (at exit, or from a test)."""
+    for job in list(_LIVE_JOBS):
+        job.cancel()
+        job.wait(timeout_ms)
+
+
 _STATUS_COLOURS = {"ok": "#2e7d32", "running": "#0b5cad", "cancelled": "#9a6700"}
 
 
@@ -204,9 +218,11 @@ class BuildPanel(QWidget):
         self.result = None
         self._set_status("running", f"{'Building' if kind == BUILD else 'Generating'} "
                          f"{design.name}…")
-        job = BuildJob(kind, design, self)
+        job = BuildJob(kind, design)  # no parent: see _LIVE_JOBS
         job.output.connect(self.append_line)
         job.done.connect(self._done)
+        _LIVE_JOBS.add(job)
+        job.finished.connect(lambda: _LIVE_JOBS.discard(job))
         self.job = job
         self.cancel_button.setEnabled(True)
         job.start()

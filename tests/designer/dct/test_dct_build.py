@@ -92,7 +92,8 @@ def test_typo_in_raw_cpp_condition_click_lands_on_the_transition(qtbot, striker,
     assert cursor.selectionStart() == typo.index("distanse")
 
 
-def test_cancel_stops_a_running_build(qtbot, make_window, tmp_path):
+def slow_design(tmp_path):
+    """A design whose platform builds with a 30 s ``sleep``."""
     (tmp_path / "slow.platform.toml").write_text(
         'name = "slow"\n\n[robot]\nready = { type = "bool" }\n\n[actions]\nWait = "wait"\n\n'
         '[codegen]\ntarget = "python"\noutput = "slow-out"\n\n'
@@ -105,7 +106,11 @@ def test_cancel_stops_a_running_build(qtbot, make_window, tmp_path):
         '  <state id="A" x="100" y="100">\n'
         '    <transition id="T" event="" cond="robot.ready" target="A"/>\n'
         '    <action id="Wait"/>\n  </state>\n</scxml>\n', encoding="utf-8")
-    window = make_window(design)
+    return design
+
+
+def test_cancel_stops_a_running_build(qtbot, make_window, tmp_path):
+    window = make_window(slow_design(tmp_path))
     panel = window.panels["build"]
     press(window, "Ctrl+B")
     qtbot.waitUntil(lambda: "started" in panel.output.toPlainText() or not panel.running,
@@ -129,3 +134,22 @@ def test_design_errors_stop_generation_with_a_clear_status(qtbot, striker):
     assert "the design has errors" in panel.status.text()
     assert "BallKnownT" in panel.output.toPlainText() or "striker.fsc:" in \
         panel.output.toPlainText()
+
+
+def test_a_build_outlives_its_closed_panel_and_ends_cleanly(qtbot, make_window, tmp_path):
+    from fsc.designer import build_panel
+
+    window = make_window(slow_design(tmp_path))
+    panel = window.panels["build"]
+    press(window, "Ctrl+B")
+    qtbot.waitUntil(lambda: "started" in panel.output.toPlainText(), timeout=30_000)
+    job = panel.job
+    window.close()
+    destroyed = []
+    panel.destroyed.connect(lambda: destroyed.append(True))
+    window.docks["build"].deleteLater()  # the panel goes; its job's thread still runs
+    qtbot.waitUntil(lambda: bool(destroyed), timeout=5_000)
+    assert job in build_panel._LIVE_JOBS and job.isRunning()
+    build_panel.stop_all_jobs()
+    qtbot.waitUntil(lambda: job not in build_panel._LIVE_JOBS, timeout=5_000)
+    assert job.result.status == "cancelled"

@@ -337,3 +337,15 @@ def test_auto_layout_is_one_undo_step_outermost_first(make_window, tmp_path):
     press(window, "Ctrl+Shift+Z")
     assert machine.state("Kick").x == boxes["Kick"].x
     assert "already" not in window.statusBar().currentMessage()
+
+
+def test_a_design_that_cannot_run_says_why_and_does_not_step(striker):
+    striker.document.set_condition("BallKnownT", "robot.ballknown &&")
+    panel = striker.panels["run"]
+    press(striker, "F10")
+    assert panel.timeline.records == []
+    assert panel.status.text().startswith("Cannot run:")
+    assert "BallKnownT" in panel.status.text()
+    press(striker, "Ctrl+Z")
+    press(striker, "F10")
+    assert [r.state for r in panel.timeline.records] == ["SearchBallState"]
