@@ -166,3 +166,44 @@ def test_random_typed_designs_agree(tmp_path):
             f"typed design {k} (seed 99): generated Python differs"
         assert run_bundle(binary, ns, inputs, steps) == expected, \
             f"typed design {k} (seed 99): generated C++ differs"
+
+
+AWKWARD_IDS = ["int", "class", "if", "None", "Robot", "std", "fsc", "states", "transitions",
+               "_x", "_X", "__y", "x__y", "main", "NULL", "True", "Controller", "State",
+               "Transition", "actions", "set_field", "operator", "delete", "new", "lambda",
+               "def", "return", "switch", "case", "default", "leaf", "trace", "robot", "self",
+               "import", "from", "namespace", "template", "typename", "final", "override"]
+
+
+def _awkward(machine, rng: random.Random):
+    """Rename every state, transition and action to an id that is a keyword or a name the
+    generated code uses itself."""
+    pool = AWKWARD_IDS + [f"{w}{k}" for w in ("int", "None", "_Z") for k in range(40)]
+    state_ids = rng.sample(pool, len(list(machine.all_states())))
+    for state, new in zip(list(machine.all_states()), state_ids, strict=True):
+        machine.rename_state(state.id, new)
+    transition_ids = rng.sample(pool, len(list(machine.all_transitions())))
+    for (_, t), new in zip(list(machine.all_transitions()), transition_ids, strict=True):
+        machine.rename_transition(t.id, new)
+    for state in machine.all_states():
+        for action in state.actions:
+            action.id = rng.choice(AWKWARD_IDS)
+    return machine
+
+
+def test_awkward_ids_agree(tmp_path):
+    """Keywords of C++ and Python and the generated code's own names as ids: everything still
+    compiles (-Wall -Wextra -Werror), imports and gives the engine's trace."""
+    rng = random.Random(11)
+    designs = []
+    for i in range(24):
+        machine = random_machine(rng, n_states=rng.randint(2, 9), nested=(i % 2 == 0))
+        machine.name = rng.choice(AWKWARD_IDS)
+        designs.append(_awkward(machine, rng))
+    binary, namespaces = build_bundle([(m, None, None) for m in designs], tmp_path)
+    fields = {name.removeprefix("robot."): _bool for name in BOOL_FIELDS}
+    for k, (machine, ns) in enumerate(zip(designs, namespaces, strict=True)):
+        inputs = random_inputs(rng, fields, 8)
+        expected = engine_trace(machine, None, inputs, 10)
+        assert python_trace(machine, None, inputs, 10, tmp_path / f"py{k}") == expected, k
+        assert run_bundle(binary, ns, inputs, 10) == expected, k

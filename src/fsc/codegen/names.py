@@ -1,8 +1,9 @@
 """Turning design ids into names of the target language.
 
 Ids are identifiers (SPEC section 1), but some identifiers are keywords of a target language
-(``class``, ``if``) or reserved there (C++ names with a double underscore). Those get a trailing
-underscore; when that collides with another id, generation is refused with a clear message.
+(``class``, ``if``) or reserved there (C++ names with a double underscore, or an underscore and
+a capital at the start). Those are changed (``class_``, ``x_u_y``, ``u_Z``), with a number added
+if that meets another id.
 Traces always show the id itself, so the mapping is invisible outside the generated code.
 """
 
@@ -22,32 +23,35 @@ throw true try typedef typeid typename union unsigned using virtual void volatil
 xor xor_eq final override main NULL
 """.split())
 
+CPP_MEMBERS = frozenset({"actions", "select", "id", "index", "target_leaf", "condition",
+                         "check", "take", "robot_type", "name", "dispatch", "leaf_info",
+                         "transition_id", "initial_leaf", "leaf_count", "transition_count"})
+"""Members of the generated classes: a class may not be called like one of its members."""
+
 PYTHON_KEYWORDS = frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | {"None", "True",
                                                                                "False"}
 
-_RESERVED_CPP = re.compile(r"__|_[A-Z]")
-
-
-def _needs_mangling(name: str, language: str) -> bool:
+def _mangle(name: str, language: str) -> str:
     if language == "cpp":
-        return name in CPP_KEYWORDS or bool(_RESERVED_CPP.match(name)) or "__" in name
-    return name in PYTHON_KEYWORDS
+        while "__" in name:  # any double underscore is reserved in C++
+            name = name.replace("__", "_u_")
+        if re.match(r"_[A-Z]", name):  # so is an underscore and a capital at the start
+            name = "u" + name
+        return name + "_" if name in CPP_KEYWORDS or name in CPP_MEMBERS else name
+    return name + "_" if name in PYTHON_KEYWORDS else name
 
 
 def target_names(ids: list[str], language: str, what: str) -> dict[str, str]:
-    """id -> name in ``language`` for a list of ids of one kind (states, transitions, ...)."""
-    from fsc.codegen.targets import CodegenError
-
+    """id -> name in ``language`` for a list of ids of one kind (states, transitions, ...);
+    a mangled name that meets another id gets a number (deterministic: document order)."""
     taken = set(ids)
     names: dict[str, str] = {}
     for ident in ids:
-        name = ident
-        if _needs_mangling(ident, language):
-            name = ident.replace("__", "_u_") + "_"
-            if name in taken or _needs_mangling(name, language):
-                raise CodegenError(
-                    f"{what} id {ident!r} is a reserved word of the {language} target and "
-                    f"{name!r} is taken too: rename it")
+        name = _mangle(ident, language)
+        if name != ident:
+            base, k = name, 2
+            while name in taken:
+                name, k = f"{base}{k}", k + 1
             taken.add(name)
         names[ident] = name
     return names
