@@ -394,6 +394,8 @@ class RunPanel(QWidget):
                 self._set_status(f"Cannot run: {exc}", error=True)
                 return False
             self.session.breakpoints = self.breakpoints
+            if self.timeline.source_label != "run":
+                self.timeline.clear()  # a trace file was shown: the new run starts afresh
             self._design_changed = False
             self._pending_renames.clear()
             self._apply_controls()
@@ -428,7 +430,8 @@ class RunPanel(QWidget):
             return False
         record = outcome.record
         self.timeline.append([record])
-        self._show_live(record)
+        if self.timeline.at_end:  # not while the user looks at an earlier step
+            self._show_live(record)
         self.stepped.emit(record)
         if outcome.breakpoint is not None:
             what = "taken" if outcome.breakpoint == record.transition else "entered"

@@ -155,6 +155,9 @@ def test_timeline_scrubs_back_and_the_trace_saves_and_reopens(striker, make_wind
     QTest.keyClick(viewer.timeline.slider, Qt.Key.Key_End)
     assert active(other) == ["GoToBallState"]
     assert badges(other) == {"CloseEnoughT": False}
+    press(other, "F10")  # a new run replaces the trace shown
+    assert [r.step for r in viewer.timeline.records] == [0]
+    assert viewer.timeline.label.text() == "step 0 of 1"
 
 
 def test_editing_while_paused_takes_effect_on_resume(striker):
@@ -349,3 +352,22 @@ def test_a_design_that_cannot_run_says_why_and_does_not_step(striker):
     press(striker, "Ctrl+Z")
     press(striker, "F10")
     assert [r.state for r in panel.timeline.records] == ["SearchBallState"]
+
+
+def test_steps_made_while_scrubbed_back_keep_the_earlier_step_in_view(striker):
+    panel = striker.panels["run"]
+    press(striker, "F10")
+    click(panel.field_widgets["ballknown"])
+    press(striker, "F10")
+    press(striker, "F10")
+    assert active(striker) == ["GoToBallState"]
+    slider = panel.timeline.slider
+    QTest.keyClick(slider, Qt.Key.Key_Home)
+    assert active(striker) == ["SearchBallState"]
+    press(striker, "F10")
+    assert (slider.value(), slider.maximum()) == (0, 3)
+    assert active(striker) == ["SearchBallState"]  # still the step the user looks at
+    QTest.keyClick(slider, Qt.Key.Key_End)
+    assert active(striker) == ["GoToBallState"]
+    press(striker, "F10")
+    assert slider.value() == slider.maximum() == 4  # at the end it follows the run again
