@@ -192,18 +192,21 @@ def _awkward(machine, rng: random.Random):
 
 
 def test_awkward_ids_agree(tmp_path):
-    """Keywords of C++ and Python and the generated code's own names as ids: everything still
-    compiles (-Wall -Wextra -Werror), imports and gives the engine's trace."""
+    """Keywords of C++ and Python and the generated code's own names as ids (a transition
+    called ``std`` beside conditions calling ``std::abs``): everything still compiles with
+    -Wall -Wextra -Werror, imports and gives the engine's trace."""
     rng = random.Random(11)
+    profile = typed_profile()
     designs = []
     for i in range(24):
-        machine = random_machine(rng, n_states=rng.randint(2, 9), nested=(i % 2 == 0))
+        machine = random_machine(rng, n_states=rng.randint(2, 9), nested=(i % 2 == 0),
+                                 condition=lambda r: random_condition(r, max_depth=3))
         machine.name = rng.choice(AWKWARD_IDS)
         designs.append(_awkward(machine, rng))
-    binary, namespaces = build_bundle([(m, None, None) for m in designs], tmp_path)
-    fields = {name.removeprefix("robot."): _bool for name in BOOL_FIELDS}
+    binary, namespaces = build_bundle([(m, profile, None) for m in designs], tmp_path)
     for k, (machine, ns) in enumerate(zip(designs, namespaces, strict=True)):
-        inputs = random_inputs(rng, fields, 8)
-        expected = engine_trace(machine, None, inputs, 10)
-        assert python_trace(machine, None, inputs, 10, tmp_path / f"py{k}") == expected, k
+        inputs = [random_robot(rng)] + [
+            {n: v for n, v in random_robot(rng).items() if rng.random() < 0.4} for _ in range(7)]
+        expected = engine_trace(machine, profile, inputs, 10)
+        assert python_trace(machine, profile, inputs, 10, tmp_path / f"py{k}") == expected, k
         assert run_bundle(binary, ns, inputs, 10) == expected, k

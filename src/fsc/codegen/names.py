@@ -25,7 +25,8 @@ xor xor_eq final override main NULL
 
 CPP_MEMBERS = frozenset({"actions", "select", "id", "index", "target_leaf", "condition",
                          "check", "take", "robot_type", "name", "dispatch", "leaf_info",
-                         "transition_id", "initial_leaf", "leaf_count", "transition_count"})
+                         "transition_id", "initial_leaf", "leaf_count", "transition_count",
+                         "std"})  # conditions call std:: unqualified
 """Members of the generated classes: a class may not be called like one of its members."""
 
 PYTHON_KEYWORDS = frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | {"None", "True",
