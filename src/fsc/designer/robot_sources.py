@@ -38,6 +38,39 @@ def profile_robot(profile) -> InputRobot:
     return InputRobot({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
 
 
+def design_fields(machine) -> dict[str, str]:
+    """For a design without a platform: the robot fields its conditions read, with the type
+    their use implies (``bool`` when used as a truth value, else ``float``), in first-use
+    order. Raw-code and unparsable conditions are skipped."""
+    from fsc.conditions import Binary, Call, Name, Unary, analyse_condition
+
+    found: dict[str, str] = {}
+
+    def visit(node, as_truth: bool) -> None:
+        if isinstance(node, Name):
+            if node.is_robot and node.field:
+                kind = "bool" if as_truth else "float"
+                if found.get(node.field) != "float":  # a number anywhere wins
+                    found[node.field] = kind
+        elif isinstance(node, Unary):
+            visit(node.operand, node.op == "!")
+        elif isinstance(node, Binary):
+            logical = node.op in ("&&", "||")
+            visit(node.left, logical)
+            visit(node.right, logical)
+        elif isinstance(node, Call):
+            for arg in node.args:
+                visit(arg, False)
+
+    for _, transition in machine.all_transitions():
+        if transition.lang:
+            continue
+        analysis = analyse_condition(transition.cond)
+        if analysis.expr is not None:
+            visit(analysis.expr, True)
+    return found
+
+
 class RobotSource:
     """Base class of robot sources; see the module docstring."""
 
@@ -73,11 +106,18 @@ class ManualSource(RobotSource):
     def __init__(self) -> None:
         self.robot: InputRobot | None = None
         self._profile = None
+        self._fields: dict[str, str] = {}
 
     def open(self, machine, profile, build_engine: BuildEngine):
-        if self.robot is None or profile is not self._profile:
+        if profile is None:
+            # no platform: the fields the conditions read, so the user can set them
+            fields = design_fields(machine)
+            if self.robot is None or self._profile is not None or fields != self._fields:
+                self.robot = InputRobot(fields)
+                self._fields = fields
+        elif self.robot is None or profile is not self._profile:
             self.robot = profile_robot(profile)  # values the user set survive a reset
-            self._profile = profile
+        self._profile = profile
         return build_engine(self.robot, None)
 
     def set(self, name: str, value) -> None:

@@ -43,6 +43,7 @@ from fsc.designer.robot_sources import (
     ManualSource,
     RecordedSource,
     RobotSource,
+    design_fields,
     make_simulator,
     simulator_names,
 )
@@ -72,6 +73,7 @@ class RunPanel(QWidget):
         self._pending_renames: dict[str, str] = {}
         self._design_changed = False
         self.field_widgets: dict[str, QWidget] = {}
+        self._shown_fields: dict[str, tuple] = {}
         self.sim_view = None
         self.timer = QTimer(self)
         self.timer.timeout.connect(self._tick)
@@ -210,6 +212,9 @@ class RunPanel(QWidget):
         self._set_status("Not started: Step (F10) or Run (F5)")
 
     def _model_changed(self, change) -> None:
+        if self.document.profile is None and (change.structure or change.content) \
+                and self._fields() != self._shown_fields:
+            self._build_field_controls()
         if self.session is not None:
             self._design_changed = True
             for old, new in change.renamed.items():
@@ -328,32 +333,43 @@ class RunPanel(QWidget):
         while self.fields_form.rowCount():
             self.fields_form.removeRow(0)
         self.field_widgets.clear()
-        profile = self.document.profile if self.document is not None else None
-        if profile is None:
-            self.fields_form.addRow(QLabel("The design names no platform: no robot fields "
-                                           "to set (conditions read unset fields as errors)"))
-            return
-        for field in profile.fields.values():
-            if field.type == "bool":
+        self._shown_fields = self._fields()
+        if not self._shown_fields:
+            self.fields_form.addRow(QLabel("No robot fields: the platform declares none and "
+                                           "no condition reads one"))
+        for name, (type_, initial, description) in self._shown_fields.items():
+            if type_ == "bool":
                 widget = QCheckBox()
-                widget.setChecked(bool(field.initial))
-                widget.toggled.connect(lambda on, n=field.name: self.set_field(n, bool(on)))
-            elif field.type == "int":
+                widget.setChecked(bool(initial))
+                widget.toggled.connect(lambda on, n=name: self.set_field(n, bool(on)))
+            elif type_ == "int":
                 widget = QSpinBox()
                 widget.setRange(-2_000_000_000, 2_000_000_000)
-                widget.setValue(int(field.initial))
-                widget.valueChanged.connect(lambda v, n=field.name: self.set_field(n, int(v)))
+                widget.setValue(int(initial))
+                widget.valueChanged.connect(lambda v, n=name: self.set_field(n, int(v)))
             else:
                 widget = QDoubleSpinBox()
                 widget.setRange(-1e9, 1e9)
                 widget.setDecimals(3)
                 widget.setSingleStep(0.1)
-                widget.setValue(float(field.initial))
-                widget.valueChanged.connect(lambda v, n=field.name: self.set_field(n, float(v)))
-            widget.setObjectName(f"field:{field.name}")
-            widget.setToolTip(f"robot.{field.name} ({field.type}): {field.description}")
-            self.field_widgets[field.name] = widget
-            self.fields_form.addRow(f"{field.name}:", widget)
+                widget.setValue(float(initial))
+                widget.valueChanged.connect(lambda v, n=name: self.set_field(n, float(v)))
+            widget.setObjectName(f"field:{name}")
+            widget.setToolTip(f"robot.{name} ({type_}): {description}")
+            self.field_widgets[name] = widget
+            self.fields_form.addRow(f"{name}:", widget)
+
+    def _fields(self) -> dict[str, tuple[str, object, str]]:
+        """name -> (type, initial value, description) of the manual controls: the
+        platform's robot fields, or without one the fields the conditions read."""
+        if self.document is None:
+            return {}
+        profile = self.document.profile
+        if profile is not None:
+            return {f.name: (f.type, f.initial, f.description) for f in profile.fields.values()}
+        return {name: (type_, False if type_ == "bool" else 0.0,
+                       "read by the design's conditions (no platform)")
+                for name, type_ in design_fields(self.document.machine).items()}
 
     def set_field(self, name: str, value) -> None:
         """A manual control changed: the robot has the new value from the next step on."""

@@ -10,7 +10,7 @@ import pytest
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtGui import QKeySequence
 from PySide6.QtTest import QTest
-from PySide6.QtWidgets import QCheckBox
+from PySide6.QtWidgets import QApplication, QCheckBox
 
 from fsc.designer import robot_sources
 from fsc.designer.robot_sources import RobotSource, profile_robot
@@ -32,6 +32,7 @@ def badges(window) -> dict[str, object]:
 
 
 def click(widget) -> None:
+    QApplication.processEvents()  # a user clicks what the event loop has shown
     assert widget.isVisible(), widget.objectName()
     if isinstance(widget, QCheckBox):  # on its box, not in the empty room beside it
         at = QPoint(widget.height() // 2, widget.height() // 2)
@@ -371,3 +372,26 @@ def test_steps_made_while_scrubbed_back_keep_the_earlier_step_in_view(striker):
     assert active(striker) == ["GoToBallState"]
     press(striker, "F10")
     assert slider.value() == slider.maximum() == 4  # at the end it follows the run again
+
+
+def test_without_a_platform_the_controls_are_the_fields_the_conditions_read(make_window,
+                                                                            striker_file):
+    text = striker_file.read_text().replace(' platform="soccer"', "")
+    striker_file.write_text(text)
+    window = make_window(striker_file)
+    panel = window.panels["run"]
+    assert window.document.profile is None
+    widgets = panel.field_widgets
+    assert list(widgets) == ["ballknown", "ball.distance"]
+    assert isinstance(widgets["ballknown"], QCheckBox)
+    assert type(widgets["ball.distance"]).__name__ == "QDoubleSpinBox"
+    press(window, "F10")
+    assert panel.timeline.records, panel.status.text()
+    click(widgets["ballknown"])
+    press(window, "F10")
+    press(window, "F10")
+    # `threshold` has no value without the platform: the step says so
+    assert [r.transition for r in panel.timeline.records] == [None, "BallKnownT"]
+    assert "threshold" in panel.status.text()
+    window.document.set_condition("CloseEnoughT", "robot.ball.distance < robot.reach")
+    assert list(panel.field_widgets) == ["ballknown", "ball.distance", "reach"]
