@@ -3,7 +3,7 @@
 The description names the paper's three templates (controller, state, transition), the files to
 render (``[[output]]``: template, output path, ``user_owned`` for generation-gap files created
 once), a folder of static files copied verbatim, the condition translator to use, the build
-command and how to run the built program. Built-in targets live in ``fsc/codegen/targets/``;
+command and how to run the built program. Built-in targets live in ``fsc/codegen/templates/``;
 a user's own folder is named with ``--target DIR`` or by the platform profile.
 """
 
@@ -15,7 +15,9 @@ from pathlib import Path
 
 from fsc.errors import FscError
 
-BUILTIN_DIR = Path(__file__).parent / "targets"
+BUILTIN_DIR = Path(__file__).parent / "templates"
+"""Built-in target folders (named so that the package data pattern ``templates/**/*`` ships
+them in a wheel)."""
 
 
 class CodegenError(FscError):
