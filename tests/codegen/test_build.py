@@ -157,3 +157,23 @@ def test_python_target_build_byte_compiles(tmp_path):
     assert result.exit_code == 0, result.output
     assert "py_compile" in result.output
     assert Path(tmp_path / "py" / "typo_controller.py").is_file()
+
+
+def test_profile_names_target_folder_output_and_build_command(tmp_path):
+    """A user profile beside the design: its template folder (relative to the profile), its
+    output folder (relative to the design) and its build command."""
+    from test_generate import _user_target
+
+    _user_target(tmp_path / "mytemplates", "{{ program }}.txt")
+    (tmp_path / "robot.platform.toml").write_text(
+        'name = "mine"\n[robot]\nballknown = { type = "bool" }\nfallen = { type = "bool" }\n'
+        '[actions]\nKick = "kick"\n[codegen]\ntarget = "mytemplates"\noutput = "out"\n'
+        '[build]\ncommand = "echo built-by-profile && ls"\n', encoding="utf-8")
+    design = tmp_path / "typo.fsc"
+    text = TYPO.replace("balknown", "ballknown").replace(' lang="cpp"', "")
+    design.write_text(text.replace('platform="soccer"', 'platform="robot.platform.toml"'),
+                      encoding="utf-8")
+    result = run_cli(str(design))
+    assert result.exit_code == 0, result.output
+    assert "built-by-profile" in result.output and "typo.txt" in result.output
+    assert (tmp_path / "out" / "typo.txt").read_text().startswith("# generated from typo.fsc")
