@@ -395,3 +395,17 @@ def test_without_a_platform_the_controls_are_the_fields_the_conditions_read(make
     assert "threshold" in panel.status.text()
     window.document.set_condition("CloseEnoughT", "robot.ball.distance < robot.reach")
     assert list(panel.field_widgets) == ["ballknown", "ball.distance", "reach"]
+
+
+def test_transitions_after_the_one_taken_show_not_checked(striker):
+    tid = striker.document.add_transition("SearchBallState", "KickState", "robot.fallen")
+    panel = striker.panels["run"]
+    press(striker, "F10")
+    assert badges(striker) == {"BallKnownT": False, tid: False}  # both evaluated, in order
+    assert panel.timeline.records[-1].checked == (("BallKnownT", False), (tid, False))
+    click(panel.field_widgets["ballknown"])
+    press(striker, "F10")
+    # the first true condition wins: the lower-priority one was not evaluated
+    assert badges(striker) == {"BallKnownT": True, tid: "unchecked"}
+    texts = {item.data(0): item.text() for item in striker.scene.run_overlay().items["values"]}
+    assert texts == {"BallKnownT": "✓ true", tid: "not checked"}
