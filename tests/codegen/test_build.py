@@ -177,3 +177,19 @@ def test_profile_names_target_folder_output_and_build_command(tmp_path):
     assert result.exit_code == 0, result.output
     assert "built-by-profile" in result.output and "typo.txt" in result.output
     assert (tmp_path / "out" / "typo.txt").read_text().startswith("# generated from typo.fsc")
+
+
+def test_raw_cpp_statements_like_the_papers_figure(tmp_path):
+    """Raw C++ may be the paper's statement form (`if (...) return true;`): it is pasted as
+    the condition's body, which returns false when it falls through."""
+    design = tmp_path / "typo.fsc"
+    design.write_text(TYPO.replace('cond="robot.balknown || robot.fallen"',
+                                   'cond="if (robot.ballknown) { return !robot.fallen; }"'),
+                      encoding="utf-8")
+    out = tmp_path / "out"
+    assert run_cli(str(design), "-o", str(out)).exit_code == 0
+    inputs = '{"ballknown": false}\n{"ballknown": true}\n{}\n{"fallen": true}\n'
+    done = subprocess.run([str(out / "typo")], input=inputs, capture_output=True, text=True,
+                          check=True)
+    taken = [line.split('"transition": ')[1].rstrip("}") for line in done.stdout.splitlines()]
+    assert taken == ["null", '"TypoT"', '"BackT"', '"FineT"']
