@@ -160,6 +160,8 @@ def test_a_file_without_layout_is_laid_out() -> None:
 
 
 def test_qt_creator_layout_is_read() -> None:
+    if not CORPUS.exists():
+        pytest.skip("corpus not present")
     machine = import_scxml(CORPUS / "robotics" / "test_sm.scxml").machine
     assert (machine.state("State_1").x, machine.state("State_1").y) == \
         pytest.approx((366.85, 170.10))
