@@ -1,8 +1,8 @@
 """``fsc generate FILE [--target cpp|python|DIR] [-o OUTDIR]``: generate code (SPEC section 6).
 
 The target is ``--target``, else the platform profile's, else ``cpp``; the output folder is
-``-o``, else the profile's ``output`` (relative to the design), else ``FILE-TARGET`` beside the
-design. The design is checked first: errors stop generation (exit 1); an unusable file exits 2.
+``-o``, else the profile's ``output`` (relative to the design; for the profile's own target),
+else ``FILE-TARGET`` beside the design. The design is checked first: errors stop generation (exit 1); an unusable file exits 2.
 User-owned files (actions, Makefile) that exist already are kept (generation gap).
 """
 
@@ -67,7 +67,8 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
     except FscError as exc:
         raise Stop(EXIT_UNUSABLE, [f"error: {exc}"]) from None
     if outdir is None:
-        output = getattr(profile, "output", None)
+        # the profile's folder is for the profile's target: another target must not mix in
+        output = getattr(profile, "output", None) if not target_ref else None
         outdir = str(design.parent / output) if output else \
             str(design.parent / f"{design.stem}-{target.name}")
     return Prepared(loaded.machine, profile, target, Path(outdir), design,
