@@ -2,7 +2,8 @@
 
 The target is ``--target``, else the platform profile's, else ``cpp``; the output folder is
 ``-o``, else the profile's ``output`` (relative to the design; for the profile's own target),
-else ``FILE-TARGET`` beside the design. The design is checked first: errors stop generation (exit 1); an unusable file exits 2.
+else ``FILE-TARGET`` beside the design. The design is checked first: errors stop generation
+(exit 1); an unusable file exits 2.
 User-owned files (actions, Makefile) that exist already are kept (generation gap).
 """
 
