@@ -5,7 +5,7 @@ actions in the order they run. Add (button, Enter or double-click on the left; D
 filter box for the list), Remove (button, Delete on the right), Up/Down (buttons, Ctrl+Up /
 Ctrl+Down on the right). An action the
 platform does not declare (or any action, in a design without a platform) can be added by typing
-its id into the filter box and pressing Enter.
+its id into the filter box and pressing Enter. Enter in the empty filter box is OK.
 
 The dialog only edits a list of ids; :func:`apply_actions` hands the chosen list to
 ``Document.set_actions``, so OK is one undoable step. :func:`edit_actions` does both for a
@@ -202,6 +202,7 @@ class ActionSelectorDialog(QDialog):
         """Enter in the filter box: add the only match, an exact match, or a new id."""
         text = self.filter_edit.text().strip()
         if not text:
+            self.accept()  # type, Enter, type, Enter... and Enter on nothing is OK
             return
         matches = [self.proxy.index(r, 0).data(ID_ROLE) for r in range(self.proxy.rowCount())]
         if text in self._descriptions:

@@ -338,15 +338,27 @@ class Document(QObject):
                 s.transitions = [t for t in s.transitions if t.target is None or t.target in kept]
         return write_fsc(Machine(name="fragment", states=copies))
 
-    def paste_fragment(self, data: bytes, offset: tuple[float, float] = (20.0, 20.0)
-                       ) -> list[str]:
-        """Paste copied states with fresh unique ids, shifted by ``offset``; one undo step.
+    def copy_parent(self, ids: list[str]) -> str | None:
+        """The state holding all the states of a copy (None: top level, or no one parent),
+        so a paste lands beside the originals instead of over their container."""
+        states = [i for i in ids if self.kind_of(i) == "state"]
+        top = [i for i in states
+               if not any(a.id in states for a in self.machine.ancestors(i)[:-1])]
+        parents = {(p.id if (p := self.machine.parent_of(i)) else None) for i in top}
+        return parents.pop() if len(parents) == 1 else None
+
+    def paste_fragment(self, data: bytes, offset: tuple[float, float] = (20.0, 20.0),
+                       parent_id: str | None = None) -> list[str]:
+        """Paste copied states with fresh unique ids, shifted by ``offset``, at top level or
+        inside ``parent_id`` (when that state still exists); one undo step.
         Returns the ids of the pasted top-level states."""
         from fsc.io.fsc_format import read_fsc_bytes
 
         fragment = read_fsc_bytes(data).machine
         if not fragment.states:
             return []
+        if parent_id is not None and self.kind_of(parent_id) != "state":
+            parent_id = None  # the container was deleted or renamed since the copy
         taken: set[str] = set()
         renames: dict[str, str] = {}
         for s in fragment.all_states():
@@ -356,6 +368,10 @@ class Document(QObject):
             s.id = renames[s.id]
             s.x += offset[0]
             s.y += offset[1]
+            # lines of the clipboard's text mean nothing in this design's file
+            s.source = None
+            for element in (*s.actions, *s.transitions):
+                element.source = None
             if s.initial is not None:
                 s.initial = renames.get(s.initial)
             for t in s.transitions:
@@ -367,7 +383,7 @@ class Document(QObject):
                     t.target = renames.get(t.target)
         macro = cmd.StepMacroCommand(self, "Paste")
         for s in fragment.states:
-            macro.add(cmd.AddStateCommand(self, s))
+            macro.add(cmd.AddStateCommand(self, s, parent_id))
         self._push(macro)
         return [s.id for s in fragment.states]
 

@@ -34,6 +34,7 @@ from PySide6.QtWidgets import (
 
 from fsc.designer.document import CLIPBOARD_MIME, Document
 from fsc.designer.items import GRID
+from fsc.designer.problems_panel import summary as problem_summary
 from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
 from fsc.designer.scene import DiagramScene
 from fsc.designer.settings import DesignerSettings
@@ -42,6 +43,8 @@ from fsc.designer.view import DiagramView
 from fsc.errors import FscError, ModelError
 
 APP_NAME = "FSC Designer"
+CLIPBOARD_PARENT_MIME = "application/x-fsc-fragment-parent"
+"""The id of the state the copied states were in (absent: top level); a paste goes there."""
 FILE_FILTER = "FSC designs (*.fsc);;All files (*)"
 
 
@@ -131,6 +134,8 @@ class MainWindow(QMainWindow):
         a("copy", "&Copy", self.copy, S.Copy)
         a("paste", "&Paste", self.paste, S.Paste)
         a("delete", "&Delete", self.delete_selection, S.Delete)
+        a("rename", "Re&name", self.rename_selection, "F2",
+          "Rename the selected state or transition on the canvas")
         a("select_all", "Select &All", self.scene.select_all, S.SelectAll)
         a("find", "&Find…", self.focus_find, S.Find)
         a("zoom_in", "Zoom &In", self.view.zoom_in, S.ZoomIn)
@@ -159,7 +164,8 @@ class MainWindow(QMainWindow):
         edit = bar.addMenu("&Edit")
         edit.addActions([acts["undo"], acts["redo"]])
         edit.addSeparator()
-        edit.addActions([acts["cut"], acts["copy"], acts["paste"], acts["delete"]])
+        edit.addActions([acts["cut"], acts["copy"], acts["paste"], acts["delete"],
+                         acts["rename"]])
         edit.addSeparator()
         edit.addActions([acts["select_all"], acts["find"]])
         view = bar.addMenu("&View")
@@ -178,6 +184,8 @@ class MainWindow(QMainWindow):
                     "fit", None, "check"):
             if key is None:
                 bar.addSeparator()
+            elif key in ("undo", "redo"):
+                bar.addAction(self._steady_undo_action(key))
             else:
                 bar.addAction(self.actions[key])
         bar.addSeparator()
@@ -189,6 +197,27 @@ class MainWindow(QMainWindow):
         self.find_edit.returnPressed.connect(lambda: self.find(self.find_edit.text()))
         bar.addWidget(self.find_edit)
         self.addToolBar(bar)
+
+    def _steady_undo_action(self, key: str) -> QAction:
+        """A toolbar twin of Undo or Redo that always reads "Undo"/"Redo": the menu's action
+        names the command ("Undo Add state State1"), which would resize the button and shift
+        every tool after it on each edit. The full text goes to the tooltip."""
+        menu_action = self.actions[key]
+        label = "Undo" if key == "undo" else "Redo"
+        twin = QAction(label, self)
+        twin.setObjectName(f"toolbar{label}")
+        twin.triggered.connect(self.undo_group.undo if key == "undo" else self.undo_group.redo)
+
+        def follow() -> None:
+            twin.setEnabled(menu_action.isEnabled())
+            text = menu_action.text().replace("&", "")
+            shortcut = menu_action.shortcut().toString(QKeySequence.SequenceFormat.NativeText)
+            twin.setToolTip(f"{text} ({shortcut})" if shortcut else text)
+
+        menu_action.changed.connect(follow)
+        follow()
+        self.actions[f"toolbar_{key}"] = twin
+        return twin
 
     def _dock(self, key: str, title: str, widget: QWidget, area: Qt.DockWidgetArea
               ) -> QDockWidget:
@@ -259,10 +288,7 @@ class MainWindow(QMainWindow):
         self.setWindowModified(self.document.is_modified())
 
     def _update_problem_count(self) -> None:
-        diagnostics = self.document.diagnostics()
-        errors = sum(1 for d in diagnostics if d.is_error)
-        warnings = len(diagnostics) - errors
-        self.problems_label.setText(f"{errors} errors, {warnings} warnings")
+        self.problems_label.setText(problem_summary(self.document.diagnostics()))
 
     def show_message(self, text: str) -> None:
         self.statusBar().showMessage(text, 6000)
@@ -281,11 +307,20 @@ class MainWindow(QMainWindow):
                                               FILE_FILTER)
         return Path(name) if name else None
 
-    def ask_save_path(self, title: str = "Save design as", filters: str = FILE_FILTER
-                      ) -> Path | None:
-        start = str(self.document.path) if self.document.path else self._dialog_folder()
-        name, _ = QFileDialog.getSaveFileName(self, title, start, filters)
+    def ask_save_path(self, title: str = "Save design as", filters: str = FILE_FILTER,
+                      suffix: str = ".fsc") -> Path | None:
+        name, _ = QFileDialog.getSaveFileName(self, title, str(self.proposed_path(suffix)),
+                                              filters)
         return Path(name) if name else None
+
+    def proposed_path(self, suffix: str = ".fsc") -> Path:
+        """What a save dialog offers: the design's own file with ``suffix`` (an exported image
+        is never offered the design's name), else the machine's name in the last folder."""
+        if self.document.path is not None:
+            return self.document.path.with_suffix(suffix)
+        name = self.document.machine.name.strip()
+        stem = name if name and all(c.isalnum() or c in "_-." for c in name) else "untitled"
+        return Path(self._dialog_folder()) / f"{stem}{suffix}"
 
     def show_error(self, text: str) -> None:
         QMessageBox.warning(self, APP_NAME, text)
@@ -394,7 +429,7 @@ class MainWindow(QMainWindow):
 
     def export_image(self, path: Path | str | None = None) -> bool:
         path = Path(path) if path is not None else self.ask_save_path(
-            "Export image", "PNG image (*.png);;SVG drawing (*.svg)")
+            "Export image", "PNG image (*.png);;SVG drawing (*.svg)", ".png")
         if path is None:
             return False
         if path.suffix.lower() == ".svg":
@@ -468,6 +503,17 @@ class MainWindow(QMainWindow):
         except ModelError as exc:
             self.show_message(str(exc))
 
+    def rename_selection(self) -> bool:
+        """Open the inline editor on the one selected state or transition (F2)."""
+        ids = self.document.selected_ids()
+        if len(ids) != 1 or self.document.kind_of(ids[0]) not in ("state", "transition"):
+            self.show_message("Select one state or transition to rename")
+            return False
+        self.reveal(ids[0])
+        self.view.setFocus(Qt.FocusReason.ShortcutFocusReason)  # the editor needs the keys
+        self.scene.start_rename(ids[0])
+        return True
+
     def copy(self) -> bool:
         data = self.document.copy_fragment(self.document.selected_ids())
         if data is None:
@@ -475,6 +521,9 @@ class MainWindow(QMainWindow):
             return False
         mime = QMimeData()
         mime.setData(CLIPBOARD_MIME, data)
+        parent = self.document.copy_parent(self.document.selected_ids())
+        if parent is not None:
+            mime.setData(CLIPBOARD_PARENT_MIME, parent.encode("utf-8"))
         mime.setText(data.decode("utf-8"))
         QApplication.clipboard().setMimeData(mime)
         self._paste_count = 0
@@ -491,9 +540,11 @@ class MainWindow(QMainWindow):
             return []
         self._paste_count += 1
         offset = GRID * 4 * self._paste_count
+        parent = (bytes(mime.data(CLIPBOARD_PARENT_MIME)).decode("utf-8")
+                  if mime.hasFormat(CLIPBOARD_PARENT_MIME) else None)
         try:
             ids = self.document.paste_fragment(bytes(mime.data(CLIPBOARD_MIME)),
-                                               (offset, offset))
+                                               (offset, offset), parent_id=parent)
         except (FscError, ValueError) as exc:
             self.show_message(f"Cannot paste: {exc}")
             return []
@@ -560,9 +611,8 @@ class MainWindow(QMainWindow):
         if dock is not None:
             dock.show()
             dock.raise_()
-        errors = sum(1 for d in diagnostics if d.is_error)
         self.show_message("The design is clean" if not diagnostics
-                          else f"{errors} errors, {len(diagnostics) - errors} warnings")
+                          else problem_summary(diagnostics))
 
     def register_design_hook(self, key: str, callback) -> None:
         """Wire Generate, Build or Run (``key``) to ``callback(window)``."""

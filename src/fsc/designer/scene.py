@@ -694,6 +694,11 @@ class DiagramScene(QGraphicsScene):
             self.message.emit(str(exc))
             return None
         self.document.select([new_id])
+        # the keys now act on the new state (Delete, arrows, F2, Ctrl+C), not on whatever
+        # field had the focus before the toolbox was used
+        for view in self.views():
+            view.setFocus(Qt.FocusReason.OtherFocusReason)
+            break
         return new_id
 
     # ---- showing a run (the design-code-test issue drives this) --------------------------

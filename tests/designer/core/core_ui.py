@@ -4,7 +4,9 @@ sent with QTest to the view's viewport (so the view, the scene and the items all
 from __future__ import annotations
 
 from PySide6.QtCore import QPoint, QPointF, Qt
+from PySide6.QtGui import QDragEnterEvent, QDragMoveEvent, QDropEvent
 from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QApplication
 
 LEFT = Qt.MouseButton.LeftButton
 NONE = Qt.KeyboardModifier.NoModifier
@@ -44,3 +46,19 @@ def state_edge(window, state_id: str) -> tuple[float, float]:
     """A point on the state's border band (where a drag draws a transition)."""
     r = window.scene.state_rect(state_id)
     return r.center().x(), r.bottom() - 3
+
+
+def send_drop(window, x: float, y: float, mime) -> None:
+    """A real drag-and-drop sequence of events on the canvas's viewport."""
+    viewport = window.view.viewport()
+    pos = QPointF(vp(window, x, y))
+    copy_action = Qt.DropAction.CopyAction
+    enter = QDragEnterEvent(pos, copy_action, mime, LEFT, NONE)
+    QApplication.sendEvent(viewport, enter)
+    assert enter.isAccepted()
+    move = QDragMoveEvent(pos, copy_action, mime, LEFT, NONE)
+    QApplication.sendEvent(viewport, move)
+    assert move.isAccepted()
+    drop = QDropEvent(pos, copy_action, mime, LEFT, NONE)
+    QApplication.sendEvent(viewport, drop)
+    assert drop.isAccepted()

@@ -6,33 +6,15 @@ from __future__ import annotations
 import copy
 
 import pytest
-from core_ui import click, double_click, drag, state_centre, state_edge, vp
+from core_ui import click, double_click, drag, send_drop, state_centre, state_edge, vp
 from PySide6.QtCore import QPoint, QPointF, Qt
-from PySide6.QtGui import QDrag, QDragEnterEvent, QDragMoveEvent, QDropEvent, QKeySequence
+from PySide6.QtGui import QDrag, QDragEnterEvent, QDragMoveEvent, QKeySequence
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 
 from fsc.designer.items import GRID
 from fsc.designer.scene import TOOL_MIME
 from fsc.designer.toolbox import tool_mime_data
-
-
-def send_drop(window, x: float, y: float, mime) -> None:
-    """A real drag-and-drop sequence of events on the canvas's viewport."""
-    viewport = window.view.viewport()
-    pos = QPointF(vp(window, x, y))
-    copy_action = Qt.DropAction.CopyAction
-    left = Qt.MouseButton.LeftButton
-    mods = Qt.KeyboardModifier.NoModifier
-    enter = QDragEnterEvent(pos, copy_action, mime, left, mods)
-    QApplication.sendEvent(viewport, enter)
-    assert enter.isAccepted()
-    move = QDragMoveEvent(pos, copy_action, mime, left, mods)
-    QApplication.sendEvent(viewport, move)
-    assert move.isAccepted()
-    drop = QDropEvent(pos, copy_action, mime, left, mods)
-    QApplication.sendEvent(viewport, drop)
-    assert drop.isAccepted()
 
 
 def test_toolbox_state_button_starts_a_drag_with_the_state_tool(window, monkeypatch):

@@ -24,7 +24,8 @@ def test_menus_hold_the_issues_commands_with_standard_shortcuts(window):
     assert menus["File"] == ["New", "Open…", "Open Recent", "Save", "Save As…",
                              "Export Image…", "Quit"]
     assert menus["Edit"][:2] == ["Undo", "Redo"]
-    assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Select All", "Find…"]
+    assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Rename", "Select All",
+                                 "Find…"]
     assert menus["View"] == ["Zoom In", "Zoom Out", "Actual Size", "Fit to Window", "Panels"]
     assert menus["Design"][:4] == ["Check", "Generate", "Build", "Run"]
     standard = QKeySequence.StandardKey

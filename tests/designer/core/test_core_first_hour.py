@@ -1,0 +1,185 @@
+"""Regressions found by using the designer as a student does in the first hour (round 2):
+each test drives the real widgets (toolbar buttons, the toolbox drop, keys on the focused
+widget, the clipboard, the property browser's fields)."""
+
+from __future__ import annotations
+
+from core_ui import click, send_drop, state_centre
+from PySide6.QtCore import QPoint, Qt
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QApplication, QToolBar
+
+from fsc.designer.toolbox import tool_mime_data
+from fsc.designer.view import DiagramView
+
+
+def toolbar_button(window, key: str):
+    bar = window.findChild(QToolBar, "mainToolbar")
+    return bar.widgetForAction(window.actions[key])
+
+
+def test_toolbar_undo_keeps_its_width_and_names_the_command_in_its_tooltip(window, qtbot):
+    doc = window.document
+    undo, redo = toolbar_button(window, "toolbar_undo"), toolbar_button(window, "toolbar_redo")
+    assert undo is not None and not undo.isEnabled()
+    width = undo.width()
+    doc.add_state(0, 0, state_id="AVeryLongStateNameIndeed")
+    assert undo.isEnabled() and undo.text() == "Undo"
+    assert undo.width() == width  # the tools after it do not jump
+    assert "Add state AVeryLongStateNameIndeed" in undo.toolTip()
+    # the menu keeps the descriptive text
+    assert "AVeryLongStateNameIndeed" in window.actions["undo"].text()
+    QTest.mouseClick(undo, Qt.MouseButton.LeftButton)
+    assert doc.machine.states == []
+    assert redo.isEnabled() and redo.text() == "Redo"
+    QTest.mouseClick(redo, Qt.MouseButton.LeftButton)
+    assert [s.id for s in doc.machine.states] == ["AVeryLongStateNameIndeed"]
+
+
+def test_status_bar_problem_count_says_one_warning_not_one_warnings(window, qtbot):
+    window.document.add_state(0, 0, state_id="A")
+    window.document.add_state(300, 0, state_id="Lonely")  # unreachable: one warning
+    # the count follows the edits after a short pause
+    qtbot.waitUntil(lambda: window.problems_label.text() == "0 errors, 1 warning")
+    window.document.remove_elements(["Lonely"])
+    qtbot.waitUntil(lambda: window.problems_label.text() == "No problems")
+
+
+def test_after_a_toolbox_drop_the_keys_act_on_the_new_state(window, qtbot):
+    """The Properties Id field had the focus; Delete went to it and the dropped state stayed."""
+    doc = window.document
+    send_drop(window, 0, 0, tool_mime_data("state"))
+    first = doc.selected_ids()[0]
+    browser = window.panels["property_browser"]
+    click_on = browser.state_id
+    QTest.mouseClick(click_on, Qt.MouseButton.LeftButton)  # the user looks at the Id field
+    assert click_on.hasFocus()
+    send_drop(window, 300, 0, tool_mime_data("state"))
+    second = doc.selected_ids()[0]
+    assert second != first
+    assert isinstance(QApplication.focusWidget(), DiagramView)
+    QTest.keyClick(QApplication.focusWidget(), Qt.Key.Key_Delete)
+    assert doc.kind_of(second) is None and doc.kind_of(first) == "state"
+
+
+def test_toolbox_click_adds_a_state_and_gives_the_canvas_the_keys(window):
+    window.find_edit.setFocus()
+    QTest.mouseClick(window.toolbox.state_button, Qt.MouseButton.LeftButton)
+    added = window.document.selected_ids()
+    assert len(added) == 1 and window.document.kind_of(added[0]) == "state"
+    assert window.view.hasFocus()
+
+
+def test_f2_renames_the_selected_state_inline(striker_window):
+    w = striker_window
+    x, y = state_centre(w, "KickState")
+    click(w, x, y)
+    QTest.keyClick(w.view.viewport(), Qt.Key.Key_F2)
+    assert w.scene.rename_editor is not None
+    QTest.keyClicks(w.view.viewport(), "Shoot")
+    QTest.keyClick(w.view.viewport(), Qt.Key.Key_Return)
+    assert w.document.kind_of("Shoot") == "state" and w.document.kind_of("KickState") is None
+    # nothing selected: F2 says what to do instead of doing nothing
+    w.document.select([])
+    QTest.keyClick(w.view.viewport(), Qt.Key.Key_F2)
+    assert w.scene.rename_editor is None
+    assert "Select one" in w.statusBar().currentMessage()
+
+
+def make_composite(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Outer")
+    doc.add_state(0, 40, parent_id="Outer", state_id="Inner")
+    doc.add_state(400, 0, state_id="Other")
+    doc.add_transition("Inner", "Other", "", transition_id="Leave")
+    return doc
+
+
+def test_a_copied_child_is_pasted_into_the_same_container(window):
+    """It used to land at top level, drawn over its container's border."""
+    doc = make_composite(window)
+    x, y = state_centre(window, "Inner")
+    click(window, x, y)
+    assert doc.selected_ids() == ["Inner"]
+    QTest.keyClick(window.view.viewport(), Qt.Key.Key_C, Qt.KeyboardModifier.ControlModifier)
+    QTest.keyClick(window.view.viewport(), Qt.Key.Key_V, Qt.KeyboardModifier.ControlModifier)
+    pasted = doc.selected_ids()
+    assert len(pasted) == 1 and pasted[0] != "Inner"
+    assert doc.machine.parent_of(pasted[0]).id == "Outer"
+    # drawn inside the container, which grew to hold it
+    outer = window.scene.state_rect("Outer")
+    assert outer.contains(window.scene.state_rect(pasted[0]))
+    # the copy's transition to a state left behind was dropped; the original keeps its own
+    assert doc.machine.state(pasted[0]).transitions == []
+    window.actions["undo"].trigger()
+    assert [c.id for c in doc.machine.state("Outer").children] == ["Inner"]
+
+
+def test_a_pasted_top_level_state_stays_top_level(window):
+    doc = make_composite(window)
+    doc.select(["Other"])
+    assert window.copy()
+    pasted = window.paste()
+    assert doc.machine.parent_of(pasted[0]) is None
+
+
+def test_pasting_after_the_container_is_gone_goes_to_top_level(window):
+    doc = make_composite(window)
+    doc.select(["Inner"])
+    assert window.copy()
+    doc.remove_elements(["Outer"])
+    pasted = window.paste()
+    assert len(pasted) == 1 and doc.machine.parent_of(pasted[0]) is None
+
+
+def test_problems_of_a_pasted_state_carry_no_line_from_the_clipboard(striker_window, qtbot):
+    """A pasted, unreachable state was reported at "3:3", a line of the clipboard's text."""
+    w = striker_window
+    w.document.select(["KickState"])
+    assert w.copy()
+    pasted = w.paste()[0]
+    w.document.remove_elements(["BallKnownT", "CloseEnoughT"])  # nothing reaches the copy
+    found = [d for d in w.document.diagnostics() if d.element == pasted]
+    assert found, "the pasted state is unreachable: the checker says so"
+    assert all(d.line is None for d in found)
+
+
+def test_enter_in_the_empty_action_filter_is_ok(striker_window, qtbot):
+    w = striker_window
+    seen = []
+
+    def run(dialog):
+        dialog.show()
+        QTest.keyClicks(dialog.filter_edit, "LookAt")
+        QTest.keyClick(dialog.filter_edit, Qt.Key.Key_Return)  # adds LookAtBall
+        seen.append(dialog.actions())
+        QTest.keyClick(dialog.filter_edit, Qt.Key.Key_Return)  # empty: OK
+        return dialog.result() == dialog.DialogCode.Accepted
+
+    w.exec_dialog = run
+    w.edit_actions("KickState")
+    assert seen == [["Kick", "LookAtBall"]]
+    assert [a.id for a in w.document.machine.state("KickState").actions] == ["Kick",
+                                                                           "LookAtBall"]
+
+
+def test_save_and_export_dialogs_propose_a_fitting_file_name(window, striker_window, tmp_path):
+    window.document.set_machine_name("Goalie")
+    assert window.proposed_path().name == "Goalie.fsc"
+    window.document.set_machine_name("my robot!")
+    assert window.proposed_path().name == "untitled.fsc"
+    # an exported image is offered beside the design, never under the design's own name
+    proposed = striker_window.proposed_path(".png")
+    assert proposed.name == "striker.png"
+    assert proposed.parent == striker_window.document.path.parent
+
+
+def test_toolbar_keeps_its_tools_in_place_while_editing(window):
+    """The Zoom In button did shift right whenever the undo text grew."""
+    bar = window.findChild(QToolBar, "mainToolbar")
+    zoom = bar.widgetForAction(window.actions["zoom_in"])
+    before = zoom.mapTo(window, QPoint(0, 0))
+    for i in range(3):
+        window.document.add_state(i * 200, 0, state_id=f"StateWithAQuiteLongName{i}")
+    QApplication.processEvents()
+    assert zoom.mapTo(window, QPoint(0, 0)) == before
