@@ -7,6 +7,8 @@ the ``soccer`` profile's fields and constants: well-typed bool expressions up to
 every operator, about 75 characters on average (the paper's are 15-35). Each one
 is checked with ``analyse_condition`` (parse + type check) in the design's context, timed on
 its own; also timed: completion at the end of the text, and the Python and C++ translations.
+Each text is timed with the analysis cache off (every call looks it up, misses and analyses
+afresh, as for a keystroke's new text); then the same texts, from the cache (a re-check).
 No assertions on speed: this prints figures. On a shared machine the wall-clock p99 and max
 include time the process was not scheduled (a time slice is several milliseconds); the median
 does not, nor does the CPU-time line.
@@ -30,6 +32,7 @@ from fsc.conditions import (  # noqa: E402
     to_cpp,
     to_python,
 )
+from fsc.conditions.analysis import ANALYSIS_CACHE  # noqa: E402
 from fsc.platform import load_profile  # noqa: E402
 from helpers.conditions import random_condition  # noqa: E402
 
@@ -53,8 +56,12 @@ def main() -> None:
     constants = {name: c.value for name, c in profile.constants.items()}
     rng = random.Random(args.seed)
     texts = [random_condition(rng, fields, constants, max_depth=5) for _ in range(args.count)]
-    for text in texts[:2000]:  # warm up: the parser is built once, caches fill
-        analyse_condition(text, context=context)
+    warm_up = random.Random(args.seed + 1)
+    for _ in range(2000):  # warm up on other texts: the parser is built once
+        analyse_condition(random_condition(warm_up, fields, constants, max_depth=5),
+                          context=context)
+    size = ANALYSIS_CACHE.maxsize
+    ANALYSIS_CACHE.maxsize = 0
 
     check_times, cpu_times, complete_times, py_times, cpp_times = [], [], [], [], []
     errors = 0
@@ -68,6 +75,14 @@ def main() -> None:
         cpu_times.append(c1 - c0)
         errors += not analysis.ok
     total = clock() - start_all
+    ANALYSIS_CACHE.maxsize = max(size, args.count)
+    for text in texts:
+        analyse_condition(text, context=context)
+    again_times = []
+    for text in texts:
+        t0 = clock()
+        analyse_condition(text, context=context)
+        again_times.append(clock() - t0)
     for text in texts[:5000]:
         t0 = clock()
         completions(text + " && robot.ba", None, context)
@@ -87,16 +102,19 @@ def main() -> None:
     print(f"check one condition    {percentiles(check_times)}   (wall clock)")
     print(f"                       {percentiles(cpu_times)}   (CPU time of this thread)")
     print(f"  total {total:.2f} s, {args.count / total:,.0f} conditions/s")
+    print(f"the same text again    {percentiles(again_times)}   (from the analysis cache)")
     print(f"completions            {percentiles(complete_times)}   (5,000)")
     print(f"to_python              {percentiles(py_times)}   (5,000)")
     print(f"to_cpp                 {percentiles(cpp_times)}   (5,000)")
     paper = "if (robot.ball.distance < threshold)\n    return true;"
     samples = []
+    ANALYSIS_CACHE.maxsize = 0  # analysed afresh every time
     for _ in range(2000):
         t0 = clock()
         analyse_condition(paper, context=context)
         samples.append(clock() - t0)
-    print(f"the paper's condition  {percentiles(samples)}   (2,000)")
+    ANALYSIS_CACHE.maxsize = size
+    print(f"the paper's condition  {percentiles(samples)}   (2,000, not cached)")
 
 
 if __name__ == "__main__":

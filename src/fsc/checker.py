@@ -33,6 +33,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 from fsc.conditions.design import rules as condition_rules
@@ -49,6 +50,17 @@ class Context:
     profile: Any | None = None
     """The platform profile (``fsc.platform.Profile``) or None for a design without one."""
     file: str | None = None
+
+    @cached_property
+    def states(self) -> list[State]:
+        """Every state, nested ones included, in document order (walked once per check)."""
+        return list(self.machine.all_states())
+
+    @property
+    def transitions(self) -> Iterator[tuple[State, Transition]]:
+        """Every (state, transition), in document order. A generator, not a list: 15,000
+        pairs kept alive at once would set off the garbage collector over the whole heap."""
+        return ((s, t) for s in self.states for t in s.transitions)
 
     def where(self, element: Any, attribute: str | None = None) -> dict:
         """``file``, ``line``, ``column`` keywords for a diagnostic about ``element``."""
@@ -85,7 +97,7 @@ def rule_identifiers(ctx: Context) -> Iterator[Diagnostic]:
                        "and '_', not starting with a digit")
         return error(message, element=owner, code="invalid-id", **ctx.where(element, "id"))
 
-    for state in ctx.machine.all_states():
+    for state in ctx.states:
         if not is_identifier(state.id):
             yield bad("state", state.id, state, state.id)
         for transition in state.transitions:
@@ -101,8 +113,8 @@ def rule_identifiers(ctx: Context) -> Iterator[Diagnostic]:
 
 def rule_duplicates(ctx: Context) -> Iterator[Diagnostic]:
     groups: list[tuple[str, Iterable[Any]]] = [
-        ("state", ctx.machine.all_states()),
-        ("transition", (t for _, t in ctx.machine.all_transitions())),
+        ("state", ctx.states),
+        ("transition", (t for _, t in ctx.transitions)),
         ("constant", ctx.machine.constants),
     ]
     for what, elements in groups:
@@ -122,7 +134,7 @@ def rule_duplicates(ctx: Context) -> Iterator[Diagnostic]:
 
 def rule_targets(ctx: Context) -> Iterator[Diagnostic]:
     ids = ctx.machine.state_ids()
-    for state, transition in ctx.machine.all_transitions():
+    for state, transition in ctx.transitions:
         if transition.target is None:
             yield warning(
                 f"transition {transition.id!r} of state {state.id!r} has no target: "
@@ -143,7 +155,7 @@ def rule_initial(ctx: Context) -> Iterator[Diagnostic]:
             if nested else "not a state"
         yield error(f"initial state {m.initial!r} is {why}", code="unknown-initial",
                     **ctx.where(m, "initial"))
-    for state in m.all_states():
+    for state in ctx.states:
         if state.initial is None:
             continue
         if not state.children:
@@ -168,7 +180,7 @@ def rule_constants(ctx: Context) -> Iterator[Diagnostic]:
 
 
 def rule_shadowed(ctx: Context) -> Iterator[Diagnostic]:
-    for state in ctx.machine.all_states():
+    for state in ctx.states:
         blocker: Transition | None = None
         for transition in state.transitions:
             if blocker is not None:

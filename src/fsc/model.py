@@ -145,9 +145,18 @@ class State:
 
     def walk(self) -> Iterator[State]:
         """This state and all its descendants, depth first, in document order."""
-        yield self
-        for child in self.children:
-            yield from child.walk()
+        return _depth_first([self])
+
+
+def _depth_first(states: list[State]) -> Iterator[State]:
+    # An explicit stack, not nested generators: the checker walks the whole tree several
+    # times per check, and a generator per level made each walk several times slower.
+    stack = states[::-1]
+    while stack:
+        state = stack.pop()
+        yield state
+        if state.children:
+            stack.extend(reversed(state.children))
 
 
 @dataclass
@@ -224,8 +233,7 @@ class Machine:
 
     def all_states(self) -> Iterator[State]:
         """Every state, nested ones included, depth first in document order."""
-        for state in self.states:
-            yield from state.walk()
+        return _depth_first(self.states)
 
     def all_transitions(self) -> Iterator[tuple[State, Transition]]:
         for state in self.all_states():

@@ -1,6 +1,7 @@
 """The editing operations the designer calls: each validates, refuses cleanly, and can be undone."""
 
 import copy
+import random
 
 import pytest
 
@@ -15,6 +16,7 @@ from fsc.model import (
     is_identifier,
     parse_literal,
 )
+from helpers.machines import random_machine
 
 
 def striker() -> Machine:
@@ -269,3 +271,18 @@ def test_constants_and_machine_attributes():
     assert m.set_platform(None) == "soccer" and m.platform is None
     with pytest.raises(ModelError, match="blank"):
         m.set_platform("  ")
+
+
+def test_walks_are_depth_first_in_document_order():
+    def reference(states):  # the definition, recursively
+        for s in states:
+            yield s
+            yield from reference(s.children)
+
+    m = random_machine(random.Random(7), n_states=300, nested=True)
+    assert any(s.children for s in m.states)
+    assert [s.id for s in m.all_states()] == [s.id for s in reference(m.states)]
+    for top in m.states:
+        assert [s.id for s in top.walk()] == [s.id for s in reference([top])]
+    assert [t.id for _, t in m.all_transitions()] == \
+        [t.id for s in reference(m.states) for t in s.transitions]

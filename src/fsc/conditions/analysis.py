@@ -5,6 +5,13 @@ editor runs on every keystroke, so it stays cheap (one LALR parse and one walk o
 and never raises for bad input: every problem is a :class:`ConditionIssue` with offsets into the
 text, 0-based, ``end`` exclusive.
 
+Analyses are cached (:data:`ANALYSIS_CACHE`, a bounded LRU keyed by the text, ``lang`` and the
+context's :attr:`~fsc.conditions.context.ConditionContext.fingerprint`): a design repeats the
+same few conditions on many transitions, and the designer re-checks the whole design after
+every edit, so most conditions are analysed once per session instead of once per transition
+per check. The analysis is a function of those three alone, so a cached one is the same as a
+fresh one.
+
 Type rules (SPEC section 4): ``!``, ``&&``, ``||`` take bools; arithmetic and ``< <= > >=``
 take numbers (int and float mix; ``/`` always gives float); ``==``/``!=`` compare two numbers or
 two bools; the whole condition must be bool. A robot field of a platform-less design has a
@@ -14,8 +21,11 @@ two bools; the whole condition must be bool. A robot field of a platform-less de
 from __future__ import annotations
 
 import difflib
+import itertools
 import re
-from collections.abc import Iterable
+import threading
+from collections import OrderedDict
+from collections.abc import Hashable, Iterable
 from dataclasses import dataclass, field
 
 from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext, type_of_value
@@ -78,11 +88,111 @@ class ConditionAnalysis:
         return [i for i in self.issues if i.is_error]
 
 
-def analyse_condition(text: str, *, lang: str | None = None,
-                      context: ConditionContext | None = None) -> ConditionAnalysis:
-    """Everything there is to say about one condition, in ``context`` (None: no platform)."""
+class AnalysisCache:
+    """A thread-safe LRU of condition analyses, at most ``maxsize`` of them (0: no caching).
+
+    Entries are shared: whoever reads one through :func:`cached_analysis` must not change it
+    (:func:`analyse_condition` hands out a copy of its own)."""
+
+    def __init__(self, maxsize: int) -> None:
+        self._data: OrderedDict[Hashable, ConditionAnalysis] = OrderedDict()
+        self._lock = threading.Lock()
+        self._maxsize = maxsize
+        self.hits = 0
+        self.misses = 0
+
+    @property
+    def maxsize(self) -> int:
+        return self._maxsize
+
+    @maxsize.setter
+    def maxsize(self, size: int) -> None:
+        if size < 0:
+            raise ValueError(f"the cache size must be 0 or more, not {size}")
+        with self._lock:
+            self._maxsize = size
+            while len(self._data) > size:
+                self._data.popitem(last=False)
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+    def get(self, key: Hashable) -> ConditionAnalysis | None:
+        with self._lock:
+            found = self._data.get(key)
+            if found is None:
+                self.misses += 1
+            else:
+                self.hits += 1
+                self._data.move_to_end(key)
+            return found
+
+    def put(self, key: Hashable, analysis: ConditionAnalysis) -> None:
+        with self._lock:
+            if self._maxsize == 0:
+                return
+            self._data[key] = analysis
+            if len(self._data) > self._maxsize:
+                self._data.popitem(last=False)
+
+    def clear(self) -> None:
+        with self._lock:
+            self._data.clear()
+            self.hits = self.misses = 0
+
+
+ANALYSIS_CACHE = AnalysisCache(16_384)
+"""The analyses of every condition recently analysed. Sized for big designs (a
+10,000-state design of bench/load.py has under 2,000 distinct conditions); an entry of a
+typical condition takes a few kilobytes."""
+
+# Context fingerprint -> a small int that stands for it in cache keys (cheap to hash and to
+# compare, where the fingerprint is a tuple of every field, constant and function). Serials
+# are never reused, so forgetting the table (when it grows) only costs cache misses.
+_serials: dict[tuple, int] = {}
+_next_serial = itertools.count()
+_SERIALS_KEPT = 256
+
+
+def _serial(context: ConditionContext) -> int:
+    serial = context.__dict__.get("_fsc_analysis_serial")
+    if serial is None:
+        fingerprint = context.fingerprint
+        serial = _serials.get(fingerprint)
+        if serial is None:
+            if len(_serials) >= _SERIALS_KEPT:
+                _serials.clear()
+            serial = _serials[fingerprint] = next(_next_serial)
+        context.__dict__["_fsc_analysis_serial"] = serial
+    return serial
+
+
+def cached_analysis(text: str, *, lang: str | None = None,
+                    context: ConditionContext | None = None) -> ConditionAnalysis:
+    """:func:`analyse_condition` without the copy: the analysis is shared with the cache and
+    with every other caller, so it must be read only (the checker reads thousands)."""
     if context is None:
         context = _NO_PLATFORM
+    key = (text, lang, _serial(context))
+    found = ANALYSIS_CACHE.get(key)
+    if found is None:
+        found = _analyse(text, lang, context)
+        ANALYSIS_CACHE.put(key, found)
+    return found
+
+
+def analyse_condition(text: str, *, lang: str | None = None,
+                      context: ConditionContext | None = None) -> ConditionAnalysis:
+    """Everything there is to say about one condition, in ``context`` (None: no platform).
+
+    The result is the caller's own (a copy of the cached analysis: its ``issues`` list may be
+    changed freely)."""
+    a = cached_analysis(text, lang=lang, context=context)
+    return ConditionAnalysis(a.text, a.kind, a.expr, a.type, list(a.issues), a.legacy,
+                             a.expr_text)
+
+
+def _analyse(text: str, lang: str | None, context: ConditionContext) -> ConditionAnalysis:
     if lang:
         return _analyse_raw(text, lang, context)
     if not text.strip():
@@ -135,7 +245,7 @@ def _analyse_raw(text: str, lang: str, context: ConditionContext) -> ConditionAn
         f"raw {lang} code: passed verbatim to the {lang} generator and not checked; the other "
         "back ends (Python engine, SCXML) cannot run this transition", 0, len(text),
         "raw-condition")]
-    portable = analyse_condition(text, context=context)
+    portable = cached_analysis(text, context=context)
     if portable.kind == "expr" and portable.ok and portable.type in (BOOL, DYNAMIC):
         issues.append(ConditionIssue(
             Severity.NOTE, f"this is also a valid portable condition: remove lang=\"{lang}\" to "

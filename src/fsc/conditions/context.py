@@ -4,6 +4,11 @@ A :class:`ConditionContext` is built once per design (``for_design``) and then u
 condition of it: the checker, the editor (on each keystroke), the translators and the evaluator
 all read it. Without a platform the context is *dynamic*: any ``robot.…`` field is allowed and
 its type is only known at run time.
+
+A context is not changed once it is in use (build a new one when the design or its platform
+changes): :attr:`ConditionContext.field_groups` and :attr:`ConditionContext.fingerprint` are
+computed once, and the analysis cache of :mod:`fsc.conditions.analysis` is keyed by the
+fingerprint.
 """
 
 from __future__ import annotations
@@ -93,6 +98,20 @@ class ConditionContext:
         if self.fields is None:
             return DYNAMIC
         return self.fields.get(name)
+
+    @cached_property
+    def fingerprint(self) -> tuple:
+        """Everything that the analysis of a condition reads, as a hashable value: two
+        contexts with equal fingerprints give every condition the same analysis.
+
+        Order is kept (not sorted): suggestions pick among candidates in their order.
+        Field descriptions are left out (only completion shows them)."""
+        return (
+            None if self.fields is None else tuple(self.fields.items()),
+            tuple(self.constants.items()),
+            tuple(self.functions.items()),
+            self.profile_name,
+        )
 
     @cached_property
     def field_groups(self) -> dict[str, list[str]]:

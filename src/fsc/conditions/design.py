@@ -31,7 +31,12 @@ from __future__ import annotations
 from collections.abc import Iterator
 from typing import Any
 
-from fsc.conditions.analysis import analyse_condition, suggest
+from fsc.conditions.analysis import (
+    ANALYSIS_CACHE,
+    ConditionAnalysis,
+    cached_analysis,
+    suggest,
+)
 from fsc.conditions.context import FLOAT, INT, ConditionContext, type_of_value
 from fsc.diagnostics import Diagnostic, Severity
 from fsc.errors import ModelError
@@ -47,8 +52,19 @@ def rules(ctx: Any) -> Iterator[Diagnostic]:
 
 def rule_conditions(ctx: Any) -> Iterator[Diagnostic]:
     context = ConditionContext.for_design(ctx.machine, ctx.profile)
-    for state, transition in ctx.machine.all_transitions():
-        analysis = analyse_condition(transition.cond, lang=transition.lang, context=context)
+    # Designs repeat conditions: each distinct one is looked up once per check (and analysed
+    # once per session, by the cache of fsc.conditions.analysis, unless caching is off).
+    seen: dict[tuple[str, str | None], ConditionAnalysis] = {}
+    memo = ANALYSIS_CACHE.maxsize > 0
+    for state, transition in ctx.transitions:
+        key = (transition.cond, transition.lang)
+        analysis = seen.get(key) if memo else None
+        if analysis is None:
+            analysis = cached_analysis(transition.cond, lang=transition.lang, context=context)
+            if memo:
+                seen[key] = analysis
+        if not analysis.issues:
+            continue
         for issue in analysis.issues:
             line, column = _locate(transition, issue.start)
             yield Diagnostic(Severity(issue.severity),
@@ -71,7 +87,7 @@ def rule_actions(ctx: Any) -> Iterator[Diagnostic]:
     if profile is None:
         return  # SPEC section 5: without a platform, actions are not checked
     offered = profile.actions
-    for state in ctx.machine.all_states():
+    for state in ctx.states:
         for action in state.actions:
             if not action.id or action.id in offered:
                 continue
