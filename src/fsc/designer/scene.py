@@ -80,7 +80,8 @@ class RenameEditor(QGraphicsTextItem):
 
     def keyPressEvent(self, event: QKeyEvent) -> None:
         if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
-            self._scene.finish_rename(commit=True)
+            # a refused id stays in the editor to be corrected (Escape gives up)
+            self._scene.finish_rename(commit=True, keep_refused=True)
         elif event.key() == Qt.Key.Key_Escape:
             self._scene.finish_rename(commit=False)
         else:
@@ -636,19 +637,26 @@ class DiagramScene(QGraphicsScene):
     def rename_editor(self) -> RenameEditor | None:
         return self._editor
 
-    def finish_rename(self, commit: bool) -> None:
+    def finish_rename(self, commit: bool, keep_refused: bool = False) -> None:
+        """Close the inline editor, renaming when ``commit``. With ``keep_refused`` (Enter),
+        an id the model refuses leaves the editor open with the typed text, so it is not lost;
+        otherwise (focus moved away) the refusal is reported and the old id stays."""
         editor = self._editor
         if editor is None:
             return
-        self._editor = None
-        editor._done = True
         new_id = editor.text()
-        self.removeItem(editor)
         if commit and new_id and new_id != editor.element_id:
             try:
                 self.document.rename(editor.element_id, new_id)
             except ModelError as exc:
+                if keep_refused:
+                    self.message.emit(f"Rename refused: {exc} (Esc keeps "
+                                      f"{editor.element_id!r})")
+                    return
                 self.message.emit(f"Rename refused: {exc}")
+        self._editor = None
+        editor._done = True
+        self.removeItem(editor)
 
     # ---- drops from the toolbox ----------------------------------------------------------
 

@@ -186,16 +186,20 @@ def test_inline_rename_by_double_click_and_refusal(window):
     # the renamed state stays selected, in the document and in the scene
     assert doc.selected_ids() == ["Searching"]
     assert scene.state_items["Searching"].isSelected()
-    # a duplicate id is refused with a message and nothing changes
+    # a duplicate id is refused with a message and nothing changes; the typed text stays in
+    # the editor to be corrected, and Escape gives up
     messages = []
     scene.message.connect(messages.append)
     editor = scene.start_rename("Searching")
     QTest.keyClicks(window.view.viewport(), "B")
     QTest.keyClick(window.view.viewport(), Qt.Key.Key_Return)
-    assert editor.scene() is None
+    assert scene.rename_editor is editor and editor.text() == "B"
     assert doc.kind_of("Searching") == "state"
     assert messages and "already" in messages[-1]
     assert doc.undo_stack.count() == 1
+    QTest.keyClick(window.view.viewport(), Qt.Key.Key_Escape)
+    assert editor.scene() is None and scene.rename_editor is None
+    assert doc.kind_of("Searching") == "state" and doc.undo_stack.count() == 1
     doc.undo_stack.undo()
     assert doc.kind_of("A") == "state"
 

@@ -183,3 +183,25 @@ def test_toolbar_keeps_its_tools_in_place_while_editing(window):
         window.document.add_state(i * 200, 0, state_id=f"StateWithAQuiteLongName{i}")
     QApplication.processEvents()
     assert zoom.mapTo(window, QPoint(0, 0)) == before
+
+
+def test_a_refused_inline_rename_keeps_the_typed_text_for_correction(striker_window):
+    """Typing a condition into a label's rename editor by mistake lost it on Enter."""
+    w = striker_window
+    doc = w.document
+    label = w.scene.transition_items["BallKnownT"].label_rect().center()
+    QTest.mouseDClick(w.view.viewport(), Qt.MouseButton.LeftButton,
+                      Qt.KeyboardModifier.NoModifier, w.view.mapFromScene(label))
+    viewport = w.view.viewport()
+    QTest.keyClicks(viewport, "robot.ballknown")
+    QTest.keyClick(viewport, Qt.Key.Key_Return)
+    editor = w.scene.rename_editor
+    assert editor is not None and editor.text() == "robot.ballknown"
+    assert "not a valid" in w.statusBar().currentMessage()
+    assert doc.kind_of("BallKnownT") == "transition" and doc.undo_stack.count() == 0
+    # corrected in place, Enter renames
+    QTest.keyClick(viewport, Qt.Key.Key_A, Qt.KeyboardModifier.ControlModifier)
+    QTest.keyClicks(viewport, "SeesBallT")
+    QTest.keyClick(viewport, Qt.Key.Key_Return)
+    assert w.scene.rename_editor is None
+    assert doc.kind_of("SeesBallT") == "transition" and doc.kind_of("BallKnownT") is None
