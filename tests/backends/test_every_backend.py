@@ -214,3 +214,33 @@ def test_designs_with_raw_code_are_refused_by_every_other_backend(name, tmp_path
             run_backend(backend, machine, None, [{}], 1, path, workdir=tmp_path / backend)
     with pytest.raises(ScxmlExportError, match=transition):
         export_scxml(machine)
+
+
+INVALID_INITIALS = {
+    "grandchild": ('<state id="Top" x="0" y="0" w="200" h="200" initial="Leaf">'
+                   '<state id="Mid" x="0" y="0" w="100" h="100"><state id="First" x="0" y="0"/>'
+                   '<state id="Leaf" x="50" y="0"/></state></state>', ""),
+    "nested": ('<state id="Top" x="0" y="0" w="200" h="200"><state id="First" x="0" y="0"/>'
+               '<state id="Leaf" x="50" y="0"/></state>', ' initial="Leaf"'),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(INVALID_INITIALS))
+def test_an_initial_that_is_not_a_child_is_refused_by_every_backend(kind, tmp_path):
+    """SCXML would enter the named descendant; SPEC allows a child (a top-level state for the
+    machine) and the engine refuses anything else. Generated code used to enter the first
+    child instead, silently: now every back end refuses the design, naming the initial."""
+    from fsc.codegen import generate
+    from fsc.codegen.targets import CodegenError
+    from fsc.io.fsc_format import read_fsc_bytes
+
+    body, root = INVALID_INITIALS[kind]
+    machine = read_fsc_bytes((f'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0"'
+                              f'{root}>{body}</scxml>').encode()).machine
+    with pytest.raises(EngineLoadError, match="'Leaf'"):
+        Engine(machine)
+    for target in ("python", "cpp"):
+        with pytest.raises(CodegenError, match="initial.*'Leaf'.*(children|top-level)"):
+            generate(machine, target, tmp_path / target)
+    with pytest.raises(ScxmlExportError, match="initial.*'Leaf' is not"):
+        export_scxml(machine)

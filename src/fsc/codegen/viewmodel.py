@@ -125,6 +125,14 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         if not s.children:
             leaf_index[s.id] = len(leaf_index)
 
+    for s in all_states:
+        # State.initial_child falls back to the first child: the engine refuses such a design
+        # and an SCXML processor would enter the named descendant, so refuse it here too
+        if s.children and s.initial is not None and \
+                s.initial not in {c.id for c in s.children}:
+            raise CodegenError(f"state {s.id}: initial child {s.initial!r} is not one of its "
+                               "children")
+
     def descend(state: State) -> State:
         while state.children:
             state = state.initial_child
@@ -184,7 +192,9 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
 
     initial = machine.initial_state
     if initial is None:
-        raise CodegenError(f"the initial state {machine.initial!r} does not exist")
+        where = "is a nested state, not a top-level one" if machine.initial in by_id \
+            else "does not exist"
+        raise CodegenError(f"the initial state {machine.initial!r} {where}")
     program = snake(machine_name)
     return {
         "header": header_line(design_name),

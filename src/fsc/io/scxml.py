@@ -213,6 +213,7 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
 
     for s in machine.states:
         state(root, s, [], (0.0, 0.0))
+    problems += _initial_problems(machine)
     if problems:
         raise ScxmlExportError("cannot export to SCXML:\n  " + "\n  ".join(problems))
     etree.indent(root, space="  ")
@@ -224,6 +225,21 @@ def _literal(value: bool | int | float) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
     return format_number(value) if isinstance(value, float) else str(value)
+
+
+def _initial_problems(machine: Machine) -> list[str]:
+    """SCXML lets ``initial`` name any descendant and enters it; SPEC section 2 (and the
+    engine, which refuses such a design) allows only a top-level state for the machine and a
+    child for a composite, so the document would run differently."""
+    problems = []
+    if machine.initial is not None and machine.initial not in {s.id for s in machine.states}:
+        problems.append(f"the initial state {machine.initial!r} is not a top-level state")
+    for s in machine.all_states():
+        if s.children and s.initial is not None and \
+                s.initial not in {c.id for c in s.children}:
+            problems.append(f"state {s.id!r}: initial {s.initial!r} is not one of its child "
+                            "states")
+    return problems
 
 
 def _transition_cond(source: State, t: Transition, context: ConditionContext,
