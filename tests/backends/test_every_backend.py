@@ -244,3 +244,40 @@ def test_an_initial_that_is_not_a_child_is_refused_by_every_backend(kind, tmp_pa
             generate(machine, target, tmp_path / target)
     with pytest.raises(ScxmlExportError, match="initial.*'Leaf' is not"):
         export_scxml(machine)
+
+
+@pytest.mark.xfail(strict=True, reason="known bug, reported: a robot field named like a Python "
+                   "or C++ keyword (class, if, None, int, new, return, in, this) passes fsc "
+                   "check, then the engine raises AssertionError, generated Python is a "
+                   "SyntaxError and generated C++ does not compile; only Qt SCXML runs it")
+def test_a_field_named_like_a_keyword_runs_on_every_backend(bundle, tmp_path):
+    from fsc.io.fsc_format import read_fsc_bytes
+    from fsc.platform.profile import parse_profile
+
+    profile = parse_profile('name = "kw"\n[robot]\nclass = "bool"\n')
+    machine = read_fsc_bytes(
+        b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" name="Kw">'
+        b'<state id="A" x="0" y="0"><transition id="T" cond="robot.class" target="B"/></state>'
+        b'<state id="B" x="9" y="0"/></scxml>').machine
+    case = Case("kw", tmp_path / "kw.fsc", machine, profile, [{"class": False}, {"class": True}])
+    own = build_bundle([(machine, profile, None)], tmp_path / "cpp")
+    assert_every_backend(case, case.inputs, (own[0], {"kw": own[1][0]}), tmp_path / "py")
+
+
+@pytest.mark.xfail(strict=True, reason="known bug, reported: a state with the id of a constant "
+                   "(or 'robot') exports to SCXML that is not schema-valid (states and <data> "
+                   "share one xs:ID space); Qt SCXML runs it anyway")
+def test_a_state_named_like_a_constant_exports_valid_scxml():
+    from lxml import etree
+
+    from fsc.io.fsc_format import read_fsc_bytes
+
+    schema_file = REPO.parent / "shared" / "corpus" / "scxml" / "schema" / "scxml.xsd"
+    if not schema_file.exists():
+        pytest.skip("the W3C schema (../shared/corpus) is not beside the checkout")
+    machine = read_fsc_bytes(
+        b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">'
+        b'<datamodel><data id="limit" expr="2"/></datamodel>'
+        b'<state id="limit" x="0" y="0"/></scxml>').machine
+    document = etree.fromstring(export_scxml(machine))
+    assert etree.XMLSchema(file=str(schema_file)).validate(document)
