@@ -251,6 +251,9 @@ class MainWindow(QMainWindow):
             widget = cls(self.document)
             self.panels[key] = widget
             self._dock(key, title, widget, area)
+        browser = self.panels.get("property_browser")
+        if browser is not None and hasattr(browser, "placement"):
+            browser.placement = self.scene.spot_for
         problems = self.panels.get("problems")
         if problems is not None and hasattr(problems, "diagnosticActivated"):
             problems.diagnosticActivated.connect(lambda d: self.reveal(d.element))

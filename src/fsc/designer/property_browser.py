@@ -2,7 +2,8 @@
 
 A form per kind of element, on a stacked widget:
 
-- state: id, initial, parent, actions (the Action Selector edits them), position, size
+- state: id, initial, parent (a choice: moving it there places it inside), actions (the
+  Action Selector edits them), position, size
   (composite states);
 - transition: id, source, target (a choice of states, or none), condition (the Code Editor
   edits it), priority with up/down buttons;
@@ -45,6 +46,7 @@ from fsc.model import is_identifier
 from fsc.platform import builtin_profile_names
 
 NO_TARGET = "(none: stay in the state)"
+TOP_LEVEL = "(top level)"
 
 
 def _spin() -> QDoubleSpinBox:
@@ -88,6 +90,9 @@ class PropertyBrowser(QWidget):
         self.element_id: str = ""
         self.kind: str = "machine"
         self.exec_dialog = None
+        self.placement = None
+        """``placement(state_id, parent_id) -> (x, y)``: where a state moved to another parent
+        goes (the window gives the scene's :meth:`~DiagramScene.spot_for`); None: it stays."""
         self._filling = False
         self._target_choices: list[str] | None = None
 
@@ -135,7 +140,10 @@ class PropertyBrowser(QWidget):
         self.state_initial = QCheckBox("initial state")
         self.state_initial.setToolTip("Entered first (of the machine, or of its parent state). "
                                       "To change it, make another state initial.")
-        self.state_parent = QLabel()
+        self.state_parent = QComboBox()
+        self.state_parent.setMaxVisibleItems(20)
+        self.state_parent.setToolTip("The composite state holding this one; moving it there "
+                                     "places it inside (one undo step)")
         self.state_actions = QListWidget()
         self.state_actions.setMaximumHeight(110)
         self.state_actions.setSelectionMode(QAbstractItemView.SelectionMode.NoSelection)
@@ -157,6 +165,7 @@ class PropertyBrowser(QWidget):
 
         self.state_id.editingFinished.connect(self._rename_from(self.state_id))
         self.state_initial.toggled.connect(self._initial_toggled)
+        self.state_parent.activated.connect(self._parent_chosen)
         self.edit_actions_button.clicked.connect(self.open_action_selector)
         for spin in (self.state_x, self.state_y):
             spin.editingFinished.connect(self._position_edited)
@@ -293,7 +302,14 @@ class PropertyBrowser(QWidget):
         is_initial = initial is state
         self.state_initial.setChecked(is_initial)
         self.state_initial.setEnabled(not is_initial)
-        self.state_parent.setText(parent.id if parent else "(top level)")
+        # any state but itself and its own descendants can hold it
+        inside = {s.id for s in state.walk()}
+        combo = self.state_parent
+        combo.clear()
+        combo.addItem(TOP_LEVEL, None)
+        for state_id in sorted(machine.state_ids() - inside, key=str.lower):
+            combo.addItem(state_id, state_id)
+        combo.setCurrentIndex(max(0, combo.findData(parent.id if parent else None)))
         self.state_actions.clear()
         self.state_actions.addItems([a.id for a in state.actions] or ["(no actions)"])
         self.state_x.setValue(state.x)
@@ -407,6 +423,19 @@ class PropertyBrowser(QWidget):
         w, h = self.state_w.value(), self.state_h.value()
         if (w, h) != (state.w, state.h):
             self._apply(self.document.resize_state, self.element_id, w, h)
+
+    def _parent_chosen(self, index: int) -> None:
+        if self._filling or self.kind != "state":
+            return
+        state_id = self.element_id
+        parent = self.document.machine.parent_of(state_id)
+        new_parent = self.state_parent.itemData(index)
+        if new_parent == (parent.id if parent else None):
+            return
+        state = self.document.machine.state(state_id)
+        spot = (self.placement(state_id, new_parent) if self.placement is not None
+                else (state.x, state.y))
+        self._apply(self.document.move_states, {state_id: spot}, None, {state_id: new_parent})
 
     def _target_chosen(self, index: int) -> None:
         if self._filling or self.kind != "transition":

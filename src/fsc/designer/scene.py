@@ -687,6 +687,26 @@ class DiagramScene(QGraphicsScene):
         else:
             event.ignore()
 
+    def spot_for(self, state_id: str, parent_id: str | None) -> tuple[float, float]:
+        """Where ``state_id`` goes when it moves into ``parent_id`` (None: top level) without
+        a drag: below the container's lowest child, or beside the top-level state it leaves,
+        so it is drawn inside its new container and not over its old one."""
+        rect = self._rects[state_id]
+        if parent_id is None:
+            top = state_id
+            while self._parent[top] is not None:
+                top = self._parent[top]
+            if top == state_id:
+                return self._states[state_id].x, self._states[state_id].y
+            outer = self._rects[top]
+            return snap(outer.right() + 4 * GRID + rect.width() / 2), snap(outer.center().y())
+        container = self._rects[parent_id]
+        others = [c.id for c in self._states[parent_id].children if c.id != state_id]
+        if not others:
+            return snap(container.center().x()), snap(container.center().y() + TITLE_H)
+        bottom = max(self._rects[c].bottom() for c in others)
+        return snap(container.center().x()), snap(bottom + 2 * GRID + rect.height() / 2)
+
     def add_state_at(self, pos: QPointF) -> str | None:
         """Add a state at ``pos`` (snapped); inside a state, as its child."""
         container = self.state_item_at(pos)

@@ -205,3 +205,44 @@ def test_a_refused_inline_rename_keeps_the_typed_text_for_correction(striker_win
     QTest.keyClick(viewport, Qt.Key.Key_Return)
     assert w.scene.rename_editor is None
     assert doc.kind_of("SeesBallT") == "transition" and doc.kind_of("BallKnownT") is None
+
+
+def choose(qtbot, combo, text: str) -> None:
+    """Pick an entry of a combo box as a user does: open its list, click the entry."""
+    QTest.mouseClick(combo, Qt.MouseButton.LeftButton)
+    view = combo.view()
+    qtbot.waitUntil(view.isVisible)
+    row = combo.findText(text)
+    assert row >= 0, f"{text!r} is not offered"
+    # the open list ignores a click right after it opened (Qt's guard against a press that
+    # opened it being taken as a choice): wait as long as a user would
+    qtbot.wait(QApplication.doubleClickInterval() + 50)
+    rect = view.visualRect(combo.model().index(row, 0))
+    QTest.mouseClick(view.viewport(), Qt.MouseButton.LeftButton,
+                     Qt.KeyboardModifier.NoModifier, rect.center())
+    qtbot.waitUntil(lambda: not view.isVisible())
+
+
+def test_the_property_browser_moves_a_state_into_a_container_and_out(window, qtbot):
+    doc = make_composite(window)
+    browser = window.panels["property_browser"]
+    click(window, *state_centre(window, "Other"))
+    combo = browser.state_parent
+    offered = [combo.itemText(i) for i in range(combo.count())]
+    assert offered == ["(top level)", "Inner", "Outer"]
+    choose(qtbot, combo, "Outer")
+    assert [c.id for c in doc.machine.state("Outer").children] == ["Inner", "Other"]
+    scene = window.scene
+    assert scene.state_rect("Outer").contains(scene.state_rect("Other"))
+    assert not scene.state_rect("Other").intersects(scene.state_rect("Inner"))
+    assert doc.undo_stack.count() == 5  # one step
+    # a state cannot go into its own descendants: they are not offered
+    doc.select(["Outer"])
+    assert [combo.itemText(i) for i in range(combo.count())] == ["(top level)"]
+    # and back out: beside the container, not over it
+    doc.select(["Other"])
+    choose(qtbot, combo, "(top level)")
+    assert doc.machine.parent_of("Other") is None
+    assert not scene.state_rect("Outer").intersects(scene.state_rect("Other"))
+    window.actions["undo"].trigger()
+    assert doc.machine.parent_of("Other").id == "Outer"
