@@ -38,13 +38,9 @@ class StepOutcome:
 
 
 def place_engine(engine, state_id: str, steps: int) -> None:
-    """Put a fresh engine in the configuration of leaf ``state_id`` after ``steps`` steps.
-
-    The engine has no public call for this yet: it is what :meth:`Engine.reset` does, with
-    another leaf and step count (every compiled variant keeps its own position)."""
-    index = next(leaf.index for leaf in engine.plan.leaves if leaf.id == state_id)
-    for variant in engine._variants.values():
-        variant.put(steps, index, -1, -1)
+    """Put a fresh engine in the configuration of state ``state_id`` after ``steps`` steps
+    (a composite state is entered down to its initial leaf): :meth:`Engine.resume`."""
+    engine.resume(state_id, steps)
 
 
 class RunSession:

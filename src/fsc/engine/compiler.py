@@ -77,8 +77,8 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     ``_step(self)`` is installed as the ``step`` method of the engine's own class (a method
     call is the cheapest call Python has); it ignores ``self`` and keeps its state in cells.
     It returns the id of the transition taken (None when none); ``_get()`` returns
-    ``(_n, _s, _o, _tn, checked)``, ``_put(n, s, o, tn)`` restores a position (reset,
-    switching explain on or off).
+    ``(_n, _s, _o, _tn, checked)``, ``_put(n, s, o, tn)`` restores a position (reset, resume,
+    switching explain on or off) and forgets ``checked``.
 
     ``bound`` maps each action id that has a callable to its global name (``_a0``...);
     unbound actions are recorded in the trace and not called.
@@ -137,6 +137,8 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     out(2, "_s = s")
     out(2, "_o = o")
     out(2, "_tn = tn")
+    if explain:
+        out(2, "_ck = None  # the conditions of a step made elsewhere are not known here")
     out(1, "return _step, _get, _put")
     return Generated("\n".join(out.lines) + "\n", out.sites, out.site_lines)
 

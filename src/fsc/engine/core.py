@@ -7,6 +7,7 @@
         update(my_robot)           # sensors
         engine.step()              # one planner cycle: actions, then at most one transition
     engine.active_state, engine.active_chain, engine.last_transition, engine.last_record
+    engine.resume("GoToBallState", step=120)   # go on from a given state (the designer)
 
 ``step()`` is the hot call: it returns the id of the transition taken (None when none) and
 allocates nothing. The full SPEC section 7 line of the last step is :attr:`last_record`
@@ -26,7 +27,7 @@ from typing import Any
 from fsc.engine.actions import ActionRegistry
 from fsc.engine.compiler import CHAIN_LIMIT, Generated, generate
 from fsc.engine.conditions import translate_conditions
-from fsc.engine.errors import EngineLoadError, StepError
+from fsc.engine.errors import EngineError, EngineLoadError, StepError
 from fsc.engine.plan import Plan, build_plan, validate_structure
 from fsc.engine.robots import condition_view
 from fsc.model import Machine
@@ -103,6 +104,8 @@ class Engine:
         self._on_step: list[Listener] = []
         self._on_transition: list[Listener] = []
         self._explain = bool(explain)
+        self._placed_at = 0
+        """The step count at the last reset() or resume(): no record until a step is made."""
         self._compiled = self._variant(self._explain)
         self.robot = robot if robot is not None else self.default_robot()
         self._install()
@@ -186,8 +189,36 @@ class Engine:
 
     def reset(self) -> None:
         """Back to before the first step: the initial configuration, step 0."""
+        self._place(self.plan.initial_leaf, 0)
+
+    def resume(self, state_id: str, step: int = 0) -> None:
+        """Go on from state ``state_id`` as if ``step`` steps had been made.
+
+        ``state_id`` becomes active from the next step on, with its ancestors; a composite
+        state is entered as a transition enters it, down its initial children to a leaf. The
+        next step runs that leaf's chain and is numbered ``step`` (``steps_done == step``);
+        until then :attr:`last_record` and :attr:`last_transition` are None (no step was made
+        here). Listeners and explain mode are kept. Raises :class:`EngineError` when the
+        design has no state ``state_id`` (the engine is left as it was).
+        """
+        leaf = self.plan.entries.get(state_id)
+        if leaf is None:
+            from fsc.conditions.analysis import suggest
+
+            best = suggest(str(state_id), self.plan.entries)
+            hint = f"; did you mean {best!r}?" if best else ""
+            raise EngineError(f"cannot resume in state {state_id!r}: the design "
+                              f"{self.machine.name or 'machine'!r} has no such state{hint}")
+        if isinstance(step, bool) or not isinstance(step, int) or step < 0:
+            raise ValueError(f"step must be a whole number of steps, 0 or more, not {step!r}")
+        self._place(leaf, step)
+
+    def _place(self, leaf: int, step: int) -> None:
+        # Every compiled variant keeps its own position: move them all, so switching explain
+        # mode later goes on from here too.
         for variant in self._variants.values():
-            variant.put(0, self.plan.initial_leaf, -1, -1)
+            variant.put(step, leaf, -1, -1)
+        self._placed_at = step
 
     # ---- what is active ----------------------------------------------------------------
 
@@ -215,7 +246,7 @@ class Engine:
     def last_record(self) -> StepRecord | None:
         """The SPEC section 7 record of the last step (None before the first step)."""
         n, s, o, tn, checked = self._compiled.get()
-        if n == 0:
+        if n == self._placed_at:  # no step since reset() or resume() (or ever)
             return None
         # (state, active, actions) per leaf, and (leaf, transition) per outcome, precomputed:
         # listeners get a record every step, so building one must be cheap.
@@ -224,8 +255,9 @@ class Engine:
         else:  # it took none, so it ran in the leaf still active
             leaf, transition = s, None
         state, active, actions = self._leaf_rows[leaf]
+        # checked is None when explain mode was switched on after the last step
         return _new_record(StepRecord, (n - 1, state, active, actions, transition,
-                                        tuple(checked) if self._explain else None))
+                                        tuple(checked) if checked is not None else None))
 
     # ---- explain and listeners ---------------------------------------------------------
 

@@ -13,7 +13,9 @@ the condition translator (see :mod:`fsc.engine.conditions`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
 
 from fsc.engine.errors import EngineLoadError
 from fsc.model import Machine, State, is_identifier
@@ -62,6 +64,9 @@ class Plan:
     leaves: tuple[Leaf, ...]
     outcomes: tuple[Outcome, ...]
     initial_leaf: int
+    entries: Mapping[str, int] = field(default_factory=dict)
+    """State id (every state, composite ones included) -> the leaf active once it is entered:
+    the state itself, or its initial descendant."""
 
 
 def _where(element, file: str | None, attribute: str | None = None) -> dict:
@@ -159,4 +164,7 @@ def build_plan(machine: Machine, conditions: dict[str, str | None]) -> Plan:
             checks=tuple(checks),
             none_outcome=none,
         ))
-    return Plan(tuple(leaves), tuple(outcomes), index[initial_leaf(machine.initial_state).id])
+    entries = MappingProxyType({state_id: index[initial_leaf(state).id]
+                                for state_id, state in by_id.items()})
+    return Plan(tuple(leaves), tuple(outcomes), index[initial_leaf(machine.initial_state).id],
+                entries)
