@@ -689,8 +689,9 @@ class DiagramScene(QGraphicsScene):
 
     def spot_for(self, state_id: str, parent_id: str | None) -> tuple[float, float]:
         """Where ``state_id`` goes when it moves into ``parent_id`` (None: top level) without
-        a drag: below the container's lowest child, or beside the top-level state it leaves,
-        so it is drawn inside its new container and not over its old one."""
+        a drag: below the container's lowest child, or below the top-level state it leaves
+        (which may shrink to a plain state: below stays clear of it), so it is drawn inside its
+        new container and not over its old one."""
         rect = self._rects[state_id]
         if parent_id is None:
             top = state_id
@@ -699,7 +700,7 @@ class DiagramScene(QGraphicsScene):
             if top == state_id:
                 return self._states[state_id].x, self._states[state_id].y
             outer = self._rects[top]
-            return snap(outer.right() + 4 * GRID + rect.width() / 2), snap(outer.center().y())
+            return snap(outer.center().x()), snap(outer.bottom() + 4 * GRID + rect.height() / 2)
         container = self._rects[parent_id]
         others = [c.id for c in self._states[parent_id].children if c.id != state_id]
         if not others:

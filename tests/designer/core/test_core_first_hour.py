@@ -244,5 +244,13 @@ def test_the_property_browser_moves_a_state_into_a_container_and_out(window, qtb
     choose(qtbot, combo, "(top level)")
     assert doc.machine.parent_of("Other") is None
     assert not scene.state_rect("Outer").intersects(scene.state_rect("Other"))
+    # the last child out: its container shrinks to a plain state, still clear of it
+    doc.select(["Inner"])
+    choose(qtbot, combo, "(top level)")
+    assert not doc.machine.state("Outer").is_composite
+    for other in ("Outer", "Other"):
+        assert not scene.state_rect(other).intersects(scene.state_rect("Inner")), other
+    window.actions["undo"].trigger()
     window.actions["undo"].trigger()
     assert doc.machine.parent_of("Other").id == "Outer"
+    assert doc.machine.parent_of("Inner").id == "Outer"
