@@ -548,6 +548,12 @@ class DiagramScene(QGraphicsScene):
             self.cancel_gesture()
             event.accept()
             return
+        if event.key() == Qt.Key.Key_Escape and self._mode != self.SELECT:
+            # a second Escape (or one with nothing half-drawn) puts the pointer back
+            self.set_mode(self.SELECT)
+            self.message.emit("Pointer tool")
+            event.accept()
+            return
         if event.key() in self.NUDGE and self._gesture is None:
             moving = self._top_selected_states()
             if moving:

@@ -254,3 +254,21 @@ def test_the_property_browser_moves_a_state_into_a_container_and_out(window, qtb
     window.actions["undo"].trigger()
     assert doc.machine.parent_of("Other").id == "Outer"
     assert doc.machine.parent_of("Inner").id == "Outer"
+
+
+def test_escape_cancels_a_half_drawn_transition_then_puts_the_pointer_back(striker_window):
+    w = striker_window
+    toolbox = w.toolbox
+    QTest.mouseClick(toolbox.transition_button, Qt.MouseButton.LeftButton)
+    assert w.scene.mode == w.scene.TRANSITION
+    click(w, *state_centre(w, "KickState"))  # the source; the target is still to come
+    assert "click the target" in w.statusBar().currentMessage()
+    viewport = w.view.viewport()
+    QTest.keyClick(viewport, Qt.Key.Key_Escape)
+    assert w.scene.mode == w.scene.TRANSITION  # first Escape: the half-drawn one goes
+    click(w, *state_centre(w, "GoToBallState"))  # a new source, not a target
+    assert len(list(w.document.machine.all_transitions())) == 3
+    QTest.keyClick(viewport, Qt.Key.Key_Escape)
+    QTest.keyClick(viewport, Qt.Key.Key_Escape)
+    assert w.scene.mode == w.scene.SELECT
+    assert toolbox.pointer_button.isChecked()
