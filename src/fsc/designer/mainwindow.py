@@ -79,6 +79,10 @@ class MainWindow(QMainWindow):
         self._create_actions()
         self._create_menus()
         self._create_toolbar()
+        # the side panels run the full height (Run's controls and the object tree need it);
+        # Problems and Build sit under the canvas only
+        self.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
+        self.setCorner(Qt.Corner.BottomRightCorner, Qt.DockWidgetArea.RightDockWidgetArea)
         self._dock("toolbox", "Toolbox", self.toolbox, Qt.DockWidgetArea.LeftDockWidgetArea)
         self._create_panels()
         from fsc.designer.dct import install  # Generate, Build, Run, Auto layout: their docks

@@ -148,6 +148,9 @@ class RunPanel(QWidget):
 
         buttons = QHBoxLayout()
         for w in (self.step_button, self.run_button, self.pause_button, self.reset_button):
+            # the style's minimum push-button width made this row (and so the whole right
+            # dock) ~450 px wide, taken from the canvas; the text and a margin are enough
+            w.setMinimumWidth(w.fontMetrics().horizontalAdvance(w.text()) + 20)
             buttons.addWidget(w)
         buttons.addWidget(self.rate)
         source_row = QHBoxLayout()

@@ -272,3 +272,18 @@ def test_escape_cancels_a_half_drawn_transition_then_puts_the_pointer_back(strik
     QTest.keyClick(viewport, Qt.Key.Key_Escape)
     assert w.scene.mode == w.scene.SELECT
     assert toolbox.pointer_button.isChecked()
+
+
+def test_on_a_laptop_screen_the_canvas_keeps_its_room(make_window, qtbot):
+    """At 1280x720 the Run panel's buttons made the right dock ~450 px wide, and the
+    Problems/Build dock ran under the side panels too, leaving them a few rows."""
+    w = make_window(size=(1280, 720))
+    qtbot.waitUntil(lambda: w.docks["run"].width() > 0)
+    assert w.docks["run"].widget().minimumSizeHint().width() <= 340
+    assert w.docks["property_browser"].width() <= 360
+    assert w.view.width() >= 600
+    # the side panels run the full height; Problems and Build sit under the canvas only
+    problems = w.docks["problems"].geometry()
+    assert w.docks["property_browser"].geometry().bottom() > problems.top()
+    assert w.docks["object_browser"].geometry().bottom() > problems.top()
+    assert problems.left() >= w.view.mapTo(w, QPoint(0, 0)).x() - 10
