@@ -56,11 +56,12 @@ def awkward_machine(rng: random.Random, n_states: int = 60) -> Machine:
 def test_checks_with_and_without_the_cache_agree(seed, cache_size):
     machine = awkward_machine(random.Random(seed))
     machine.constants = [Constant("threshold", "1"), Constant("limit", "true")]
+    size = ANALYSIS_CACHE.maxsize
     for profile in (SOCCER, None):
         ANALYSIS_CACHE.maxsize = 0
         uncached = check(machine, profile=profile, file="m.fsc")
         assert len(ANALYSIS_CACHE) == 0
-        ANALYSIS_CACHE.maxsize = 16_384
+        ANALYSIS_CACHE.maxsize = size
         ANALYSIS_CACHE.clear()
         cold = check(machine, profile=profile, file="m.fsc")
         misses = ANALYSIS_CACHE.misses

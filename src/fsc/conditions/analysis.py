@@ -141,10 +141,10 @@ class AnalysisCache:
             self.hits = self.misses = 0
 
 
-ANALYSIS_CACHE = AnalysisCache(16_384)
-"""The analyses of every condition recently analysed. Sized for big designs (a
-10,000-state design of bench/load.py has under 2,000 distinct conditions); an entry of a
-typical condition takes a few kilobytes."""
+ANALYSIS_CACHE = AnalysisCache(8_192)
+"""The analyses of the conditions analysed last. Sized for big designs (the 10,000-state
+design of bench/load.py has 1,855 distinct conditions) and bounded in memory: an entry takes
+about 2.6 kB for a condition of 75 characters, so at most about 20 MB."""
 
 # Context fingerprint -> a small int that stands for it in cache keys (cheap to hash and to
 # compare, where the fingerprint is a tuple of every field, constant and function). Serials
