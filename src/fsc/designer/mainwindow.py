@@ -142,7 +142,9 @@ class MainWindow(QMainWindow):
           "Rename the selected state or transition on the canvas")
         a("select_all", "Select &All", self.scene.select_all, S.SelectAll)
         a("find", "&Find…", self.focus_find, S.Find)
-        a("zoom_in", "Zoom &In", self.view.zoom_in, S.ZoomIn)
+        zoom_in = a("zoom_in", "Zoom &In", self.view.zoom_in, S.ZoomIn)
+        # Ctrl+= too: on most layouts "+" needs Shift, and browsers and editors take Ctrl+=
+        zoom_in.setShortcuts([*zoom_in.shortcuts(), QKeySequence("Ctrl+=")])
         a("zoom_out", "Zoom &Out", self.view.zoom_out, S.ZoomOut)
         a("zoom_reset", "&Actual Size", self.view.reset_zoom, "Ctrl+0")
         a("fit", "&Fit to Window", self.view.fit, "Ctrl+1")

@@ -287,3 +287,14 @@ def test_on_a_laptop_screen_the_canvas_keeps_its_room(make_window, qtbot):
     assert w.docks["property_browser"].geometry().bottom() > problems.top()
     assert w.docks["object_browser"].geometry().bottom() > problems.top()
     assert problems.left() >= w.view.mapTo(w, QPoint(0, 0)).x() - 10
+
+
+def test_ctrl_equals_zooms_in_like_ctrl_plus(striker_window, qtbot):
+    w = striker_window
+    w.view.setFocus()
+    before = w.view.zoom()
+    QTest.keyClick(w.view.viewport(), Qt.Key.Key_Equal, Qt.KeyboardModifier.ControlModifier)
+    assert w.view.zoom() > before
+    zoomed = w.view.zoom()
+    QTest.keyClick(w.view.viewport(), Qt.Key.Key_Plus, Qt.KeyboardModifier.ControlModifier)
+    assert w.view.zoom() > zoomed
