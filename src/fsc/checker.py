@@ -114,7 +114,7 @@ def rule_identifiers(ctx: Context) -> Iterator[Diagnostic]:
 def rule_duplicates(ctx: Context) -> Iterator[Diagnostic]:
     groups: list[tuple[str, Iterable[Any]]] = [
         ("state", ctx.states),
-        ("transition", (t for _, t in ctx.transitions)),
+        ("transition", (t for s in ctx.states for t in s.transitions)),
         ("constant", ctx.machine.constants),
     ]
     for what, elements in groups:
@@ -133,7 +133,7 @@ def rule_duplicates(ctx: Context) -> Iterator[Diagnostic]:
 
 
 def rule_targets(ctx: Context) -> Iterator[Diagnostic]:
-    ids = ctx.machine.state_ids()
+    ids = {s.id for s in ctx.states}
     for state, transition in ctx.transitions:
         if transition.target is None:
             yield warning(
