@@ -133,8 +133,9 @@ def test_fsc_check_unknown_platform(tmp_path):
     path.write_text(design('  <state id="A"/>\n', platform="socer")[0])
     result = CliRunner().invoke(check_command, [str(path)])
     assert result.exit_code == 1
-    assert f"{path}:2:72: error: platform 'socer'" in result.output
-    assert "did you mean 'soccer'?" in result.output
+    # the wording is the CLI's; the place and the suggestion are what this test is about
+    line = next(x for x in result.output.splitlines() if x.startswith(f"{path}:2:72: error: "))
+    assert "platform 'socer'" in line and "did you mean 'soccer'?" in line
 
 
 def test_fsc_check_platform_option_checks_the_paper_figure_on_soccer():
