@@ -198,3 +198,15 @@ def test_threads_get_the_same_analyses(cache_size):
     for got in results:
         assert [(a.kind, a.type, a.issues) for a in got] == \
             [(a.kind, a.type, a.issues) for a in expected]
+
+
+def test_a_context_that_cannot_be_hashed_is_analysed_without_the_cache():
+    from fsc.platform import FunctionDecl
+
+    clamp = FunctionDecl("clamp", ["float", "float"], "float")  # a list: unhashable
+    context = ConditionContext.typed({"x": "float"}, functions=[clamp])
+    misses = ANALYSIS_CACHE.misses
+    assert analyse_condition("clamp(robot.x, 1) > 0", context=context).ok
+    assert [i.code for i in analyse_condition("clamp(robot.x) > 0", context=context).issues] \
+        == ["arity"]
+    assert ANALYSIS_CACHE.misses == misses

@@ -155,10 +155,15 @@ _SERIALS_KEPT = 256
 
 
 def _serial(context: ConditionContext) -> int:
+    """The context's serial; -1 when it cannot be cached (a hand-built context holding
+    something unhashable, such as a function declared with a list of parameters)."""
     serial = context.__dict__.get("_fsc_analysis_serial")
     if serial is None:
         fingerprint = context.fingerprint
-        serial = _serials.get(fingerprint)
+        try:
+            serial = _serials.get(fingerprint)
+        except TypeError:
+            serial = -1
         if serial is None:
             if len(_serials) >= _SERIALS_KEPT:
                 _serials.clear()
@@ -173,7 +178,10 @@ def cached_analysis(text: str, *, lang: str | None = None,
     with every other caller, so it must be read only (the checker reads thousands)."""
     if context is None:
         context = _NO_PLATFORM
-    key = (text, lang, _serial(context))
+    serial = _serial(context)
+    if serial < 0:
+        return _analyse(text, lang, context)
+    key = (text, lang, serial)
     found = ANALYSIS_CACHE.get(key)
     if found is None:
         found = _analyse(text, lang, context)
