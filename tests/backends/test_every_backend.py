@@ -281,3 +281,16 @@ def test_a_state_named_like_a_constant_exports_valid_scxml():
         b'<state id="limit" x="0" y="0"/></scxml>').machine
     document = etree.fromstring(export_scxml(machine))
     assert etree.XMLSchema(file=str(schema_file)).validate(document)
+
+
+@pytest.mark.parametrize("name", ["striker_better", "linebot"])
+def test_the_standalone_cpp_program_prints_the_bundles_trace(name, bundle, tmp_path):
+    """The bundle (namespaces, -O0) stands for the program `fsc build` makes (its own
+    Makefile, -O2): for two designs, run that one too, through run_backend."""
+    case = next(c for c in CASES if c.name == name)
+    steps = len(case.inputs)
+    got = run_backend("cpp", case.machine, case.profile, case.inputs, steps, case.path,
+                      explain=True, workdir=tmp_path)
+    binary, namespaces = bundle
+    assert got == run_bundle(binary, namespaces[name], case.inputs, steps)
+    assert got == engine_trace(case, case.inputs)
