@@ -98,8 +98,9 @@ def test_platform_refuses_unknown_fields_and_wrong_types(tmp_path):
     inputs.write_text(lines({"ballknown": True}, {"ball": {"distanse": 1.0}}))
     result = invoke(str(STRIKER), "--inputs", str(inputs))
     assert result.exit_code == 2
-    assert "inputs line 2: the platform declares no robot field 'ball.distanse'" in result.stderr
-    assert result.stdout.count("\n") == 1  # the step before the bad line is still printed
+    assert (f"{inputs}:2: error: the platform 'soccer' declares no robot field 'ball.distanse'"
+            in result.stderr)
+    assert result.stdout == ""  # every input line is checked before the first step
     inputs.write_text(lines({"ballknown": 1}))
     result = invoke(str(STRIKER), "--inputs", str(inputs))
     assert result.exit_code == 2 and "'ballknown' is bool, not 1" in result.stderr

@@ -5,8 +5,8 @@ profile's own), else the target's (``make`` for C++, byte-compiling for Python);
 profile's build folder, else the output folder. Output streams as it
 comes; at the end every compiler diagnostic that points into the design is printed again as
 ``FILE.fsc:LINE:COL: error: in transition ID: message``. Exit 0 on success, 1 when the design
-has errors or the build fails, times out or is interrupted, 2 when the input is unusable or the
-command cannot start.
+has errors or the build fails or times out, 2 when the input is unusable or the command cannot
+start, 130 when interrupted (Ctrl-C stops the build command and its children).
 """
 
 from __future__ import annotations
@@ -16,14 +16,8 @@ from pathlib import Path
 
 import click
 
-from fsc.cli.generate import (
-    EXIT_ERRORS,
-    EXIT_OK,
-    EXIT_UNUSABLE,
-    generate_or_exit,
-    outdir_option,
-    target_option,
-)
+from fsc.cli.common import EXIT_ERRORS, EXIT_INTERRUPTED, EXIT_OK, EXIT_UNUSABLE
+from fsc.cli.generate import generate_or_exit, outdir_option, target_option
 
 
 def build_command(prepared, result, override: str | None) -> tuple[str, Path]:
@@ -41,13 +35,27 @@ def build_command(prepared, result, override: str | None) -> tuple[str, Path]:
     return command, cwd
 
 
-@click.command("build")
+EPILOG = """\b
+Examples:
+  fsc build striker.fsc                 # C++ with make, as the profile says
+  fsc build striker.fsc --target python
+  fsc build striker.fsc --command "make -j2" --timeout 120
+
+\b
+Compiler errors in generated code are reported against the design:
+  striker.fsc:12:30: error: in transition CloseEnoughT: ...
+Exit status: 0 built, 1 the design has errors or the build failed or timed out,
+2 unusable input or a command that cannot start, 130 interrupted."""
+
+
+@click.command("build", epilog=EPILOG)
 @click.argument("file", type=click.Path(dir_okay=False))
 @target_option
 @outdir_option
 @click.option("--command", "command_override", metavar="CMD",
               help="Build command (default: the profile's, else the target's: make).")
-@click.option("--timeout", type=float, default=600.0, show_default=True,
+@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=600.0,
+              show_default=True,
               help="Seconds before the build is stopped.")
 def command(file: str, target_ref: str | None, outdir: str | None,
             command_override: str | None, timeout: float) -> None:
@@ -62,10 +70,12 @@ def command(file: str, target_ref: str | None, outdir: str | None,
     click.echo(f"$ {shell_command}  (in {cwd})")
     build = Build(shell_command, cwd, timeout=timeout, design_path=prepared.design,
                   machine=prepared.machine, generated=result.outdir)
+    interrupted = False
     try:
         for line in build.lines():
             click.echo(line)
     except KeyboardInterrupt:
+        interrupted = True
         build.cancel()
         build.wait()
     outcome = build.result
@@ -74,6 +84,9 @@ def command(file: str, target_ref: str | None, outdir: str | None,
     for d in design_diagnostics:
         click.echo(d.format(), err=True)
     click.echo(outcome.summary(), err=not outcome.ok)
+    if interrupted:
+        click.echo("fsc build: interrupted", err=True)
+        sys.exit(EXIT_INTERRUPTED)
     if outcome.status == "error":
         sys.exit(EXIT_UNUSABLE)
     sys.exit(EXIT_OK if outcome.ok else EXIT_ERRORS)

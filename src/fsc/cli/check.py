@@ -15,11 +15,30 @@ from typing import Any
 import click
 
 from fsc.checker import check
+from fsc.cli.common import EXIT_ERRORS, EXIT_OK, EXIT_UNUSABLE, fail
 from fsc.diagnostics import Diagnostic, Severity, error, has_errors, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.io.fsc_format import read_fsc
 
-EXIT_OK, EXIT_ERRORS, EXIT_UNUSABLE = 0, 1, 2
+__all__ = ["EXIT_ERRORS", "EXIT_OK", "EXIT_UNUSABLE", "check_file", "command",
+           "load_profile_for", "platform_option_profile"]
+
+
+def platform_option_profile(ref: str, command: str) -> Any:
+    """The profile a ``--platform NAME|PATH`` option names: a built-in name, or a path
+    relative to the working folder (not to the design, as the design's own attribute is).
+    An option that names no usable profile is a usage error: exit 2 with the reason."""
+    from fsc.platform import load_profile
+
+    try:
+        return load_profile(ref)
+    except FscError as exc:
+        message = getattr(exc, "message", None) or str(exc)
+        if getattr(exc, "line", None) is not None and getattr(exc, "file", None):
+            where = ":".join(str(p) for p in (exc.file, exc.line, exc.column) if p is not None)
+            click.echo(f"{where}: error: {message}", err=True)
+            fail(command, f"--platform {ref}: the profile has errors")
+        fail(command, f"--platform {ref}: {message}")
 
 
 def load_profile_for(machine: Any, design: Path, file: str) -> tuple[Any | None, list[Diagnostic]]:
@@ -39,21 +58,27 @@ def load_profile_for(machine: Any, design: Path, file: str) -> tuple[Any | None,
                                 line=exc.line, column=exc.column, code="bad-profile")]
         source = machine.source
         line, column = source.of("platform") if source else (None, None)
-        return None, [error(f"platform {machine.platform!r}: {exc}", file=file, line=line,
-                            column=column, code="unknown-platform")]
+        message = getattr(exc, "message", None) or str(exc)
+        if machine.platform not in message:
+            message = f"platform {machine.platform!r}: {message}"
+        return None, [error(message, file=file, line=line, column=column,
+                            code="unknown-platform")]
 
 
-def check_file(path: str, platform: str | None = None) -> tuple[list[Diagnostic], int]:
+def check_file(path: str, platform: Any = None) -> tuple[list[Diagnostic], int]:
     """All diagnostics for one file and the exit code it deserves; ``platform`` overrides
-    the design's own platform (a built-in name or a profile path)."""
+    the design's own platform (a built-in name, a profile path or a loaded profile)."""
     try:
         loaded = read_fsc(path)
     except DesignLoadError as exc:
         return [error(exc.message, file=path, line=exc.line, column=exc.column,
                       code="unusable-input")], EXIT_UNUSABLE
-    if platform is not None:
-        loaded.machine.platform = platform
-    profile, found = load_profile_for(loaded.machine, Path(path), path)
+    if platform is not None and not isinstance(platform, str):  # loaded from --platform
+        profile, found = platform, []
+    else:
+        if platform is not None:
+            loaded.machine.platform = platform
+        profile, found = load_profile_for(loaded.machine, Path(path), path)
     found += [d.at(path) for d in loaded.diagnostics]
     found += check(loaded.machine, profile=profile, file=path)
     found.sort(key=sort_key)
@@ -81,7 +106,19 @@ def _printer(color: bool | None):
     return show
 
 
-@click.command("check")
+EPILOG = """\b
+Examples:
+  fsc check examples/striker.fsc
+  fsc check designs/*.fsc --quiet
+  fsc check striker.fsc --platform my_robot.platform.toml
+
+\b
+Each diagnostic is one line, FILE:LINE:COL: error|warning|note: message.
+Exit status: 0 clean or warnings only, 1 errors in a design, 2 a file that
+cannot be used at all (missing, unreadable, not XML) or a bad option."""
+
+
+@click.command("check", epilog=EPILOG)
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=True))
 @click.option("--color/--no-color", default=None,
               help="Colour the output (default: only on a terminal).")
@@ -91,10 +128,11 @@ def _printer(color: bool | None):
 def command(files: tuple[str, ...], color: bool | None, quiet: bool,
             platform: str | None) -> None:
     """Parse and check designs; exit 0 clean/warnings, 1 errors, 2 unusable input."""
+    profile = platform_option_profile(platform, "check") if platform is not None else None
     show = _printer(color)
     worst = EXIT_OK
     for path in files:
-        diagnostics, code = check_file(path, platform)
+        diagnostics, code = check_file(path, profile)
         worst = max(worst, code)
         for d in diagnostics:
             if not quiet or d.is_error:

@@ -1,4 +1,9 @@
-"""``fsc designer [FILE] [--screenshot OUT.png]``: open the visual designer."""
+"""``fsc designer [FILE] [--screenshot OUT.png]``: open the visual designer.
+
+Whatever keeps the window from opening (no display, a missing file, a screenshot that cannot
+be written) is said on the terminal, in one line, with exit 2: a dialog nobody sees would not
+help. Once the window is open, problems with the design are shown in it.
+"""
 
 from __future__ import annotations
 
@@ -7,8 +12,23 @@ from pathlib import Path
 
 import click
 
+from fsc.cli.common import EXIT_UNUSABLE, check_output_file, fail
 
-@click.command("designer")
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
+"""What ``--screenshot`` can write (Qt's built-in image writers)."""
+
+EPILOG = """\b
+Examples:
+  fsc designer
+  fsc designer examples/striker.fsc
+  fsc designer examples/striker.fsc --screenshot window.png   # no display needed
+
+\b
+Exit status: 0 closed normally, 2 the window cannot open here (no display) or
+FILE cannot be opened."""
+
+
+@click.command("designer", epilog=EPILOG)
 @click.argument("file", required=False, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--screenshot", "screenshot", type=click.Path(dir_okay=False, path_type=Path),
               help="Render the window offscreen to this PNG and exit.")
@@ -17,8 +37,12 @@ def command(file: Path | None, screenshot: Path | None) -> None:
     from fsc.designer.app import display_available, probe_platform
 
     if file is not None and not file.is_file():
-        click.echo(f"fsc designer: {file}: no such file", err=True)
-        sys.exit(2)
+        fail("designer", f"{file}: no such file")
+    if screenshot is not None:
+        if screenshot.suffix.lower() not in IMAGE_SUFFIXES:
+            fail("designer", f"--screenshot {screenshot}: name a picture file "
+                 f"({', '.join(IMAGE_SUFFIXES)})")
+        check_output_file(screenshot, "--screenshot", "designer")
     if screenshot is None and not display_available():
         click.echo(
             "fsc designer: no display available (neither DISPLAY nor WAYLAND_DISPLAY is set).\n"
@@ -39,12 +63,16 @@ def command(file: Path | None, screenshot: Path | None) -> None:
 
         try:
             read_fsc(file)
-        except (DesignLoadError, OSError) as exc:
-            click.echo(f"fsc designer: {exc}", err=True)
-            sys.exit(2)
+        except DesignLoadError as exc:
+            where = ":".join(str(p) for p in (exc.file or file, exc.line, exc.column)
+                             if p is not None)
+            click.echo(f"{where}: error: {exc.message}", err=True)
+            sys.exit(EXIT_UNUSABLE)
     from fsc.designer.app import main
 
     status = main(file, screenshot)
-    if screenshot is not None and status == 0:
+    if screenshot is not None:
+        if status != 0:
+            fail("designer", f"cannot write --screenshot {screenshot}")
         click.echo(f"wrote {screenshot}")
     sys.exit(status)

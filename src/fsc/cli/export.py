@@ -3,8 +3,10 @@
 SCXML export needs a design without errors (a standard processor would refuse it or run it
 differently): the checker's errors are printed and the exit code is 1. Pictures are drawn
 even for a design with errors, which is when a picture helps most. ``OUT`` may be ``-`` for
-standard output (text formats only). Exit codes as ``fsc check``: 0 written, 1 the design
-cannot be exported, 2 unusable input. Nothing here needs a display.
+standard output (text formats only). Without ``--to`` the format is the one ``OUT``'s suffix
+names; a suffix that names another format is warned about. Exit codes as ``fsc check``: 0
+written, 1 the design cannot be exported, 2 unusable input or an output that cannot be
+written. Nothing here needs a display.
 """
 
 from __future__ import annotations
@@ -16,13 +18,29 @@ import click
 
 from fsc.checker import check
 from fsc.cli.check import load_profile_for
+from fsc.cli.common import EXIT_ERRORS, EXIT_UNUSABLE, check_output_file, fail, write_file
 from fsc.diagnostics import Diagnostic, error, has_errors, sort_key
 from fsc.errors import DesignLoadError, FscError
-from fsc.io.atomic import atomic_write
 from fsc.io.fsc_format import read_fsc
 
 FORMATS = ("scxml", "dot", "mermaid", "svg", "png")
 TEXT_FORMATS = ("scxml", "dot", "mermaid", "svg")
+SUFFIXES = {".scxml": "scxml", ".dot": "dot", ".gv": "dot", ".mmd": "mermaid",
+            ".mermaid": "mermaid", ".svg": "svg", ".png": "png"}
+
+
+def choose_format(fmt: str | None, out: str) -> str:
+    """``--to``, else the format OUT's suffix names; exits 2 when neither says."""
+    named = SUFFIXES.get(Path(out).suffix.lower()) if out != "-" else None
+    if fmt is None:
+        if named is None:
+            fail("export", f"which format for {out}? Give --to {'|'.join(FORMATS)} "
+                 f"(or an OUT ending in {', '.join(sorted(SUFFIXES))})")
+        return named
+    if named is not None and named != fmt:
+        click.echo(f"fsc export: warning: writing {fmt} into {out}, whose suffix says {named}",
+                   err=True)
+    return fmt
 
 
 def _render(fmt: str, machine, profile, scale: float) -> bytes:
@@ -46,21 +64,38 @@ def _show(diagnostics: list[Diagnostic]) -> None:
         click.echo(d.format(), err=True)
 
 
-@click.command("export")
+EPILOG = """\b
+Examples:
+  fsc export striker.fsc --to scxml striker.scxml
+  fsc export striker.fsc --to png striker.png --scale 2
+  fsc export striker.fsc --to dot - | dot -Tpdf -o striker.pdf
+  fsc export striker.fsc striker.svg            # format from the suffix
+
+\b
+Exit status: 0 written, 1 the design cannot be exported (SCXML needs a design
+without errors), 2 unusable input or an output that cannot be written."""
+
+
+@click.command("export", epilog=EPILOG)
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--to", "fmt", required=True, type=click.Choice(FORMATS),
-              help="What to write: standard SCXML, Graphviz DOT, Mermaid, SVG or PNG.")
+@click.option("--to", "fmt", type=click.Choice(FORMATS),
+              help="What to write: standard SCXML, Graphviz DOT, Mermaid, SVG or PNG "
+                   "(default: as OUT's suffix says).")
 @click.argument("out", type=click.Path(dir_okay=False, allow_dash=True))
 @click.option("--scale", type=click.FloatRange(0.1, 10.0), default=1.0, show_default=True,
               help="PNG only: pixels per scene unit.")
-def command(file: str, fmt: str, out: str, scale: float) -> None:
+def command(file: str, fmt: str | None, out: str, scale: float) -> None:
     """Export a design to standard SCXML, Graphviz DOT, Mermaid, SVG or PNG."""
+    fmt = choose_format(fmt, out)
+    if out == "-" and fmt not in TEXT_FORMATS:
+        fail("export", "PNG cannot go to standard output; name a file")
+    check_output_file(out, "OUT", "export")
     try:
         loaded = read_fsc(file)
     except DesignLoadError as exc:
         _show([error(exc.message, file=file, line=exc.line, column=exc.column,
                      code="unusable-input")])
-        sys.exit(2)
+        sys.exit(EXIT_UNUSABLE)
     machine = loaded.machine
     profile, found = load_profile_for(machine, Path(file), file)
     found += [d.at(file) for d in loaded.diagnostics]
@@ -69,22 +104,15 @@ def command(file: str, fmt: str, out: str, scale: float) -> None:
         if has_errors(found):
             _show(found)
             click.echo(f"{file}: not exported: fix the errors above first", err=True)
-            sys.exit(1)
+            sys.exit(EXIT_ERRORS)
     _show([d for d in found if not d.is_error or fmt != "scxml"])
     try:
         data = _render(fmt, machine, profile, scale)
     except FscError as exc:
         click.echo(f"{file}: error: {exc}", err=True)
-        sys.exit(1)
+        sys.exit(EXIT_ERRORS)
     if out == "-":
-        if fmt not in TEXT_FORMATS:
-            click.echo("error: PNG cannot go to standard output; name a file", err=True)
-            sys.exit(2)
         click.echo(data.decode("utf-8"), nl=False)
         return
-    try:
-        atomic_write(out, data)
-    except OSError as exc:
-        click.echo(f"{out}: error: cannot write: {exc.strerror or exc}", err=True)
-        sys.exit(2)
+    write_file(out, data, "export")
     click.echo(f"wrote {out} ({fmt}, {len(data)} bytes)", err=True)

@@ -3,7 +3,7 @@
 The target is ``--target``, else the platform profile's, else ``cpp``; the output folder is
 ``-o``, else the profile's ``output`` (relative to the design; for the profile's own target),
 else ``FILE-TARGET`` beside the design. The design is checked first: errors stop generation
-(exit 1); an unusable file exits 2.
+(exit 1); an unusable file, target or output folder exits 2.
 User-owned files (actions, Makefile) that exist already are kept (generation gap).
 """
 
@@ -16,14 +16,18 @@ from typing import Any
 
 import click
 
-from fsc.diagnostics import Diagnostic, sort_key
+from fsc.cli.common import EXIT_ERRORS, EXIT_OK, EXIT_UNUSABLE, not_a_folder, os_reason
+from fsc.diagnostics import Diagnostic, error, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.model import Machine
 
-EXIT_OK, EXIT_ERRORS, EXIT_UNUSABLE = 0, 1, 2
+__all__ = ["EXIT_ERRORS", "EXIT_OK", "EXIT_UNUSABLE", "Prepared", "Stop", "command",
+           "generate_or_exit", "prepare", "report", "run_generate"]
 
 
 class Stop(Exception):
+    """Generation cannot go on: the exit status and the lines that say why."""
+
     def __init__(self, status: int, lines: list[str]) -> None:
         super().__init__("\n".join(lines))
         self.status = status
@@ -53,7 +57,8 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
     try:
         loaded = read_fsc(design)
     except DesignLoadError as exc:
-        raise Stop(EXIT_UNUSABLE, [f"error: {exc}" if not exc.file else str(exc)]) from None
+        raise Stop(EXIT_UNUSABLE, [error(exc.message, file=exc.file or file, line=exc.line,
+                                         column=exc.column).format()]) from None
     profile, found = load_profile_for(loaded.machine, design, file)
     found += [d.at(file) for d in loaded.diagnostics]
     found += check(loaded.machine, profile=profile, file=file)
@@ -72,6 +77,9 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
         output = getattr(profile, "output", None) if not target_ref else None
         outdir = str(design.parent / output) if output else \
             str(design.parent / f"{design.stem}-{target.name}")
+    problem = not_a_folder(outdir)
+    if problem:
+        raise Stop(EXIT_UNUSABLE, [f"error: cannot generate into {outdir}: {problem}"])
     return Prepared(loaded.machine, profile, target, Path(outdir), design,
                     [d for d in found if not d.is_error],
                     profile_target=profile is not None and not target_ref)
@@ -87,6 +95,10 @@ def run_generate(prepared: Prepared):
         lines = [d.at(str(prepared.design)).format() for d in exc.diagnostics] or \
             [f"{prepared.design}: error: {exc}"]
         raise Stop(EXIT_ERRORS, lines) from None
+    except OSError as exc:  # a read-only or vanished output folder, a full disk
+        where = exc.filename or prepared.outdir
+        raise Stop(EXIT_UNUSABLE, [f"error: cannot write into {prepared.outdir}: "
+                                   f"{os_reason(exc, where)}"]) from None
 
 
 def report(result) -> str:
@@ -103,7 +115,18 @@ outdir_option = click.option("-o", "--output", "outdir", metavar="OUTDIR",
                              help="Output folder (default: the profile's, else FILE-TARGET).")
 
 
-@click.command("generate")
+EPILOG = """\b
+Examples:
+  fsc generate striker.fsc                      # the profile's target, else C++
+  fsc generate striker.fsc --target python -o striker-py
+  fsc generate striker.fsc --target my_templates/
+
+\b
+Exit status: 0 generated, 1 the design has errors (nothing is written), 2 an
+unusable design file, target or output folder."""
+
+
+@click.command("generate", epilog=EPILOG)
 @click.argument("file", type=click.Path(dir_okay=False))
 @target_option
 @outdir_option

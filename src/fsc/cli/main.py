@@ -1,12 +1,20 @@
 """Entry point of ``fsc``. Subcommands live in their own modules and are imported only when
-used, so ``fsc check`` never pays for Qt or MuJoCo."""
+used, so ``fsc check`` never pays for Qt or MuJoCo.
+
+The group is also the last line of defence for the user: Ctrl-C ends any subcommand with a
+one-line message and exit 130, and an exception nobody expected (a bug) with a one-line
+message and exit 3 instead of a traceback (``FSC_DEBUG=1`` shows the traceback).
+"""
 
 from __future__ import annotations
 
 import importlib
+import os
 import sys
 
 import click
+
+from fsc.cli.common import EXIT_INTERNAL, EXIT_INTERRUPTED
 
 # name -> (module, attribute, one-line help shown by `fsc --help`)
 SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
@@ -36,10 +44,34 @@ class LazyGroup(click.Group):
             return getattr(module, attribute)
         return super().get_command(ctx, name)
 
+    def invoke(self, ctx: click.Context):
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt:
+            # on a terminal the shell's "^C" echo has no newline: start a fresh line
+            click.echo(("\n" if sys.stderr.isatty() else "") + f"{_who(ctx)}: interrupted",
+                       err=True)
+            raise click.exceptions.Exit(EXIT_INTERRUPTED) from None
+        except (click.ClickException, click.exceptions.Exit, click.Abort):
+            raise
+        except BrokenPipeError:
+            raise  # the reader went away (`fsc run ... | head`): click ends quietly
+        except Exception as exc:
+            if os.environ.get("FSC_DEBUG"):
+                raise
+            click.echo(f"{_who(ctx)}: internal error: {type(exc).__name__}: {exc} "
+                       "(a bug in fsc: please report it; FSC_DEBUG=1 shows the traceback)",
+                       err=True)
+            raise click.exceptions.Exit(EXIT_INTERNAL) from None
+
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         rows = [(name, SUBCOMMANDS[name][2]) for name in sorted(SUBCOMMANDS)]
         with formatter.section("Commands"):
             formatter.write_dl(rows)
+
+
+def _who(ctx: click.Context) -> str:
+    return f"fsc {ctx.invoked_subcommand}" if ctx.invoked_subcommand else "fsc"
 
 
 def _unavailable(name: str) -> click.Command:
@@ -52,10 +84,28 @@ def _unavailable(name: str) -> click.Command:
     return stub
 
 
-@click.group(cls=LazyGroup)
-@click.version_option(package_name="fsc-designer")
+EPILOG = """\b
+Examples:
+  fsc check examples/striker.fsc
+  fsc run examples/striker.fsc --inputs inputs.jsonl --trace trace.jsonl
+  fsc generate examples/striker.fsc --target python -o striker-py
+  fsc build examples/striker.fsc
+  fsc export examples/striker.fsc --to png striker.png
+  fsc designer examples/striker.fsc
+
+\b
+Exit status: 0 done, 1 the design or its data has errors (or the build or a step
+failed), 2 unusable input or usage, 3 a bug in fsc, 130 interrupted (Ctrl-C).
+Run 'fsc COMMAND --help' for the options of one command."""
+
+
+@click.group(cls=LazyGroup, epilog=EPILOG,
+             context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(None, "-V", "--version", package_name="fsc-designer",
+                      message="%(prog)s %(version)s")
 def cli() -> None:
-    """FSC Designer: visual finite state controllers for robots."""
+    """FSC Designer: design robot behaviour as finite state controllers, check it, run it,
+    generate code from it."""
 
 
 def main() -> None:

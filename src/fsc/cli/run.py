@@ -12,8 +12,12 @@ value when a line omits it, and with ``--steps`` beyond the last line the last v
 Without a platform, actions are recorded in the trace and not run; ``--actions
 MODULE:REGISTRY`` binds Python callables (``MODULE`` a module name or a ``.py`` path).
 
+Every input line is checked against the platform's fields before the first step, so a bad
+line is reported as ``INPUTS:LINE: error: ...`` whichever back end runs.
+
 Exit status: 0 ran; 1 the design cannot run (errors in it) or a step failed; 2 unusable input
-(an unreadable design, inputs or actions module).
+(an unreadable design, inputs or actions module, an output that cannot be written); 130
+interrupted (Ctrl-C: the steps done are still written).
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import logging
+import re
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -28,22 +33,36 @@ from typing import Any
 
 import click
 
+from fsc.cli.common import (
+    EXIT_ERRORS,
+    EXIT_INTERRUPTED,
+    EXIT_UNUSABLE,
+    check_output_file,
+    os_reason,
+)
 from fsc.diagnostics import Diagnostic, sort_key
 from fsc.engine import Engine, EngineLoadError, StepError, load_design_profile
 from fsc.errors import DesignLoadError, FscError
 from fsc.model import Machine
-from fsc.trace import StepRecord, TraceError, read_inputs, write_trace
-
-EXIT_OK, EXIT_ERRORS, EXIT_UNUSABLE = 0, 1, 2
+from fsc.trace import InputRobot, StepRecord, TraceError, read_inputs, write_trace
 
 
 class RunFailed(Exception):
-    """Stop ``fsc run`` with a message and an exit status (records: the steps done)."""
+    """Stop ``fsc run`` with a message and an exit status (records: the steps done).
+
+    A message that starts with a location (``FILE:LINE:COL: error: ...``) is printed as it
+    is, so editors can jump to it; any other gets the ``fsc run: error:`` prefix.
+    """
 
     def __init__(self, message: str, status: int, records: list[StepRecord] | None = None):
         super().__init__(message)
         self.status = status
         self.records = records or []
+
+
+def _located(file: str | None, line: int | None, column: int | None, message: str) -> str:
+    where = ":".join(str(p) for p in (file, line, column) if p is not None)
+    return f"{where}: error: {message}" if where else message
 
 
 # ---- loading ----------------------------------------------------------------------------
@@ -56,11 +75,13 @@ def load_design(path: str) -> tuple[Machine, Any, list[Diagnostic]]:
     try:
         loaded = read_fsc(path)
     except DesignLoadError as exc:
-        raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
+        raise RunFailed(_located(exc.file or path, exc.line, exc.column, exc.message),
+                        EXIT_UNUSABLE) from None
     try:
         profile = load_design_profile(loaded.machine, path)
     except EngineLoadError as exc:
-        raise RunFailed(f"{exc}", EXIT_ERRORS) from None
+        raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
+                        EXIT_ERRORS) from None
     found = [d.at(path) for d in loaded.diagnostics]
     try:
         from fsc.checker import check
@@ -104,6 +125,47 @@ def load_actions(ref: str) -> Mapping[str, Any]:
     return registry
 
 
+def load_inputs(path: str, profile: Any) -> list[dict[str, Any]]:
+    """The input lines, each checked against the platform's fields (or, without a platform,
+    against the lines before it) before anything runs; RunFailed names ``FILE:LINE``."""
+    try:
+        inputs = read_inputs(path)
+    except TraceError as exc:
+        raise RunFailed(_trace_message(exc, path), EXIT_UNUSABLE) from None
+    # read_inputs skips blank lines: map each input back to its line in the file
+    text = Path(path).read_text(encoding="utf-8")
+    linenos = [n for n, line in enumerate(text.splitlines(), 1) if line.strip()]
+    if profile is None:
+        robot = InputRobot()
+    else:
+        fields = profile.fields.values()
+        robot = InputRobot({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
+    for lineno, line in zip(linenos, inputs, strict=True):
+        try:
+            robot.apply(line)
+        except ValueError as exc:
+            message = str(exc)
+            if profile is not None and "platform declares" in message:
+                message = message.replace("the platform", f"the platform {profile.name!r}")
+            raise RunFailed(f"{path}:{lineno}: error: {message}", EXIT_UNUSABLE) from None
+    return inputs
+
+
+def _trace_message(exc: TraceError, path: str) -> str:
+    """fsc.trace's ``FILE:LINE[:COL]: message`` as ``FILE:LINE[:COL]: error: message``."""
+    cause = exc.__context__
+    if isinstance(cause, OSError | UnicodeDecodeError):  # worded "cannot read: [Errno 2] ..."
+        reason = os_reason(cause) if isinstance(cause, OSError) else "not UTF-8 text"
+        return f"{path}: error: cannot read: {reason}"
+    text = str(exc)
+    if not text.startswith(f"{path}:"):
+        return text
+    match = re.match(r"(\d+(?::\d+)?): (.*)", text[len(path) + 1:], re.DOTALL)
+    if match is None:
+        return f"{path}: error: {text[len(path) + 1:].strip()}"
+    return f"{path}:{match[1]}: error: {match[2]}"
+
+
 # ---- modes ------------------------------------------------------------------------------
 
 
@@ -115,20 +177,21 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
         engine = Engine(machine, profile=profile, actions=actions, explain=explain,
                         on_error=on_error, file=file)
     except EngineLoadError as exc:
-        raise RunFailed(f"{exc}", EXIT_ERRORS) from None
+        raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
+                        EXIT_ERRORS) from None
     robot = engine.robot
     records: list[StepRecord] = []
-    for i in range(steps):
-        if i < len(inputs):
-            try:
-                robot.apply(inputs[i])
-            except ValueError as exc:
-                raise RunFailed(f"inputs line {i + 1}: {exc}", EXIT_UNUSABLE, records) from None
-        try:
+    try:
+        for i in range(steps):
+            if i < len(inputs):
+                robot.apply(inputs[i])  # checked by load_inputs: cannot fail here
             engine.step()
-        except StepError as exc:
-            raise RunFailed(f"{file}: {exc}", EXIT_ERRORS, records) from None
-        records.append(engine.last_record)
+            records.append(engine.last_record)
+    except StepError as exc:
+        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, records) from None
+    except KeyboardInterrupt:
+        raise RunFailed(f"interrupted after {len(records)} steps", EXIT_INTERRUPTED,
+                        records) from None
     return records
 
 
@@ -157,7 +220,17 @@ def run_other_backend(backend: str, machine: Machine, profile: Any,
 
 def emit(records: list[StepRecord], trace: str | None, pretty: bool) -> None:
     if trace is not None:
-        write_trace(records, trace)
+        import io
+
+        from fsc.io.atomic import atomic_write
+
+        text = io.StringIO()
+        write_trace(records, text)
+        try:
+            atomic_write(trace, text.getvalue().encode("utf-8"))
+        except OSError as exc:
+            raise RunFailed(f"cannot write --trace {trace}: {os_reason(exc, trace)}",
+                            EXIT_UNUSABLE) from None
     elif pretty:
         print_table(records)
     else:
@@ -185,11 +258,28 @@ def print_table(records: list[StepRecord]) -> None:
 # ---- the command ------------------------------------------------------------------------
 
 
-@click.command("run")
+EPILOG = """\b
+Examples:
+  fsc run striker.fsc --inputs inputs.jsonl
+  fsc run striker.fsc --inputs inputs.jsonl --steps 100 --trace trace.jsonl
+  fsc run striker.fsc --inputs inputs.jsonl --explain --pretty
+  fsc run striker.fsc --inputs inputs.jsonl --backend cpp
+  fsc run striker.fsc --sim soccer --episodes 3 --picture episode.png
+
+\b
+INPUTS.jsonl holds one JSON object per step, e.g.
+  {"ballknown": true, "ball": {"distance": 0.4}}
+  {"ball.distance": 0.2}
+A field keeps its last value when a line leaves it out.
+Exit status: 0 ran, 1 the design cannot run or a step failed, 2 unusable input
+or usage, 130 interrupted (the steps done are still written)."""
+
+
+@click.command("run", epilog=EPILOG)
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--inputs", "inputs_path", type=click.Path(dir_okay=False),
               help="JSON Lines: one object of robot field values per step.")
-@click.option("--steps", type=click.IntRange(min=0),
+@click.option("--steps", type=click.IntRange(min=1),
               help="Number of steps (default: one per input line; last values hold).")
 @click.option("--trace", "trace_path", type=click.Path(dir_okay=False),
               help="Write the trace here instead of printing it.")
@@ -219,6 +309,9 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
     """Run FILE on robot inputs and print (or write) the trace, one JSON line per step."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
+    # an output that cannot be written is refused before the run, not after it
+    check_output_file(trace_path, "--trace", "run")
+    check_output_file(picture_path, "--picture", "run")
     try:
         machine, profile, warnings = load_design(file)
         for w in warnings:
@@ -230,10 +323,14 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace_path,
                      picture_path, explain)
             return
-        inputs = read_inputs(inputs_path) if inputs_path else []
+        inputs = load_inputs(inputs_path, profile) if inputs_path else []
         if steps is None:
             if not inputs_path:
                 raise RunFailed("nothing to run: give --inputs INPUTS.jsonl or --steps N",
+                                EXIT_UNUSABLE)
+            if not inputs:
+                raise RunFailed(f"nothing to run: {inputs_path} has no input lines "
+                                "(give --steps N to run on the fields' defaults)",
                                 EXIT_UNUSABLE)
             steps = len(inputs)
         if backend == "engine":
@@ -246,19 +343,45 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
                                 f"not --backend {backend}", EXIT_UNUSABLE)
             records = run_other_backend(backend, machine, profile, inputs, steps, file=file,
                                         explain=explain)
-    except TraceError as exc:
-        click.echo(f"fsc run: {exc}", err=True)
-        sys.exit(EXIT_UNUSABLE)
     except RunFailed as exc:
         if exc.records:  # the steps before the failure, for debugging it
-            emit(exc.records, trace_path, pretty)
-        click.echo(f"fsc run: {exc}", err=True)
+            _emit_or_exit(exc.records, trace_path, pretty)
+        _report(exc)
+        if exc.records and trace_path is not None:
+            _written(exc.records, trace_path)
         sys.exit(exc.status)
-    emit(records, trace_path, pretty)
+    _emit_or_exit(records, trace_path, pretty)
     if trace_path is not None:
-        last = records[-1].state if records else "-"
-        click.echo(f"fsc run: {len(records)} steps written to {trace_path} (last state {last})",
-                   err=True)
+        _written(records, trace_path)
+
+
+def _written(records: list[StepRecord], trace_path: str) -> None:
+    last = records[-1].state if records else "-"
+    click.echo(f"fsc run: {len(records)} steps written to {trace_path} (last state {last})",
+               err=True)
+
+
+def _emit_or_exit(records: list[StepRecord], trace: str | None, pretty: bool) -> None:
+    try:
+        emit(records, trace, pretty)
+    except RunFailed as exc:
+        _report(exc)
+        sys.exit(exc.status)
+
+
+def _report(exc: RunFailed) -> None:
+    """A located message as it is (FILE:LINE:COL first); any other after ``fsc run:``."""
+    message = str(exc)
+    if exc.status == EXIT_INTERRUPTED:
+        click.echo(f"fsc run: {message}", err=True)
+    elif LOCATED.match(message):
+        click.echo(message, err=True)
+    else:
+        click.echo(f"fsc run: error: {message}", err=True)
+
+
+LOCATED = re.compile(r"[^\s:-][^\s:]*(?::\d+)*: error: ")
+"""A message that starts with ``FILE[:LINE[:COL]]: error: ``."""
 
 
 def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace, picture,
@@ -273,7 +396,13 @@ def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace
                        explain=explain)
     except SimulatorUnavailable as exc:
         raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
-    except (EngineLoadError, StepError) as exc:
-        raise RunFailed(f"{exc}", EXIT_ERRORS) from None
+    except EngineLoadError as exc:
+        raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
+                        EXIT_ERRORS) from None
+    except StepError as exc:
+        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS) from None
+    except OSError as exc:  # the trace or picture could not be written after all
+        raise RunFailed(f"cannot write: {os_reason(exc, exc.filename)}",
+                        EXIT_UNUSABLE) from None
     except FscError as exc:
         raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None

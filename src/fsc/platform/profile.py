@@ -144,6 +144,9 @@ def load_profile(ref: str, *, design_path: Path | str | None = None) -> Profile:
         if candidate.is_file():
             return read_profile(candidate)
     names = builtin_profile_names()
+    if path.is_dir():
+        raise ProfileError(f"{path} is a folder, not a platform profile; name the file in it "
+                           f"(*{SUFFIX})")
     raise ProfileError(f"no platform '{ref}': not a built-in profile ({', '.join(names)}) and "
                        f"no file {path}{_hint(ref, names)}")
 

@@ -1,0 +1,88 @@
+"""What every ``fsc`` subcommand shares: exit codes, the one-line error style, output files.
+
+Messages follow the compiler convention editors understand: ``FILE:LINE:COL: error: message``
+when there is a place to point at, ``fsc CMD: error: message`` when there is none. No message
+ever carries a Python traceback or an ``[Errno N]`` prefix.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import sys
+from pathlib import Path
+from typing import NoReturn
+
+import click
+
+EXIT_OK = 0
+EXIT_ERRORS = 1
+"""The design or its data has errors (or a build or step failed)."""
+EXIT_UNUSABLE = 2
+"""Unusable input: a file that cannot be read or written, a bad option (click uses 2 too)."""
+EXIT_INTERNAL = 3
+"""A bug in fsc itself (an exception nobody expected)."""
+EXIT_INTERRUPTED = 130
+"""Ctrl-C, as shells report a process ended by SIGINT (128 + 2)."""
+
+
+def fail(command: str, message: str, status: int = EXIT_UNUSABLE) -> NoReturn:
+    """Print ``fsc COMMAND: error: MESSAGE`` on standard error and exit with ``status``."""
+    click.echo(f"fsc {command}: error: {message}", err=True)
+    sys.exit(status)
+
+
+def os_reason(exc: OSError, path: str | os.PathLike[str] | None = None) -> str:
+    """Why an OSError happened, in words, without ``[Errno N]`` or temporary file names.
+
+    With ``path`` (the file the user named), a missing or non-folder parent is named, since
+    "No such file or directory" does not say which part is missing.
+    """
+    if path is not None and exc.errno in (errno.ENOENT, errno.ENOTDIR):
+        parent = Path(path).parent
+        for folder in (parent, *parent.parents):
+            if folder.is_file():
+                return f"{folder} is a file, not a folder"
+            if folder.is_dir():
+                if folder != parent:
+                    missing = parent.relative_to(folder).parts[0]
+                    return f"folder {folder / missing} does not exist"
+                break
+    if exc.errno == errno.EISDIR:
+        return "it is a folder, not a file"
+    return exc.strerror or str(exc)
+
+
+def write_file(path: str | os.PathLike[str], data: bytes, command: str) -> None:
+    """Write an output file atomically; an unwritable path exits 2 with the reason."""
+    from fsc.io.atomic import atomic_write
+
+    try:
+        atomic_write(path, data)
+    except OSError as exc:
+        fail(command, f"cannot write {path}: {os_reason(exc, path)}")
+
+
+def check_output_file(path: str | os.PathLike[str] | None, option: str, command: str) -> None:
+    """Refuse an output file whose folder cannot hold it, before any work is done."""
+    if path is None or str(path) == "-":
+        return
+    target = Path(path)
+    if target.is_dir():
+        fail(command, f"{option} {path}: it is a folder; name a file")
+    folder = target.parent
+    if not folder.is_dir():
+        missing = FileNotFoundError(errno.ENOENT, "No such file or directory")
+        fail(command, f"{option} {path}: {os_reason(missing, path)}")
+
+
+def not_a_folder(path: str | os.PathLike[str]) -> str | None:
+    """Why ``path`` cannot be (or become) a folder because a file is in the way, or None."""
+    target = Path(path)
+    for folder in (target, *target.parents):
+        if folder.is_dir():
+            return None
+        if folder.exists():
+            return "it is a file, not a folder" if folder == target else \
+                f"{folder} is a file, not a folder"
+    return None
