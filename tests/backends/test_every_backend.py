@@ -294,3 +294,33 @@ def test_the_standalone_cpp_program_prints_the_bundles_trace(name, bundle, tmp_p
     binary, namespaces = bundle
     assert got == run_bundle(binary, namespaces[name], case.inputs, steps)
     assert got == engine_trace(case, case.inputs)
+
+
+def test_without_a_platform_a_field_no_input_gave_is_an_error_in_every_program(tmp_path):
+    """SPEC section 5: without a platform, fields are read from the inputs at run time. One
+    that no input gave yet has no value: the engine, generated Python and generated C++ each
+    stop at the step and transition that read it (C++ used to read false or 0.0 and go on). A
+    field a short-circuit leaves unread is no error anywhere. (SCXML has no such error: an
+    unset field is ECMAScript's undefined there.)"""
+    from fsc.engine import StepError
+    from fsc.io.fsc_format import read_fsc_bytes
+
+    machine = read_fsc_bytes(
+        b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" name="Lazy">'
+        b'<state id="A" x="0" y="0">'
+        b'<transition id="Lazy" cond="robot.a &amp;&amp; robot.b" target="B"/></state>'
+        b'<state id="B" x="9" y="0">'
+        b'<transition id="Eager" cond="robot.c &gt; 1.5" target="A"/></state></scxml>').machine
+    inputs = [{"a": False}, {"a": True, "b": True}, {}]
+    assert [r.transition for r in Engine(machine).run(2, inputs[:2])] == [None, "Lazy"]
+    with pytest.raises(StepError, match="'c'") as caught:
+        Engine(machine).run(3, inputs)
+    assert (caught.value.step, caught.value.state, caught.value.element) == (2, "B", "Eager")
+    for backend in ("python", "cpp"):
+        with pytest.raises(BackendError) as caught:
+            run_backend(backend, machine, None, inputs, 3, None, workdir=tmp_path / backend)
+        assert "error: step 2: state B: transition Eager: robot field 'c' has no value yet" \
+            in str(caught.value), backend
+    got = run_backend("cpp", machine, None, [*inputs[:2], {"c": 2}], 3, None,
+                      workdir=tmp_path / "cpp")
+    assert [line["transition"] for line in got] == [None, "Lazy", "Eager"]

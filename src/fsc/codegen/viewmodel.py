@@ -352,8 +352,8 @@ def _robot(profile, inferred: dict[str, str]) -> dict:
                 node = {"name": part, "children": []}
                 level.append(node)
             level = node["children"]
-        level.append({"name": parts[-1], "children": [], "ctype": ctype, "zero": zero,
-                      "description": description})
+        level.append({"name": parts[-1], "field": name, "children": [], "ctype": ctype,
+                      "zero": zero, "description": description})
     return {"platform": platform, "fields": flat, "tree": tree, "dynamic": profile is None}
 
 

@@ -116,6 +116,41 @@ class Controller {
   int leaf_;
 };
 
+// ---- robots of designs without a platform -------------------------------------------------------
+
+// Without a platform a field has no value until an input gives it, and reading it before is an
+// error, as in the engine and in generated Python (not a silent false or 0.0).
+class UnsetField : public std::runtime_error {
+ public:
+  explicit UnsetField(const char* field)
+      : std::runtime_error(std::string("robot field '") + field + "' has no value yet") {}
+  // The same error, said of the transition whose condition read the field.
+  UnsetField(const UnsetField& e, const char* transition)
+      : std::runtime_error(std::string("transition ") + transition + ": " + e.what()) {}
+};
+
+// A field of such a robot: assigned by the driver, read through the conversion (so conditions
+// read it as a plain bool or double), which throws UnsetField before the first assignment.
+template <class T>
+class Dynamic {
+ public:
+  explicit Dynamic(const char* name) : name_(name) {}
+  Dynamic& operator=(T value) {
+    value_ = value;
+    set_ = true;
+    return *this;
+  }
+  operator T() const {
+    if (!set_) throw UnsetField(name_);
+    return value_;
+  }
+
+ private:
+  const char* name_;
+  T value_{};
+  bool set_ = false;
+};
+
 // ---- inputs: one JSON object per line --------------------------------------------------------
 
 struct Value {
@@ -293,7 +328,8 @@ inline void write_trace_line(std::ostream& out, const Program& p, long step, int
 }
 
 // Steps the controller once per input line (or `steps` times: later steps keep the last
-// values) and prints one trace line per step. 0: done; 2: bad input.
+// values) and prints one trace line per step. 0: done; 1: a step failed (a field without a
+// value); 2: bad input.
 inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ostream& out,
                      long steps, bool explain) {
   std::string line;
@@ -318,7 +354,15 @@ inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ost
     }
     const int leaf = p.leaf(p.controller);
     ExplainTrace trace;
-    const int taken = p.step(p.controller, explain ? &trace : nullptr);
+    int taken = -1;
+    try {
+      taken = p.step(p.controller, explain ? &trace : nullptr);
+    } catch (const UnsetField& e) {
+      out.flush();
+      std::cerr << "error: step " << step << ": state " << p.leaf_info(leaf).id << ": "
+                << e.what() << "\n";
+      return 1;
+    }
     write_trace_line(out, p, step, leaf, taken, explain ? &trace : nullptr);
   }
   out.flush();
