@@ -99,7 +99,7 @@ failed), 2 unusable input or usage, 3 a bug in fsc, 130 interrupted (Ctrl-C).
 Run 'fsc COMMAND --help' for the options of one command."""
 
 
-@click.group(cls=LazyGroup, epilog=EPILOG,
+@click.group("fsc", cls=LazyGroup, epilog=EPILOG,
              context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(None, "-V", "--version", package_name="fsc-designer",
                       message="%(prog)s %(version)s")

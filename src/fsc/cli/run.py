@@ -306,7 +306,7 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
             pretty: bool, sim: str | None = None, episodes: int = 1, seed: int = 0,
             opponent: str = "still", picture_path: str | None = None) -> None:
-    """Run FILE on robot inputs and print (or write) the trace, one JSON line per step."""
+    """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
     # an output that cannot be written is refused before the run, not after it
