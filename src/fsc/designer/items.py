@@ -230,6 +230,10 @@ def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, floa
     return snap(width + GRID / 2), height
 
 
+SELECTED_LIFT = 100000.0
+"""Added to a selected arrow's z value: the one being edited is never hidden."""
+
+
 class TransitionItem(QGraphicsItem):
     """A transition's arrow with its label ``id (priority)``; self-transitions are loops."""
 
@@ -239,7 +243,11 @@ class TransitionItem(QGraphicsItem):
         super().__init__()
         self.element_id = transition_id
         self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIsSelectable)
-        self.setZValue(100000.0)  # arrows stay visible over containers and states
+        # drawn under the states of their own depth (an arrow crossing an unrelated state
+        # goes behind it, as in FlexBE and Groot) but over the containers they run inside;
+        # a selected arrow comes to the front (see sync and itemChange)
+        self._base_z = -5.0
+        self.setZValue(self._base_z)
         self._path = QPainterPath()
         self._arrow = QPolygonF()
         self._label = ""
@@ -265,6 +273,11 @@ class TransitionItem(QGraphicsItem):
     def sync(self, scene: DiagramScene) -> None:
         self.signature = None  # as for states: only a reconcile vouches for the signature
         source, transition, priority, lane, lanes = scene.transition_info(self.element_id)
+        depth = scene.depth(source.id)
+        if transition.target is not None and scene.has_state(transition.target):
+            depth = max(depth, scene.depth(transition.target))
+        self._base_z = depth * 10.0 - 5.0
+        self.setZValue(self._base_z + (SELECTED_LIFT if self.isSelected() else 0.0))
         self.prepareGeometryChange()
         self._label = f"{transition.id} ({priority})"
         dangling = transition.target is not None and not scene.has_state(transition.target)
@@ -297,6 +310,17 @@ class TransitionItem(QGraphicsItem):
         w = metrics.horizontalAdvance(self._label) + 8
         h = metrics.height() + 2
         self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
+        scene.set_label_home(self.element_id, self._label_rect)
+        if start is not None and scene.label_hidden(self._label_rect, self._base_z,
+                                                    (source.id, transition.target)):
+            # the middle of the arrow runs under a state: the label moves along the arrow to
+            # where it can be read
+            for t in (0.3, 0.7, 0.18, 0.82):
+                at = path.pointAtPercent(t)
+                rect = QRectF(at.x() - w / 2, at.y() - h / 2, w, h)
+                if not scene.label_hidden(rect, self._base_z, (source.id, transition.target)):
+                    self._label_rect = rect
+                    break
         # the hit shape (a stroke around the path) is built on first use: most arrows of a big
         # design are never hovered or clicked
         self._shape = None
@@ -309,6 +333,11 @@ class TransitionItem(QGraphicsItem):
 
     def boundingRect(self) -> QRectF:
         return self._bounds
+
+    def itemChange(self, change, value):  # noqa: N802 (Qt's name)
+        if change == QGraphicsItem.GraphicsItemChange.ItemSelectedHasChanged:
+            self.setZValue(self._base_z + (SELECTED_LIFT if value else 0.0))
+        return super().itemChange(change, value)
 
     def shape(self) -> QPainterPath:
         if self._shape is None:

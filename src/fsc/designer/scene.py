@@ -52,6 +52,46 @@ DEFAULT_RECT = QRectF(-2000, -2000, 6000, 5000)
 MARGIN = 1000.0
 
 
+class RectGrid:
+    """Rectangles by key in the cells of a coarse grid: which ones may meet a rectangle, at a
+    cost that does not grow with the design (Qt's own item index is not queried while items
+    are being changed and removed: that crashed)."""
+
+    CELL = 256.0
+
+    def __init__(self) -> None:
+        self._cells: dict[tuple[int, int], set[str]] = defaultdict(set)
+        self._rects: dict[str, QRectF] = {}
+
+    def _span(self, rect: QRectF):
+        c = self.CELL
+        for gx in range(int(rect.left() // c), int(rect.right() // c) + 1):
+            for gy in range(int(rect.top() // c), int(rect.bottom() // c) + 1):
+                yield gx, gy
+
+    def put(self, key: str, rect: QRectF) -> None:
+        self.discard(key)
+        self._rects[key] = QRectF(rect)
+        for cell in self._span(rect):
+            self._cells[cell].add(key)
+
+    def discard(self, key: str) -> None:
+        old = self._rects.pop(key, None)
+        if old is not None:
+            for cell in self._span(old):
+                self._cells[cell].discard(key)
+
+    def clear(self) -> None:
+        self._cells.clear()
+        self._rects.clear()
+
+    def meeting(self, rect: QRectF) -> set[str]:
+        found: set[str] = set()
+        for cell in self._span(rect):
+            found |= self._cells.get(cell, set())
+        return {k for k in found if self._rects[k].intersects(rect)}
+
+
 class RenameEditor(QGraphicsTextItem):
     """The inline editor over a state's title or a transition's label."""
 
@@ -117,6 +157,8 @@ class DiagramScene(QGraphicsScene):
         self._rects: dict[str, QRectF] = {}
         self._trans: dict[str, tuple[State, Transition, int, int, int]] = {}
         self._adjacent: dict[str, set[str]] = defaultdict(set)
+        self._state_grid = RectGrid()
+        self._label_grid = RectGrid()
         self._syncing_selection = False
         self._mode = self.SELECT
         self._gesture: dict | None = None
@@ -165,6 +207,17 @@ class DiagramScene(QGraphicsScene):
         if initial is None:
             return bool(siblings) and siblings[0].id == state_id
         return initial == state_id
+
+    def label_hidden(self, rect: QRectF, z: float, ends: tuple) -> bool:
+        """Whether a state drawn over an arrow at z value ``z`` covers ``rect`` (its label);
+        the arrow's own ends (``ends``) do not count."""
+        return any(self._depth[i] * 10.0 > z and i not in ends
+                   for i in self._state_grid.meeting(rect))
+
+    def set_label_home(self, transition_id: str, rect: QRectF) -> None:
+        """Where a transition's label sits when nothing covers it (kept to find the labels a
+        moved state may uncover or cover)."""
+        self._label_grid.put(transition_id, rect)
 
     def transition_info(self, transition_id: str) -> tuple[State, Transition, int, int, int]:
         """(source state, transition, priority 1.., lane, number of lanes) of a transition."""
@@ -247,11 +300,15 @@ class DiagramScene(QGraphicsScene):
         self._rects.clear()
         for s in self.document.machine.states:
             self._layout(s)
+        self._state_grid.clear()
+        for state_id, rect in self._rects.items():
+            self._state_grid.put(state_id, rect)
         self._index_transitions()
         for state_id in [i for i in self.state_items if i not in self._states]:
             self.removeItem(self.state_items.pop(state_id))
         for tid in [i for i in self.transition_items if i not in self._trans]:
             self.removeItem(self.transition_items.pop(tid))
+            self._label_grid.discard(tid)
         # re-sync only the items whose drawing inputs changed: a structural edit of a big
         # design then costs a walk over the model, not a redraw of every item
         signatures: dict[str, tuple] = {}
@@ -314,14 +371,20 @@ class DiagramScene(QGraphicsScene):
                 top = self._parent[top]
             tops.add(top)
         for top in tops:
-            self._layout(self._states[top])
             touched.update(s.id for s in self._states[top].walk())
+        before = [QRectF(self._rects[i]) for i in touched]
+        for top in tops:
+            self._layout(self._states[top])
         for state_id in touched:
+            self._state_grid.put(state_id, self._rects[state_id])
             self.state_items[state_id].sync(self)
         self._fit_scene_rect(touched)
         edges: set[str] = set()
         for state_id in touched:
             edges |= self._adjacent.get(state_id, set())
+        # labels whose place a moved state covered, or covers now, are placed again
+        for rect in before + [self._rects[i] for i in touched]:
+            edges |= self._label_grid.meeting(rect)
         for tid in edges:
             self.transition_items[tid].sync(self)
 

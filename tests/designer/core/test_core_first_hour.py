@@ -298,3 +298,47 @@ def test_ctrl_equals_zooms_in_like_ctrl_plus(striker_window, qtbot):
     zoomed = w.view.zoom()
     QTest.keyClick(w.view.viewport(), Qt.Key.Key_Plus, Qt.KeyboardModifier.ControlModifier)
     assert w.view.zoom() > zoomed
+
+
+def test_an_arrow_crossing_an_unrelated_state_goes_behind_it_unless_selected(window):
+    from PySide6.QtCore import QPointF
+
+    from fsc.designer.items import StateItem, TransitionItem
+
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(600, 0, state_id="B")
+    doc.add_state(300, 0, state_id="InTheWay")
+    doc.add_transition("A", "B", transition_id="Across")
+    scene = window.scene
+    middle = scene.state_rect("InTheWay").center() + QPointF(0, 2)  # on the arrow
+
+    def top(point):
+        return next(i for i in scene.items(point) if isinstance(i, (StateItem, TransitionItem)))
+
+    assert top(middle).element_id == "InTheWay"  # the state's text stays readable
+    # and the arrow's label moved along the arrow to where it is not covered
+    label = scene.transition_items["Across"].label_rect()
+    assert not label.intersects(scene.state_rect("InTheWay"))
+    assert top(label.center()).element_id == "Across"
+    doc.select(["Across"])
+    assert top(middle).element_id == "Across"  # the one being edited is never hidden
+    doc.select([])
+    assert top(middle).element_id == "InTheWay"
+    # moving the state out of the way puts the label back in the middle
+    doc.move_states({"InTheWay": (300, 300)})
+    label = scene.transition_items["Across"].label_rect()
+    assert abs(label.center().x() - 300) < 1
+
+
+def test_an_arrow_leaving_a_child_is_drawn_over_its_container(window):
+    from fsc.designer.items import StateItem, TransitionItem
+
+    make_composite(window)
+    scene = window.scene
+    path = scene.transition_items["Leave"].path()
+    outer, inner = scene.state_rect("Outer"), scene.state_rect("Inner")
+    inside = next(p for p in (path.pointAtPercent(t / 50) for t in range(51))
+                  if outer.contains(p) and not inner.adjusted(-4, -4, 4, 4).contains(p))
+    found = [i for i in scene.items(inside) if isinstance(i, (StateItem, TransitionItem))]
+    assert found[0].element_id == "Leave"
