@@ -1,0 +1,258 @@
+"""``fsc generate``, ``build``, ``export``, ``import`` and ``designer`` on wrong and hostile
+input: missing files, targets without templates, outputs that cannot be written, outputs
+that would destroy a design; one clear line, a documented exit code, never a traceback."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from cli_cases import BROKEN_CONDITION, FLAT, assert_clean_failure, assert_usage_error, fsc
+
+PROC = pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc")
+
+
+@pytest.fixture
+def work(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("flat.fsc").write_text(FLAT)
+    return tmp_path
+
+
+# ---- generate and build ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", ["generate", "build"])
+def test_missing_design(work, name):
+    assert_clean_failure(fsc(name, "nope.fsc"), 2,
+                         "nope.fsc: error: cannot read: No such file or directory")
+
+
+@pytest.mark.parametrize("name", ["generate", "build"])
+def test_design_with_errors_writes_nothing(work, name):
+    Path("bad.fsc").write_text(BROKEN_CONDITION)
+    result = fsc(name, "bad.fsc", "--target", "python", "-o", "out")
+    assert result.exit_code == 1 and "Traceback" not in result.output
+    assert result.stderr.startswith("bad.fsc:4:") and ": error: " in result.stderr
+    assert not Path("out").exists()
+
+
+def test_unknown_target(work):
+    assert_clean_failure(fsc("generate", "flat.fsc", "--target", "rust"), 2,
+                         "error: target 'rust': neither a built-in target (cpp, python)")
+
+
+def test_target_folder_without_templates(work):
+    Path("mytarget").mkdir()
+    line = assert_clean_failure(fsc("generate", "flat.fsc", "--target", "mytarget"), 2,
+                                "target 'mytarget'")
+    assert "target.toml" in line
+
+
+def test_target_folder_with_broken_target_toml(work):
+    Path("mytarget").mkdir()
+    Path("mytarget/target.toml").write_text('name = "x\n')
+    assert_clean_failure(fsc("generate", "flat.fsc", "--target", "mytarget"), 2,
+                         "target.toml")
+
+
+@pytest.mark.parametrize("name", ["generate", "build"])
+def test_output_folder_that_is_a_file(work, name):
+    result = fsc(name, "flat.fsc", "--target", "python", "-o", "flat.fsc")
+    assert_clean_failure(result, 2, "error: cannot generate into flat.fsc: it is a file")
+    assert Path("flat.fsc").read_text() == FLAT
+
+
+def test_output_folder_below_a_file(work):
+    assert_clean_failure(fsc("generate", "flat.fsc", "--target", "python", "-o", "flat.fsc/x"),
+                         2, "cannot generate into flat.fsc/x: flat.fsc is a file, not a folder")
+
+
+@PROC
+def test_output_folder_that_cannot_be_created(work):
+    assert_clean_failure(fsc("generate", "flat.fsc", "--target", "python", "-o", "/proc/x"), 2,
+                         "error: cannot write into /proc/x: ")
+
+
+@pytest.mark.parametrize("seconds", ["0", "-1", "soon"])
+def test_build_timeout_must_be_positive(work, seconds):
+    assert_usage_error(fsc("build", "flat.fsc", "--timeout", seconds), "--timeout")
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals and sh")
+def test_ctrl_c_during_a_build_stops_it_and_exits_130(work):
+    # the build command sends the SIGINT a terminal's Ctrl-C would send to fsc
+    proc = subprocess.run([sys.executable, "-m", "fsc.cli.main", "build", "flat.fsc",
+                           "--target", "python", "-o", "out",
+                           "--command", "kill -INT $PPID; sleep 30"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 130, proc.stderr
+    cancelled, interrupted = proc.stderr.splitlines()[-2:]
+    assert cancelled.startswith("build cancelled in ") and interrupted == "fsc build: interrupted"
+    assert "Traceback" not in proc.stderr
+
+
+# ---- export ----------------------------------------------------------------------------------
+
+
+def test_png_into_a_missing_folder(work):
+    result = fsc("export", "flat.fsc", "--to", "png", "pictures/flat.png")
+    assert_clean_failure(result, 2,
+                         "fsc export: error: OUT pictures/flat.png: folder pictures does not exist")
+    assert not Path("pictures").exists()
+
+
+def test_export_below_a_file(work):
+    assert_clean_failure(fsc("export", "flat.fsc", "--to", "svg", "flat.fsc/x.svg"), 2,
+                         "flat.fsc is a file, not a folder")
+
+
+def test_export_into_a_folder_is_a_usage_error(work):
+    assert_usage_error(fsc("export", "flat.fsc", "--to", "svg", "."), "OUT", "is a directory")
+
+
+@PROC
+def test_export_where_no_file_can_be_created(work):
+    assert_clean_failure(fsc("export", "flat.fsc", "--to", "dot", "/proc/flat.dot"), 2,
+                         "fsc export: error: cannot write /proc/flat.dot: ")
+
+
+def test_png_to_standard_output_is_refused(work):
+    assert_clean_failure(fsc("export", "flat.fsc", "--to", "png", "-"), 2,
+                         "PNG cannot go to standard output")
+
+
+def test_unknown_format_is_a_usage_error(work):
+    assert_usage_error(fsc("export", "flat.fsc", "--to", "jpg", "x.jpg"), "'jpg' is not one of")
+
+
+def test_format_comes_from_the_suffix_without_to(work):
+    result = fsc("export", "flat.fsc", "flat.svg")
+    assert result.exit_code == 0, result.output
+    assert b"<svg" in Path("flat.svg").read_bytes()
+    result = fsc("export", "flat.fsc", "flat.dot")
+    assert Path("flat.dot").read_text().lstrip().startswith("digraph")
+
+
+def test_no_format_and_no_suffix_that_names_one(work):
+    assert_clean_failure(fsc("export", "flat.fsc", "flat.txt"), 2,
+                         "which format for flat.txt? Give --to scxml|dot|mermaid|svg|png")
+
+
+def test_a_suffix_that_contradicts_to_is_warned_about(work):
+    result = fsc("export", "flat.fsc", "--to", "svg", "flat.png")
+    assert result.exit_code == 0
+    assert "warning: writing svg into flat.png, whose suffix says png" in result.stderr
+    assert b"<svg" in Path("flat.png").read_bytes()
+
+
+def test_scxml_of_a_design_with_errors_exits_1(work):
+    Path("bad.fsc").write_text(BROKEN_CONDITION)
+    result = fsc("export", "bad.fsc", "--to", "scxml", "bad.scxml")
+    assert result.exit_code == 1 and "Traceback" not in result.output
+    assert result.stderr.startswith("bad.fsc:4:")
+    assert not Path("bad.scxml").exists()
+
+
+def test_export_missing_design(work):
+    assert_clean_failure(fsc("export", "nope.fsc", "--to", "svg", "x.svg"), 2,
+                         "nope.fsc: error: cannot read")
+
+
+# ---- import ----------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def scxml(work):
+    assert fsc("export", "flat.fsc", "--to", "scxml", "flat.scxml").exit_code == 0
+    return Path("flat.scxml")
+
+
+def test_import_missing_file(work):
+    assert_clean_failure(fsc("import", "nope.scxml"), 2, "nope.scxml: error: cannot read")
+
+
+def test_import_not_xml(work):
+    Path("n.scxml").write_text("{}")
+    assert_clean_failure(fsc("import", "n.scxml", "-o", "n.fsc"), 2, "n.scxml:1:1: error:")
+    assert not Path("n.fsc").exists()
+
+
+def test_import_never_overwrites_its_source(work):
+    before = Path("flat.fsc").read_bytes()
+    assert_clean_failure(fsc("import", "flat.fsc"), 2,
+                         "flat.fsc is the file being imported")
+    assert_clean_failure(fsc("import", "flat.fsc", "-o", "./flat.fsc"), 2,
+                         "is the file being imported")
+    assert Path("flat.fsc").read_bytes() == before
+
+
+def test_import_keeps_an_existing_design_unless_named_with_o(scxml):
+    before = Path("flat.fsc").read_bytes()
+    assert_clean_failure(fsc("import", "flat.scxml"), 2,
+                         "flat.fsc exists already: name the output with -o (-o flat.fsc replaces")
+    assert Path("flat.fsc").read_bytes() == before
+    result = fsc("import", "flat.scxml", "-o", "flat.fsc")
+    assert result.exit_code == 0, result.output
+
+
+def test_import_into_a_missing_folder(scxml):
+    assert_clean_failure(fsc("import", "flat.scxml", "-o", "designs/x.fsc"), 2,
+                         "-o designs/x.fsc: folder designs does not exist")
+
+
+@PROC
+def test_import_where_no_file_can_be_created(scxml):
+    line = assert_clean_failure(fsc("import", "flat.scxml", "-o", "/proc/x.fsc"), 2,
+                                "fsc import: error: cannot write /proc/x.fsc: ")
+    assert ".x.fsc." not in line  # not the name of the temporary file
+
+
+# ---- designer (every case is decided before Qt starts) --------------------------------------
+
+
+def test_designer_missing_file(work):
+    assert_clean_failure(fsc("designer", "nope.fsc"), 2,
+                         "fsc designer: error: nope.fsc: no such file")
+
+
+def test_designer_screenshot_of_an_unusable_design(work):
+    Path("n.fsc").write_text("hello")
+    assert_clean_failure(fsc("designer", "n.fsc", "--screenshot", "w.png"), 2,
+                         "n.fsc:1:1: error: not an XML")
+
+
+def test_designer_screenshot_into_a_missing_folder(work):
+    assert_clean_failure(fsc("designer", "flat.fsc", "--screenshot", "shots/w.png"), 2,
+                         "--screenshot shots/w.png: folder shots does not exist")
+
+
+def test_designer_screenshot_needs_a_picture_name(work):
+    assert_clean_failure(fsc("designer", "flat.fsc", "--screenshot", "w.txt"), 2,
+                         "--screenshot w.txt: name a picture file (.png")
+
+
+# ---- the safety net --------------------------------------------------------------------------
+
+
+def test_a_bug_is_one_line_and_exit_3_not_a_traceback(work, monkeypatch):
+    def broken(*args, **kw):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr("fsc.cli.check.check_file", broken)
+    monkeypatch.delenv("FSC_DEBUG", raising=False)
+    assert_clean_failure(fsc("check", "flat.fsc"), 3,
+                         "fsc check: internal error: RuntimeError: boom", "FSC_DEBUG=1")
+
+
+def test_fsc_debug_shows_the_bug_itself(work, monkeypatch):
+    def broken(*args, **kw):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr("fsc.cli.check.check_file", broken)
+    monkeypatch.setenv("FSC_DEBUG", "1")
+    result = fsc("check", "flat.fsc")
+    assert isinstance(result.exception, RuntimeError)
