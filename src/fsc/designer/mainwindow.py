@@ -431,8 +431,12 @@ class MainWindow(QMainWindow):
         self.document.select([])
         painter = QPainter(image)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
-        self.scene.render(painter, QRectF(image.rect()), rect)
-        painter.end()
+        self.scene.exporting = True
+        try:
+            self.scene.render(painter, QRectF(image.rect()), rect)
+        finally:
+            self.scene.exporting = False
+            painter.end()
         self.document.select(selection)
         return image
 
@@ -461,8 +465,12 @@ class MainWindow(QMainWindow):
         generator.setViewBox(QRectF(0, 0, rect.width(), rect.height()))
         generator.setTitle(self.document.machine.name or self.document.display_name())
         painter = QPainter(generator)
-        self.scene.render(painter, QRectF(0, 0, rect.width(), rect.height()), rect)
-        painter.end()
+        self.scene.exporting = True
+        try:
+            self.scene.render(painter, QRectF(0, 0, rect.width(), rect.height()), rect)
+        finally:
+            self.scene.exporting = False
+            painter.end()
         return path.is_file()
 
     # ---- recovery ------------------------------------------------------------------------

@@ -157,6 +157,8 @@ class DiagramScene(QGraphicsScene):
         self._rects: dict[str, QRectF] = {}
         self._trans: dict[str, tuple[State, Transition, int, int, int]] = {}
         self._adjacent: dict[str, set[str]] = defaultdict(set)
+        self.exporting = False
+        """While the diagram is rendered for Export Image: plain white behind it."""
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._syncing_selection = False
@@ -836,6 +838,9 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF) -> None:
+        if self.exporting:
+            painter.fillRect(rect, QColor("white"))  # a picture for a report: no grid
+            return
         painter.fillRect(rect, QColor("#fcfcfd"))
         step = GRID * 5
         left = int(rect.left() // step) * step

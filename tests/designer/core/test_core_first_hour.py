@@ -342,3 +342,17 @@ def test_an_arrow_leaving_a_child_is_drawn_over_its_container(window):
                   if outer.contains(p) and not inner.adjusted(-4, -4, 4, 4).contains(p))
     found = [i for i in scene.items(inside) if isinstance(i, (StateItem, TransitionItem))]
     assert found[0].element_id == "Leave"
+
+
+def test_an_exported_image_has_no_editing_grid(striker_window, tmp_path):
+    from PySide6.QtGui import QColor, QImage
+
+    w = striker_window
+    assert w.export_image(tmp_path / "d.png")
+    image = QImage(str(tmp_path / "d.png"))
+    # the top rows are margin above the states: vertical grid lines would cross them
+    margin = {image.pixelColor(x, y).name() for x in range(image.width()) for y in (1, 3)}
+    assert margin == {QColor("white").name()}  # the canvas's grid lines stay in the editor
+    svg = (tmp_path / "d.svg")
+    assert w.export_image(svg)
+    assert "#eceef1" not in svg.read_text().lower()  # the grid's colour
