@@ -30,6 +30,11 @@ BROKEN_CONDITION = FLAT.replace('cond="robot.go"', 'cond="robot.go &amp;&amp;"')
 """Line 4 holds a condition that does not parse: an error in the design (exit 1)."""
 
 
+def flat_on(platform: str) -> str:
+    """FLAT naming ``platform`` (a built-in name or a profile path) in its root."""
+    return FLAT.replace('name="Flat"', f'name="Flat" platform="{platform}"')
+
+
 def fsc(*args: str, **kw) -> Result:
     """``fsc ARGS`` through the group, as a user's shell would run it."""
     return CliRunner().invoke(cli, [str(a) for a in args], **kw)

@@ -5,7 +5,15 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from cli_cases import BROKEN_CONDITION, FLAT, STRIKER, assert_clean_failure, assert_usage_error, fsc
+from cli_cases import (
+    BROKEN_CONDITION,
+    FLAT,
+    STRIKER,
+    assert_clean_failure,
+    assert_usage_error,
+    flat_on,
+    fsc,
+)
 
 from fsc.platform.profile import SUFFIX
 
@@ -82,7 +90,7 @@ def test_design_with_errors_exits_1_at_the_condition(work):
 
 
 def test_design_naming_an_unknown_platform_exits_1_once_worded(work):
-    Path("p.fsc").write_text(FLAT.replace('name="Flat"', 'name="Flat" platform="marsrover"'))
+    Path("p.fsc").write_text(flat_on("marsrover"))
     result = fsc("check", "p.fsc")
     assert result.exit_code == 1
     (line,) = result.stdout.splitlines()

@@ -10,7 +10,14 @@ import sys
 from pathlib import Path
 
 import pytest
-from cli_cases import BROKEN_CONDITION, FLAT, assert_clean_failure, assert_usage_error, fsc
+from cli_cases import (
+    BROKEN_CONDITION,
+    FLAT,
+    assert_clean_failure,
+    assert_usage_error,
+    flat_on,
+    fsc,
+)
 
 PROC = pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc")
 
@@ -256,3 +263,14 @@ def test_fsc_debug_shows_the_bug_itself(work, monkeypatch):
     monkeypatch.setenv("FSC_DEBUG", "1")
     result = fsc("check", "flat.fsc")
     assert isinstance(result.exception, RuntimeError)
+
+
+def test_build_folder_of_the_profile_that_does_not_exist(work):
+    Path("robot.platform.toml").write_text(
+        'name = "robot"\n[robot]\ngo = "bool"\n[actions]\nBeep = "beep"\nWork = "work"\n'
+        '[codegen]\ntarget = "python"\noutput = "gen"\n[build]\ncommand = "true"\n'
+        'cwd = "no_such_dir"\n')
+    Path("r.fsc").write_text(flat_on("robot.platform.toml"))
+    result = fsc("build", "r.fsc")
+    assert_clean_failure(result, 2,
+                         "fsc build: error: the build folder no_such_dir does not exist")

@@ -17,6 +17,7 @@ from cli_cases import (
     STRIKER,
     assert_clean_failure,
     assert_usage_error,
+    flat_on,
     fsc,
     jsonl,
 )
@@ -217,7 +218,7 @@ def test_design_with_errors_prints_each_at_the_start_of_its_line(work):
 
 
 def test_design_naming_an_unknown_platform(work):
-    Path("p.fsc").write_text(FLAT.replace('name="Flat"', 'name="Flat" platform="marsrover"'))
+    Path("p.fsc").write_text(flat_on("marsrover"))
     assert_clean_failure(run("p.fsc", "--inputs", "in.jsonl"), 1,
                          "p.fsc:2:", "error: no platform 'marsrover'")
 
@@ -273,3 +274,11 @@ def test_a_real_sigint_in_a_real_process(work):
     assert proc.stderr.strip() == "fsc run: interrupted after 2 steps"
     assert "Traceback" not in proc.stderr
     assert len(proc.stdout.splitlines()) == 2  # the steps done are still printed
+
+
+def test_design_whose_profile_is_broken_toml_points_into_the_profile(work):
+    Path("bad.platform.toml").write_text('name = "bad\n')
+    Path("b.fsc").write_text(flat_on("bad.platform.toml"))
+    line = assert_clean_failure(run("b.fsc", "--inputs", "in.jsonl"), 1,
+                                "bad.platform.toml:1:")
+    assert "error: " in line and "invalid TOML" in line

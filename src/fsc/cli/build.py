@@ -67,6 +67,10 @@ def command(file: str, target_ref: str | None, outdir: str | None,
     if not shell_command.strip():
         click.echo("the target has nothing to build")
         sys.exit(EXIT_OK)
+    if not Path(cwd).is_dir():  # else the shell cannot even start, with an OS message
+        click.echo(f"fsc build: error: the build folder {cwd} does not exist (the profile's "
+                   "[build] cwd, relative to the design)", err=True)
+        sys.exit(EXIT_UNUSABLE)
     click.echo(f"$ {shell_command}  (in {cwd})")
     build = Build(shell_command, cwd, timeout=timeout, design_path=prepared.design,
                   machine=prepared.machine, generated=result.outdir)

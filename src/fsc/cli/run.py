@@ -33,6 +33,7 @@ from typing import Any
 
 import click
 
+from fsc.cli.check import load_profile_for
 from fsc.cli.common import (
     EXIT_ERRORS,
     EXIT_INTERRUPTED,
@@ -41,7 +42,7 @@ from fsc.cli.common import (
     os_reason,
 )
 from fsc.diagnostics import Diagnostic, sort_key
-from fsc.engine import Engine, EngineLoadError, StepError, load_design_profile
+from fsc.engine import Engine, EngineLoadError, StepError
 from fsc.errors import DesignLoadError, FscError
 from fsc.model import Machine
 from fsc.trace import InputRobot, StepRecord, TraceError, read_inputs, write_trace
@@ -77,12 +78,9 @@ def load_design(path: str) -> tuple[Machine, Any, list[Diagnostic]]:
     except DesignLoadError as exc:
         raise RunFailed(_located(exc.file or path, exc.line, exc.column, exc.message),
                         EXIT_UNUSABLE) from None
-    try:
-        profile = load_design_profile(loaded.machine, path)
-    except EngineLoadError as exc:
-        raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
-                        EXIT_ERRORS) from None
-    found = [d.at(path) for d in loaded.diagnostics]
+    # as fsc check words it: an error inside a user's profile points at its line there
+    profile, found = load_profile_for(loaded.machine, Path(path), path)
+    found += [d.at(path) for d in loaded.diagnostics]
     try:
         from fsc.checker import check
     except ImportError:  # checker not installed: the engine's own load checks still apply
@@ -209,7 +207,11 @@ def run_other_backend(backend: str, machine: Machine, profile: Any,
         lines = run_backend(backend, machine, profile, inputs, steps, Path(file), explain)
         return [StepRecord.from_json_dict(line) for line in lines]
     except FscError as exc:
-        raise RunFailed(f"{file}: --backend {backend}: {exc}", EXIT_ERRORS) from None
+        message = f"--backend {backend}: {getattr(exc, 'message', None) or exc}"
+        if getattr(exc, "line", None) is not None:  # the element that cannot run there
+            raise RunFailed(_located(exc.file or file, exc.line, exc.column, message),
+                            EXIT_ERRORS) from None
+        raise RunFailed(f"{file}: error: {message}", EXIT_ERRORS) from None
     except ValueError as exc:
         raise RunFailed(f"--backend {backend} gave a bad trace line: {exc}",
                         EXIT_ERRORS) from None
