@@ -231,6 +231,8 @@ def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, floa
 
 
 SELECTED_LIFT = 100000.0
+OVER_STATES = 50000.0
+"""The z value of an arrow whose label no place along it keeps clear of the states."""
 """Added to a selected arrow's z value: the one being edited is never hidden."""
 
 
@@ -311,16 +313,19 @@ class TransitionItem(QGraphicsItem):
         h = metrics.height() + 2
         self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
         scene.set_label_home(self.element_id, self._label_rect)
-        if start is not None and scene.label_hidden(self._label_rect, self._base_z,
-                                                    (source.id, transition.target)):
+        if start is not None and scene.label_hidden(self._label_rect, self._base_z):
             # the middle of the arrow runs under a state: the label moves along the arrow to
-            # where it can be read
+            # where it can be read; with no such place (a short arrow, from a child to its own
+            # container...) the arrow is drawn over the states instead
             for t in (0.3, 0.7, 0.18, 0.82):
                 at = path.pointAtPercent(t)
                 rect = QRectF(at.x() - w / 2, at.y() - h / 2, w, h)
-                if not scene.label_hidden(rect, self._base_z, (source.id, transition.target)):
+                if not scene.label_hidden(rect, self._base_z):
                     self._label_rect = rect
                     break
+            else:
+                self._base_z = OVER_STATES
+                self.setZValue(self._base_z + (SELECTED_LIFT if self.isSelected() else 0.0))
         # the hit shape (a stroke around the path) is built on first use: most arrows of a big
         # design are never hovered or clicked
         self._shape = None
@@ -403,6 +408,8 @@ def _clip(rect: QRectF, towards: QPointF) -> QPointF:
 
 def _edge(a: QRectF, b: QRectF, lane: int, lanes: int, forward: bool
           ) -> tuple[QPointF, QPointF, QPointF]:
+    if b.contains(a) or a.contains(b):
+        return _nested_edge(a, b, lane, lanes)
     ca, cb = a.center(), b.center()
     # a perpendicular that is the same for A->B and B->A, so opposite arrows separate
     first, second = (ca, cb) if forward else (cb, ca)
@@ -414,6 +421,25 @@ def _edge(a: QRectF, b: QRectF, lane: int, lanes: int, forward: bool
     # the curve's apex sits at `offset` from the straight line: the control point at twice it
     ctrl = QPointF(mid.x() + nx * offset * 2, mid.y() + ny * offset * 2)
     return _clip(a, ctrl), _clip(b, ctrl), ctrl
+
+
+def _nested_edge(a: QRectF, b: QRectF, lane: int, lanes: int
+                 ) -> tuple[QPointF, QPointF, QPointF]:
+    """A straight arrow between a state and the container around it (either way): across the
+    narrowest gap between the inner box and the outer box's border, not through the siblings
+    the line between their centres would cross."""
+    inner, outer = (a, b) if b.contains(a) else (b, a)
+    offset = (lane - (lanes - 1) / 2) * LANE
+    cx, cy = inner.center().x() + offset, inner.center().y() + offset
+    gaps = [(outer.right() - inner.right(), QPointF(inner.right(), cy), QPointF(outer.right(), cy)),
+            (inner.left() - outer.left(), QPointF(inner.left(), cy), QPointF(outer.left(), cy)),
+            (outer.bottom() - inner.bottom(), QPointF(cx, inner.bottom()),
+             QPointF(cx, outer.bottom())),
+            (inner.top() - outer.top() - TITLE_H, QPointF(cx, inner.top()),
+             QPointF(cx, outer.top() + TITLE_H))]
+    _, near, far = min(gaps, key=lambda g: g[0])
+    start, end = (near, far) if inner is a else (far, near)
+    return start, end, QPointF((start.x() + end.x()) / 2, (start.y() + end.y()) / 2)
 
 
 def _loop(a: QRectF, lane: int) -> tuple[QPainterPath, QPointF, QPointF, QPointF]:

@@ -210,11 +210,9 @@ class DiagramScene(QGraphicsScene):
             return bool(siblings) and siblings[0].id == state_id
         return initial == state_id
 
-    def label_hidden(self, rect: QRectF, z: float, ends: tuple) -> bool:
-        """Whether a state drawn over an arrow at z value ``z`` covers ``rect`` (its label);
-        the arrow's own ends (``ends``) do not count."""
-        return any(self._depth[i] * 10.0 > z and i not in ends
-                   for i in self._state_grid.meeting(rect))
+    def label_hidden(self, rect: QRectF, z: float) -> bool:
+        """Whether a state drawn over an arrow at z value ``z`` covers ``rect`` (its label)."""
+        return any(self._depth[i] * 10.0 > z for i in self._state_grid.meeting(rect))
 
     def set_label_home(self, transition_id: str, rect: QRectF) -> None:
         """Where a transition's label sits when nothing covers it (kept to find the labels a

@@ -356,3 +356,25 @@ def test_an_exported_image_has_no_editing_grid(striker_window, tmp_path):
     svg = (tmp_path / "d.svg")
     assert w.export_image(svg)
     assert "#eceef1" not in svg.read_text().lower()  # the grid's colour
+
+
+def test_the_label_of_an_arrow_from_a_child_to_its_container_stays_readable(window):
+    """Drawn under the child, the short arrow's label vanished."""
+    from fsc.designer.items import StateItem, TransitionItem
+
+    doc = make_composite(window)
+    doc.add_state(0, 140, parent_id="Outer", state_id="Low")
+    doc.add_transition("Inner", "Outer", transition_id="Up")
+    doc.add_transition("Outer", "Low", transition_id="Down")
+    scene = window.scene
+    for tid in ("Up", "Down"):
+        label = scene.transition_items[tid].label_rect()
+        found = [i for i in scene.items(label.center())
+                 if isinstance(i, (StateItem, TransitionItem))]
+        assert found[0].element_id == tid
+    # across the narrowest gap to the container's border, not through the sibling
+    up = scene.transition_items["Up"].path().boundingRect()
+    assert not up.intersects(scene.state_rect("Low"))
+    assert scene.state_rect("Outer").contains(up.center())
+    down = scene.transition_items["Down"].path().boundingRect()
+    assert not down.intersects(scene.state_rect("Inner"))
