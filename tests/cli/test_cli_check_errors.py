@@ -152,3 +152,20 @@ def test_fsc_check_on_a_clean_design_prints_nothing(work):
     Path("a.fsc").write_text(FLAT)
     result = fsc("check", "a.fsc")
     assert result.exit_code == 0 and result.output == ""
+
+
+@pytest.mark.parametrize("name", ["check", "run", "generate", "export"])
+def test_standard_scxml_given_as_a_design_says_how_to_import_it(work, name):
+    Path("a.fsc").write_text(FLAT)
+    assert fsc("export", "a.fsc", "--to", "scxml", "a.scxml").exit_code == 0
+    extra = {"run": ["--steps", "1"], "export": ["--to", "scxml", "b.scxml"]}.get(name, [])
+    result = fsc(name, "a.scxml", *extra)
+    assert result.exit_code == 1 and "Traceback" not in result.output
+    hint = "a.scxml: note: this looks like standard SCXML, not an .fsc design: " \
+        "'fsc import a.scxml' turns it into one"
+    assert hint in result.output.splitlines()
+
+
+def test_a_broken_fsc_design_gets_no_import_hint(work):
+    Path("bad.fsc").write_text(BROKEN_CONDITION)
+    assert "fsc import" not in fsc("check", "bad.fsc").output

@@ -16,12 +16,21 @@ import click
 
 from fsc.checker import check
 from fsc.cli.common import EXIT_ERRORS, EXIT_OK, EXIT_UNUSABLE, fail
-from fsc.diagnostics import Diagnostic, Severity, error, has_errors, sort_key
+from fsc.diagnostics import Diagnostic, Severity, error, has_errors, note, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.io.fsc_format import read_fsc
 
 __all__ = ["EXIT_ERRORS", "EXIT_OK", "EXIT_UNUSABLE", "check_file", "command",
-           "load_profile_for", "platform_option_profile"]
+           "load_profile_for", "platform_option_profile", "scxml_hint"]
+
+
+def scxml_hint(path: str, diagnostics: list[Diagnostic]) -> list[Diagnostic]:
+    """A standard SCXML file given where a design belongs fails with many errors (events,
+    executable content): say, after them, how to turn it into a design."""
+    if Path(path).suffix.lower() != ".scxml" or not has_errors(diagnostics):
+        return []
+    return [note(f"this looks like standard SCXML, not an .fsc design: 'fsc import {path}' "
+                 "turns it into one", file=path, code="scxml-input")]
 
 
 def platform_option_profile(ref: str, command: str) -> Any:
@@ -82,6 +91,7 @@ def check_file(path: str, platform: Any = None) -> tuple[list[Diagnostic], int]:
     found += [d.at(path) for d in loaded.diagnostics]
     found += check(loaded.machine, profile=profile, file=path)
     found.sort(key=sort_key)
+    found += scxml_hint(path, found)
     return found, EXIT_ERRORS if has_errors(found) else EXIT_OK
 
 

@@ -17,7 +17,7 @@ from pathlib import Path
 import click
 
 from fsc.checker import check
-from fsc.cli.check import load_profile_for
+from fsc.cli.check import load_profile_for, scxml_hint
 from fsc.cli.common import EXIT_ERRORS, EXIT_UNUSABLE, check_output_file, fail, write_file
 from fsc.diagnostics import Diagnostic, error, has_errors, sort_key
 from fsc.errors import DesignLoadError, FscError
@@ -103,6 +103,7 @@ def command(file: str, fmt: str | None, out: str, scale: float) -> None:
         found += check(machine, profile=profile, file=file)
         if has_errors(found):
             _show(found)
+            _show(scxml_hint(file, found))
             click.echo(f"{file}: not exported: fix the errors above first", err=True)
             sys.exit(EXIT_ERRORS)
     _show([d for d in found if not d.is_error or fmt != "scxml"])

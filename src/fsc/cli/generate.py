@@ -49,7 +49,7 @@ class Prepared:
 def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
     """Load and check the design, choose target and output folder; Stop on failure."""
     from fsc.checker import check
-    from fsc.cli.check import load_profile_for
+    from fsc.cli.check import load_profile_for, scxml_hint
     from fsc.codegen import load_target
     from fsc.io.fsc_format import read_fsc
 
@@ -65,7 +65,7 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
     found.sort(key=sort_key)
     errors = [d for d in found if d.is_error]
     if errors:
-        raise Stop(EXIT_ERRORS, [d.format() for d in errors])
+        raise Stop(EXIT_ERRORS, [d.format() for d in errors + scxml_hint(file, errors)])
     base = Path(getattr(profile, "path", None) or design).parent if profile else design.parent
     ref = target_ref or getattr(profile, "target", None) or "cpp"
     try:

@@ -33,7 +33,7 @@ from typing import Any
 
 import click
 
-from fsc.cli.check import load_profile_for
+from fsc.cli.check import load_profile_for, scxml_hint
 from fsc.cli.common import (
     EXIT_ERRORS,
     EXIT_INTERRUPTED,
@@ -90,7 +90,8 @@ def load_design(path: str) -> tuple[Machine, Any, list[Diagnostic]]:
     found.sort(key=sort_key)
     errors = [d for d in found if d.is_error]
     if errors:
-        raise RunFailed("\n".join(d.format() for d in errors), EXIT_ERRORS)
+        raise RunFailed("\n".join(d.format() for d in errors + scxml_hint(path, errors)),
+                        EXIT_ERRORS)
     return loaded.machine, profile, [d for d in found if not d.is_error]
 
 
