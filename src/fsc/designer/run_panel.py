@@ -338,8 +338,11 @@ class RunPanel(QWidget):
         self.field_widgets.clear()
         self._shown_fields = self._fields()
         if not self._shown_fields:
-            self.fields_form.addRow(QLabel("No robot fields: the platform declares none and "
-                                           "no condition reads one"))
+            note = QLabel("No robot fields: the platform declares none and no condition "
+                          "reads one")
+            note.setObjectName("runNoFields")
+            note.setWordWrap(True)  # read whole in a narrow dock, not cut off
+            self.fields_form.addRow(note)
         for name, (type_, initial, description) in self._shown_fields.items():
             if type_ == "bool":
                 widget = QCheckBox()

@@ -378,3 +378,15 @@ def test_the_label_of_an_arrow_from_a_child_to_its_container_stays_readable(wind
     assert scene.state_rect("Outer").contains(up.center())
     down = scene.transition_items["Down"].path().boundingRect()
     assert not down.intersects(scene.state_rect("Inner"))
+
+
+def test_the_run_panel_note_about_no_fields_is_read_whole(window, qtbot):
+    from PySide6.QtWidgets import QLabel
+
+    window.docks["run"].raise_()
+    panel = window.docks["run"].widget()
+    note = panel.findChild(QLabel, "runNoFields")
+    qtbot.waitUntil(note.isVisible)
+    scroll = panel.fields_scroll
+    assert note.width() <= scroll.viewport().width()
+    assert not scroll.horizontalScrollBar().isVisible()
