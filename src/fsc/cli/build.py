@@ -55,7 +55,7 @@ Exit status: 0 built, 1 the design has errors or the build failed or timed out,
 @click.option("--command", "command_override", metavar="CMD",
               help="Build command (default: the profile's, else the target's: make).")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=600.0,
-              show_default=True,
+              metavar="SECONDS", show_default=True,
               help="Seconds before the build is stopped.")
 def command(file: str, target_ref: str | None, outdir: str | None,
             command_override: str | None, timeout: float) -> None:

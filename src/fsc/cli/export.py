@@ -83,6 +83,7 @@ without errors), 2 unusable input or an output that cannot be written."""
                    "(default: as OUT's suffix says).")
 @click.argument("out", type=click.Path(dir_okay=False, allow_dash=True))
 @click.option("--scale", type=click.FloatRange(0.1, 10.0), default=1.0, show_default=True,
+              metavar="FACTOR",
               help="PNG only: pixels per scene unit.")
 def command(file: str, fmt: str | None, out: str, scale: float) -> None:
     """Export a design to standard SCXML, Graphviz DOT, Mermaid, SVG or PNG."""

@@ -280,11 +280,11 @@ or usage, 130 interrupted (the steps done are still written)."""
 
 @click.command("run", epilog=EPILOG)
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--inputs", "inputs_path", type=click.Path(dir_okay=False),
+@click.option("--inputs", "inputs_path", type=click.Path(dir_okay=False), metavar="INPUTS.jsonl",
               help="JSON Lines: one object of robot field values per step.")
-@click.option("--steps", type=click.IntRange(min=1),
+@click.option("--steps", type=click.IntRange(min=1), metavar="N",
               help="Number of steps (default: one per input line; last values hold).")
-@click.option("--trace", "trace_path", type=click.Path(dir_okay=False),
+@click.option("--trace", "trace_path", type=click.Path(dir_okay=False), metavar="OUT.jsonl",
               help="Write the trace here instead of printing it.")
 @click.option("--explain", is_flag=True,
               help="Record every condition evaluated in each step, with its value.")
@@ -298,12 +298,12 @@ or usage, 130 interrupted (the steps done are still written)."""
 @click.option("--sim", type=click.Choice(["soccer"]),
               help="Play episodes on a simulated robot (MuJoCo soccer) instead of inputs; "
                    "--steps is then the episode length (default 1800 = 45 s).")
-@click.option("--episodes", type=click.IntRange(min=1), default=1, show_default=True,
+@click.option("--episodes", type=click.IntRange(min=1), default=1, show_default=True, metavar="N",
               help="--sim: how many episodes (seeds S, S+1, ...).")
 @click.option("--seed", type=int, default=0, show_default=True, help="--sim: the first seed.")
 @click.option("--opponent", type=click.Choice(["still", "baseline"]), default="still",
               show_default=True, help="--sim: the opponent stands still or plays a baseline.")
-@click.option("--picture", "picture_path", type=click.Path(dir_okay=False),
+@click.option("--picture", "picture_path", type=click.Path(dir_okay=False), metavar="OUT.png",
               help="--sim: write a top-down PNG of the episode (paths coloured by state).")
 def command(file: str, inputs_path: str | None, steps: int | None, trace_path: str | None,
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
