@@ -581,14 +581,17 @@ class DiagramScene(QGraphicsScene):
 
     def mouseDoubleClickEvent(self, event: QGraphicsSceneMouseEvent) -> None:
         pos = event.scenePos()
-        for item in self.items(pos):
-            if isinstance(item, TransitionItem):
-                if item.label_rect().contains(pos):
-                    self.start_rename(item.element_id)
-                else:
-                    self.transitionActivated.emit(item.element_id)
-                event.accept()
-                return
+        # the topmost state or arrow: an arrow that runs under a state does not take the
+        # double-click meant for the state
+        top = next((i for i in self.items(pos) if isinstance(i, (StateItem, TransitionItem))),
+                   None)
+        if isinstance(top, TransitionItem):
+            if top.label_rect().contains(pos):
+                self.start_rename(top.element_id)
+            else:
+                self.transitionActivated.emit(top.element_id)
+            event.accept()
+            return
         item = self.state_item_at(pos)
         if item is not None:
             local = item.mapFromScene(pos)

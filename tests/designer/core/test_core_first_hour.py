@@ -390,3 +390,26 @@ def test_the_run_panel_note_about_no_fields_is_read_whole(window, qtbot):
     scroll = panel.fields_scroll
     assert note.width() <= scroll.viewport().width()
     assert not scroll.horizontalScrollBar().isVisible()
+
+
+def test_double_click_on_a_state_with_an_arrow_under_it_renames_the_state(window):
+    from core_ui import double_click
+    from PySide6.QtCore import QPointF
+
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(600, 0, state_id="B")
+    doc.add_state(300, 0, state_id="InTheWay")
+    doc.add_transition("A", "B", transition_id="Across")
+    opened = []
+    window.scene.transitionActivated.disconnect()
+    window.scene.transitionActivated.connect(opened.append)
+    item = window.scene.state_items["InTheWay"]
+    title = item.mapRectToScene(item.title_rect()).center()
+    assert window.scene.transition_items["Across"].path().intersects(
+        window.scene.state_rect("InTheWay"))
+    on_arrow = QPointF(title.x(), 0)  # the arrow runs under the title here
+    double_click(window, on_arrow.x(), on_arrow.y())
+    assert opened == []
+    editor = window.scene.rename_editor
+    assert editor is not None and editor.element_id == "InTheWay"
