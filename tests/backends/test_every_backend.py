@@ -324,3 +324,28 @@ def test_without_a_platform_a_field_no_input_gave_is_an_error_in_every_program(t
     got = run_backend("cpp", machine, None, [*inputs[:2], {"c": 2}], 3, None,
                       workdir=tmp_path / "cpp")
     assert [line["transition"] for line in got] == [None, "Lazy", "Eager"]
+
+
+def test_machine_names_that_are_no_identifiers_run_on_every_backend(tmp_path):
+    """A name is free text (the edge-case design's is 'Ränder & Kanten → αβγ'): SCXML's name
+    must be an NMTOKEN, so it goes into fsc:name (Qt SCXML refused the document before); a
+    very long one made generated Python fail with 'File name too long'."""
+    from fsc.io.fsc_format import read_fsc_bytes
+    from fsc.io.scxml import import_scxml_bytes
+
+    names = ["Ränder & Kanten → αβγ", "two words", "x" * 300]
+    cases = []
+    for k, name in enumerate(names):
+        machine = read_fsc_bytes(
+            b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">'
+            b'<state id="A" x="0" y="0"><transition id="T" cond="robot.a" target="B"/>'
+            b'<action id="Go"/></state><state id="B" x="9" y="0"/></scxml>').machine
+        machine.name = name
+        cases.append(Case(f"name{k}", tmp_path / f"name{k}.fsc", machine, None,
+                          [{"a": False}, {"a": True}, {}]))
+        assert import_scxml_bytes(export_scxml(machine)).machine.name == name
+    binary, namespaces = build_bundle([(c.machine, None, None) for c in cases], tmp_path / "cpp")
+    for case, ns in zip(cases, namespaces, strict=True):
+        trace = assert_every_backend(case, case.inputs, (binary, {case.name: ns}),
+                                     tmp_path / case.name)
+        assert [line["transition"] for line in trace] == [None, "T", None]

@@ -195,7 +195,9 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         where = "is a nested state, not a top-level one" if machine.initial in by_id \
             else "does not exist"
         raise CodegenError(f"the initial state {machine.initial!r} {where}")
-    program = snake(machine_name)
+    # a file name (PROGRAM_controller.py, the binary): long names are cut, file systems
+    # refuse names over 255 bytes
+    program = snake(machine_name)[:64].rstrip("_")
     return {
         "header": header_line(design_name),
         "user_header": user_header_line(design_name),

@@ -116,6 +116,10 @@ def to_ecmascript(expr: Expr, context: ConditionContext | None = None) -> str:
 # ---- export ---------------------------------------------------------------------------------
 
 
+_NMTOKEN = re.compile(r"[\w.:-]+")
+"""What may stand in SCXML's ``name`` (an xsd:NMTOKEN; Unicode letters and digits included)."""
+
+
 def _q(ns: str, name: str) -> str:
     return f"{{{ns}}}{name}"
 
@@ -138,7 +142,12 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
     root.set("version", "1.0")
     root.set("datamodel", "ecmascript")
     if machine.name:
-        root.set("name", machine.name)
+        if _NMTOKEN.fullmatch(machine.name):
+            root.set("name", machine.name)
+        else:
+            # SCXML's name is an xsd:NMTOKEN (Qt SCXML refuses a document with another): a
+            # name with spaces or symbols goes, whole, into our own attribute
+            root.set(_q(FSC_NS, "name"), machine.name)
     if machine.initial is not None:
         root.set("initial", machine.initial)
     if machine.platform is not None:
@@ -407,7 +416,7 @@ class _Importer:
         self.diagnostics.extend(self.parsed.diagnostics)
         self.ours = any(k.startswith(f"{{{FSC_NS}}}") for e in root.iter()
                         if isinstance(e.tag, str) for k in e.attrib)
-        machine = Machine(name=root.get("name", ""), source=src)
+        machine = Machine(name=root.get(_q(FSC_NS, "name"), root.get("name", "")), source=src)
         machine.platform = root.get(_q(FSC_NS, "platform"))
         datamodel = root.get("datamodel")
         if datamodel not in (None, "ecmascript", "null"):
