@@ -94,12 +94,23 @@ def test_ctrl_c_during_a_build_stops_it_and_exits_130(work):
     # the build command sends the SIGINT a terminal's Ctrl-C would send to fsc
     proc = subprocess.run([sys.executable, "-m", "fsc.cli.main", "build", "flat.fsc",
                            "--target", "python", "-o", "out",
-                           "--command", "kill -INT $PPID; sleep 30"],
+                           "--command", "sleep 0.2; kill -INT $PPID; sleep 5"],
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 130, proc.stderr
     cancelled, interrupted = proc.stderr.splitlines()[-2:]
     assert cancelled.startswith("build cancelled in ") and interrupted == "fsc build: interrupted"
     assert "Traceback" not in proc.stderr
+
+
+def test_a_build_cancelled_before_it_started_never_runs(work):
+    """Ctrl-C can land while the command is being launched; cancelling then must not start
+    it afterwards (it did: wait() after cancel() ran the command anyway)."""
+    from fsc.codegen import Build
+
+    build = Build("touch ran", work, timeout=10)
+    build.cancel()
+    assert build.wait().status == "cancelled"
+    assert not Path("ran").exists()
 
 
 # ---- export ----------------------------------------------------------------------------------

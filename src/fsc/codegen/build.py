@@ -91,6 +91,10 @@ class Build:
         with self._lock:
             if self._process is not None or self.result is not None:
                 return self
+            if self._cancelled.is_set():  # cancelled before it started (Ctrl-C): never start
+                self.result = BuildResult("cancelled", None, [], [], 0.0, self._command_text())
+                self._queue.put(None)
+                return self
             self._started = time.monotonic()
             try:
                 self._process = subprocess.Popen(
