@@ -40,7 +40,16 @@ from fsc.errors import DesignLoadError, FscError, ModelError
 from fsc.io.fsc_format import LoadResult, format_number
 from fsc.io.xmlsafe import ParsedXml, parse_xml
 from fsc.layout import apply_layout, auto_layout, design_boxes
-from fsc.model import Action, Constant, Machine, Source, State, Transition, is_identifier
+from fsc.model import (
+    Action,
+    Constant,
+    Machine,
+    Source,
+    State,
+    Transition,
+    is_identifier,
+    parse_literal,
+)
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
 FSC_NS = "https://fsc-designer.org/ns/scxml/1"
@@ -164,7 +173,10 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
         if constant.id in design_ids:
             problems.append(f"constant {constant.id!r} is defined twice")
         design_ids.add(constant.id)
-        etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=constant.id, expr=constant.expr)
+        expr = _js_literal(constant.expr)
+        data = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=constant.id, expr=expr)
+        if expr != constant.expr:
+            data.set(_q(FSC_NS, "expr"), constant.expr)  # as written, for the import
     if profile is not None:
         for decl in profile.constants.values():
             if decl.name in design_ids:
@@ -234,6 +246,17 @@ def _literal(value: bool | int | float) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
     return format_number(value) if isinstance(value, float) else str(value)
+
+
+def _js_literal(expr: str) -> str:
+    """A design constant as ECMAScript reads it: the value the other back ends use, spelt
+    plainly. Python's int() and float() (the design's reading) also take "007", "1_000" and
+    non-ASCII digits, which ECMAScript reads as octal or refuses. A constant that is not a
+    literal stays as written (the checker reports it)."""
+    try:
+        return _literal(parse_literal(expr))
+    except ModelError:
+        return expr
 
 
 def _initial_problems(machine: Machine) -> list[str]:
@@ -664,7 +687,7 @@ class _Importer:
 
     def constant(self, data: etree._Element) -> Constant | None:
         did = data.get("id") or ""
-        expr = data.get("expr")
+        expr = data.get(_q(FSC_NS, "expr"), data.get("expr"))  # ours: as the design wrote it
         if data.get("src") is not None or len([c for c in data if isinstance(c.tag, str)]) \
                 or (data.text or "").strip():
             self.unsupported(data, f"data {did!r} with src or content", None,
