@@ -33,7 +33,7 @@ from PySide6.QtWidgets import (
 )
 
 from fsc.designer.document import CLIPBOARD_MIME, Document
-from fsc.designer.items import GRID
+from fsc.designer.items import GRID, snap
 from fsc.designer.problems_panel import summary as problem_summary
 from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
 from fsc.designer.scene import DiagramScene
@@ -43,6 +43,8 @@ from fsc.designer.view import DiagramView
 from fsc.errors import FscError, ModelError
 
 APP_NAME = "FSC Designer"
+CLIPBOARD_SPAN_MIME = "application/x-fsc-fragment-span"
+"""The width of the copied states on the canvas: each paste goes that far to the right."""
 CLIPBOARD_PARENT_MIME = "application/x-fsc-fragment-parent"
 """The id of the state the copied states were in (absent: top level); a paste goes there."""
 FILE_FILTER = "FSC designs (*.fsc);;All files (*)"
@@ -260,6 +262,7 @@ class MainWindow(QMainWindow):
         browser = self.panels.get("property_browser")
         if browser is not None and hasattr(browser, "placement"):
             browser.placement = self.scene.spot_for
+            browser.drawn_rect = self.scene.state_rect
         problems = self.panels.get("problems")
         if problems is not None and hasattr(problems, "diagnosticActivated"):
             problems.diagnosticActivated.connect(lambda d: self.reveal(d.element))
@@ -541,6 +544,12 @@ class MainWindow(QMainWindow):
         parent = self.document.copy_parent(self.document.selected_ids())
         if parent is not None:
             mime.setData(CLIPBOARD_PARENT_MIME, parent.encode("utf-8"))
+        # how wide the copied states are drawn: a paste lands beside them, not over them
+        span = QRectF()
+        for state_id in self.document.selected_ids():
+            if self.scene.has_state(state_id):
+                span = span.united(self.scene.state_rect(state_id))
+        mime.setData(CLIPBOARD_SPAN_MIME, f"{span.width():g}".encode())
         mime.setText(data.decode("utf-8"))
         QApplication.clipboard().setMimeData(mime)
         self._paste_count = 0
@@ -549,6 +558,7 @@ class MainWindow(QMainWindow):
     def cut(self) -> None:
         if self.copy():
             self.delete_selection()
+            self._paste_count = -1  # the first paste puts them back where they were
 
     def paste(self) -> list[str]:
         mime = QApplication.clipboard().mimeData()
@@ -556,12 +566,17 @@ class MainWindow(QMainWindow):
             self.show_message("Nothing to paste")
             return []
         self._paste_count += 1
-        offset = GRID * 4 * self._paste_count
+        try:
+            span = float(bytes(mime.data(CLIPBOARD_SPAN_MIME)).decode())
+        except ValueError:  # from another program or an older designer: a small step
+            offset = (GRID * 4 * self._paste_count,) * 2
+        else:
+            offset = (snap((span + 2 * GRID) * self._paste_count), 0.0)
         parent = (bytes(mime.data(CLIPBOARD_PARENT_MIME)).decode("utf-8")
                   if mime.hasFormat(CLIPBOARD_PARENT_MIME) else None)
         try:
             ids = self.document.paste_fragment(bytes(mime.data(CLIPBOARD_MIME)),
-                                               (offset, offset), parent_id=parent)
+                                               offset, parent_id=parent)
         except (FscError, ValueError) as exc:
             self.show_message(f"Cannot paste: {exc}")
             return []

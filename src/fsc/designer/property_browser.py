@@ -91,6 +91,9 @@ class PropertyBrowser(QWidget):
         self.kind: str = "machine"
         self.exec_dialog = None
         self.placement = None
+        self.drawn_rect = None
+        """``drawn_rect(state_id) -> QRectF``: a state's box as drawn (the scene's
+        :meth:`~DiagramScene.state_rect`), for a size typed on one side only."""
         """``placement(state_id, parent_id) -> (x, y)``: where a state moved to another parent
         goes (the window gives the scene's :meth:`~DiagramScene.spot_for`); None: it stays."""
         self._filling = False
@@ -152,6 +155,10 @@ class PropertyBrowser(QWidget):
         self.state_w, self.state_h = _spin(), _spin()
         self.state_w.setRange(0, 1e6)
         self.state_h.setRange(0, 1e6)
+        for spin in (self.state_w, self.state_h):
+            # 0: the container is sized to hold its children
+            spin.setSpecialValueText("auto")
+            spin.setToolTip("The container's size; auto (0): just big enough for its children")
         self.state_size_label = QLabel("Size:")
         self.state_size = _row(QLabel("w"), self.state_w, QLabel("h"), self.state_h)
         form.addRow("Id:", self.state_id)
@@ -420,7 +427,11 @@ class PropertyBrowser(QWidget):
         if self._filling or self.kind != "state":
             return
         state = self.document.machine.state(self.element_id)
-        w, h = self.state_w.value(), self.state_h.value()
+        w, h = self.state_w.value() or None, self.state_h.value() or None
+        if (w is None) != (h is None) and self.drawn_rect is not None:
+            # one side typed, the other still auto: keep the other as it is drawn now
+            drawn = self.drawn_rect(self.element_id)
+            w, h = w or drawn.width(), h or drawn.height()
         if (w, h) != (state.w, state.h):
             self._apply(self.document.resize_state, self.element_id, w, h)
 

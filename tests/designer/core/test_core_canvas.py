@@ -255,7 +255,12 @@ def test_copy_paste_gives_fresh_ids_and_keeps_inner_transitions(window):
     new = doc.selected_ids()
     assert len(new) == 2 and not set(new) & {"A", "B", "C"}
     a2, b2 = (doc.machine.state(i) for i in new)
-    assert (a2.x, a2.y) == (-150 + 4 * GRID, 4 * GRID)
+    # beside the originals, at the same height, overlapping none of them
+    assert a2.y == 0 and a2.x > -150
+    scene = window.scene
+    for copied in new:
+        for original in ("A", "B"):
+            assert not scene.state_rect(copied).intersects(scene.state_rect(original))
     assert [a.id for a in a2.actions] == ["Kick"]
     # A->B came along as a copy between the copies; B->C (to a state not copied) did not
     assert [(t.target, t.cond) for t in a2.transitions] == [(b2.id, "robot.x > 1")]
@@ -275,6 +280,10 @@ def test_cut_removes_and_paste_brings_back(window):
     assert doc.kind_of("B") is None
     window.actions["paste"].trigger()
     assert doc.kind_of("B") == "state"  # the id was free again
+    assert (doc.machine.state("B").x, doc.machine.state("B").y) == (150, 0)  # back in place
+    window.actions["paste"].trigger()  # a second paste: a copy beside it
+    assert not window.scene.state_rect(doc.selected_ids()[0]).intersects(
+        window.scene.state_rect("B"))
 
 
 def test_zoom_by_wheel_and_shortcuts_and_fit(window):

@@ -413,3 +413,28 @@ def test_double_click_on_a_state_with_an_arrow_under_it_renames_the_state(window
     assert opened == []
     editor = window.scene.rename_editor
     assert editor is not None and editor.element_id == "InTheWay"
+
+
+def test_a_composite_size_shows_auto_and_typing_one_side_keeps_the_other(window):
+    doc = make_composite(window)
+    browser = window.panels["property_browser"]
+    item = window.scene.state_items["Outer"]
+    title = item.mapRectToScene(item.title_rect()).center()
+    click(window, title.x(), title.y())
+    assert doc.selected_ids() == ["Outer"]
+    assert browser.state_w.text() == "auto" and browser.state_h.text() == "auto"
+    drawn = window.scene.state_rect("Outer")
+    count = doc.undo_stack.count()
+    # tabbing through the fields changes nothing and complains about nothing
+    browser.state_w.setFocus()
+    QTest.keyClick(browser.state_w, Qt.Key.Key_Tab)
+    QTest.keyClick(browser.state_h, Qt.Key.Key_Tab)
+    assert doc.undo_stack.count() == count and browser.message.text() == ""
+    # a width typed: the height stays as drawn (it used to be refused as 0)
+    browser.state_w.setFocus()
+    browser.state_w.selectAll()
+    QTest.keyClicks(browser.state_w, "400")
+    QTest.keyClick(browser.state_w, Qt.Key.Key_Return)
+    outer = doc.machine.state("Outer")
+    assert (outer.w, outer.h) == (400, drawn.height())
+    assert window.scene.state_rect("Outer").width() == 400
