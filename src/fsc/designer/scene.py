@@ -795,6 +795,8 @@ class DiagramScene(QGraphicsScene):
             self.message.emit(str(exc))
             return None
         self.document.select([new_id])
+        where = f" inside {parent_id}" if parent_id is not None else ""
+        self.message.emit(f"Added state {new_id}{where} (F2 renames it)")
         # the keys now act on the new state (Delete, arrows, F2, Ctrl+C), not on whatever
         # field had the focus before the toolbox was used
         for view in self.views():

@@ -57,6 +57,7 @@ def test_after_a_toolbox_drop_the_keys_act_on_the_new_state(window, qtbot):
     send_drop(window, 300, 0, tool_mime_data("state"))
     second = doc.selected_ids()[0]
     assert second != first
+    assert window.statusBar().currentMessage() == f"Added state {second} (F2 renames it)"
     assert isinstance(QApplication.focusWidget(), DiagramView)
     QTest.keyClick(QApplication.focusWidget(), Qt.Key.Key_Delete)
     assert doc.kind_of(second) is None and doc.kind_of(first) == "state"
