@@ -8,6 +8,10 @@ The hand-made designs of tests/data that exercise SPEC section 2's corners (deep
 arithmetic, override) also carry a trace written by hand, ``NAME.golden.jsonl``, and the
 engine must give exactly that. A second run feeds every design seeded random inputs built from
 its fields' types. All C++ designs are compiled into one program (tests/codegen/cpp_bundle.py).
+
+Then the places where back ends disagreed, each fixed and kept as a test (an initial that is
+not a child, a field no input gave without a platform, free-text machine names, constants
+spelt as only Python reads them), and two known disagreements as strict xfails.
 """
 
 from __future__ import annotations
