@@ -138,6 +138,12 @@ def test_export_where_no_file_can_be_created(work):
                          "fsc export: error: cannot write /proc/flat.dot: ")
 
 
+def test_export_over_its_own_design_is_refused(work):
+    assert_clean_failure(fsc("export", "flat.fsc", "--to", "svg", "flat.fsc"), 2,
+                         "OUT flat.fsc is also an input here")
+    assert Path("flat.fsc").read_text() == FLAT
+
+
 def test_png_to_standard_output_is_refused(work):
     assert_clean_failure(fsc("export", "flat.fsc", "--to", "png", "-"), 2,
                          "PNG cannot go to standard output")

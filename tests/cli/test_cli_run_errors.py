@@ -282,3 +282,11 @@ def test_design_whose_profile_is_broken_toml_points_into_the_profile(work):
     line = assert_clean_failure(run("b.fsc", "--inputs", "in.jsonl"), 1,
                                 "bad.platform.toml:1:")
     assert "error: " in line and "invalid TOML" in line
+
+
+@pytest.mark.parametrize("victim", ["in.jsonl", "flat.fsc", "./flat.fsc"])
+def test_trace_over_an_input_is_refused_and_the_input_kept(work, victim):
+    before = Path(victim).read_bytes()
+    result = run("flat.fsc", "--inputs", "in.jsonl", "--trace", victim)
+    assert_clean_failure(result, 2, f"fsc run: error: --trace {victim} is also an input here")
+    assert Path(victim).read_bytes() == before

@@ -76,6 +76,18 @@ def check_output_file(path: str | os.PathLike[str] | None, option: str, command:
         fail(command, f"{option} {path}: {os_reason(missing, path)}")
 
 
+def refuse_overwriting(out: str | os.PathLike[str] | None, option: str, command: str,
+                       *sources: str | os.PathLike[str] | None) -> None:
+    """Exit 2 when the output ``out`` is one of the input files (``--trace design.fsc``
+    would replace the design with a trace)."""
+    if out is None or str(out) == "-" or not Path(out).exists():
+        return
+    for source in sources:
+        if source is not None and Path(source).exists() and Path(out).samefile(source):
+            fail(command, f"{option} {out} is also an input here; writing it would destroy "
+                 "it: name another file")
+
+
 def not_a_folder(path: str | os.PathLike[str]) -> str | None:
     """Why ``path`` cannot be (or become) a folder because a file is in the way, or None."""
     target = Path(path)

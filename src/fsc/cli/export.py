@@ -18,7 +18,14 @@ import click
 
 from fsc.checker import check
 from fsc.cli.check import load_profile_for, scxml_hint
-from fsc.cli.common import EXIT_ERRORS, EXIT_UNUSABLE, check_output_file, fail, write_file
+from fsc.cli.common import (
+    EXIT_ERRORS,
+    EXIT_UNUSABLE,
+    check_output_file,
+    fail,
+    refuse_overwriting,
+    write_file,
+)
 from fsc.diagnostics import Diagnostic, error, has_errors, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.io.fsc_format import read_fsc
@@ -91,6 +98,7 @@ def command(file: str, fmt: str | None, out: str, scale: float) -> None:
     if out == "-" and fmt not in TEXT_FORMATS:
         fail("export", "PNG cannot go to standard output; name a file")
     check_output_file(out, "OUT", "export")
+    refuse_overwriting(out, "OUT", "export", file)
     try:
         loaded = read_fsc(file)
     except DesignLoadError as exc:

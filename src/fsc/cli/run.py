@@ -40,6 +40,7 @@ from fsc.cli.common import (
     EXIT_UNUSABLE,
     check_output_file,
     os_reason,
+    refuse_overwriting,
 )
 from fsc.diagnostics import Diagnostic, sort_key
 from fsc.engine import Engine, EngineLoadError, StepError
@@ -315,6 +316,8 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
     # an output that cannot be written is refused before the run, not after it
     check_output_file(trace_path, "--trace", "run")
     check_output_file(picture_path, "--picture", "run")
+    refuse_overwriting(trace_path, "--trace", "run", file, inputs_path)
+    refuse_overwriting(picture_path, "--picture", "run", file, inputs_path)
     try:
         machine, profile, warnings = load_design(file)
         for w in warnings:
