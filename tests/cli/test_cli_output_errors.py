@@ -84,6 +84,27 @@ def test_output_folder_that_cannot_be_created(work):
                          "error: cannot write into /proc/x: ")
 
 
+@pytest.mark.parametrize("name", ["generate", "build"])
+def test_files_fsc_did_not_write_are_not_replaced_without_force(work, name):
+    Path("main.py").write_text("print('my own program')\n")
+    result = fsc(name, "flat.fsc", "--target", "python", "-o", ".")
+    assert_clean_failure(result, 2, "error: not replacing main.py: fsc did not write it",
+                         "--force")
+    assert Path("main.py").read_text() == "print('my own program')\n"
+    assert not Path("flat_controller.py").exists()  # nothing at all was written
+
+
+def test_force_replaces_and_regenerating_needs_no_force(work):
+    Path("main.py").write_text("print('my own program')\n")
+    assert fsc("generate", "flat.fsc", "--target", "python", "-o", ".", "--force").exit_code == 0
+    assert "generated from flat.fsc by fsc" in Path("main.py").read_text()
+    Path("other.fsc").write_text(FLAT.replace('name="Flat"', 'name="Other"'))
+    # files generated before, from this design or another one, are fsc's to replace
+    for design in ("flat.fsc", "other.fsc"):
+        result = fsc("generate", design, "--target", "python", "-o", ".")
+        assert result.exit_code == 0, result.output
+
+
 @pytest.mark.parametrize("seconds", ["0", "-1", "soon"])
 def test_build_timeout_must_be_positive(work, seconds):
     assert_usage_error(fsc("build", "flat.fsc", "--timeout", seconds), "--timeout")

@@ -17,7 +17,7 @@ from pathlib import Path
 import click
 
 from fsc.cli.common import EXIT_ERRORS, EXIT_INTERRUPTED, EXIT_OK, EXIT_UNUSABLE
-from fsc.cli.generate import generate_or_exit, outdir_option, target_option
+from fsc.cli.generate import force_option, generate_or_exit, outdir_option, target_option
 
 
 def build_command(prepared, result, override: str | None) -> tuple[str, Path]:
@@ -52,17 +52,18 @@ Exit status: 0 built, 1 the design has errors or the build failed or timed out,
 @click.argument("file", type=click.Path(dir_okay=False))
 @target_option
 @outdir_option
+@force_option
 @click.option("--command", "command_override", metavar="CMD",
               help="Build command (default: the profile's, else the target's: make).")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=600.0,
               metavar="SECONDS", show_default=True,
               help="Seconds before the build is stopped.")
-def command(file: str, target_ref: str | None, outdir: str | None,
+def command(file: str, target_ref: str | None, outdir: str | None, force: bool,
             command_override: str | None, timeout: float) -> None:
     """Generate code for FILE, then build it, mapping compiler errors back to FILE."""
     from fsc.codegen import Build
 
-    prepared, result = generate_or_exit(file, target_ref, outdir)
+    prepared, result = generate_or_exit(file, target_ref, outdir, force=force)
     shell_command, cwd = build_command(prepared, result, command_override)
     if not shell_command.strip():
         click.echo("the target has nothing to build")

@@ -4,11 +4,14 @@ The target is ``--target``, else the platform profile's, else ``cpp``; the outpu
 ``-o``, else the profile's ``output`` (relative to the design; for the profile's own target),
 else ``FILE-TARGET`` beside the design. The design is checked first: errors stop generation
 (exit 1); an unusable file, target or output folder exits 2.
-User-owned files (actions, Makefile) that exist already are kept (generation gap).
+User-owned files (actions, Makefile) that exist already are kept (generation gap). A file in
+the output folder that fsc did not write (its first line is not the one fsc would write, as
+with ``-o .`` beside the user's own ``main.py``) is never replaced without ``--force``.
 """
 
 from __future__ import annotations
 
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -101,6 +104,34 @@ def run_generate(prepared: Prepared):
                                    f"{os_reason(exc, where)}"]) from None
 
 
+def foreign_files(prepared: Prepared) -> list[Path]:
+    """Files generation would replace that fsc did not write: their first line is neither a
+    "generated from ... by fsc" header nor the first line fsc writes there (a runtime's)."""
+    from fsc.codegen.generator import render_outputs
+
+    _, rendered = render_outputs(prepared.machine, prepared.target, prepared.outdir,
+                                 profile=prepared.profile, design_path=prepared.design)
+    planned = [(prepared.outdir / relative, text.encode("utf-8"))
+               for relative, text, user_owned in rendered if not user_owned]
+    static = prepared.target.static
+    if static is not None and static.is_dir():
+        planned += [(prepared.outdir / source.relative_to(static), source.read_bytes())
+                    for source in sorted(static.rglob("*")) if source.is_file()]
+    foreign = []
+    for path, data in planned:
+        if not path.is_file():
+            continue
+        with open(path, "rb") as existing:
+            first = existing.readline()
+        if first not in (data.split(b"\n", 1)[0] + b"\n", data) and not GENERATED.search(first):
+            foreign.append(path)
+    return foreign
+
+
+GENERATED = re.compile(rb"generated from .* by fsc\b")
+"""The header of every generated file (whichever design it was generated from)."""
+
+
 def report(result) -> str:
     parts = [f"{len(result.written)} written", f"{len(result.unchanged)} unchanged"]
     if result.kept:
@@ -113,6 +144,8 @@ target_option = click.option(
     help="Built-in target or a folder with target.toml (default: the profile's, else cpp).")
 outdir_option = click.option("-o", "--output", "outdir", metavar="OUTDIR",
                              help="Output folder (default: the profile's, else FILE-TARGET).")
+force_option = click.option("--force", is_flag=True,
+                            help="Replace files in OUTDIR that fsc did not write.")
 
 
 EPILOG = """\b
@@ -130,18 +163,26 @@ unusable design file, target or output folder."""
 @click.argument("file", type=click.Path(dir_okay=False))
 @target_option
 @outdir_option
-def command(file: str, target_ref: str | None, outdir: str | None) -> None:
+@force_option
+def command(file: str, target_ref: str | None, outdir: str | None, force: bool) -> None:
     """Generate code for FILE from a target's templates."""
-    generate_or_exit(file, target_ref, outdir)
+    generate_or_exit(file, target_ref, outdir, force=force)
 
 
-def generate_or_exit(file: str, target_ref: str | None, outdir: str | None):
+def generate_or_exit(file: str, target_ref: str | None, outdir: str | None, *,
+                     force: bool = False):
     """Check and generate, printing warnings and the outcome; exits on failure.
     Returns (Prepared, GenerateResult) for ``fsc build``."""
     try:
         prepared = prepare(file, target_ref, outdir)
         for d in prepared.warnings:
             click.echo(d.format(), err=True)
+        foreign = [] if force else foreign_files(prepared)
+        if foreign:
+            names = ", ".join(str(p) for p in foreign)
+            raise Stop(EXIT_UNUSABLE, [f"error: not replacing {names}: fsc did not write "
+                                       f"{'it' if len(foreign) == 1 else 'them'}; choose "
+                                       "another folder with -o, or --force"])
         result = run_generate(prepared)
     except Stop as stop:
         for line in stop.lines:
