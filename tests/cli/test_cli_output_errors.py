@@ -280,6 +280,14 @@ def test_designer_screenshot_needs_a_picture_name(work):
                          "--screenshot w.txt: name a picture file (.png")
 
 
+@pytest.mark.skipif(sys.platform in ("win32", "darwin"), reason="always has a window system")
+def test_designer_without_a_display_is_one_line(work, monkeypatch):
+    for name in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"):
+        monkeypatch.delenv(name, raising=False)
+    assert_clean_failure(fsc("designer", "flat.fsc"), 2,
+                         "fsc designer: error: no display available", "--screenshot OUT.png")
+
+
 # ---- the safety net --------------------------------------------------------------------------
 
 

@@ -44,18 +44,14 @@ def command(file: Path | None, screenshot: Path | None) -> None:
                  f"({', '.join(IMAGE_SUFFIXES)})")
         check_output_file(screenshot, "--screenshot", "designer")
     if screenshot is None and not display_available():
-        click.echo(
-            "fsc designer: no display available (neither DISPLAY nor WAYLAND_DISPLAY is set).\n"
-            "Run it in a desktop session, set QT_QPA_PLATFORM=offscreen to run without one, "
-            "or use --screenshot OUT.png to render the window to a picture.", err=True)
-        sys.exit(2)
+        fail("designer", "no display available (neither DISPLAY nor WAYLAND_DISPLAY is set): "
+             "run it in a desktop session, or render the window to a picture with "
+             "--screenshot OUT.png")
     if screenshot is None:
         problem = probe_platform()
         if problem is not None:
-            click.echo(f"fsc designer: Qt cannot open a window here: {problem}\n"
-                       "Use --screenshot OUT.png to render the window offscreen instead.",
-                       err=True)
-            sys.exit(2)
+            fail("designer", f"Qt cannot open a window here ({problem}): render it offscreen "
+                 "with --screenshot OUT.png instead")
     if file is not None and screenshot is not None:
         # a design that cannot be read: say why on the terminal, not in a dialog nobody sees
         from fsc.errors import DesignLoadError
