@@ -266,6 +266,8 @@ class MainWindow(QMainWindow):
         problems = self.panels.get("problems")
         if problems is not None and hasattr(problems, "diagnosticActivated"):
             problems.diagnosticActivated.connect(lambda d: self.reveal(d.element))
+        if problems is not None and hasattr(problems, "diagnosticOpened"):
+            problems.diagnosticOpened.connect(self.open_problem)
 
     # ---- the document --------------------------------------------------------------------
 
@@ -613,6 +615,21 @@ class MainWindow(QMainWindow):
                 or self.scene.transition_items.get(element_id))
         if item is not None:
             self.view.ensureVisible(item.sceneBoundingRect(), 40, 40)
+
+    NOT_ABOUT_CONDITIONS = frozenset({
+        "duplicate-id", "invalid-id", "underscore-name", "unknown-target",
+        "targetless-transition", "unreachable-state", "shadowed-transition"})
+    """Codes of transition diagnostics that the Code Editor cannot help with."""
+
+    def open_problem(self, diagnostic) -> None:
+        """A double-clicked problem: its element selected and, when it is about a
+        transition's condition, the Code Editor open on it (the error underlined)."""
+        self.reveal(diagnostic.element)
+        if (diagnostic.element and self.document.kind_of(diagnostic.element) == "transition"
+                and diagnostic.code not in self.NOT_ABOUT_CONDITIONS):
+            from fsc.designer.dct import open_diagnostic
+
+            open_diagnostic(self, diagnostic, self.document.machine)
 
     def edit_condition(self, transition_id: str) -> None:
         try:

@@ -46,6 +46,8 @@ class ProblemsPanel(QWidget):
 
     diagnosticActivated = Signal(object)
     """The :class:`~fsc.diagnostics.Diagnostic` the user clicked."""
+    diagnosticOpened = Signal(object)
+    """The diagnostic the user double-clicked (open the element's editor at it)."""
 
     REFRESH_DELAY_MS = 150
 
@@ -67,6 +69,7 @@ class ProblemsPanel(QWidget):
         self.view.setColumnWidth(2, 60)  # the message, last, takes the rest
         self.view.clicked.connect(self._activate)
         self.view.activated.connect(self._activate)  # Enter on a row, as a click
+        self.view.doubleClicked.connect(self._open)
 
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
@@ -126,3 +129,7 @@ class ProblemsPanel(QWidget):
         else:
             self.document.select([""])
         self.diagnosticActivated.emit(diagnostic)
+
+    def _open(self, index: QModelIndex) -> None:
+        if index.isValid() and self.document is not None:
+            self.diagnosticOpened.emit(index.siblingAtColumn(0).data(DIAGNOSTIC_ROLE))

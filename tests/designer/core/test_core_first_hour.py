@@ -439,3 +439,38 @@ def test_a_composite_size_shows_auto_and_typing_one_side_keeps_the_other(window)
     outer = doc.machine.state("Outer")
     assert (outer.w, outer.h) == (400, drawn.height())
     assert window.scene.state_rect("Outer").width() == 400
+
+
+def test_double_click_on_a_condition_problem_opens_the_code_editor_on_it(striker_window,
+                                                                          qtbot):
+    w = striker_window
+    w.document.set_condition("BallKnownT", "robot.ballknwn")  # a typo: unknown field
+    panel = w.panels["problems"]
+    qtbot.waitUntil(lambda: any(d.element == "BallKnownT" for d in panel.diagnostics()))
+    model = panel.view.model()
+    row = next(r for r in range(model.rowCount())
+               if "ballknwn" in model.index(r, 3).data())
+    seen = []
+
+    def run(dialog):
+        dialog.show()
+        seen.append((dialog.condition(), dialog.message.text()))
+        QTest.keyClick(dialog.editor, Qt.Key.Key_A, Qt.KeyboardModifier.ControlModifier)
+        QTest.keyClicks(dialog.editor, "robot.ballknown")  # corrected, then OK
+        return True
+
+    w.exec_dialog = run
+    w.docks["problems"].raise_()
+    qtbot.waitUntil(panel.view.isVisible)
+    rect = panel.view.visualRect(model.index(row, 3))
+    assert not rect.isEmpty()
+    # the first click selects the row (and the transition), the second opens it
+    QTest.mouseClick(panel.view.viewport(), Qt.MouseButton.LeftButton,
+                     Qt.KeyboardModifier.NoModifier, rect.center())
+    assert w.document.selected_ids() == ["BallKnownT"] and seen == []
+    QTest.mouseDClick(panel.view.viewport(), Qt.MouseButton.LeftButton,
+                      Qt.KeyboardModifier.NoModifier, rect.center())
+    assert w.document.selected_ids() == ["BallKnownT"]
+    assert seen and seen[0][0] == "robot.ballknwn" and "ballknwn" in seen[0][1]
+    assert w.document.machine.transition("BallKnownT")[1].cond == "robot.ballknown"
+    qtbot.waitUntil(lambda: not any(d.element == "BallKnownT" for d in panel.diagnostics()))
