@@ -250,41 +250,34 @@ def test_an_initial_that_is_not_a_child_is_refused_by_every_backend(kind, tmp_pa
         export_scxml(machine)
 
 
-@pytest.mark.xfail(strict=True, reason="known bug, reported: a robot field named like a Python "
-                   "or C++ keyword (class, if, None, int, new, return, in, this) passes fsc "
-                   "check, then the engine raises AssertionError, generated Python is a "
-                   "SyntaxError and generated C++ does not compile; only Qt SCXML runs it")
-def test_a_field_named_like_a_keyword_runs_on_every_backend(bundle, tmp_path):
-    from fsc.io.fsc_format import read_fsc_bytes
-    from fsc.platform.profile import parse_profile
+@pytest.mark.parametrize("word", ["class", "if", "None", "int", "new", "return", "in", "this"])
+def test_a_name_no_backend_can_say_is_refused_where_it_is_written(word):
+    """A field named like a Python, C++ or ECMAScript keyword would pass the engine's checks and
+    then break generated code in one back end only: the profile and the condition refuse it."""
+    from fsc.conditions import analyse_condition
+    from fsc.platform.profile import ProfileError, parse_profile
 
-    profile = parse_profile('name = "kw"\n[robot]\nclass = "bool"\n')
-    machine = read_fsc_bytes(
-        b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" name="Kw">'
-        b'<state id="A" x="0" y="0"><transition id="T" cond="robot.class" target="B"/></state>'
-        b'<state id="B" x="9" y="0"/></scxml>').machine
-    case = Case("kw", tmp_path / "kw.fsc", machine, profile, [{"class": False}, {"class": True}])
-    own = build_bundle([(machine, profile, None)], tmp_path / "cpp")
-    assert_every_backend(case, case.inputs, (own[0], {"kw": own[1][0]}), tmp_path / "py")
+    with pytest.raises(ProfileError, match=f"3:1: robot.{word}: field '{word}' is a reserved "
+                       "word"):
+        parse_profile(f'name = "kw"\n[robot]\n{word} = "bool"\n')
+    analysis = analyse_condition(f"robot.{word} && robot.ok")
+    assert [(i.code, i.start, i.end) for i in analysis.errors] == \
+        [("reserved-name", 6, 6 + len(word))]
 
 
-@pytest.mark.xfail(strict=True, reason="known bug, reported: a state with the id of a constant "
-                   "(or 'robot') exports to SCXML that is not schema-valid (states and <data> "
-                   "share one xs:ID space); Qt SCXML runs it anyway")
-def test_a_state_named_like_a_constant_exports_valid_scxml():
-    from lxml import etree
-
+def test_a_state_named_like_a_constant_is_refused_by_the_scxml_export():
+    """States and <data> share SCXML's one xs:ID space: such a document would not be valid."""
     from fsc.io.fsc_format import read_fsc_bytes
 
-    schema_file = REPO.parent / "shared" / "corpus" / "scxml" / "schema" / "scxml.xsd"
-    if not schema_file.exists():
-        pytest.skip("the W3C schema (../shared/corpus) is not beside the checkout")
     machine = read_fsc_bytes(
         b'<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">'
         b'<datamodel><data id="limit" expr="2"/></datamodel>'
-        b'<state id="limit" x="0" y="0"/></scxml>').machine
-    document = etree.fromstring(export_scxml(machine))
-    assert etree.XMLSchema(file=str(schema_file)).validate(document)
+        b'<state id="limit" x="0" y="0"><transition id="T" target="robot"/></state>'
+        b'<state id="robot" x="9" y="0"/></scxml>').machine
+    with pytest.raises(ScxmlExportError) as refused:
+        export_scxml(machine)
+    assert "state 'limit' has the id of a data model variable" in str(refused.value)
+    assert "state 'robot' has the id of a data model variable" in str(refused.value)
 
 
 @pytest.mark.parametrize("name", ["striker_better", "linebot"])

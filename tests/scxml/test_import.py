@@ -52,9 +52,13 @@ def test_any_design_round_trips(machine: Machine) -> None:
     for _, t in machine.all_transitions():
         if t.lang is not None:
             t.lang = "ecmascript"
+    state_ids = machine.state_ids()
     for c in machine.constants:
-        if c.id in _JS_RESERVED or c.id.startswith("_"):
+        # states and data share SCXML's id space; "robot" is the data model's own variable
+        while c.id in _JS_RESERVED or c.id.startswith("_") or c.id in state_ids:
             c.id = "c" + c.id
+    if "robot" in state_ids:
+        machine.rename_state("robot", machine.unique_id("robotState"))
     assert round_trip(machine) == machine
 
 

@@ -17,6 +17,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 
 from fsc.conditions.errors import ConditionSyntaxError
 from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary
+from fsc.reserved import reserved_in
 
 INT64_MAX = 2**63 - 1
 
@@ -104,6 +105,12 @@ def _require_public(tok: Token) -> None:
         raise ConditionSyntaxError(
             f"'{tok}': names may not begin with '_'", tok.start_pos, tok.end_pos,
             code="underscore-name")
+    language = reserved_in(str(tok))
+    if language is not None:
+        raise ConditionSyntaxError(
+            f"'{tok}' is a reserved word in {language}, so no back end could read it: "
+            "rename the field, constant or function", tok.start_pos, tok.end_pos,
+            code="reserved-name")
 
 
 @cache

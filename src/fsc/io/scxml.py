@@ -185,6 +185,13 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
                                     expr=_literal(decl.value))
             data.set(_q(FSC_NS, "role"), "platform")
 
+    # SCXML gives states and <data> one xs:ID space: a state named like a constant (or like
+    # the robot variable) would make a document that is not valid SCXML
+    state_ids = machine.state_ids()
+    for data_id in sorted(state_ids & {str(d.get("id")) for d in datamodel}):
+        problems.append(f"state {data_id!r} has the id of a data model variable (a constant or "
+                        "'robot'); SCXML gives states and data one id space: rename one")
+
     boxes = design_boxes(machine)
 
     def state(parent: etree._Element, s: State, chain: list[State],

@@ -46,6 +46,7 @@ from pathlib import Path
 
 from fsc.errors import DesignLoadError
 from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
+from fsc.reserved import reserved_in
 
 TYPES = ("bool", "int", "float")
 BUILTIN_TARGETS = ("cpp", "python")
@@ -258,6 +259,10 @@ class _Reader:
         if not pattern.match(key):
             raise self.fail(path, f"{what} {key!r} is not a valid name (letters, digits and "
                             "'_', starting with a letter)")
+        language = reserved_in(key)
+        if language is not None:
+            raise self.fail(path, f"{what} {key!r} is a reserved word in {language}, so "
+                            "generated code could not name it: choose another name")
 
     def value(self, value, type_: str, path: tuple[str, ...]):
         ok = {"bool": isinstance(value, bool),
