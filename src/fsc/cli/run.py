@@ -184,7 +184,12 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
     try:
         for i in range(steps):
             if i < len(inputs):
-                robot.apply(inputs[i])  # checked by load_inputs: cannot fail here
+                try:  # checked by load_inputs, so only an action reshaping the robot fails here
+                    robot.apply(inputs[i])
+                except ValueError as exc:
+                    raise RunFailed(f"{file}: error: step {i}: its input no longer fits "
+                                    f"the robot an action changed: {exc}", EXIT_ERRORS,
+                                    records) from None
             engine.step()
             records.append(engine.last_record)
     except StepError as exc:
