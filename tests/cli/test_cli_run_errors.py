@@ -290,3 +290,13 @@ def test_trace_over_an_input_is_refused_and_the_input_kept(work, victim):
     result = run("flat.fsc", "--inputs", "in.jsonl", "--trace", victim)
     assert_clean_failure(result, 2, f"fsc run: error: --trace {victim} is also an input here")
     assert Path(victim).read_bytes() == before
+
+
+def test_an_action_that_makes_the_next_input_unfit_is_a_step_error(work):
+    Path("reshape.py").write_text("def beep(robot):\n    robot.power = 5\n\n"
+                                  "REG = {'Beep': beep, 'Work': lambda robot: None}\n")
+    Path("p.jsonl").write_text(jsonl({"go": False}, {"power": {"level": 1}}))
+    result = run("flat.fsc", "--inputs", "p.jsonl", "--actions", "reshape.py:REG")
+    line = assert_clean_failure(result, 1, "flat.fsc: error: step 1: its input no longer fits")
+    assert "'power' is a field" in line
+    assert len(result.stdout.splitlines()) == 1  # step 0 ran and is shown
