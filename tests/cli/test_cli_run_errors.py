@@ -300,3 +300,11 @@ def test_an_action_that_makes_the_next_input_unfit_is_a_step_error(work):
     line = assert_clean_failure(result, 1, "flat.fsc: error: step 1: its input no longer fits")
     assert "'power' is a field" in line
     assert len(result.stdout.splitlines()) == 1  # step 0 ran and is shown
+
+
+def test_located_messages_stay_at_line_start_with_spaces_in_the_name(work):
+    Path("my inputs.jsonl").write_text(jsonl({"go": "on"}))
+    assert_clean_failure(run("flat.fsc", "--inputs", "my inputs.jsonl"), 2,
+                         "my inputs.jsonl:1: error: field 'go'")
+    result = run("flat.fsc", "--inputs", "my inputs.jsonl")
+    assert result.stderr.startswith("my inputs.jsonl:1: ")

@@ -385,14 +385,18 @@ def _report(exc: RunFailed) -> None:
     message = str(exc)
     if exc.status == EXIT_INTERRUPTED:
         click.echo(f"fsc run: {message}", err=True)
-    elif LOCATED.match(message):
+    elif _located_message(message):
         click.echo(message, err=True)
     else:
         click.echo(f"fsc run: error: {message}", err=True)
 
 
-LOCATED = re.compile(r"[^\s:-][^\s:]*(?::\d+)*: error: ")
-"""A message that starts with ``FILE[:LINE[:COL]]: error: ``."""
+def _located_message(message: str) -> bool:
+    """Whether ``message`` starts with ``FILE[:LINE[:COL]]: error: `` (FILE may hold spaces,
+    not ``": "``; an option such as ``--trace X: ...`` is no location)."""
+    where, sep, _ = message.partition(": error: ")
+    return bool(sep) and bool(where) and ": " not in where and "\n" not in where \
+        and not where.startswith("-")
 
 
 def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace, picture,
