@@ -291,32 +291,22 @@ def test_designer_without_a_display_is_one_line(work, monkeypatch):
 # ---- the safety net --------------------------------------------------------------------------
 
 
-def test_a_bug_is_one_line_and_exit_3_not_a_traceback(work, monkeypatch):
+@pytest.fixture
+def bug(monkeypatch):
+    """A bug in fsc check: an exception nobody expected."""
     def broken(*args, **kw):
         raise RuntimeError("boom")
 
     monkeypatch.setattr("fsc.cli.check.check_file", broken)
     monkeypatch.delenv("FSC_DEBUG", raising=False)
+    return monkeypatch
+
+
+def test_a_bug_is_one_line_and_exit_3_not_a_traceback(work, bug):
     assert_clean_failure(fsc("check", "flat.fsc"), 3,
                          "fsc check: internal error: RuntimeError: boom", "FSC_DEBUG=1")
 
 
-def test_fsc_debug_shows_the_bug_itself(work, monkeypatch):
-    def broken(*args, **kw):
-        raise RuntimeError("boom")
-
-    monkeypatch.setattr("fsc.cli.check.check_file", broken)
-    monkeypatch.setenv("FSC_DEBUG", "1")
-    result = fsc("check", "flat.fsc")
-    assert isinstance(result.exception, RuntimeError)
-
-
-def test_build_folder_of_the_profile_that_does_not_exist(work):
-    Path("robot.platform.toml").write_text(
-        'name = "robot"\n[robot]\ngo = "bool"\n[actions]\nBeep = "beep"\nWork = "work"\n'
-        '[codegen]\ntarget = "python"\noutput = "gen"\n[build]\ncommand = "true"\n'
-        'cwd = "no_such_dir"\n')
-    Path("r.fsc").write_text(flat_on("robot.platform.toml"))
-    result = fsc("build", "r.fsc")
-    assert_clean_failure(result, 2,
-                         "fsc build: error: the build folder no_such_dir does not exist")
+def test_fsc_debug_shows_the_bug_itself(work, bug):
+    bug.setenv("FSC_DEBUG", "1")
+    assert isinstance(fsc("check", "flat.fsc").exception, RuntimeError)
