@@ -105,6 +105,17 @@ def test_force_replaces_and_regenerating_needs_no_force(work):
         assert result.exit_code == 0, result.output
 
 
+def test_build_folder_of_the_profile_that_does_not_exist(work):
+    Path("robot.platform.toml").write_text(
+        'name = "robot"\n[robot]\ngo = "bool"\n[actions]\nBeep = "beep"\nWork = "work"\n'
+        '[codegen]\ntarget = "python"\noutput = "gen"\n[build]\ncommand = "true"\n'
+        'cwd = "no_such_dir"\n')
+    Path("r.fsc").write_text(flat_on("robot.platform.toml"))
+    result = fsc("build", "r.fsc")
+    assert_clean_failure(result, 2,
+                         "fsc build: error: the build folder no_such_dir does not exist")
+
+
 @pytest.mark.parametrize("seconds", ["0", "-1", "soon"])
 def test_build_timeout_must_be_positive(work, seconds):
     assert_usage_error(fsc("build", "flat.fsc", "--timeout", seconds), "--timeout")
