@@ -583,6 +583,9 @@ class MainWindow(QMainWindow):
             self.show_message(f"Cannot paste: {exc}")
             return []
         self.document.select(ids)
+        where = f" into {parent}" if parent is not None and self.document.kind_of(
+            parent) == "state" else ""
+        self.show_message(f"Pasted {', '.join(ids)}{where}")
         return ids
 
     def focus_find(self) -> None:

@@ -107,6 +107,7 @@ def test_a_copied_child_is_pasted_into_the_same_container(window):
     pasted = doc.selected_ids()
     assert len(pasted) == 1 and pasted[0] != "Inner"
     assert doc.machine.parent_of(pasted[0]).id == "Outer"
+    assert window.statusBar().currentMessage() == f"Pasted {pasted[0]} into Outer"
     # drawn inside the container, which grew to hold it
     outer = window.scene.state_rect("Outer")
     assert outer.contains(window.scene.state_rect(pasted[0]))
