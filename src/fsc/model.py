@@ -174,21 +174,26 @@ class Constant:
         return parse_literal(self.expr)
 
 
+# The literals every back end reads the same way: Python's int()/float() would also take
+# "1_000", "007", "nan" or non-ASCII digits, which C++ and ECMAScript read otherwise or refuse.
+_INT_LITERAL = re.compile(r"[+-]?(?:0|[1-9][0-9]*)\Z", re.ASCII)
+_FLOAT_LITERAL = re.compile(
+    r"[+-]?(?:(?:0|[1-9][0-9]*)(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z", re.ASCII)
+
+
 def parse_literal(text: str) -> bool | int | float:
     t = text.strip()
     if t == "true":
         return True
     if t == "false":
         return False
-    try:
+    if _INT_LITERAL.match(t):
         return int(t)
-    except ValueError:
-        pass
-    try:
-        value = float(t)
-    except ValueError:
-        raise ModelError(f"{text!r} is not a literal (a number, true or false)") from None
-    if value != value or value in (float("inf"), float("-inf")):
+    if not _FLOAT_LITERAL.match(t):
+        raise ModelError(f"{text!r} is not a literal (a number such as 3 or -0.25, true or "
+                         "false)")
+    value = float(t)
+    if value in (float("inf"), float("-inf")):
         raise ModelError(f"{text!r} is not a finite number")
     return value
 

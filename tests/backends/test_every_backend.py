@@ -348,27 +348,19 @@ def test_machine_names_that_are_no_identifiers_run_on_every_backend(tmp_path):
         assert [line["transition"] for line in trace] == [None, "T", None]
 
 
-def test_constants_spelt_as_python_reads_them_mean_the_same_in_scxml(tmp_path):
-    """A design constant's value is what Python's int()/float() read: "007" is 7, "1_000" is
-    1000, "١٢" (Arabic-Indic digits) is 12. ECMAScript reads "007" as octal or refuses it, and
-    refuses the others, so the export writes the value plainly (and the text as written in
-    fsc:expr, which the import reads back)."""
+@pytest.mark.parametrize("expr", ["007", "010", "1_000", "\u0661\u0662"])
+def test_constants_the_back_ends_would_read_apart_are_refused(expr):
+    """Python's int() reads "007" as 7, "1_000" as 1000 and Arabic-Indic digits as 12, while
+    ECMAScript reads "007" as octal or refuses the others: such a constant is refused where it
+    is written, so no two back ends can disagree on it."""
+    from fsc.checker import check
     from fsc.io.fsc_format import read_fsc_bytes
-    from fsc.io.scxml import import_scxml_bytes
 
-    cases = []
-    for k, (expr, x) in enumerate([("007", 6.5), ("010", 9.5), ("1_000", 999.0),
-                                   ("١٢", 11.0)]):
-        machine = read_fsc_bytes(
-            ('<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">'
-             f'<datamodel><data id="k" expr="{expr}"/></datamodel>'
-             '<state id="A" x="0" y="0"><transition id="T" cond="robot.x &lt; k" target="B"/>'
-             '</state><state id="B" x="9" y="0"/></scxml>').encode()).machine
-        cases.append(Case(f"const{k}", tmp_path / f"c{k}.fsc", machine, None,
-                          [{"x": x + 1}, {"x": x}, {}]))
-        assert import_scxml_bytes(export_scxml(machine)).machine == machine
-    binary, namespaces = build_bundle([(c.machine, None, None) for c in cases], tmp_path / "cpp")
-    for case, ns in zip(cases, namespaces, strict=True):
-        trace = assert_every_backend(case, case.inputs, (binary, {case.name: ns}),
-                                     tmp_path / case.name)
-        assert [line["transition"] for line in trace] == [None, "T", None], case.name
+    machine = read_fsc_bytes(
+        ('<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0">\n'
+         f'<datamodel><data id="k" expr="{expr}"/></datamodel>\n'
+         '<state id="A" x="0" y="0"><transition id="T" cond="robot.x &lt; k" target="B"/>'
+         '</state><state id="B" x="9" y="0"/></scxml>').encode()).machine
+    errors = [d for d in check(machine) if d.is_error]
+    assert [(d.code, d.line, d.column) for d in errors] == [("bad-constant", 2, 31)]
+    assert f"{expr!r} is not a literal" in errors[0].message

@@ -286,3 +286,15 @@ def test_walks_are_depth_first_in_document_order():
         assert [s.id for s in top.walk()] == [s.id for s in reference([top])]
     assert [t.id for _, t in m.all_transitions()] == \
         [t.id for s in reference(m.states) for t in s.transitions]
+
+
+@pytest.mark.parametrize("text", ["007", "00.5", "1_000", "\u0663", "nan", "inf", "0x10", "1e999"])
+def test_constant_literals_every_back_end_reads_alike_only(text):
+    with pytest.raises(ModelError):
+        parse_literal(text)
+
+
+@pytest.mark.parametrize(("text", "value"), [("3", 3), ("-0.25", -0.25), ("1e3", 1000.0),
+                                             (".5", 0.5), ("0", 0), ("true", True)])
+def test_constant_literals(text, value):
+    assert parse_literal(text) == value and type(parse_literal(text)) is type(value)
