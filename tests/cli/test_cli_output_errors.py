@@ -59,11 +59,36 @@ def test_target_folder_without_templates(work):
     assert "target.toml" in line
 
 
-def test_target_folder_with_broken_target_toml(work):
+@pytest.mark.parametrize("name", ["generate", "build"])
+def test_target_folder_with_broken_target_toml(work, name):
     Path("mytarget").mkdir()
-    Path("mytarget/target.toml").write_text('name = "x\n')
-    assert_clean_failure(fsc("generate", "flat.fsc", "--target", "mytarget"), 2,
-                         "target.toml")
+    Path("mytarget/target.toml").write_text('conditions = "cpp"\nname = "x\n')
+    line = assert_clean_failure(fsc(name, "flat.fsc", "--target", "mytarget"), 2)
+    # FILE:LINE:COL: error: like every other diagnostic, not tomllib's "(at line 2, ...)"
+    assert line == f"{work / 'mytarget' / 'target.toml'}:2:10: error: invalid TOML: " \
+        "Illegal character '\\n'", line
+
+
+def test_target_toml_lacking_templates_points_at_the_table(work):
+    Path("mytarget").mkdir()
+    Path("mytarget/target.toml").write_text(
+        'name = "x"\nconditions = "cpp"\n\n[templates]\ncontroller = "c.j2"\n')
+    line = assert_clean_failure(fsc("generate", "flat.fsc", "--target", "mytarget"), 2)
+    assert line == f"{work / 'mytarget' / 'target.toml'}:4:1: error: [templates] lacks " \
+        "state, transition", line
+
+
+def test_missing_target_named_by_the_profile_points_at_the_profile_line(work):
+    Path("robot.platform.toml").write_text(
+        'name = "robot"\n[robot]\ngo = "bool"\n[actions]\nBeep = "beep"\nWork = "work"\n'
+        '[codegen]\noutput = "gen"\n  target = "nowhere"\n')
+    Path("p.fsc").write_text(flat_on("robot.platform.toml"))
+    line = assert_clean_failure(fsc("generate", "p.fsc"), 2)
+    assert line.startswith("robot.platform.toml:9:3: error: target 'nowhere': neither a "
+                           "built-in target"), line
+    # named on the command line instead, there is no profile line to point at
+    line = assert_clean_failure(fsc("generate", "p.fsc", "--target", "nowhere"), 2)
+    assert line.startswith("error: target 'nowhere': neither"), line
 
 
 @pytest.mark.parametrize("name", ["generate", "build"])

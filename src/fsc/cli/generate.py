@@ -74,7 +74,8 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
     try:
         target = load_target(ref, base=Path.cwd() if target_ref else base)
     except FscError as exc:
-        raise Stop(EXIT_UNUSABLE, [f"error: {exc}"]) from None
+        raise Stop(EXIT_UNUSABLE, [_target_problem(exc, profile if not target_ref else None)]) \
+            from None
     if outdir is None:
         # the profile's folder is for the profile's target: another target must not mix in
         output = getattr(profile, "output", None) if not target_ref else None
@@ -86,6 +87,28 @@ def prepare(file: str, target_ref: str | None, outdir: str | None) -> Prepared:
     return Prepared(loaded.machine, profile, target, Path(outdir), design,
                     [d for d in found if not d.is_error],
                     profile_target=profile is not None and not target_ref)
+
+
+def _target_problem(exc: FscError, profile: Any) -> str:
+    """The one line for a target that cannot be loaded: at the line of its ``target.toml``
+    when the fault is there, else at the profile's ``target =`` line when the profile named
+    it, else unlocated."""
+    file = getattr(exc, "file", None)
+    message = getattr(exc, "message", None) or str(exc)
+    if file:
+        return error(message, file=file, line=exc.line, column=exc.column).format()
+    path = getattr(profile, "path", None)
+    if path is not None and not profile.builtin:
+        from fsc.platform.profile import _KeyLines
+
+        try:
+            text = Path(path).read_text("utf-8")
+        except (OSError, UnicodeDecodeError):  # changed since it was read: name the file only
+            line, column = None, None
+        else:
+            line, column = _KeyLines(text).find(("codegen", "target"))
+        return error(message, file=str(path), line=line, column=column).format()
+    return error(message).format()
 
 
 def run_generate(prepared: Prepared):

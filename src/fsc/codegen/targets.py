@@ -13,7 +13,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fsc.errors import FscError
+from fsc.errors import DesignLoadError, FscError
+from fsc.platform.profile import _KeyLines, _toml_error
 
 BUILTIN_DIR = Path(__file__).parent / "templates"
 """Built-in target folders (named so that the package data pattern ``templates/**/*`` ships
@@ -22,11 +23,18 @@ them in a wheel)."""
 
 class CodegenError(FscError):
     """Code generation refused: a bad target, an id that cannot become a name, a condition the
-    target cannot translate. Carries the diagnostics when there are several."""
+    target cannot translate. Carries the diagnostics when there are several, and the place
+    (``file``, ``line``, ``column``) when the fault is in a file such as ``target.toml``."""
 
-    def __init__(self, message: str, diagnostics: list | None = None) -> None:
+    def __init__(self, message: str, diagnostics: list | None = None, *,
+                 file: str | None = None, line: int | None = None,
+                 column: int | None = None) -> None:
         super().__init__(message)
-        self.diagnostics = list(diagnostics or [])
+        self.message, self.diagnostics = message, list(diagnostics or [])
+        self.file, self.line, self.column = file, line, column
+
+    # "FILE:LINE:COL: message" when located, as a design file's errors read
+    __str__ = DesignLoadError.__str__
 
 
 @dataclass(frozen=True)
@@ -73,35 +81,48 @@ def load_target(ref: str | Path, *, base: Path | None = None) -> Target:
                 f"target.toml (looked in {folder})")
     description = folder / "target.toml"
     try:
-        data = tomllib.loads(description.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
-        raise CodegenError(f"{description}: {exc}") from None
-    return _target_from(data, folder, description)
+        text = description.read_text(encoding="utf-8")
+        data = tomllib.loads(text)
+    except (OSError, UnicodeDecodeError) as exc:
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise CodegenError(f"cannot read: {reason}", file=str(description)) from None
+    except tomllib.TOMLDecodeError as exc:
+        # tomllib puts the place in the message only: "... (at line 1, column 10)"
+        located = _toml_error(exc, str(description))
+        raise CodegenError(located.message, file=located.file, line=located.line,
+                           column=located.column) from None
+    return _target_from(data, folder, description, _KeyLines(text))
 
 
-def _target_from(data: dict, folder: Path, description: Path) -> Target:
+def _target_from(data: dict, folder: Path, description: Path, keys: _KeyLines) -> Target:
+    def fail(key: tuple[str, ...], message: str) -> CodegenError:
+        line, column = keys.find(key)
+        return CodegenError(message, file=str(description), line=line, column=column)
+
     def need(key: str, kind: type):
         value = data.get(key)
         if not isinstance(value, kind):
-            raise CodegenError(f"{description}: '{key}' must be a {kind.__name__}")
+            raise fail((key,), f"'{key}' must be a {kind.__name__}")
         return value
 
     templates = need("templates", dict)
     missing = [k for k in ("controller", "state", "transition") if k not in templates]
     if missing:
-        raise CodegenError(f"{description}: [templates] lacks {', '.join(missing)}")
+        raise fail(("templates",), f"[templates] lacks {', '.join(missing)}")
     outputs = []
     for i, entry in enumerate(need("output", list), 1):
         if not isinstance(entry, dict) or not {"template", "path"} <= entry.keys():
-            raise CodegenError(f"{description}: [[output]] #{i} needs 'template' and 'path'")
+            raise fail(("output",), f"[[output]] #{i} needs 'template' and 'path'")
         outputs.append(Output(str(entry["template"]), str(entry["path"]),
                               bool(entry.get("user_owned", False))))
-    for name in list(templates.values()) + [o.template for o in outputs]:
+    named = [(("templates", k), v) for k, v in templates.items()] + \
+        [(("output",), o.template) for o in outputs]
+    for key, name in named:
         if not (folder / name).is_file():
-            raise CodegenError(f"{description}: template {name!r} not found in {folder}")
+            raise fail(key, f"template {name!r} not found in {folder}")
     conditions = need("conditions", str)
     if conditions not in ("cpp", "python"):
-        raise CodegenError(f"{description}: 'conditions' must be \"cpp\" or \"python\"")
+        raise fail(("conditions",), "'conditions' must be \"cpp\" or \"python\"")
     static = data.get("static")
     run = data.get("run", [])
     known = {"name", "description", "conditions", "keywords", "templates", "output", "static",
