@@ -100,7 +100,9 @@ def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLi
         window.deleteLater()
         return 0 if ok else 2
     window.show()
-    restored = window.offer_recovery()
-    if path is not None and not restored:
-        window.open_file(Path(path))
-    return app.exec()
+    # the command line's file first, so the recovery question is asked over it; restoring
+    # another design opens a window of its own (kept here while the application runs)
+    others = window.start(path)
+    status = app.exec()
+    del others
+    return status

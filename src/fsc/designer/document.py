@@ -357,6 +357,7 @@ class Document(QObject):
         fragment = read_fsc_bytes(data).machine
         if not fragment.states:
             return []
+        forget_sources(fragment)  # lines of the clipboard's text mean nothing in this file
         if parent_id is not None and self.kind_of(parent_id) != "state":
             parent_id = None  # the container was deleted or renamed since the copy
         taken: set[str] = set()
@@ -368,10 +369,6 @@ class Document(QObject):
             s.id = renames[s.id]
             s.x += offset[0]
             s.y += offset[1]
-            # lines of the clipboard's text mean nothing in this design's file
-            s.source = None
-            for element in (*s.actions, *s.transitions):
-                element.source = None
             if s.initial is not None:
                 s.initial = renames.get(s.initial)
             for t in s.transitions:
@@ -386,6 +383,18 @@ class Document(QObject):
             macro.add(cmd.AddStateCommand(self, s, parent_id))
         self._push(macro)
         return [s.id for s in fragment.states]
+
+
+def forget_sources(machine: Machine) -> None:
+    """Drop every element's place in the text it was read from: for a design read from other
+    text than its file (a paste, a recovery copy), those lines would point at the wrong place."""
+    machine.source = None
+    for constant in machine.constants:
+        constant.source = None
+    for s in machine.all_states():
+        s.source = None
+        for element in (*s.actions, *s.transitions):
+            element.source = None
 
 
 def _stem(element_id: str) -> str:

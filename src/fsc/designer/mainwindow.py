@@ -32,7 +32,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from fsc.designer.document import CLIPBOARD_MIME, Document
+from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
 from fsc.designer.items import GRID, snap
 from fsc.designer.problems_panel import summary as problem_summary
 from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
@@ -480,41 +480,81 @@ class MainWindow(QMainWindow):
 
     # ---- recovery ------------------------------------------------------------------------
 
-    def ask_restore(self, recovery: Recovery) -> QMessageBox.StandardButton:
+    def ask_restore(self, recovery: Recovery, number: int = 1, total: int = 1
+                    ) -> QMessageBox.StandardButton:
         buttons = (QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No
                    | QMessageBox.StandardButton.Discard)
+        count = f" ({number} of {total})" if total > 1 else ""
+        folder = f"\nin {recovery.original.parent}" if recovery.original else ""
         return QMessageBox.question(
-            self, APP_NAME,
-            "FSC Designer did not close properly last time.\n"
-            f"A recovery copy of {recovery.describe()} exists.\n\nRestore it?",
+            self, f"Restore {recovery.name()}? — {APP_NAME}",
+            "FSC Designer did not close properly last time.\n\n"
+            f"A recovery copy{count} of {recovery.name()}{folder}\n"
+            f"autosaved {recovery.when()} exists.\n\n"
+            "Restore it? (No keeps the copy for next time; Discard deletes it.)",
             buttons, QMessageBox.StandardButton.Yes)
 
-    def offer_recovery(self) -> bool:
-        """At start: offer each copy left by a crashed designer; True when one was restored.
+    def start(self, path: Path | str | None = None) -> list[MainWindow]:
+        """At start: open ``path`` (the command line's file), then offer each recovery copy
+        over it (:meth:`offer_recovery`). Returns the other windows that restoring opened."""
+        if path is not None:
+            self.open_file(Path(path))
+        return [w for w in self.offer_recovery() if w is not self]
+
+    def offer_recovery(self) -> list[MainWindow]:
+        """Offer each copy left by a crashed designer, one question per copy; returns the
+        windows that got a restored design (empty: none restored).
+
+        A copy of the file this window holds (unchanged) replaces it here, and so does any
+        copy while this window holds an empty untitled design; any other copy opens in a
+        window of its own, so restoring never closes the file the user asked for.
         "No" keeps the copy for next time; "Discard" deletes it."""
-        for recovery in self.recovery_store.pending():
-            answer = self.ask_restore(recovery)
+        pending = self.recovery_store.pending()
+        restored: list[MainWindow] = []
+        for number, recovery in enumerate(pending, 1):
+            answer = self.ask_restore(recovery, number, len(pending))
             if answer == QMessageBox.StandardButton.Discard:
                 self.recovery_store.discard(recovery.key)
             elif answer == QMessageBox.StandardButton.Yes:
-                if self.restore(recovery):
-                    return True
-        return False
+                target = self if self._may_restore_here(recovery, restored) else None
+                if target is None:
+                    target = MainWindow(settings=self.settings.qsettings,
+                                        recovery_dir=self.recovery_store.directory,
+                                        autosave_ms=self.autosaver.timer.interval())
+                if self.restore(recovery, target):
+                    restored.append(target)
+                    target.show()
+                elif target is not self:
+                    target.deleteLater()
+        return restored
 
-    def restore(self, recovery: Recovery) -> bool:
+    def _may_restore_here(self, recovery: Recovery, restored: list[MainWindow]) -> bool:
+        doc = self.document
+        if self in restored or doc.is_modified():
+            return False
+        if doc.path is None:
+            return not doc.machine.states
+        return recovery.original is not None and _same_file(recovery.original, doc.path)
+
+    def restore(self, recovery: Recovery, window: MainWindow | None = None) -> bool:
+        """Put the recovery copy into ``window`` (this one by default) as an unsaved design
+        named after its original file; its source lines are dropped, since they are lines
+        of the recovery copy and not of that file."""
         from fsc.io.fsc_format import read_fsc_bytes
 
+        window = window if window is not None else self
         try:
             result = read_fsc_bytes(recovery.design.read_bytes(), file=str(recovery.design))
         except (FscError, OSError) as exc:
             self.show_error(f"Cannot restore {recovery.describe()}:\n{exc}")
             return False
+        forget_sources(result.machine)
         document = Document(result.machine, recovery.original)
         document.undo_stack.resetClean()  # it differs from the file on disk: unsaved
-        self._attach(document)
+        window._attach(document)
         self.recovery_store.discard(recovery.key)
-        self.autosaver.autosave()  # keep a copy until the user saves
-        self.show_message(f"Restored {recovery.describe()}; save it to keep it")
+        window.autosaver.autosave()  # keep a copy until the user saves
+        window.show_message(f"Restored {recovery.describe()}; save it to keep it")
         return True
 
     # ---- editing -------------------------------------------------------------------------
@@ -708,3 +748,10 @@ class MainWindow(QMainWindow):
 
     def centre_of_view(self) -> QPointF:
         return self.view.mapToScene(self.view.viewport().rect().center())
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.resolve() == b.resolve()
+    except OSError:
+        return a == b

@@ -55,10 +55,16 @@ class Recovery:
     """The file the design was being edited as (None: never saved)."""
     saved_at: float
 
+    def name(self) -> str:
+        """The file name the copy was being edited as ("an unsaved design": none)."""
+        return self.original.name if self.original else "an unsaved design"
+
+    def when(self) -> str:
+        return time.strftime("%Y-%m-%d %H:%M", time.localtime(self.saved_at))
+
     def describe(self) -> str:
         name = str(self.original) if self.original else "an unsaved design"
-        when = time.strftime("%Y-%m-%d %H:%M", time.localtime(self.saved_at))
-        return f"{name} (autosaved {when})"
+        return f"{name} (autosaved {self.when()})"
 
 
 class RecoveryStore:

@@ -36,7 +36,7 @@ def make_window(qtbot, settings, recovery_dir):
         # no modal dialog may block a test: answers are recorded and given here
         window.errors = []
         window.ask_save_changes = lambda: QMessageBox.StandardButton.Discard
-        window.ask_restore = lambda recovery: QMessageBox.StandardButton.No
+        window.ask_restore = lambda recovery, *_: QMessageBox.StandardButton.No
         window.show_error = window.errors.append
         qtbot.addWidget(window)
         if size is not None:  # None: keep the size the settings restored

@@ -4,19 +4,22 @@ closing unsaved work; atomic save; recent files and window layout; crash recover
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 from core_ui import double_click, drag, state_centre, state_edge
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtTest import QTest
-from PySide6.QtWidgets import QMessageBox
+from PySide6.QtWidgets import QApplication, QMessageBox
 from test_core_canvas import send_drop
 
 from fsc.designer.document import Document
+from fsc.designer.mainwindow import MainWindow
 from fsc.designer.recovery import RecoveryStore
 from fsc.designer.toolbox import tool_mime_data
 
@@ -202,6 +205,7 @@ from pathlib import Path
 from PySide6.QtCore import QCoreApplication
 app = QCoreApplication([])
 from fsc.designer.document import Document
+from fsc.designer.mainwindow import MainWindow
 from fsc.designer.recovery import Autosaver, RecoveryStore
 doc = Document.open(Path(sys.argv[1]))
 saver = Autosaver(RecoveryStore(Path(sys.argv[2])), interval_ms=50)
@@ -231,7 +235,7 @@ def test_after_a_crash_the_next_start_offers_to_restore(make_window, recovery_di
 
     window = make_window()
     offered = []
-    window.ask_restore = lambda r: offered.append(r) or QMessageBox.StandardButton.Yes
+    window.ask_restore = lambda r, *_: offered.append(r) or QMessageBox.StandardButton.Yes
     assert window.offer_recovery()
     assert offered[0].describe().startswith(str(design))
     doc = window.document
@@ -254,9 +258,121 @@ def test_declining_keeps_the_copy_and_discard_deletes_it(make_window, recovery_d
     window = make_window()
     assert not window.offer_recovery()  # the fixture answers No
     assert len(store.pending()) == 1
-    window.ask_restore = lambda r: QMessageBox.StandardButton.Discard
+    window.ask_restore = lambda r, *_: QMessageBox.StandardButton.Discard
     assert not window.offer_recovery()
     assert store.pending() == []
+
+
+def left_by_a_crash(store: RecoveryStore, key: str, data: bytes, original: Path | None,
+                    saved_at: float) -> None:
+    """A recovery copy as a designer that died (a process id no one has) left it."""
+    store.write(key, data, original)
+    meta = store.directory / f"{key}.json"
+    fields = json.loads(meta.read_text())
+    fields.update(pid=999999999, saved_at=saved_at)
+    meta.write_text(json.dumps(fields))
+
+
+def answer_message_box(button: QMessageBox.StandardButton, seen: list[str]) -> None:
+    """Answer the next modal message box with ``button`` (recording its title and text)."""
+    def poke() -> None:
+        box = QApplication.activeModalWidget()
+        if isinstance(box, QMessageBox):
+            seen.append(f"{box.windowTitle()}\n{box.text()}")
+            box.button(button).click()
+        else:
+            QTimer.singleShot(10, poke)
+    QTimer.singleShot(0, poke)
+
+
+def test_start_opens_the_command_line_file_and_asks_per_copy_by_name_and_time(
+        make_window, recovery_dir, tmp_path, qtbot):
+    design = tmp_path / "striker.fsc"
+    design.write_bytes((DATA / "built_by_hand.fsc").read_bytes())
+    other = tmp_path / "goalie.fsc"
+    other.write_bytes((DATA / "built_by_hand.fsc").read_bytes())
+    store = RecoveryStore(recovery_dir)
+    edited = (DATA / "built_by_hand.fsc").read_bytes().replace(b'"KickState"', b'"KickHard"')
+    left_by_a_crash(store, "99999999-1-1", edited, other, time.time() - 60)
+    left_by_a_crash(store, "99999999-1-2", edited, None, time.time() - 3600)
+    window = make_window()
+    asked = []
+
+    def ask(recovery, number, total):
+        asked.append((recovery.name(), number, total, window.windowTitle()))
+        return (QMessageBox.StandardButton.Yes if recovery.original == other
+                else QMessageBox.StandardButton.No)
+
+    window.ask_restore = ask
+    others = window.start(design)
+    # asked over the command line's file (not an empty untitled design), once per copy
+    assert asked == [("goalie.fsc", 1, 2, "striker.fsc[*] — FSC Designer"),
+                     ("an unsaved design", 2, 2, "striker.fsc[*] — FSC Designer")]
+    # the file asked for stays open here; the restored copy has a window of its own
+    assert window.document.path == design and not window.document.is_modified()
+    assert len(others) == 1
+    restored = others[0]
+    qtbot.addWidget(restored)
+    restored.ask_save_changes = lambda: QMessageBox.StandardButton.Discard
+    assert restored.isVisible() and restored.document.path == other
+    assert restored.document.is_modified() and "KickHard" in restored.scene.state_items
+    assert [r.original for r in store.pending()] == [None]  # "No" kept that copy
+
+    # the real question names the file, its folder and when it was saved
+    seen: list[str] = []
+    answer_message_box(QMessageBox.StandardButton.No, seen)
+    pending = store.pending()[0]
+    assert MainWindow.ask_restore(window, pending, 2, 3) == QMessageBox.StandardButton.No
+    assert "copy (2 of 3) of an unsaved design" in seen[0]
+    assert f"autosaved {time.strftime('%Y-%m-%d %H:%M', time.localtime(pending.saved_at))}" \
+        in seen[0]
+    left_by_a_crash(store, "99999999-1-3", edited, other, time.time())
+    seen.clear()
+    answer_message_box(QMessageBox.StandardButton.No, seen)
+    goalie = next(r for r in store.pending() if r.original == other)
+    MainWindow.ask_restore(window, goalie)
+    assert seen[0].startswith("Restore goalie.fsc?")
+    assert f"of goalie.fsc\nin {tmp_path}\n" in seen[0]
+
+
+def test_a_copy_of_the_command_line_file_is_restored_in_its_place(make_window, recovery_dir,
+                                                                   tmp_path):
+    design = tmp_path / "striker.fsc"
+    design.write_bytes((DATA / "built_by_hand.fsc").read_bytes())
+    edited = (DATA / "built_by_hand.fsc").read_bytes().replace(b'"KickState"', b'"KickHard"')
+    left_by_a_crash(RecoveryStore(recovery_dir), "99999999-1-1", edited, design, time.time())
+    window = make_window()
+    window.ask_restore = lambda r, *_: QMessageBox.StandardButton.Yes
+    assert window.start(design) == []  # no second window: the copy replaces the file here
+    assert window.document.path == design and window.document.is_modified()
+    assert "KickHard" in window.scene.state_items and "KickState" not in window.scene.state_items
+    assert window.windowTitle() == "striker.fsc[*] — FSC Designer" and window.isWindowModified()
+
+
+def test_problems_of_a_restored_copy_do_not_point_into_the_recovery_file(make_window,
+                                                                         recovery_dir, tmp_path):
+    design = tmp_path / "striker.fsc"
+    design.write_bytes((DATA / "built_by_hand.fsc").read_bytes())
+    # the copy has the problem on another line than the file would (lines added above it)
+    edited = (DATA / "built_by_hand.fsc").read_bytes().replace(
+        b'cond="robot.ballknown"', b'cond="robot.nosuchfield"').replace(
+        b'<state id="SearchBallState"', b'\n\n\n<state id="SearchBallState"')
+    store = RecoveryStore(recovery_dir)
+    left_by_a_crash(store, "99999999-1-1", edited, design, time.time())
+    copy = store.pending()[0].design
+    window = make_window()
+    window.ask_restore = lambda r, *_: QMessageBox.StandardButton.Yes
+    assert window.offer_recovery() == [window]
+    problems = [d for d in window.document.diagnostics() if d.element == "BallKnownT"]
+    assert problems and "nosuchfield" in problems[0].message
+    assert all(d.file != str(copy) for d in window.document.diagnostics())
+    assert all(d.line is None for d in problems)
+    panel = window.panels["problems"]
+    panel.refresh()
+    rows = [[panel.model.item(r, c).text() for c in range(4)]
+            for r in range(panel.model.rowCount())]
+    row = next(r for r in rows if r[1] == "BallKnownT")
+    assert row[2] == "" and "nosuchfield" in row[3]  # no line of the recovery copy
 
 
 def test_autosave_writes_only_unsaved_work_and_a_save_removes_it(make_window, recovery_dir,
