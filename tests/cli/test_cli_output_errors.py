@@ -324,6 +324,37 @@ def test_designer_without_a_display_is_one_line(work, monkeypatch):
                          "fsc designer: error: no display available", "--screenshot OUT.png")
 
 
+def _screenshot_process(*args: str) -> subprocess.CompletedProcess:
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True,
+                          timeout=120, env=env | {"QT_QPA_PLATFORM": ""})
+
+
+def test_designer_screenshot_leaves_stderr_clean(work):
+    # the offscreen plugin's "does not support propagateSizeHints()" used to appear here
+    proc = _screenshot_process("-m", "fsc.cli.main", "designer", "flat.fsc",
+                               "--screenshot", "w.png")
+    assert (proc.returncode, proc.stdout, proc.stderr) == (0, "wrote w.png\n", "")
+    assert Path("w.png").stat().st_size > 0
+
+
+def test_designer_screenshot_keeps_other_qt_warnings(work):
+    # a warning raised while the screenshot is taken (the filter is installed) and one
+    # before it (Qt's own handler): both still reach stderr, the offscreen noise does not
+    script = ("import sys\n"
+              "from PySide6.QtCore import qWarning\n"
+              "from fsc.designer import app\n"
+              "real = app.application\n"
+              "def noisy():\n"
+              "    qWarning('a warning worth seeing')\n"
+              "    return real()\n"
+              "app.application = noisy\n"
+              "sys.exit(app.main('flat.fsc', 'w.png'))\n")
+    proc = _screenshot_process("-c", script)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.splitlines() == ["a warning worth seeing"] * 2, proc.stderr
+
+
 # ---- the safety net --------------------------------------------------------------------------
 
 

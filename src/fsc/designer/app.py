@@ -55,16 +55,37 @@ def application():
     return app
 
 
+OFFSCREEN_NOISE = ("This plugin does not support propagateSizeHints()",)
+"""Qt messages the offscreen plugin prints for every window; they say nothing to the user."""
+
+
+def _filter_offscreen_noise(mode, context, message: str) -> None:
+    """Qt message handler: drop only :data:`OFFSCREEN_NOISE`, print everything else as Qt
+    would (``category: message`` on standard error)."""
+    if message in OFFSCREEN_NOISE:
+        return
+    category = getattr(context, "category", None)
+    prefix = f"{category}: " if category and category != "default" else ""
+    sys.stderr.write(f"{prefix}{message}\n")
+    sys.stderr.flush()
+
+
 def screenshot(window, out: Path, size: tuple[int, int] = (1400, 880)) -> bool:
     """Render the whole window (menus, docks, scene fitted) to an image file."""
-    app = application()
-    window.resize(*size)
-    window.show()
-    for _ in range(3):
+    from PySide6.QtCore import qInstallMessageHandler
+
+    previous = qInstallMessageHandler(_filter_offscreen_noise)
+    try:
+        app = application()
+        window.resize(*size)
+        window.show()
+        for _ in range(3):
+            app.processEvents()
+        window.view.fit()
         app.processEvents()
-    window.view.fit()
-    app.processEvents()
-    return window.grab().save(str(out))
+        return window.grab().save(str(out))
+    finally:
+        qInstallMessageHandler(previous)
 
 
 def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLike | None = None,
