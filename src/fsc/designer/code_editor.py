@@ -12,7 +12,8 @@
 :class:`CodeEditorDialog` puts the editor, the message line and the condition's language
 (checked condition or raw target code) together; :func:`edit_condition` opens it for a
 transition of a document and applies the result through ``Document.set_condition``, so it is
-one undoable step. Nothing here changes the model directly.
+one undoable step. Cancel, Escape or closing the window asks before a changed condition
+is thrown away. Nothing here changes the model directly.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from dataclasses import dataclass
 
 from PySide6.QtCore import QModelIndex, Qt, Signal
 from PySide6.QtGui import (
+    QCloseEvent,
     QColor,
     QFont,
     QFontDatabase,
@@ -39,6 +41,7 @@ from PySide6.QtWidgets import (
     QDialogButtonBox,
     QFormLayout,
     QLabel,
+    QMessageBox,
     QPlainTextEdit,
     QTextEdit,
     QVBoxLayout,
@@ -345,7 +348,7 @@ class CodeEditorDialog(QDialog):
         self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
                                         | QDialogButtonBox.StandardButton.Cancel)
         self.buttons.accepted.connect(self.accept)
-        self.buttons.rejected.connect(self.reject)
+        self.buttons.rejected.connect(self.cancel)
 
         form = QFormLayout()
         form.addRow("Language:", self.lang_combo)
@@ -360,8 +363,44 @@ class CodeEditorDialog(QDialog):
         self.lang_combo.currentIndexChanged.connect(
             lambda _i: self.editor.set_lang(self.lang_combo.currentData()))
         self.editor.setPlainText(cond)  # checks it, which fills the message line
+        self._original = (cond, lang)
         self.editor.moveCursor(QTextCursor.MoveOperation.End)
         self.editor.setFocus()
+
+    def is_changed(self) -> bool:
+        """Whether the text or the language differs from what the dialog opened with."""
+        return (self.condition(), self.lang()) != self._original
+
+    def ask_discard(self) -> bool:
+        """Whether to throw the typed changes away (tests replace this: no modal box)."""
+        answer = QMessageBox.question(
+            self, self.windowTitle(), "Discard changes to the condition?",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+            QMessageBox.StandardButton.No)
+        return answer == QMessageBox.StandardButton.Yes
+
+    def cancel(self) -> bool:
+        """Cancel, Escape or the window's close button: close without applying, after asking
+        when the condition was changed; on No the user keeps editing. True when closed."""
+        if self.is_changed() and not self.ask_discard():
+            self.editor.setFocus()
+            return False
+        self.reject()
+        return True
+
+    def keyPressEvent(self, event: QKeyEvent) -> None:  # noqa: N802 (Qt's name)
+        # QDialog would reject() straight away on Escape
+        if event.key() == Qt.Key.Key_Escape and event.modifiers() == Qt.KeyboardModifier.NoModifier:
+            self.cancel()
+            return
+        super().keyPressEvent(event)
+
+    def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 (Qt's name)
+        # the user closing the window asks like Cancel; a close() from code does not
+        if event.spontaneous() and self.isVisible() and not self.cancel():
+            event.ignore()
+            return
+        super().closeEvent(event)
 
     def _show_issues(self, issues: list[Issue]) -> None:
         if not issues:

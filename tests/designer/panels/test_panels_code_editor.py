@@ -6,8 +6,9 @@ import copy
 from pathlib import Path
 
 import pytest
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QTextCharFormat
+from PySide6.QtWidgets import QApplication, QDialogButtonBox, QMessageBox
 
 from fsc.conditions import ConditionContext
 from fsc.designer.code_editor import (
@@ -176,6 +177,71 @@ def test_cancel_or_unchanged_pushes_nothing(doc, qtbot):
     assert not edit_condition(doc, "CloseT", exec_dialog=lambda d: d.reject() or False)
     assert not edit_condition(doc, "CloseT", exec_dialog=lambda d: True)  # OK, unchanged
     assert doc.undo_stack.count() == 0
+
+
+def test_escape_after_typing_asks_and_no_keeps_editing(doc, qtbot):
+    asked = []
+
+    def type_then_escape(dialog: CodeEditorDialog) -> bool:
+        dialog.show()
+        qtbot.waitExposed(dialog)
+        qtbot.keyClicks(dialog.editor, " && robot.ballknown")
+        dialog.editor.completer.popup().hide()
+        dialog.ask_discard = lambda: asked.append(dialog.condition()) or False  # "No"
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Escape)
+        assert dialog.isVisible()  # still editing, nothing lost
+        assert dialog.condition() == "robot.ball.distance < 0.3 && robot.ballknown"
+        qtbot.mouseClick(dialog.buttons.button(QDialogButtonBox.StandardButton.Cancel),
+                         Qt.MouseButton.LeftButton)
+        assert dialog.isVisible() and len(asked) == 2
+        dialog.ask_discard = lambda: asked.append(dialog.condition()) or True  # "Yes"
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Escape)
+        assert not dialog.isVisible()
+        return dialog.result() == dialog.DialogCode.Accepted
+
+    assert not edit_condition(doc, "CloseT", exec_dialog=type_then_escape)
+    assert asked == ["robot.ball.distance < 0.3 && robot.ballknown"] * 3
+    assert doc.machine.transition("CloseT")[1].cond == "robot.ball.distance < 0.3"
+    assert doc.undo_stack.count() == 0
+
+
+def test_escape_without_changes_closes_without_asking(doc, qtbot):
+    def escape(dialog: CodeEditorDialog) -> bool:
+        dialog.show()
+        qtbot.waitExposed(dialog)
+        dialog.ask_discard = lambda: pytest.fail("asked although nothing changed")
+        qtbot.keyClicks(dialog.editor, "x")
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Backspace)  # typed and taken back
+        dialog.editor.completer.popup().hide()
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Escape)
+        return dialog.isVisible()
+
+    assert not edit_condition(doc, "CloseT", exec_dialog=escape)
+    assert doc.undo_stack.count() == 0
+
+
+def test_the_discard_question_is_a_real_yes_no_box(qtbot):
+    dialog = CodeEditorDialog("robot.ballknown", context=CONTEXT, title="Condition of T1")
+    qtbot.addWidget(dialog)
+    dialog.show()
+    qtbot.waitExposed(dialog)
+    qtbot.keyClicks(dialog.editor, " && false")
+    dialog.editor.completer.popup().hide()
+    seen = []
+
+    def answer_no() -> None:
+        box = QApplication.activeModalWidget()
+        if not isinstance(box, QMessageBox):
+            QTimer.singleShot(10, answer_no)
+            return
+        seen.append((box.windowTitle(), box.text()))
+        box.button(QMessageBox.StandardButton.No).click()
+
+    QTimer.singleShot(0, answer_no)
+    qtbot.keyClick(dialog.editor, Qt.Key.Key_Escape)
+    assert seen == [("Condition of T1", "Discard changes to the condition?")]
+    assert dialog.isVisible() and dialog.condition() == "robot.ballknown && false"
+    dialog.close()  # from code: closes without asking
 
 
 def test_on_the_striker_example_with_its_soccer_platform(qapp, qtbot):
