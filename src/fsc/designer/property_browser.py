@@ -14,11 +14,14 @@ or its selection changes, and every edit goes through a ``Document`` method (one
 command). An edit the model refuses (``ModelError``: a duplicate or invalid id, a value that is
 not a literal...) shows the model's message under the form and puts the field back; nothing
 changes.
+The Parent and Target boxes apply a choice once it is made (:class:`ChoiceComboBox`), not
+each entry the arrow keys pass.
 """
 
 from __future__ import annotations
 
-from PySide6.QtCore import QEvent, Qt
+from PySide6.QtCore import QEvent, Qt, Signal
+from PySide6.QtGui import QFocusEvent, QKeyEvent
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QCheckBox,
@@ -75,6 +78,69 @@ def _row(*widgets: QWidget) -> QWidget:
     for widget in widgets:
         layout.addWidget(widget)
     return box
+
+
+class ChoiceComboBox(QComboBox):
+    """A combo box that emits :attr:`committed` once per real choice.
+
+    QComboBox emits ``activated`` for every entry the arrow keys, typed letters or the wheel
+    pass on a closed box; applying each would move the state through every parent on the way
+    (an undo step apiece). Here a choice from the popup commits at once, while browsing the
+    closed box only moves the shown entry: Enter or leaving the box commits it, Escape puts
+    the committed entry back.
+    """
+
+    committed = Signal(int)
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self._browsing = False
+        self._pending = False
+        self._committed_index = -1
+        self.activated.connect(self._activated)
+
+    def settle(self) -> None:
+        """The shown entry is the model's (after the owner filled the box): nothing pending."""
+        self._pending = False
+        self._committed_index = self.currentIndex()
+
+    def _activated(self, index: int) -> None:
+        if self._browsing:
+            self._pending = True
+            return
+        self._commit(index)
+
+    def _commit(self, index: int) -> None:
+        self._pending = False
+        self._committed_index = index
+        self.committed.emit(index)
+
+    def _browse(self, handler, event) -> None:
+        self._browsing = not self.view().isVisible()  # a closed box: keys and wheel browse
+        try:
+            handler(event)
+        finally:
+            self._browsing = False
+
+    def keyPressEvent(self, event: QKeyEvent) -> None:  # noqa: N802 (Qt's name)
+        if self._pending and event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
+            self._commit(self.currentIndex())
+            return
+        if self._pending and event.key() == Qt.Key.Key_Escape:
+            self._pending = False
+            self.setCurrentIndex(self._committed_index)
+            return
+        self._browse(super().keyPressEvent, event)
+
+    def wheelEvent(self, event) -> None:  # noqa: N802 (Qt's name)
+        self._browse(super().wheelEvent, event)
+
+    def focusOutEvent(self, event: QFocusEvent) -> None:  # noqa: N802 (Qt's name)
+        # its own popup opening, or the window losing focus, is no choice yet
+        if self._pending and event.reason() not in (Qt.FocusReason.PopupFocusReason,
+                                                    Qt.FocusReason.ActiveWindowFocusReason):
+            self._commit(self.currentIndex())
+        super().focusOutEvent(event)
 
 
 class PropertyBrowser(QWidget):
@@ -143,7 +209,7 @@ class PropertyBrowser(QWidget):
         self.state_initial = QCheckBox("initial state")
         self.state_initial.setToolTip("Entered first (of the machine, or of its parent state). "
                                       "To change it, make another state initial.")
-        self.state_parent = QComboBox()
+        self.state_parent = ChoiceComboBox()
         self.state_parent.setMaxVisibleItems(20)
         self.state_parent.setToolTip("The composite state holding this one; moving it there "
                                      "places it inside (one undo step)")
@@ -172,7 +238,7 @@ class PropertyBrowser(QWidget):
 
         self.state_id.editingFinished.connect(self._rename_from(self.state_id))
         self.state_initial.toggled.connect(self._initial_toggled)
-        self.state_parent.activated.connect(self._parent_chosen)
+        self.state_parent.committed.connect(self._parent_chosen)
         self.edit_actions_button.clicked.connect(self.open_action_selector)
         for spin in (self.state_x, self.state_y):
             spin.editingFinished.connect(self._position_edited)
@@ -184,7 +250,7 @@ class PropertyBrowser(QWidget):
         form = _form(self.transition_page)
         self.transition_id = QLineEdit()
         self.transition_source = QLabel()
-        self.transition_target = QComboBox()
+        self.transition_target = ChoiceComboBox()
         self.transition_target.setMaxVisibleItems(20)
         self.transition_condition = QLineEdit()
         self.transition_condition.setReadOnly(True)
@@ -209,7 +275,7 @@ class PropertyBrowser(QWidget):
         self.stack.addWidget(self.transition_page)
 
         self.transition_id.editingFinished.connect(self._rename_from(self.transition_id))
-        self.transition_target.activated.connect(self._target_chosen)
+        self.transition_target.committed.connect(self._target_chosen)
         self.edit_condition_button.clicked.connect(self.open_code_editor)
         self.priority_up.clicked.connect(lambda: self.shift_priority(-1))
         self.priority_down.clicked.connect(lambda: self.shift_priority(+1))
@@ -317,6 +383,7 @@ class PropertyBrowser(QWidget):
         for state_id in sorted(machine.state_ids() - inside, key=str.lower):
             combo.addItem(state_id, state_id)
         combo.setCurrentIndex(max(0, combo.findData(parent.id if parent else None)))
+        combo.settle()
         self.state_actions.clear()
         self.state_actions.addItems([a.id for a in state.actions] or ["(no actions)"])
         self.state_x.setValue(state.x)
@@ -343,6 +410,7 @@ class PropertyBrowser(QWidget):
             for state_id in choices:
                 combo.addItem(state_id, state_id)
         combo.setCurrentIndex(max(0, combo.findData(transition.target)))
+        combo.settle()
         lang = f"[{transition.lang}] " if transition.lang else ""
         self.transition_condition.setText(lang + transition.cond)
         self.transition_condition.setToolTip(transition.cond)

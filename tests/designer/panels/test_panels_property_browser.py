@@ -8,7 +8,7 @@ import pytest
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtWidgets import QApplication, QLineEdit
 
-from fsc.designer.property_browser import NO_TARGET, PropertyBrowser
+from fsc.designer.property_browser import NO_TARGET, TOP_LEVEL, PropertyBrowser
 
 
 @pytest.fixture
@@ -120,6 +120,53 @@ def test_target_is_a_choice_of_states(doc, browser, qtbot):
     assert doc.undo_stack.count() == 2
     doc.undo_stack.undo()
     assert combo.currentText() == "Kick"
+
+
+def test_arrow_keys_on_a_closed_target_box_apply_only_on_enter(doc, browser, qtbot):
+    doc.select(["DoneT"])
+    combo = browser.transition_target
+    start = combo.currentText()
+    before = doc.machine.transition("DoneT")[1].target
+    combo.setFocus()
+    for _ in range(2):  # browsing: the box shows the entries passed, the design keeps its own
+        qtbot.keyClick(combo, Qt.Key.Key_Up)
+        assert not combo.view().isVisible()
+        assert doc.machine.transition("DoneT")[1].target == before
+    assert combo.currentText() != start and doc.undo_stack.count() == 0
+    chosen = combo.currentData()
+    qtbot.keyClick(combo, Qt.Key.Key_Return)
+    assert doc.machine.transition("DoneT")[1].target == chosen
+    assert doc.undo_stack.count() == 1  # one step for the one choice
+    # Escape takes back what the keys passed, nothing applied
+    qtbot.keyClick(combo, Qt.Key.Key_Down)
+    assert combo.currentData() != chosen
+    qtbot.keyClick(combo, Qt.Key.Key_Escape)
+    assert combo.currentData() == chosen and doc.undo_stack.count() == 1
+    doc.undo_stack.undo()
+    assert doc.machine.transition("DoneT")[1].target == before
+    assert combo.currentText() == start
+
+
+def test_browsing_the_parent_box_applies_once_when_focus_leaves(doc, browser, qtbot):
+    outer = doc.add_state(800, 400, state_id="Outer")
+    doc.add_state(820, 420, state_id="Inner", parent_id=outer)
+    steps = doc.undo_stack.count()
+    doc.select(["Kick"])
+    combo = browser.state_parent
+    assert combo.currentText() == TOP_LEVEL
+    browser.activateWindow()
+    qtbot.waitActive(browser)
+    combo.setFocus()
+    qtbot.waitUntil(combo.hasFocus)
+    qtbot.keyClicks(combo, "I")  # typed letters browse too: "Inner", then on to "Outer"
+    assert combo.currentText() == "Inner"
+    qtbot.keyClick(combo, Qt.Key.Key_Down)
+    assert combo.currentText() == "Outer"
+    assert doc.machine.parent_of("Kick") is None and doc.undo_stack.count() == steps
+    qtbot.keyClick(combo, Qt.Key.Key_Tab)  # on to the next field: the choice is made
+    assert not combo.hasFocus()
+    assert doc.machine.parent_of("Kick").id == "Outer"
+    assert doc.undo_stack.count() == steps + 1
 
 
 def test_initial_and_position(doc, browser, qtbot):
