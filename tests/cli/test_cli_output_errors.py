@@ -5,6 +5,7 @@ that would destroy a design; one clear line, a documented exit code, never a tra
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -89,6 +90,34 @@ def test_missing_target_named_by_the_profile_points_at_the_profile_line(work):
     # named on the command line instead, there is no profile line to point at
     line = assert_clean_failure(fsc("generate", "p.fsc", "--target", "nowhere"), 2)
     assert line.startswith("error: target 'nowhere': neither"), line
+
+
+SHEET = Path(__file__).resolve().parents[1] / "backends" / "sheet_target"
+
+
+@pytest.mark.parametrize("name", ["generate", "build"])
+@pytest.mark.parametrize("force", [False, True])
+def test_a_template_mistake_is_reported_at_the_template_line(work, name, force):
+    # without --force, fsc renders once to compare with the files there before writing;
+    # a template mistake at that point was an internal error (exit 3)
+    shutil.copytree(SHEET, "sheet")
+    template = Path("sheet/transition.md.j2")
+    template.write_text(template.read_text().replace("{{ t.index + 1 }}", "{{ loop.index }}"))
+    result = fsc(name, "flat.fsc", "--target", "sheet", "-o", "out", *(["--force"] * force))
+    line = assert_clean_failure(result, 1)
+    assert line == f"{work / 'sheet' / 'transition.md.j2'}:1: error: template error: " \
+        "'loop' is undefined", line
+    assert not Path("out").exists()
+
+
+def test_an_output_path_that_does_not_render_names_target_toml(work):
+    shutil.copytree(SHEET, "sheet")
+    description = Path("sheet/target.toml")
+    description.write_text(description.read_text().replace(
+        'path = "{{', 'path = "{{ nowhere }}{{'))
+    line = assert_clean_failure(fsc("generate", "flat.fsc", "--target", "sheet"), 1)
+    assert line.startswith(f"{work / 'sheet' / 'target.toml'}: error: '{{{{ nowhere }}}}"), line
+    assert "'nowhere' is undefined" in line
 
 
 @pytest.mark.parametrize("name", ["generate", "build"])

@@ -93,10 +93,9 @@ def _target_problem(exc: FscError, profile: Any) -> str:
     """The one line for a target that cannot be loaded: at the line of its ``target.toml``
     when the fault is there, else at the profile's ``target =`` line when the profile named
     it, else unlocated."""
-    file = getattr(exc, "file", None)
+    if getattr(exc, "file", None):
+        return _located(exc)
     message = getattr(exc, "message", None) or str(exc)
-    if file:
-        return error(message, file=file, line=exc.line, column=exc.column).format()
     path = getattr(profile, "path", None)
     if path is not None and not profile.builtin:
         from fsc.platform.profile import _KeyLines
@@ -111,6 +110,19 @@ def _target_problem(exc: FscError, profile: Any) -> str:
     return error(message).format()
 
 
+def _located(exc: FscError) -> str:
+    """``FILE:LINE:COL: error: message`` for an error that knows its file."""
+    return error(exc.message, file=exc.file, line=exc.line, column=exc.column).format()
+
+
+def _refused(exc, prepared: Prepared) -> Stop:
+    """Exit 1 for a CodegenError: the design's diagnostics, or the template's (or
+    target.toml's) own mistake at its line there, not at the design."""
+    lines = [d.at(str(prepared.design)).format() for d in exc.diagnostics] or \
+        [_located(exc) if exc.file else f"{prepared.design}: error: {exc}"]
+    return Stop(EXIT_ERRORS, lines)
+
+
 def run_generate(prepared: Prepared):
     from fsc.codegen import CodegenError, generate
 
@@ -118,9 +130,7 @@ def run_generate(prepared: Prepared):
         return generate(prepared.machine, prepared.target, prepared.outdir,
                         design_path=prepared.design, profile=prepared.profile)
     except CodegenError as exc:
-        lines = [d.at(str(prepared.design)).format() for d in exc.diagnostics] or \
-            [f"{prepared.design}: error: {exc}"]
-        raise Stop(EXIT_ERRORS, lines) from None
+        raise _refused(exc, prepared) from None
     except OSError as exc:  # a read-only or vanished output folder, a full disk
         where = exc.filename or prepared.outdir
         raise Stop(EXIT_UNUSABLE, [f"error: cannot write into {prepared.outdir}: "
@@ -196,11 +206,16 @@ def generate_or_exit(file: str, target_ref: str | None, outdir: str | None, *,
                      force: bool = False):
     """Check and generate, printing warnings and the outcome; exits on failure.
     Returns (Prepared, GenerateResult) for ``fsc build``."""
+    from fsc.codegen import CodegenError
+
     try:
         prepared = prepare(file, target_ref, outdir)
         for d in prepared.warnings:
             click.echo(d.format(), err=True)
-        foreign = [] if force else foreign_files(prepared)
+        try:
+            foreign = [] if force else foreign_files(prepared)
+        except CodegenError as exc:  # rendering to compare: a template mistake shows here
+            raise _refused(exc, prepared) from None
         if foreign:
             names = ", ".join(str(p) for p in foreign)
             raise Stop(EXIT_UNUSABLE, [f"error: not replacing {names}: fsc did not write "

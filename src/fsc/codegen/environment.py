@@ -42,7 +42,8 @@ def render_string(folder: Path, text: str, view: dict) -> str:
     try:
         return environment(str(folder)).from_string(text).render(view)
     except jinja2.TemplateError as exc:
-        raise CodegenError(f"{Path(folder) / 'target.toml'}: {text!r}: {exc}") from None
+        raise CodegenError(f"{text!r}: {exc}", file=str(Path(folder) / "target.toml")) \
+            from None
 
 
 def _template_error(exc: jinja2.TemplateError, folder: Path, template: str) -> CodegenError:
@@ -59,7 +60,6 @@ def _template_error(exc: jinja2.TemplateError, folder: Path, template: str) -> C
                 where = (name, tb.tb_lineno)
             tb = tb.tb_next
     filename, line = where
-    location = f"{filename or folder / template}:{line}" if line else \
-        str(filename or folder / template)
     kind = "syntax error" if isinstance(exc, jinja2.TemplateSyntaxError) else "error"
-    return CodegenError(f"{location}: template {kind}: {exc.message or exc}")
+    return CodegenError(f"template {kind}: {exc.message or exc}",
+                        file=str(filename or folder / template), line=line or None)
