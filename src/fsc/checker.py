@@ -221,9 +221,9 @@ def reachable_states(machine: Machine) -> set[str]:
         up = parent.get(state_id)
         if up is not None:
             todo.append(up)
-        child = state.initial_child
-        if child is not None:
-            todo.append(child.id)
+        first = state.initial_child
+        if first is not None:
+            todo.append(first.id)
         todo.extend(t.target for t in state.transitions if t.target is not None)
     return reached
 

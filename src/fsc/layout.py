@@ -175,6 +175,6 @@ def _layout_level(states: list[State], boxes: dict[str, Box]) -> tuple[float, fl
             # Children were laid out around their own origin: the centre of the area below
             # the composite's title.
             dy = HEADER / 2
-            for child_id, b in inner[state.id].items():
-                boxes[child_id] = Box(b.x + x, b.y + y + dy, b.w, b.h)
+            for child_id, box in inner[state.id].items():
+                boxes[child_id] = Box(box.x + x, box.y + y + dy, box.w, box.h)
     return max_x - min_x, max_y - min_y

@@ -183,7 +183,7 @@ def read_inputs(path: str | Path) -> list[dict[str, Any]]:
     return lines
 
 
-_TYPES = {"bool": (bool,), "int": (int,), "float": (int, float)}
+_TYPES: dict[str, tuple[type, ...]] = {"bool": (bool,), "int": (int,), "float": (int, float)}
 _DEFAULTS = {"bool": False, "int": 0, "float": 0.0}
 
 
@@ -232,8 +232,8 @@ class InputRobot(_Fields):
                 isinstance(value, bool) and types[name] != "bool"
             ):
                 raise ValueError(f"field {name!r} is {types[name]}, not {value!r}")
-            if types[name] == "float":
-                value = float(value)
+            if types[name] == "float" and isinstance(value, int):
+                value = float(value)  # an int is accepted for a float field; floats stay
         *parents, leaf = name.split(".")
         level: _Fields = self
         path = ""

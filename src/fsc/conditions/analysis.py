@@ -492,7 +492,8 @@ class _TypeChecker:
         if not ok:
             return None
         if decl.returns == "number":
-            numbers = [t for t, p in zip(arg_types, decl.params, strict=True) if p == "number"]
+            numbers = [t for t, p in zip(arg_types, decl.params, strict=True)
+                       if p == "number" and t is not None]  # ok: no argument type is None
             return _promote(*numbers) if numbers else INT
         return decl.returns
 

@@ -72,8 +72,9 @@ class ConditionContext:
         if profile is not None:
             fields = {name: f.type for name, f in profile.fields.items()}
             descriptions = {name: f.description for name, f in profile.fields.items()}
-            for c in profile.constants.values():
-                constants[c.name] = ConstantValue(c.name, c.type, c.value, "platform")
+            for decl in profile.constants.values():
+                constants[decl.name] = ConstantValue(decl.name, decl.type, decl.value,
+                                                     "platform")
             functions.update(profile.functions)
         for c in (machine.constants if machine is not None else ()):
             try:
@@ -84,7 +85,8 @@ class ConditionContext:
         return cls(fields, constants, functions, profile.name if profile else None, descriptions)
 
     @classmethod
-    def typed(cls, fields: Mapping[str, str], constants: Mapping[str, object] | None = None,
+    def typed(cls, fields: Mapping[str, str],
+              constants: Mapping[str, bool | int | float] | None = None,
               functions: Iterable[FunctionDecl] = ()) -> ConditionContext:
         """A context from plain data (tests, tools): ``{"ball.distance": "float"}``."""
         consts = {name: ConstantValue(name, type_of_value(v), v, "design")

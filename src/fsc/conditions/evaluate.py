@@ -9,7 +9,7 @@ by zero, an undeclared constant) raise :class:`ConditionRuntimeError` with the n
 from __future__ import annotations
 
 import operator
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 from fsc.conditions.context import ConditionContext
 from fsc.conditions.errors import ConditionRuntimeError
@@ -23,7 +23,7 @@ _BINARY = {
     ">": operator.gt, ">=": operator.ge, "+": operator.add, "-": operator.sub,
     "*": operator.mul, "/": operator.truediv, "%": _fsc_mod,
 }
-_BUILTINS = {"abs": abs, "min": min, "max": max}
+_BUILTINS: dict[str, Callable[..., object]] = {"abs": abs, "min": min, "max": max}
 
 
 def evaluate(expr: Expr | None, robot, context: ConditionContext | None = None,

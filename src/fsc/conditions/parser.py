@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from functools import cache
 from importlib import resources
+from typing import cast
 
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
@@ -103,13 +104,13 @@ def _fields(node) -> dict:
 def _require_public(tok: Token) -> None:
     if tok.startswith("_"):
         raise ConditionSyntaxError(
-            f"'{tok}': names may not begin with '_'", tok.start_pos, tok.end_pos,
+            f"'{tok}': names may not begin with '_'", tok.start_pos or 0, tok.end_pos,
             code="underscore-name")
     language = reserved_in(str(tok))
     if language is not None:
         raise ConditionSyntaxError(
             f"'{tok}' is a reserved word in {language}, so no back end could read it: "
-            "rename the field, constant or function", tok.start_pos, tok.end_pos,
+            "rename the field, constant or function", tok.start_pos or 0, tok.end_pos,
             code="reserved-name")
 
 
@@ -125,7 +126,9 @@ def parse_condition(text: str) -> Expr | None:
     if not text.strip():
         return None
     try:
-        return _parser().parse(text)
+        # Lark types parse() as returning a Tree; with a transformer it returns what the
+        # transformer builds (_Builder: an Expr).
+        return cast(Expr, _parser().parse(text))
     except VisitError as exc:  # an error raised while building a node
         if isinstance(exc.orig_exc, ConditionSyntaxError):
             raise exc.orig_exc from None
@@ -136,7 +139,8 @@ def parse_condition(text: str) -> Expr | None:
 
 def _syntax_error(text: str, exc: UnexpectedInput) -> ConditionSyntaxError:
     if isinstance(exc, UnexpectedCharacters):
-        pos = exc.pos_in_stream
+        # Lark declares pos_in_stream as None on UnexpectedInput; this subclass sets the offset.
+        pos = cast(int, exc.pos_in_stream)
         return ConditionSyntaxError(_unexpected_character(text, pos), pos, pos + 1)
     if isinstance(exc, UnexpectedToken):
         tok = exc.token

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import inspect
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 from fsc.conditions.errors import ConditionRuntimeError
 
@@ -60,7 +60,7 @@ def python_prelude() -> str:
 
 
 def runtime_globals(functions: Mapping[str, Callable] | None = None,
-                    declared: Mapping[str, object] | None = None) -> dict:
+                    declared: Iterable[str] | None = None) -> dict:
     """The namespace translated conditions run in (no other built-ins are reachable).
 
     ``functions``: implementations of the platform's functions by name; ``declared``: the

@@ -110,6 +110,15 @@ class _Printer:
     def literal(self, value) -> tuple[str, int]:
         raise NotImplementedError
 
+    def unary(self, node: Unary) -> tuple[str, int]:
+        raise NotImplementedError
+
+    def binary(self, node: Binary) -> tuple[str, int]:
+        raise NotImplementedError
+
+    def call(self, node: Call) -> tuple[str, int]:
+        raise NotImplementedError
+
     def unknown_constant(self, node: Name) -> tuple[str, int]:
         raise NotImplementedError
 

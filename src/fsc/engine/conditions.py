@@ -9,10 +9,13 @@ as is any condition with an error; both with the file, line and column of the co
 from __future__ import annotations
 
 import ast
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fsc.engine.errors import EngineLoadError
 from fsc.model import Machine, Transition
+
+if TYPE_CHECKING:
+    from fsc.conditions.analysis import ConditionAnalysis
 
 
 def _position(transition: Transition, offset: int | None) -> dict[str, Any]:
@@ -34,7 +37,7 @@ def translate_conditions(machine: Machine, context, file: str | None = None
 
     translated: dict[str, str | None] = {}
     # One analysis and one translation per distinct text: the context is the same for all.
-    analysed: dict[str, object] = {}
+    analysed: dict[str, ConditionAnalysis] = {}
     python: dict[str, str] = {}
     for state, t in machine.all_transitions():
         if t.lang:

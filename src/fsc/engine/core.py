@@ -62,7 +62,7 @@ class _Compiled:
             if tb.tb_frame.f_code.co_filename == self.filename:
                 line = tb.tb_lineno
             tb = tb.tb_next
-        return self.site_lines.get(line)
+        return None if line is None else self.site_lines.get(line)
 
 
 class Engine:
@@ -168,7 +168,7 @@ class Engine:
     def step_record(self) -> StepRecord:
         """Run one planner step and return its trace record."""
         self.step()
-        return self.last_record
+        return self._record_of_step()
 
     def run(self, steps: int | None = None, inputs: Iterable[Mapping[str, Any]] | None = None
             ) -> list[StepRecord]:
@@ -184,7 +184,7 @@ class Engine:
                     raise TypeError("run(inputs=...) needs an InputRobot (the default robot)")
                 apply(lines[i])
             self.step()
-            records.append(self.last_record)
+            records.append(self._record_of_step())
         return records
 
     def reset(self) -> None:
@@ -299,17 +299,24 @@ class Engine:
 
     # ---- internals ---------------------------------------------------------------------
 
+    def _record_of_step(self) -> StepRecord:
+        """:attr:`last_record` right after a step, when it cannot be None."""
+        record = self.last_record
+        assert record is not None, "a step was just made"
+        return record
+
     def _install(self) -> None:
         """Make ``self.step`` the plain compiled step, or a wrapper when someone listens."""
         fast = self._compiled.step
         if not (self._on_step or self._on_transition):
-            type(self).step = fast
+            # Each Engine has its own subclass (__new__), so this replaces only its step.
+            type(self).step = fast  # type: ignore[method-assign]
             return
         on_step, on_transition = self._on_step, self._on_transition
 
         def step(engine: Engine) -> str | None:
             taken = fast(engine)
-            record = self.last_record
+            record = self._record_of_step()
             for listener in list(on_step):
                 listener(record)
             if record.transition is not None:
@@ -317,7 +324,7 @@ class Engine:
                     listener(record)
             return taken
 
-        type(self).step = step
+        type(self).step = step  # type: ignore[method-assign, assignment]  # as above
 
     def _variant(self, explain: bool) -> _Compiled:
         if explain not in self._variants:

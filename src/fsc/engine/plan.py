@@ -79,8 +79,8 @@ def _where(element, file: str | None, attribute: str | None = None) -> dict:
 
 def initial_leaf(state: State) -> State:
     """The leaf entered when ``state`` is entered: its initial child, recursively."""
-    while state.children:
-        state = state.initial_child
+    while (child := state.initial_child) is not None:  # None exactly when a leaf
+        state = child
     return state
 
 
@@ -166,5 +166,6 @@ def build_plan(machine: Machine, conditions: dict[str, str | None]) -> Plan:
         ))
     entries = MappingProxyType({state_id: index[initial_leaf(state).id]
                                 for state_id, state in by_id.items()})
-    return Plan(tuple(leaves), tuple(outcomes), index[initial_leaf(machine.initial_state).id],
-                entries)
+    start = machine.initial_state
+    assert start is not None, "validate_structure refuses a design without states"
+    return Plan(tuple(leaves), tuple(outcomes), index[initial_leaf(start).id], entries)

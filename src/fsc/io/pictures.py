@@ -333,9 +333,10 @@ def to_png(machine: Machine, *, scale: float = 1.0) -> bytes:
     painter.end()
     buffer = QBuffer()
     buffer.open(QIODevice.OpenModeFlag.WriteOnly)
-    if not image.save(buffer, "PNG"):
+    # PySide6's stubs type format as bytes, but at run time only a str is accepted.
+    if not image.save(buffer, "PNG"):  # type: ignore[call-overload]
         raise FscError("Qt could not encode the PNG image")
-    return bytes(buffer.data())
+    return bytes(buffer.data().data())
 
 
 _keep_alive: list[object] = []

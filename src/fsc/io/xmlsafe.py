@@ -34,8 +34,16 @@ from fsc.model import ENTITY_REFERENCE, Source
 
 _NAME = re.compile(r"[A-Za-z_:][-A-Za-z0-9_:.]*")
 _SPACE = re.compile(r"[ \t\n]*")
+
 _LXML_WHERE = re.compile(r", line \d+, column \d+$")
 _DECLARED_ENCODING = re.compile(r"""<\?xml[^>]*?\bencoding[ \t\n]*=[ \t\n]*["']([^"']*)["']""")
+
+
+def _skip_space(s: str, p: int) -> int:
+    """The offset after the white space at ``p`` (``p`` itself when there is none)."""
+    gap = _SPACE.match(s, p)
+    assert gap is not None  # _SPACE also matches the empty string
+    return gap.end()
 
 
 @dataclass
@@ -234,21 +242,20 @@ def _start_tag_slowly(s: str, j: int, file: str | None, text: _Text
     repairs: list[int] = []
     p = m.end()
     while True:
-        gap = _SPACE.match(s, p)
-        p = gap.end()
+        before, p = p, _skip_space(s, p)
         if s.startswith("/>", p):
             return tag, repairs, p + 2
         if s.startswith(">", p):
             return tag, repairs, p + 1
-        if p == gap.start() and tag.attributes:
+        if p == before and tag.attributes:
             return None  # attributes must be separated by white space
         name = _NAME.match(s, p)
         if not name:
             return None
-        p = _SPACE.match(s, name.end()).end()
+        p = _skip_space(s, name.end())
         if not s.startswith("=", p):
             return None
-        p = _SPACE.match(s, p + 1).end()
+        p = _skip_space(s, p + 1)
         quote = s[p:p + 1]
         if quote not in ("'", '"'):
             return None

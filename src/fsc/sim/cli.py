@@ -115,5 +115,6 @@ def _write_outputs(result: EpisodeResult, index: int, count: int, trace, picture
     if picture is not None:
         from fsc.sim.picture import save_png
 
+        assert result.frame is not None, "an episode's result always carries its frame"
         out = save_png(result.frame, numbered(picture, index, count))
         say(f"fsc run: picture written to {out}", err=True)
