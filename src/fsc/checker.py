@@ -114,7 +114,7 @@ def rule_identifiers(ctx: Context) -> Iterator[Diagnostic]:
 def rule_duplicates(ctx: Context) -> Iterator[Diagnostic]:
     groups: list[tuple[str, Iterable[Any]]] = [
         ("state", ctx.states),
-        ("transition", (t for s in ctx.states for t in s.transitions)),
+        ("transition", (t for _, t in ctx.transitions)),
         ("constant", ctx.machine.constants),
     ]
     for what, elements in groups:

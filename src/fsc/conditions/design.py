@@ -63,8 +63,6 @@ def rule_conditions(ctx: Any) -> Iterator[Diagnostic]:
             analysis = cached_analysis(transition.cond, lang=transition.lang, context=context)
             if memo:
                 seen[key] = analysis
-        if not analysis.issues:
-            continue
         for issue in analysis.issues:
             line, column = _locate(transition, issue.start)
             yield Diagnostic(Severity(issue.severity),
