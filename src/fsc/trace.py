@@ -221,6 +221,15 @@ class InputRobot(_Fields):
         for name, type_ in (fields or {}).items():
             self.set(name, initial.get(name, _DEFAULTS.get(type_, 0)))
 
+    @classmethod
+    def for_profile(cls, profile: Any | None) -> InputRobot:
+        """The robot of a platform profile (``fsc.platform.Profile``): its typed fields at
+        their initial values; None gives the untyped robot."""
+        if profile is None:
+            return cls()
+        fields = profile.fields.values()
+        return cls({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
+
     def set(self, name: str, value: Any) -> None:
         """Set a dotted field, creating the nested levels it needs."""
         types = self._types

@@ -124,3 +124,16 @@ def test_input_robot_with_profile_types_defaults_and_checks():
         with pytest.raises(ValueError, match=words):
             r.set(name, value)
     assert "seen=False" in repr(r)
+
+
+def test_input_robot_for_profile_starts_at_the_profile_defaults():
+    from fsc.platform import load_profile
+
+    r = InputRobot.for_profile(load_profile("soccer"))
+    assert r.ball.distance == 10.0  # soccer's declared default, not the type's 0.0
+    with pytest.raises(ValueError, match="declares no"):
+        r.set("nope", 1)
+    untyped = InputRobot.for_profile(None)
+    untyped.set("nope", 1)  # no platform: any dotted name is accepted
+    with pytest.raises(UnsetFieldError):
+        _ = untyped.ball

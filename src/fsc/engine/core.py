@@ -142,10 +142,7 @@ class Engine:
 
     def default_robot(self) -> InputRobot:
         """A robot with every profile field at its initial value (no profile: no field)."""
-        if self.profile is None:
-            return InputRobot()
-        fields = self.profile.fields.values()
-        return InputRobot({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
+        return InputRobot.for_profile(self.profile)
 
     @property
     def robot(self) -> Any:
