@@ -61,8 +61,10 @@ def to_dot(machine: Machine) -> str:
              '  node [shape=box, style="rounded", fontname="Helvetica"];',
              '  edge [fontname="Helvetica", fontsize=10];']
     anchor: dict[str, str] = {}
+    composite: dict[str, bool] = {}  # first state of each id, as machine.state(id) finds it
     for state in machine.all_states():
         anchor[state.id] = f"{state.id}__anchor" if state.is_composite else state.id
+        composite.setdefault(state.id, state.is_composite)
 
     def emit(states: list[State], initial: str | None, scope: str, indent: str) -> None:
         first = _initial_of(states, initial)
@@ -90,7 +92,7 @@ def to_dot(machine: Machine) -> str:
         attrs = [f"label={_dot_string(edge_label(t))}"]
         if source.is_composite:
             attrs.append(f"ltail=cluster_{source.id}")
-        if machine.find_state(target) is not None and machine.state(target).is_composite:
+        if composite[target]:  # a lookup, not two walks of the tree per arrow
             attrs.append(f"lhead=cluster_{target}")
         if t.target is None:
             attrs.append("style=dashed")
