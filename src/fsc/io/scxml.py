@@ -497,6 +497,9 @@ class _Importer:
         if len(missing) == len(self.positioned):
             apply_layout(machine, boxes)
             return
+        by_id: dict[str, State] = {}
+        for s in machine.all_states():
+            by_id.setdefault(s.id, s)  # the first of an id, as machine.state(id) finds it
         placed = [s for s in machine.all_states() if self.positioned.get(s.id)]
         right = max(s.x + (s.w or 0) / 2 for s in placed) + 200
         left = min(boxes[i].x - boxes[i].w / 2 for i in missing)
@@ -504,7 +507,7 @@ class _Importer:
         first = min(boxes[i].y for i in missing)
         for i in missing:
             box = boxes[i]
-            state = machine.state(i)
+            state = by_id[i]
             state.x, state.y = box.x - left + right, box.y - first + top
             if state.is_composite and state.w is None:
                 state.w, state.h = box.w, box.h
