@@ -1,7 +1,7 @@
 """The Qt-free layers stay clean under mypy ([tool.mypy] in pyproject.toml).
 
-The model, the condition language, the engine, file formats, platforms and the simulation
-are type-checked; the designer (Qt widgets) and the code generators are not yet.
+The model, the condition language, the engine, file formats, platforms, the simulation, the
+command line and the code generators are type-checked; the designer (Qt widgets) is not yet.
 """
 
 import shutil
@@ -23,6 +23,10 @@ CHECKED = [
     "src/fsc/engine",
     "src/fsc/io",
     "src/fsc/platform",
+    "src/fsc/cli",
+    # With templates/python/static/fsc_runtime.py, the stand-alone runtime copied into user
+    # projects, unannotated (it runs with Python alone): mypy checks its module and class level.
+    "src/fsc/codegen",
     # The simulation but its Qt viewer.
     *sorted(str(p.relative_to(REPO)) for p in (REPO / "src/fsc/sim").glob("*.py")
             if p.name != "sim_view.py"),

@@ -83,7 +83,7 @@ def command(file: str, target_ref: str | None, outdir: str | None, force: bool,
         interrupted = True
         build.cancel()
         build.wait()
-    outcome = build.result
+    outcome = build.wait()  # the lines have all been read: the result is there at once
     design_diagnostics = [d for d in outcome.diagnostics if d.element is not None
                           or d.code == "missing-action"]
     for d in design_diagnostics:

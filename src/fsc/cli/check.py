@@ -15,7 +15,14 @@ from typing import Any
 import click
 
 from fsc.checker import check
-from fsc.cli.common import EXIT_ERRORS, EXIT_OK, EXIT_UNUSABLE, fail
+from fsc.cli.common import (
+    EXIT_ERRORS,
+    EXIT_OK,
+    EXIT_UNUSABLE,
+    error_message,
+    error_place,
+    fail,
+)
 from fsc.diagnostics import Diagnostic, Severity, error, has_errors, note, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.io.fsc_format import read_fsc
@@ -42,9 +49,10 @@ def platform_option_profile(ref: str, command: str) -> Any:
     try:
         return load_profile(ref)
     except FscError as exc:
-        message = getattr(exc, "message", None) or str(exc)
-        if getattr(exc, "line", None) is not None and getattr(exc, "file", None):
-            where = ":".join(str(p) for p in (exc.file, exc.line, exc.column) if p is not None)
+        message = error_message(exc)
+        file, line, column = error_place(exc)
+        if line is not None and file:
+            where = ":".join(str(p) for p in (file, line, column) if p is not None)
             click.echo(f"{where}: error: {message}", err=True)
             fail(command, f"--platform {ref}: the profile has errors")
         fail(command, f"--platform {ref}: {message}")
@@ -61,13 +69,14 @@ def load_profile_for(machine: Any, design: Path, file: str) -> tuple[Any | None,
     try:
         return load_profile(machine.platform, design_path=design), []
     except FscError as exc:
-        if getattr(exc, "line", None) is not None and getattr(exc, "file", None):
+        message = error_message(exc)
+        at_file, at_line, at_column = error_place(exc)
+        if at_line is not None and at_file:
             # An error inside the profile file: point at its line there.
-            return None, [error(f"platform {machine.platform!r}: {exc.message}", file=exc.file,
-                                line=exc.line, column=exc.column, code="bad-profile")]
+            return None, [error(f"platform {machine.platform!r}: {message}", file=at_file,
+                                line=at_line, column=at_column, code="bad-profile")]
         source = machine.source
         line, column = source.of("platform") if source else (None, None)
-        message = getattr(exc, "message", None) or str(exc)
         if machine.platform not in message:
             message = f"platform {machine.platform!r}: {message}"
         return None, [error(message, file=file, line=line, column=column,
@@ -82,6 +91,7 @@ def check_file(path: str, platform: Any = None) -> tuple[list[Diagnostic], int]:
     except DesignLoadError as exc:
         return [error(exc.message, file=path, line=exc.line, column=exc.column,
                       code="unusable-input")], EXIT_UNUSABLE
+    found: list[Diagnostic]
     if platform is not None and not isinstance(platform, str):  # loaded from --platform
         profile, found = platform, []
     else:

@@ -53,6 +53,18 @@ def os_reason(exc: OSError, path: str | os.PathLike[str] | None = None) -> str:
     return exc.strerror or str(exc)
 
 
+def error_place(exc: BaseException) -> tuple[str | None, int | None, int | None]:
+    """The ``(file, line, column)`` an error carries (DesignLoadError, CodegenError, ...);
+    Nones for an error that carries no place. Read by name since these classes share no base
+    that declares the attributes."""
+    return getattr(exc, "file", None), getattr(exc, "line", None), getattr(exc, "column", None)
+
+
+def error_message(exc: BaseException) -> str:
+    """An error's message without its place (``message`` when it has one), else ``str(exc)``."""
+    return getattr(exc, "message", None) or str(exc)
+
+
 def write_file(path: str | os.PathLike[str], data: bytes, command: str) -> None:
     """Write an output file atomically; an unwritable path exits 2 with the reason."""
     from fsc.io.atomic import atomic_write

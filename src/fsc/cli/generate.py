@@ -19,7 +19,15 @@ from typing import Any
 
 import click
 
-from fsc.cli.common import EXIT_ERRORS, EXIT_OK, EXIT_UNUSABLE, not_a_folder, os_reason
+from fsc.cli.common import (
+    EXIT_ERRORS,
+    EXIT_OK,
+    EXIT_UNUSABLE,
+    error_message,
+    error_place,
+    not_a_folder,
+    os_reason,
+)
 from fsc.diagnostics import Diagnostic, error, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.model import Machine
@@ -93,9 +101,9 @@ def _target_problem(exc: FscError, profile: Any) -> str:
     """The one line for a target that cannot be loaded: at the line of its ``target.toml``
     when the fault is there, else at the profile's ``target =`` line when the profile named
     it, else unlocated."""
-    if getattr(exc, "file", None):
+    if error_place(exc)[0]:
         return _located(exc)
-    message = getattr(exc, "message", None) or str(exc)
+    message = error_message(exc)
     path = getattr(profile, "path", None)
     if path is not None and not profile.builtin:
         from fsc.platform.profile import _KeyLines
@@ -112,7 +120,8 @@ def _target_problem(exc: FscError, profile: Any) -> str:
 
 def _located(exc: FscError) -> str:
     """``FILE:LINE:COL: error: message`` for an error that knows its file."""
-    return error(exc.message, file=exc.file, line=exc.line, column=exc.column).format()
+    file, line, column = error_place(exc)
+    return error(error_message(exc), file=file, line=line, column=column).format()
 
 
 def _refused(exc, prepared: Prepared) -> Stop:

@@ -39,6 +39,8 @@ from fsc.cli.common import (
     EXIT_INTERRUPTED,
     EXIT_UNUSABLE,
     check_output_file,
+    error_message,
+    error_place,
     os_reason,
     refuse_overwriting,
 )
@@ -85,8 +87,8 @@ def load_design(path: str) -> tuple[Machine, Any, list[Diagnostic]]:
     try:
         from fsc.checker import check
     except ImportError:  # checker not installed: the engine's own load checks still apply
-        check = None
-    if check is not None:
+        pass
+    else:
         found += check(loaded.machine, profile=profile, file=path)
     found.sort(key=sort_key)
     errors = [d for d in found if d.is_error]
@@ -105,7 +107,7 @@ def load_actions(ref: str) -> Mapping[str, Any]:
         if module_name.endswith(".py") or "/" in module_name:
             path = Path(module_name)
             spec = importlib.util.spec_from_file_location(path.stem, path)
-            if spec is None or not path.is_file():
+            if spec is None or spec.loader is None or not path.is_file():
                 raise RunFailed(f"--actions: no file {module_name}", EXIT_UNUSABLE)
             module = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(module)
@@ -190,8 +192,7 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
                     raise RunFailed(f"{file}: error: step {i}: its input no longer fits "
                                     f"the robot an action changed: {exc}", EXIT_ERRORS,
                                     records) from None
-            engine.step()
-            records.append(engine.last_record)
+            records.append(engine.step_record())
     except StepError as exc:
         raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, records) from None
     except KeyboardInterrupt:
@@ -214,9 +215,10 @@ def run_other_backend(backend: str, machine: Machine, profile: Any,
         lines = run_backend(backend, machine, profile, inputs, steps, Path(file), explain)
         return [StepRecord.from_json_dict(line) for line in lines]
     except FscError as exc:
-        message = f"--backend {backend}: {getattr(exc, 'message', None) or exc}"
-        if getattr(exc, "line", None) is not None:  # the element that cannot run there
-            raise RunFailed(_located(exc.file or file, exc.line, exc.column, message),
+        message = f"--backend {backend}: {error_message(exc)}"
+        at_file, line, column = error_place(exc)
+        if line is not None:  # the element that cannot run there
+            raise RunFailed(_located(at_file or file, line, column, message),
                             EXIT_ERRORS) from None
         raise RunFailed(f"{file}: error: {message}", EXIT_ERRORS) from None
     except ValueError as exc:

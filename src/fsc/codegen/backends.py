@@ -97,7 +97,7 @@ def load_python_controller(result: GenerateResult) -> tuple[type, ModuleType]:
     under unique module names so that many designs can live in one process."""
     outdir = result.outdir
     runtime = sys.modules.get("fsc_runtime")
-    if runtime is None or Path(runtime.__file__).read_bytes() != \
+    if runtime is None or runtime.__file__ is None or Path(runtime.__file__).read_bytes() != \
             (outdir / "fsc_runtime.py").read_bytes():
         runtime = _load("fsc_runtime", outdir / "fsc_runtime.py")
     unique = f"fsc_generated_{abs(hash(outdir.resolve()))}"

@@ -134,8 +134,8 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
                                "children")
 
     def descend(state: State) -> State:
-        while state.children:
-            state = state.initial_child
+        while (child := state.initial_child) is not None:  # None exactly for a leaf
+            state = child
         return state
 
     by_id = {s.id: s for s in all_states}
@@ -244,13 +244,19 @@ def _conditions(machine: Machine, profile, target: Target
                 ) -> tuple[dict[str, tuple[str, str]], dict[str, str]]:
     """(transition id -> (kind, code in the target language), robot field types inferred for a
     design without a platform); raises CodegenError on any error."""
-    from fsc.conditions import ConditionError, analyse_condition, to_cpp, to_python
+    from fsc.conditions import (
+        ConditionAnalysis,
+        ConditionError,
+        analyse_condition,
+        to_cpp,
+        to_python,
+    )
 
     translate = to_cpp if target.conditions == "cpp" else to_python
     context = _context(machine, profile)
-    analyses = {}
+    analyses: dict[str, ConditionAnalysis] = {}
     problems = []
-    seen: dict[tuple[str, str | None], object] = {}  # designs repeat conditions: parse once
+    seen: dict[tuple[str, str | None], ConditionAnalysis] = {}  # designs repeat conditions
     for _state, t in machine.all_transitions():
         where = _where(t)
         key = (t.cond, t.lang)
@@ -291,6 +297,8 @@ def _conditions(machine: Machine, profile, target: Target
         elif analysis.kind == "raw":
             out[t.id] = ("raw", analysis.expr_text or analysis.text.strip())
         else:
+            # any condition without its tree had errors, and CodegenError was raised above
+            assert analysis.expr is not None, f"transition {t.id}: no tree without errors"
             try:
                 out[t.id] = ("expr", translate(analysis.expr, context))
             except ConditionError as exc:

@@ -118,7 +118,7 @@ class Controller:
     leaves = ()
     initial_leaf = 0
     fields = None
-    initial = {}
+    initial: dict = {}  # field name -> value before any input; each controller sets its own
     functions = ()
 
     def __init__(self, actions=None, robot=None):
