@@ -49,7 +49,7 @@ def translate_conditions(machine: Machine, context, file: str | None = None
         analysis = analysed.get(t.cond)
         if analysis is None:
             analysis = analysed[t.cond] = analyse_condition(t.cond, lang=None, context=context)
-        errors = [i for i in analysis.issues if str(i.severity) == "error"]
+        errors = analysis.errors
         if errors:
             first = errors[0]
             raise EngineLoadError(
