@@ -15,6 +15,10 @@ place, for readers and importers.
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+from types import FrameType
 from typing import NamedTuple
 
 from grandalf.graphs import Edge, Graph, Vertex
@@ -151,8 +155,9 @@ def _layout_level(states: list[State], boxes: dict[str, Box]) -> tuple[float, fl
         layout = SugiyamaLayout(component)
         layout.xspace = H_GAP
         layout.yspace = V_GAP
-        layout.init_all()
-        layout.draw()
+        with _recursion_room(len(component.sV)):
+            layout.init_all()
+            layout.draw()
         placed = {v.data: v.view.xy for v in component.sV}
         min_x = min(x - sizes[i][0] / 2 for i, (x, _) in placed.items())
         max_x = max(x + sizes[i][0] / 2 for i, (x, _) in placed.items())
@@ -178,3 +183,22 @@ def _layout_level(states: list[State], boxes: dict[str, Box]) -> tuple[float, fl
             for child_id, box in inner[state.id].items():
                 boxes[child_id] = Box(box.x + x, box.y + y + dy, box.w, box.h)
     return max_x - min_x, max_y - min_y
+
+
+@contextmanager
+def _recursion_room(depth: int) -> Iterator[None]:
+    """Room on the stack for grandalf's recursive walks, which go as deep as a component is
+    long. grandalf raises the limit to the graph's size only, forgetting the frames already on
+    the stack (the designer's, pytest's), so a cycle of ~1,100 states hit RecursionError."""
+    limit = sys.getrecursionlimit()
+    frames = 0
+    frame: FrameType | None = sys._getframe()
+    while frame is not None:
+        frames, frame = frames + 1, frame.f_back
+    needed = frames + 2 * depth + 200
+    if needed > limit:
+        sys.setrecursionlimit(needed)
+    try:
+        yield
+    finally:
+        sys.setrecursionlimit(limit)

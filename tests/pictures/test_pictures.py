@@ -248,3 +248,18 @@ def test_fsc_export_refuses_scxml_for_a_design_with_errors(tmp_path: Path) -> No
     result = CliRunner().invoke(cli, ["export", str(tmp_path / "broken.fsc"), "--to", "svg",
                                       str(tmp_path / "broken.svg")])
     assert result.exit_code == 0 and (tmp_path / "broken.svg").exists()
+
+
+def test_a_long_cycle_lays_out_without_running_out_of_stack():
+    """grandalf recurses as deep as a component is long; a 1,500-state cycle used to raise
+    RecursionError from inside it (the stack already in use was not counted)."""
+    import sys
+
+    n = 1500
+    machine = Machine(states=[State(f"S{i}", transitions=[Transition(f"T{i}", f"S{(i + 1) % n}")])
+                              for i in range(n)])
+    limit = sys.getrecursionlimit()
+    boxes = auto_layout(machine)
+    assert set(boxes) == {f"S{i}" for i in range(n)}
+    assert len({(b.x, b.y) for b in boxes.values()}) == n  # no two states on one spot
+    assert sys.getrecursionlimit() == limit  # the limit is given back
