@@ -123,7 +123,7 @@ def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLi
     window.show()
     # the command line's file first, so the recovery question is asked over it; restoring
     # another design opens a window of its own (kept here while the application runs)
-    others = window.start(path)
+    others = window.start(Path(path) if path is not None else None)
     status = app.exec()
     del others
     return status

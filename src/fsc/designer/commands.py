@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtGui import QUndoCommand
 
-from fsc.model import Machine, RemovedState, State, Transition
+from fsc.model import Constant, Machine, RemovedState, State, Transition
 
 if TYPE_CHECKING:
     from fsc.designer.document import Document
@@ -599,12 +599,13 @@ class RemoveConstantCommand(EditCommand):
     def __init__(self, document: Document, constant_id: str) -> None:
         super().__init__(document, f"Remove constant {constant_id}")
         self.constant_id = constant_id
-        self.record = None
+        self.record: tuple[int, Constant] | None = None
 
     def apply(self) -> None:
         self.record = self.machine.remove_constant(self.constant_id)
 
     def revert(self) -> None:
+        assert self.record is not None  # the undo stack applies before it reverts
         index, constant = self.record
         self.machine.constants.insert(index, constant)
 

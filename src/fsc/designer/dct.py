@@ -68,9 +68,13 @@ def install(window) -> None:
         lambda d: open_diagnostic(window, d, build_panel.result.machine
                                   if build_panel.result is not None else None))
 
+    def show_and_step() -> None:
+        show(run_dock)
+        run_panel.step()
+
     acts = window.actions
     new_actions = [
-        ("step", "S&tep", lambda: (show(run_dock), run_panel.step()), "F10",
+        ("step", "S&tep", show_and_step, "F10",
          "Run one planner step"),
         ("pause", "&Pause", run_panel.pause, "F6", "Pause the run"),
         ("reset", "R&eset Run", run_panel.reset, "Shift+F5",

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import copy
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoStack
@@ -22,7 +23,10 @@ from fsc.designer import commands as cmd
 from fsc.designer.commands import Change, EditCommand
 from fsc.diagnostics import Diagnostic, warning
 from fsc.errors import FscError, ModelError
-from fsc.model import Machine, State, Transition
+from fsc.model import Action, Machine, State, Transition
+
+if TYPE_CHECKING:
+    from fsc.platform.profile import Profile
 
 CLIPBOARD_MIME = "application/x-fsc-fragment"
 """Mime type of copied states: an .fsc document holding copies of them."""
@@ -48,7 +52,7 @@ class Document(QObject):
         self.path = Path(path) if path is not None else None
         self.undo_stack = QUndoStack(self)
         self.undo_stack.cleanChanged.connect(self._on_clean_changed)
-        self.profile = None
+        self.profile: Profile | None = None
         self._profile_problem: Diagnostic | None = None
         self._load_diagnostics = list(load_diagnostics or [])
         self._diagnostics: list[Diagnostic] | None = None
@@ -116,6 +120,7 @@ class Document(QObject):
             found: list[Diagnostic] = list(self._load_diagnostics)
             if self._profile_problem is not None:
                 found.append(self._profile_problem)
+            check: Callable[..., list[Diagnostic]] | None
             try:
                 from fsc.checker import check
             except ImportError:
@@ -393,7 +398,8 @@ def forget_sources(machine: Machine) -> None:
         constant.source = None
     for s in machine.all_states():
         s.source = None
-        for element in (*s.actions, *s.transitions):
+        elements: tuple[Action | Transition, ...] = (*s.actions, *s.transitions)
+        for element in elements:
             element.source = None
 
 

@@ -74,7 +74,8 @@ def snap(value: float) -> float:
 class StateItem(QGraphicsItem):
     """A state's box: title, actions, initial marker; a container when composite."""
 
-    Type = QGraphicsItem.UserType + 1
+    # PySide6's stubs lack QGraphicsItem.UserType (an int, 65536, at run time)
+    Type = QGraphicsItem.UserType + 1  # type: ignore[attr-defined]
 
     def __init__(self, state_id: str) -> None:
         super().__init__()
@@ -239,7 +240,8 @@ OVER_STATES = 50000.0
 class TransitionItem(QGraphicsItem):
     """A transition's arrow with its label ``id (priority)``; self-transitions are loops."""
 
-    Type = QGraphicsItem.UserType + 2
+    # PySide6's stubs lack QGraphicsItem.UserType (an int, 65536, at run time)
+    Type = QGraphicsItem.UserType + 2  # type: ignore[attr-defined]
 
     def __init__(self, transition_id: str) -> None:
         super().__init__()
@@ -285,18 +287,23 @@ class TransitionItem(QGraphicsItem):
         dangling = transition.target is not None and not scene.has_state(transition.target)
         self._targetless = transition.target is None or dangling
         a = scene.state_rect(source.id)
-        if self._targetless:
+        target = transition.target
+        start: QPointF | None
+        end: QPointF | None
+        ctrl: QPointF | None
+        if self._targetless or target is None:  # (a None target is targetless)
             start, end, ctrl = _stub(a, lane)
-        elif transition.target == source.id:
+        elif target == source.id:
             start, end, ctrl = None, None, None
         else:
-            b = scene.state_rect(transition.target)
-            start, end, ctrl = _edge(a, b, lane, lanes, source.id < transition.target)
+            b = scene.state_rect(target)
+            start, end, ctrl = _edge(a, b, lane, lanes, source.id < target)
         path = QPainterPath()
         self._line = None
         if start is None:
             path, end, tangent_from, label_at = _loop(a, lane)
         else:
+            assert end is not None and ctrl is not None  # _stub and _edge give all three
             path.moveTo(start)
             straight = QLineF(start, end)
             if QLineF(straight.center(), ctrl).length() < 0.5:

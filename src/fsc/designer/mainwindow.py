@@ -9,7 +9,9 @@ Dialogs that would block a test are reached through small methods (``ask_save_ch
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from PySide6.QtCore import QMimeData, QPointF, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import (
@@ -65,7 +67,9 @@ class MainWindow(QMainWindow):
         self.toolbox = Toolbox(self.scene)
         self.panels: dict[str, QWidget] = {}
         self.docks: dict[str, QDockWidget] = {}
-        self.actions: dict[str, QAction] = {}
+        # the window's actions by key (the designer's API since its first version): shadows
+        # QWidget.actions(), which nothing here calls
+        self.actions: dict[str, QAction] = {}  # type: ignore[assignment]
         self._paste_count = 0
         self.exec_dialog = None
         """When set, runs the Code Editor and Action Selector dialogs instead of their modal
@@ -157,7 +161,7 @@ class MainWindow(QMainWindow):
             action = a(key, text, lambda k=key: self._design_hook(k), shortcut)
             action.setEnabled(False)
             action.setStatusTip(f"{text.replace('&', '')}: not available in this version yet")
-        self._design_hooks: dict[str, object] = {}
+        self._design_hooks: dict[str, Callable[[MainWindow], object]] = {}
 
     def _create_menus(self) -> None:
         bar = self.menuBar()
@@ -259,7 +263,8 @@ class MainWindow(QMainWindow):
             widget = cls(self.document)
             self.panels[key] = widget
             self._dock(key, title, widget, area)
-        browser = self.panels.get("property_browser")
+        # a panel loaded by name (and left out when it cannot load): duck-typed
+        browser: Any = self.panels.get("property_browser")
         if browser is not None and hasattr(browser, "placement"):
             browser.placement = self.scene.spot_for
             browser.drawn_rect = self.scene.state_rect
@@ -409,6 +414,10 @@ class MainWindow(QMainWindow):
         self.settings.add_recent(path)
         self._rebuild_recent_menu()
 
+    def _clear_recent(self) -> None:
+        self.settings.clear_recent()
+        self._rebuild_recent_menu()
+
     def _rebuild_recent_menu(self) -> None:
         self.recent_menu.clear()
         files = self.settings.recent_files()
@@ -421,8 +430,7 @@ class MainWindow(QMainWindow):
         if files:
             self.recent_menu.addSeparator()
             clear = self.recent_menu.addAction("Clear Recent Files")
-            clear.triggered.connect(lambda: (self.settings.clear_recent(),
-                                             self._rebuild_recent_menu()))
+            clear.triggered.connect(self._clear_recent)
 
     def render_image(self, scale: float = 2.0) -> QImage:
         """The whole diagram as an image (selection not drawn)."""
@@ -609,15 +617,15 @@ class MainWindow(QMainWindow):
             return []
         self._paste_count += 1
         try:
-            span = float(bytes(mime.data(CLIPBOARD_SPAN_MIME)).decode())
+            span = float(bytes(mime.data(CLIPBOARD_SPAN_MIME).data()).decode())
         except ValueError:  # from another program or an older designer: a small step
             offset = (GRID * 4 * self._paste_count,) * 2
         else:
             offset = (snap((span + 2 * GRID) * self._paste_count), 0.0)
-        parent = (bytes(mime.data(CLIPBOARD_PARENT_MIME)).decode("utf-8")
+        parent = (bytes(mime.data(CLIPBOARD_PARENT_MIME).data()).decode("utf-8")
                   if mime.hasFormat(CLIPBOARD_PARENT_MIME) else None)
         try:
-            ids = self.document.paste_fragment(bytes(mime.data(CLIPBOARD_MIME)),
+            ids = self.document.paste_fragment(bytes(mime.data(CLIPBOARD_MIME).data()),
                                                offset, parent_id=parent)
         except (FscError, ValueError) as exc:
             self.show_message(f"Cannot paste: {exc}")
@@ -632,7 +640,8 @@ class MainWindow(QMainWindow):
         self.find_edit.setFocus()
         self.find_edit.selectAll()
 
-    def find(self, text: str) -> str | None:
+    # Find (the designer's API) hides the static QWidget.find(window id), unused here
+    def find(self, text: str) -> str | None:  # type: ignore[override]
         """Select the next state or transition whose id contains ``text``; returns its id."""
         needle = text.strip().lower()
         if not needle:
@@ -706,7 +715,7 @@ class MainWindow(QMainWindow):
         self.show_message("The design is clean" if not diagnostics
                           else problem_summary(diagnostics))
 
-    def register_design_hook(self, key: str, callback) -> None:
+    def register_design_hook(self, key: str, callback: Callable[[MainWindow], object]) -> None:
         """Wire Generate, Build or Run (``key``) to ``callback(window)``."""
         self._design_hooks[key] = callback
         self.actions[key].setEnabled(True)

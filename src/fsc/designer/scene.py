@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import itertools
 from collections import defaultdict
+from collections.abc import Set as AbstractSet
 
-from PySide6.QtCore import QLineF, QPointF, QRectF, Qt, Signal
+from PySide6.QtCore import QLineF, QPointF, QRect, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFocusEvent, QKeyEvent, QPainter, QPen, QTextCursor
 from PySide6.QtWidgets import (
     QGraphicsLineItem,
@@ -183,6 +184,12 @@ class DiagramScene(QGraphicsScene):
         self.reconcile()
         self._document_selection_changed()
 
+    @property
+    def _doc(self) -> Document:
+        """The document: set by __init__, so None only while __init__ runs."""
+        assert self.document is not None
+        return self.document
+
     # ---- the model index -----------------------------------------------------------------
 
     def state_model(self, state_id: str) -> State:
@@ -200,11 +207,18 @@ class DiagramScene(QGraphicsScene):
     def parent_id(self, state_id: str) -> str | None:
         return self._parent[state_id]
 
+    def _top_of(self, state_id: str) -> str:
+        """The top-level state holding ``state_id`` (itself at the top level)."""
+        top = state_id
+        while (up := self._parent[top]) is not None:
+            top = up
+        return top
+
     def is_initial(self, state_id: str) -> bool:
         parent = self._parent[state_id]
-        siblings = (self.document.machine.states if parent is None
+        siblings = (self._doc.machine.states if parent is None
                     else self._states[parent].children)
-        initial = (self.document.machine.initial if parent is None
+        initial = (self._doc.machine.initial if parent is None
                    else self._states[parent].initial)
         if initial is None:
             return bool(siblings) and siblings[0].id == state_id
@@ -235,7 +249,7 @@ class DiagramScene(QGraphicsScene):
                 self._depth[s.id] = depth
                 visit(s.children, s.id, depth + 1)
 
-        visit(self.document.machine.states, None, 0)
+        visit(self._doc.machine.states, None, 0)
 
     def _index_transitions(self) -> None:
         self._trans.clear()
@@ -298,7 +312,7 @@ class DiagramScene(QGraphicsScene):
         self.cancel_gesture()
         self._index_states()
         self._rects.clear()
-        for s in self.document.machine.states:
+        for s in self._doc.machine.states:
             self._layout(s)
         self._state_grid.clear()
         for state_id, rect in self._rects.items():
@@ -326,16 +340,17 @@ class DiagramScene(QGraphicsScene):
             item.sync(self)
             item.signature = sig
         for tid, (source, t, priority, lane, lanes) in self._trans.items():
-            sig = (signatures[source.id], signatures.get(t.target), t.target, t.cond, priority,
-                   lane, lanes)
-            item = self.transition_items.get(tid)
-            if item is None:
-                item = self.transition_items[tid] = TransitionItem(tid)
-                self.addItem(item)
-            elif item.signature == sig:
+            target_sig = signatures.get(t.target) if t.target is not None else None
+            arrow_sig = (signatures[source.id], target_sig, t.target, t.cond, priority,
+                         lane, lanes)
+            arrow = self.transition_items.get(tid)
+            if arrow is None:
+                arrow = self.transition_items[tid] = TransitionItem(tid)
+                self.addItem(arrow)
+            elif arrow.signature == arrow_sig:
                 continue
-            item.sync(self)
-            item.signature = sig
+            arrow.sync(self)
+            arrow.signature = arrow_sig
 
     def _fit_scene_rect(self, ids=None, reset: bool = False) -> None:
         """Make room on the canvas for every state (or the given ones), with a margin."""
@@ -366,9 +381,7 @@ class DiagramScene(QGraphicsScene):
         touched: set[str] = set()
         tops: set[str] = set()
         for state_id in state_ids:
-            top = state_id
-            while self._parent[top] is not None:
-                top = self._parent[top]
+            top = self._top_of(state_id)
             tops.add(top)
         for top in tops:
             touched.update(s.id for s in self._states[top].walk())
@@ -407,7 +420,7 @@ class DiagramScene(QGraphicsScene):
     def _document_selection_changed(self) -> None:
         if self._syncing_selection:
             return
-        wanted = set(self.document.selected_ids())
+        wanted = set(self._doc.selected_ids())
         self._syncing_selection = True
         try:
             for items in (self.state_items, self.transition_items):
@@ -419,7 +432,7 @@ class DiagramScene(QGraphicsScene):
             self._syncing_selection = False
 
     def select_all(self) -> None:
-        self.document.select(list(self._states) + list(self._trans))
+        self._doc.select(list(self._states) + list(self._trans))
 
     # ---- modes ---------------------------------------------------------------------------
 
@@ -435,7 +448,8 @@ class DiagramScene(QGraphicsScene):
 
     # ---- hit testing ---------------------------------------------------------------------
 
-    def state_item_at(self, pos: QPointF, exclude: set[str] = frozenset()) -> StateItem | None:
+    def state_item_at(self, pos: QPointF,
+                      exclude: AbstractSet[str] = frozenset()) -> StateItem | None:
         """The innermost state whose box holds ``pos``."""
         best: StateItem | None = None
         for item in self.items(pos):
@@ -456,7 +470,7 @@ class DiagramScene(QGraphicsScene):
         return best
 
     def _top_selected_states(self) -> list[str]:
-        selected = [i for i in self.document.selected_ids() if i in self._states]
+        selected = [i for i in self._doc.selected_ids() if i in self._states]
         chosen = set(selected)
 
         def has_selected_ancestor(state_id: str) -> bool:
@@ -515,7 +529,7 @@ class DiagramScene(QGraphicsScene):
                 if ctrl:
                     return  # Ctrl-click adds it on release; nothing to drag yet
                 # the item under a press is always part of what is dragged
-                self.document.select([item.element_id])
+                self._doc.select([item.element_id])
             moving = self._top_selected_states()
             self._gesture = {
                 "kind": "move", "start": pos, "key": ("move", next(_drag_keys)),
@@ -539,7 +553,7 @@ class DiagramScene(QGraphicsScene):
             if positions != current:
                 g["moved"] = True
                 try:
-                    self.document.move_states(positions, merge_key=g["key"])
+                    self._doc.move_states(positions, merge_key=g["key"])
                 except ModelError as exc:
                     self.message.emit(str(exc))
         elif g["kind"] == "resize":
@@ -547,7 +561,7 @@ class DiagramScene(QGraphicsScene):
             h = max(COMPOSITE_MIN[1] / 2, snap(g["size"][1] + 2 * (pos.y() - g["start"].y())))
             state = self._states[g["id"]]
             if (w, h) != (state.w, state.h):
-                self.document.resize_state(g["id"], w, h, merge_key=g["key"])
+                self._doc.resize_state(g["id"], w, h, merge_key=g["key"])
         elif g["kind"] == "connect":
             self._update_rubber_line(pos)
         event.accept()
@@ -603,8 +617,10 @@ class DiagramScene(QGraphicsScene):
             return
         super().mouseDoubleClickEvent(event)
 
-    NUDGE = {Qt.Key.Key_Left: (-1, 0), Qt.Key.Key_Right: (1, 0), Qt.Key.Key_Up: (0, -1),
-             Qt.Key.Key_Down: (0, 1)}
+    # keyed by int: QKeyEvent.key() gives an int (Qt.Key members are ints)
+    NUDGE: dict[int, tuple[int, int]] = {
+        Qt.Key.Key_Left: (-1, 0), Qt.Key.Key_Right: (1, 0), Qt.Key.Key_Up: (0, -1),
+        Qt.Key.Key_Down: (0, 1)}
 
     def keyPressEvent(self, event: QKeyEvent) -> None:
         if self._editor is not None:
@@ -630,7 +646,7 @@ class DiagramScene(QGraphicsScene):
                                else 1)
                 positions = {i: (self._states[i].x + dx * step, self._states[i].y + dy * step)
                              for i in moving}
-                self.document.move_states(positions, merge_key=("nudge", tuple(moving)))
+                self._doc.move_states(positions, merge_key=("nudge", tuple(moving)))
                 event.accept()
                 return
         super().keyPressEvent(event)
@@ -652,7 +668,7 @@ class DiagramScene(QGraphicsScene):
         if parents:
             positions = {i: (self._states[i].x, self._states[i].y) for i in moved}
             try:
-                self.document.move_states(positions, merge_key=key, parents=parents)
+                self._doc.move_states(positions, merge_key=key, parents=parents)
             except ModelError as exc:
                 self.message.emit(str(exc))
 
@@ -678,11 +694,11 @@ class DiagramScene(QGraphicsScene):
 
     def _add_transition(self, source: str, target: str) -> None:
         try:
-            tid = self.document.add_transition(source, target)
+            tid = self._doc.add_transition(source, target)
         except ModelError as exc:
             self.message.emit(str(exc))
             return
-        self.document.select([tid])
+        self._doc.select([tid])
         self.message.emit(f"Added transition {tid}: {source} -> {target}")
 
     # ---- inline rename -------------------------------------------------------------------
@@ -694,7 +710,7 @@ class DiagramScene(QGraphicsScene):
             rect = item.mapRectToScene(item.title_rect())
         else:
             rect = self.transition_items[element_id].label_rect()
-        self.document.select([element_id])  # what is being renamed is what is selected
+        self._doc.select([element_id])  # what is being renamed is what is selected
         editor = RenameEditor(self, element_id, rect)
         self._editor = editor
         self.addItem(editor)
@@ -719,7 +735,7 @@ class DiagramScene(QGraphicsScene):
         new_id = editor.text()
         if commit and new_id and new_id != editor.element_id:
             try:
-                self.document.rename(editor.element_id, new_id)
+                self._doc.rename(editor.element_id, new_id)
             except ModelError as exc:
                 if keep_refused:
                     self.message.emit(f"Rename refused: {exc} (Esc keeps "
@@ -751,7 +767,7 @@ class DiagramScene(QGraphicsScene):
         if not self._accepts(event):
             event.ignore()
             return
-        tool = bytes(event.mimeData().data(TOOL_MIME)).decode()
+        tool = bytes(event.mimeData().data(TOOL_MIME).data()).decode()
         if tool == "state":
             pos = event.scenePos()
             self.add_state_at(pos)
@@ -766,9 +782,7 @@ class DiagramScene(QGraphicsScene):
         new container and not over its old one."""
         rect = self._rects[state_id]
         if parent_id is None:
-            top = state_id
-            while self._parent[top] is not None:
-                top = self._parent[top]
+            top = self._top_of(state_id)
             if top == state_id:
                 return self._states[state_id].x, self._states[state_id].y
             outer = self._rects[top]
@@ -790,11 +804,11 @@ class DiagramScene(QGraphicsScene):
             top = self.state_rect(parent_id).top() + TITLE_H + 30
             y = max(y, snap(top + GRID))
         try:
-            new_id = self.document.add_state(x, y, parent_id)
+            new_id = self._doc.add_state(x, y, parent_id)
         except ModelError as exc:
             self.message.emit(str(exc))
             return None
-        self.document.select([new_id])
+        self._doc.select([new_id])
         where = f" inside {parent_id}" if parent_id is not None else ""
         self.message.emit(f"Added state {new_id}{where} (F2 renames it)")
         # the keys now act on the new state (Delete, arrows, F2, Ctrl+C), not on whatever
@@ -817,16 +831,18 @@ class DiagramScene(QGraphicsScene):
                 item.run_mark = "active"
                 item.update()
         for tid, value in checked or []:
-            item = self.transition_items.get(tid)
-            if item is not None:
-                item.run_mark = bool(value)
-                item.update()
+            arrow = self.transition_items.get(tid)
+            if arrow is not None:
+                arrow.run_mark = bool(value)
+                arrow.update()
         if taken is not None and taken in self.transition_items:
             self.transition_items[taken].run_mark = "taken"
             self.transition_items[taken].update()
 
     def clear_run(self) -> None:
-        for item in itertools.chain(self.state_items.values(), self.transition_items.values()):
+        marked = itertools.chain[StateItem | TransitionItem](self.state_items.values(),
+                                                             self.transition_items.values())
+        for item in marked:
             if item.run_mark is not None:
                 item.run_mark = None
                 item.update()
@@ -840,7 +856,7 @@ class DiagramScene(QGraphicsScene):
             rect = rect.united(item.sceneBoundingRect())
         return rect
 
-    def drawBackground(self, painter: QPainter, rect: QRectF) -> None:
+    def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
         if self.exporting:
             painter.fillRect(rect, QColor("white"))  # a picture for a report: no grid
             return

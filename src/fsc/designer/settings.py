@@ -7,6 +7,7 @@ user's settings.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import cast
 
 from PySide6.QtCore import QByteArray, QSettings
 
@@ -27,7 +28,8 @@ class DesignerSettings:
         value = self.qsettings.value("recentFiles", [])
         if isinstance(value, str):  # QSettings gives a lone string for a one-item list
             value = [value]
-        return [Path(v) for v in (value or []) if v]
+        # QSettings.value is typed object: here a list of strings, a string or nothing
+        return [Path(v) for v in (cast(list[str], value) or []) if v]
 
     def add_recent(self, path: Path) -> list[Path]:
         path = Path(path).resolve()

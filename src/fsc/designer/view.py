@@ -4,7 +4,9 @@ the scene)."""
 
 from __future__ import annotations
 
-from PySide6.QtCore import QRectF, Qt, Signal
+from typing import cast
+
+from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QMouseEvent, QPainter, QWheelEvent
 from PySide6.QtWidgets import QGraphicsView
 
@@ -27,7 +29,7 @@ class DiagramView(QGraphicsView):
         self.setViewportUpdateMode(QGraphicsView.ViewportUpdateMode.SmartViewportUpdate)
         self.setAcceptDrops(True)
         self.setMouseTracking(True)
-        self._pan_from = None
+        self._pan_from: QPointF | None = None
 
     def zoom(self) -> float:
         return self.transform().m11()
@@ -50,7 +52,8 @@ class DiagramView(QGraphicsView):
 
     def fit(self) -> None:
         """Show the whole diagram (never magnified above 100 %)."""
-        rect = self.scene().items_rect()
+        # scene() is typed QGraphicsScene; this view is only ever built over a DiagramScene
+        rect = cast(DiagramScene, self.scene()).items_rect()
         if rect.isEmpty():
             rect = QRectF(-200, -150, 400, 300)
         self.fitInView(rect.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
