@@ -164,7 +164,8 @@ class ActionSelectorDialog(QDialog):
 
     # ---- the state's list ----------------------------------------------------------------
 
-    def actions(self) -> list[str]:
+    # Shadows QWidget.actions (the widget's QActions, unused here): the dialog's public API.
+    def actions(self) -> list[str]:  # type: ignore[override]
         """The chosen action ids, in order."""
         return [self.current_list.item(i).data(ID_ROLE)
                 for i in range(self.current_list.count())]

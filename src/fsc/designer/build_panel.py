@@ -87,7 +87,7 @@ def run_job(kind: str, design: Path, emit: Callable[[str], None],
         build.cancel()
     for line in build.lines():
         emit(line)
-    result = build.result
+    result = build.wait()  # the lines have all been read: the result is there at once
     return JobResult(kind, result.status, result.summary(), list(result.diagnostics),
                      prepared.machine)
 
@@ -266,7 +266,8 @@ class BuildPanel(QWidget):
             self.errors.addTopLevelItem(item)
 
     def diagnostic_items(self) -> list[QTreeWidgetItem]:
-        return [self.errors.topLevelItem(i) for i in range(self.errors.topLevelItemCount())]
+        return [item for i in range(self.errors.topLevelItemCount())
+                if (item := self.errors.topLevelItem(i)) is not None]
 
     def _activated(self, item: QTreeWidgetItem, _column: int = 0) -> None:
         diagnostic = item.data(0, Qt.ItemDataRole.UserRole)

@@ -35,6 +35,7 @@ from PySide6.QtGui import (
     QTextCursor,
 )
 from PySide6.QtWidgets import (
+    QAbstractItemView,
     QComboBox,
     QCompleter,
     QDialog,
@@ -148,6 +149,8 @@ class ConditionHighlighter(QSyntaxHighlighter):
     def highlightBlock(self, text: str) -> None:  # noqa: N802 (Qt's name)
         for match in self._token.finditer(text):
             kind = match.lastgroup
+            if kind is None:  # never: every alternative of the pattern is a named group
+                continue
             if kind == "name":
                 rest = text[match.end():].lstrip()
                 kind = self.kind_of_name(match.group(), rest.startswith("("))
@@ -184,7 +187,9 @@ class ConditionEdit(QPlainTextEdit):
         # completions() already chose what fits at the cursor: show them all.
         self.completer.setCompletionMode(QCompleter.CompletionMode.UnfilteredPopupCompletion)
         self.completer.setCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
-        self.completer.activated[QModelIndex].connect(self.insert_completion)
+        # PySide6's stubs lack the index operator that picks an overload of a signal
+        self.completer.activated[QModelIndex].connect(  # type: ignore[index]
+            self.insert_completion)
 
         self.textChanged.connect(self.check)
 
@@ -256,8 +261,9 @@ class ConditionEdit(QPlainTextEdit):
         """
         text = self.toPlainText()
         offset = self._python_offset(self.textCursor())
-        if not force and not _NAME_CHARS.search(text[:offset]).group():
-            self.completer.popup().hide()
+        typed = _NAME_CHARS.search(text[:offset])  # always matches, maybe the empty string
+        if not force and not (typed and typed.group()):
+            self._popup().hide()
             return []
         self.completion_model.clear()
         labels = []
@@ -270,7 +276,7 @@ class ConditionEdit(QPlainTextEdit):
             row.setEditable(False)
             self.completion_model.appendRow(row)
             labels.append(item.label)
-        popup = self.completer.popup()
+        popup = self._popup()
         if not labels:
             popup.hide()
             return []
@@ -290,7 +296,12 @@ class ConditionEdit(QPlainTextEdit):
         cursor.setPosition(self.textCursor().position(), QTextCursor.MoveMode.KeepAnchor)
         cursor.insertText(label)
         self.setTextCursor(cursor)
-        self.completer.popup().hide()
+        self._popup().hide()
+
+    def _popup(self) -> QAbstractItemView:
+        popup = self.completer.popup()
+        assert popup is not None  # QCompleter makes its list view when first asked
+        return popup
 
     def _python_offset(self, cursor: QTextCursor) -> int:
         """The cursor's position (UTF-16 units) as an offset into the Python string."""
@@ -298,7 +309,7 @@ class ConditionEdit(QPlainTextEdit):
         return len(text.encode("utf-16-le")[: cursor.position() * 2].decode("utf-16-le"))
 
     def keyPressEvent(self, event: QKeyEvent) -> None:  # noqa: N802 (Qt's name)
-        popup = self.completer.popup()
+        popup = self._popup()
         if popup.isVisible() and event.key() in (
             Qt.Key.Key_Enter, Qt.Key.Key_Return, Qt.Key.Key_Escape, Qt.Key.Key_Tab,
             Qt.Key.Key_Backtab,

@@ -12,6 +12,8 @@ states, which happens on every step of a drag, costs one cheap comparison.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from PySide6.QtCore import (
     QItemSelection,
     QItemSelectionModel,
@@ -21,6 +23,9 @@ from PySide6.QtCore import (
 )
 from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import QAbstractItemView, QLineEdit, QTreeView, QVBoxLayout, QWidget
+
+if TYPE_CHECKING:
+    from fsc.designer.document import Document
 
 ID_ROLE = Qt.ItemDataRole.UserRole + 1
 """The element a row selects: a state or transition id ("" for the machine)."""
@@ -46,10 +51,11 @@ class ObjectBrowser(QWidget):
     """A row was double-clicked or Enter pressed on it: the element's id ("" the machine), so
     the main window can bring it into view."""
 
-    def __init__(self, document=None, parent: QWidget | None = None) -> None:
+    def __init__(self, document: Document | None = None, parent: QWidget | None = None
+                 ) -> None:
         super().__init__(parent)
-        self.document = None
-        self._outline = None
+        self.document: Document | None = None
+        self._outline: tuple | None = None
         self._syncing = False
         self._restoring = False
         self._collapsed: set[str] = set()
@@ -87,7 +93,7 @@ class ObjectBrowser(QWidget):
 
     # ---- document ------------------------------------------------------------------------
 
-    def set_document(self, document) -> None:
+    def set_document(self, document: Document | None) -> None:
         if self.document is not None:
             self.document.changed.disconnect(self.refresh)
             self.document.selectionChanged.disconnect(self.sync_selection)
@@ -114,6 +120,8 @@ class ObjectBrowser(QWidget):
         self.sync_selection()
 
     def _rebuild(self) -> None:
+        if self.document is None:
+            return
         machine = self.document.machine
         self._syncing = True
         try:
@@ -152,7 +160,8 @@ class ObjectBrowser(QWidget):
             font = item.font()
             font.setBold(True)
             item.setFont(font)
-        declared = getattr(self.document.profile, "actions", None)
+        profile = self.document.profile if self.document is not None else None
+        declared = getattr(profile, "actions", None)
         for action in state.actions:
             description = ""
             if declared is not None:

@@ -99,7 +99,8 @@ class ProblemsPanel(QWidget):
 
     def refresh(self) -> None:
         self._timer.stop()
-        found = self.document.diagnostics() if self.document is not None else []
+        found: list[Diagnostic] = (self.document.diagnostics() if self.document is not None
+                                   else [])
         self._diagnostics = sorted(
             found, key=lambda d: (_ORDER.get(d.severity, 3), d.line or 0, d.column or 0))
         self.model.removeRows(0, self.model.rowCount())

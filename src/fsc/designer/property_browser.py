@@ -20,7 +20,10 @@ each entry the arrow keys pass.
 
 from __future__ import annotations
 
-from PySide6.QtCore import QEvent, Qt, Signal
+from collections.abc import Callable
+from typing import TYPE_CHECKING, cast
+
+from PySide6.QtCore import QEvent, QRectF, Qt, Signal
 from PySide6.QtGui import QFocusEvent, QKeyEvent
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -47,6 +50,9 @@ from fsc.designer.code_editor import edit_condition
 from fsc.errors import FscError, ModelError
 from fsc.model import is_identifier
 from fsc.platform import builtin_profile_names
+
+if TYPE_CHECKING:
+    from fsc.designer.document import Document
 
 NO_TARGET = "(none: stay in the state)"
 TOP_LEVEL = "(top level)"
@@ -150,14 +156,14 @@ class PropertyBrowser(QWidget):
     ``QDialog.exec`` (tests drive the dialogs with it).
     """
 
-    def __init__(self, document=None, parent: QWidget | None = None) -> None:
+    def __init__(self, document: Document | None = None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.document = None
+        self.document: Document | None = None
         self.element_id: str = ""
         self.kind: str = "machine"
-        self.exec_dialog = None
-        self.placement = None
-        self.drawn_rect = None
+        self.exec_dialog: Callable[[QWidget], bool] | None = None
+        self.placement: Callable[[str, str | None], tuple[float, float]] | None = None
+        self.drawn_rect: Callable[[str], QRectF] | None = None
         """``drawn_rect(state_id) -> QRectF``: a state's box as drawn (the scene's
         :meth:`~DiagramScene.state_rect`), for a size typed on one side only."""
         """``placement(state_id, parent_id) -> (x, y)``: where a state moved to another parent
@@ -270,7 +276,7 @@ class PropertyBrowser(QWidget):
         form.addRow("Target:", self.transition_target)
         form.addRow("Condition:", _row(self.transition_condition, self.edit_condition_button))
         priority = _row(self.transition_priority, self.priority_up, self.priority_down)
-        priority.layout().addStretch(1)
+        cast(QHBoxLayout, priority.layout()).addStretch(1)  # _row lays out with a QHBoxLayout
         form.addRow("Priority:", priority)
         self.stack.addWidget(self.transition_page)
 
@@ -286,7 +292,9 @@ class PropertyBrowser(QWidget):
         self.machine_name = QLineEdit()
         self.machine_platform = QComboBox()
         self.machine_platform.setEditable(True)
-        self.machine_platform.lineEdit().setPlaceholderText("(none) or a .platform.toml path")
+        platform_edit = self.machine_platform.lineEdit()
+        assert platform_edit is not None  # an editable combo box has a line edit
+        platform_edit.setPlaceholderText("(none) or a .platform.toml path")
         self.constants = QTableWidget(0, 2)
         self.constants.setHorizontalHeaderLabels(["Constant", "Value"])
         self.constants.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
@@ -306,14 +314,14 @@ class PropertyBrowser(QWidget):
 
         self.machine_name.editingFinished.connect(self._name_edited)
         self.machine_platform.activated.connect(lambda _i: self._platform_edited())
-        self.machine_platform.lineEdit().editingFinished.connect(self._platform_edited)
+        platform_edit.editingFinished.connect(self._platform_edited)
         self.constants.cellChanged.connect(self._constant_cell_changed)
         self.add_constant_button.clicked.connect(self.add_constant)
         self.remove_constant_button.clicked.connect(self.remove_constant)
 
     # ---- document ------------------------------------------------------------------------
 
-    def set_document(self, document) -> None:
+    def set_document(self, document: Document | None) -> None:
         if self.document is not None:
             self.document.changed.disconnect(self.refresh)
             self.document.selectionChanged.disconnect(self._selection_changed)
@@ -332,7 +340,9 @@ class PropertyBrowser(QWidget):
 
     def _current(self) -> tuple[str, str]:
         """(kind, id) of what the form shows: one selected element, else the machine."""
-        ids = self.document.selected_ids() if self.document is not None else []
+        if self.document is None:
+            return "machine", ""
+        ids = self.document.selected_ids()
         if len(ids) > 1:
             return "multiple", ""
         if len(ids) == 1 and ids[0]:
@@ -352,21 +362,21 @@ class PropertyBrowser(QWidget):
             self.setEnabled(True)
             self.kind, self.element_id = self._current()
             if self.kind == "state":
-                self._fill_state()
+                self._fill_state(self.document)
             elif self.kind == "transition":
-                self._fill_transition()
+                self._fill_transition(self.document)
             elif self.kind == "multiple":
                 count = len(self.document.selected_ids())
                 self.title.setText(f"{count} elements selected")
                 self.multi_page.setText("Select one element to see its properties.")
                 self.stack.setCurrentWidget(self.multi_page)
             else:
-                self._fill_machine()
+                self._fill_machine(self.document)
         finally:
             self._filling = False
 
-    def _fill_state(self) -> None:
-        machine = self.document.machine
+    def _fill_state(self, document: Document) -> None:
+        machine = document.machine
         state = machine.state(self.element_id)
         parent = machine.parent_of(state.id)
         self.title.setText(f"State {state.id}")
@@ -395,8 +405,8 @@ class PropertyBrowser(QWidget):
         self.state_h.setValue(state.h or 0.0)
         self.stack.setCurrentWidget(self.state_page)
 
-    def _fill_transition(self) -> None:
-        machine = self.document.machine
+    def _fill_transition(self, document: Document) -> None:
+        machine = document.machine
         source, transition = machine.transition(self.element_id)
         self.title.setText(f"Transition {transition.id}")
         self.transition_id.setText(transition.id)
@@ -422,8 +432,8 @@ class PropertyBrowser(QWidget):
         self.priority_down.setEnabled(index < count - 1)
         self.stack.setCurrentWidget(self.transition_page)
 
-    def _fill_machine(self) -> None:
-        machine = self.document.machine
+    def _fill_machine(self, document: Document) -> None:
+        machine = document.machine
         self.title.setText("Machine")
         self.machine_name.setText(machine.name)
         combo = self.machine_platform
@@ -434,7 +444,7 @@ class PropertyBrowser(QWidget):
         if machine.platform and combo.findText(machine.platform) < 0:
             combo.addItem(machine.platform, machine.platform)
         combo.setCurrentIndex(combo.findText(machine.platform or ""))
-        profile = self.document.profile
+        profile = document.profile
         if profile is not None:
             self.platform_info.setText(profile.description or profile.name)
         elif machine.platform:
@@ -476,7 +486,7 @@ class PropertyBrowser(QWidget):
         return rename
 
     def _initial_toggled(self, checked: bool) -> None:
-        if self._filling or self.kind != "state":
+        if self._filling or self.kind != "state" or self.document is None:
             return
         if checked:
             self._apply(self.document.set_initial, self.element_id)
@@ -484,7 +494,7 @@ class PropertyBrowser(QWidget):
             self.refresh()
 
     def _position_edited(self) -> None:
-        if self._filling or self.kind != "state":
+        if self._filling or self.kind != "state" or self.document is None:
             return
         state = self.document.machine.state(self.element_id)
         x, y = self.state_x.value(), self.state_y.value()
@@ -492,7 +502,7 @@ class PropertyBrowser(QWidget):
             self._apply(self.document.move_states, {self.element_id: (x, y)})
 
     def _size_edited(self) -> None:
-        if self._filling or self.kind != "state":
+        if self._filling or self.kind != "state" or self.document is None:
             return
         state = self.document.machine.state(self.element_id)
         w, h = self.state_w.value() or None, self.state_h.value() or None
@@ -504,7 +514,7 @@ class PropertyBrowser(QWidget):
             self._apply(self.document.resize_state, self.element_id, w, h)
 
     def _parent_chosen(self, index: int) -> None:
-        if self._filling or self.kind != "state":
+        if self._filling or self.kind != "state" or self.document is None:
             return
         state_id = self.element_id
         parent = self.document.machine.parent_of(state_id)
@@ -517,7 +527,7 @@ class PropertyBrowser(QWidget):
         self._apply(self.document.move_states, {state_id: spot}, None, {state_id: new_parent})
 
     def _target_chosen(self, index: int) -> None:
-        if self._filling or self.kind != "transition":
+        if self._filling or self.kind != "transition" or self.document is None:
             return
         _, transition = self.document.machine.transition(self.element_id)
         target = self.transition_target.itemData(index)
@@ -526,7 +536,7 @@ class PropertyBrowser(QWidget):
 
     def shift_priority(self, step: int) -> None:
         """Move the selected transition up (-1: higher priority) or down (+1)."""
-        if self.kind != "transition":
+        if self.kind != "transition" or self.document is None:
             return
         source, transition = self.document.machine.transition(self.element_id)
         new_index = source.transitions.index(transition) + step
@@ -559,11 +569,13 @@ class PropertyBrowser(QWidget):
             self._apply(self.document.set_platform, ref)
 
     def _constant_cell_changed(self, row: int, column: int) -> None:
-        if self._filling:
+        if self._filling or self.document is None:
             return
-        machine = self.document.machine
-        constant = machine.constants[row]
-        text = self.constants.item(row, column).text().strip()
+        item = self.constants.item(row, column)
+        if item is None:  # a cell changes only once it has an item
+            return
+        constant = self.document.machine.constants[row]
+        text = item.text().strip()
         if column == 1:
             if text != constant.expr:
                 self._apply(self.document.set_constant, constant.id, text)
@@ -573,6 +585,8 @@ class PropertyBrowser(QWidget):
 
     def _rename_constant(self, old: str, new: str, expr: str) -> None:
         """No model operation renames a constant: remove and re-add, as one undo step."""
+        if self.document is None:
+            return
         if not is_identifier(new):
             raise ModelError(f"constant id {new!r} is not a valid identifier: use letters, "
                              "digits and '_', not starting with a digit")
@@ -587,6 +601,8 @@ class PropertyBrowser(QWidget):
             stack.endMacro()
 
     def add_constant(self) -> None:
+        if self.document is None:
+            return
         machine = self.document.machine
         taken = {c.id for c in machine.constants}
         n = 1
@@ -595,9 +611,13 @@ class PropertyBrowser(QWidget):
         if self._apply(self.document.set_constant, f"constant{n}", "0"):
             row = len(self.document.machine.constants) - 1
             self.constants.setCurrentCell(row, 0)
-            self.constants.editItem(self.constants.item(row, 0))
+            item = self.constants.item(row, 0)
+            if item is not None:  # refresh filled the new row
+                self.constants.editItem(item)
 
     def remove_constant(self) -> None:
+        if self.document is None:
+            return
         row = self.constants.currentRow()
         constants = self.document.machine.constants
         if 0 <= row < len(constants):

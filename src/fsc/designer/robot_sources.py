@@ -16,10 +16,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fsc.errors import FscError
 from fsc.trace import InputRobot, read_inputs
+
+if TYPE_CHECKING:
+    from fsc.sim.episode import SoccerEpisode
 
 BuildEngine = Callable[[Any, Mapping[str, Callable] | None], Any]
 """``build_engine(robot, actions)`` -> a new engine for the current design on that robot."""
@@ -157,6 +160,8 @@ class RecordedSource(RobotSource):
     def step(self, engine) -> bool:
         if self.position >= len(self.lines):
             return False
+        if self.robot is None:
+            raise SourceError(f"{self.path}: the recorded inputs are not open yet")
         try:
             self.robot.apply(self.lines[self.position])
         except ValueError as exc:
@@ -201,7 +206,7 @@ class SoccerSimSource(RobotSource):
     def __init__(self, seed: int = 0, opponent: str = "still",
                  time_limit: float | None = None) -> None:
         self.seed, self.opponent, self.time_limit = seed, opponent, time_limit
-        self.episode = None
+        self.episode: SoccerEpisode | None = None
 
     def open(self, machine, profile, build_engine: BuildEngine):
         from fsc.sim.episode import DEFAULT_TIME_LIMIT, SimulatorUnavailable, SoccerEpisode

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import copy
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtWidgets import (
@@ -51,7 +52,12 @@ from fsc.designer.run_session import RunBlocked, RunSession
 from fsc.designer.timeline import Timeline
 from fsc.errors import FscError
 
+if TYPE_CHECKING:
+    from fsc.designer.document import Document
+    from fsc.designer.sim_view import SimView
+
 MANUAL, RECORDED = "manual", "recorded"
+FieldWidget = QCheckBox | QSpinBox | QDoubleSpinBox
 
 
 class RunPanel(QWidget):
@@ -62,9 +68,9 @@ class RunPanel(QWidget):
     paused = Signal(str)
     """The run stopped (the reason: "paused", a breakpoint, the end, an error)."""
 
-    def __init__(self, document, scene, parent: QWidget | None = None) -> None:
+    def __init__(self, document: Document, scene, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.document = None
+        self.document: Document | None = None
         self.scene = scene
         self.session: RunSession | None = None
         self.source: RobotSource = ManualSource()
@@ -72,9 +78,9 @@ class RunPanel(QWidget):
         self.breakpoints: set[str] = set()
         self._pending_renames: dict[str, str] = {}
         self._design_changed = False
-        self.field_widgets: dict[str, QWidget] = {}
+        self.field_widgets: dict[str, FieldWidget] = {}
         self._shown_fields: dict[str, tuple] = {}
-        self.sim_view = None
+        self.sim_view: SimView | None = None
         self.timer = QTimer(self)
         self.timer.timeout.connect(self._tick)
 
@@ -192,7 +198,7 @@ class RunPanel(QWidget):
 
     # ---- the document ----------------------------------------------------------------------
 
-    def set_document(self, document) -> None:
+    def set_document(self, document: Document) -> None:
         if self.document is document:
             return
         if self.document is not None:
@@ -215,6 +221,8 @@ class RunPanel(QWidget):
         self._set_status("Not started: Step (F10) or Run (F5)")
 
     def _model_changed(self, change) -> None:
+        if self.document is None:
+            return
         if self.document.profile is None and (change.structure or change.content) \
                 and self._fields() != self._shown_fields:
             self._build_field_controls()
@@ -344,6 +352,7 @@ class RunPanel(QWidget):
             note.setWordWrap(True)  # read whole in a narrow dock, not cut off
             self.fields_form.addRow(note)
         for name, (type_, initial, description) in self._shown_fields.items():
+            widget: FieldWidget
             if type_ == "bool":
                 widget = QCheckBox()
                 widget.setChecked(bool(initial))
@@ -365,7 +374,7 @@ class RunPanel(QWidget):
             self.field_widgets[name] = widget
             self.fields_form.addRow(f"{name}:", widget)
 
-    def _fields(self) -> dict[str, tuple[str, object, str]]:
+    def _fields(self) -> dict[str, tuple[str, bool | int | float, str]]:
         """name -> (type, initial value, description) of the manual controls: the
         platform's robot fields, or without one the fields the conditions read."""
         if self.document is None:
@@ -407,6 +416,8 @@ class RunPanel(QWidget):
     def _ensure_session(self) -> bool:
         """A session to step, on the design as it is now; False (and why, shown) if none."""
         document = self.document
+        if document is None:
+            return False
         if self.session is None:
             try:
                 self.session = RunSession(copy.deepcopy(document.machine), document.profile,
@@ -438,7 +449,7 @@ class RunPanel(QWidget):
 
     def step(self) -> bool:
         """One planner step; False when none was made (the panel says why)."""
-        if not self._ensure_session():
+        if not self._ensure_session() or self.session is None:  # True: it made a session
             self.pause()
             return False
         try:
@@ -446,11 +457,11 @@ class RunPanel(QWidget):
         except (RunBlocked, FscError) as exc:
             self.pause(f"Stopped: {exc}", error=True)
             return False
-        if outcome.finished:
+        record = outcome.record
+        if record is None:  # outcome.finished
             self.pause(f"The robot source has nothing left ({self.source.describe()}): "
                        "Reset to run again")
             return False
-        record = outcome.record
         self.timeline.append([record])
         if self.timeline.at_end:  # not while the user looks at an earlier step
             self._show_live(record)
@@ -550,12 +561,15 @@ class RunPanel(QWidget):
     def toggle_breakpoint(self, element_id: str) -> bool:
         if element_id in self.breakpoints:
             self.breakpoints.discard(element_id)
-        elif self.document.kind_of(element_id) in ("state", "transition"):
+        elif self.document is not None and \
+                self.document.kind_of(element_id) in ("state", "transition"):
             self.breakpoints.add(element_id)
         self._refresh_breakpoints()
         return element_id in self.breakpoints
 
     def toggle_breakpoint_on_selection(self) -> None:
+        if self.document is None:
+            return
         selected = [i for i in self.document.selected_ids() if i]
         if not selected:
             self._set_status("Select a state or a transition to put a breakpoint on it")

@@ -15,10 +15,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fsc.designer.robot_sources import RobotSource
 from fsc.errors import FscError
 from fsc.trace import StepRecord, write_trace
+
+if TYPE_CHECKING:
+    from fsc.engine import Engine
 
 
 class RunBlocked(FscError):
@@ -58,7 +62,7 @@ class RunSession:
         """Why the run cannot go on (None: it can)."""
         self._robot = None
         self._actions = None
-        self.engine = None
+        self.engine: Engine | None = None
         self.reset()
 
     # ---- engine ----------------------------------------------------------------------------
@@ -132,26 +136,30 @@ class RunSession:
             raise RunBlocked(self.blocked)
         from fsc.engine import StepError
 
+        assert self.engine is not None  # not blocked: reset or update_design made one
+
         try:
             if not self.source.step(self.engine):
                 return StepOutcome(None)
         except StepError as exc:  # e.g. a field read before any input gave it
             raise RunBlocked(str(exc)) from exc
         record = self.engine.last_record
+        assert record is not None, "a step was just made"
         self.records.append(record)
         hit = None
-        if record.transition in self.breakpoints:
-            hit = record.transition
-        elif record.transition is not None:
-            hit = next((s for s in self.entered(record.transition) if s in self.breakpoints),
-                       None)
+        if record.transition is not None:
+            if record.transition in self.breakpoints:
+                hit = record.transition
+            else:
+                hit = next((s for s in self.entered(record.transition)
+                            if s in self.breakpoints), None)
         return StepOutcome(record, hit)
 
     def entered(self, transition_id: str) -> tuple[str, ...]:
         """The states that taking ``transition_id`` has just entered: the target and its
         active descendants (nothing for a targetless transition)."""
         _, transition = self.machine.transition(transition_id)
-        chain = self.engine.active_chain
+        chain = self.active_chain
         if transition.target is None or transition.target not in chain:
             return ()
         return chain[chain.index(transition.target):]
