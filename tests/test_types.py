@@ -1,8 +1,6 @@
-"""The Qt-free layers stay clean under mypy ([tool.mypy] in pyproject.toml).
-
-The model, the condition language, the engine, file formats, platforms, the simulation, the
-command line and the code generators are type-checked; the designer (Qt widgets) is not yet.
-"""
+"""The whole package stays clean under mypy ([tool.mypy] in pyproject.toml): the model, the
+condition language, the engine, file formats, platforms, the simulation, the command line, the
+code generators and the designer."""
 
 import shutil
 import subprocess
@@ -11,26 +9,10 @@ from pathlib import Path
 
 REPO = Path(__file__).parents[1]
 
-CHECKED = [
-    "src/fsc/model.py",
-    "src/fsc/diagnostics.py",
-    "src/fsc/errors.py",
-    "src/fsc/reserved.py",
-    "src/fsc/checker.py",
-    "src/fsc/trace.py",
-    "src/fsc/layout.py",
-    "src/fsc/conditions",
-    "src/fsc/engine",
-    "src/fsc/io",
-    "src/fsc/platform",
-    "src/fsc/cli",
-    # With templates/python/static/fsc_runtime.py, the stand-alone runtime copied into user
-    # projects, unannotated (it runs with Python alone): mypy checks its module and class level.
-    "src/fsc/codegen",
-    # The simulation but its Qt viewer.
-    *sorted(str(p.relative_to(REPO)) for p in (REPO / "src/fsc/sim").glob("*.py")
-            if p.name != "sim_view.py"),
-]
+# The whole package, the designer's Qt widgets included. templates/python/static/fsc_runtime.py,
+# the stand-alone runtime copied into user projects, is unannotated on purpose (it runs with
+# Python alone): mypy checks its module and class level.
+CHECKED = ["src/fsc"]
 
 
 def test_mypy_finds_nothing(tmp_path):
