@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import keyword
 
-_CPP = """
+CPP_KEYWORDS: frozenset[str] = frozenset("""
 alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t char16_t
 char32_t class compl concept const consteval constexpr constinit const_cast continue co_await
 co_return co_yield decltype default delete do double dynamic_cast else enum explicit export
@@ -19,7 +19,8 @@ nullptr operator or or_eq private protected public register reinterpret_cast req
 short signed sizeof static static_assert static_cast struct switch template this thread_local
 throw true try typedef typeid typename union unsigned using virtual void volatile wchar_t while
 xor xor_eq
-"""
+""".split())
+"""The keywords of C++17 and C++20 (alternative operator spellings included)."""
 _ECMASCRIPT = """
 break case catch class const continue debugger default delete do else enum export extends false
 finally for function if import in instanceof new null return super switch this throw true try
@@ -28,7 +29,7 @@ public await
 """
 
 RESERVED_WORDS: frozenset[str] = frozenset(
-    set(keyword.kwlist) | set(_CPP.split()) | set(_ECMASCRIPT.split())
+    set(keyword.kwlist) | CPP_KEYWORDS | set(_ECMASCRIPT.split())
 )
 
 
@@ -36,7 +37,7 @@ def reserved_in(name: str) -> str | None:
     """The language that reserves ``name`` (for the message), or None when it is free."""
     if keyword.iskeyword(name):
         return "Python"
-    if name in _CPP.split():
+    if name in CPP_KEYWORDS:
         return "C++"
     if name in _ECMASCRIPT.split():
         return "ECMAScript"

@@ -12,16 +12,10 @@ from __future__ import annotations
 import keyword
 import re
 
-CPP_KEYWORDS = frozenset("""
-alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t char16_t
-char32_t class compl concept const consteval constexpr constinit const_cast continue co_await
-co_return co_yield decltype default delete do double dynamic_cast else enum explicit export
-extern false float for friend goto if inline int long mutable namespace new noexcept not not_eq
-nullptr operator or or_eq private protected public register reinterpret_cast requires return
-short signed sizeof static static_assert static_cast struct switch template this thread_local
-throw true try typedef typeid typename union unsigned using virtual void volatile wchar_t while
-xor xor_eq final override main NULL
-""".split())
+from fsc.reserved import CPP_KEYWORDS as LANGUAGE_CPP_KEYWORDS
+
+# The language's keywords, and names the generated code or its toolchain claims as well.
+CPP_KEYWORDS = LANGUAGE_CPP_KEYWORDS | {"final", "override", "main", "NULL"}
 
 CPP_MEMBERS = frozenset({"actions", "select", "id", "index", "target_leaf", "condition",
                          "check", "take", "robot_type", "name", "dispatch", "leaf_info",
