@@ -14,7 +14,7 @@ or its selection changes, and every edit goes through a ``Document`` method (one
 command). An edit the model refuses (``ModelError``: a duplicate or invalid id, a value that is
 not a literal...) shows the model's message under the form and puts the field back; nothing
 changes.
-The Parent and Target boxes apply a choice once it is made (:class:`ChoiceComboBox`), not
+The Parent, Target and Platform boxes apply a choice once it is made (:class:`ChoiceComboBox`), not
 each entry the arrow keys pass.
 """
 
@@ -290,7 +290,9 @@ class PropertyBrowser(QWidget):
         self.machine_page = QWidget()
         form = _form(self.machine_page)
         self.machine_name = QLineEdit()
-        self.machine_platform = QComboBox()
+        # browsing the closed box only shows a profile; a real choice (or a typed path on
+        # Enter / focus-out, through the line edit) applies, one undo step each
+        self.machine_platform = ChoiceComboBox()
         self.machine_platform.setEditable(True)
         platform_edit = self.machine_platform.lineEdit()
         assert platform_edit is not None  # an editable combo box has a line edit
@@ -313,7 +315,7 @@ class PropertyBrowser(QWidget):
         self.stack.addWidget(self.machine_page)
 
         self.machine_name.editingFinished.connect(self._name_edited)
-        self.machine_platform.activated.connect(lambda _i: self._platform_edited())
+        self.machine_platform.committed.connect(lambda _i: self._platform_edited())
         platform_edit.editingFinished.connect(self._platform_edited)
         self.constants.cellChanged.connect(self._constant_cell_changed)
         self.add_constant_button.clicked.connect(self.add_constant)
@@ -444,6 +446,7 @@ class PropertyBrowser(QWidget):
         if machine.platform and combo.findText(machine.platform) < 0:
             combo.addItem(machine.platform, machine.platform)
         combo.setCurrentIndex(combo.findText(machine.platform or ""))
+        combo.settle()
         profile = document.profile
         if profile is not None:
             self.platform_info.setText(profile.description or profile.name)

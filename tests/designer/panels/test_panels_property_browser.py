@@ -244,3 +244,52 @@ def test_choosing_a_platform_loads_it(doc, browser, qtbot):
     doc.undo_stack.undo()
     assert doc.machine.platform is None and doc.profile is None
     assert combo.currentText() == ""
+
+
+def test_arrow_keys_on_the_closed_platform_box_apply_one_choice(doc, browser, qtbot):
+    combo = browser.machine_platform
+    browser.activateWindow()
+    qtbot.waitActive(browser)
+    combo.setFocus()
+    qtbot.waitUntil(combo.hasFocus)
+    for shown in ("empty", "soccer"):  # browsing shows each profile, the design keeps none
+        qtbot.keyClick(combo, Qt.Key.Key_Down)
+        assert not combo.view().isVisible()
+        assert combo.currentText() == shown
+        assert doc.machine.platform is None and doc.undo_stack.count() == 0
+    qtbot.keyClick(combo, Qt.Key.Key_Return)
+    assert doc.machine.platform == "soccer" and doc.profile.name == "soccer"
+    assert doc.undo_stack.count() == 1  # one step for the one choice
+    # browsing back and leaving the box applies what it shows, once
+    qtbot.keyClick(combo, Qt.Key.Key_Up)
+    assert combo.currentText() == "empty" and doc.machine.platform == "soccer"
+    qtbot.keyClick(combo, Qt.Key.Key_Tab)
+    assert not combo.hasFocus()
+    assert doc.machine.platform == "empty" and doc.undo_stack.count() == 2
+    doc.undo_stack.undo()
+    assert doc.machine.platform == "soccer" and combo.currentText() == "soccer"
+
+
+def test_escape_on_the_platform_box_takes_back_the_browsed_profile(doc, browser, qtbot):
+    combo = browser.machine_platform
+    browser.activateWindow()
+    qtbot.waitActive(browser)
+    combo.setFocus()
+    qtbot.waitUntil(combo.hasFocus)
+    qtbot.keyClick(combo, Qt.Key.Key_Down)
+    assert combo.currentText() == "empty"
+    qtbot.keyClick(combo, Qt.Key.Key_Escape)
+    assert combo.currentText() == ""
+    qtbot.keyClick(combo, Qt.Key.Key_Tab)
+    assert doc.machine.platform is None and doc.undo_stack.count() == 0
+
+
+def test_a_typed_platform_path_applies_on_enter(doc, browser, qtbot):
+    combo = browser.machine_platform
+    combo.setFocus()
+    combo.lineEdit().selectAll()
+    qtbot.keyClicks(combo, "my.platform.toml")
+    assert doc.machine.platform is None  # typing alone applies nothing
+    qtbot.keyClick(combo, Qt.Key.Key_Return)
+    assert doc.machine.platform == "my.platform.toml"
+    assert doc.undo_stack.count() == 1
