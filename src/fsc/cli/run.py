@@ -137,11 +137,7 @@ def load_inputs(path: str, profile: Any) -> list[dict[str, Any]]:
     # read_inputs skips blank lines: map each input back to its line in the file
     text = Path(path).read_text(encoding="utf-8")
     linenos = [n for n, line in enumerate(text.splitlines(), 1) if line.strip()]
-    if profile is None:
-        robot = InputRobot()
-    else:
-        fields = profile.fields.values()
-        robot = InputRobot({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
+    robot = InputRobot.for_profile(profile)
     for lineno, line in zip(linenos, inputs, strict=True):
         try:
             robot.apply(line)

@@ -32,15 +32,6 @@ class SourceError(FscError):
     """A robot source that cannot start (a missing simulator, an unreadable inputs file)."""
 
 
-def profile_robot(profile) -> InputRobot:
-    """An input robot with the profile's typed fields at their initial values (no profile:
-    any field may be set, reading an unset one is an error naming it)."""
-    if profile is None:
-        return InputRobot()
-    fields = profile.fields.values()
-    return InputRobot({f.name: f.type for f in fields}, {f.name: f.initial for f in fields})
-
-
 def design_fields(machine) -> dict[str, str]:
     """For a design without a platform: the robot fields its conditions read, with the type
     their use implies (``bool`` when used as a truth value, else ``float``), in first-use
@@ -119,7 +110,7 @@ class ManualSource(RobotSource):
                 self.robot = InputRobot(fields)
                 self._fields = fields
         elif self.robot is None or profile is not self._profile:
-            self.robot = profile_robot(profile)  # values the user set survive a reset
+            self.robot = InputRobot.for_profile(profile)  # values the user set survive a reset
         self._profile = profile
         return build_engine(self.robot, None)
 
@@ -154,7 +145,7 @@ class RecordedSource(RobotSource):
 
     def open(self, machine, profile, build_engine: BuildEngine):
         self.position = 0
-        self.robot = profile_robot(profile)
+        self.robot = InputRobot.for_profile(profile)
         return build_engine(self.robot, None)
 
     def step(self, engine) -> bool:

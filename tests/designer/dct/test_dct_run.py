@@ -13,9 +13,10 @@ from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QCheckBox
 
 from fsc.designer import robot_sources
-from fsc.designer.robot_sources import RobotSource, profile_robot
+from fsc.designer.robot_sources import RobotSource
 from fsc.engine import Engine
 from fsc.layout import auto_layout
+from fsc.trace import InputRobot
 
 
 def press(window, keys: str) -> None:
@@ -247,7 +248,7 @@ class FakeSimulator(RobotSource):
 
     def open(self, machine, profile, build_engine):
         self.n = 0
-        self.robot = profile_robot(profile)
+        self.robot = InputRobot.for_profile(profile)
         actions = {a: (lambda robot, a=a: self.calls.append(a)) for a in profile.actions}
         return build_engine(self.robot, actions)
 
