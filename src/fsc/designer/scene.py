@@ -8,7 +8,8 @@ reconciled against the model (items added, removed or re-synced; nothing rebuilt
 Gestures: drag a state to move it (snapped to the grid, pushed as commands sharing one merge key,
 so one drag is one undo step; dropped inside a composite state it is nested there); drag from a
 state's edge (or with Shift, or with the Transition tool) to another state to draw a transition,
-or with the Transition tool click the source and then the target; double-click a state or a
+or with the Transition tool click the source and then the target (the pointer comes back after
+one transition; hold Shift on the last click to keep the tool); double-click a state or a
 transition's label to rename it inline; drag a composite's corner to resize it; drop the
 toolbox's State on the canvas (inside a state: nested).
 """
@@ -503,8 +504,8 @@ class DiagramScene(QGraphicsScene):
             # Transition tool, second click: the target
             source = self._pending_source
             self.cancel_gesture()
-            if item is not None:
-                self._add_transition(source, item.element_id)
+            if item is not None and self._add_transition(source, item.element_id):
+                self._transition_tool_done(event)
             event.accept()
             return
         if item is not None:
@@ -588,7 +589,8 @@ class DiagramScene(QGraphicsScene):
                 return
             self._remove_rubber_line()
             if target is not None and (moved or target.element_id != g["source"]):
-                self._add_transition(g["source"], target.element_id)
+                if self._add_transition(g["source"], target.element_id):
+                    self._transition_tool_done(event)
             elif moved:
                 self.message.emit("A transition must end on a state")
         event.accept()
@@ -692,14 +694,23 @@ class DiagramScene(QGraphicsScene):
             self.removeItem(self._rubber_line)
             self._rubber_line = None
 
-    def _add_transition(self, source: str, target: str) -> None:
+    def _add_transition(self, source: str, target: str) -> bool:
+        """Add the transition (selected afterwards); False when the model refuses it."""
         try:
             tid = self._doc.add_transition(source, target)
         except ModelError as exc:
             self.message.emit(str(exc))
-            return
+            return False
         self._doc.select([tid])
         self.message.emit(f"Added transition {tid}: {source} -> {target}")
+        return True
+
+    def _transition_tool_done(self, event: QGraphicsSceneMouseEvent) -> None:
+        # as in Qt Creator's SCXML editor and Groot, drawing a transition is one gesture:
+        # the pointer comes back after it, unless Shift keeps the tool for the next one
+        if self._mode == self.TRANSITION and not (
+                event.modifiers() & Qt.KeyboardModifier.ShiftModifier):
+            self.set_mode(self.SELECT)
 
     # ---- inline rename -------------------------------------------------------------------
 

@@ -16,6 +16,8 @@ from fsc.designer.items import GRID
 from fsc.designer.scene import TOOL_MIME
 from fsc.designer.toolbox import tool_mime_data
 
+SHIFT = Qt.KeyboardModifier.ShiftModifier
+
 
 def test_toolbox_state_button_starts_a_drag_with_the_state_tool(window, monkeypatch):
     seen = []
@@ -106,21 +108,44 @@ def test_transition_tool_click_source_then_target_and_self_loop(window):
     assert window.scene.mode == "transition"
     click(window, *state_centre(window, "A"))
     assert doc.machine.state("A").transitions == []  # waiting for the target
-    click(window, *state_centre(window, "B"))
+    click(window, *state_centre(window, "B"), SHIFT)  # Shift on the target keeps the tool
+    assert window.scene.mode == "transition"
     click(window, *state_centre(window, "B"))
     click(window, *state_centre(window, "B"))  # same state twice: a self-transition
     assert [(t.id, t.target) for t in doc.machine.state("A").transitions] == [("T1", "B")]
     assert [(t.id, t.target) for t in doc.machine.state("B").transitions] == [("T2", "B")]
+    # one transition drawn without Shift: the pointer is back (as in Qt Creator and Groot)
+    assert window.scene.mode == "select" and window.toolbox.pointer_button.isChecked()
     loop = window.scene.transition_items["T2"].path().boundingRect()
     b = window.scene.state_rect("B")
     assert loop.top() < b.top()  # drawn as a loop above the box
     # Escape cancels a half-drawn transition
+    window.toolbox.transition_button.click()
     click(window, *state_centre(window, "A"))
     QTest.keyClick(window.view.viewport(), Qt.Key.Key_Escape)
     click(window, *state_centre(window, "B"))
     assert len(doc.machine.state("A").transitions) == 1
     window.toolbox.pointer_button.click()
     assert window.scene.mode == "select"
+
+
+def test_the_transition_tool_draws_one_drag_then_gives_the_pointer_back(window):
+    doc = two_states(window)
+    window.toolbox.transition_button.click()
+    drag(window, state_centre(window, "A"), (0, 250))  # released on no state: tool kept
+    assert doc.machine.state("A").transitions == [] and window.scene.mode == "transition"
+    drag(window, state_centre(window, "A"), state_centre(window, "B"), modifiers=SHIFT)
+    assert window.scene.mode == "transition"  # Shift: on to the next one
+    drag(window, state_centre(window, "B"), state_centre(window, "A"))
+    assert [t.target for t in doc.machine.state("A").transitions] == ["B"]
+    assert [t.target for t in doc.machine.state("B").transitions] == ["A"]
+    assert window.scene.mode == "select" and window.toolbox.pointer_button.isChecked()
+    # with the pointer back, a press in a state's middle moves it, draws nothing
+    before = doc.machine.state("A").x
+    drag(window, state_centre(window, "A"), (state_centre(window, "A")[0] + 80,
+                                             state_centre(window, "A")[1]))
+    assert doc.machine.state("A").x > before
+    assert len(doc.machine.state("A").transitions) == 1
 
 
 def test_parallel_transitions_are_drawn_apart_with_priorities(window):
