@@ -96,7 +96,8 @@ class Toolbox(QWidget):
                                          "state to nest it there); click to add one in view")
         self.transition_button = self._button(
             QToolButton(), "Transition", "transition",
-            "Click a source state, then its target; or drag from one to the other")
+            "Click a source state, then its target; or drag from one to the other.\n"
+            "The pointer comes back after one; hold Shift to draw several")
         self.pointer_button.setCheckable(True)
         self.transition_button.setCheckable(True)
         self.pointer_button.setChecked(True)
