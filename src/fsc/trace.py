@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import IO, Any, NamedTuple
 
 from fsc.errors import FscError
+from fsc.platform.profile import TYPE_DEFAULTS
 
 
 class TraceError(FscError):
@@ -184,7 +185,6 @@ def read_inputs(path: str | Path) -> list[dict[str, Any]]:
 
 
 _TYPES: dict[str, tuple[type, ...]] = {"bool": (bool,), "int": (int,), "float": (int, float)}
-_DEFAULTS = {"bool": False, "int": 0, "float": 0.0}
 
 
 class _Fields:
@@ -219,7 +219,7 @@ class InputRobot(_Fields):
         object.__setattr__(self, "_types", dict(fields) if fields is not None else None)
         initial = initial or {}
         for name, type_ in (fields or {}).items():
-            self.set(name, initial.get(name, _DEFAULTS.get(type_, 0)))
+            self.set(name, initial.get(name, TYPE_DEFAULTS.get(type_, 0)))
 
     @classmethod
     def for_profile(cls, profile: Any | None) -> InputRobot:

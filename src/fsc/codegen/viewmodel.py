@@ -17,6 +17,7 @@ from fsc.codegen.names import snake, target_names
 from fsc.codegen.targets import CodegenError, Target
 from fsc.diagnostics import error
 from fsc.model import Machine, State, is_identifier
+from fsc.platform.profile import TYPE_DEFAULTS
 
 LINE_RESET = "#line @FSC_LINE_RESET@"
 """Templates write ``{{ line_reset }}`` after design code under a ``#line``; the generator
@@ -36,7 +37,7 @@ CTYPES = {"bool": ("bool", "false", "as_bool"), "int": ("std::int64_t", "0", "as
 
 def _python_value(value, kind: str):
     if value is None:
-        value = {"bool": False, "int": 0, "float": 0.0}[kind]
+        value = TYPE_DEFAULTS[kind]
     return float(value) if kind == "float" else value
 
 

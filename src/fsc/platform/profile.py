@@ -49,6 +49,8 @@ from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.reserved import reserved_in
 
 TYPES = ("bool", "int", "float")
+TYPE_DEFAULTS: dict[str, bool | int | float] = {"bool": False, "int": 0, "float": 0.0}
+"""A field's value before any input sets it, when the profile gives no default."""
 BUILTIN_TARGETS = ("cpp", "python")
 SUFFIX = ".platform.toml"
 _ARTICLE = {"bool": "a", "int": "an", "float": "a"}
@@ -76,7 +78,7 @@ class Field:
     def initial(self) -> bool | int | float:
         if self.default is not None:
             return self.default
-        return {"bool": False, "int": 0, "float": 0.0}[self.type]
+        return TYPE_DEFAULTS[self.type]
 
 
 @dataclass(frozen=True)
