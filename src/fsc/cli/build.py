@@ -16,7 +16,7 @@ from pathlib import Path
 
 import click
 
-from fsc.cli.common import EXIT_ERRORS, EXIT_INTERRUPTED, EXIT_OK, EXIT_UNUSABLE
+from fsc.cli.common import CONTEXT_SETTINGS, EXIT_ERRORS, EXIT_INTERRUPTED, EXIT_OK, EXIT_UNUSABLE
 from fsc.cli.generate import force_option, generate_or_exit, outdir_option, target_option
 
 
@@ -48,7 +48,7 @@ Exit status: 0 built, 1 the design has errors or the build failed or timed out,
 2 unusable input or a command that cannot start, 130 interrupted."""
 
 
-@click.command("build", epilog=EPILOG)
+@click.command("build", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("file", type=click.Path(dir_okay=False))
 @target_option
 @outdir_option

@@ -16,6 +16,7 @@ import click
 
 from fsc.checker import check
 from fsc.cli.common import (
+    CONTEXT_SETTINGS,
     EXIT_ERRORS,
     EXIT_OK,
     EXIT_UNUSABLE,
@@ -138,7 +139,7 @@ Exit status: 0 clean or warnings only, 1 errors in a design, 2 a file that
 cannot be used at all (missing, unreadable, not XML) or a bad option."""
 
 
-@click.command("check", epilog=EPILOG)
+@click.command("check", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=True))
 @click.option("--color/--no-color", default=None,
               help="Colour the output (default: only on a terminal).")

@@ -15,6 +15,11 @@ from typing import NoReturn
 
 import click
 
+# Every command takes -h as well as --help, however it is invoked: click caches a command's help
+# option at its first use, so settings given only to the `fsc` group would be lost whenever the
+# command ran on its own first (as in tests and embedding code).
+CONTEXT_SETTINGS = {"help_option_names": ["-h", "--help"]}
+
 EXIT_OK = 0
 EXIT_ERRORS = 1
 """The design or its data has errors (or a build or step failed)."""

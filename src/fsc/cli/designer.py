@@ -12,7 +12,7 @@ from pathlib import Path
 
 import click
 
-from fsc.cli.common import EXIT_UNUSABLE, check_output_file, fail
+from fsc.cli.common import CONTEXT_SETTINGS, EXIT_UNUSABLE, check_output_file, fail
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
 """What ``--screenshot`` can write (Qt's built-in image writers)."""
@@ -28,7 +28,7 @@ Exit status: 0 closed normally, 2 the window cannot open here (no display) or
 FILE cannot be opened."""
 
 
-@click.command("designer", epilog=EPILOG)
+@click.command("designer", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("file", required=False, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--screenshot", "screenshot", type=click.Path(dir_okay=False, path_type=Path),
               help="Render the window offscreen to this PNG and exit.")

@@ -19,6 +19,7 @@ import click
 from fsc.checker import check
 from fsc.cli.check import load_profile_for, scxml_hint
 from fsc.cli.common import (
+    CONTEXT_SETTINGS,
     EXIT_ERRORS,
     EXIT_UNUSABLE,
     check_output_file,
@@ -83,7 +84,7 @@ Exit status: 0 written, 1 the design cannot be exported (SCXML needs a design
 without errors), 2 unusable input or an output that cannot be written."""
 
 
-@click.command("export", epilog=EPILOG)
+@click.command("export", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--to", "fmt", type=click.Choice(FORMATS),
               help="What to write: standard SCXML, Graphviz DOT, Mermaid, SVG or PNG "

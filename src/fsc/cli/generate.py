@@ -20,6 +20,7 @@ from typing import Any
 import click
 
 from fsc.cli.common import (
+    CONTEXT_SETTINGS,
     EXIT_ERRORS,
     EXIT_OK,
     EXIT_UNUSABLE,
@@ -201,7 +202,7 @@ Exit status: 0 generated, 1 the design has errors (nothing is written), 2 an
 unusable design file, target or output folder."""
 
 
-@click.command("generate", epilog=EPILOG)
+@click.command("generate", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("file", type=click.Path(dir_okay=False))
 @target_option
 @outdir_option

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import click
 
-from fsc.cli.common import EXIT_UNUSABLE, check_output_file, fail, os_reason
+from fsc.cli.common import CONTEXT_SETTINGS, EXIT_UNUSABLE, check_output_file, fail, os_reason
 from fsc.diagnostics import error, sort_key
 from fsc.errors import DesignLoadError, FscError
 from fsc.io.fsc_format import save_fsc
@@ -32,7 +32,7 @@ Exit status: 0 imported (what does not map onto an FSC is reported with its
 line), 2 refused: not SCXML, unreadable, or an output that cannot be written."""
 
 
-@click.command("import", epilog=EPILOG)
+@click.command("import", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("-o", "--output", type=click.Path(dir_okay=False),
               help="The .fsc file to write (default: SOURCE with the suffix .fsc).")

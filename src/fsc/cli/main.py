@@ -14,7 +14,7 @@ import sys
 
 import click
 
-from fsc.cli.common import EXIT_INTERNAL, EXIT_INTERRUPTED
+from fsc.cli.common import CONTEXT_SETTINGS, EXIT_INTERNAL, EXIT_INTERRUPTED
 
 # name -> (module, attribute, one-line help shown by `fsc --help`)
 SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
@@ -99,8 +99,7 @@ failed), 2 unusable input or usage, 3 a bug in fsc, 130 interrupted (Ctrl-C).
 Run 'fsc COMMAND --help' for the options of one command."""
 
 
-@click.group("fsc", cls=LazyGroup, epilog=EPILOG,
-             context_settings={"help_option_names": ["-h", "--help"]})
+@click.group("fsc", cls=LazyGroup, epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.version_option(None, "-V", "--version", package_name="fsc-designer",
                       message="%(prog)s %(version)s")
 def cli() -> None:

@@ -35,6 +35,7 @@ import click
 
 from fsc.cli.check import load_profile_for, scxml_hint
 from fsc.cli.common import (
+    CONTEXT_SETTINGS,
     EXIT_ERRORS,
     EXIT_INTERRUPTED,
     EXIT_UNUSABLE,
@@ -282,7 +283,7 @@ Exit status: 0 ran, 1 the design cannot run or a step failed, 2 unusable input
 or usage, 130 interrupted (the steps done are still written)."""
 
 
-@click.command("run", epilog=EPILOG)
+@click.command("run", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--inputs", "inputs_path", type=click.Path(dir_okay=False), metavar="INPUTS.jsonl",
               help="JSON Lines: one object of robot field values per step.")
