@@ -37,6 +37,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 from PySide6.QtCore import QRectF  # noqa: E402
 from PySide6.QtGui import QImage, QPainter  # noqa: E402
 from PySide6.QtWidgets import QApplication  # noqa: E402
+from timing import best  # noqa: E402
 
 from fsc.designer.document import Document  # noqa: E402
 from fsc.designer.scene import DiagramScene  # noqa: E402
@@ -67,15 +68,6 @@ def grid_design(states: int, per_state: int, seed: int = 6, local: bool = True) 
                                                 f"robot.v > {rng.randrange(100)}"))
         machine.states.append(state)
     return machine
-
-
-def best(repeat: int, work) -> tuple[float, object]:
-    times, result = [], None
-    for _ in range(repeat):
-        start = time.perf_counter()
-        result = work()
-        times.append(time.perf_counter() - start)
-    return min(times), result
 
 
 def paint(scene: DiagramScene, rect: QRectF, size=(1400, 880)) -> QImage:

@@ -22,27 +22,19 @@ import argparse
 import random
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 from lxml import etree
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 
+from timing import best  # noqa: E402
+
 from fsc.checker import RULES, Context, check  # noqa: E402
 from fsc.conditions.analysis import ANALYSIS_CACHE  # noqa: E402
 from fsc.io.fsc_format import read_fsc, save_fsc, write_fsc  # noqa: E402
 from fsc.io.xmlsafe import parse_xml  # noqa: E402
 from helpers.machines import random_machine  # noqa: E402
-
-
-def best(repeat: int, work) -> tuple[float, object]:
-    times, result = [], None
-    for _ in range(repeat):
-        start = time.perf_counter()
-        result = work()
-        times.append(time.perf_counter() - start)
-    return min(times), result
 
 
 def main() -> None:
