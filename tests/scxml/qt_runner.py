@@ -1,29 +1,40 @@
 """Drive an exported SCXML document on Qt SCXML (PySide6-Addons), the engine nobody here wrote.
 
-The host contract of docs/scxml.md, done from Python: assign ``robot`` in the ECMAScript data
-model, raise ``fsc.step``, let Qt run the macrostep, and collect the ``fsc.action.*`` and
-``fsc.transition.*`` events the document sends out. PySide6 6.12 cannot bind
-``QScxmlStateMachine.connectToEvent`` (every call raises ValueError), so the events are taken
-through Qt's own QML wrapper of it, ``EventConnection`` from the ``QtScxml`` QML module.
+The host contract of docs/scxml.md, done from Python: assign ``robot`` and ``fsc_now`` in the
+ECMAScript data model, raise ``fsc.step``, let Qt run the macrostep, and collect the
+``fsc.action.*`` and ``fsc.transition.*`` events the document sends out. PySide6 6.12 cannot
+bind ``QScxmlStateMachine.connectToEvent`` (every call raises ValueError), so the events are
+taken through Qt's own QML wrapper of it, ``EventConnection`` from the ``QtScxml`` QML module.
+
+The host reads three things from the document itself: the order of its states (for the
+``active`` chain), ``fsc:period`` (``now(k) = k * period`` when no time is given) and, for each
+leaf, the declared types of its actions' ``<param>``s (``fsc:type``): ECMAScript has one number
+type, and Qt hands an integral double over as an int.
 """
 
 from __future__ import annotations
 
 from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QObject, QUrl, Slot
-from PySide6.QtQml import QQmlComponent, QQmlEngine
+from PySide6.QtQml import QJSValue, QQmlComponent, QQmlEngine
 from PySide6.QtScxml import QScxmlStateMachine
 from PySide6.QtWidgets import QApplication
+from lxml import etree
 
-from fsc.model import Machine
+from fsc.io.scxml import FSC_NS, SCXML_NS
 
 _CONNECTION = b"""import QtQml
 import QtScxml
 EventConnection {
     stateMachine: machine
     events: ["fsc.action", "fsc.transition"]
-    onOccurred: (event) => sink.occurred(event.name)
+    onOccurred: (event) => sink.occurred({name: event.name, data: event.data})
 }
 """
+
+DEFAULT_PERIOD = 0.01
+"""SPEC 8.1: the period of a design without a platform (or a profile without one)."""
+
+_CAST = {"bool": bool, "int": int, "float": float}
 
 
 def application() -> QApplication:
@@ -34,11 +45,13 @@ def application() -> QApplication:
 class _Sink(QObject):
     def __init__(self) -> None:
         super().__init__()
-        self.events: list[str] = []
+        self.events: list[tuple[str, dict]] = []
 
-    @Slot(str)
-    def occurred(self, name: str) -> None:
-        self.events.append(name)
+    @Slot("QVariant")
+    def occurred(self, event) -> None:
+        if isinstance(event, QJSValue):
+            event = event.toVariant()
+        self.events.append((event["name"], dict(event.get("data") or {})))
 
 
 def nest(robot: dict) -> dict:
@@ -58,12 +71,32 @@ def nest(robot: dict) -> dict:
     return out
 
 
+class _Document:
+    """What the host reads from the exported document."""
+
+    def __init__(self, data: bytes) -> None:
+        root = etree.fromstring(data)
+        state = f"{{{SCXML_NS}}}state"
+        self.order = {e.get("id"): i for i, e in enumerate(root.iter(state))}
+        self.period = float(root.get(f"{{{FSC_NS}}}period", DEFAULT_PERIOD))
+        self.decide_act = root.get(f"{{{FSC_NS}}}order") == "decide-act"
+        self.sends: dict[str, list[list[tuple[str, str]]]] = {}
+        """Leaf id -> per action of its chain, in order: its (param, type)s."""
+        for leaf in root.iter(state):
+            for transition in leaf.iterchildren(f"{{{SCXML_NS}}}transition"):
+                if transition.get(f"{{{FSC_NS}}}role") == "actions":
+                    self.sends[leaf.get("id")] = [
+                        [(p.get("name"), p.get(f"{{{FSC_NS}}}type"))
+                         for p in send.iterchildren(f"{{{SCXML_NS}}}param")]
+                        for send in transition.iterchildren(f"{{{SCXML_NS}}}send")]
+
+
 class QtScxmlRun:
     """One exported document running on a QScxmlStateMachine."""
 
-    def __init__(self, document: bytes, machine: Machine) -> None:
+    def __init__(self, document: bytes, machine=None) -> None:
         self.app = application()
-        self.order = {s.id: i for i, s in enumerate(machine.all_states())}
+        self.document = _Document(document)
         buffer = QBuffer()
         buffer.setData(QByteArray(document))
         buffer.open(QIODevice.OpenModeFlag.ReadOnly)
@@ -87,6 +120,7 @@ class QtScxmlRun:
         self.machine.start()
         self._settle()
         self.count = 0
+        self.last_time: float | None = None
 
     def _stable(self) -> None:
         self.stable += 1
@@ -105,24 +139,39 @@ class QtScxmlRun:
 
     def active(self) -> list[str]:
         names = self.machine.activeStateNames(False)
-        return sorted(names, key=lambda n: self.order.get(n, -1))
+        return sorted(names, key=lambda n: self.document.order.get(n, -1))
 
-    def step(self, robot: dict) -> dict:
-        """One planner step; returns SPEC section 7's trace line."""
-        active = self.active()
-        self.machine.dataModel().setScxmlProperty("robot", nest(robot), "")
+    def step(self, robot: dict, now: float | None = None) -> dict:
+        """One planner step; returns SPEC section 7's trace line (with 8.2's ``args``).
+
+        ``now`` is the step's time in seconds (SPEC 8.1); without it, ``k * period``.
+        """
+        before = self.active()
+        if now is None:
+            now = self.count * self.document.period
+        data_model = self.machine.dataModel()
+        data_model.setScxmlProperty("robot", nest(robot), "")
+        data_model.setScxmlProperty("fsc_now", float(now), "")
         self.sink.events.clear()
         self.stable = 0
         self.machine.submitEvent("fsc.step")
         self._settle()
-        actions = [e[len("fsc.action."):] for e in self.sink.events
-                   if e.startswith("fsc.action.")]
-        taken = [e[len("fsc.transition."):] for e in self.sink.events
-                 if e.startswith("fsc.transition.")]
+        # decide-act: the step's record describes the configuration whose actions ran, the one
+        # the step's transition led to
+        active = self.active() if self.document.decide_act else before
+        sent = [(name[len("fsc.action."):], data) for name, data in self.sink.events
+                if name.startswith("fsc.action.")]
+        taken = [name[len("fsc.transition."):] for name, _ in self.sink.events
+                 if name.startswith("fsc.transition.")]
         assert len(taken) <= 1, taken
         record = {"step": self.count, "state": active[-1] if active else None,
-                  "active": active, "actions": actions,
+                  "active": active, "actions": [a for a, _ in sent],
                   "transition": taken[0] if taken else None}
+        declared = self.document.sends.get(active[-1], []) if active else []
+        assert len(declared) == len(sent), (declared, sent)
+        if any(declared):
+            record["args"] = [{name: _CAST[kind](data[name]) for name, kind in params}
+                              for params, (_, data) in zip(declared, sent, strict=True)]
         self.count += 1
         return record
 
