@@ -1,21 +1,22 @@
 """``generate()``: render a target's templates for a design into an output folder.
 
 Output is deterministic (no timestamps, stable order), is written only inside the output folder
-(every path is checked after rendering), and follows the generation-gap pattern: files the target
-marks ``user_owned`` (action implementations, the Makefile) are created once and never
-overwritten. Files whose content did not change are not rewritten, so ``make`` rebuilds only
-what changed.
+(every path is checked after rendering, all of them before the first file is written, and each
+file is replaced atomically, never through a link planted in the folder), and follows the
+generation-gap pattern: files the target marks ``user_owned`` (action implementations, the
+Makefile) are created once and never overwritten. Files whose content did not change are not
+rewritten, so ``make`` rebuilds only what changed.
 """
 
 from __future__ import annotations
 
-import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from fsc.codegen.environment import render, render_string
 from fsc.codegen.targets import CodegenError, Target, load_target
 from fsc.codegen.viewmodel import LINE_RESET, build_view
+from fsc.io.atomic import atomic_write
 from fsc.model import Machine
 
 
@@ -89,18 +90,33 @@ def generate(machine: Machine, target: Target | str | Path, outdir: str | Path, 
     view, rendered = render_outputs(machine, target, outdir, profile=profile,
                                     design_path=design, namespace=namespace)
     result = GenerateResult(outdir, target, view=view)
-    outdir.mkdir(parents=True, exist_ok=True)
-    for relative, text, user_owned in rendered:
-        path = inside(outdir, relative)
-        if user_owned and path.exists():
-            result.kept.append(path)
-            continue
-        _write(path, text.encode("utf-8"), result)
+    planned = [(inside(outdir, relative), text.encode("utf-8"), user_owned)
+               for relative, text, user_owned in rendered]
     if target.static is not None and target.static.is_dir():
         for source in sorted(p for p in target.static.rglob("*") if p.is_file()):
             relative = source.relative_to(target.static).as_posix()
-            _write(inside(outdir, relative), source.read_bytes(), result)
+            planned.append((inside(outdir, relative), source.read_bytes(), False))
+    for path, _data, _user_owned in planned:  # every path is checked before anything is written
+        _check_writable(path, outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    for path, data, user_owned in planned:
+        if user_owned and path.exists():
+            result.kept.append(path)
+            continue
+        _write(path, data, result)
     return result
+
+
+def _check_writable(path: Path, outdir: Path) -> None:
+    """Refuse a path that is a folder or whose folders are files, before any file is written
+    (``inside`` has refused every link that leads out of the output folder)."""
+    if path.is_dir():
+        raise CodegenError(f"cannot write {path}: it is a folder")
+    for folder in path.parents:
+        if folder == outdir or outdir.is_relative_to(folder):
+            break
+        if folder.exists() and not folder.is_dir():
+            raise CodegenError(f"cannot write {path}: {folder} is a file, not a folder")
 
 
 def _write(path: Path, data: bytes, result: GenerateResult) -> None:
@@ -108,9 +124,6 @@ def _write(path: Path, data: bytes, result: GenerateResult) -> None:
         result.unchanged.append(path)
         return
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".fsc-tmp")
-    tmp.write_bytes(data)
-    if path.exists():
-        shutil.copymode(path, tmp)
-    tmp.replace(path)
+    # a fresh unnamed (or randomly named) temporary, never a name someone could plant
+    atomic_write(path, data)
     result.written.append(path)
