@@ -54,6 +54,9 @@ class Source:
     raw: dict[str, str] = field(default_factory=dict)
     """Attribute name -> the value's text as written in the file (entity references not yet
     decoded, line ends normalised to ``\\n``), for :meth:`locate`."""
+    file: str | None = None
+    """The file the element was read from when it is not the design's own: set on the
+    elements an include brought in (:mod:`fsc.includes`); None: the design's file."""
 
     def of(self, attribute: str) -> tuple[int, int]:
         return self.attributes.get(attribute, (self.line, self.column))
@@ -91,11 +94,27 @@ def _source_field():
 
 
 @dataclass
+class Param:
+    """``<param name="x" expr="robot.ball.x"/>``: an action's argument (an expression of the
+    condition language, evaluated just before the action runs, SPEC section 8.2), or, inside
+    an including state, a constant override of the sub-design (``expr`` is a literal)."""
+
+    name: str
+    expr: str
+    source: Source | None = _source_field()
+
+
+@dataclass
 class Action:
     """A reference, by id, to a behaviour the platform provides; runs for one planner step."""
 
     id: str
+    params: list[Param] = field(default_factory=list)
+    """Arguments in document order (SPEC section 8.2); empty: none given."""
     source: Source | None = _source_field()
+
+    def param(self, name: str) -> Param | None:
+        return next((p for p in self.params if p.name == name), None)
 
 
 @dataclass
@@ -126,11 +145,21 @@ class State:
     children: list[State] = field(default_factory=list)
     initial: str | None = None
     """Initial child id of a composite state; None: its first child."""
+    src: str | None = None
+    """A design reused as this state (SPEC section 8.3): a ``.fsc`` path relative to the
+    including file. Such a state has no children of its own in the file; its contents come
+    from the sub-design (:mod:`fsc.includes` resolves them)."""
+    overrides: list[Param] = field(default_factory=list)
+    """Constant overrides of the included sub-design (``expr`` a literal), document order."""
     source: Source | None = _source_field()
 
     @property
     def is_composite(self) -> bool:
         return bool(self.children)
+
+    @property
+    def is_include(self) -> bool:
+        return self.src is not None
 
     @property
     def initial_child(self) -> State | None:
@@ -198,6 +227,20 @@ def parse_literal(text: str) -> bool | int | float:
     return value
 
 
+def _set_param(params: list[Param], name: str, expr: str | None) -> str | None:
+    for i, p in enumerate(params):
+        if p.name == name:
+            old = p.expr
+            if expr is None:
+                del params[i]
+            else:
+                p.expr = expr
+            return old
+    if expr is not None:
+        params.append(Param(name, expr))
+    return None
+
+
 @dataclass
 class RemovedState:
     """Everything :meth:`Machine.remove_state` took away, for :meth:`Machine.restore_state`."""
@@ -212,6 +255,12 @@ class RemovedState:
     parent_initial: str | None
 
 
+ACT_DECIDE = "act-decide"
+DECIDE_ACT = "decide-act"
+STEP_ORDERS = (ACT_DECIDE, DECIDE_ACT)
+"""The values of the root attribute ``order`` (SPEC section 8.4); the first is the default."""
+
+
 @dataclass
 class Machine:
     """A finite state controller: the whole design."""
@@ -223,6 +272,9 @@ class Machine:
     platform: str | None = None
     """Built-in profile name or a path relative to the design file."""
     constants: list[Constant] = field(default_factory=list)
+    order: str | None = None
+    """Step order as written (``act-decide`` or ``decide-act``); None: not written, the
+    default act-decide. Kept as written so a file reads and writes back unchanged."""
     source: Source | None = _source_field()
 
     # ---- queries -------------------------------------------------------------------------
@@ -236,9 +288,25 @@ class Machine:
             return None
         return self.states[0] if self.states else None
 
+    @property
+    def step_order(self) -> str:
+        """The effective step order: ``decide-act`` only when the design says so."""
+        return DECIDE_ACT if self.order == DECIDE_ACT else ACT_DECIDE
+
     def all_states(self) -> Iterator[State]:
         """Every state, nested ones included, depth first in document order."""
         return _depth_first(self.states)
+
+    def includes(self) -> Iterator[State]:
+        """The states that reuse another design (``src=``), document order."""
+        return (s for s in self.all_states() if s.src is not None)
+
+    def uses_behaviour_v2(self) -> bool:
+        """True when the design uses a SPEC section 8 feature in its own file: a step order,
+        an action parameter or an include (``state.time`` in a condition is not looked for
+        here; the condition analysis sees it)."""
+        return self.order is not None or any(
+            s.src is not None or any(a.params for a in s.actions) for s in self.all_states())
 
     def all_transitions(self) -> Iterator[tuple[State, Transition]]:
         for state in self.all_states():
@@ -529,6 +597,29 @@ class Machine:
         old, actions[index].id = actions[index].id, action_id
         return old
 
+    def _action_at(self, state_id: str, index: int) -> Action:
+        actions = self.state(state_id).actions
+        if not 0 <= index < len(actions):
+            raise ModelError(f"state {state_id!r} has no action at position {index + 1}")
+        return actions[index]
+
+    def set_action_param(self, state_id: str, index: int, name: str, expr: str | None
+                         ) -> str | None:
+        """Give (or change, or with None remove) parameter ``name`` of the action at
+        ``index``; a new one goes last. Returns the old expr (None: there was none). The
+        expression is checked elsewhere (the checker), as conditions are."""
+        require_identifier(name, "parameter name")
+        return _set_param(self._action_at(state_id, index).params, name, expr)
+
+    def set_action_params(self, state_id: str, index: int, params: list[Param]
+                          ) -> list[Param]:
+        """Replace all parameters of the action at ``index``; returns the old list."""
+        for p in params:
+            require_identifier(p.name, "parameter name")
+        action = self._action_at(state_id, index)
+        old, action.params = action.params, list(params)
+        return old
+
     def remove_action(self, state_id: str, index: int) -> Action:
         actions = self.state(state_id).actions
         if not 0 <= index < len(actions):
@@ -547,6 +638,34 @@ class Machine:
         """Rename the machine (free text, e.g. "Striker"); returns the old name."""
         old, self.name = self.name, name
         return old
+
+    def set_order(self, order: str | None) -> str | None:
+        """Set the step order (None: unset, the default act-decide); returns the old one."""
+        if order is not None and order not in STEP_ORDERS:
+            raise ModelError(f"step order {order!r} is not one of {', '.join(STEP_ORDERS)}")
+        old, self.order = self.order, order
+        return old
+
+    def set_state_src(self, state_id: str, src: str | None) -> str | None:
+        """Make a state reuse the design at ``src`` (relative to this design's file), or with
+        None a plain state again; returns the old src. A state with children cannot."""
+        state = self.state(state_id)
+        if src is not None:
+            if not src.strip():
+                raise ModelError("an include path cannot be blank (use None for none)")
+            if state.children:
+                raise ModelError(f"state {state_id!r} has child states: a state that reuses "
+                                 "a design takes its contents from that design")
+        old, state.src = state.src, src
+        return old
+
+    def set_override(self, state_id: str, name: str, expr: str | None) -> str | None:
+        """Override (or with None stop overriding) constant ``name`` of the design included
+        by ``state_id``; returns the old expr (None: there was none)."""
+        require_identifier(name, "constant id")
+        if expr is not None:
+            parse_literal(expr)
+        return _set_param(self.state(state_id).overrides, name, expr)
 
     def set_platform(self, platform: str | None) -> str | None:
         """Name the platform profile (built-in name or relative path); returns the old one."""

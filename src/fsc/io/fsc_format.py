@@ -8,7 +8,10 @@ rules themselves are the checker's (:mod:`fsc.checker`).
 
 Writing is deterministic and git-friendly: one element per line, two-space indent, a fixed
 attribute order, integral coordinates without ``.0``. Inside a state the order is
-transitions, actions, child states (Figure 3 puts transitions first).
+constant overrides (``<param>`` of an including state), transitions, actions (each with its
+``<param>`` arguments), child states (Figure 3 puts transitions first). Section 8 of the
+SPEC (``order``, ``src``, ``<param>``) is written only when the design uses it, so a file
+without it reads and writes back byte for byte as before.
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError, ModelError
 from fsc.io.atomic import atomic_write
 from fsc.io.xmlsafe import ParsedXml, gc_paused, parse_xml, read_bytes
-from fsc.model import Action, Constant, Machine, Source, State, Transition
+from fsc.model import Action, Constant, Machine, Param, Source, State, Transition
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
 XML_DECLARATION = b'<?xml version="1.0" encoding="UTF-8"?>\n'
@@ -38,8 +41,9 @@ SCXML_ONLY = frozenset({
 })
 
 # Attributes each element may carry, in the order the writer emits them.
-ROOT_ATTRIBUTES = ("version", "initial", "name", "platform")
-STATE_ATTRIBUTES = ("id", "x", "y", "w", "h", "initial")
+ROOT_ATTRIBUTES = ("version", "initial", "name", "platform", "order")
+STATE_ATTRIBUTES = ("id", "x", "y", "w", "h", "initial", "src")
+PARAM_ATTRIBUTES = ("name", "expr")
 TRANSITION_ATTRIBUTES = ("id", "event", "cond", "target", "lang")
 
 
@@ -102,6 +106,7 @@ class _Reader:
             name=root.get("name", ""),
             initial=root.get("initial"),
             platform=root.get("platform"),
+            order=root.get("order"),
             source=source,
         )
         readers: dict[str, Callable] = {
@@ -166,12 +171,14 @@ class _Reader:
             w=self.number(element, source, "w"),
             h=self.number(element, source, "h"),
             initial=element.get("initial"),
+            src=element.get("src"),
             source=source,
         )
         self.children(element, {
             "transition": lambda e: state.transitions.append(self.transition(e)),
             "action": lambda e: state.actions.append(self.action(e)),
             "state": lambda e: state.children.append(self.state(e)),
+            "param": lambda e: state.overrides.append(self.param(e)),
         }, f"state {state.id!r}")
         return state
 
@@ -197,8 +204,16 @@ class _Reader:
         source = self.parsed.source(element)
         self.unknown_attributes(element, source, ("id",))
         action = Action(element.get("id", ""), source=source)
-        self.children(element, {}, f"action {action.id!r}")
+        self.children(element, {"param": lambda e: action.params.append(self.param(e))},
+                      f"action {action.id!r}")
         return action
+
+    def param(self, element: etree._Element) -> Param:
+        source = self.parsed.source(element)
+        self.unknown_attributes(element, source, PARAM_ATTRIBUTES)
+        param = Param(element.get("name", ""), element.get("expr", ""), source=source)
+        self.children(element, {}, f"param {param.name!r}")
+        return param
 
     def datamodel(self, element: etree._Element) -> list[Constant]:
         source = self.parsed.source(element)
@@ -239,6 +254,7 @@ def write_fsc(machine: Machine) -> bytes:
     _set(root, "initial", machine.initial)
     _set(root, "name", machine.name or None)
     _set(root, "platform", machine.platform)
+    _set(root, "order", machine.order)
     if machine.constants:
         datamodel = etree.SubElement(root, tag("datamodel"))
         for constant in machine.constants:
@@ -254,6 +270,9 @@ def write_fsc(machine: Machine) -> bytes:
         _set(e, "w", None if s.w is None else format_number(s.w))
         _set(e, "h", None if s.h is None else format_number(s.h))
         _set(e, "initial", s.initial)
+        _set(e, "src", s.src)
+        for p in s.overrides:
+            param(e, p)
         for t in s.transitions:
             te = etree.SubElement(e, tag("transition"))
             _set(te, "id", t.id)
@@ -262,9 +281,17 @@ def write_fsc(machine: Machine) -> bytes:
             _set(te, "target", t.target)
             _set(te, "lang", t.lang)
         for a in s.actions:
-            _set(etree.SubElement(e, tag("action")), "id", a.id)
+            ae = etree.SubElement(e, tag("action"))
+            _set(ae, "id", a.id)
+            for p in a.params:
+                param(ae, p)
         for child in s.children:
             state(e, child)
+
+    def param(parent: etree._Element, p: Param) -> None:
+        pe = etree.SubElement(parent, tag("param"))
+        _set(pe, "name", p.name)
+        _set(pe, "expr", p.expr)
 
     for s in machine.states:
         state(root, s)
