@@ -25,6 +25,7 @@ SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
     "export": ("fsc.cli.export", "command", "Export to SCXML, Graphviz or pictures."),
     "import": ("fsc.cli.import_", "command", "Import standard SCXML into an .fsc design."),
     "designer": ("fsc.cli.designer", "command", "Open the visual designer."),
+    "diff": ("fsc.cli.diff", "command", "Show what changed between two designs."),
 }
 
 
