@@ -193,11 +193,12 @@ def rule_shadowed(ctx: Context) -> Iterator[Diagnostic]:
                 blocker = transition
 
 
-def reachable_states(machine: Machine) -> set[str]:
+def reachable_states(machine: Machine,
+                     can_fire: Callable[[Transition], bool] | None = None) -> set[str]:
     """Ids of the states some sequence of steps can make active (SPEC section 2).
 
     Entering a state makes its ancestors active and enters its initial descendants; every
-    state of the active chain offers its transitions.
+    state of the active chain offers its transitions (those ``can_fire`` allows, when given).
     """
     by_id: dict[str, State] = {}
     parent: dict[str, str | None] = {}
@@ -224,7 +225,8 @@ def reachable_states(machine: Machine) -> set[str]:
         first = state.initial_child
         if first is not None:
             todo.append(first.id)
-        todo.extend(t.target for t in state.transitions if t.target is not None)
+        todo.extend(t.target for t in state.transitions
+                    if t.target is not None and (can_fire is None or can_fire(t)))
     return reached
 
 
@@ -262,12 +264,13 @@ RULES: list[Rule] = [
 ]
 
 
-def check(machine: Machine, *, profile: Any | None = None, file: str | None = None
-          ) -> list[Diagnostic]:
-    """Run every rule; diagnostics sorted by position in the file, errors before warnings."""
+def check(machine: Machine, *, profile: Any | None = None, file: str | None = None,
+          rules: Iterable[Rule] | None = None) -> list[Diagnostic]:
+    """Run every rule (or ``rules``); diagnostics sorted by position in the file, errors
+    before warnings."""
     ctx = Context(machine, profile, file)
     found: list[Diagnostic] = []
-    for rule in RULES:
+    for rule in RULES if rules is None else rules:
         found.extend(rule(ctx))
     return sorted(found, key=sort_key)
 

@@ -29,6 +29,10 @@ class Diagnostic:
     """Id of the state or transition concerned (None: the machine or the file)."""
     code: str = ""
     """Short stable rule name, e.g. ``unreachable-state``; tests and filters use it."""
+    related: tuple[str, ...] = ()
+    """Other elements the diagnostic speaks of (the transitions that shadow this one...)."""
+    witness: tuple[tuple[str, bool | int | float], ...] = ()
+    """Inputs that show the finding (``(("robot.ballknown", True), ...)``), when it has some."""
 
     @property
     def is_error(self) -> bool:

@@ -1,0 +1,95 @@
+"""The checker with the solver: :func:`check` is :func:`fsc.checker.check` whose shadowing and
+reachability rules are proved by the guard analysis instead of read off the structure.
+
+The structural ``shadowed-transition`` (a transition after an unconditional one) and
+``unreachable-state`` (no transition leads there) are special cases of the solver's, so the
+solver's replace them under the same codes; every other rule is the checker's own.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from fsc import checker
+from fsc.analysis.design import DesignAnalysis, Finding, analyse_design, reachable_with
+from fsc.analysis.guards import DEFAULT_TIMEOUT_MS
+from fsc.diagnostics import Diagnostic, warning
+from fsc.model import Machine, State
+
+
+def check(machine: Machine, *, profile: Any | None = None, file: str | None = None,
+          solver: bool = True, timeout_ms: int = DEFAULT_TIMEOUT_MS) -> list[Diagnostic]:
+    """Every rule of the checker; with ``solver``, the guard analysis's findings too."""
+    if not solver:
+        return checker.check(machine, profile=profile, file=file)
+    return checker.check(machine, profile=profile, file=file, rules=solver_rules(timeout_ms))
+
+
+def solver_rules(timeout_ms: int = DEFAULT_TIMEOUT_MS) -> list[checker.Rule]:
+    """The checker's rules, its shadowing and reachability rules replaced by the solver's."""
+    def rule_guards(ctx: checker.Context) -> Iterator[Diagnostic]:
+        analysis = analyse_design(ctx.machine, ctx.profile, timeout_ms=timeout_ms)
+        yield from diagnostics(analysis, ctx)
+        yield from unreachable(analysis, ctx)
+
+    replaced = (checker.rule_shadowed, checker.rule_unreachable)
+    return [r for r in checker.RULES if r not in replaced] + [rule_guards]
+
+
+def diagnostics(analysis: DesignAnalysis, ctx: checker.Context) -> Iterator[Diagnostic]:
+    """The findings as diagnostics, placed at their element's line in the file."""
+    for finding in analysis.findings:
+        if finding.code == "stuck-state" or finding.element == finding.state:
+            element: Any = ctx.machine.find_state(finding.element)
+        else:
+            element = _transition(ctx, finding)
+        yield to_diagnostic(finding, ctx.where(element))
+
+
+def to_diagnostic(finding: Finding, where: dict) -> Diagnostic:
+    return Diagnostic(finding.severity, finding.message, element=finding.element,
+                      code=finding.code, related=finding.related, witness=finding.witness,
+                      **where)
+
+
+def _transition(ctx: checker.Context, finding: Finding) -> Any:
+    state = ctx.machine.find_state(finding.state)
+    if state is not None:
+        for t in state.transitions:
+            if t.id == finding.element:
+                return t
+    return None
+
+
+def unreachable(analysis: DesignAnalysis, ctx: checker.Context) -> Iterator[Diagnostic]:
+    """The checker's unreachable states, and those reached only through transitions that can
+    never fire (one warning for the outermost such state)."""
+    yield from checker.rule_unreachable(ctx)
+    start = ctx.machine.initial_state
+    if start is None or not analysis.never_fires:
+        return
+    structurally = checker.reachable_states(ctx.machine)
+    proved = checker.reachable_states(ctx.machine, reachable_with(analysis.never_fires))
+    incoming: dict[str, list[str]] = {}
+    for _, t in ctx.transitions:
+        if t.target is not None:
+            incoming.setdefault(t.target, []).append(t.id)
+
+    def visit(states: list[State]) -> Iterator[Diagnostic]:
+        for state in states:
+            if state.id in structurally and state.id not in proved:
+                blocked = [f"{tid!r} ({analysis.never_fires[tid]})"
+                           for tid in incoming.get(state.id, ()) if tid in analysis.never_fires]
+                via = f": {', '.join(blocked)}" if blocked else ""
+                yield warning(
+                    f"state {state.id!r} is unreachable: every way to it from the initial state "
+                    f"{start.id!r} goes through a transition that can never fire{via}",
+                    element=state.id, code="unreachable-state",
+                    related=tuple(tid for tid in incoming.get(state.id, ())
+                                  if tid in analysis.never_fires),
+                    **ctx.where(state))
+            elif state.id in proved:
+                yield from visit(state.children)
+
+    yield from visit(ctx.machine.states)

@@ -1,0 +1,224 @@
+"""The guard analysis of a whole design: findings per transition and per state.
+
+Every atomic state gives one chain (:mod:`fsc.analysis.guards`): its transitions, then its
+ancestors'. A transition of a composite state sits in the chain of every atomic state inside
+it, so it is *shadowed* only when it is shadowed in every one of them (the covering transitions
+are those of all of them); it is *dead* when its guard alone is unsatisfiable. A state is
+*unreachable* when every way to it goes through transitions that can never fire.
+
+=========================  =======  ===========================================================
+code                       level    finding
+=========================  =======  ===========================================================
+``dead-transition``        warning  the guard is never true (no input makes it true)
+``shadowed-transition``    warning  whenever the guard is true an earlier transition is taken:
+                                    names a minimal set of those (``related``)
+``overlapping-transitions`` note    two guards of a chain can be true at once (priority takes
+                                    the first); ``witness``: inputs making both true
+``stuck-state``            warning  the state has transitions and none can ever be true
+``unreachable-state``      warning  (with :func:`reachable_with`) only transitions that can
+                                    never fire lead to the state
+``opaque-condition``       note     raw target code the analysis cannot see into: it assumes
+                                    the guard may be true or false
+``guard-unknown``          note     the solver could not decide a query in its time limit:
+                                    nothing is claimed about the transition
+=========================  =======  ===========================================================
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+
+from fsc.analysis.guards import (
+    CHAIN_CACHE,
+    DEAD,
+    DEFAULT_TIMEOUT_MS,
+    SHADOWED,
+    UNKNOWN,
+    ChainResult,
+    Guard,
+    Value,
+    Witness,
+    analyse_chain,
+)
+from fsc.conditions.context import ConditionContext
+from fsc.diagnostics import Severity
+from fsc.model import Machine, State, Transition
+
+Ranges = dict[str, tuple[float | None, float | None]]
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One proved fact about a transition or a state."""
+
+    code: str
+    severity: Severity
+    element: str
+    """The transition (or state) id concerned."""
+    state: str
+    """The state that holds the transition (or the state itself)."""
+    message: str
+    related: tuple[str, ...] = ()
+    """Covering transitions (shadowed), the other transition (overlap)."""
+    witness: Witness = ()
+    """Inputs that make the guards concerned true, confirmed by the reference evaluator."""
+
+
+@dataclass
+class DesignAnalysis:
+    """The findings of a design, and what the checker and the canvas need of them."""
+
+    findings: list[Finding] = field(default_factory=list)
+    never_fires: dict[str, str] = field(default_factory=dict)
+    """Transition id -> DEAD or SHADOWED: the transitions proved never to fire."""
+    chains: int = 0
+    solved: int = 0
+    """How many chains were solved (not found in the cache)."""
+
+    def by_code(self, code: str) -> list[Finding]:
+        return [f for f in self.findings if f.code == code]
+
+
+def field_ranges(profile) -> Ranges:
+    """Per robot field (dotted, without ``robot.``): its profile range (``min``, ``max``)."""
+    ranges: Ranges = {}
+    for name, f in (profile.fields.items() if profile is not None else ()):
+        low, high = getattr(f, "min", None), getattr(f, "max", None)
+        if low is not None or high is not None:
+            ranges[name] = (low, high)
+    return ranges
+
+
+def chains(machine: Machine) -> Iterator[tuple[State, list[State]]]:
+    """(atomic state, its chain: the state, its parent, ... outward) for every atomic state."""
+    def visit(states: list[State], outer: list[State]) -> Iterator[tuple[State, list[State]]]:
+        for state in states:
+            chain = [state, *outer]
+            if state.children:
+                yield from visit(state.children, chain)
+            else:
+                yield state, chain
+
+    yield from visit(machine.states, [])
+
+
+def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_TIMEOUT_MS,
+                   context: ConditionContext | None = None, overlaps: bool = True
+                   ) -> DesignAnalysis:
+    """Prove what the guards of ``machine`` do (see the module docstring)."""
+    if context is None:
+        context = ConditionContext.for_design(machine, profile)
+    ranges = field_ranges(profile)
+    # the context's fingerprint is hashed once here, not once per chain
+    prefix = hash((context.fingerprint, tuple(sorted(ranges.items())), timeout_ms, overlaps))
+    result = DesignAnalysis()
+    per_transition: dict[str, list[tuple[list[tuple[State, Transition]], int, ChainResult]]] = {}
+    overlap_seen: set[tuple[str, str]] = set()
+    holder: dict[str, State] = {}
+    for leaf, chain in chains(machine):
+        members = [(s, t) for s in chain for t in s.transitions]
+        scope = {id(s): depth for depth, s in enumerate(chain)}
+        guards = tuple(Guard(t.cond, t.lang, scope[id(s)]) for s, t in members)
+        key = (prefix, guards)
+        found = CHAIN_CACHE.get(key)
+        if found is None:
+            found = analyse_chain(guards, context, ranges=ranges, timeout_ms=timeout_ms,
+                                  overlaps=overlaps)
+            CHAIN_CACHE.put(key, found)
+            result.solved += 1
+        result.chains += 1
+        for index, (s, t) in enumerate(members):
+            per_transition.setdefault(t.id, []).append((members, index, found))
+            holder.setdefault(t.id, s)
+        if found.stuck:
+            ids = ", ".join(repr(t.id) for _, t in members)
+            result.findings.append(Finding(
+                "stuck-state", Severity.WARNING, leaf.id, leaf.id,
+                f"state {leaf.id!r} is stuck: none of its transitions ({ids}) can ever be "
+                "true", related=tuple(t.id for _, t in members)))
+        for overlap in found.overlaps:
+            (s1, t1), (s2, t2) = members[overlap.first], members[overlap.second]
+            if (t1.id, t2.id) in overlap_seen:
+                continue
+            overlap_seen.add((t1.id, t2.id))
+            result.findings.append(_overlap_finding(leaf, chain, s1, t1, s2, t2, overlap))
+    for transition_id, seen in per_transition.items():
+        result.findings.extend(_transition_findings(transition_id, holder[transition_id], seen,
+                                                    result.never_fires))
+    return result
+
+
+def _transition_findings(transition_id: str, state: State,
+                         seen: list[tuple[list[tuple[State, Transition]], int, ChainResult]],
+                         never_fires: dict[str, str]) -> Iterator[Finding]:
+    """The findings of one transition over every chain it is in."""
+    verdicts = [found.verdicts[index] for _, index, found in seen]
+    where = f"transition {transition_id!r} of state {state.id!r}"
+    first = verdicts[0]
+    if first.opaque.startswith("raw "):
+        yield Finding("opaque-condition", Severity.NOTE, transition_id, state.id,
+                      f"{where} is {first.opaque}: the guard analysis cannot see into it and "
+                      "assumes it may be true or false")
+    if any(v.status == DEAD for v in verdicts):
+        never_fires[transition_id] = DEAD
+        yield Finding("dead-transition", Severity.WARNING, transition_id, state.id,
+                      f"{where} can never fire: its condition is never true")
+        return
+    if all(v.status == SHADOWED for v in verdicts):
+        never_fires[transition_id] = SHADOWED
+        cover: list[str] = []
+        unconditional = False
+        for (members, _, _), v in zip(seen, verdicts, strict=True):
+            for k in v.cover:
+                t = members[k][1]
+                if t.id not in cover:
+                    cover.append(t.id)
+                    unconditional = not t.lang and not t.cond.strip()
+        names = ", ".join(repr(c) for c in cover)
+        inside = f" in every state inside {state.id!r}" if len(seen) > 1 else ""
+        if not cover:
+            why = "the earlier transitions together are always true"
+        elif len(cover) == 1 and unconditional:
+            why = f"the earlier transition {names} has no condition and is always taken first"
+        elif len(cover) == 1:
+            why = f"whenever it is true, the earlier transition {names} is taken first{inside}"
+        else:
+            why = (f"whenever it is true, one of the earlier transitions {names} is taken "
+                   f"first{inside}")
+        yield Finding("shadowed-transition", Severity.WARNING, transition_id, state.id,
+                      f"{where} can never fire: {why}", related=tuple(cover))
+        return
+    unknown = next((v for v in verdicts if v.status == UNKNOWN), None)
+    if unknown is not None:
+        yield Finding("guard-unknown", Severity.NOTE, transition_id, state.id,
+                      f"{where}: {unknown.reason}; nothing is claimed about whether it can fire")
+
+
+def _overlap_finding(leaf: State, chain: list[State], s1: State, t1: Transition, s2: State,
+                     t2: Transition, overlap) -> Finding:
+    names = {f"{n}@{depth}": f"{n} of {s.id}" for depth, s in enumerate(chain)
+             for n in ("state.time", "state.steps") if depth}
+    shown = ", ".join(f"{names.get(n, n)} = {_show(v)}" for n, v in overlap.witness)
+    when = f" when {shown}" if shown else " always"
+    if overlap.assuming:
+        when += " (assuming " + ", ".join(f"{n} = {_show(v)}" for n, v in overlap.assuming) + ")"
+    elif not overlap.confirmed:
+        when += " (over the reals: not confirmed in floating point)"
+    inside = f" (in state {leaf.id!r})" if s2 is not leaf or s1 is not leaf else ""
+    return Finding(
+        "overlapping-transitions", Severity.NOTE, t2.id, s2.id,
+        f"transitions {t1.id!r} and {t2.id!r}{inside} are both true{when}: "
+        f"{t1.id!r} is taken, by priority", related=(t1.id,),
+        witness=overlap.witness if overlap.confirmed else ())
+
+
+def _show(value: Value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(value)
+
+
+def reachable_with(never_fires: dict[str, str]) -> Callable[[Transition], bool]:
+    """A predicate for :func:`fsc.checker.reachable_states`: the transition may fire."""
+    return lambda t: t.id not in never_fires

@@ -1,0 +1,348 @@
+"""Conditions as solver terms: the condition language (SPEC sections 4 and 8) in z3.
+
+A :class:`Translator` turns a checked condition tree into a z3 Boolean term, together with the
+term that says when evaluating it raises no error (a division or modulo by zero; ``&&`` and
+``||`` short-circuit, so ``x != 0 && 1 / x > 2`` is always defined). The mapping:
+
+- ``bool`` fields and literals are z3 Booleans, ``int`` ones z3 integers bounded to 64 bits,
+  ``float`` ones z3 **reals** (exact arithmetic: no rounding, no infinities, no NaN). A claim
+  about a guard is a claim about its real-number reading; the witnesses are checked again with
+  the reference evaluator (:func:`fsc.conditions.evaluate`) before they are shown.
+- A robot field of a design without a platform takes its sort from how it is used (a bool
+  where a bool is expected, a real elsewhere); a field used both ways makes the condition
+  opaque.
+- constants are their values; ``abs``/``min``/``max`` are the built-in table's functions
+  (:data:`fsc.platform.functions.BUILTIN_FUNCTIONS`) written as ``If`` terms; any other
+  platform function is an uninterpreted function of its declared signature (the solver knows
+  only that equal arguments give equal results).
+- ``/`` is real division; ``%`` is C's (truncating, the sign of the dividend) on ints and
+  ``fmod`` on floats.
+- ``state.time`` (a real) and ``state.steps`` (an integer) are at least 0; each state of the
+  active chain has its own (an ancestor's transition reads the ancestor's time, which is at
+  least that of the states inside it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import z3
+
+from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext
+from fsc.conditions.nodes import ARITHMETIC, LOGICAL, Binary, Call, Expr, Literal, Name, Unary
+from fsc.platform.functions import BUILTIN_FUNCTIONS
+
+INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
+STATE_TIME, STATE_STEPS = "state.time", "state.steps"
+NUMBER = "number"
+
+
+class Opaque(Exception):
+    """A condition the translator cannot read faithfully: the analysis must not guess."""
+
+
+@dataclass
+class Term:
+    """A translated condition: its value and when it evaluates without an error."""
+
+    value: z3.BoolRef
+    defined: z3.BoolRef
+    inputs: dict[str, z3.ExprRef] = field(default_factory=dict)
+    """Name shown in a witness (``robot.ball.distance``, ``state.time``) -> its variable."""
+    calls: dict[str, z3.ExprRef] = field(default_factory=dict)
+    """Source text of a platform function call -> its (uninterpreted) application."""
+
+
+def _sort(kind: str) -> z3.SortRef:
+    return z3.BoolSort() if kind == BOOL else z3.IntSort() if kind == INT else z3.RealSort()
+
+
+def real_value(value: float | int) -> z3.ArithRef:
+    """A number as the exact decimal it is written as (``0.1`` is 1/10, not a binary
+    fraction): floats are read as reals."""
+    fraction = Fraction(repr(value)) if isinstance(value, float) else Fraction(value)
+    return z3.RealVal(f"{fraction.numerator}/{fraction.denominator}")
+
+
+class Translator:
+    """Translates the conditions of one active chain: shares variables between them.
+
+    ``scopes``: which state's ``state.time`` a condition reads is given per call; the chain's
+    time variables are ordered by :meth:`time_order` (outer states were entered no later)."""
+
+    def __init__(self, context: ConditionContext,
+                 ranges: dict[str, tuple[float | None, float | None]] | None = None) -> None:
+        self.ctx = context
+        self.ranges = ranges or {}
+        self.variables: dict[str, tuple[str, z3.ExprRef]] = {}
+        """Variable key -> (kind, variable)."""
+        self.bounds: list[z3.BoolRef] = []
+        """What is known of the inputs whatever the guards: int ranges, profile ranges, time."""
+        self._functions: dict[tuple, z3.FuncDeclRef] = {}
+        self._scope = ""
+        self._text = ""
+        self._term: Term | None = None
+
+    # ---- public ----------------------------------------------------------------------------
+
+    def translate(self, expr: Expr | None, text: str = "", scope: str = "") -> Term:
+        """``expr`` (None: an empty condition, always true) read in state ``scope``.
+
+        Raises :class:`Opaque` when the condition cannot be translated faithfully."""
+        term = Term(z3.BoolVal(True), z3.BoolVal(True))
+        if expr is None:
+            return term
+        self._scope, self._text, self._term = scope, text, term
+        try:
+            value, kind, defined = self._node(expr, BOOL)
+        except RecursionError:
+            raise Opaque("the condition is nested too deeply") from None
+        if kind != BOOL:
+            raise Opaque("the condition is not bool")
+        term.value, term.defined = value, defined
+        return term
+
+    def time_order(self, inner: str, outer: str) -> None:
+        """State ``outer`` contains ``inner``: it was entered no later than ``inner``."""
+        for name in (STATE_TIME, STATE_STEPS):
+            a = self.variables.get(self._state_key(name, inner))
+            b = self.variables.get(self._state_key(name, outer))
+            if a is not None and b is not None:
+                self.bounds.append(b[1] >= a[1])
+
+    # ---- nodes -----------------------------------------------------------------------------
+
+    def _node(self, node: Expr, want: str) -> tuple[z3.ExprRef, str, z3.BoolRef]:
+        """(term, kind, defined) of ``node``; ``want`` is the kind the parent expects (BOOL,
+        NUMBER or DYNAMIC), which fixes the sort of a platform-less robot field."""
+        if isinstance(node, Literal):
+            v = node.value
+            if isinstance(v, bool):
+                return z3.BoolVal(v), BOOL, z3.BoolVal(True)
+            if isinstance(v, int):
+                return z3.IntVal(v), INT, z3.BoolVal(True)
+            return real_value(v), FLOAT, z3.BoolVal(True)
+        if isinstance(node, Name):
+            term, kind = self._name(node, want)
+            return term, kind, z3.BoolVal(True)
+        if isinstance(node, Unary):
+            if node.op == "!":
+                term, kind, defined = self._node(node.operand, BOOL)
+                _expect(kind, BOOL)
+                return z3.Not(term), BOOL, defined
+            term, kind, defined = self._node(node.operand, NUMBER)
+            _expect(kind, NUMBER)
+            return (-term if node.op == "-" else term), kind, defined
+        if isinstance(node, Binary):
+            return self._binary(node)
+        return self._call(node)
+
+    def _binary(self, node: Binary) -> tuple[z3.ExprRef, str, z3.BoolRef]:
+        op = node.op
+        if op in LOGICAL:
+            a, ka, da = self._node(node.left, BOOL)
+            b, kb, db = self._node(node.right, BOOL)
+            _expect(ka, BOOL)
+            _expect(kb, BOOL)
+            if op == "&&":  # the right side is evaluated only when the left is true
+                return z3.And(a, b), BOOL, z3.And(da, z3.Or(z3.Not(a), db))
+            return z3.Or(a, b), BOOL, z3.And(da, z3.Or(a, db))
+        if op in ("==", "!="):
+            # the side that knows its kind tells a platform-less field on the other side
+            left_kind = _static_kind(node.left, self.ctx)
+            right_kind = _static_kind(node.right, self.ctx)
+            want_left = right_kind if right_kind != DYNAMIC else NUMBER
+            a, ka, da = self._node(node.left, BOOL if want_left == BOOL else NUMBER)
+            want_right = BOOL if ka == BOOL or left_kind == BOOL else NUMBER
+            b, kb, db = self._node(node.right, want_right)
+            if (ka == BOOL) != (kb == BOOL):
+                raise Opaque("a bool compared with a number")
+            if ka != BOOL:
+                a, b = _promote(a, ka, b, kb)
+            test = a == b if op == "==" else a != b
+            return test, BOOL, z3.And(da, db)
+        a, ka, da = self._node(node.left, NUMBER)
+        b, kb, db = self._node(node.right, NUMBER)
+        _expect(ka, NUMBER)
+        _expect(kb, NUMBER)
+        defined = z3.And(da, db)
+        if op in ARITHMETIC:
+            if op == "/":
+                ra, rb = z3.ToReal(a) if ka == INT else a, z3.ToReal(b) if kb == INT else b
+                return ra / rb, FLOAT, z3.And(defined, rb != 0)
+            kind = INT if ka == INT and kb == INT else FLOAT
+            a, b = _promote(a, ka, b, kb)
+            if op == "%":
+                return _c_mod(a, b, kind), kind, z3.And(defined, b != 0)
+            result = a + b if op == "+" else a - b if op == "-" else a * b
+            return result, kind, defined
+        a, b = _promote(a, ka, b, kb)
+        test = {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[op]
+        return test, BOOL, defined
+
+    def _call(self, node: Call) -> tuple[z3.ExprRef, str, z3.BoolRef]:
+        decl = self.ctx.functions.get(node.func)
+        if decl is None:
+            raise Opaque(f"unknown function {node.func!r}")
+        if len(decl.params) != len(node.args):
+            raise Opaque(f"{node.func}() with the wrong number of arguments")
+        args: list[z3.ExprRef] = []
+        kinds: list[str] = []
+        defined: list[z3.BoolRef] = []
+        for arg, param in zip(node.args, decl.params, strict=True):
+            term, kind, d = self._node(arg, BOOL if param == BOOL else NUMBER)
+            if param == BOOL:
+                _expect(kind, BOOL)
+            else:
+                _expect(kind, NUMBER)
+                if param == FLOAT and kind == INT:
+                    term, kind = z3.ToReal(term), FLOAT
+                elif param == INT and kind != INT:
+                    raise Opaque(f"argument of {node.func}() is not an int")
+            args.append(term)
+            kinds.append(kind)
+            defined.append(d)
+        numbers = [k for k, p in zip(kinds, decl.params, strict=True) if p == NUMBER]
+        returns = decl.returns
+        if returns == NUMBER:
+            returns = FLOAT if FLOAT in numbers else INT
+        if decl.builtin and decl.name in _BUILTIN_TERMS:
+            if FLOAT in numbers:  # a float among the arguments makes them all float
+                args = [z3.ToReal(a) if k == INT else a for a, k in zip(args, kinds, strict=True)]
+            return _BUILTIN_TERMS[decl.name](*args), returns, _all(defined)
+        key = (decl.name, tuple(kinds), returns)
+        function = self._functions.get(key)
+        if function is None:
+            function = z3.Function(f"{decl.name}#{len(self._functions)}",
+                                   *(_sort(k) for k in kinds), _sort(returns))
+            self._functions[key] = function
+        application = function(*args)
+        if self._term is not None:
+            self._term.calls[self._text[node.start:node.end] or node.func] = application
+        return application, returns, _all(defined)
+
+    # ---- names -----------------------------------------------------------------------------
+
+    def _name(self, node: Name, want: str) -> tuple[z3.ExprRef, str]:
+        if node.is_robot:
+            declared = self.ctx.field_type(node.field)
+            if declared is None:
+                raise Opaque(f"unknown field {node.dotted!r}")
+            kind = declared
+            if declared == DYNAMIC:
+                known = self.variables.get(node.dotted)
+                kind = known[0] if known else (BOOL if want == BOOL else FLOAT)
+            return self._variable(node.dotted, node.dotted, kind), kind
+        if node.dotted in (STATE_TIME, STATE_STEPS):
+            kind = FLOAT if node.dotted == STATE_TIME else INT
+            key = self._state_key(node.dotted, self._scope)
+            new = key not in self.variables
+            outer = self._scope not in ("", "0")  # an ancestor's time: named apart
+            variable = self._variable(key, key if outer else node.dotted, kind)
+            if new:
+                self.bounds.append(variable >= 0)
+            return variable, kind
+        constant = self.ctx.constants.get(node.dotted)
+        if constant is None:
+            raise Opaque(f"{node.dotted!r} has no value")
+        value = constant.value
+        if isinstance(value, bool):
+            return z3.BoolVal(value), BOOL
+        if constant.type == FLOAT or isinstance(value, float):
+            return real_value(value), FLOAT
+        return z3.IntVal(value), INT
+
+    @staticmethod
+    def _state_key(name: str, scope: str) -> str:
+        return f"{name}@{scope}"
+
+    def _variable(self, key: str, shown: str, kind: str) -> z3.ExprRef:
+        known = self.variables.get(key)
+        if known is not None:
+            if known[0] != kind:
+                raise Opaque(f"{shown!r} is used both as {known[0]} and as {kind}")
+            variable = known[1]
+        else:
+            variable = z3.Const(key, _sort(kind))
+            self.variables[key] = (kind, variable)
+            if kind == INT:
+                self.bounds.append(z3.And(variable >= INT64_MIN, variable <= INT64_MAX))
+            low, high = self.ranges.get(shown.removeprefix("robot."), (None, None))
+            if kind != BOOL:
+                if low is not None:
+                    self.bounds.append(variable >= _number(low, kind))
+                if high is not None:
+                    self.bounds.append(variable <= _number(high, kind))
+        if self._term is not None:
+            self._term.inputs[shown] = variable
+        return variable
+
+
+# ---- helpers ---------------------------------------------------------------------------------
+
+
+def _number(value: float | int, kind: str) -> z3.ArithRef:
+    return z3.IntVal(int(value)) if kind == INT and float(value).is_integer() else \
+        real_value(value)
+
+
+def _expect(kind: str, want: str) -> None:
+    if want == BOOL and kind != BOOL:
+        raise Opaque("a number where a bool is expected")
+    if want == NUMBER and kind == BOOL:
+        raise Opaque("a bool where a number is expected")
+
+
+def _static_kind(node: Expr, ctx: ConditionContext) -> str:
+    """The kind of ``node`` as far as it is known without translating it (DYNAMIC: not
+    known, a platform-less field or an expression of them)."""
+    if isinstance(node, Literal):
+        return BOOL if isinstance(node.value, bool) else NUMBER
+    if isinstance(node, Name):
+        if node.is_robot:
+            t = ctx.field_type(node.field)
+            return BOOL if t == BOOL else DYNAMIC if t in (None, DYNAMIC) else NUMBER
+        constant = ctx.constants.get(node.dotted)
+        if constant is not None:
+            return BOOL if constant.type == BOOL else NUMBER
+        return NUMBER  # state.time, state.steps
+    if isinstance(node, Unary):
+        return BOOL if node.op == "!" else NUMBER
+    if isinstance(node, Binary):
+        return NUMBER if node.op in ARITHMETIC else BOOL
+    decl = ctx.functions.get(node.func)
+    return BOOL if decl is not None and decl.returns == BOOL else NUMBER
+
+
+def _promote(a: z3.ExprRef, ka: str, b: z3.ExprRef, kb: str) -> tuple[z3.ExprRef, z3.ExprRef]:
+    """Int with float compares (and computes) as reals."""
+    if ka == INT and kb != INT:
+        return z3.ToReal(a), b
+    if kb == INT and ka != INT:
+        return a, z3.ToReal(b)
+    return a, b
+
+
+def _c_mod(a: z3.ArithRef, b: z3.ArithRef, kind: str) -> z3.ArithRef:
+    """``a % b`` as C computes it: ``a - b * trunc(a / b)`` (``fmod`` for floats)."""
+    if kind == INT:
+        quotient = z3.If(a >= 0, a / b, -((-a) / b))  # z3's int division is Euclidean
+        return a - b * quotient
+    ratio = a / b
+    truncated = z3.If(ratio >= 0, z3.ToReal(z3.ToInt(ratio)), -z3.ToReal(z3.ToInt(-ratio)))
+    return a - b * truncated
+
+
+def _all(terms: list[z3.BoolRef]) -> z3.BoolRef:
+    return z3.And(*terms) if terms else z3.BoolVal(True)
+
+
+_BUILTIN_TERMS: dict[str, Callable[..., z3.ExprRef]] = {
+    "abs": lambda x: z3.If(x >= 0, x, -x),
+    "min": lambda x, y: z3.If(x <= y, x, y),
+    "max": lambda x, y: z3.If(x >= y, x, y),
+}
+"""The solver's reading of each function of the built-in table (one entry per name there)."""
+assert set(_BUILTIN_TERMS) == set(BUILTIN_FUNCTIONS), "a built-in function without a z3 term"
