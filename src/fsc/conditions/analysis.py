@@ -28,7 +28,15 @@ from collections import OrderedDict
 from collections.abc import Hashable, Iterable
 from dataclasses import dataclass, field
 
-from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext, type_of_value
+from fsc.conditions.context import (
+    BOOL,
+    DYNAMIC,
+    FLOAT,
+    INT,
+    STATE_NAMES,
+    ConditionContext,
+    type_of_value,
+)
 from fsc.conditions.errors import ConditionError, ConditionSyntaxError
 from fsc.conditions.nodes import (
     ARITHMETIC,
@@ -376,6 +384,12 @@ class _TypeChecker:
                 self.error(node, f"unknown robot field '{node.dotted}' on "
                            f"{_platform(ctx)}{hint}", "unknown-name")
             return None
+        if node.parts[0] == "state" and len(node.parts) > 1:
+            t = STATE_NAMES.get(node.parts[1]) if len(node.parts) == 2 else None
+            if t is None:
+                self.error(node, f"unknown name '{node.dotted}': a state offers state.time "
+                           "(seconds since it was entered) and state.steps", "unknown-name")
+            return t
         if len(node.parts) == 1:
             name = node.parts[0]
             const = ctx.constants.get(name)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from fsc.conditions.context import ConditionContext
+from fsc.conditions.context import STATE_DESCRIPTIONS, STATE_NAMES, ConditionContext
 
 _KEYWORDS = ("true", "false", "and", "or", "not")
 _WORD = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.")
@@ -41,6 +41,11 @@ def completions(text: str, cursor: int | None = None,
         return []
     if word.startswith("robot."):
         return _fields(word[len("robot."):], begin + len("robot."), context)
+    if word.startswith("state."):
+        prefix = word[len("state."):]
+        return [Completion(name, "field", f"{t}: {STATE_DESCRIPTIONS[name]}",
+                           begin + len("state."))
+                for name, t in STATE_NAMES.items() if name.startswith(prefix)]
     if "." in word:
         return []
     found: list[Completion] = []
@@ -54,6 +59,9 @@ def completions(text: str, cursor: int | None = None,
             found.append(Completion(f.name, "function", detail, begin))
     if "robot".startswith(word):
         found.append(Completion("robot", "robot", "the robot's fields: robot.…", begin))
+    if word and "state".startswith(word):
+        found.append(Completion("state", "robot", "the state's clock: state.time, state.steps",
+                                begin))
     found += [Completion(k, "keyword", "", begin) for k in _KEYWORDS if word and
               k.startswith(word)]
     return found

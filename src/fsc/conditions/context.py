@@ -33,6 +33,16 @@ DYNAMIC = "dynamic"
 TYPES = (BOOL, INT, FLOAT)
 
 
+STATE_NAMES = {"time": FLOAT, "steps": INT}
+"""``state.time`` (seconds since the holding state's entry step) and ``state.steps`` (steps
+since then), SPEC section 8.1: valid in every condition and parameter, with or without a
+platform; a profile cannot declare them."""
+STATE_DESCRIPTIONS = {
+    "time": "seconds since the state holding this transition (or action) was entered",
+    "steps": "steps since the state holding this transition (or action) was entered",
+}
+
+
 def type_of_value(value: object) -> str:
     return value_type(value) or FLOAT
 

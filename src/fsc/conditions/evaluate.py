@@ -27,16 +27,19 @@ _BUILTINS: dict[str, Callable[..., object]] = {"abs": abs, "min": min, "max": ma
 
 
 def evaluate(expr: Expr | None, robot, context: ConditionContext | None = None,
-             functions: Mapping | None = None):
+             functions: Mapping | None = None, state=None):
     """The value of ``expr`` for ``robot`` (None: an empty condition, True).
 
     ``robot``: an object with attributes (nested for dotted fields) or a mapping, by dotted
     name (``{"ball.distance": 1.0}``) or nested (``{"ball": {"distance": 1.0}}``).
-    ``functions``: Python implementations of the platform's own functions."""
+    ``functions``: Python implementations of the platform's own functions. ``state``: what
+    ``state.time`` and ``state.steps`` read (an object or mapping with ``time`` and
+    ``steps``)."""
     if expr is None:
         return True
     try:
-        return _Evaluator(robot, context or ConditionContext(), functions or {}).value(expr)
+        return _Evaluator(robot, context or ConditionContext(), functions or {},
+                          state).value(expr)
     except RecursionError:
         raise ConditionRuntimeError("the condition is nested too deeply to evaluate",
                                     expr.start, expr.end, "too-deep") from None
@@ -62,10 +65,12 @@ def read_field(robot, parts: tuple[str, ...]):
 
 
 class _Evaluator:
-    def __init__(self, robot, context: ConditionContext, functions: Mapping) -> None:
+    def __init__(self, robot, context: ConditionContext, functions: Mapping, state=None
+                 ) -> None:
         self.robot = robot
         self.ctx = context
         self.functions = functions
+        self.state = state
 
     def value(self, node: Expr):
         if isinstance(node, Binary):
@@ -100,6 +105,13 @@ class _Evaluator:
             if value is _MISSING:
                 raise ConditionRuntimeError(f"the robot has no field '{node.dotted}'",
                                             node.start, node.end, "missing-field")
+            return value
+        if node.parts[0] == "state" and len(node.parts) == 2:
+            value = _MISSING if self.state is None else read_field(self.state, node.parts[1:])
+            if value is _MISSING:
+                raise ConditionRuntimeError(f"'{node.dotted}' has no value here: no state "
+                                            "clock was given", node.start, node.end,
+                                            "missing-field")
             return value
         const = self.ctx.constants.get(node.dotted)
         if const is None:

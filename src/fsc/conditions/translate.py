@@ -36,20 +36,40 @@ _PY_OPS = {"||": "or", "&&": "and"}
 _INT_ARITHMETIC = frozenset({"+", "-", "*", "%"})
 
 
-def to_python(expr: Expr, context: ConditionContext) -> str:
+StateNames = Mapping[str, str]
+"""How a target reads ``state.time`` and ``state.steps`` (SPEC section 8.1): ``"time"`` and
+``"steps"`` -> an expression of the target (emitted as an atom, so it is parenthesised when
+it is not one). Default: ``state.time`` / ``state.steps``, read from an object ``state``."""
+
+
+def to_python(expr: Expr, context: ConditionContext, *,
+              state_names: StateNames | None = None) -> str:
     """Python source of ``expr`` (one expression; names it uses: fsc.conditions.runtime)."""
-    return _emit(_Python, expr, context)
+    return _emit(_Python, expr, context, state_names)
 
 
-def to_cpp(expr: Expr, context: ConditionContext) -> str:
+def to_cpp(expr: Expr, context: ConditionContext, *,
+           state_names: StateNames | None = None) -> str:
     """C++17 source of ``expr`` (one expression over ``robot``)."""
-    return _emit(_Cpp, expr, context)
+    return _emit(_Cpp, expr, context, state_names)
 
 
-def _emit(printer: type[_Printer], expr: Expr, context: ConditionContext) -> str:
+def uses_state(expr: Expr | None) -> bool:
+    """True when ``expr`` reads ``state.time`` or ``state.steps``."""
+    from fsc.conditions.nodes import walk
+
+    return expr is not None and any(
+        isinstance(n, Name) and n.parts[0] == "state" and len(n.parts) == 2 for n in walk(expr))
+
+
+def _emit(printer: type[_Printer], expr: Expr, context: ConditionContext,
+          state_names: StateNames | None = None) -> str:
     types = infer_types(expr, context)  # raises on any error, "too-deep" included
     try:
-        return printer(types, context).emit(expr)[0]
+        out = printer(types, context)
+        if state_names is not None:
+            out.state_names = state_names
+        return out.emit(expr)[0]
     except RecursionError:
         raise ConditionError("the condition is nested too deeply to translate", expr.start,
                              expr.end, "too-deep") from None
@@ -76,6 +96,7 @@ def _float_literal(value: float) -> str:
 
 class _Printer:
     prec: dict[str, int]
+    state_names: StateNames = {"time": "state.time", "steps": "state.steps"}
 
     def __init__(self, types: dict[int, str | None], context: ConditionContext) -> None:
         self.types = types
@@ -98,6 +119,10 @@ class _Printer:
                     raise ConditionError(f"invalid name '{node.dotted}'", node.start, node.end)
             if node.is_robot:
                 return node.dotted, _ATOM
+            if node.parts[0] == "state" and len(node.parts) == 2:
+                text = self.state_names[node.parts[1]]
+                return (text if text.replace(".", "").replace("_", "").isalnum()
+                        else f"({text})"), _ATOM
             return self.constant(node)
         return self.call(node)
 
