@@ -6,6 +6,7 @@ import pytest
 from designs import BASE, edit, machine
 
 from fsc.diff import diff_lines, diff_machines, outline
+from fsc.diff.semantic import solver_prover
 
 
 def changes(old: str, new: str):
@@ -194,3 +195,21 @@ def test_outline_reads_like_the_behaviour():
         "  actions SearchObject",
     ]
     assert "  2. CloseT -> Kick when robot.ball.distance < threshold" in text
+
+
+def test_the_solver_notes_a_condition_rewritten_to_the_same_meaning():
+    new = edit("robot.ball.distance &lt; threshold", "!(robot.ball.distance &gt;= threshold)")
+    diff = diff_machines(machine(BASE), machine(new), prove_equivalent=solver_prover())
+    [change] = diff.changes
+    assert change.note == "proved equivalent by the solver"
+    assert not diff.behaviour_changed
+    assert diff_lines(diff) == [
+        "transition CloseT: condition robot.ball.distance < threshold -> "
+        "!(robot.ball.distance >= threshold) (proved equivalent by the solver)"]
+
+
+def test_the_solver_gives_an_input_where_changed_conditions_differ():
+    new = edit("robot.ball.distance &lt; threshold", "robot.ball.distance &lt;= threshold")
+    diff = diff_machines(machine(BASE), machine(new), prove_equivalent=solver_prover())
+    [change] = diff.changes
+    assert change.behaviour and change.note == "they differ, e.g. when robot.ball.distance = 0.3"

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import json
 import sys
+from pathlib import Path
 
 import click
 
@@ -43,6 +44,20 @@ def load_machine(path: str) -> Machine:
         sys.exit(EXIT_UNUSABLE)
 
 
+def _profile(machine: Machine, path: str):
+    """The new design's profile for the solver's field types (None when it has none or it
+    cannot be loaded: the solver then reasons without them)."""
+    if not machine.platform or path == NULL_FILE:
+        return None
+    from fsc.errors import FscError
+    from fsc.platform import load_profile
+
+    try:
+        return load_profile(machine.platform, design_path=Path(path))
+    except FscError:
+        return None
+
+
 EPILOG = """\b
 Examples:
   fsc diff striker.fsc striker_better.fsc
@@ -66,9 +81,12 @@ Exit status: 0 same, 1 different, 2 unusable input."""
               show_default=True, help="Lines for people or one JSON object.")
 @click.option("--textconv", is_flag=True,
               help="Print one design (FILE) as an outline, for git's textconv.")
-def command(files: tuple[str, ...], fmt: str, textconv: bool) -> None:
+@click.option("--no-solver", is_flag=True,
+              help="Do not ask the solver whether a changed condition means the same.")
+def command(files: tuple[str, ...], fmt: str, textconv: bool, no_solver: bool) -> None:
     """Show what changed in behaviour between two designs (OLD NEW)."""
     from fsc.diff import diff_lines, diff_machines, outline
+    from fsc.diff.semantic import solver_prover
 
     if textconv:
         if len(files) != 1:
@@ -83,7 +101,8 @@ def command(files: tuple[str, ...], fmt: str, textconv: bool) -> None:
     else:
         raise click.UsageError("give OLD.fsc NEW.fsc (or git's seven diff arguments)")
     old, new = load_machine(old_path), load_machine(new_path)
-    diff = diff_machines(old, new)
+    prover = None if no_solver else solver_prover(_profile(new, new_path))
+    diff = diff_machines(old, new, prove_equivalent=prover)
     if fmt == "json":
         data = {"old": path or old_path, "new": path or new_path, **diff.to_json_dict()}
         click.echo(json.dumps(data, indent=2))

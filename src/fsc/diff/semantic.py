@@ -109,8 +109,37 @@ class DesignDiff:
         }
 
 
-EquivalenceProver = Callable[[str, str, Machine], str | None]
-"""(old condition, new condition, new machine) -> a note when both are proved equivalent."""
+EquivalenceProver = Callable[[str, str, Machine], tuple[bool | None, str | None]]
+"""(old condition, new condition, new machine) -> (proved equivalent: True, False or None for
+unknown; a note to show with the change or None)."""
+
+
+def solver_prover(profile: Any = None) -> EquivalenceProver:
+    """The analysis's solver (:func:`fsc.analysis.equivalent`) as an EquivalenceProver, with
+    the new design's constants and ``profile``'s field types."""
+    from fsc.analysis import equivalent
+    from fsc.conditions import ConditionContext
+
+    contexts: dict[int, ConditionContext] = {}
+
+    def prove(old_text: str, new_text: str, machine: Machine) -> tuple[bool | None, str | None]:
+        context = contexts.get(id(machine))
+        if context is None:
+            context = contexts[id(machine)] = ConditionContext.for_design(machine, profile)
+        verdict = equivalent(old_text, new_text, context)
+        if verdict.proved is True:
+            return True, "proved equivalent by the solver"
+        if verdict.proved is False and verdict.witness:
+            values = ", ".join(f"{name} = {_literal_text(value)}"
+                               for name, value in verdict.witness)
+            return False, f"they differ, e.g. when {values}"
+        return verdict.proved, None
+
+    return prove
+
+
+def _literal_text(value: Any) -> str:
+    return str(value).lower() if isinstance(value, bool) else str(value)
 
 
 def diff_machines(old: Machine, new: Machine, *,
@@ -341,13 +370,13 @@ def _condition_change(tid: str, before: Transition, after: Transition, new: Mach
                       f"transition {tid}: condition {_condition_text(before)} -> "
                       f"{_condition_text(after)}", before.cond, after.cond,
                       note="the same expression spelled otherwise", behaviour=False)
-    note = None
+    proved, note = None, None
     if prove is not None and before.lang is None and after.lang is None:
-        note = prove(before.cond, after.cond, new)
+        proved, note = prove(before.cond, after.cond, new)
     return Change("transition", "condition", tid,
                   f"transition {tid}: condition {_condition_text(before)} -> "
                   f"{_condition_text(after)}", before.cond, after.cond, note=note,
-                  behaviour=note is None)
+                  behaviour=proved is not True)
 
 
 def _priority_changes(old: Machine, new: Machine, m: Matching) -> list[Change]:
