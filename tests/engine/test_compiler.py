@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from fsc.app import open_engine
 from fsc.engine import Engine
 from fsc.engine.compiler import generate
 from fsc.model import Action, Constant, Machine, State, Transition
@@ -53,7 +54,7 @@ def test_table_dispatch_beyond_the_chain_limit():
 
 
 def test_the_papers_figure_3_as_printed_runs():
-    engine = Engine.from_file(DATA / "figure3.fsc", explain=True)
+    engine = open_engine(DATA / "figure3.fsc", explain=True)
     engine.robot.apply({"ballknown": True})
     record = engine.step_record()
     # BallKnownT has no target in the figure: taken, it leaves the state as it is.
@@ -63,7 +64,7 @@ def test_the_papers_figure_3_as_printed_runs():
 
 
 def test_example_striker_runs_with_its_platform():
-    engine = Engine.from_file(Path(__file__).resolve().parents[2] / "examples" / "striker.fsc")
+    engine = open_engine(Path(__file__).resolve().parents[2] / "examples" / "striker.fsc")
     assert engine.profile is not None and engine.profile.name == "soccer"
     engine.robot.apply({"ballknown": True, "ball.distance": 0.1})
     assert [engine.step() for _ in range(3)] == ["BallKnownT", "CloseEnoughT", None]

@@ -135,20 +135,6 @@ def test_fsc_run_sim_many_episodes_numbers_the_outputs(tmp_path):
     assert len((tmp_path / "t-2.jsonl").read_text().splitlines()) == 20
 
 
-def test_sim_runner_plays_an_episode_into_the_live_view(qtbot):
-    from fsc.designer.sim_view import SimRunner, SimView
-
-    view = SimView()
-    qtbot.addWidget(view)
-    episode = SoccerEpisode(machine(PAPER), seed=0, time_limit=1.0)
-    runner = SimRunner(episode, view, steps_per_tick=10, interval_ms=1)
-    with qtbot.waitSignal(runner.finished, timeout=20000) as finished:
-        runner.start()
-    assert finished.args[0].steps == 40
-    assert not runner.running
-    assert view.frame is episode.frame and view.frame.robot_path
-
-
 def test_fsc_run_sim_without_the_soccer_extra_says_how_to_install_it(monkeypatch):
     import sys
 

@@ -16,24 +16,9 @@ from pathlib import Path
 
 import click
 
+from fsc.app.codegen import build_command, build_command_origin
 from fsc.cli.common import CONTEXT_SETTINGS, EXIT_ERRORS, EXIT_INTERRUPTED, EXIT_OK, EXIT_UNUSABLE
 from fsc.cli.generate import force_option, generate_or_exit, outdir_option, target_option
-
-
-def build_command(prepared, result, override: str | None) -> tuple[str, Path]:
-    """(shell command, working folder) for the build."""
-    from fsc.codegen.environment import render_string
-
-    profile = prepared.profile if prepared.profile_target else None
-    command = override or getattr(profile, "build_command", None) or result.target.build
-    command = render_string(result.target.folder, command, dict(result.view,
-                                                                python=sys.executable))
-    cwd = result.outdir
-    build_dir = getattr(profile, "build_dir", None)
-    if build_dir:
-        cwd = prepared.design.parent / build_dir
-    return command, cwd
-
 
 EPILOG = """\b
 Examples:
@@ -72,7 +57,8 @@ def command(file: str, target_ref: str | None, outdir: str | None, force: bool,
         click.echo(f"fsc build: error: the build folder {cwd} does not exist (the profile's "
                    "[build] cwd, relative to the design)", err=True)
         sys.exit(EXIT_UNUSABLE)
-    click.echo(f"$ {shell_command}  (in {cwd})")
+    origin = build_command_origin(prepared, command_override)
+    click.echo(f"$ {shell_command}  (in {cwd}; {origin})")
     build = Build(shell_command, cwd, timeout=timeout, design_path=prepared.design,
                   machine=prepared.machine, generated=result.outdir)
     interrupted = False

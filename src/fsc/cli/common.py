@@ -15,6 +15,12 @@ from typing import NoReturn
 
 import click
 
+from fsc.errors import error_message, error_place, not_a_folder, os_reason
+
+__all__ = ["CONTEXT_SETTINGS", "EXIT_ERRORS", "EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_OK",
+           "EXIT_UNUSABLE", "check_output_file", "error_message", "error_place", "fail",
+           "not_a_folder", "os_reason", "refuse_overwriting", "write_file"]
+
 # Every command takes -h as well as --help, however it is invoked: click caches a command's help
 # option at its first use, so settings given only to the `fsc` group would be lost whenever the
 # command ran on its own first (as in tests and embedding code).
@@ -35,39 +41,6 @@ def fail(command: str, message: str, status: int = EXIT_UNUSABLE) -> NoReturn:
     """Print ``fsc COMMAND: error: MESSAGE`` on standard error and exit with ``status``."""
     click.echo(f"fsc {command}: error: {message}", err=True)
     sys.exit(status)
-
-
-def os_reason(exc: OSError, path: str | os.PathLike[str] | None = None) -> str:
-    """Why an OSError happened, in words, without ``[Errno N]`` or temporary file names.
-
-    With ``path`` (the file the user named), a missing or non-folder parent is named, since
-    "No such file or directory" does not say which part is missing.
-    """
-    if path is not None and exc.errno in (errno.ENOENT, errno.ENOTDIR):
-        parent = Path(path).parent
-        for folder in (parent, *parent.parents):
-            if folder.is_file():
-                return f"{folder} is a file, not a folder"
-            if folder.is_dir():
-                if folder != parent:
-                    missing = parent.relative_to(folder).parts[0]
-                    return f"folder {folder / missing} does not exist"
-                break
-    if exc.errno == errno.EISDIR:
-        return "it is a folder, not a file"
-    return exc.strerror or str(exc)
-
-
-def error_place(exc: BaseException) -> tuple[str | None, int | None, int | None]:
-    """The ``(file, line, column)`` an error carries (DesignLoadError, CodegenError, ...);
-    Nones for an error that carries no place. Read by name since these classes share no base
-    that declares the attributes."""
-    return getattr(exc, "file", None), getattr(exc, "line", None), getattr(exc, "column", None)
-
-
-def error_message(exc: BaseException) -> str:
-    """An error's message without its place (``message`` when it has one), else ``str(exc)``."""
-    return getattr(exc, "message", None) or str(exc)
 
 
 def write_file(path: str | os.PathLike[str], data: bytes, command: str) -> None:
@@ -103,15 +76,3 @@ def refuse_overwriting(out: str | os.PathLike[str] | None, option: str, command:
         if source is not None and Path(source).exists() and Path(out).samefile(source):
             fail(command, f"{option} {out} is also an input here; writing it would destroy "
                  "it: name another file")
-
-
-def not_a_folder(path: str | os.PathLike[str]) -> str | None:
-    """Why ``path`` cannot be (or become) a folder because a file is in the way, or None."""
-    target = Path(path)
-    for folder in (target, *target.parents):
-        if folder.is_dir():
-            return None
-        if folder.exists():
-            return "it is a file, not a folder" if folder == target else \
-                f"{folder} is a file, not a folder"
-    return None

@@ -16,8 +16,7 @@ from pathlib import Path
 
 import click
 
-from fsc.checker import check
-from fsc.cli.check import load_profile_for, scxml_hint
+from fsc.app.design import open_design
 from fsc.cli.common import (
     CONTEXT_SETTINGS,
     EXIT_ERRORS,
@@ -27,9 +26,8 @@ from fsc.cli.common import (
     refuse_overwriting,
     write_file,
 )
-from fsc.diagnostics import Diagnostic, error, has_errors, sort_key
+from fsc.diagnostics import Diagnostic, error
 from fsc.errors import DesignLoadError, FscError
-from fsc.io.fsc_format import read_fsc
 
 FORMATS = ("scxml", "dot", "mermaid", "svg", "png")
 TEXT_FORMATS = ("scxml", "dot", "mermaid", "svg")
@@ -68,7 +66,7 @@ def _render(fmt: str, machine, profile, scale: float) -> bytes:
 
 
 def _show(diagnostics: list[Diagnostic]) -> None:
-    for d in sorted(diagnostics, key=sort_key):
+    for d in diagnostics:  # in file order already (open_design sorts them)
         click.echo(d.format(), err=True)
 
 
@@ -101,22 +99,16 @@ def command(file: str, fmt: str | None, out: str, scale: float) -> None:
     check_output_file(out, "OUT", "export")
     refuse_overwriting(out, "OUT", "export", file)
     try:
-        loaded = read_fsc(file)
+        opened = open_design(file, check=fmt == "scxml")
     except DesignLoadError as exc:
         _show([error(exc.message, file=file, line=exc.line, column=exc.column,
                      code="unusable-input")])
         sys.exit(EXIT_UNUSABLE)
-    machine = loaded.machine
-    profile, found = load_profile_for(machine, Path(file), file)
-    found += [d.at(file) for d in loaded.diagnostics]
-    if fmt == "scxml":
-        found += check(machine, profile=profile, file=file)
-        if has_errors(found):
-            _show(found)
-            _show(scxml_hint(file, found))
-            click.echo(f"{file}: not exported: fix the errors above first", err=True)
-            sys.exit(EXIT_ERRORS)
-    _show([d for d in found if not d.is_error or fmt != "scxml"])
+    machine, profile = opened.machine, opened.profile
+    _show(opened.diagnostics)
+    if fmt == "scxml" and not opened.ok:
+        click.echo(f"{file}: not exported: fix the errors above first", err=True)
+        sys.exit(EXIT_ERRORS)
     try:
         data = _render(fmt, machine, profile, scale)
     except FscError as exc:

@@ -1,11 +1,13 @@
 """``fsc run FILE --inputs INPUTS.jsonl``: run a design, print or write its trace (SPEC §7).
 
-Each mode is one function, so another mode (a simulator) is one more function and one more
-branch in :func:`command`:
+Three modes, each one function; the stepping itself is :mod:`fsc.run`'s:
 
-* :func:`run_engine`: the Python planner engine (``--backend engine``, the default);
+* :func:`run_engine`: the Python planner engine (``--backend engine``, the default), a
+  :class:`fsc.run.RunSession` over recorded inputs;
 * :func:`run_other_backend`: generated Python or C++, through
-  ``fsc.codegen.backends.run_backend`` (the code generation part provides it).
+  ``fsc.codegen.backends.run_backend``;
+* :func:`run_simulator`: ``--sim NAME``, any simulator of :mod:`fsc.run.simulator`'s registry,
+  played by :func:`fsc.run.simulate.play`.
 
 Inputs are one JSON object per step (dotted names or nested objects); a field keeps its last
 value when a line omits it, and with ``--steps`` beyond the last line the last values hold.
@@ -33,7 +35,7 @@ from typing import Any
 
 import click
 
-from fsc.cli.check import load_profile_for, scxml_hint
+from fsc.app.design import open_design
 from fsc.cli.common import (
     CONTEXT_SETTINGS,
     EXIT_ERRORS,
@@ -45,10 +47,13 @@ from fsc.cli.common import (
     os_reason,
     refuse_overwriting,
 )
-from fsc.diagnostics import Diagnostic, sort_key
-from fsc.engine import Engine, EngineLoadError, StepError
+from fsc.diagnostics import Diagnostic
+from fsc.engine import EngineLoadError, StepError
 from fsc.errors import DesignLoadError, FscError
 from fsc.model import Machine
+from fsc.run import RecordedSource, RunBlocked, RunSession, SourceError
+from fsc.run.simulate import play
+from fsc.run.simulator import Simulator, SimulatorError, get_simulator, simulator_names
 from fsc.trace import InputRobot, StepRecord, TraceError, read_inputs, write_trace
 
 
@@ -75,28 +80,14 @@ def _located(file: str | None, line: int | None, column: int | None, message: st
 
 def load_design(path: str) -> tuple[Machine, Any, list[Diagnostic]]:
     """The machine, its profile and the warnings; RunFailed when it cannot run."""
-    from fsc.io.fsc_format import read_fsc
-
     try:
-        loaded = read_fsc(path)
+        opened = open_design(path)
     except DesignLoadError as exc:
         raise RunFailed(_located(exc.file or path, exc.line, exc.column, exc.message),
                         EXIT_UNUSABLE) from None
-    # as fsc check words it: an error inside a user's profile points at its line there
-    profile, found = load_profile_for(loaded.machine, Path(path), path)
-    found += [d.at(path) for d in loaded.diagnostics]
-    try:
-        from fsc.checker import check
-    except ImportError:  # checker not installed: the engine's own load checks still apply
-        pass
-    else:
-        found += check(loaded.machine, profile=profile, file=path)
-    found.sort(key=sort_key)
-    errors = [d for d in found if d.is_error]
-    if errors:
-        raise RunFailed("\n".join(d.format() for d in errors + scxml_hint(path, errors)),
-                        EXIT_ERRORS)
-    return loaded.machine, profile, [d for d in found if not d.is_error]
+    if not opened.ok:
+        raise RunFailed("\n".join(d.format() for d in opened.refusal()), EXIT_ERRORS)
+    return opened.machine, opened.profile, opened.warnings
 
 
 def load_actions(ref: str) -> Mapping[str, Any]:
@@ -169,45 +160,40 @@ def _trace_message(exc: TraceError, path: str) -> str:
 
 
 def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
-               *, file: str, explain: bool = False, actions: Mapping | None = None,
-               on_error: str = "raise") -> list[StepRecord]:
+               *, file: str, inputs_path: str = "-", explain: bool = False,
+               actions: Mapping | None = None, on_error: str = "raise") -> list[StepRecord]:
     """Run ``steps`` steps on the Python engine, feeding ``inputs`` line by line."""
+    source = RecordedSource(inputs_path, inputs, steps=steps)
     try:
-        engine = Engine(machine, profile=profile, actions=actions, explain=explain,
-                        on_error=on_error, file=file)
-    except EngineLoadError as exc:
-        raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
-                        EXIT_ERRORS) from None
-    robot = engine.robot
-    records: list[StepRecord] = []
+        session = RunSession(machine, profile, source, file=file, explain=explain,
+                             actions=actions, on_error=on_error)
+    except RunBlocked as exc:
+        cause = exc.__cause__
+        if isinstance(cause, EngineLoadError):
+            raise RunFailed(_located(cause.file, cause.line, cause.column, cause.message),
+                            EXIT_ERRORS) from None
+        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS) from None
     try:
-        for i in range(steps):
-            if i < len(inputs):
-                try:  # checked by load_inputs, so only an action reshaping the robot fails here
-                    robot.apply(inputs[i])
-                except ValueError as exc:
-                    raise RunFailed(f"{file}: error: step {i}: its input no longer fits "
-                                    f"the robot an action changed: {exc}", EXIT_ERRORS,
-                                    records) from None
-            records.append(engine.step_record())
-    except StepError as exc:
-        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, records) from None
+        session.run()
+    except RunBlocked as exc:
+        cause = exc.__cause__
+        if isinstance(cause, SourceError):  # checked by load_inputs: an action reshaped it
+            raise RunFailed(f"{file}: error: step {source.position}: its input no longer fits "
+                            f"the robot an action changed: {cause.__cause__}", EXIT_ERRORS,
+                            session.records) from None
+        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, session.records) from None
     except KeyboardInterrupt:
-        raise RunFailed(f"interrupted after {len(records)} steps", EXIT_INTERRUPTED,
-                        records) from None
-    return records
+        raise RunFailed(f"interrupted after {len(session.records)} steps", EXIT_INTERRUPTED,
+                        session.records) from None
+    return session.records
 
 
 def run_other_backend(backend: str, machine: Machine, profile: Any,
                       inputs: list[dict[str, Any]], steps: int, *, file: str,
                       explain: bool = False) -> list[StepRecord]:
     """Run on generated code: ``fsc.codegen.backends.run_backend`` returns trace dicts."""
-    try:
-        from fsc.codegen.backends import run_backend
-    except ImportError:
-        raise RunFailed(f"--backend {backend} is not available in this version yet "
-                        "(fsc.codegen.backends is missing); use --backend engine",
-                        EXIT_UNUSABLE) from None
+    from fsc.codegen.backends import run_backend
+
     try:
         lines = run_backend(backend, machine, profile, inputs, steps, Path(file), explain)
         return [StepRecord.from_json_dict(line) for line in lines]
@@ -273,6 +259,7 @@ Examples:
   fsc run striker.fsc --inputs inputs.jsonl --explain --pretty
   fsc run striker.fsc --inputs inputs.jsonl --backend cpp
   fsc run striker.fsc --sim soccer --episodes 3 --picture episode.png
+  fsc run striker.fsc --sim soccer --sim-option opponent=baseline
 
 \b
 INPUTS.jsonl holds one JSON object per step, e.g.
@@ -300,20 +287,21 @@ or usage, 130 interrupted (the steps done are still written)."""
 @click.option("--on-error", type=click.Choice(["raise", "log"]), default="raise",
               show_default=True, help="A failing action or condition: stop, or log and go on.")
 @click.option("--pretty", is_flag=True, help="Print a table instead of JSON Lines.")
-@click.option("--sim", type=click.Choice(["soccer"]),
-              help="Play episodes on a simulated robot (MuJoCo soccer) instead of inputs; "
-                   "--steps is then the episode length (default 1800 = 45 s).")
+@click.option("--sim", type=click.Choice(simulator_names()),
+              help="Play episodes on a simulated robot instead of inputs (soccer: MuJoCo "
+                   "soccer); --steps is then the episode length (soccer: 1800 = 45 s).")
 @click.option("--episodes", type=click.IntRange(min=1), default=1, show_default=True, metavar="N",
               help="--sim: how many episodes (seeds S, S+1, ...).")
 @click.option("--seed", type=int, default=0, show_default=True, help="--sim: the first seed.")
-@click.option("--opponent", type=click.Choice(["still", "baseline"]), default="still",
-              show_default=True, help="--sim: the opponent stands still or plays a baseline.")
+@click.option("--sim-option", "sim_option", multiple=True, metavar="NAME=VALUE",
+              help="--sim: an option of the simulator (soccer: opponent=still|baseline); "
+                   "repeat for several.")
 @click.option("--picture", "picture_path", type=click.Path(dir_okay=False), metavar="OUT.png",
               help="--sim: write a top-down PNG of the episode (paths coloured by state).")
 def command(file: str, inputs_path: str | None, steps: int | None, trace_path: str | None,
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
             pretty: bool, sim: str | None = None, episodes: int = 1, seed: int = 0,
-            opponent: str = "still", picture_path: str | None = None) -> None:
+            sim_option: tuple[str, ...] = (), picture_path: str | None = None) -> None:
     """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
@@ -330,8 +318,9 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             if inputs_path or backend != "engine" or actions_ref:
                 raise RunFailed("--sim drives the design from the simulator, on the engine: "
                                 "leave out --inputs, --actions and --backend", EXIT_UNUSABLE)
-            _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace_path,
-                     picture_path, explain)
+            run_simulator(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
+                          options=sim_options(sim_option), steps=steps, trace=trace_path,
+                          picture=picture_path, explain=explain)
             return
         inputs = load_inputs(inputs_path, profile) if inputs_path else []
         if steps is None:
@@ -398,25 +387,98 @@ def _located_message(message: str) -> bool:
         and not where.startswith("-")
 
 
-def _run_sim(machine, profile, file, sim, episodes, seed, opponent, steps, trace, picture,
-             explain):
-    """``--sim``: delegated to fsc.sim (the simulator part owns it)."""
-    from fsc.sim.cli import run_simulation
-    from fsc.sim.episode import SimulatorUnavailable
-
+def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episodes: int,
+                  seed: int, options: dict[str, str], steps: int | None, trace: str | None,
+                  picture: str | None, explain: bool) -> None:
+    """``--sim NAME``: play the episodes, print one summary line each (and a total), write
+    traces and pictures (``OUT-2.jsonl`` ... for the episodes after the first)."""
     try:
-        run_simulation(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
-                       opponent=opponent, steps=steps, trace=trace, picture=picture,
-                       explain=explain)
-    except SimulatorUnavailable as exc:
-        raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
+        simulator = get_simulator(sim)
+        simulator.option_values(options)  # a bad option is refused before anything runs
+        simulator.check_design(machine, profile)
+        if picture is not None and simulator.draws is None:
+            raise SimulatorError(f"--picture: the {sim} simulator draws no pictures")
+        _play(simulator, machine, profile, file=file, episodes=episodes, seed=seed,
+              options=options, steps=steps, trace=trace, picture=picture, explain=explain)
     except EngineLoadError as exc:
         raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
                         EXIT_ERRORS) from None
     except StepError as exc:
         raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS) from None
+    except SimulatorError as exc:
+        raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
     except OSError as exc:  # the trace or picture could not be written after all
         raise RunFailed(f"cannot write: {os_reason(exc, exc.filename)}",
                         EXIT_UNUSABLE) from None
     except FscError as exc:
         raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
+
+
+def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, options, steps,
+          trace, picture, explain) -> None:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    if profile is None and machine.platform is None:
+        profile = simulator.default_profile()
+    per_episode = steps or simulator.default_steps
+    console = Console(stderr=True)
+    # a bar only on a screen (stderr and stdout both terminals): never in logs and pipes
+    live = console.is_terminal and sys.stdout.isatty()
+
+    def say(line: str, err: bool = False) -> None:
+        if live:  # above the bar, not through it (same screen either way)
+            console.print(line, markup=False, highlight=False, soft_wrap=True)
+        else:
+            click.echo(line, err=err)
+
+    bar = Progress(TextColumn(f"[bold]{simulator.name}[/] {{task.description}}"), BarColumn(),
+                   MofNCompleteColumn(), TextColumn("steps"), console=console,
+                   disable=not live, transient=True)
+    done = [0]
+
+    def on_step(episode) -> None:
+        done[0] += 1
+        if done[0] % 20 == 0 or episode.done:
+            index = episode.seed - seed
+            bar.update(task, completed=done[0],
+                       description=f"episode {index + 1}/{episodes} (seed {episode.seed})")
+
+    def on_episode(result) -> None:
+        index = result.seed - seed
+        say(simulator.summary([result])[0])
+        if trace is not None:
+            out = numbered(trace, index, episodes)
+            write_trace(result.records, out)
+            say(f"fsc run: {len(result.records)} steps written to {out}", err=True)
+        if picture is not None:
+            out = simulator.save_picture(result, numbered(picture, index, episodes))
+            say(f"fsc run: picture written to {out}", err=True)
+
+    with bar:
+        task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
+        results = play(simulator, machine, profile, episodes=episodes, seed=seed, steps=steps,
+                       options=options, explain=explain, file=file, on_step=on_step,
+                       on_episode=on_episode)
+    if episodes > 1:
+        click.echo(simulator.summary(results)[-1])
+
+
+def numbered(path: str, index: int, count: int) -> Path:
+    """``path`` itself for a single episode; ``OUT-2.jsonl`` etc. for the others of many
+    (the first episode keeps the name given, so a script that reads it finds it)."""
+    p = Path(path)
+    if count == 1 or index == 0:
+        return p
+    return p.with_name(f"{p.stem}-{index + 1}{p.suffix}")
+
+
+def sim_options(pairs: tuple[str, ...]) -> dict[str, str]:
+    """``--sim-option NAME=VALUE`` pairs as a dict; RunFailed for one without ``=``."""
+    options = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        if not sep or not name:
+            raise RunFailed(f"--sim-option {pair!r}: expected NAME=VALUE", EXIT_UNUSABLE)
+        options[name.strip()] = value.strip()
+    return options

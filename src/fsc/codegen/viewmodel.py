@@ -284,9 +284,11 @@ def _conditions(machine: Machine, profile, target: Target
     if problems:
         raise CodegenError(problems[0].message, problems)
     if context.dynamic and target.conditions == "cpp":
-        # C++ needs types: infer them from how each field is used (bool where used as one,
-        # float otherwise; integers are exact in a double up to 2**53)
-        fields = _infer_fields([a.expr for a in analyses.values() if a.expr is not None])
+        # C++ needs types: inferred from how each field is used, as the Run panel does
+        from fsc.conditions.fields import infer_field_types
+
+        fields = dict(sorted(infer_field_types(
+            [a.expr for a in analyses.values() if a.expr is not None]).items()))
         context = dataclasses.replace(context, fields=fields)
     else:
         fields = {}
@@ -316,24 +318,6 @@ def _where(t) -> dict:
         return {}
     line, column = t.source.of("cond")
     return {"line": line, "column": column}
-
-
-def _infer_fields(exprs) -> dict[str, str]:
-    from fsc.conditions.nodes import Binary, Name, Unary, walk
-
-    fields: dict[str, str] = {}
-    for expr in exprs:
-        boolean = {id(expr)}
-        for node in walk(expr):
-            if isinstance(node, Unary) and node.op == "!":
-                boolean.add(id(node.operand))
-            elif isinstance(node, Binary) and node.op in ("&&", "||"):
-                boolean.update((id(node.left), id(node.right)))
-            elif isinstance(node, Name) and node.is_robot:
-                kind = "bool" if id(node) in boolean else "float"
-                if fields.get(node.field) != "bool":
-                    fields[node.field] = kind
-    return dict(sorted(fields.items()))
 
 
 # ---- robot and actions ---------------------------------------------------------------------

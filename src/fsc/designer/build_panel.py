@@ -55,17 +55,17 @@ class JobResult:
 def run_job(kind: str, design: Path, emit: Callable[[str], None],
             cancelled: threading.Event, on_build: Callable[[object], None] | None = None
             ) -> JobResult:
-    """Generate (and, for ``build``, build) ``design`` as the command line does; Qt-free.
+    """Generate (and, for ``build``, build) ``design`` through :mod:`fsc.app.codegen`, as the
+    command line does; Qt-free.
     Output lines go to ``emit`` as they come; ``on_build`` receives the running Build."""
-    from fsc.cli.build import build_command
-    from fsc.cli.generate import Stop, prepare, report, run_generate
+    from fsc.app.codegen import Stop, build_command, generate, prepare, report
     from fsc.codegen import Build
 
     try:
-        prepared = prepare(str(design), None, None)
+        prepared = prepare(design)
         for d in prepared.warnings:
             emit(d.format())
-        generated = run_generate(prepared)
+        generated = generate(prepared)
     except Stop as stop:
         for line in stop.lines:
             emit(line)
@@ -76,7 +76,7 @@ def run_job(kind: str, design: Path, emit: Callable[[str], None],
                          f"{generated.outdir}", machine=prepared.machine)
     if cancelled.is_set():
         return JobResult(kind, "cancelled", "build cancelled", machine=prepared.machine)
-    command, cwd = build_command(prepared, generated, None)
+    command, cwd = build_command(prepared, generated)
     if not command.strip():
         return JobResult(kind, "ok", "the target has nothing to build", machine=prepared.machine)
     emit(f"$ {command}  (in {cwd})")

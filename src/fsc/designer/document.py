@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import copy
 import os
-from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
@@ -21,7 +20,7 @@ from PySide6.QtGui import QUndoStack
 
 from fsc.designer import commands as cmd
 from fsc.designer.commands import Change, EditCommand
-from fsc.diagnostics import Diagnostic, warning
+from fsc.diagnostics import Diagnostic
 from fsc.errors import FscError, ModelError
 from fsc.model import Action, Machine, State, Transition
 
@@ -53,7 +52,7 @@ class Document(QObject):
         self.undo_stack = QUndoStack(self)
         self.undo_stack.cleanChanged.connect(self._on_clean_changed)
         self.profile: Profile | None = None
-        self._profile_problem: Diagnostic | None = None
+        self._profile_problems: list[Diagnostic] = []
         self._load_diagnostics = list(load_diagnostics or [])
         self._diagnostics: list[Diagnostic] | None = None
         self._selection: list[str] = []
@@ -98,36 +97,25 @@ class Document(QObject):
     # ---- profile and diagnostics ---------------------------------------------------------
 
     def _reload_profile(self) -> None:
-        self.profile = None
-        self._profile_problem = None
-        ref = self.machine.platform
-        if ref:
-            try:
-                from fsc.platform import load_profile
+        """Load the profile the design names, as every front end does (an error diagnostic
+        when it cannot be loaded)."""
+        from fsc.app.design import design_profile
 
-                self.profile = load_profile(ref, design_path=self.path)
-            except ImportError:
-                pass  # platform support not installed yet: checked as platform-less
-            except (FscError, OSError, ValueError) as exc:
-                self._profile_problem = warning(
-                    f"platform {ref!r} cannot be loaded: {exc}", code="platform-unavailable")
+        file = str(self.path) if self.path else None
+        self.profile, problems = design_profile(self.machine, self.path, file)
+        self._profile_problems = problems
         self._diagnostics = None
         self.profileChanged.emit()
 
     def diagnostics(self) -> list[Diagnostic]:
         """What the checker says about the design now (cached until the next change)."""
         if self._diagnostics is None:
+            from fsc.checker import check
+
+            file = str(self.path) if self.path else None
             found: list[Diagnostic] = list(self._load_diagnostics)
-            if self._profile_problem is not None:
-                found.append(self._profile_problem)
-            check: Callable[..., list[Diagnostic]] | None
-            try:
-                from fsc.checker import check
-            except ImportError:
-                check = None
-            if check is not None:
-                file = str(self.path) if self.path else None
-                found.extend(check(self.machine, profile=self.profile, file=file))
+            found.extend(self._profile_problems)
+            found.extend(check(self.machine, profile=self.profile, file=file))
             self._diagnostics = found
         return self._diagnostics
 

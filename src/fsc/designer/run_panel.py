@@ -1,14 +1,14 @@
 """The Run panel: run the design on the engine, live, against a robot source.
 
-Sources (:mod:`fsc.designer.robot_sources`): manual controls made from the platform profile's
+Sources (:mod:`fsc.run.sources`): manual controls made from the platform profile's
 robot fields (a check box per ``bool``, a spin box per number; changed while it runs), a
-recorded INPUTS.jsonl, or a simulator plug-in (the soccer simulator, with its live
-:class:`~fsc.designer.sim_view.SimView`). Step, Run at a chosen rate (a ``QTimer``), Pause,
-Reset. After each step the diagram highlights the active chain, the taken transition flashes
-and each evaluated condition shows its value; the trace table and the timeline
-(:mod:`fsc.designer.timeline`) keep every step, scrub back through them and save them as a
-SPEC section 7 trace. Breakpoints on states (pause when entered) and transitions (pause when
-taken).
+recorded INPUTS.jsonl, or any simulator of :mod:`fsc.run.simulator`'s registry (one that
+draws a ``"pitch"`` gets the live :class:`~fsc.designer.sim_view.SimView`). Step, Run at a
+chosen rate (a ``QTimer``), Pause, Reset. After each step the diagram highlights the active
+chain, the taken transition flashes and each evaluated condition shows its value; the trace
+table and the timeline (:mod:`fsc.designer.timeline`) keep every step, scrub back through
+them and save them as a SPEC section 7 trace. Breakpoints on states (pause when entered) and
+transitions (pause when taken).
 
 Edits made while paused take effect on resume: the engine is rebuilt from the current model in
 the active state (:meth:`RunSession.update_design`); when that is impossible the panel says why
@@ -40,17 +40,19 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from fsc.designer.robot_sources import (
+from fsc.conditions.fields import infer_fields
+from fsc.designer.timeline import Timeline
+from fsc.errors import FscError
+from fsc.run import (
     ManualSource,
     RecordedSource,
     RobotSource,
-    design_fields,
-    make_simulator,
+    RunBlocked,
+    RunSession,
+    SimulatorSource,
+    get_simulator,
     simulator_names,
 )
-from fsc.designer.run_session import RunBlocked, RunSession
-from fsc.designer.timeline import Timeline
-from fsc.errors import FscError
 
 if TYPE_CHECKING:
     from fsc.designer.document import Document
@@ -305,7 +307,7 @@ class RunPanel(QWidget):
 
     def use_simulator(self, name: str, **options) -> bool:
         try:
-            source = make_simulator(name, **options)
+            source = SimulatorSource(get_simulator(name), **options)
         except FscError as exc:
             self._set_status(str(exc), error=True)
             return False
@@ -320,7 +322,7 @@ class RunPanel(QWidget):
         self._select_combo(kind)
         self.source_info.setText(info)
         self.fields_scroll.setVisible(kind == MANUAL)
-        self._show_sim_view(kind.startswith("sim:"))
+        self._show_sim_view(source.draws == "pitch")
         if kind == MANUAL:
             self._build_field_controls()
         self.timeline.clear()
@@ -384,7 +386,7 @@ class RunPanel(QWidget):
             return {f.name: (f.type, f.initial, f.description) for f in profile.fields.values()}
         return {name: (type_, False if type_ == "bool" else 0.0,
                        "read by the design's conditions (no platform)")
-                for name, type_ in design_fields(self.document.machine).items()}
+                for name, type_ in infer_fields(self.document.machine).items()}
 
     def set_field(self, name: str, value) -> None:
         """A manual control changed: the robot has the new value from the next step on."""

@@ -1,4 +1,5 @@
-"""Live top-down view of a simulated soccer episode, for the designer's Run panel.
+"""Live top-down view of a pitch (what a simulator whose ``draws`` is ``"pitch"`` shows), for
+the designer's Run panel.
 
 :class:`SimView` is a plain ``QWidget``: the Run panel feeds it with :meth:`SimView.update_frame`
 (an :class:`fsc.sim.frame.Frame`, e.g. ``episode.frame`` after each step or every few steps)
@@ -54,48 +55,3 @@ class SimView(QtWidgets.QWidget):
             paint_frame(painter, self._frame, self.width(), self.height())
         finally:
             painter.end()
-
-
-class SimRunner(QtCore.QObject):
-    """Steps an episode from the event loop and feeds a :class:`SimView`.
-
-    ``steps_per_tick`` planner steps run per timer tick (at 40 planner steps per simulated
-    second, 8 steps every 40 ms plays in about real time).
-    """
-
-    finished = QtCore.Signal(object)
-    """Emitted with the episode's ``EpisodeResult`` when it ends."""
-    stepped = QtCore.Signal(object)
-    """Emitted with the last ``StepRecord`` after each tick."""
-
-    def __init__(self, episode, view: SimView, *, steps_per_tick: int = 8, interval_ms: int = 40,
-                 parent: QtCore.QObject | None = None):
-        super().__init__(parent)
-        self.episode = episode
-        self.view = view
-        self.steps_per_tick = steps_per_tick
-        self._timer = QtCore.QTimer(self)
-        self._timer.setInterval(interval_ms)
-        self._timer.timeout.connect(self.tick)
-
-    def start(self) -> None:
-        self._timer.start()
-
-    def stop(self) -> None:
-        self._timer.stop()
-
-    @property
-    def running(self) -> bool:
-        return self._timer.isActive()
-
-    def tick(self) -> None:
-        record = None
-        for _ in range(self.steps_per_tick):
-            if self.episode.done:
-                break
-            record = self.episode.step()
-        self.view.update_frame(self.episode.frame)
-        self.stepped.emit(record)
-        if self.episode.done:
-            self._timer.stop()
-            self.finished.emit(self.episode.result())

@@ -6,9 +6,9 @@ condition raised during a step). See :mod:`fsc.engine.core` for how a step is ru
 """
 
 from fsc.engine.actions import ActionRegistry
-from fsc.engine.core import Engine, load_design_profile
+from fsc.engine.core import Engine
 from fsc.engine.errors import EngineError, EngineLoadError, StepError
 from fsc.trace import StepRecord
 
 __all__ = ["ActionRegistry", "Engine", "EngineError", "EngineLoadError", "StepError",
-           "StepRecord", "load_design_profile"]
+           "StepRecord"]

@@ -2,7 +2,8 @@
 
 ::
 
-    engine = Engine.from_file("striker.fsc", actions=registry, robot=my_robot)
+    engine = fsc.app.open_engine("striker.fsc", actions=registry, robot=my_robot)
+    # or Engine(machine, profile=profile, ...) for a machine already in hand
     while playing:
         update(my_robot)           # sensors
         engine.step()              # one planner cycle: actions, then at most one transition
@@ -21,7 +22,6 @@ from __future__ import annotations
 import itertools
 import logging
 from collections.abc import Callable, Iterable, Mapping
-from pathlib import Path
 from typing import Any
 
 from fsc.engine.actions import ActionRegistry
@@ -109,24 +109,6 @@ class Engine:
         self._compiled = self._variant(self._explain)
         self.robot = robot if robot is not None else self.default_robot()
         self._install()
-
-    @classmethod
-    def from_file(cls, path: str | Path, **kw) -> Engine:
-        """Load a ``.fsc`` design and its platform (``platform="..."``) and build the engine.
-
-        A design with errors raises :class:`EngineLoadError` naming the first one.
-        """
-        from fsc.diagnostics import has_errors
-        from fsc.io.fsc_format import read_fsc
-
-        result = read_fsc(path)
-        if has_errors(result.diagnostics):
-            first = next(d for d in result.diagnostics if d.is_error)
-            raise EngineLoadError(first.message, file=str(path), line=first.line,
-                                  column=first.column, element=first.element)
-        if "profile" not in kw:
-            kw["profile"] = load_design_profile(result.machine, path)
-        return cls(result.machine, file=str(path), **kw)
 
     def __repr__(self) -> str:
         return (f"Engine({self.machine.name or 'machine'!r}, state={self.active_state}, "
@@ -372,22 +354,6 @@ def _condition_context(machine: Machine, profile):
     from fsc.conditions.context import ConditionContext
 
     return ConditionContext.for_design(machine, profile)
-
-
-def load_design_profile(machine: Machine, path: str | Path | None):
-    """The profile the design names (``platform="..."``), or None when it names none."""
-    if not machine.platform:
-        return None
-    from fsc.platform import load_profile
-
-    try:
-        return load_profile(machine.platform, design_path=Path(path) if path else None)
-    except EngineLoadError:
-        raise
-    except Exception as exc:  # the profile loader's own error, made a load error here
-        line, column = machine.source.of("platform") if machine.source else (None, None)
-        raise EngineLoadError(f"{exc}", file=str(path) if path else None, line=line,
-                              column=column) from exc
 
 
 def _bind_actions(machine: Machine, actions, file: str | None) -> dict[str, Callable]:

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from fsc.errors import FscError
+from fsc.run.simulator import BuildEngine, Episode, SimOption, Simulator, SimulatorError
 from fsc.sim.frame import Frame, PathPoint
 from fsc.sim.soccer import (
     CONTROL_TIMESTEP,
@@ -41,7 +42,7 @@ PATH_EVERY = 4
 """Keep one path point every this many control steps (10 a second) for the pictures."""
 
 
-class SimulatorUnavailable(FscError):
+class SimulatorUnavailable(SimulatorError):
     """The ``soccer`` extra (dm-control, MuJoCo) is not installed."""
 
 
@@ -86,8 +87,8 @@ def default_profile():
     return load_profile("soccer")
 
 
-class SoccerEpisode:
-    """One episode, stepped by the caller (the CLI loops; the designer's Run panel ticks).
+class SoccerEpisode(Episode):
+    """One episode, stepped by the caller (a :class:`fsc.run.session.RunSession`).
 
     ``machine`` is a :class:`fsc.model.Machine` or ``None`` for a robot that does nothing
     (the do-nothing baseline). ``engine_factory(machine, profile=, actions=, robot=, file=,
@@ -250,7 +251,17 @@ class SoccerEpisode:
         f.time = self.time
         f.goals_for, f.goals_against = self.goals_for, self.goals_against
 
+    def describe(self) -> str:
+        return (f"seed {self.seed}: t = {self.time:.1f} s, "
+                f"goals {self.goals_for}:{self.goals_against}")
+
+    def close(self) -> None:
+        close = getattr(self.env, "close", None)
+        if close is not None:
+            close()
+
     def run(self, on_step: Callable[[SoccerEpisode], None] | None = None) -> EpisodeResult:
+        """Play to the end (the do-nothing baseline has no design to run a session on)."""
         while not self.done:
             self.step()
             if on_step is not None:
@@ -279,31 +290,22 @@ def run_episodes(
     opponent: str = "still",
     time_limit: float = DEFAULT_TIME_LIMIT,
     on_step: Callable[[SoccerEpisode], None] | None = None,
-    engine_factory: Callable[..., Any] | None = None,
     file: str | None = None,
     on_episode: Callable[[EpisodeResult], None] | None = None,
     explain: bool = False,
 ) -> list[EpisodeResult]:
-    """Episodes with seeds ``seed``, ``seed + 1``, ...; ``on_step(episode)`` is called after
-    each step, ``on_episode(result)`` after each episode."""
-    if episodes < 1:
-        raise FscError(f"episodes must be at least 1, not {episodes}")
-    results = []
-    for i in range(episodes):
-        episode = SoccerEpisode(
-            machine,
-            profile=profile,
-            seed=seed + i,
-            opponent=opponent,
-            time_limit=time_limit,
-            engine_factory=engine_factory,
-            file=file,
-            explain=explain,
-        )
-        results.append(episode.run(on_step))
-        if on_episode is not None:
-            on_episode(results[-1])
-    return results
+    """Episodes with seeds ``seed``, ``seed + 1``, ... (:func:`fsc.run.simulate.play` on the
+    soccer simulator); ``on_step(episode)`` is called after each step, ``on_episode(result)``
+    after each episode."""
+    from fsc.run.simulate import play
+
+    if profile is None and machine is not None and machine.platform in (None, "soccer"):
+        profile = default_profile()
+    return play(SOCCER, machine, profile, episodes=episodes, seed=seed,
+                steps=int(round(time_limit / CONTROL_TIMESTEP)),
+                options={"opponent": opponent}, explain=explain, file=file,
+                on_step=on_step,  # type: ignore[arg-type]
+                on_episode=on_episode)
 
 
 def summary_lines(results: list[EpisodeResult]) -> list[str]:
@@ -320,3 +322,39 @@ def summary_lines(results: list[EpisodeResult]) -> list[str]:
     total_against = sum(r.goals_against for r in results)
     lines.append(f"total over {len(results)} episode(s): goals {total_for}:{total_against}")
     return lines
+
+
+class SoccerSimulator(Simulator):
+    """dm-control's MuJoCo soccer: the design plays the home BoxHead (one a side)."""
+
+    name = "soccer"
+    title = "Soccer simulator"
+    options = (SimOption("opponent", "still", "the opponent stands still or plays a baseline",
+                         choices=OPPONENTS),)
+    platforms = ("soccer",)
+    draws = "pitch"
+    steps_per_second = 1 / CONTROL_TIMESTEP
+    default_steps = int(round(DEFAULT_TIME_LIMIT / CONTROL_TIMESTEP))
+
+    def make_episode(self, machine, profile, *, seed: int, steps: int | None,
+                     build_engine: BuildEngine, options) -> SoccerEpisode:
+        def factory(machine, *, robot, actions, **_):
+            return build_engine(robot, actions)
+
+        return SoccerEpisode(machine, profile=profile, seed=seed,
+                             opponent=options.get("opponent", "still"),
+                             time_limit=(steps or self.default_steps) * CONTROL_TIMESTEP,
+                             engine_factory=factory)
+
+    def summary(self, results) -> list[str]:
+        return summary_lines(list(results))
+
+    def save_picture(self, result, path):
+        from fsc.sim.picture import save_png
+
+        assert result.frame is not None, "an episode's result always carries its frame"
+        return save_png(result.frame, path)
+
+
+SOCCER = SoccerSimulator()
+"""The soccer simulator, as :data:`fsc.run.simulator.BUILTIN` names it."""

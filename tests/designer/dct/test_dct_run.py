@@ -12,8 +12,7 @@ from PySide6.QtGui import QKeySequence
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QCheckBox
 
-from fsc.designer import robot_sources
-from fsc.designer.robot_sources import RobotSource
+from fsc.run.simulator import Episode, Simulator, register_simulator, unregister_simulator
 from fsc.engine import Engine
 from fsc.layout import auto_layout
 from fsc.trace import InputRobot
@@ -237,43 +236,48 @@ def test_a_bad_inputs_file_is_refused_with_its_line(striker, tmp_path):
     assert panel.source_kind == "manual"
 
 
-class FakeSimulator(RobotSource):
-    """A plug-in that sees the ball from step 2 on and records the actions it is asked for."""
+class FakeEpisode(Episode):
+    """Sees the ball from step 2 on and records the actions it is asked for."""
 
-    label = "Fake simulator"
-
-    def __init__(self) -> None:
-        self.calls: list[str] = []
-        self.n = 0
-
-    def open(self, machine, profile, build_engine):
-        self.n = 0
-        self.robot = InputRobot.for_profile(profile)
+    def __init__(self, profile, calls: list[str], build_engine) -> None:
+        self.robot, self.calls, self.n, self.seed = InputRobot.for_profile(profile), calls, 0, 0
         actions = {a: (lambda robot, a=a: self.calls.append(a)) for a in profile.actions}
-        return build_engine(self.robot, actions)
+        self.engine = build_engine(self.robot, actions)
 
-    def step(self, engine) -> bool:
-        if self.n >= 6:
-            return False
+    @property
+    def done(self) -> bool:
+        return self.n >= 6
+
+    def step(self):
         self.robot.set("ballknown", self.n >= 2)
-        engine.step()
+        self.engine.step()
         self.n += 1
-        return True
+        return self.engine.last_record
+
+    def result(self):
+        return self.n
 
     def describe(self) -> str:
         return f"fake step {self.n}"
 
 
+class FakeSimulator(Simulator):
+    name = "fake"
+    title = "Fake simulator"
+
+    def __init__(self) -> None:
+        self.calls: list[str] = []
+
+    def make_episode(self, machine, profile, *, seed, steps, build_engine, options):
+        return FakeEpisode(profile, self.calls, build_engine)
+
+
 @pytest.fixture
-def fake_plugin(monkeypatch):
-    made = []
-
-    def factory(**options):
-        made.append(FakeSimulator())
-        return made[-1]
-
-    monkeypatch.setitem(robot_sources._SIMULATORS, "fake", factory)
-    return made
+def fake_plugin():
+    fake = FakeSimulator()
+    register_simulator(fake)
+    yield fake
+    unregister_simulator("fake")
 
 
 def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_window, striker_file):
@@ -290,7 +294,7 @@ def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_window, stri
     type_number(panel.rate, "200")
     click(panel.run_button)
     qtbot.waitUntil(lambda: not panel.running, timeout=10_000)
-    fake = fake_plugin[-1]
+    fake = fake_plugin
     assert fake.calls == ["SearchObject"] * 3 + ["GoToPose"] * 3  # actions bound and run
     assert [r.state for r in panel.timeline.records] == ["SearchBallState"] * 3 + [
         "GoToBallState"] * 3

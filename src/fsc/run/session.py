@@ -1,8 +1,10 @@
-"""One run of a design on the engine, stepped by the Run panel. Qt-free.
+"""One run of a design, stepped by ``fsc run``, the designer's Run panel or a script.
 
-A :class:`RunSession` owns the engine (always in explain mode, so every step's record says which
-conditions were evaluated with what value), the trace of the steps made so far and the
-breakpoints. A :class:`~fsc.designer.robot_sources.RobotSource` makes each step.
+A :class:`RunSession` owns the planner (the engine by default, in explain mode unless told
+otherwise, so every step's record says which conditions were evaluated with what value), the
+trace of the steps made so far and the breakpoints. A :class:`~fsc.run.sources.RobotSource`
+(manual, recorded inputs, a simulator) makes each step: this is the one loop that steps a
+design, whatever drives it.
 
 Editing while paused: :meth:`RunSession.update_design` rebuilds the engine from the edited
 model on the same robot and puts it back in the active state (renames followed), so the run
@@ -13,12 +15,13 @@ engine and refuses to step until the design can run again or the run is reset.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from fsc.designer.robot_sources import RobotSource
 from fsc.errors import FscError
+from fsc.run.sources import RobotSource
 from fsc.trace import StepRecord, write_trace
 
 if TYPE_CHECKING:
@@ -50,16 +53,26 @@ def place_engine(engine, state_id: str, steps: int) -> None:
 class RunSession:
     """See the module docstring."""
 
-    def __init__(self, machine, profile, source: RobotSource, *, file: str | None = None
-                 ) -> None:
+    def __init__(self, machine, profile, source: RobotSource, *, file: str | None = None,
+                 explain: bool = True, actions: Mapping[str, Callable] | None = None,
+                 on_error: str = "raise", planner: Callable[..., Any] | None = None) -> None:
+        """``actions`` binds the design's actions when the source brings no bindings of its
+        own (a simulator does); ``planner(machine, profile=, actions=, robot=, explain=,
+        on_error=, file=)`` makes the planner (default: :class:`fsc.engine.Engine`)."""
         self.machine = machine
         self.profile = profile
         self.source = source
         self.file = file
+        self.explain = explain
+        self.actions = actions
+        self.on_error = on_error
+        self.planner = planner
         self.records: list[StepRecord] = []
         self.breakpoints: set[str] = set()
         self.blocked: str | None = None
         """Why the run cannot go on (None: it can)."""
+        self.error: Exception | None = None
+        """The error that blocked the run (an EngineLoadError, StepError, SourceError...)."""
         self._robot = None
         self._actions = None
         self.engine: Engine | None = None
@@ -67,31 +80,35 @@ class RunSession:
 
     # ---- engine ----------------------------------------------------------------------------
 
-    def _build(self, robot, actions):
-        from fsc.engine import Engine
+    def _make(self, machine, profile, robot, actions):
+        make = self.planner
+        if make is None:
+            from fsc.engine import Engine as make
+        return make(machine, profile=profile, actions=actions, robot=robot,
+                    explain=self.explain, on_error=self.on_error, file=self.file)
 
-        self._robot, self._actions = robot, actions
-        return Engine(self.machine, profile=self.profile, actions=actions, robot=robot,
-                      explain=True, file=self.file)
+    def _build(self, robot, actions):
+        self._robot = robot
+        self._actions = actions if actions is not None else self.actions
+        return self._make(self.machine, self.profile, robot, self._actions)
 
     def reset(self) -> None:
         """Back to the start: a fresh engine in the initial state, an empty trace.
         Raises :class:`RunBlocked` when the design cannot run at all."""
-        from fsc.engine import EngineLoadError
-
         self.records.clear()
         try:
             self.engine = self.source.open(self.machine, self.profile, self._build)
-        except (EngineLoadError, FscError) as exc:
+        except FscError as exc:
             self.engine = None
+            self.error = exc
             self.blocked = _why(exc)
             raise RunBlocked(self.blocked) from exc
         self.blocked = None
+        self.error = None
 
     def update_design(self, machine, profile, renamed: dict[str, str] | None = None) -> None:
         """The design changed while paused: rebuild the engine on it, keeping the active
         state (``renamed``: old id -> new id). Raises :class:`RunBlocked` when it cannot."""
-        from fsc.engine import Engine, EngineLoadError
         from fsc.engine.plan import initial_leaf
 
         old = self.engine
@@ -109,9 +126,9 @@ class RunSession:
                             "Reset to start again from the initial state")
             raise RunBlocked(self.blocked)
         try:
-            engine = Engine(machine, profile=profile, actions=self._actions, robot=self._robot,
-                            explain=True, file=self.file)
-        except (EngineLoadError, FscError) as exc:
+            engine = self._make(machine, profile, self._robot, self._actions)
+        except FscError as exc:
+            self.error = exc
             self.blocked = f"cannot resume: {_why(exc)}"
             raise RunBlocked(self.blocked) from exc
         # a state that became composite is entered: its initial leaf becomes active
@@ -119,6 +136,7 @@ class RunSession:
         self.engine = engine
         self.source.rebind(engine)
         self.blocked = None
+        self.error = None
 
     # ---- stepping --------------------------------------------------------------------------
 
@@ -131,21 +149,24 @@ class RunSession:
         return self.records[-1] if self.records else None
 
     def step(self) -> StepOutcome:
-        """One planner step; says which breakpoint (if any) it hit."""
+        """One planner step; says which breakpoint (if any) it hit. A step that fails (an
+        action or condition raising, an input that does not fit) blocks the run:
+        :class:`RunBlocked`, with the original error as :attr:`error`."""
         if self.blocked is not None:
             raise RunBlocked(self.blocked)
-        from fsc.engine import StepError
-
         assert self.engine is not None  # not blocked: reset or update_design made one
-
         try:
             if not self.source.step(self.engine):
                 return StepOutcome(None)
-        except StepError as exc:  # e.g. a field read before any input gave it
-            raise RunBlocked(str(exc)) from exc
+        except FscError as exc:  # StepError (a field read before any input gave it), ...
+            self.error = exc
+            self.blocked = str(exc)
+            raise RunBlocked(self.blocked) from exc
         record = self.engine.last_record
         assert record is not None, "a step was just made"
         self.records.append(record)
+        if not self.breakpoints:
+            return StepOutcome(record)
         hit = None
         if record.transition is not None:
             if record.transition in self.breakpoints:
@@ -154,6 +175,16 @@ class RunSession:
                 hit = next((s for s in self.entered(record.transition)
                             if s in self.breakpoints), None)
         return StepOutcome(record, hit)
+
+    def run(self, steps: int | None = None) -> list[StepRecord]:
+        """Step until the source has nothing left, a breakpoint is hit or ``steps`` steps are
+        made; the records of this call's steps. RunBlocked as :meth:`step`."""
+        start = len(self.records)
+        while steps is None or len(self.records) - start < steps:
+            outcome = self.step()
+            if outcome.finished or outcome.breakpoint is not None:
+                break
+        return self.records[start:]
 
     def entered(self, transition_id: str) -> tuple[str, ...]:
         """The states that taking ``transition_id`` has just entered: the target and its
