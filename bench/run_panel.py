@@ -51,10 +51,9 @@ def main(argv: list[str] | None = None) -> int:
 
     from fsc.designer.app import application
     from fsc.designer.mainwindow import MainWindow
-    from fsc.designer.robot_sources import ManualSource
-    from fsc.designer.run_session import RunSession
     from fsc.io.fsc_format import read_fsc
     from fsc.platform import load_profile
+    from fsc.run import ManualSource, RunSession
 
     app = application()
     n = args.steps
