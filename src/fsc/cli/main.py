@@ -26,6 +26,7 @@ SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
     "import": ("fsc.cli.import_", "command", "Import standard SCXML into an .fsc design."),
     "designer": ("fsc.cli.designer", "command", "Open the visual designer."),
     "diff": ("fsc.cli.diff", "command", "Show what changed between two designs."),
+    "merge": ("fsc.cli.merge", "command", "Three-way merge of designs (git's merge driver)."),
 }
 
 
