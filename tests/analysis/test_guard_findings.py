@@ -348,3 +348,47 @@ def test_equivalent(a, b, same):
 def test_equivalent_of_raw_or_broken_text_is_unknown():
     assert equivalent("robot.seen", "robot.nothere", ConditionContext.for_design(None, PROFILE)
                       ).proved is None
+
+
+# ---- time ------------------------------------------------------------------------------------
+
+
+def test_time_guards():
+    body = state("A",
+                 ("Never", "state.time > 2 && state.time < 1", "A"),
+                 ("Negative", "state.time < 0", "A"),
+                 ("NoStepBetween", "state.steps > 2 && state.steps < 3", "A"),
+                 ("Later", "state.time > 2", "A"),
+                 ("Steps", "state.steps >= 3", "A"))
+    assert [(c, e) for c, e, _ in findings(body)] == [
+        ("dead-transition", "Never"), ("dead-transition", "Negative"),
+        ("dead-transition", "NoStepBetween"), ("overlapping-transitions", "Steps")]
+    [overlap] = [d for d in check(design(body), profile=PROFILE)
+                 if d.code == "overlapping-transitions"]
+    witness = dict(overlap.witness)
+    assert witness["state.time"] > 2 and witness["state.steps"] >= 3
+    assert isinstance(witness["state.steps"], int)
+
+
+def test_an_outer_state_was_entered_no_later_than_the_states_inside_it():
+    body = dedent("""\
+        <state id="A" initial="A1">
+          <state id="A1">
+            <transition id="Soon" cond="state.time &lt; 1" target="A1"/>
+          </state>
+          <transition id="Sooner" cond="state.time &lt; 0.5" target="B"/>
+          <transition id="Late" cond="state.time &gt; 3" target="B"/>
+        </state>
+        <state id="B"/>
+        """)
+    found = findings(body)
+    # A's time < 0.5 means A1's time < 0.5 too, so 'Soon' is taken first; A's time > 3 is not
+    assert [(c, e) for c, e, _ in found] == [
+        ("shadowed-transition", "Sooner"), ("overlapping-transitions", "Late")]
+    assert found[1][2].startswith("transitions 'Soon' and 'Late' (in state 'A1') are both "
+                                  "true when state.time = ")
+    [overlap] = [d for d in check(design(body), profile=PROFILE)
+                 if d.code == "overlapping-transitions"]
+    witness = dict(overlap.witness)
+    assert witness["state.time"] < 1 and witness["state.time@A"] > 3
+    assert ", state.time of A = " in found[1][2]

@@ -197,9 +197,11 @@ def _transition_findings(transition_id: str, state: State,
 
 def _overlap_finding(leaf: State, chain: list[State], s1: State, t1: Transition, s2: State,
                      t2: Transition, overlap) -> Finding:
-    names = {f"{n}@{depth}": f"{n} of {s.id}" for depth, s in enumerate(chain)
-             for n in ("state.time", "state.steps") if depth}
-    shown = ", ".join(f"{names.get(n, n)} = {_show(v)}" for n, v in overlap.witness)
+    # an outer state's clock is named after the state: "state.time@A" ("state.time of A")
+    renamed = {f"{n}@{depth}": f"{n}@{s.id}" for depth, s in enumerate(chain)
+               for n in ("state.time", "state.steps") if depth}
+    witness = tuple((renamed.get(n, n), v) for n, v in overlap.witness)
+    shown = ", ".join(f"{n.replace('@', ' of ')} = {_show(v)}" for n, v in witness)
     when = f" when {shown}" if shown else " always"
     if overlap.assuming:
         when += " (assuming " + ", ".join(f"{n} = {_show(v)}" for n, v in overlap.assuming) + ")"
@@ -210,7 +212,7 @@ def _overlap_finding(leaf: State, chain: list[State], s1: State, t1: Transition,
         "overlapping-transitions", Severity.NOTE, t2.id, s2.id,
         f"transitions {t1.id!r} and {t2.id!r}{inside} are both true{when}: "
         f"{t1.id!r} is taken, by priority", related=(t1.id,),
-        witness=overlap.witness if overlap.confirmed else ())
+        witness=witness if overlap.confirmed else ())
 
 
 def _show(value: Value) -> str:

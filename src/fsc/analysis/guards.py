@@ -268,7 +268,8 @@ class _Chain:
         calls = {**ti.calls, **tj.calls}
         assuming = tuple((text, _value(model.eval(app, model_completion=True)))
                          for text, app in sorted(calls.items()))
-        exprs = [e for e in (self.exprs[i], self.exprs[j]) if e is not None]
+        exprs = [(e, self.guards[k].scope) for k in (i, j)
+                 if (e := self.exprs[k]) is not None]
         if assuming:
             return Overlap(i, j, witness, False, assuming)
         confirmed = _confirmed_witness(exprs, witness, self.context)
@@ -294,7 +295,7 @@ def _value(term: z3.ExprRef) -> Value:
     raise ValueError(f"no value for {term}")
 
 
-def _confirmed_witness(exprs: list[Expr], witness: Witness,
+def _confirmed_witness(exprs: list[tuple[Expr, int]], witness: Witness,
                        context: ConditionContext) -> Witness | None:
     """``witness``, or a nearby one with shorter decimals, that makes every one of ``exprs``
     true in the reference evaluator (floating point, not reals); None when none does."""
@@ -318,23 +319,27 @@ def _round(value: float, digits: int) -> float:
     return float(f"{value:.{digits}g}")
 
 
-def witness_inputs(witness: Witness) -> tuple[dict[str, Value], dict[str, Value]]:
-    """The robot fields (dotted, without ``robot.``) and the ``state.…`` names of a witness."""
+def witness_inputs(witness: Witness, scope: int = 0
+                   ) -> tuple[dict[str, Value], dict[str, Value]]:
+    """The robot fields (dotted, without ``robot.``) of a witness, and what ``state.time`` and
+    ``state.steps`` read for a guard of chain state ``scope`` (0: the atomic state)."""
     robot: dict[str, Value] = {}
     state: dict[str, Value] = {}
+    suffix = f"@{scope}" if scope else ""
     for name, value in witness:
         if name.startswith("robot."):
             robot[name.removeprefix("robot.")] = value
-        else:
-            state[name] = value
+        elif name.startswith("state.") and name.endswith(suffix) and (scope or "@" not in name):
+            state[name.removeprefix("state.").removesuffix(suffix)] = value
     return robot, state
 
 
-def _holds(exprs: list[Expr], witness: Witness, context: ConditionContext) -> bool:
-    robot, state = witness_inputs(witness)
-    if state:
-        return False  # the reference evaluator reads the robot only
+def _holds(exprs: list[tuple[Expr, int]], witness: Witness, context: ConditionContext) -> bool:
     try:
-        return all(evaluate(e, robot, context) is True for e in exprs)
+        for expr, scope in exprs:
+            robot, state = witness_inputs(witness, scope)
+            if evaluate(expr, robot, context, state=state) is not True:
+                return False
     except (ConditionError, ArithmeticError, TypeError):
         return False
+    return True
