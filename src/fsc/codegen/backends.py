@@ -42,6 +42,12 @@ def run_backend(name: str, machine: Machine, profile, inputs: list[dict], steps:
         raise BackendError(f"transition {raw[0].id} holds raw {raw[0].lang} code, which fsc run "
                            "does not run: build it with `fsc build` and run the program "
                            "yourself, or write the condition in the condition language")
+    includes = (getattr(profile, "codegen", None) or {}).get("includes") if profile else None
+    if name == "cpp" and includes:
+        # a profile's own headers are its author's C++, as raw target code is the design's
+        raise BackendError(f"platform profile {profile.name!r} includes C++ headers of its own "
+                           f"({', '.join(map(str, includes))}), which fsc run does not "
+                           "compile: build it with `fsc build` and run the program yourself")
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix=f"fsc-{name}-") as tmp:
             return run_backend(name, machine, profile, inputs, steps, design_path, explain,

@@ -9,12 +9,11 @@ a user's own folder is named with ``--target DIR`` or by the platform profile.
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from fsc.errors import DesignLoadError, FscError
-from fsc.platform.profile import _KeyLines, _toml_error
+from fsc.platform.profile import ProfileError, _KeyLines, load_toml
 
 BUILTIN_DIR = Path(__file__).parent / "templates"
 """Built-in target folders (named so that the package data pattern ``templates/**/*`` ships
@@ -82,15 +81,13 @@ def load_target(ref: str | Path, *, base: Path | None = None) -> Target:
     description = folder / "target.toml"
     try:
         text = description.read_text(encoding="utf-8")
-        data = tomllib.loads(text)
+        data = load_toml(text, str(description))
     except (OSError, UnicodeDecodeError) as exc:
         reason = getattr(exc, "strerror", None) or str(exc)
         raise CodegenError(f"cannot read: {reason}", file=str(description)) from None
-    except tomllib.TOMLDecodeError as exc:
-        # tomllib puts the place in the message only: "... (at line 1, column 10)"
-        located = _toml_error(exc, str(description))
-        raise CodegenError(located.message, file=located.file, line=located.line,
-                           column=located.column) from None
+    except ProfileError as exc:  # a syntax error at its line, or nesting too deep
+        raise CodegenError(exc.message, file=exc.file, line=exc.line,
+                           column=exc.column) from None
     return _target_from(data, folder, description, _KeyLines(text))
 
 

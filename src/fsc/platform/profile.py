@@ -46,6 +46,7 @@ from pathlib import Path
 
 from fsc.errors import DesignLoadError
 from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
+from fsc.quoting import brief
 from fsc.reserved import reserved_in
 
 TYPES = ("bool", "int", "float")
@@ -58,6 +59,19 @@ _TOP_KEYS = ("name", "description", "robot", "constants", "functions", "actions"
              "build")
 _PUBLIC_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+# Profile strings that reach generated code or a command line are checked for what they are,
+# so none can break out of the ``#include "..."``, the Makefile rule or the expression it lands in.
+FILE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]{0,99}\Z")
+"""A file name in the output folder (``[codegen] actions_header``): no folders, no spaces,
+quotes, ``$`` or line breaks."""
+HEADER_PATH = re.compile(r"[A-Za-z0-9_.][A-Za-z0-9_./+-]{0,199}\Z")
+"""A header a generated file includes (``[codegen] includes``), relative, as in
+``#include "fsc/angles.hpp"``."""
+CPP_NAME = re.compile(r"(::)?[A-Za-z_][A-Za-z0-9_]*(::[A-Za-z_][A-Za-z0-9_]*)*\Z")
+"""A C++ function spelling (``[functions.f] cpp``): a possibly qualified name, never code."""
+MAX_NESTING = 32
+"""How deep a profile's tables and arrays may nest (a robot's field groups are a few deep)."""
 
 
 class ProfileError(DesignLoadError):
@@ -173,11 +187,36 @@ def read_profile(path: Path | str) -> Profile:
 def parse_profile(text: str, *, path: Path | None = None, builtin: bool = False) -> Profile:
     """Validate and build a profile from TOML text; raises ProfileError with a line."""
     file = str(path) if path is not None else None
+    data = load_toml(text, file)
+    return _Reader(text, file).profile(data, path, builtin)
+
+
+def load_toml(text: str, file: str | None) -> dict:
+    """TOML text as a dict, nested at most :data:`MAX_NESTING` deep; ProfileError at the
+    line of a syntax error, or for nesting deeper than that (also what Python's own parser
+    cannot take)."""
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise _toml_error(exc, file) from None
-    return _Reader(text, file).profile(data, path, builtin)
+    except RecursionError:
+        data = None
+    if data is None or _depth(data) > MAX_NESTING:
+        raise ProfileError(f"tables or arrays nested more than {MAX_NESTING} deep",
+                           file=file)
+    return data
+
+
+def _depth(value, limit: int = MAX_NESTING + 1) -> int:
+    """How deep tables and arrays nest in ``value`` (counting stops past ``limit``)."""
+    deepest, level = 0, [value]
+    for depth in range(1, limit + 1):
+        level = [child for item in level if isinstance(item, dict | list)
+                 for child in (item.values() if isinstance(item, dict) else item)]
+        if not level:
+            return deepest
+        deepest = depth
+    return deepest
 
 
 def _toml_error(exc: tomllib.TOMLDecodeError, file: str | None) -> ProfileError:
@@ -251,6 +290,22 @@ class _Reader:
             raise self.fail(path, f"must be a string, not {_kind(data)}")
         return data
 
+    def matching(self, data, pattern: re.Pattern[str], path: tuple[str, ...], what: str
+                 ) -> str:
+        """A string that is a ``what`` (a file name, a C++ name): anything else is refused,
+        since it would land in generated code or a command as it is."""
+        text = self.string(data, path)
+        if not pattern.match(text) or "/../" in f"/{text}/":
+            raise self.fail(path, f"{brief(text)} is not {what}")
+        return text
+
+    def folder(self, data, path: tuple[str, ...]) -> str:
+        """A folder as written (resolved later, against the design's folder)."""
+        text = self.string(data, path)
+        if not text.strip() or any(ord(c) < 32 or ord(c) == 127 for c in text):
+            raise self.fail(path, f"{brief(text)} is not a folder name")
+        return text
+
     def type_name(self, data, path: tuple[str, ...]) -> str:
         if data not in TYPES:
             raise self.fail(path, f"unknown type {data!r}: use bool, int or float"
@@ -302,20 +357,35 @@ class _Reader:
         functions.update(self.functions(self.table(data.get("functions", {}), ("functions",))))
         actions = self.actions(self.table(data.get("actions", {}), ("actions",)))
         codegen = self.table(data.get("codegen", {}), ("codegen",))
-        target = self.string(codegen.get("target", "cpp"), ("codegen", "target"))
-        output = self.string(codegen.get("output", "generated"), ("codegen", "output"))
+        target = self.folder(codegen.get("target", "cpp"), ("codegen", "target"))
+        output = self.folder(codegen.get("output", "generated"), ("codegen", "output"))
+        self.codegen_strings(codegen)
         build = self.table(data.get("build", {}), ("build",))
         self.unknown_keys(build, ("command", "cwd"), ("build",))
         command = self.string(build.get("command", "make"), ("build", "command"))
+        if any(ord(c) < 32 and c != "\t" for c in command):
+            raise self.fail(("build", "command"), "the build command must be one line")
         cwd = build.get("cwd")
         if cwd is not None:
-            self.string(cwd, ("build", "cwd"))
+            self.folder(cwd, ("build", "cwd"))
         for const in constants:
             if const in functions:
                 raise self.fail(("constants", const), f"constant {const!r} has the name of a "
                                 "function")
         return Profile(name, description, fields, constants, functions, actions, target,
                        output, command, cwd, path, builtin, dict(codegen), dict(build))
+
+    def codegen_strings(self, codegen: dict) -> None:
+        """The ``[codegen]`` keys the built-in targets write into code and the Makefile."""
+        if "actions_header" in codegen:
+            self.matching(codegen["actions_header"], FILE_NAME, ("codegen", "actions_header"),
+                          "a file name (letters, digits, '_', '.', '-', '+'; no folders)")
+        includes = codegen.get("includes", [])
+        if not isinstance(includes, list):
+            raise self.fail(("codegen", "includes"), "must be a list of header names")
+        for header in includes:
+            self.matching(header, HEADER_PATH, ("codegen", "includes"),
+                          "a header name (letters, digits, '_', '.', '-', '+', '/')")
 
     def fields(self, table: dict, path: tuple[str, ...], out: dict[str, Field]) -> None:
         for key, spec in table.items():
@@ -381,7 +451,9 @@ class _Reader:
                 raise self.fail(here, "a function needs a return type (returns = \"...\")")
             returns = self.type_name(spec["returns"], here + ("returns",))
             description = self.string(spec.get("description", ""), here + ("description",))
-            cpp = self.string(spec.get("cpp", key), here + ("cpp",))
+            cpp = self.matching(spec.get("cpp", key), CPP_NAME, here + ("cpp",),
+                                "a C++ function name (such as fsc::angle_diff): a profile "
+                                "names the function, it does not hold code")
             extra = {k: v for k, v in spec.items()
                      if k not in ("params", "returns", "description", "cpp")}
             out[key] = FunctionDecl(key, types, returns, description, cpp=cpp,
