@@ -287,9 +287,10 @@ or usage, 130 interrupted (the steps done are still written)."""
 @click.option("--on-error", type=click.Choice(["raise", "log"]), default="raise",
               show_default=True, help="A failing action or condition: stop, or log and go on.")
 @click.option("--pretty", is_flag=True, help="Print a table instead of JSON Lines.")
-@click.option("--sim", type=click.Choice(simulator_names()),
-              help="Play episodes on a simulated robot instead of inputs (soccer: MuJoCo "
-                   "soccer); --steps is then the episode length (soccer: 1800 = 45 s).")
+@click.option("--sim", metavar="NAME",
+              help="Play episodes on a simulated robot instead of inputs (built in: "
+                   f"{', '.join(simulator_names())}); --steps is then the episode length "
+                   "(soccer: 1800 steps = 45 s).")
 @click.option("--episodes", type=click.IntRange(min=1), default=1, show_default=True, metavar="N",
               help="--sim: how many episodes (seeds S, S+1, ...).")
 @click.option("--seed", type=int, default=0, show_default=True, help="--sim: the first seed.")

@@ -1,11 +1,12 @@
 """The robot fields a design without a platform reads, and their types.
 
-A platform-less design declares no fields: the Run panel, ``fsc run`` and the code generator
-all infer them here, from how the conditions use each one. A field used only as a truth value
-(an operand of ``!``, ``&&``, ``||``, or a whole condition) is ``bool``; one used as a number
-anywhere is ``float``. A number wins, because a number is a valid truth value (non-zero is
-true) while a ``bool`` compared with a number (``robot.a && robot.a > 1``) would be 0 or 1 in
-C++. Integers are exact in a double up to 2**53.
+A platform-less design declares no fields: the Run panel and the code generator both infer
+them here, from how the conditions use each one. A field used only as a truth value (an
+operand of ``!``, ``&&``, ``||``, or a whole condition) is ``bool``; one used as a number
+anywhere is ``float`` (integers are exact in a double up to 2**53). A number wins: in
+``robot.a && robot.a > 1`` the user compares ``a`` with 1, so it is a number, the Run panel
+offers a number for it, and the code generator (whose conditions are typed) refuses the
+design at ``&&`` ("needs bool operands"), which says what to write: ``robot.a != 0``.
 """
 
 from __future__ import annotations
