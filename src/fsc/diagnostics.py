@@ -51,6 +51,13 @@ class Diagnostic:
     def __str__(self) -> str:
         return self.format()
 
+    def to_json_dict(self) -> dict:
+        """The diagnostic for tools (``fsc check --format json``); absent places are null."""
+        return {"file": self.file, "line": self.line, "column": self.column,
+                "severity": str(self.severity), "code": self.code, "element": self.element,
+                "message": self.message, "related": list(self.related),
+                "witness": dict(self.witness)}
+
 
 def error(message: str, **where) -> Diagnostic:
     return Diagnostic(Severity.ERROR, message, **where)

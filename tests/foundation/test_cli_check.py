@@ -38,8 +38,12 @@ def test_figure3_prints_the_three_warnings_and_exits_0():
 
 
 def test_clean_file_prints_nothing():
-    result = run(DATA / "flat.fsc")
+    # flat.fsc is clean for the structural checks; the solver notes two guards that can be
+    # true at once (tests/analysis), so --no-solver here
+    result = run(DATA / "flat.fsc", "--no-solver")
     assert (result.exit_code, result.output) == (0, "")
+    clean = Path(__file__).parent.parent.parent / "examples" / "striker.fsc"
+    assert (run(clean).exit_code, run(clean).output) == (0, "")
 
 
 def test_errors_in_the_design_exit_1(tmp_path):

@@ -6,7 +6,9 @@ in priority order, then its parent's, and so on outward. For guards g1 … gn of
 - **dead**: gi is unsatisfiable on its own;
 - **shadowed**: gi ∧ ¬(g1 ∨ … ∨ gi−1) is unsatisfiable; the covering transitions are a minimal
   set of earlier ones (an unsat core, then shrunk one transition at a time);
-- **overlap**: gi ∧ gj satisfiable for i < j, both able to fire; the model is the witness;
+- **overlap**: gi ∧ gj satisfiable for i < j, both able to fire, gj not empty (an
+  unconditional last transition is an "otherwise": it overlaps by design); the model is the
+  witness;
 - the chain is **stuck** when it has guards and every one of them is dead.
 
 "True" means true *without an error*: a division by zero in a guard stops the step, so it
@@ -172,6 +174,8 @@ class _Chain:
             able = [i for i, v in enumerate(verdicts) if v.status == FIRES and not v.opaque]
             for a, i in enumerate(able):
                 for j in able[a + 1:]:
+                    if self.exprs[j] is None:
+                        continue  # an unconditional "otherwise": overlapping is its purpose
                     overlap = self._overlap(i, j)
                     if overlap is not None:
                         found.append(overlap)

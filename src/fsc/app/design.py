@@ -53,8 +53,10 @@ class OpenedDesign:
 
 
 def open_design(path: str | Path, platform: str | Profile | None = None, *,
-                check: bool = True) -> OpenedDesign:
-    """Read, load the profile, check (unless ``check=False``).
+                check: bool = True, solver: bool = False,
+                solver_timeout_ms: int | None = None) -> OpenedDesign:
+    """Read, load the profile, check (unless ``check=False``; with ``solver``, the guard
+    analysis of :mod:`fsc.analysis` too, each query limited to ``solver_timeout_ms``).
 
     ``platform`` replaces the design's own: a built-in name or a path (relative to the design,
     as the attribute is), or a profile already loaded (``--platform`` resolves against the
@@ -76,7 +78,13 @@ def open_design(path: str | Path, platform: str | Profile | None = None, *,
             machine.platform = platform
         profile, found = design_profile(machine, design, file)
     found += [d.at(file) for d in loaded.diagnostics]
-    if check:
+    if check and solver:
+        from fsc.analysis import DEFAULT_TIMEOUT_MS
+        from fsc.analysis import check as check_with_solver
+
+        found += check_with_solver(machine, profile=profile, file=file,
+                                   timeout_ms=solver_timeout_ms or DEFAULT_TIMEOUT_MS)
+    elif check:
         from fsc.checker import check as check_machine
 
         found += check_machine(machine, profile=profile, file=file)
