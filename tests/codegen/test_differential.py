@@ -34,9 +34,14 @@ def engine_trace(machine, profile, inputs, steps):
 
 
 def python_trace(machine, profile, inputs, steps, outdir, design_path=None):
+    """The generated module's trace in explain mode (the machine's classes walked); its plain
+    step (the generated code over the active leaf) must give the same lines but ``checked``."""
     result = generate(machine, "python", outdir, design_path=design_path, profile=profile)
     controller_class, actions = load_python_controller(result)
-    return controller_class(actions).run(inputs, steps, explain=True)
+    explained = controller_class(actions).run(inputs, steps, explain=True)
+    plain = controller_class(actions).run(inputs, steps)
+    assert plain == [{k: v for k, v in line.items() if k != "checked"} for line in explained]
+    return explained
 
 
 def random_inputs(rng: random.Random, fields: dict[str, callable], n: int) -> list[dict]:

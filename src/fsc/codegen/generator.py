@@ -10,12 +10,13 @@ rewritten, so ``make`` rebuilds only what changed.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from fsc.codegen.environment import render, render_string
 from fsc.codegen.targets import CodegenError, Target, load_target
-from fsc.codegen.viewmodel import LINE_RESET, build_view
+from fsc.codegen.viewmodel import LINE_RESET, SITES_PLACEHOLDER, build_view
 from fsc.io.atomic import atomic_write
 from fsc.model import Machine
 
@@ -63,6 +64,29 @@ def resolve_line_resets(text: str, relative: str) -> str:
     return "\n".join(lines)
 
 
+_SITE = re.compile(r"# (action|transition) ([A-Za-z_][\w.]*) of state ([A-Za-z_][\w.]*)\s*$")
+
+
+def resolve_sites(text: str) -> str:
+    """Replace ``SITES_PLACEHOLDER`` by a Python dict: line number -> (kind, id, state) of
+    every line before it that ends with ``# action ID of state S`` or ``# transition ID of
+    state S``; entries one a line, indented like the placeholder's line."""
+    if SITES_PLACEHOLDER not in text:
+        return text
+    lines = text.split("\n")
+    at = next(i for i, line in enumerate(lines) if SITES_PLACEHOLDER in line)
+    indent = " " * (len(lines[at]) - len(lines[at].lstrip()))
+    entries = []
+    for number, line in enumerate(lines[:at], 1):
+        found = _SITE.search(line)
+        if found:
+            kind, ident, owner = found.groups()
+            entries.append(f'{indent}    {number}: ("{kind}", "{ident}", "{owner}"),')
+    table = "{\n" + "\n".join(entries) + f"\n{indent}}}" if entries else "{}"
+    lines[at] = lines[at].replace(SITES_PLACEHOLDER, table)
+    return "\n".join(lines)
+
+
 def render_outputs(machine: Machine, target: Target, outdir: Path, *, profile=None,
                    design_path: Path | None = None, namespace: str | None = None
                    ) -> tuple[dict, list[tuple[str, str, bool]]]:
@@ -74,7 +98,8 @@ def render_outputs(machine: Machine, target: Target, outdir: Path, *, profile=No
         relative = render_string(target.folder, output.path, view).strip()
         inside(outdir, relative)
         text = render(target.folder, output.template, view)
-        rendered.append((relative, resolve_line_resets(text, relative), output.user_owned))
+        text = resolve_sites(resolve_line_resets(text, relative))
+        rendered.append((relative, text, output.user_owned))
     return view, rendered
 
 

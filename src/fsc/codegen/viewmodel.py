@@ -12,16 +12,31 @@ import dataclasses
 import os
 import re
 from pathlib import Path
+from typing import Any
 
 from fsc.codegen.names import snake, target_names
 from fsc.codegen.targets import CodegenError, Target
 from fsc.diagnostics import error
 from fsc.model import Machine, State, is_identifier
-from fsc.platform.profile import TYPE_DEFAULTS
+from fsc.values import TYPE_DEFAULTS
 
 LINE_RESET = "#line @FSC_LINE_RESET@"
 """Templates write ``{{ line_reset }}`` after design code under a ``#line``; the generator
 replaces it with a ``#line`` back to the generated file's own next line."""
+
+SITES_PLACEHOLDER = "@FSC_SITES@"
+"""Templates write ``{{ sites_placeholder }}`` once, after every line of the step: the generator
+replaces it with a Python dict, line -> (kind, id, state), of each line that ends with a
+comment ``# action ID of state S`` or ``# transition ID of state S`` (a failure in the step is
+traced to its element only when one happens, from the failing line)."""
+
+STEP_CHAIN_LIMIT = 8
+"""Up to this many leaves the step is one ``if`` chain over the leaf; beyond, a table of
+per-leaf functions (the engine's compiled step makes the same choice, measured there)."""
+
+STEP_CHUNK = 32
+"""Leaf functions per enclosing function in a table step (one scope holding a thousand nested
+functions makes CPython's compiler quadratic)."""
 
 _RETURN = re.compile(r"\breturn\b")
 
@@ -173,7 +188,7 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             "transitions": by_source.get(s.id, []),
         }
 
-    leaves = []
+    leaves: list[dict[str, Any]] = []
     for s in all_states:
         if s.children:
             continue
@@ -183,12 +198,15 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             chain.append(state_views[node.id])
             node = parents.get(node.id)
         chain.reverse()
+        index = leaf_index[s.id]
         leaves.append({
-            "index": leaf_index[s.id], "id": s.id, "cls": state_cls[s.id],
+            "index": index, "id": s.id, "cls": state_cls[s.id],
             "path": " > ".join(v["id"] for v in chain),
             "chain": chain,
             "selecting": [v for v in reversed(chain) if v["transitions"]],
             "actions": [a["id"] for v in chain for a in v["actions"]],
+            "calls": [dict(a, owner=v["id"]) for v in chain for a in v["actions"]],
+            "checks": _checks(chain, index),
         })
 
     initial = machine.initial_state
@@ -196,6 +214,8 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         where = "is a nested state, not a top-level one" if machine.initial in by_id \
             else "does not exist"
         raise CodegenError(f"the initial state {machine.initial!r} {where}")
+    used = {call["id"] for leaf in leaves for call in leaf["calls"]}
+    chunks = [leaves[i:i + STEP_CHUNK] for i in range(0, len(leaves), STEP_CHUNK)]
     # a file name (PROGRAM_controller.py, the binary): long names are cut, file systems
     # refuse names over 255 bytes
     program = snake(machine_name)[:64].rstrip("_")
@@ -212,8 +232,14 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "transitions": transition_views,
         "leaves": leaves,
         "initial_leaf": leaf_index[descend(initial).id],
+        "dispatch": "chain" if len(leaves) <= STEP_CHAIN_LIMIT else "table",
+        "chunks": [{"first": c[0]["index"], "last": c[-1]["index"], "leaves": c}
+                   for c in chunks],
+        "chunk_size": STEP_CHUNK,
+        "sites_placeholder": SITES_PLACEHOLDER,
         "robot": robot,
         "actions": actions["decls"],
+        "used_actions": [a for a in actions["decls"] if a["id"] in used],
         "actions_header": actions["header"],
         "includes": [str(i) for i in _profile_codegen(profile).get("includes", [])],
         "functions": _functions(profile, lang),
@@ -222,6 +248,19 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "target": {"name": label(target.name), "description": label(target.description)},
         "condition_prelude": _condition_prelude(target),
     }
+
+
+def _checks(chain: list[dict], leaf: int) -> list[dict]:
+    """The transitions a leaf tries in order (its own, then outward), each with the leaf
+    active after it; nothing after an unconditional one (it is always taken)."""
+    checks = []
+    for state in reversed(chain):
+        for t in state["transitions"]:
+            checks.append({"transition": t,
+                           "next_leaf": leaf if t["target_leaf"] < 0 else t["target_leaf"]})
+            if t["kind"] == "empty":
+                return checks
+    return checks
 
 
 def _condition_prelude(target: Target) -> str:

@@ -3,6 +3,9 @@
 
 Classes extend the stand-alone runtime ``fsc_runtime``; actions are the functions of the
 ``actions`` module given to the controller (``actions.py`` next to this file by default).
+``Striker.build_step`` is the step itself: plain code over the active leaf, what one
+would write by hand; the state and transition classes describe the machine for trace records
+and explain mode.
 """
 
 import math  # noqa: F401  (the condition helpers below use it)
@@ -133,4 +136,73 @@ class Striker(Controller):
         "pose.x": 0.0,
         "pose.y": 0.0,
         "pose.theta": 0.0,
+    }
+
+    @staticmethod
+    def build_step(robot, act, fail):
+        """The step of one controller over ``robot`` calling the actions of ``act``.
+
+        Returns ``(step, get, put)``: ``step(controller)`` makes one planner step (SPEC
+        section 2) and returns the id of the transition taken (None: none); ``get()`` is
+        ``(steps made, active leaf, (leaf that ran, transition) of the last transition,
+        the step count when it was taken)``; ``put(...)`` sets them. A failing action or
+        condition calls ``fail(exception, leaf, steps)``, which finds the culprit from the
+        line (``sites``).
+        """
+        do_SearchObject = act.SearchObject
+        do_GoToPose = act.GoToPose
+        do_Kick = act.Kick
+        steps = 0
+        leaf = 0
+        last = None
+        taken_at = -1
+
+        def step(controller):
+            nonlocal steps, leaf, last, taken_at
+            steps += 1
+            try:
+                if leaf == 0:  # SearchBallState
+                    do_SearchObject(robot)  # action SearchObject of state SearchBallState
+                    if robot.ballknown:  # transition BallKnownT of state SearchBallState
+                        leaf = 2
+                        last = (0, "BallKnownT")
+                        taken_at = steps
+                        return "BallKnownT"
+                    return None
+                if leaf == 1:  # KickState
+                    do_Kick(robot)  # action Kick of state KickState
+                    if not robot.ballknown:  # transition BallUnknownT of state KickState
+                        leaf = 0
+                        last = (1, "BallUnknownT")
+                        taken_at = steps
+                        return "BallUnknownT"
+                    return None
+                # GoToBallState
+                do_GoToPose(robot)  # action GoToPose of state GoToBallState
+                if robot.ball.distance < 0.3:  # transition CloseEnoughT of state GoToBallState
+                    leaf = 1
+                    last = (2, "CloseEnoughT")
+                    taken_at = steps
+                    return "CloseEnoughT"
+                return None
+            except Exception as exc:
+                fail(exc, leaf, steps)
+
+        def get():
+            return steps, leaf, last, taken_at
+
+        def put(steps_, leaf_, last_, taken_at_):
+            nonlocal steps, leaf, last, taken_at
+            steps, leaf, last, taken_at = steps_, leaf_, last_, taken_at_
+
+        return step, get, put
+
+    # line of the step above -> (kind, id, state that holds it), for failures
+    sites = {
+        165: ("action", "SearchObject", "SearchBallState"),
+        166: ("transition", "BallKnownT", "SearchBallState"),
+        173: ("action", "Kick", "KickState"),
+        174: ("transition", "BallUnknownT", "KickState"),
+        181: ("action", "GoToPose", "GoToBallState"),
+        182: ("transition", "CloseEnoughT", "GoToBallState"),
     }

@@ -111,8 +111,29 @@ class State:
     transitions = ()
 
 
+class _Unbound:
+    """The actions of a controller given no actions module: each is recorded, none runs."""
+
+    def __getattr__(self, name):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        return _nothing
+
+
+def _nothing(robot):
+    pass
+
+
 class Controller:
-    """Base of generated controllers: ``leaves`` (the chain of each leaf), ``initial_leaf``."""
+    """Base of generated controllers: ``leaves`` (the chain of each leaf), ``initial_leaf``
+    and ``build_step`` (the step, generated).
+
+    ``step()`` is the hot call: it returns the id of the transition taken (None: none) and
+    builds nothing. ``record()`` is the trace line (SPEC section 7) of the last step, built on
+    demand; ``step_record(explain=False)`` steps and returns it. Each controller is an
+    instance of its own subclass whose ``step`` method is its generated step (a method call
+    is Python's cheapest call).
+    """
 
     name = ""
     leaves = ()
@@ -120,9 +141,14 @@ class Controller:
     fields = None
     initial: dict = {}  # field name -> value before any input; each controller sets its own
     functions = ()
+    sites: dict = {}
+
+    def __new__(cls, *args, **kwargs):
+        own = type(cls.__name__, (cls,), {"__module__": cls.__module__,
+                                          "__qualname__": cls.__qualname__})
+        return super().__new__(own)
 
     def __init__(self, actions=None, robot=None):
-        self.robot = robot if robot is not None else Robot(self.fields, self.initial)
         # the conditions call platform functions as globals of the generated module
         generated = sys.modules[type(self).__module__]
         for name, function in self.functions:
@@ -131,8 +157,26 @@ class Controller:
                 raise ControllerError(f"platform function {function} has no implementation "
                                       f"in {getattr(actions, '__file__', actions)}")
             setattr(generated, name, implementation)
+        self._actions = actions if actions is not None else _Unbound()
         self._plan = [self._plan_leaf(chain, actions) for chain in self.leaves]
-        self.reset()
+        self._rows = [(plan[0], plan[1], [c[0] for c in plan[2]]) for plan in self._plan]
+        self._placed_at = 0
+        self._checked = None
+        self._get = None
+        self.robot = robot if robot is not None else Robot(self.fields, self.initial)
+
+    @property
+    def robot(self):
+        return self._robot
+
+    @robot.setter
+    def robot(self, robot):
+        """Attach a robot: the step is built over it, going on where it was."""
+        position = self._get() if self._get is not None else (0, self.initial_leaf, None, -1)
+        self._robot = robot
+        step, self._get, self._put = self.build_step(robot, self._actions, self._fail)
+        type(self).step = step
+        self._put(*position)
 
     @staticmethod
     def _plan_leaf(chain, module):
@@ -148,47 +192,98 @@ class Controller:
         return (chain[-1].id, [s.id for s in chain], calls,
                 [(t.id, t.condition, t.target_leaf) for t in selecting])
 
+    def step(self):  # replaced per instance by the generated step
+        """One planner step (SPEC section 2); returns the id of the transition taken."""
+        raise AssertionError("unreachable: __init__ installs the generated step")
+
     def reset(self):
-        self.leaf = self.initial_leaf
-        self.step_count = 0
+        """Back to before the first step."""
+        self._put(0, self.initial_leaf, None, -1)
+        self._placed_at = 0
+        self._checked = None
+
+    @property
+    def leaf(self):
+        return self._get()[1]
+
+    @property
+    def step_count(self):
+        return self._get()[0]
 
     @property
     def active_state(self):
         return self._plan[self.leaf][0]
 
-    def step(self, explain=False):
-        """One planner step; returns its trace line (a dict)."""
-        state, active, calls, candidates = self._plan[self.leaf]
-        robot = self.robot
-        n = self.step_count
+    def record(self):
+        """The trace line of the last step (a dict; None before the first step)."""
+        steps, leaf, last, taken_at = self._get()
+        if steps == self._placed_at:
+            return None
+        if taken_at == steps:  # the last step took a transition: it ran in that leaf
+            leaf, transition = last
+        else:
+            transition = None
+        state, active, actions = self._rows[leaf]
+        line = {"step": steps - 1, "state": state, "active": list(active),
+                "actions": list(actions), "transition": transition}
+        if self._checked is not None and self._checked[0] == steps:
+            line["checked"] = self._checked[1]
+        return line
+
+    def step_record(self, explain=False):
+        """One step (explain: every condition checked is recorded); its trace line."""
+        if explain:
+            self._step_explain()
+        else:
+            self.step()
+        return self.record()
+
+    def _step_explain(self):
+        """The step of explain mode: the machine's classes walked, every condition noted."""
+        steps, leaf, last, taken_at = self._get()
+        state, _active, calls, candidates = self._plan[leaf]
+        robot = self._robot
         for action_id, implementation, owner in calls:
             if implementation is not None:
                 try:
                     implementation(robot)
                 except Exception as exc:
-                    raise ControllerError(f"step {n}: state {owner}: action {action_id} failed: "
-                                          f"{exc}") from exc
-        taken = None
-        checked = [] if explain else None
+                    raise ControllerError(f"step {steps}: state {owner}: action {action_id} "
+                                          f"failed: {exc}") from exc
+        checked = []
         for transition_id, condition, target in candidates:
             try:
                 value = condition(robot)
             except Exception as exc:
-                raise ControllerError(f"step {n}: state {state}: transition {transition_id}: "
-                                      f"{exc}") from exc
-            if explain:
-                checked.append([transition_id, value])
+                raise ControllerError(f"step {steps}: state {state}: transition "
+                                      f"{transition_id}: {exc}") from exc
+            checked.append([transition_id, value])
             if value:
-                taken = transition_id
+                last, taken_at = (leaf, transition_id), steps + 1
                 if target is not None:
-                    self.leaf = target
+                    leaf = target
                 break
-        self.step_count = n + 1
-        line = {"step": n, "state": state, "active": list(active),
-                "actions": [c[0] for c in calls], "transition": taken}
-        if explain:
-            line["checked"] = checked
-        return line
+        self._put(steps + 1, leaf, last, taken_at)
+        self._checked = (steps + 1, checked)
+
+    def _fail(self, exc, leaf, steps):
+        """The step raised ``exc``: say which action or condition from the failing line."""
+        site = None
+        tb = exc.__traceback__
+        code = type(self).build_step.__code__.co_filename
+        while tb is not None:
+            if tb.tb_frame.f_code.co_filename == code:
+                site = self.sites.get(tb.tb_lineno, site)
+            tb = tb.tb_next
+        if site is None:
+            raise exc
+        kind, element, owner = site
+        state = self._plan[leaf][0]
+        if kind == "action":
+            raise ControllerError(f"step {steps - 1}: state {owner}: action {element} failed: "
+                                  f"{exc}") from exc
+        raise ControllerError(f"step {steps - 1}: state {state}: transition {element}: "
+                              f"{exc}") from exc
 
     def run(self, inputs, steps=None, explain=False):
         """Trace lines for ``inputs`` (flattened dicts, one per step; a field keeps its value
@@ -199,7 +294,7 @@ class Controller:
             if k < len(inputs):
                 for name, value in inputs[k].items():
                     self.robot.set(name, value)
-            lines.append(self.step(explain))
+            lines.append(self.step_record(explain))
         return lines
 
 
@@ -239,7 +334,8 @@ def main(controller_class, actions, argv=None):
                         controller.robot.set(name, value)
                     except ValueError as exc:
                         raise ControllerError(f"{args.inputs}: step {k}: {exc}") from None
-            print(json.dumps(controller.step(args.explain), separators=(", ", ": ")))
+            line = controller.step_record(args.explain)
+            print(json.dumps(line, separators=(", ", ": ")))
     except (OSError, ControllerError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
