@@ -191,7 +191,7 @@ def test_check_condition_is_the_editor_call():
 
 
 def test_hostile_nesting_is_an_error_not_a_crash():
-    for text in ("!" * 5000 + "robot.ballknown", " + ".join(["1"] * 5000) + " > 0"):
+    for text in ("!" * 5000 + "robot.ballknown", "+".join(["1"] * 4000) + ">0"):
         a = analyse_condition(text, context=CTX)
         assert [i.code for i in a.issues] == ["too-deep"]
         assert a.expr is None

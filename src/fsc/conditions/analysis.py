@@ -20,12 +20,11 @@ two bools; the whole condition must be bool. A robot field of a platform-less de
 
 from __future__ import annotations
 
-import difflib
 import itertools
 import re
 import threading
 from collections import OrderedDict
-from collections.abc import Hashable, Iterable
+from collections.abc import Hashable
 from dataclasses import dataclass, field
 
 from fsc.conditions.context import (
@@ -38,6 +37,7 @@ from fsc.conditions.context import (
     type_of_value,
 )
 from fsc.conditions.errors import ConditionError, ConditionSyntaxError
+from fsc.conditions.limits import MAX_LENGTH
 from fsc.conditions.nodes import (
     ARITHMETIC,
     COMPARISON,
@@ -50,8 +50,9 @@ from fsc.conditions.nodes import (
     Name,
     Unary,
 )
-from fsc.conditions.parser import parse_condition
+from fsc.conditions.parser import parse_condition, too_long
 from fsc.diagnostics import Severity
+from fsc.suggest import did_you_mean
 
 # The paper's Figure 3 writes conditions as C++ statements: `if (EXPR) return true;`.
 LEGACY = re.compile(r"\A\s*if\s*\((?P<expr>.*)\)\s*return\s+true\s*;?\s*\Z", re.DOTALL)
@@ -249,6 +250,39 @@ def _analyse(text: str, lang: str | None, context: ConditionContext) -> Conditio
     return analysis
 
 
+def analyse_expression(text: str, *, context: ConditionContext | None = None,
+                       expected: str | None = None, what: str = "the parameter"
+                       ) -> ConditionAnalysis:
+    """An expression of the condition language that is not a condition: an action parameter
+    (SPEC section 8.2). Any type goes unless ``expected`` says (an int is accepted for a
+    float); ``what`` names it in the message. Empty text is an error."""
+    context = context or _NO_PLATFORM
+    issues: list[ConditionIssue] = []
+    analysis = ConditionAnalysis(text, "expr", issues=issues, expr_text=text.strip())
+    try:
+        expr = parse_condition(text)
+    except ConditionSyntaxError as exc:
+        issues.append(ConditionIssue(Severity.ERROR, exc.message, exc.start, exc.end,
+                                     exc.code))
+        return analysis
+    if expr is None:
+        issues.append(ConditionIssue(Severity.ERROR, f"{what} has no value: write an "
+                                     "expression", 0, len(text), "empty-expression"))
+        return analysis
+    try:
+        t = _TypeChecker(context, issues).type_of(expr)
+    except RecursionError:
+        issues.append(_too_deep(text))
+        return analysis
+    if t is not None and expected is not None and t != DYNAMIC and t != expected \
+            and not (expected == FLOAT and t == INT):
+        issues.append(ConditionIssue(Severity.ERROR, f"{what} is {expected}, but this is {t}",
+                                     expr.start, expr.end, "param-type"))
+    analysis.type, analysis.expr = t, expr
+    issues.sort(key=lambda i: i.start)
+    return analysis
+
+
 def check_condition(text: str, context: ConditionContext | None = None, *,
                     lang: str | None = None) -> list[ConditionIssue]:
     """The editor's per-keystroke call: the issues of one condition string."""
@@ -256,6 +290,10 @@ def check_condition(text: str, context: ConditionContext | None = None, *,
 
 
 def _analyse_raw(text: str, lang: str, context: ConditionContext) -> ConditionAnalysis:
+    if len(text) > MAX_LENGTH:
+        error = too_long(text)
+        return ConditionAnalysis(text, "raw", issues=[ConditionIssue(
+            Severity.ERROR, error.message, error.start, error.end, error.code)])
     issues = [ConditionIssue(
         Severity.WARNING,
         f"raw {lang} code: passed verbatim to the {lang} generator and not checked; the other "
@@ -278,21 +316,6 @@ def _squash(text: str) -> str:
     return " ".join(text.split())
 
 
-def suggest(word: str, candidates: Iterable[str]) -> str | None:
-    """The candidate closest to ``word`` (a differently-cased exact match first), or None."""
-    candidates = list(candidates)
-    lowered = {c.lower(): c for c in candidates}
-    if word.lower() in lowered:
-        return lowered[word.lower()]
-    close = difflib.get_close_matches(word, candidates, n=1, cutoff=0.6)
-    return close[0] if close else None
-
-
-def _did_you_mean(word: str, candidates: Iterable[str], shown=lambda c: c) -> str:
-    best = suggest(word, candidates)
-    return f"; did you mean '{shown(best)}'?" if best else ""
-
-
 def _numeric(t: str | None) -> bool:
     return t in (INT, FLOAT, DYNAMIC)
 
@@ -312,13 +335,18 @@ def check_expr(expr: Expr, context: ConditionContext, issues: list[ConditionIssu
     return t
 
 
-def infer_types(expr: Expr, context: ConditionContext) -> dict[int, str | None]:
+def infer_types(expr: Expr, context: ConditionContext, *, condition: bool = True
+                ) -> dict[int, str | None]:
     """id(node) -> type for every node of ``expr``; raises ConditionError on the first error
-    (translators use this: nothing unchecked is ever translated)."""
+    (translators use this: nothing unchecked is ever translated). ``condition=False``: an
+    expression of any type (an action parameter)."""
     issues: list[ConditionIssue] = []
     types: dict[int, str | None] = {}
     try:
-        check_expr(expr, context, issues, types)
+        if condition:
+            check_expr(expr, context, issues, types)
+        else:
+            _TypeChecker(context, issues, types).type_of(expr)
     except RecursionError:
         issues.append(_too_deep(None, expr.start, expr.end))
     for issue in issues:
@@ -380,7 +408,7 @@ class _TypeChecker:
                 self.error(node, f"'{node.dotted}' is a group of fields, not a value: use "
                            f"{listed}", "unknown-name")
             else:
-                hint = _did_you_mean(node.field, ctx.fields or (), lambda c: f"robot.{c}")
+                hint = did_you_mean(node.field, ctx.fields or (), lambda c: f"robot.{c}")
                 self.error(node, f"unknown robot field '{node.dotted}' on "
                            f"{_platform(ctx)}{hint}", "unknown-name")
             return None
@@ -408,7 +436,7 @@ class _TypeChecker:
             # (runtime._fsc_unknown) unless the design declares it.
             return DYNAMIC
         names = list(ctx.constants) + [f"robot.{f}" for f in ctx.fields or ()]
-        self.error(node, f"unknown name '{node.dotted}'{_did_you_mean(node.dotted, names)}",
+        self.error(node, f"unknown name '{node.dotted}'{did_you_mean(node.dotted, names)}",
                    "unknown-name")
         return None
 
@@ -487,7 +515,7 @@ class _TypeChecker:
                 message = f"'{node.func}' is a constant, not a function"
             else:
                 message = (f"unknown function '{node.func}'"
-                           f"{_did_you_mean(node.func, ctx.functions)}")
+                           f"{did_you_mean(node.func, ctx.functions)}")
             self.error(node, message, "unknown-function", end=node.name_end)
             return None
         if len(node.args) != len(decl.params):

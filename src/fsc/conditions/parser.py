@@ -17,6 +17,7 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 
 from fsc.conditions.errors import ConditionSyntaxError
+from fsc.conditions.limits import MAX_DEPTH, MAX_LENGTH
 from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary
 from fsc.reserved import reserved_in
 
@@ -125,16 +126,43 @@ def parse_condition(text: str) -> Expr | None:
     """The tree of ``text``; None when it is empty (always true). Raises ConditionSyntaxError."""
     if not text.strip():
         return None
+    if len(text) > MAX_LENGTH:
+        raise too_long(text)
     try:
         # Lark types parse() as returning a Tree; with a transformer it returns what the
         # transformer builds (_Builder: an Expr).
-        return cast(Expr, _parser().parse(text))
+        expr = cast(Expr, _parser().parse(text))
     except VisitError as exc:  # an error raised while building a node
         if isinstance(exc.orig_exc, ConditionSyntaxError):
             raise exc.orig_exc from None
         raise
     except UnexpectedInput as exc:
         raise _syntax_error(text, exc) from None
+    _require_shallow(expr)
+    return expr
+
+
+def too_long(text: str) -> ConditionSyntaxError:
+    return ConditionSyntaxError(
+        f"the condition is {len(text):,} characters long; at most {MAX_LENGTH:,} are allowed",
+        0, len(text), code="condition-too-long")
+
+
+def _require_shallow(expr: Expr) -> None:
+    """Refuse a tree deeper than MAX_DEPTH (walked without recursion: it may be very deep)."""
+    stack: list[tuple[Expr, int]] = [(expr, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            raise ConditionSyntaxError(
+                f"the condition nests operators more than {MAX_DEPTH} deep; split it "
+                "with constants or simplify it", node.start, node.end, code="too-deep")
+        if isinstance(node, Binary):
+            stack += [(node.left, depth + 1), (node.right, depth + 1)]
+        elif isinstance(node, Unary):
+            stack.append((node.operand, depth + 1))
+        elif isinstance(node, Call):
+            stack += [(arg, depth + 1) for arg in node.args]
 
 
 def _syntax_error(text: str, exc: UnexpectedInput) -> ConditionSyntaxError:
