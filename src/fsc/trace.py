@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import IO, Any, NamedTuple
 
 from fsc.errors import FscError
-from fsc.platform.profile import TYPE_DEFAULTS
+from fsc.values import TYPE_DEFAULTS
 
 
 class TraceError(FscError):

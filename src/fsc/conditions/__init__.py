@@ -16,7 +16,6 @@ from fsc.conditions.analysis import (
     analyse_condition,
     check_condition,
     infer_types,
-    suggest,
 )
 from fsc.conditions.complete import Completion, completions
 from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext, ConstantValue
@@ -32,6 +31,6 @@ __all__ = [
     "ConditionContext", "ConditionError", "ConditionIssue", "ConditionRuntimeError",
     "ConditionSyntaxError", "ConstantValue", "Expr", "Literal", "Name", "Unary",
     "analyse_condition", "check_condition", "compile_condition", "completions", "evaluate",
-    "infer_types", "parse_condition", "python_prelude", "runtime_globals", "suggest", "to_cpp",
+    "infer_types", "parse_condition", "python_prelude", "runtime_globals", "to_cpp",
     "to_python",
 ]

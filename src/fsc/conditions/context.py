@@ -21,17 +21,14 @@ from typing import TYPE_CHECKING
 from fsc.errors import ModelError
 from fsc.model import parse_literal
 from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
-from fsc.platform.profile import value_type
+from fsc.values import BOOL, DYNAMIC, FLOAT, INT, TYPES, type_of_value
 
 if TYPE_CHECKING:
     from fsc.model import Machine
     from fsc.platform.profile import Profile
 
-BOOL, INT, FLOAT = "bool", "int", "float"
-DYNAMIC = "dynamic"
-"""The type of a robot field when there is no platform to say it."""
-TYPES = (BOOL, INT, FLOAT)
-
+__all__ = ["BOOL", "DYNAMIC", "FLOAT", "INT", "STATE_DESCRIPTIONS", "STATE_NAMES", "TYPES",
+           "ConditionContext", "ConstantValue", "type_of_value"]
 
 STATE_NAMES = {"time": FLOAT, "steps": INT}
 """``state.time`` (seconds since the holding state's entry step) and ``state.steps`` (steps
@@ -41,10 +38,6 @@ STATE_DESCRIPTIONS = {
     "time": "seconds since the state holding this transition (or action) was entered",
     "steps": "steps since the state holding this transition (or action) was entered",
 }
-
-
-def type_of_value(value: object) -> str:
-    return value_type(value) or FLOAT
 
 
 @dataclass(frozen=True)

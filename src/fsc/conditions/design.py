@@ -35,12 +35,12 @@ from fsc.conditions.analysis import (
     ANALYSIS_CACHE,
     ConditionAnalysis,
     cached_analysis,
-    suggest,
 )
 from fsc.conditions.context import FLOAT, INT, ConditionContext, type_of_value
 from fsc.diagnostics import Diagnostic, Severity
 from fsc.errors import ModelError
 from fsc.model import Transition, parse_literal
+from fsc.suggest import suggest
 
 
 def rules(ctx: Any) -> Iterator[Diagnostic]:

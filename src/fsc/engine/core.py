@@ -182,7 +182,7 @@ class Engine:
         """
         leaf = self.plan.entries.get(state_id)
         if leaf is None:
-            from fsc.conditions.analysis import suggest
+            from fsc.suggest import suggest
 
             best = suggest(str(state_id), self.plan.entries)
             hint = f"; did you mean {best!r}?" if best else ""

@@ -48,10 +48,9 @@ from fsc.errors import DesignLoadError
 from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.quoting import brief
 from fsc.reserved import reserved_in
+from fsc.suggest import did_you_mean
+from fsc.values import TYPE_DEFAULTS, TYPES, value_type
 
-TYPES = ("bool", "int", "float")
-TYPE_DEFAULTS: dict[str, bool | int | float] = {"bool": False, "int": 0, "float": 0.0}
-"""A field's value before any input sets it, when the profile gives no default."""
 BUILTIN_TARGETS = ("cpp", "python")
 SUFFIX = ".platform.toml"
 _ARTICLE = {"bool": "a", "int": "an", "float": "a"}
@@ -478,21 +477,7 @@ class _Reader:
 
 
 def _hint(word: str, candidates) -> str:
-    from fsc.conditions.analysis import suggest  # late: fsc.conditions imports this package
-
-    best = suggest(word, candidates)
-    return f"; did you mean '{best}'?" if best else ""
-
-
-def value_type(value) -> str | None:
-    """``"bool"``, ``"int"`` or ``"float"`` for a literal value; None for anything else."""
-    if isinstance(value, bool):
-        return "bool"
-    if isinstance(value, int):
-        return "int"
-    if isinstance(value, float):
-        return "float"
-    return None
+    return did_you_mean(word, candidates)
 
 
 def _kind(value) -> str:
