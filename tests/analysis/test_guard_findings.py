@@ -392,3 +392,18 @@ def test_an_outer_state_was_entered_no_later_than_the_states_inside_it():
     witness = dict(overlap.witness)
     assert witness["state.time"] < 1 and witness["state.time@A"] > 3
     assert ", state.time of A = " in found[1][2]
+
+
+def test_transition_findings_while_typing_solve_only_the_edited_state():
+    from fsc.analysis import CHAIN_CACHE, transition_findings
+
+    machine = design(state("A", ("Low", "robot.x <= 1", "A"), ("High", "robot.x > 1", "B"))
+                     + state("B", ("Back", "robot.seen", "A")))
+    CHAIN_CACHE.clear()
+    typed = transition_findings(machine, PROFILE, "High", "robot.x < 0.5")
+    assert [(f.code, f.element, f.related) for f in typed] == [
+        ("shadowed-transition", "High", ("Low",))]
+    assert CHAIN_CACHE.misses == 1 and len(CHAIN_CACHE) == 1  # state B was not looked at
+    assert machine.find_transition("High")[1].cond == "robot.x > 1"  # the model is untouched
+    assert transition_findings(machine, PROFILE, "High", "robot.x > 1") == []
+    assert transition_findings(machine, PROFILE, "Nope", "true") == []

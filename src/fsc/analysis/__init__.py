@@ -19,7 +19,13 @@ Nothing here imports Qt.
 """
 
 from fsc.analysis.checking import check, solver_rules
-from fsc.analysis.design import DesignAnalysis, Finding, analyse_design, chains
+from fsc.analysis.design import (
+    DesignAnalysis,
+    Finding,
+    analyse_design,
+    chains,
+    transition_findings,
+)
 from fsc.analysis.equivalence import Equivalence, equivalent
 from fsc.analysis.guards import (
     CHAIN_CACHE,
@@ -34,5 +40,5 @@ from fsc.analysis.guards import (
 __all__ = [
     "CHAIN_CACHE", "DEFAULT_TIMEOUT_MS", "ChainResult", "DesignAnalysis", "Equivalence",
     "Finding", "Guard", "Overlap", "Verdict", "analyse_chain", "analyse_design", "chains",
-    "check", "equivalent", "solver_rules",
+    "check", "equivalent", "solver_rules", "transition_findings",
 ]

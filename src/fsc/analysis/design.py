@@ -104,9 +104,15 @@ def chains(machine: Machine) -> Iterator[tuple[State, list[State]]]:
 
 
 def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_TIMEOUT_MS,
-                   context: ConditionContext | None = None, overlaps: bool = True
+                   context: ConditionContext | None = None, overlaps: bool = True,
+                   only: str | None = None,
+                   replace: dict[str, tuple[str, str | None]] | None = None
                    ) -> DesignAnalysis:
-    """Prove what the guards of ``machine`` do (see the module docstring)."""
+    """Prove what the guards of ``machine`` do (see the module docstring).
+
+    ``only``: a state id; only the chains through it are analysed (the states inside it and
+    itself), as after an edit of one of its transitions. ``replace``: transition id ->
+    (condition, lang) read instead of the model's, as the Code Editor asks while typing."""
     if context is None:
         context = ConditionContext.for_design(machine, profile)
     ranges = field_ranges(profile)
@@ -116,10 +122,14 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
     per_transition: dict[str, list[tuple[list[tuple[State, Transition]], int, ChainResult]]] = {}
     overlap_seen: set[tuple[str, str]] = set()
     holder: dict[str, State] = {}
+    replace = replace or {}
     for leaf, chain in chains(machine):
+        if only is not None and all(s.id != only for s in chain):
+            continue
         members = [(s, t) for s in chain for t in s.transitions]
         scope = {id(s): depth for depth, s in enumerate(chain)}
-        guards = tuple(Guard(t.cond, t.lang, scope[id(s)]) for s, t in members)
+        guards = tuple(Guard(*replace.get(t.id, (t.cond, t.lang)), scope[id(s)])
+                       for s, t in members)
         key = (prefix, guards)
         found = CHAIN_CACHE.get(key)
         if found is None:
@@ -147,6 +157,22 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
         result.findings.extend(_transition_findings(transition_id, holder[transition_id], seen,
                                                     result.never_fires))
     return result
+
+
+def transition_findings(machine: Machine, profile, transition_id: str, cond: str,
+                        lang: str | None = None, *, timeout_ms: int = DEFAULT_TIMEOUT_MS,
+                        context: ConditionContext | None = None) -> list[Finding]:
+    """What the analysis would say about ``transition_id`` with condition ``cond``: only the
+    chains through its state are solved again (the rest of the design is not looked at).
+    Its own findings, and the findings of other transitions that name it."""
+    found = machine.find_transition(transition_id)
+    if found is None:
+        return []
+    holder, _ = found
+    analysis = analyse_design(machine, profile, timeout_ms=timeout_ms, context=context,
+                              only=holder.id, replace={transition_id: (cond, lang)})
+    return [f for f in analysis.findings
+            if f.element == transition_id or transition_id in f.related]
 
 
 def _transition_findings(transition_id: str, state: State,

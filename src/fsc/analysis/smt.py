@@ -12,7 +12,7 @@ term that says when evaluating it raises no error (a division or modulo by zero;
   where a bool is expected, a real elsewhere); a field used both ways makes the condition
   opaque.
 - constants are their values; ``abs``/``min``/``max`` are the built-in table's functions
-  (:data:`fsc.platform.functions.BUILTIN_FUNCTIONS`) written as ``If`` terms; any other
+  (:data:`fsc.conditions.functions.BUILTIN_FUNCTIONS`) written as ``If`` terms; any other
   platform function is an uninterpreted function of its declared signature (the solver knows
   only that equal arguments give equal results).
 - ``/`` is real division; ``%`` is C's (truncating, the sign of the dividend) on ints and
@@ -31,8 +31,8 @@ from fractions import Fraction
 import z3
 
 from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext
+from fsc.conditions.functions import BUILTIN_FUNCTIONS
 from fsc.conditions.nodes import ARITHMETIC, LOGICAL, Binary, Call, Expr, Literal, Name, Unary
-from fsc.platform.functions import BUILTIN_FUNCTIONS
 
 INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
 STATE_TIME, STATE_STEPS = "state.time", "state.steps"

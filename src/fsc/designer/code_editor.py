@@ -14,14 +14,19 @@
 transition of a document and applies the result through ``Document.set_condition``, so it is
 one undoable step. Cancel, Escape or closing the window asks before a changed condition
 is thrown away. Nothing here changes the model directly.
+
+Under the message line the dialog shows what the guard analysis (:mod:`fsc.analysis`) proves
+about the typed condition in its state: that it can never fire and why, the transitions it
+overlaps. It runs a moment after typing pauses and solves only the edited state.
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
-from PySide6.QtCore import QModelIndex, Qt, Signal
+from PySide6.QtCore import QModelIndex, Qt, QTimer, Signal
 from PySide6.QtGui import (
     QCloseEvent,
     QColor,
@@ -335,8 +340,15 @@ class ConditionEdit(QPlainTextEdit):
 class CodeEditorDialog(QDialog):
     """The Code Editor dialog: edit one condition, see its problems, pick its language."""
 
+    PROOF_DELAY_MS = 120
+    """How long typing pauses before the guard analysis runs."""
+
     def __init__(self, cond: str = "", lang: str | None = None, *, context=None,
-                 title: str = "Condition", parent: QWidget | None = None) -> None:
+                 title: str = "Condition", parent: QWidget | None = None,
+                 guard_findings: Callable[[str, str | None], list[str]] | None = None
+                 ) -> None:
+        """``guard_findings(cond, lang)``: what the guard analysis says of the condition
+        typed (messages); None shows nothing of it."""
         super().__init__(parent)
         self.setWindowTitle(title)
         self.resize(560, 300)
@@ -356,6 +368,19 @@ class CodeEditorDialog(QDialog):
         self.message.setTextFormat(Qt.TextFormat.PlainText)
         self.message.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
 
+        self.proof = QLabel()
+        self.proof.setObjectName("guardFindings")
+        self.proof.setWordWrap(True)
+        self.proof.setTextFormat(Qt.TextFormat.PlainText)
+        self.proof.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.proof.setStyleSheet("color: #9a6700;")
+        self.proof.hide()
+        self._guard_findings = guard_findings
+        self._proof_timer = QTimer(self)
+        self._proof_timer.setSingleShot(True)
+        self._proof_timer.setInterval(self.PROOF_DELAY_MS)
+        self._proof_timer.timeout.connect(self.prove)
+
         self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
                                         | QDialogButtonBox.StandardButton.Cancel)
         self.buttons.accepted.connect(self.accept)
@@ -367,12 +392,16 @@ class CodeEditorDialog(QDialog):
         layout.addLayout(form)
         layout.addWidget(self.editor, 1)
         layout.addWidget(self.message)
+        layout.addWidget(self.proof)
         layout.addWidget(self.buttons)
 
         self.editor.issuesChanged.connect(self._show_issues)
         self.editor.submitted.connect(self.accept)
         self.lang_combo.currentIndexChanged.connect(
             lambda _i: self.editor.set_lang(self.lang_combo.currentData()))
+        if guard_findings is not None:
+            self.editor.textChanged.connect(self._proof_timer.start)
+            self.lang_combo.currentIndexChanged.connect(lambda _i: self._proof_timer.start())
         self.editor.setPlainText(cond)  # checks it, which fills the message line
         self._original = (cond, lang)
         self.editor.moveCursor(QTextCursor.MoveOperation.End)
@@ -426,11 +455,24 @@ class CodeEditorDialog(QDialog):
         self.message.setStyleSheet(f"color: {colour};")
         self.message.setText("\n".join(i.format() for i in issues))
 
+    def prove(self) -> None:
+        """Show what the guard analysis says of the condition as typed now."""
+        self._proof_timer.stop()
+        if self._guard_findings is None:
+            return
+        messages = self._guard_findings(self.condition(), self.lang())
+        self.proof.setText("\n".join(messages))
+        self.proof.setVisible(bool(messages))
+
     def condition(self) -> str:
         return self.editor.toPlainText()
 
     def lang(self) -> str | None:
         return self.lang_combo.currentData()
+
+
+LIVE_SOLVER_TIMEOUT_MS = 100
+"""Time limit of each solver query while typing: an undecided one claims nothing."""
 
 
 def condition_context(document):
@@ -446,9 +488,18 @@ def edit_condition(document, transition_id: str, parent: QWidget | None = None,
     types into it); by default the dialog runs modally. Returns whether anything changed.
     """
     _, transition = document.machine.transition(transition_id)
-    dialog = CodeEditorDialog(transition.cond, transition.lang,
-                              context=condition_context(document),
-                              title=f"Condition of {transition_id}", parent=parent)
+    context = condition_context(document)
+
+    def guard_findings(cond: str, lang: str | None) -> list[str]:
+        from fsc.analysis import transition_findings
+
+        return [f.message for f in transition_findings(
+            document.machine, document.profile, transition_id, cond, lang,
+            timeout_ms=LIVE_SOLVER_TIMEOUT_MS, context=context)]
+
+    dialog = CodeEditorDialog(transition.cond, transition.lang, context=context,
+                              title=f"Condition of {transition_id}", parent=parent,
+                              guard_findings=guard_findings)
     accepted = exec_dialog(dialog) if exec_dialog else dialog.exec() == QDialog.DialogCode.Accepted
     if not accepted:
         return False

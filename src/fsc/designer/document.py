@@ -108,9 +108,11 @@ class Document(QObject):
         self.profileChanged.emit()
 
     def diagnostics(self) -> list[Diagnostic]:
-        """What the checker says about the design now (cached until the next change)."""
+        """What the checker and the guard analysis say about the design now (cached until
+        the next change; the analysis keeps each state's results by its guards' texts, so
+        after an edit only the edited state is solved again)."""
         if self._diagnostics is None:
-            from fsc.checker import check
+            from fsc.analysis import check
 
             file = str(self.path) if self.path else None
             found: list[Diagnostic] = list(self._load_diagnostics)

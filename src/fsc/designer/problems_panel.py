@@ -8,6 +8,10 @@ bring the element into view.
 
 After a change the list is refreshed on a short timer, so a drag that changes the model many
 times a second runs the checker once it pauses, not on every step.
+
+A finding of the guard analysis that names other transitions (the ones that shadow a
+transition, the other one of an overlapping pair) selects them too, and the line under the list
+shows its evidence: the inputs that make both guards true, or the covering transitions.
 """
 
 from __future__ import annotations
@@ -29,6 +33,25 @@ _ICONS = {
 
 def _plural(n: int, word: str) -> str:
     return f"{n} {word}" + ("" if n == 1 else "s")
+
+
+def evidence(d: Diagnostic) -> str:
+    """The line under the list for a selected diagnostic: its witness and related elements."""
+    parts = []
+    if d.witness:
+        shown = ", ".join(f"{name.replace('@', ' of ')} = {_literal(value)}"
+                          for name, value in d.witness)
+        parts.append(f"Witness: {shown}")
+    if d.related:
+        label = "Taken instead" if d.code == "shadowed-transition" else "With"
+        parts.append(f"{label}: {', '.join(d.related)}")
+    return "; ".join(parts)
+
+
+def _literal(value: bool | int | float) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(value)
 
 
 def summary(diagnostics: list[Diagnostic]) -> str:
@@ -76,10 +99,18 @@ class ProblemsPanel(QWidget):
         self._timer.setInterval(self.REFRESH_DELAY_MS)
         self._timer.timeout.connect(self.refresh)
 
+        self.details = QLabel()
+        self.details.setObjectName("problemDetails")
+        self.details.setWordWrap(True)
+        self.details.setTextFormat(Qt.TextFormat.PlainText)
+        self.details.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.details.hide()
+
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.summary)
         layout.addWidget(self.view, 1)
+        layout.addWidget(self.details)
         self.set_document(document)
 
     def set_document(self, document) -> None:
@@ -119,6 +150,7 @@ class ProblemsPanel(QWidget):
                 item.setEditable(False)
             self.model.appendRow(row)
         self.summary.setText(summary(self._diagnostics))
+        self._show_details(None)
 
     def _activate(self, index: QModelIndex) -> None:
         if not index.isValid() or self.document is None:
@@ -126,10 +158,17 @@ class ProblemsPanel(QWidget):
         diagnostic = index.siblingAtColumn(0).data(DIAGNOSTIC_ROLE)
         element = diagnostic.element
         if element and self.document.kind_of(element) in ("state", "transition"):
-            self.document.select([element])
+            related = [r for r in diagnostic.related if self.document.kind_of(r) == "transition"]
+            self.document.select([element, *related])
         else:
             self.document.select([""])
+        self._show_details(diagnostic)
         self.diagnosticActivated.emit(diagnostic)
+
+    def _show_details(self, diagnostic: Diagnostic | None) -> None:
+        text = evidence(diagnostic) if diagnostic is not None else ""
+        self.details.setText(text)
+        self.details.setVisible(bool(text))
 
     def _open(self, index: QModelIndex) -> None:
         if index.isValid() and self.document is not None:

@@ -29,17 +29,20 @@ def test_summary_counts():
 def test_follows_edits_once_they_pause(doc, qtbot):
     panel = ProblemsPanel(doc)
     qtbot.addWidget(panel)
-    assert rows(panel) == [] and panel.summary.text() == "No problems"
+    # the guard analysis notes that CloseT and LostT can be true at once
+    overlap = [("note", "LostT")]
+    assert [r[:2] for r in rows(panel)] == overlap
+    assert panel.summary.text() == "0 errors, 0 warnings, 1 note"
     doc.add_state(500, 500, state_id="Lonely")
     targetless = doc.add_transition("Lonely", None)
-    assert rows(panel) == []  # not on every change: after a short pause
-    qtbot.waitUntil(lambda: len(rows(panel)) == 2, timeout=2000)
+    assert [r[:2] for r in rows(panel)] == overlap  # not on every change: after a pause
+    qtbot.waitUntil(lambda: len(rows(panel)) == 3, timeout=2000)
     assert {(r[0], r[1]) for r in rows(panel)} == {("warning", "Lonely"),
-                                                  ("warning", targetless)}
-    assert panel.summary.text() == "0 errors, 2 warnings"
+                                                  ("warning", targetless), *overlap}
+    assert panel.summary.text() == "0 errors, 2 warnings, 1 note"
     doc.undo_stack.undo()
     doc.undo_stack.undo()
-    qtbot.waitUntil(lambda: rows(panel) == [], timeout=2000)
+    qtbot.waitUntil(lambda: [r[:2] for r in rows(panel)] == overlap, timeout=2000)
 
 
 def test_click_selects_the_element(qapp, qtbot):
@@ -75,5 +78,5 @@ def test_errors_come_first(qapp, qtbot, doc):
         warning("late warning", line=9), error("bad thing", line=20, element="Kick")])
     panel = ProblemsPanel(loaded)
     qtbot.addWidget(panel)
-    assert [r[3] for r in rows(panel)] == ["bad thing", "late warning"]
-    assert panel.summary.text() == "1 error, 1 warning"
+    assert [r[3] for r in rows(panel)][:2] == ["bad thing", "late warning"]
+    assert panel.summary.text() == "1 error, 1 warning, 1 note"  # the note: an overlap
