@@ -18,9 +18,9 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING
 
+from fsc.conditions.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.errors import ModelError
 from fsc.model import parse_literal
-from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.values import BOOL, DYNAMIC, FLOAT, INT, TYPES, type_of_value
 
 if TYPE_CHECKING:

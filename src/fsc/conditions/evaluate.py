@@ -9,10 +9,11 @@ by zero, an undeclared constant) raise :class:`ConditionRuntimeError` with the n
 from __future__ import annotations
 
 import operator
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 
 from fsc.conditions.context import ConditionContext
 from fsc.conditions.errors import ConditionRuntimeError
+from fsc.conditions.functions import BUILTIN_FUNCTIONS
 from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary
 from fsc.conditions.runtime import _fsc_mod
 
@@ -23,7 +24,6 @@ _BINARY = {
     ">": operator.gt, ">=": operator.ge, "+": operator.add, "-": operator.sub,
     "*": operator.mul, "/": operator.truediv, "%": _fsc_mod,
 }
-_BUILTINS: dict[str, Callable[..., object]] = {"abs": abs, "min": min, "max": max}
 
 
 def evaluate(expr: Expr | None, robot, context: ConditionContext | None = None,
@@ -123,7 +123,11 @@ class _Evaluator:
     def call(self, node: Call):
         args = [self.value(a) for a in node.args]
         decl = self.ctx.functions.get(node.func)
-        impl = _BUILTINS.get(node.func) if decl is None or decl.builtin else None
+        if decl is None or decl.builtin:
+            builtin = BUILTIN_FUNCTIONS.get(node.func)
+            impl = builtin.implementation if builtin is not None else None
+        else:
+            impl = None
         if impl is None:
             impl = self.functions.get(node.func)
         if impl is None:

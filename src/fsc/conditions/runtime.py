@@ -3,7 +3,8 @@
 The translation of a condition is one Python expression whose only free names are:
 
 - ``robot``: the robot; fields are read as plain attributes (``robot.ball.distance``);
-- ``abs``, ``min``, ``max``: Python's built-ins (the language's built-in functions);
+- the built-in functions' Python names (``abs``, ``min``, ``max``: see
+  :data:`fsc.conditions.functions.BUILTIN_FUNCTIONS`);
 - ``_fsc_imod(a, b)``, ``_fsc_fmod(a, b)``, ``_fsc_mod(a, b)``: ``%`` with C semantics on ints,
   on floats (``fmod``) and on operands of unknown type (platform-less designs);
 - ``_fsc_unknown(name)``: raises for a constant that a platform-less design never declared;
@@ -22,6 +23,7 @@ import math
 from collections.abc import Callable, Iterable, Mapping
 
 from fsc.conditions.errors import ConditionRuntimeError
+from fsc.conditions.functions import builtin_implementations
 
 
 def _fsc_imod(a, b):
@@ -65,7 +67,7 @@ def runtime_globals(functions: Mapping[str, Callable] | None = None,
 
     ``functions``: implementations of the platform's functions by name; ``declared``: the
     context's functions, so that a missing implementation fails clearly when called."""
-    namespace: dict = {"__builtins__": {}, "abs": abs, "min": min, "max": max,
+    namespace: dict = {"__builtins__": {}, **builtin_implementations(),
                        "_fsc_unknown": _fsc_unknown}
     namespace.update({f.__name__: f for f in HELPERS})
     for name in declared or ():

@@ -279,7 +279,7 @@ class _Cpp(_Printer):
     def call(self, node: Call) -> tuple[str, int]:
         decl = self.ctx.functions[node.func]
         callee = decl.cpp or decl.name
-        if decl.builtin and decl.name in ("min", "max"):
+        if decl.cpp_common_type:
             # std::min(int64_t, double) does not deduce; name the common type.
             t = self.type(node)
             if t == FLOAT:

@@ -1,7 +1,7 @@
 """Platform profiles (SPEC section 5): the robot's typed fields, constants, functions and
 actions, and how to generate and build code for it. Built-in profiles live in ``profiles/``."""
 
-from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
+from fsc.conditions.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.platform.profile import (
     ActionDecl,
     ConstantDecl,

@@ -44,8 +44,8 @@ from functools import cache
 from importlib import resources
 from pathlib import Path
 
+from fsc.conditions.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.errors import DesignLoadError
-from fsc.platform.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.quoting import brief
 from fsc.reserved import reserved_in
 from fsc.suggest import did_you_mean
@@ -69,6 +69,9 @@ HEADER_PATH = re.compile(r"[A-Za-z0-9_.][A-Za-z0-9_./+-]{0,199}\Z")
 ``#include "fsc/angles.hpp"``."""
 CPP_NAME = re.compile(r"(::)?[A-Za-z_][A-Za-z0-9_]*(::[A-Za-z_][A-Za-z0-9_]*)*\Z")
 """A C++ function spelling (``[functions.f] cpp``): a possibly qualified name, never code."""
+JS_NAME = re.compile(r"[A-Za-z_$][A-Za-z0-9_$]*(\.[A-Za-z_$][A-Za-z0-9_$]*)*\Z")
+"""An ECMAScript function spelling (``[functions.f] ecmascript``, SCXML export): a dotted
+name such as ``Math.hypot``, never code."""
 MAX_NESTING = 32
 """How deep a profile's tables and arrays may nest (a robot's field groups are a few deep)."""
 
@@ -453,10 +456,15 @@ class _Reader:
             cpp = self.matching(spec.get("cpp", key), CPP_NAME, here + ("cpp",),
                                 "a C++ function name (such as fsc::angle_diff): a profile "
                                 "names the function, it does not hold code")
+            ecmascript = spec.get("ecmascript", "")
+            if ecmascript != "":
+                ecmascript = self.matching(ecmascript, JS_NAME, here + ("ecmascript",),
+                                           "an ECMAScript function name (such as Math.hypot)")
             extra = {k: v for k, v in spec.items()
                      if k not in ("params", "returns", "description", "cpp")}
             out[key] = FunctionDecl(key, types, returns, description, cpp=cpp,
-                                    python=f"_fsc_fn_{key}", extra=extra)
+                                    python=f"_fsc_fn_{key}", ecmascript=ecmascript,
+                                    extra=extra)
         return out
 
     def actions(self, table: dict) -> dict[str, ActionDecl]:
