@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtGui import QUndoCommand
 
+from fsc.errors import ModelError
 from fsc.model import Constant, Machine, RemovedState, State, Transition
 
 if TYPE_CHECKING:
@@ -225,12 +226,17 @@ class MoveStatesCommand(EditCommand):
         self.reparents: list[ReparentStateCommand] = []
         self._done_once = False
 
-    def _affected(self) -> list[State]:
+    def _index(self) -> dict[str, State]:
+        # one walk of the design for the whole command: a lookup per moved state would walk
+        # it once each (a drag of a thousand states)
+        return {s.id: s for s in self.machine.all_states()}
+
+    def _affected(self, index: dict[str, State]) -> list[State]:
         # parents before descendants (document order), so setting a parent then its child
         # leaves each exactly where recorded
         seen: dict[str, State] = {}
         for state_id in self.positions:
-            for s in self.machine.state(state_id).walk():
+            for s in index[state_id].walk():
                 seen[s.id] = s
         return list(seen.values())
 
@@ -240,12 +246,18 @@ class MoveStatesCommand(EditCommand):
             for step in self.reparents:
                 step.apply()
             return
+        index = self._index()
         for state_id in self.positions:  # raises for an unknown id before any change
-            self.machine.state(state_id)
-        affected = self._affected()
+            if state_id not in index:
+                raise ModelError(f"no state {state_id!r}")
+        affected = self._affected(index)
         self.before = {s.id: (s.x, s.y) for s in affected}
         for state_id, (x, y) in self.positions.items():
-            self.machine.move_state(state_id, x, y)
+            state = index[state_id]
+            dx, dy = x - state.x, y - state.y
+            for s in state.walk():
+                s.x += dx
+                s.y += dy
         self.after = {s.id: (s.x, s.y) for s in affected}
         try:
             for state_id, parent_id in self.parents.items():
@@ -266,8 +278,11 @@ class MoveStatesCommand(EditCommand):
         self._restore(self.before)
 
     def _restore(self, positions: dict[str, tuple[float, float]]) -> None:
+        # every affected state is recorded (descendants too): each is set, none moved along
+        index = self._index()
         for state_id, (x, y) in positions.items():
-            self.machine.move_state(state_id, x, y)
+            state = index[state_id]
+            state.x, state.y = x, y
 
     def change(self) -> Change:
         return Change(geometry=set(self.before) | set(self.after),

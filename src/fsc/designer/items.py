@@ -35,7 +35,10 @@ TITLE_H = 26.0
 ACTION_H = 15.0
 MAX_ACTION_LINES = 4
 BORDER_BAND = 7.0
-"""Pressing this close to a state's edge starts drawing a transition instead of a move."""
+"""Pressing this close to a state's edge starts drawing a transition instead of a move (at
+most: the band is BAND_PX screen pixels, none when zoomed out below BAND_MIN_ZOOM)."""
+BAND_PX = 5.0
+BAND_MIN_ZOOM = 0.5
 HANDLE = 10.0
 """Size of a composite state's resize handle (bottom-right corner)."""
 COMPOSITE_MIN = (220.0, 140.0)
@@ -59,6 +62,7 @@ ACTIVE = QColor("#2e7d32")
 ACTIVE_FILL = QColor("#dcf2de")
 CHECKED_TRUE = QColor("#c8ecc9")
 CHECKED_FALSE = QColor("#f8d2d0")
+DROP_FILL = QColor(224, 108, 0, 40)
 
 TITLE_FONT = QFont()
 TITLE_FONT.setPointSizeF(10.0)
@@ -82,6 +86,9 @@ class StateItem(QGraphicsItem):
         self.element_id = state_id
         self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIsSelectable)
         self.setAcceptHoverEvents(True)
+        # drawn once into a pixmap and blitted after: a drag of many states moves pictures
+        # instead of painting every box again in Python
+        self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self._size = (STATE_MIN_W, TITLE_H)
         self._composite = False
         self._initial = False
@@ -90,6 +97,8 @@ class StateItem(QGraphicsItem):
         """What the item was last drawn from (the scene skips re-syncing an unchanged item)."""
         self.run_mark: str | None = None
         """``"active"`` while a run shows this state in the active chain (not model data)."""
+        self.drop_mark = False
+        """True while dragged states would be nested in this one on release."""
 
     def type(self) -> int:
         return self.Type
@@ -135,10 +144,19 @@ class StateItem(QGraphicsItem):
         path.addRect(self.box().adjusted(-1, -1, 1, 1))
         return path
 
-    def in_border_band(self, local: QPointF) -> bool:
-        """Whether ``local`` is on the edge band where a drag draws a transition."""
-        inner = self.box().adjusted(BORDER_BAND, BORDER_BAND, -BORDER_BAND, -BORDER_BAND)
+    def in_border_band(self, local: QPointF, zoom: float = 1.0) -> bool:
+        """Whether ``local`` is on the edge band where a drag draws a transition: a few screen
+        pixels at ``zoom``, none when zoomed far out (Shift or the Transition tool then)."""
+        if zoom < BAND_MIN_ZOOM:
+            return False
+        band = min(BORDER_BAND, BAND_PX / zoom)
+        inner = self.box().adjusted(band, band, -band, -band)
         return self.box().contains(local) and not inner.contains(local)
+
+    def _zoom(self) -> float:
+        scene = self.scene()
+        views = scene.views() if scene is not None else []
+        return views[0].transform().m11() if views else 1.0
 
     def on_handle(self, local: QPointF) -> bool:
         return self._composite and self.handle_rect().adjusted(-3, -3, 3, 3).contains(local)
@@ -176,6 +194,10 @@ class StateItem(QGraphicsItem):
                          Qt.AlignmentFlag.AlignCenter, self.element_id)
         if self._initial:
             self._paint_initial_marker(painter)
+        if self.drop_mark:
+            painter.setPen(QPen(SELECTED, 3.0, Qt.PenStyle.DashLine))
+            painter.setBrush(DROP_FILL)
+            painter.drawRoundedRect(box.adjusted(2, 2, -2, -2), 8, 8)
         if lod < FAR_OUT / 2:
             return  # action lines would be unreadable
         painter.setFont(SMALL_FONT)
@@ -207,7 +229,7 @@ class StateItem(QGraphicsItem):
         local = event.pos()
         if self.on_handle(local):
             self.setCursor(Qt.CursorShape.SizeFDiagCursor)
-        elif self.in_border_band(local):
+        elif self.in_border_band(local, self._zoom()):
             self.setCursor(Qt.CursorShape.CrossCursor)
         else:
             self.unsetCursor()
@@ -247,6 +269,7 @@ class TransitionItem(QGraphicsItem):
         super().__init__()
         self.element_id = transition_id
         self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIsSelectable)
+        self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         # drawn under the states of their own depth (an arrow crossing an unrelated state
         # goes behind it, as in FlexBE and Groot) but over the containers they run inside;
         # a selected arrow comes to the front (see sync and itemChange)
@@ -269,10 +292,12 @@ class TransitionItem(QGraphicsItem):
         return self.Type
 
     def label_rect(self) -> QRectF:
-        return QRectF(self._label_rect)
+        """The label's box in scene coordinates."""
+        return self._label_rect.translated(self.pos())
 
     def path(self) -> QPainterPath:
-        return QPainterPath(self._path)
+        """The arrow's curve in scene coordinates."""
+        return self._path.translated(self.pos())
 
     def sync(self, scene: DiagramScene) -> None:
         self.signature = None  # as for states: only a reconcile vouches for the signature
@@ -283,6 +308,7 @@ class TransitionItem(QGraphicsItem):
         self._base_z = depth * 10.0 - 5.0
         self.setZValue(self._base_z + (SELECTED_LIFT if self.isSelected() else 0.0))
         self.prepareGeometryChange()
+        self.setPos(0.0, 0.0)  # the geometry below is in scene coordinates
         self._label = f"{transition.id} ({priority})"
         dangling = transition.target is not None and not scene.has_state(transition.target)
         self._targetless = transition.target is None or dangling
@@ -342,6 +368,11 @@ class TransitionItem(QGraphicsItem):
                         + ("\n(no target)" if transition.target is None else
                f"\n(target {transition.target!r} does not exist)" if dangling else ""))
         self.update()
+
+    def shift(self, dx: float, dy: float) -> None:
+        """Move the whole arrow by (dx, dy): both its ends moved by that much (the drawing
+        is not redone; ``sync`` draws it afresh at the origin)."""
+        self.setPos(self.pos() + QPointF(dx, dy))
 
     def boundingRect(self) -> QRectF:
         return self._bounds

@@ -23,6 +23,7 @@ from collections.abc import Set as AbstractSet
 from PySide6.QtCore import QLineF, QPointF, QRect, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFocusEvent, QKeyEvent, QPainter, QPen, QTextCursor
 from PySide6.QtWidgets import (
+    QGraphicsItem,
     QGraphicsLineItem,
     QGraphicsScene,
     QGraphicsSceneDragDropEvent,
@@ -147,6 +148,8 @@ class DiagramScene(QGraphicsScene):
     modeChanged = Signal(str)
 
     SELECT, TRANSITION = "select", "transition"
+    LABEL_RECHECK_LIMIT = 200
+    """A move of more states than this does not re-place the labels of unrelated arrows."""
 
     def __init__(self, document: Document, parent=None) -> None:
         super().__init__(parent)
@@ -159,8 +162,7 @@ class DiagramScene(QGraphicsScene):
         self._rects: dict[str, QRectF] = {}
         self._trans: dict[str, tuple[State, Transition, int, int, int]] = {}
         self._adjacent: dict[str, set[str]] = defaultdict(set)
-        self.exporting = False
-        """While the diagram is rendered for Export Image: plain white behind it."""
+        self._exporting = False
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._syncing_selection = False
@@ -172,6 +174,21 @@ class DiagramScene(QGraphicsScene):
         self.setSceneRect(DEFAULT_RECT)
         self.selectionChanged.connect(self._scene_selection_changed)
         self.set_document(document)
+
+    @property
+    def exporting(self) -> bool:
+        """While the diagram is rendered for Export Image: plain white behind it, and the
+        items paint themselves (an SVG gets text and lines, not the pixmaps of the cache)."""
+        return self._exporting
+
+    @exporting.setter
+    def exporting(self, value: bool) -> None:
+        self._exporting = value
+        mode = (QGraphicsItem.CacheMode.NoCache if value
+                else QGraphicsItem.CacheMode.DeviceCoordinateCache)
+        for item in itertools.chain[QGraphicsItem](self.state_items.values(),
+                                                   self.transition_items.values()):
+            item.setCacheMode(mode)
 
     # ---- the document --------------------------------------------------------------------
 
@@ -373,12 +390,13 @@ class DiagramScene(QGraphicsScene):
         if transition_ids:
             self._index_transitions()  # priorities and labels
         if state_ids:
-            self._relayout(state_ids)
+            self._relayout(state_ids, redraw={i for i in change.content if i in self._states})
         for tid in transition_ids:
             self.transition_items[tid].sync(self)
 
-    def _relayout(self, state_ids: set[str]) -> None:
-        """Re-lay the given states, their subtrees and the containers around them."""
+    def _relayout(self, state_ids: set[str], redraw: AbstractSet[str] = frozenset()) -> None:
+        """Re-lay the given states, their subtrees and the containers around them; the
+        ``redraw`` ones changed what they show (actions, initial marker...)."""
         touched: set[str] = set()
         tops: set[str] = set()
         for state_id in state_ids:
@@ -386,21 +404,44 @@ class DiagramScene(QGraphicsScene):
             tops.add(top)
         for top in tops:
             touched.update(s.id for s in self._states[top].walk())
-        before = [QRectF(self._rects[i]) for i in touched]
+        before = {i: QRectF(self._rects[i]) for i in touched}
         for top in tops:
             self._layout(self._states[top])
+        # a state that only moved (same size) gets its new place, not a redraw; an arrow
+        # whose ends all moved by one step is shifted as it is: a drag of a whole selection
+        # then costs a move per item, not a new path per arrow
+        shift: dict[str, tuple[float, float] | None] = {}
         for state_id in touched:
-            self._state_grid.put(state_id, self._rects[state_id])
-            self.state_items[state_id].sync(self)
+            old, new = before[state_id], self._rects[state_id]
+            self._state_grid.put(state_id, new)
+            item = self.state_items[state_id]
+            if old.size() == new.size() and state_id not in redraw:
+                shift[state_id] = (new.left() - old.left(), new.top() - old.top())
+                item.setPos(new.topLeft())
+            else:
+                shift[state_id] = None
+                item.sync(self)
         self._fit_scene_rect(touched)
         edges: set[str] = set()
         for state_id in touched:
             edges |= self._adjacent.get(state_id, set())
-        # labels whose place a moved state covered, or covers now, are placed again
-        for rect in before + [self._rects[i] for i in touched]:
-            edges |= self._label_grid.meeting(rect)
+        if len(touched) <= self.LABEL_RECHECK_LIMIT:
+            # labels whose place a moved state covered, or covers now, are placed again (a
+            # move of very many states leaves the other arrows' labels where they are)
+            for rect in itertools.chain(before.values(), (self._rects[i] for i in touched)):
+                edges |= self._label_grid.meeting(rect)
         for tid in edges:
-            self.transition_items[tid].sync(self)
+            arrow = self.transition_items[tid]
+            source, transition = self._trans[tid][:2]
+            ends = {source.id} if transition.target not in self._states else {
+                source.id, transition.target}
+            steps = {shift.get(i, (0.0, 0.0)) for i in ends}
+            step = steps.pop() if len(steps) == 1 else None
+            if step is not None and step != (0.0, 0.0):
+                arrow.shift(*step)
+                self._label_grid.put(tid, arrow.label_rect())
+            else:
+                arrow.sync(self)  # an end moved alone, resized, or a state near its label
 
     # ---- selection, both ways ------------------------------------------------------------
 
@@ -433,7 +474,14 @@ class DiagramScene(QGraphicsScene):
             self._syncing_selection = False
 
     def select_all(self) -> None:
-        self._doc.select(list(self._states) + list(self._trans))
+        """Select every state (the transitions among them go along with a copy, a delete or
+        a move; selecting them too would lift every arrow over the states)."""
+        self._doc.select(list(self._states))
+        self.message.emit(f"Selected {len(self._states)} states")
+
+    def _zoom(self) -> float:
+        views = self.views()
+        return views[0].transform().m11() if views else 1.0
 
     # ---- modes ---------------------------------------------------------------------------
 
@@ -496,8 +544,13 @@ class DiagramScene(QGraphicsScene):
         pos = event.scenePos()
         item = self.state_item_at(pos)
         top = self.itemAt(pos, self.views()[0].transform()) if self.views() else None
-        if isinstance(top, TransitionItem) and self._pending_source is None:
-            # an arrow (or its label) drawn over a state: the click is for the arrow
+        dragging_selection = (item is not None and item.isSelected()
+                              and len(self._doc.selected_ids()) > 1)
+        if (isinstance(top, TransitionItem) and self._pending_source is None
+                and not dragging_selection):
+            # an arrow (or its label) drawn over a state: the click is for the arrow (but a
+            # press on a selected state among others drags the selection, even under an arrow
+            # that the selection lifted over it)
             super().mousePressEvent(event)
             return
         if self._pending_source is not None:
@@ -512,7 +565,7 @@ class DiagramScene(QGraphicsScene):
             local = item.mapFromScene(pos)
             shift = bool(event.modifiers() & Qt.KeyboardModifier.ShiftModifier)
             if self._mode == self.TRANSITION or shift or (
-                    item.in_border_band(local) and not item.on_handle(local)):
+                    item.in_border_band(local, self._zoom()) and not item.on_handle(local)):
                 self._begin_connect(item.element_id, pos)
                 event.accept()
                 return
@@ -532,10 +585,13 @@ class DiagramScene(QGraphicsScene):
                 # the item under a press is always part of what is dragged
                 self._doc.select([item.element_id])
             moving = self._top_selected_states()
+            members = {s.id for i in moving for s in self._states[i].walk()}
             self._gesture = {
                 "kind": "move", "start": pos, "key": ("move", next(_drag_keys)),
                 "origins": {i: (self._states[i].x, self._states[i].y) for i in moving},
-                "moved": False,
+                "anchor": (self._states[item.element_id].x, self._states[item.element_id].y),
+                "members": members, "shown": (0.0, 0.0), "arrows": None,
+                "moved": False, "drop": None,
             }
 
     def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
@@ -547,16 +603,15 @@ class DiagramScene(QGraphicsScene):
             super().mouseMoveEvent(event)
             return
         if g["kind"] == "move":
-            dx, dy = snap(pos.x() - g["start"].x()), snap(pos.y() - g["start"].y())
-            positions = {i: (snap(x + dx) if dx else x, snap(y + dy) if dy else y)
-                         for i, (x, y) in g["origins"].items()}
-            current = {i: (self._states[i].x, self._states[i].y) for i in g["origins"]}
-            if positions != current:
+            # the state under the pointer snaps to the grid; the others keep their distance
+            # to it (the selection moves as one piece)
+            ax, ay = g["anchor"]
+            dx = snap(ax + pos.x() - g["start"].x()) - ax
+            dy = snap(ay + pos.y() - g["start"].y()) - ay
+            if (dx, dy) != g["shown"]:
                 g["moved"] = True
-                try:
-                    self._doc.move_states(positions, merge_key=g["key"])
-                except ModelError as exc:
-                    self.message.emit(str(exc))
+                self._preview_move(g, dx, dy)
+            self._show_drop_target(g, pos)
         elif g["kind"] == "resize":
             w = max(COMPOSITE_MIN[0] / 2, snap(g["size"][0] + 2 * (pos.x() - g["start"].x())))
             h = max(COMPOSITE_MIN[1] / 2, snap(g["size"][1] + 2 * (pos.y() - g["start"].y())))
@@ -576,7 +631,7 @@ class DiagramScene(QGraphicsScene):
         pos = event.scenePos()
         if g["kind"] == "move":
             if g["moved"]:
-                self._nest_after_move(list(g["origins"]), g["key"])
+                self._drop(g, pos)
             super().mouseReleaseEvent(event)
         elif g["kind"] == "connect":
             target = self.state_item_at(pos)
@@ -654,25 +709,114 @@ class DiagramScene(QGraphicsScene):
         super().keyPressEvent(event)
 
     def cancel_gesture(self) -> None:
-        self._gesture = None
+        g, self._gesture = self._gesture, None
         self._pending_source = None
         self._remove_rubber_line()
+        if g is not None and g["kind"] == "move" and g["moved"]:
+            self._end_preview(g)
+            self._relayout(set(g["origins"]))  # back to where the model has them
 
-    def _nest_after_move(self, moved: list[str], key: object) -> None:
-        """After a drag, a state whose centre lies in another container moves into it."""
-        parents: dict[str, str | None] = {}
-        for state_id in moved:
-            state = self._states[state_id]
-            exclude = {s.id for s in state.walk()}
-            container = self.container_at(QPointF(state.x, state.y), exclude)
-            if container != self._parent[state_id]:
-                parents[state_id] = container
+    # ---- moving states: a preview while the mouse moves, one edit on release -------------
+
+    def _preview_move(self, g: dict, dx: float, dy: float) -> None:
+        """Show the dragged states at offset (dx, dy) from where they were pressed, without
+        editing the model: their boxes and items move, the arrows among them move along, the
+        arrows to the others are drawn again. The release makes it one edit."""
+        step_x, step_y = dx - g["shown"][0], dy - g["shown"][1]
+        g["shown"] = (dx, dy)
+        members: set[str] = g["members"]
+        if g["arrows"] is None:
+            inside, across = [], []
+            for state_id in members:
+                for tid in self._adjacent.get(state_id, ()):
+                    source, transition = self._trans[tid][:2]
+                    ends = {source.id, transition.target} & self._states.keys()
+                    (inside if ends <= members else across).append(tid)
+            g["arrows"] = (set(inside), set(across))
+        for state_id in members:
+            rect = self._rects[state_id]
+            rect.translate(step_x, step_y)
+            self.state_items[state_id].setPos(rect.topLeft())
+        inside, across = g["arrows"]
+        for tid in inside:
+            self.transition_items[tid].shift(step_x, step_y)
+        for tid in across:
+            self.transition_items[tid].sync(self)
+
+    def _end_preview(self, g: dict) -> None:
+        self._set_drop_mark(None)
+        g["shown"] = (0.0, 0.0)
+
+    def _drop_target(self, g: dict, pos: QPointF) -> tuple[str | None, str | None]:
+        """(container, refusal) for dragged states released at ``pos``: the innermost
+        composite state under the pointer (None: the top level), or why the drop is refused
+        (on a plain state, or one that would take an initial state from its container)."""
+        members: set[str] = g["members"]
+        under = self.state_item_at(pos, exclude=members)
+        if under is not None and not self._states[under.element_id].is_composite:
+            return None, (f"Cannot drop onto {under.element_id}: only a composite state "
+                          "takes states inside it")
+        container = under.element_id if under is not None else None
+        if container is not None and self._title_at(container, pos):
+            container = self._parent[container]
+        for state_id in g["origins"]:
+            old = self._parent[state_id]
+            if container != old and self.is_initial(state_id):
+                where = f"{old}'s" if old is not None else "the machine's"
+                return None, (f"{state_id} is {where} initial state: make another state "
+                              "initial before moving it out")
+        return container, None
+
+    def _title_at(self, state_id: str, pos: QPointF) -> bool:
+        rect = self._rects[state_id]
+        return rect.top() <= pos.y() <= rect.top() + TITLE_H
+
+    def _show_drop_target(self, g: dict, pos: QPointF) -> None:
+        container, refusal = self._drop_target(g, pos)
+        changed = {self._parent[i] for i in g["origins"]} != {container}
+        mark = ("refused", None) if refusal else ("into", container) if changed else None
+        if mark != g["drop"]:
+            g["drop"] = mark
+            self._set_drop_mark(container if changed and not refusal else None)
+            if refusal:
+                self.message.emit(refusal)
+            elif changed:
+                self.message.emit(f"Drop into {container}" if container
+                                  else "Drop at the top level")
+            else:
+                self.message.emit("")
+
+    def _set_drop_mark(self, state_id: str | None) -> None:
+        for item in self.state_items.values():
+            if item.drop_mark and item.element_id != state_id:
+                item.drop_mark = False
+                item.update()
+        if state_id is not None and state_id in self.state_items:
+            item = self.state_items[state_id]
+            item.drop_mark = True
+            item.update()
+
+    def _drop(self, g: dict, pos: QPointF) -> None:
+        """The release of a drag: one edit that moves the states and, when the pointer is
+        over another container (highlighted during the drag), nests them there."""
+        container, refusal = self._drop_target(g, pos)
+        dx, dy = g["shown"]
+        self._end_preview(g)
+        if refusal:
+            self._relayout(set(g["origins"]))
+            self.message.emit(refusal + " (the states went back)")
+            return
+        positions = {i: (x + dx, y + dy) for i, (x, y) in g["origins"].items()}
+        parents = {i: container for i in g["origins"] if self._parent[i] != container}
+        try:
+            self._doc.move_states(positions, merge_key=g["key"], parents=parents or None)
+        except ModelError as exc:
+            self._relayout(set(g["origins"]))
+            self.message.emit(str(exc))
+            return
         if parents:
-            positions = {i: (self._states[i].x, self._states[i].y) for i in moved}
-            try:
-                self._doc.move_states(positions, merge_key=key, parents=parents)
-            except ModelError as exc:
-                self.message.emit(str(exc))
+            where = f"into {container}" if container else "to the top level"
+            self.message.emit(f"Moved {', '.join(parents)} {where}")
 
     # ---- drawing a transition ------------------------------------------------------------
 

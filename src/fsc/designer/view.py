@@ -7,13 +7,14 @@ from __future__ import annotations
 from typing import cast
 
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QMouseEvent, QPainter, QWheelEvent
+from PySide6.QtGui import QMouseEvent, QPainter, QPixmapCache, QWheelEvent
 from PySide6.QtWidgets import QGraphicsView
 
 from fsc.designer.scene import DiagramScene
 
 MIN_ZOOM, MAX_ZOOM = 0.05, 8.0
 STEP = 1.2
+PIXMAP_CACHE_KB = 96 * 1024
 
 
 class DiagramView(QGraphicsView):
@@ -30,6 +31,9 @@ class DiagramView(QGraphicsView):
         self.setAcceptDrops(True)
         self.setMouseTracking(True)
         self._pan_from: QPointF | None = None
+        # the items draw into pixmaps that are blitted after (see items.py): room for the
+        # boxes of a large design
+        QPixmapCache.setCacheLimit(max(QPixmapCache.cacheLimit(), PIXMAP_CACHE_KB))
 
     def zoom(self) -> float:
         return self.transform().m11()
@@ -57,8 +61,9 @@ class DiagramView(QGraphicsView):
         if rect.isEmpty():
             rect = QRectF(-200, -150, 400, 300)
         self.fitInView(rect.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
-        if self.zoom() > 1.0:
-            self.reset_zoom()
+        # within the zoom range: never magnified, and never below the smallest zoom (Zoom Out
+        # after Fit would otherwise jump up to it, that is zoom in)
+        self.set_zoom(min(1.0, max(MIN_ZOOM, self.zoom())))
         self.centerOn(rect.center())
         self.zoomChanged.emit(self.zoom())
 

@@ -357,10 +357,10 @@ def test_drag_into_a_container_nests_and_out_unnests_in_one_step(window):
     # moving the container moves its children along
     drag(window, (0, -140), (100, -140))  # the title bar
     assert (doc.machine.state("Inner").x, doc.machine.state("Free").x) == (100, 180)
-    drag(window, state_centre(window, "Inner"), (700, 40))
-    assert doc.machine.parent_of("Inner") is None
+    drag(window, state_centre(window, "Free"), (700, 40))
+    assert doc.machine.parent_of("Free") is None
     doc.undo_stack.undo()
-    assert doc.machine.parent_of("Inner").id == "Box"
+    assert doc.machine.parent_of("Free").id == "Box"
     doc.undo_stack.undo()
     doc.undo_stack.undo()
     assert doc.machine.parent_of("Free") is None
@@ -386,7 +386,7 @@ def test_select_all_and_find(window):
     doc = two_states(window)
     doc.add_transition("A", "B")
     window.actions["select_all"].trigger()
-    assert sorted(doc.selected_ids()) == ["A", "B", "T1"]
+    assert sorted(doc.selected_ids()) == ["A", "B"]  # states: their arrows go along
     window.actions["find"].trigger()
     QTest.keyClicks(window.find_edit, "t1")
     QTest.keyClick(window.find_edit, Qt.Key.Key_Return)

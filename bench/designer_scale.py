@@ -1,0 +1,192 @@
+"""The designer on large nested designs, as a user meets them in the main window.
+
+    .venv/bin/python bench/designer_scale.py [--states 1000] [--seed 1] [--huge 10000]
+    .venv/bin/python bench/designer_scale.py --against REV   # REV's code too, side by side
+
+The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 285 composites,
+1,447 transitions), saved to a file. Figures (wall clock, one run each; no assertion on speed):
+
+- open: from the file to the main window shown and painted once (Open in the window);
+- drag: Ctrl+A, then a press on a state and mouse steps across the canvas, each step's time
+  with the repaint (the median and the worst of 8 steps);
+- undo of that drag (one undo step, with the repaint);
+- auto layout (the window's Auto Layout action, with the repaint) and its undo;
+- huge: a design of ``--huge`` states opened in the window (0: skipped).
+
+``--against REV`` runs the same script on a git worktree of REV (in a subprocess with that
+tree's ``src`` first on the path) and prints both columns with the ratio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # tests.helpers
+
+
+def measure(states: int, seed: int, huge: int) -> dict[str, float]:
+    from PySide6.QtCore import QEvent, QPointF, QSettings, Qt
+    from PySide6.QtGui import QMouseEvent
+    from PySide6.QtWidgets import QApplication, QMessageBox
+    from tests.helpers.machines import random_machine
+
+    from fsc.designer.mainwindow import MainWindow
+    from fsc.io.fsc_format import save_fsc
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    figures: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "big.fsc"
+        save_fsc(random_machine(random.Random(seed), n_states=states), path)
+
+        def new_window() -> MainWindow:
+            window = MainWindow(
+                settings=QSettings(str(Path(tmp) / "s.ini"), QSettings.Format.IniFormat),
+                recovery_dir=Path(tmp) / "recovery", autosave_ms=3_600_000)
+            window.ask_save_changes = lambda: QMessageBox.StandardButton.Discard
+            window.show_error = lambda *a: None
+            window.resize(1400, 880)
+            window.show()
+            app.processEvents()
+            return window
+
+        window = new_window()
+        start = time.perf_counter()
+        window.open_file(path)
+        window.repaint()
+        app.processEvents()
+        figures["open"] = time.perf_counter() - start
+
+        view, scene = window.view, window.scene
+        viewport = view.viewport()
+        window.actions["select_all"].trigger()
+        app.processEvents()
+        # a press in the middle of some top-level plain state that shows in the view
+        visible = view.mapToScene(viewport.rect()).boundingRect()
+        doc = window.document
+        candidates = [s.id for s in doc.machine.states if not s.children
+                      and visible.contains(scene.state_rect(s.id).center())]
+        grab = scene.state_rect(candidates[0]).center()
+
+        def send(kind, scene_pos: QPointF, buttons) -> None:
+            pos = QPointF(view.mapFromScene(scene_pos))
+            event = QMouseEvent(kind, pos, view.mapToGlobal(pos), Qt.MouseButton.LeftButton,
+                                buttons, Qt.KeyboardModifier.NoModifier)
+            QApplication.sendEvent(viewport, event)
+
+        left = Qt.MouseButton.LeftButton
+        send(QEvent.Type.MouseButtonPress, grab, left)
+        steps = []
+        for i in range(1, 9):
+            start = time.perf_counter()
+            send(QEvent.Type.MouseMove, grab + QPointF(12 * i, 7 * i), left)
+            app.processEvents()  # the scene's update, then the view's repaint
+            steps.append(time.perf_counter() - start)
+        send(QEvent.Type.MouseButtonRelease, grab + QPointF(96, 56), Qt.MouseButton.NoButton)
+        app.processEvents()
+        figures["drag step (median)"] = statistics.median(steps)
+        figures["drag step (worst)"] = max(steps)
+        figures["selected"] = float(len(doc.selected_ids()))
+
+        start = time.perf_counter()
+        doc.undo_stack.undo()
+        viewport.repaint()
+        app.processEvents()
+        figures["undo move"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        window.actions["auto_layout"].trigger()
+        # the layout may run in the background: wait for it to land on the undo stack
+        index = doc.undo_stack.index()
+        deadline = time.perf_counter() + 120
+        while doc.undo_stack.index() == index and time.perf_counter() < deadline:
+            app.processEvents()
+            time.sleep(0.005)
+        viewport.repaint()
+        app.processEvents()
+        figures["auto layout"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        doc.undo_stack.undo()
+        viewport.repaint()
+        app.processEvents()
+        figures["undo auto layout"] = time.perf_counter() - start
+        window.document.undo_stack.setClean()
+        window.close()
+
+        if huge:
+            big = Path(tmp) / "huge.fsc"
+            save_fsc(random_machine(random.Random(seed), n_states=huge), big)
+            window = new_window()
+            start = time.perf_counter()
+            window.open_file(big)
+            window.repaint()
+            app.processEvents()
+            figures[f"open {huge}"] = time.perf_counter() - start
+            window.view.fit()
+            start = time.perf_counter()
+            window.view.viewport().repaint()
+            figures[f"paint {huge}, whole design in view"] = time.perf_counter() - start
+            window.close()
+    return figures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--states", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--huge", type=int, default=10000)
+    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.json:
+        print(json.dumps(measure(args.states, args.seed, args.huge)))
+        return
+    columns: dict[str, dict[str, float]] = {}
+    runs = [("now", ROOT / "src")]
+    tmp = None
+    if args.against:
+        tmp = tempfile.mkdtemp(prefix="fsc-bench-")
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", tmp,
+                        args.against], check=True, capture_output=True)
+        runs.insert(0, (args.against[:10], Path(tmp) / "src"))
+    try:
+        for name, src in runs:
+            env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
+            out = subprocess.run([sys.executable, __file__, "--json", "--states",
+                                  str(args.states), "--seed", str(args.seed), "--huge",
+                                  str(args.huge)], env=env, check=True, capture_output=True,
+                                 text=True).stdout
+            columns[name] = json.loads(out.strip().splitlines()[-1])
+    finally:
+        if tmp is not None:
+            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", tmp],
+                           capture_output=True)
+    names = list(columns)
+    print(f"designer at scale: random_machine(seed {args.seed}, {args.states} states); "
+          f"huge: {args.huge} states; seconds, one run each")
+    print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
+          + ("       ratio" if len(names) == 2 else ""))
+    for key in columns[names[-1]]:
+        values = [columns[n].get(key) for n in names]
+        cells = "".join(f"{v:12.3f}" if v is not None else f"{'-':>12}" for v in values)
+        ratio = ""
+        if len(names) == 2 and values[0] and values[1] and key != "selected":
+            ratio = f"{values[0] / values[1]:11.1f}x"
+        print(f"  {key:38}{cells}{ratio}")
+
+
+if __name__ == "__main__":
+    main()

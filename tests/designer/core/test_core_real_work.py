@@ -1,0 +1,153 @@
+"""The canvas for real work: deliberate nesting with a highlighted drop target, arrows that
+meet the boxes they point at, composites that keep their children, selection that drags
+states and not arrows, zoom limits, and large selections dragged as one piece."""
+
+from __future__ import annotations
+
+import random
+
+from core_ui import LEFT, NONE, drag, state_centre, vp
+from PySide6.QtCore import QPointF
+from PySide6.QtTest import QTest
+from tests.helpers.machines import random_machine
+
+from fsc.designer.view import MIN_ZOOM
+
+
+def composite_with_two(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Box")
+    doc.add_state(-80, 40, parent_id="Box", state_id="In1")
+    doc.add_state(80, 40, parent_id="Box", state_id="In2")
+    doc.resize_state("Box", 400, 300)
+    doc.add_state(500, 0, state_id="Free")
+    doc.add_state(500, 300, state_id="Other")
+    doc.undo_stack.clear()
+    return doc
+
+
+def press_and_move(window, start, end, steps=4):
+    viewport = window.view.viewport()
+    a, b = vp(window, *start), vp(window, *end)
+    QTest.mousePress(viewport, LEFT, NONE, a)
+    for i in range(1, steps + 1):
+        QTest.mouseMove(viewport, a + (b - a) * (i / steps))
+    return b
+
+
+def test_the_container_that_will_take_a_drop_is_highlighted_and_named(window, tmp_path):
+    doc = composite_with_two(window)
+    messages = []
+    window.scene.message.connect(messages.append)
+    window.view.centerOn(250, 50)
+    end = press_and_move(window, state_centre(window, "Free"), (0, 100))
+    # while the mouse moves, the model is untouched: only the picture follows the pointer
+    assert doc.undo_stack.count() == 0
+    assert window.scene.state_items["Box"].drop_mark
+    assert messages[-1] == "Drop into Box"
+    window.grab().save(str(tmp_path / "drop_highlight.png"))
+    QTest.mouseRelease(window.view.viewport(), LEFT, NONE, end)
+    assert not window.scene.state_items["Box"].drop_mark
+    assert doc.machine.parent_of("Free").id == "Box"
+    assert doc.undo_stack.count() == 1  # move and nesting: one undo step
+    doc.undo_stack.undo()
+    assert doc.machine.parent_of("Free") is None
+    assert (doc.machine.state("Free").x, doc.machine.state("Free").y) == (500, 0)
+
+
+def test_a_state_dropped_onto_a_plain_state_goes_back_and_nothing_changes(window):
+    doc = composite_with_two(window)
+    messages = []
+    window.scene.message.connect(messages.append)
+    initial = doc.machine.initial
+    drag(window, state_centre(window, "Free"), state_centre(window, "In2"))
+    assert doc.undo_stack.count() == 0
+    assert doc.machine.parent_of("Free") is None
+    assert (doc.machine.state("Free").x, doc.machine.state("Free").y) == (500, 0)
+    assert window.scene.state_rect("Free").center() == QPointF(500, 0)
+    assert doc.machine.initial == initial
+    assert "Cannot drop onto In2" in messages[-1]
+
+
+def test_a_drag_never_changes_an_initial_state(window):
+    doc = composite_with_two(window)
+    messages = []
+    window.scene.message.connect(messages.append)
+    assert window.scene.is_initial("In1")  # the first child of Box
+    drag(window, state_centre(window, "In1"), (700, 300))
+    assert doc.machine.parent_of("In1").id == "Box"
+    assert window.scene.is_initial("In1")
+    assert "initial state" in messages[-1]
+    # the machine's initial state (the first top-level one) does not go into Box either
+    drag(window, (0, -140), (0, -120))  # Box's title: Box is the machine's initial state
+    assert doc.machine.parent_of("Box") is None
+    # a state that is no one's initial moves out freely
+    drag(window, state_centre(window, "In2"), (700, 300))
+    assert doc.machine.parent_of("In2") is None
+
+
+def test_select_all_selects_states_and_a_drag_moves_them_even_under_an_arrow(window):
+    doc = composite_with_two(window)
+    doc.add_transition("Free", "Other")
+    doc.add_transition("In1", "Free")
+    doc.undo_stack.clear()
+    window.actions["select_all"].trigger()
+    assert set(doc.selected_ids()) == {"Box", "In1", "In2", "Free", "Other"}
+    before = {s.id: (s.x, s.y) for s in doc.machine.all_states()}
+    # a rubber band takes arrows too, and a selected arrow is drawn over the states: a press
+    # on a selected state where such an arrow passes still drags the selection
+    doc.select([*doc.selected_ids(), "T2"])
+    arrow = window.scene.transition_items["T2"]  # In1 -> Free, across In2
+    on_both = next(p for k in range(100)
+                   if (p := arrow.path().pointAtPercent(k / 100)).x() >= 80)
+    assert window.scene.state_item_at(on_both).element_id == "In2"
+    assert window.scene.itemAt(on_both, window.view.transform()) is arrow
+    drag(window, (on_both.x(), on_both.y()), (on_both.x() + 40, on_both.y() + 20))
+    after = {s.id: (s.x, s.y) for s in doc.machine.all_states()}
+    assert all(after[i] == (x + 40, y + 20) for i, (x, y) in before.items())
+    assert doc.undo_stack.count() == 1
+
+
+def test_zoom_out_after_fit_never_zooms_in(window):
+    doc = window.document
+    for i in range(60):
+        doc.add_state(i * 3000.0, 0.0)
+    window.view.fit()
+    fitted = window.view.zoom()
+    assert fitted >= MIN_ZOOM
+    window.actions["zoom_out"].trigger()
+    assert window.view.zoom() <= fitted
+
+
+def test_a_large_selection_moves_as_one_piece_without_redrawing_every_arrow(window):
+    machine = random_machine(random.Random(1), n_states=120)
+    window._attach(type(window.document)(machine))
+    doc = window.document
+    window.view.reset_zoom()
+    window.actions["select_all"].trigger()
+    scene = window.scene
+    top = next(s for s in doc.machine.states if not s.children and scene.state_item_at(
+        scene.state_rect(s.id).center()).element_id == s.id)
+    window.view.centerOn(window.scene.state_rect(top.id).center())
+    before = {s.id: (s.x, s.y) for s in doc.machine.all_states()}
+    labels = {t: item.label_rect() for t, item in window.scene.transition_items.items()}
+    start = state_centre(window, top.id)
+    drag(window, start, (start[0] + 60, start[1] + 30))
+    after = {s.id: (s.x, s.y) for s in doc.machine.all_states()}
+    # the grabbed state snapped to the grid, every other kept its distance to it
+    dx, dy = after[top.id][0] - before[top.id][0], after[top.id][1] - before[top.id][1]
+    assert after[top.id][0] % 10 == 0 and after[top.id][1] % 10 == 0
+    assert abs(dx - 60) <= 10 and abs(dy - 30) <= 10
+    assert all(after[i] == (x + dx, y + dy) for i, (x, y) in before.items())
+    assert doc.undo_stack.count() == 1
+    for tid, item in window.scene.transition_items.items():
+        assert item.label_rect() == labels[tid].translated(dx, dy), tid
+    doc.undo_stack.undo()
+    assert {s.id: (s.x, s.y) for s in doc.machine.all_states()} == before
+    for tid, item in window.scene.transition_items.items():
+        assert item.label_rect() == labels[tid], tid
+    # the scene matches the model after the undo: each box where the model puts it
+    for s in doc.machine.all_states():
+        item = window.scene.state_items[s.id]
+        assert item.mapRectToScene(item.box()).center() == QPointF(s.x, s.y) or s.children
+
