@@ -29,6 +29,12 @@ def is_identifier(text: str) -> bool:
     return bool(IDENTIFIER.match(text))
 
 
+def is_full_id(text: str) -> bool:
+    """An id as back ends see it after includes are resolved: identifiers joined by dots
+    (``Recover.Stand``, SPEC section 8.3); a design's own ids are identifiers."""
+    return all(IDENTIFIER.match(part) for part in text.split("."))
+
+
 def require_identifier(text: str, what: str) -> None:
     if not is_identifier(text):
         raise ModelError(

@@ -5,14 +5,17 @@ A *trace* is one JSON object per planner step::
     {"step": 0, "state": "SearchBallState", "active": ["SearchBallState"],
      "actions": ["SearchObject"], "transition": "BallKnownT"}
 
-plus ``"checked": [["BallKnownT", false], ...]`` in explain mode. :class:`StepRecord` is the one
+plus ``"checked": [["BallKnownT", false], ...]`` in explain mode and, when an action of the
+step has parameters (SPEC section 8.2), ``"args"`` after ``"actions"``: one object per action,
+parameter -> value (``{}`` for an action without). :class:`StepRecord` is the one
 in-memory form; every back end (engine, generated Python, generated C++, SCXML) writes and
 compares these lines.
 
 *Inputs* are one JSON object per step with robot field values, either with dotted names
 (``{"ball.distance": 0.4}``) or nested objects (``{"ball": {"distance": 0.4}}``). A field keeps
 its last value when a line omits it: :class:`InputRobot` holds the values, so applying line
-after line to one robot gives exactly that rule.
+after line to one robot gives exactly that rule. A line may give the step's time in seconds as
+``"@time"`` (SPEC section 8.1); a time earlier than the line before's is an error at its line.
 """
 
 from __future__ import annotations
@@ -60,6 +63,9 @@ class StepRecord(NamedTuple):
     checked: tuple[tuple[str, bool | None], ...] | None = None
     """Explain mode only: every condition evaluated in the step, in order, with its value
     (None: evaluating it failed and the error was logged)."""
+    args: tuple[dict[str, bool | int | float], ...] | None = None
+    """Parallel to ``actions`` when an action of the step has parameters: parameter -> value
+    (``{}`` for an action without); None when none has."""
 
     def to_json_dict(self) -> dict[str, Any]:
         line: dict[str, Any] = {
@@ -67,8 +73,10 @@ class StepRecord(NamedTuple):
             "state": self.state,
             "active": list(self.active),
             "actions": list(self.actions),
-            "transition": self.transition,
         }
+        if self.args is not None:
+            line["args"] = [dict(a) for a in self.args]
+        line["transition"] = self.transition
         if self.checked is not None:
             line["checked"] = [[tid, value] for tid, value in self.checked]
         return line
@@ -101,7 +109,20 @@ class StepRecord(NamedTuple):
             ):
                 raise ValueError("'checked' must be a list of [transition id, true|false]")
             checked = tuple((c[0], c[1]) for c in checked)
-        return cls(step, state, tuple(active), tuple(actions), transition, checked)
+        args = data.get("args")
+        if args is not None:
+            if not isinstance(args, list) or len(args) != len(actions) or not all(
+                isinstance(a, dict) and all(isinstance(k, str) and _is_value(v)
+                                            for k, v in a.items()) for a in args
+            ):
+                raise ValueError("'args' must be a list of objects (parameter -> number or "
+                                 "true/false), one per action")
+            args = tuple(dict(a) for a in args)
+        return cls(step, state, tuple(active), tuple(actions), transition, checked, args)
+
+
+def _is_value(value: Any) -> bool:
+    return isinstance(value, bool | int | float)
 
 
 def _strings(value: Any) -> bool:
@@ -173,15 +194,39 @@ def flatten_input(data: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     return flat
 
 
+TIME_KEY = "@time"
+"""The key of an inputs line that gives the step's time in seconds (SPEC section 8.1)."""
+
+
 def read_inputs(path: str | Path) -> list[dict[str, Any]]:
-    """Read an inputs file: one flattened dict (dotted names) per step, in order."""
+    """Read an inputs file: one flattened dict (dotted names) per step, in order; ``"@time"``
+    is kept as it is (a number, never earlier than the line before's)."""
     lines = []
+    last_time = None
     for lineno, data in _json_lines(path):
         try:
-            lines.append(flatten_input(data))
+            time = data.get(TIME_KEY)
+            if TIME_KEY in data:
+                time = input_time(time, last_time)
+                data = {k: v for k, v in data.items() if k != TIME_KEY}
+            line = flatten_input(data)
         except ValueError as exc:
             raise TraceError(f"{path}:{lineno}: {exc}") from None
+        if time is not None:
+            line[TIME_KEY] = last_time = time
+        lines.append(line)
     return lines
+
+
+def input_time(value: Any, last: float | None) -> float:
+    """The ``"@time"`` of an inputs line as a float; ValueError when it is not a finite
+    number or earlier than ``last``."""
+    if isinstance(value, bool) or not isinstance(value, int | float) or value != value \
+            or value in (float("inf"), float("-inf")):
+        raise ValueError(f"'{TIME_KEY}' must be a number of seconds, not {value!r}")
+    if last is not None and value < last:
+        raise ValueError(f"'{TIME_KEY}' goes backwards: {value!r} after {last!r}")
+    return float(value)
 
 
 _TYPES: dict[str, tuple[type, ...]] = {"bool": (bool,), "int": (int,), "float": (int, float)}
@@ -260,6 +305,8 @@ class InputRobot(_Fields):
         object.__setattr__(level, leaf, value)
 
     def apply(self, line: Mapping[str, Any]) -> None:
-        """Apply one flattened input line; fields it omits keep their values."""
+        """Apply one flattened input line; fields it omits keep their values (``"@time"``
+        is the step's time, not a field)."""
         for name, value in line.items():
-            self.set(name, value)
+            if name != TIME_KEY:
+                self.set(name, value)

@@ -30,6 +30,7 @@ records = st.builds(
     transition=st.none() | ids,
     checked=st.none() | st.lists(st.tuples(ids, st.none() | st.booleans()),
                                  max_size=4).map(tuple),
+    args=st.none(),  # args must be parallel to actions: tests/engine/test_trace_args.py
 )
 
 

@@ -26,8 +26,10 @@ def test_a_file_included_twice_gets_two_sets_of_full_ids():
     assert [t.id for t in fall1.children[0].transitions] == ["Fall1.UpT"]
     assert fall1.children[0].transitions[0].target == "Fall1.Settle"
     # the second include overrides settle; the first keeps the sub-design's own value
-    assert result.machine.state("Fall1.Settle").transitions[0].cond == "state.steps >= 1"
-    assert result.machine.state("Fall2.Settle").transitions[0].cond == "state.steps >= 0"
+    assert result.machine.state("Fall1.Rise").transitions[0].cond == \
+        "robot.upright && state.steps >= 1"
+    assert result.machine.state("Fall2.Rise").transitions[0].cond == \
+        "robot.upright && state.steps >= 0"
     assert [i.state for i in result.includes] == ["Fall1", "Fall2"]
 
 
@@ -41,8 +43,8 @@ def test_includes_two_deep_join_full_ids_recursively():
     # the middle design's own condition reads its own constant, 5; the inner one gets 2
     back = result.machine.find_transition("Match.BackT")
     assert back is not None and back[1].cond == "robot.upright && state.steps > 5"
-    assert result.machine.state("Match.Fallen.Settle").transitions[0].cond == \
-        "state.steps >= 2"
+    assert result.machine.state("Match.Fallen.Rise").transitions[0].cond == \
+        "robot.upright && state.steps >= 2"
     source = result.machine.state("Match.Fallen.Rise").source
     assert source is not None and source.file == str((BEHAVIOUR / "getup.fsc").resolve())
 

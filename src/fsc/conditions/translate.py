@@ -43,15 +43,17 @@ it is not one). Default: ``state.time`` / ``state.steps``, read from an object `
 
 
 def to_python(expr: Expr, context: ConditionContext, *,
-              state_names: StateNames | None = None) -> str:
-    """Python source of ``expr`` (one expression; names it uses: fsc.conditions.runtime)."""
-    return _emit(_Python, expr, context, state_names)
+              state_names: StateNames | None = None, condition: bool = True) -> str:
+    """Python source of ``expr`` (one expression; names it uses: fsc.conditions.runtime).
+    ``condition=False``: an expression of any type (an action parameter)."""
+    return _emit(_Python, expr, context, state_names, condition)
 
 
 def to_cpp(expr: Expr, context: ConditionContext, *,
-           state_names: StateNames | None = None) -> str:
-    """C++17 source of ``expr`` (one expression over ``robot``)."""
-    return _emit(_Cpp, expr, context, state_names)
+           state_names: StateNames | None = None, condition: bool = True) -> str:
+    """C++17 source of ``expr`` (one expression over ``robot``); ``condition`` as for
+    :func:`to_python`."""
+    return _emit(_Cpp, expr, context, state_names, condition)
 
 
 def uses_state(expr: Expr | None) -> bool:
@@ -63,8 +65,9 @@ def uses_state(expr: Expr | None) -> bool:
 
 
 def _emit(printer: type[_Printer], expr: Expr, context: ConditionContext,
-          state_names: StateNames | None = None) -> str:
-    types = infer_types(expr, context)  # raises on any error, "too-deep" included
+          state_names: StateNames | None = None, condition: bool = True) -> str:
+    # raises on any error, "too-deep" included
+    types = infer_types(expr, context, condition=condition)
     try:
         out = printer(types, context)
         if state_names is not None:

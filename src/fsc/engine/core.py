@@ -30,8 +30,16 @@ from fsc.engine.conditions import translate_conditions
 from fsc.engine.errors import EngineError, EngineLoadError, StepError
 from fsc.engine.plan import Plan, build_plan, validate_structure
 from fsc.engine.robots import condition_view
+from fsc.engine.timed import (
+    TimedPlan,
+    build_timed_plan,
+    generate_timed,
+    needs_timed,
+    record_args,
+    timed_globals,
+)
 from fsc.model import Machine
-from fsc.trace import InputRobot, StepRecord
+from fsc.trace import TIME_KEY, InputRobot, StepRecord, input_time
 
 log = logging.getLogger("fsc.engine")
 
@@ -49,8 +57,12 @@ class _Compiled:
         # A file name of its own, so a traceback frame is known to be this code's.
         self.filename = f"<fsc engine {name} #{next(_serial)}>"
         code = compile(generated.source, self.filename, "exec")
-        exec(code, namespace)  # source built by fsc.engine.compiler; see its docstring
-        self.step, self.get, self.put = namespace.pop("_factory")()
+        exec(code, namespace)  # source built by fsc.engine.compiler (or .timed); see there
+        parts = namespace.pop("_factory")()
+        self.step, self.get, self.put = parts[:3]
+        self.clock = parts[3] if len(parts) > 3 else None
+        """The timed step's ``_clock()`` (args, now, entry steps, entry times); None for
+        the plain step."""
         self.sites = generated.sites
         self.site_lines = generated.site_lines
 
@@ -94,8 +106,14 @@ class Engine:
         validate_structure(machine, file)
         self._context = _condition_context(machine, profile)
         self.plan: Plan = build_plan(machine, translate_conditions(machine, self._context, file))
+        self.timed: TimedPlan | None = (
+            build_timed_plan(machine, self.plan, self._context, profile, file)
+            if needs_timed(machine, self._context, profile) else None)
+        """SPEC section 8 (time in state, parameters, decide-act): the timed step's plan;
+        None when the design uses none of it (the plain step)."""
         self._leaf_rows = [(leaf.id, leaf.chain, leaf.action_ids) for leaf in self.plan.leaves]
         self._outcome_rows = [(o.leaf, o.transition) for o in self.plan.outcomes]
+        self._decide_act = self.timed is not None and self.timed.decide_act
         self._action_functions = _bind_actions(machine, actions, file)
         self._bound = {a: f"_a{i}" for i, a in enumerate(self._action_functions)}
         self._chain_limit = chain_limit
@@ -141,7 +159,11 @@ class Engine:
     # ---- stepping ----------------------------------------------------------------------
 
     def step(self) -> str | None:  # replaced per instance by the compiled step
-        """Run one planner step; return the id of the transition taken, or None."""
+        """Run one planner step; return the id of the transition taken, or None.
+
+        A design that uses time (SPEC section 8) takes ``step(now=None)``: the step's time
+        in seconds, never earlier than the last one's (EngineError otherwise); None:
+        ``k * period``. Its ``step`` accepts ``now`` only when :attr:`timed` is set."""
         raise AssertionError("unreachable: __init__ installs the compiled step")
 
     def step_record(self) -> StepRecord:
@@ -156,13 +178,25 @@ class Engine:
         lines = list(inputs or [])
         count = len(lines) if steps is None else steps
         apply = getattr(self._robot, "apply", None)
+        timed = self.timed is not None
+        last_time = None
         records = []
         for i in range(count):
+            now = None
             if i < len(lines):
                 if apply is None:
                     raise TypeError("run(inputs=...) needs an InputRobot (the default robot)")
-                apply(lines[i])
-            self.step()
+                line = lines[i]
+                if TIME_KEY in line:
+                    try:
+                        now = last_time = input_time(line[TIME_KEY], last_time)
+                    except ValueError as exc:
+                        raise EngineError(f"inputs line {i + 1}: {exc}") from None
+                apply(line)
+            if timed:
+                self.step(now)  # type: ignore[call-arg]  # the timed step takes now
+            else:
+                self.step()
             records.append(self._record_of_step())
         return records
 
@@ -229,14 +263,37 @@ class Engine:
             return None
         # (state, active, actions) per leaf, and (leaf, transition) per outcome, precomputed:
         # listeners get a record every step, so building one must be cheap.
-        if tn == n:  # the last step took a transition: it ran in the outcome's leaf
+        if self._decide_act:  # the actions ran in the leaf the decision led to
+            leaf, transition = s, (self._outcome_rows[o][1] if tn == n else None)
+        elif tn == n:  # the last step took a transition: it ran in the outcome's leaf
             leaf, transition = self._outcome_rows[o]
         else:  # it took none, so it ran in the leaf still active
             leaf, transition = s, None
         state, active, actions = self._leaf_rows[leaf]
+        args = None
+        if self.timed is not None and self.timed.has_args[leaf]:
+            clock = self._compiled.clock
+            assert clock is not None
+            args = record_args(self.timed.calls[leaf], clock()[0])
         # checked is None when explain mode was switched on after the last step
         return _new_record(StepRecord, (n - 1, state, active, actions, transition,
-                                        tuple(checked) if checked is not None else None))
+                                        tuple(checked) if checked is not None else None, args))
+
+    def state_clock(self) -> tuple[tuple[str, float, int], ...]:
+        """(state id, state.time, state.steps) of each state of the active chain, outermost
+        first, as of the last step (SPEC section 8.1); () before the first step. For a design
+        that does not use time the times are ``k * period`` (the default clock)."""
+        n, s, _, _, _ = self._compiled.get()
+        if n == self._placed_at:
+            return ()
+        chain = self.plan.leaves[s].chain
+        clock = self._compiled.clock
+        if clock is None:  # the plain step keeps no entry steps: only the engine's own
+            return ()
+        _, now, entry_steps, entry_times = clock()
+        k = n - 1
+        return tuple((state, now - entry_times[d], k - entry_steps[d])
+                     for d, state in enumerate(chain))
 
     # ---- explain and listeners ---------------------------------------------------------
 
@@ -293,8 +350,8 @@ class Engine:
             return
         on_step, on_transition = self._on_step, self._on_transition
 
-        def step(engine: Engine) -> str | None:
-            taken = fast(engine)
+        def step(engine: Engine, *now: float | None) -> str | None:
+            taken = fast(engine, *now)
             record = self._record_of_step()
             for listener in list(on_step):
                 listener(record)
@@ -307,8 +364,13 @@ class Engine:
 
     def _variant(self, explain: bool) -> _Compiled:
         if explain not in self._variants:
-            generated = generate(self.plan, self._bound, explain=explain,
-                                 resume=self._on_error == "log", chain_limit=self._chain_limit)
+            if self.timed is not None:
+                generated = generate_timed(self.plan, self.timed, self._bound,
+                                           explain=explain, resume=self._on_error == "log")
+            else:
+                generated = generate(self.plan, self._bound, explain=explain,
+                                     resume=self._on_error == "log",
+                                     chain_limit=self._chain_limit)
             self._variants[explain] = _Compiled(generated, self.machine.name or "machine",
                                                 self._namespace)
         return self._variants[explain]
@@ -329,6 +391,8 @@ class Engine:
             namespace[name] = self._action_functions[action_id]
         namespace["_fail"] = self._fail
         namespace["_fail_at"] = self._fail_at
+        if self.timed is not None:
+            namespace.update(timed_globals(self.timed.period, _backwards))
         return namespace
 
     def _fail_at(self, exc: Exception, n: int) -> None:
@@ -348,6 +412,11 @@ class Engine:
         self.error_count += 1
         log.error("%s", error)
         return None
+
+
+def _backwards(now: float, last: float, n: int) -> None:
+    raise EngineError(f"step {n}: time {now!r} s is earlier than the last step's {last!r} s "
+                      "(a step's time never goes backwards)")
 
 
 def _condition_context(machine: Machine, profile):

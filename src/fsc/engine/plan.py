@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from fsc.engine.errors import EngineLoadError
-from fsc.model import Machine, State, is_identifier
+from fsc.model import Machine, State, is_full_id, is_identifier
 
 
 @dataclass(frozen=True)
@@ -113,7 +113,7 @@ def _unique_ids(elements, kind: str, file: str | None) -> set[str]:
     """The ids of ``elements``; raises at the first invalid or repeated one."""
     seen: set[str] = set()
     for element in elements:
-        if not is_identifier(element.id):
+        if not is_full_id(element.id):  # dotted: the full id of an included element
             raise EngineLoadError(f"{kind} id {element.id!r} is not an identifier",
                                   element=element.id, **_where(element, file, "id"))
         if element.id in seen:

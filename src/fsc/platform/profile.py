@@ -54,8 +54,11 @@ from fsc.values import TYPE_DEFAULTS, TYPES, value_type
 BUILTIN_TARGETS = ("cpp", "python")
 SUFFIX = ".platform.toml"
 _ARTICLE = {"bool": "a", "int": "an", "float": "a"}
-_TOP_KEYS = ("name", "description", "robot", "constants", "functions", "actions", "codegen",
-             "build")
+_TOP_KEYS = ("name", "description", "period", "robot", "constants", "functions", "actions",
+             "codegen", "build")
+DEFAULT_PERIOD = 0.01
+"""Seconds per planner step when a profile does not say (SPEC section 8.1)."""
+_RANGE_KEYS = ("min", "max", "unit")
 _PUBLIC_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
@@ -89,6 +92,11 @@ class Field:
     description: str = ""
     default: bool | int | float | None = None
     """The value before any input sets it; None: false, 0 or 0.0."""
+    min: int | float | None = None
+    max: int | float | None = None
+    """The range of the value (XABSL's symbol ranges), when the profile says; None: open."""
+    unit: str = ""
+    """The unit of the value (``m``, ``rad``), when the profile says."""
 
     @property
     def initial(self) -> bool | int | float:
@@ -106,11 +114,33 @@ class ConstantDecl:
 
 
 @dataclass(frozen=True)
+class ParamDecl:
+    """A parameter of an action (SPEC section 8.2): typed, with an optional default, range
+    and unit."""
+
+    name: str
+    type: str
+    default: bool | int | float | None = None
+    """The value when a design does not give the parameter; None: the design must give it."""
+    min: int | float | None = None
+    max: int | float | None = None
+    unit: str = ""
+    description: str = ""
+
+    @property
+    def required(self) -> bool:
+        return self.default is None
+
+
+@dataclass(frozen=True)
 class ActionDecl:
     id: str
     description: str = ""
     extra: dict = field(default_factory=dict, compare=False, hash=False)
-    """Keys besides ``description`` (generator details such as a C++ class name)."""
+    """Keys besides ``description`` and ``params`` (generator details such as a C++ class
+    name)."""
+    params: dict[str, ParamDecl] = field(default_factory=dict, compare=False, hash=False)
+    """The action's parameters in declaration order (the order of a trace's ``args``)."""
 
 
 @dataclass(frozen=True)
@@ -135,6 +165,8 @@ class Profile:
     codegen: dict = field(default_factory=dict, compare=False, hash=False)
     """The whole ``[codegen]`` table, extra keys included."""
     build: dict = field(default_factory=dict, compare=False, hash=False)
+    period: float = DEFAULT_PERIOD
+    """Seconds per planner step: ``now(k) = k * period`` when the host gives no time."""
 
     @property
     def target_dir(self) -> Path | None:
@@ -352,6 +384,9 @@ class _Reader:
                                file=self.file, line=1)
         name = self.string(data["name"], ("name",))
         description = self.string(data.get("description", ""), ("description",))
+        period = self.value(data.get("period", DEFAULT_PERIOD), "float", ("period",))
+        if not period > 0:
+            raise self.fail(("period",), "the period is a number of seconds greater than 0")
         fields: dict[str, Field] = {}
         self.fields(self.table(data.get("robot", {}), ("robot",)), ("robot",), fields)
         constants = self.constants(self.table(data.get("constants", {}), ("constants",)))
@@ -374,8 +409,13 @@ class _Reader:
             if const in functions:
                 raise self.fail(("constants", const), f"constant {const!r} has the name of a "
                                 "function")
+        if "state" in constants or "state" in functions:
+            raise self.fail(("constants" if "state" in constants else "functions", "state"),
+                            "'state' is the language's own (state.time, state.steps): a "
+                            "profile cannot declare it")
         return Profile(name, description, fields, constants, functions, actions, target,
-                       output, command, cwd, path, builtin, dict(codegen), dict(build))
+                       output, command, cwd, path, builtin, dict(codegen), dict(build),
+                       period)
 
     def codegen_strings(self, codegen: dict) -> None:
         """The ``[codegen]`` keys the built-in targets write into code and the Makefile."""
@@ -397,14 +437,16 @@ class _Reader:
             if isinstance(spec, str):
                 out[dotted] = Field(dotted, self.type_name(spec, here))
             elif isinstance(spec, dict) and "type" in spec:
-                self.unknown_keys(spec, ("type", "description", "default"), here)
+                self.unknown_keys(spec, ("type", "description", "default") + _RANGE_KEYS, here)
                 type_ = self.type_name(spec["type"], here + ("type",))
                 default = spec.get("default")
                 if default is not None:
                     default = self.value(default, type_, here + ("default",))
+                low, high, unit = self.range(spec, type_, here)
                 out[dotted] = Field(dotted, type_,
                                     self.string(spec.get("description", ""),
-                                                here + ("description",)), default)
+                                                here + ("description",)), default,
+                                    low, high, unit)
             elif isinstance(spec, dict):
                 if not spec:
                     raise self.fail(here, "empty group of fields")
@@ -476,12 +518,63 @@ class _Reader:
                 out[key] = ActionDecl(key, spec)
             elif isinstance(spec, dict):
                 description = self.string(spec.get("description", ""), here + ("description",))
-                extra = {k: v for k, v in spec.items() if k != "description"}
-                out[key] = ActionDecl(key, description, extra)
+                extra = {k: v for k, v in spec.items() if k not in ("description", "params")}
+                params = self.params(self.table(spec.get("params", {}), here + ("params",)),
+                                     here + ("params",))
+                out[key] = ActionDecl(key, description, extra, params)
             else:
                 raise self.fail(here, f"an action is a description or a table, not "
                                 f"{_kind(spec)}")
         return out
+
+
+    def params(self, table: dict, path: tuple[str, ...]) -> dict[str, ParamDecl]:
+        """An action's parameters: ``name = "float"`` or ``name = { type = "float",
+        default = 0.5, min = 0, max = 1, unit = "m/s", description = "..." }``."""
+        out = {}
+        for key, spec in table.items():
+            here = path + (key,)
+            self.name(key, here, "parameter")
+            if isinstance(spec, str):
+                out[key] = ParamDecl(key, self.type_name(spec, here))
+                continue
+            spec = self.table(spec, here)
+            self.unknown_keys(spec, ("type", "default", "description") + _RANGE_KEYS, here)
+            if "type" not in spec:
+                raise self.fail(here, "a parameter needs a type (type = \"float\")")
+            type_ = self.type_name(spec["type"], here + ("type",))
+            default = spec.get("default")
+            if default is not None:
+                default = self.value(default, type_, here + ("default",))
+            low, high, unit = self.range(spec, type_, here)
+            for bound, limit in (("min", low), ("max", high)):
+                if default is not None and limit is not None and \
+                        (default < limit if bound == "min" else default > limit):
+                    raise self.fail(here + ("default",), f"default {default!r} is outside "
+                                    f"the range ({bound} = {limit!r})")
+            out[key] = ParamDecl(key, type_, default, low, high, unit,
+                                 self.string(spec.get("description", ""),
+                                             here + ("description",)))
+        return out
+
+    def range(self, spec: dict, type_: str, path: tuple[str, ...]
+              ) -> tuple[int | float | None, int | float | None, str]:
+        """``min``, ``max`` (numbers, min <= max; only for int and float) and ``unit``."""
+        bounds: list[int | float | None] = []
+        for key in ("min", "max"):
+            value = spec.get(key)
+            if value is not None:
+                if type_ == "bool":
+                    raise self.fail(path + (key,), "a bool has no range")
+                value = self.value(value, type_, path + (key,))
+            bounds.append(value)
+        low, high = bounds
+        if low is not None and high is not None and low > high:
+            raise self.fail(path + ("max",), f"max {high!r} is below min {low!r}")
+        unit = self.string(spec.get("unit", ""), path + ("unit",))
+        if any(ord(c) < 32 for c in unit):
+            raise self.fail(path + ("unit",), "a unit is one line of text")
+        return low, high, unit
 
 
 def _hint(word: str, candidates) -> str:
