@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import copy
 import random
-from textwrap import dedent
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -17,59 +16,14 @@ from hypothesis import strategies as st
 from fsc.analysis import analyse_design, chains
 from fsc.engine import Engine
 from fsc.model import Machine, State, Transition
-from fsc.platform.profile import parse_profile
 from fsc.trace import InputRobot
+from helpers.guards import guard, guard_profile, random_robot
 
-PROFILE = parse_profile(dedent("""\
-    name = "random"
-    [robot]
-    b0 = "bool"
-    b1 = "bool"
-    n = "int"
-    m = "int"
-    x = "float"
-    y = "float"
-    [constants]
-    k = { type = "int", value = 2 }
-    half = { type = "float", value = 0.5 }
-    """))
-
-INTS = (-3, -2, -1, 0, 1, 2, 3)
-FLOATS = (-1.5, -0.5, 0.0, 0.25, 0.5, 1.0, 1.5)
+PROFILE = guard_profile()
 
 
-def atom(rng: random.Random) -> str:
-    kind = rng.randrange(12)
-    op = rng.choice(("<", "<=", ">", ">=", "==", "!="))
-    i, f = rng.choice(INTS), rng.choice(FLOATS)
-    int_field, float_field = rng.choice(("robot.n", "robot.m")), rng.choice(("robot.x", "robot.y"))
-    return [
-        lambda: rng.choice(("robot.b0", "robot.b1", "!robot.b0", "!robot.b1")),
-        lambda: f"{int_field} {op} {i}",
-        lambda: f"{float_field} {op} {f}",
-        lambda: f"{int_field} {op} k",
-        lambda: f"{float_field} {op} half",
-        lambda: f"abs({float_field}) {op} {f}",
-        lambda: f"min({int_field}, {i}) {op} {rng.choice(INTS)}",
-        lambda: f"max({float_field}, {int_field}) {op} {f}",
-        lambda: f"{int_field} % 3 {op} {rng.choice((-2, -1, 0, 1, 2))}",
-        lambda: f"robot.x + robot.y {op} {f}",
-        lambda: f"robot.n - robot.m {op} {i}",
-        lambda: f"2 * {int_field} {op} {i}",
-    ][kind]()
-
-
-def condition(rng: random.Random, depth: int = 0) -> str:
-    roll = rng.random()
-    if depth == 0 and roll < 0.08:
-        return ""
-    if depth >= 2 or roll < 0.45:
-        return atom(rng)
-    left, right = condition(rng, depth + 1), condition(rng, depth + 1)
-    left, right = left or "true", right or "true"
-    op = rng.choice(("&&", "||"))
-    text = f"({left}) {op} ({right})"
-    return f"!({text})" if rng.random() < 0.15 else text
+def condition(rng: random.Random) -> str:
+    return "" if rng.random() < 0.08 else guard(rng)
 
 
 def random_design(seed: int) -> Machine:
@@ -88,20 +42,6 @@ def random_design(seed: int) -> Machine:
     p = State("P", transitions=transitions(rng.randint(0, 3)), children=[l1, l2], initial="L1")
     q = State("Q", transitions=transitions(rng.randint(1, 4)))
     return Machine("Random", [p, q], initial="P")
-
-
-def random_robot(rng: random.Random) -> dict:
-    def number(values, spread):
-        roll = rng.random()
-        if roll < 0.6:
-            return rng.choice(values)
-        if roll < 0.8:  # next to a boundary
-            return rng.choice(values) + rng.choice((-1, 1)) * spread
-        return rng.uniform(-4, 4) if spread < 1 else rng.randint(-6, 6)
-
-    return {"b0": rng.random() < 0.5, "b1": rng.random() < 0.5,
-            "n": int(number(INTS, 1)), "m": int(number(INTS, 1)),
-            "x": float(number(FLOATS, 1e-9)), "y": float(number(FLOATS, 1e-9))}
 
 
 def engine_for(machine: Machine) -> tuple[Engine, InputRobot]:

@@ -39,11 +39,12 @@ def solver_rules(timeout_ms: int = DEFAULT_TIMEOUT_MS) -> list[checker.Rule]:
 
 def diagnostics(analysis: DesignAnalysis, ctx: checker.Context) -> Iterator[Diagnostic]:
     """The findings as diagnostics, placed at their element's line in the file."""
+    states = {s.id: s for s in reversed(ctx.states)}  # the first of a duplicated id wins
     for finding in analysis.findings:
-        if finding.code == "stuck-state" or finding.element == finding.state:
-            element: Any = ctx.machine.find_state(finding.element)
-        else:
-            element = _transition(ctx, finding)
+        state = states.get(finding.state)
+        element: Any = state
+        if finding.element != finding.state and state is not None:
+            element = next((t for t in state.transitions if t.id == finding.element), None)
         yield to_diagnostic(finding, ctx.where(element))
 
 
@@ -51,15 +52,6 @@ def to_diagnostic(finding: Finding, where: dict) -> Diagnostic:
     return Diagnostic(finding.severity, finding.message, element=finding.element,
                       code=finding.code, related=finding.related, witness=finding.witness,
                       **where)
-
-
-def _transition(ctx: checker.Context, finding: Finding) -> Any:
-    state = ctx.machine.find_state(finding.state)
-    if state is not None:
-        for t in state.transitions:
-            if t.id == finding.element:
-                return t
-    return None
 
 
 def unreachable(analysis: DesignAnalysis, ctx: checker.Context) -> Iterator[Diagnostic]:

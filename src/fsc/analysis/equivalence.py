@@ -44,7 +44,8 @@ def equivalent(a: str, b: str, context: ConditionContext | None = None, *,
             return Equivalence(None, reason=str(exc))
         solver = z3.Solver()
         solver.set("timeout", max(1, int(timeout_ms)))
-        solver.add(*translator.bounds, ta.defined, tb.defined, ta.value != tb.value)
+        defined = [d for d in (ta.defined, tb.defined) if d is not None]
+        solver.add(*translator.bounds, *defined, ta.value != tb.value)
         result = solver.check()
         if result == z3.unsat:
             return Equivalence(True)

@@ -34,7 +34,7 @@ from fractions import Fraction
 
 import z3
 
-from fsc.analysis.smt import Opaque, Term, Translator
+from fsc.analysis.smt import Opaque, Term, Translator, conj, negation
 from fsc.conditions.analysis import cached_analysis
 from fsc.conditions.context import ConditionContext
 from fsc.conditions.errors import ConditionError
@@ -165,6 +165,7 @@ class _Chain:
         self.true: list[z3.BoolRef] = []
         self.false: list[z3.BoolRef] = []
         self._by_name: dict[str, int] = {}
+        self._models: dict[tuple[int, int], z3.ModelRef] = {}
 
     def run(self, with_overlaps: bool) -> ChainResult:
         self._translate()
@@ -194,10 +195,12 @@ class _Chain:
             self._by_name[f"false#{i}"] = i
             if term is None:  # opaque: a free Boolean, always defined
                 free = z3.Bool(f"opaque#{i}")
-                self.solver.add(t == free, f == z3.Not(free))
+                self.solver.add(t == free, f == negation(free))
+            elif term.defined is None:
+                self.solver.add(t == term.value, f == negation(term.value))
             else:
-                self.solver.add(t == z3.And(term.value, term.defined),
-                                f == z3.And(z3.Not(term.value), term.defined))
+                self.solver.add(t == conj(term.value, term.defined),
+                                f == conj(negation(term.value), term.defined))
             self.true.append(t)
             self.false.append(f)
         for inner in range(scopes):
@@ -225,28 +228,38 @@ class _Chain:
         return self.solver.check(*assumptions)
 
     def _verdict(self, i: int) -> Verdict:
+        """One query when the guard can fire (true with every earlier one false); a second,
+        the guard alone, tells dead from shadowed when it cannot."""
         opaque = self.opaque[i]
+        result = self._check(self.true[i], *self.false[:i])
+        if result == z3.sat:
+            self._keep_model(i)
+            return Verdict(FIRES, opaque=opaque)
+        core = self._core() if result == z3.unsat else []
         if not opaque:
-            alone = self._check(self.true[i])
+            alone = self._check(self.true[i]) if i else result
             if alone == z3.unsat:
                 return Verdict(DEAD)
-            if alone == z3.unknown:
-                return Verdict(UNKNOWN, reason=self._reason(), opaque=opaque)
-        if i == 0:
-            return Verdict(FIRES, opaque=opaque)
-        earlier = self.false[:i]
-        result = self._check(self.true[i], *earlier)
-        if result == z3.sat:
-            return Verdict(FIRES, opaque=opaque)
         if result == z3.unknown:
             return Verdict(UNKNOWN, reason=self._reason(), opaque=opaque)
-        return Verdict(SHADOWED, cover=self._minimal_cover(i), opaque=opaque)
+        return Verdict(SHADOWED, cover=self._minimal_cover(i, core), opaque=opaque)
 
-    def _minimal_cover(self, i: int) -> tuple[int, ...]:
+    def _keep_model(self, i: int) -> None:
+        """A model that makes guard i true witnesses its overlap with every later guard it
+        makes true too: those pairs need no query of their own."""
+        model = self.solver.model()
+        for j in range(i + 1, len(self.guards)):
+            if (i, j) not in self._models and z3.is_true(
+                    model.eval(self.true[j], model_completion=True)):
+                self._models[(i, j)] = model
+
+    def _core(self) -> list[int]:
+        return sorted(self._by_name[str(lit)] for lit in self.solver.unsat_core()
+                      if str(lit) in self._by_name)
+
+    def _minimal_cover(self, i: int, core: list[int]) -> tuple[int, ...]:
         """An irreducible set of earlier guards covering guard i: the unsat core, then each
         member dropped in turn (the latest first) while the rest still covers it."""
-        core = sorted(self._by_name[str(lit)] for lit in self.solver.unsat_core()
-                      if str(lit) in self._by_name)
         kept = list(core)
         for j in reversed(core):
             trial = [k for k in kept if k != j]
@@ -261,9 +274,11 @@ class _Chain:
         return f"the solver could not decide ({reason})"
 
     def _overlap(self, i: int, j: int) -> Overlap | None:
-        if self._check(self.true[i], self.true[j]) != z3.sat:
-            return None  # unsat: they exclude each other; unknown: claim nothing
-        model = self.solver.model()
+        model = self._models.get((i, j))
+        if model is None:
+            if self._check(self.true[i], self.true[j]) != z3.sat:
+                return None  # unsat: they exclude each other; unknown: claim nothing
+            model = self.solver.model()
         ti, tj = self.terms[i], self.terms[j]
         assert ti is not None and tj is not None  # opaque guards are not paired
         inputs = {**ti.inputs, **tj.inputs}

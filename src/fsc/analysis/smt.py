@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 import z3
+from z3.z3 import _to_expr_ref
 
 from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext
 from fsc.conditions.functions import BUILTIN_FUNCTIONS
@@ -48,7 +49,8 @@ class Term:
     """A translated condition: its value and when it evaluates without an error."""
 
     value: z3.BoolRef
-    defined: z3.BoolRef
+    defined: z3.BoolRef | None
+    """None: always defined (no division or modulo that could be by zero)."""
     inputs: dict[str, z3.ExprRef] = field(default_factory=dict)
     """Name shown in a witness (``robot.ball.distance``, ``state.time``) -> its variable."""
     calls: dict[str, z3.ExprRef] = field(default_factory=dict)
@@ -91,7 +93,7 @@ class Translator:
         """``expr`` (None: an empty condition, always true) read in state ``scope``.
 
         Raises :class:`Opaque` when the condition cannot be translated faithfully."""
-        term = Term(z3.BoolVal(True), z3.BoolVal(True))
+        term = Term(z3.BoolVal(True), None)
         if expr is None:
             return term
         self._scope, self._text, self._term = scope, text, term
@@ -114,24 +116,24 @@ class Translator:
 
     # ---- nodes -----------------------------------------------------------------------------
 
-    def _node(self, node: Expr, want: str) -> tuple[z3.ExprRef, str, z3.BoolRef]:
+    def _node(self, node: Expr, want: str) -> tuple[z3.ExprRef, str, z3.BoolRef | None]:
         """(term, kind, defined) of ``node``; ``want`` is the kind the parent expects (BOOL,
         NUMBER or DYNAMIC), which fixes the sort of a platform-less robot field."""
         if isinstance(node, Literal):
             v = node.value
             if isinstance(v, bool):
-                return z3.BoolVal(v), BOOL, z3.BoolVal(True)
+                return z3.BoolVal(v), BOOL, None
             if isinstance(v, int):
-                return z3.IntVal(v), INT, z3.BoolVal(True)
-            return real_value(v), FLOAT, z3.BoolVal(True)
+                return z3.IntVal(v), INT, None
+            return real_value(v), FLOAT, None
         if isinstance(node, Name):
             term, kind = self._name(node, want)
-            return term, kind, z3.BoolVal(True)
+            return term, kind, None
         if isinstance(node, Unary):
             if node.op == "!":
                 term, kind, defined = self._node(node.operand, BOOL)
                 _expect(kind, BOOL)
-                return z3.Not(term), BOOL, defined
+                return negation(term), BOOL, defined
             term, kind, defined = self._node(node.operand, NUMBER)
             _expect(kind, NUMBER)
             return (-term if node.op == "-" else term), kind, defined
@@ -139,7 +141,7 @@ class Translator:
             return self._binary(node)
         return self._call(node)
 
-    def _binary(self, node: Binary) -> tuple[z3.ExprRef, str, z3.BoolRef]:
+    def _binary(self, node: Binary) -> tuple[z3.ExprRef, str, z3.BoolRef | None]:
         op = node.op
         if op in LOGICAL:
             a, ka, da = self._node(node.left, BOOL)
@@ -147,8 +149,8 @@ class Translator:
             _expect(ka, BOOL)
             _expect(kb, BOOL)
             if op == "&&":  # the right side is evaluated only when the left is true
-                return z3.And(a, b), BOOL, z3.And(da, z3.Or(z3.Not(a), db))
-            return z3.Or(a, b), BOOL, z3.And(da, z3.Or(a, db))
+                return conj(a, b), BOOL, _and(da, None if db is None else disj(negation(a), db))
+            return disj(a, b), BOOL, _and(da, None if db is None else disj(a, db))
         if op in ("==", "!="):
             # the side that knows its kind tells a platform-less field on the other side
             left_kind = _static_kind(node.left, self.ctx)
@@ -162,27 +164,27 @@ class Translator:
             if ka != BOOL:
                 a, b = _promote(a, ka, b, kb)
             test = a == b if op == "==" else a != b
-            return test, BOOL, z3.And(da, db)
+            return test, BOOL, _and(da, db)
         a, ka, da = self._node(node.left, NUMBER)
         b, kb, db = self._node(node.right, NUMBER)
         _expect(ka, NUMBER)
         _expect(kb, NUMBER)
-        defined = z3.And(da, db)
+        defined = _and(da, db)
         if op in ARITHMETIC:
             if op == "/":
-                ra, rb = z3.ToReal(a) if ka == INT else a, z3.ToReal(b) if kb == INT else b
-                return ra / rb, FLOAT, z3.And(defined, rb != 0)
+                ra, rb = to_real(a) if ka == INT else a, to_real(b) if kb == INT else b
+                return ra / rb, FLOAT, _and(defined, rb != 0)
             kind = INT if ka == INT and kb == INT else FLOAT
             a, b = _promote(a, ka, b, kb)
             if op == "%":
-                return _c_mod(a, b, kind), kind, z3.And(defined, b != 0)
+                return _c_mod(a, b, kind), kind, _and(defined, b != 0)
             result = a + b if op == "+" else a - b if op == "-" else a * b
             return result, kind, defined
         a, b = _promote(a, ka, b, kb)
         test = {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[op]
         return test, BOOL, defined
 
-    def _call(self, node: Call) -> tuple[z3.ExprRef, str, z3.BoolRef]:
+    def _call(self, node: Call) -> tuple[z3.ExprRef, str, z3.BoolRef | None]:
         decl = self.ctx.functions.get(node.func)
         if decl is None:
             raise Opaque(f"unknown function {node.func!r}")
@@ -190,7 +192,7 @@ class Translator:
             raise Opaque(f"{node.func}() with the wrong number of arguments")
         args: list[z3.ExprRef] = []
         kinds: list[str] = []
-        defined: list[z3.BoolRef] = []
+        defined: list[z3.BoolRef | None] = []
         for arg, param in zip(node.args, decl.params, strict=True):
             term, kind, d = self._node(arg, BOOL if param == BOOL else NUMBER)
             if param == BOOL:
@@ -198,7 +200,7 @@ class Translator:
             else:
                 _expect(kind, NUMBER)
                 if param == FLOAT and kind == INT:
-                    term, kind = z3.ToReal(term), FLOAT
+                    term, kind = to_real(term), FLOAT
                 elif param == INT and kind != INT:
                     raise Opaque(f"argument of {node.func}() is not an int")
             args.append(term)
@@ -210,8 +212,8 @@ class Translator:
             returns = FLOAT if FLOAT in numbers else INT
         if decl.builtin and decl.name in _BUILTIN_TERMS:
             if FLOAT in numbers:  # a float among the arguments makes them all float
-                args = [z3.ToReal(a) if k == INT else a for a, k in zip(args, kinds, strict=True)]
-            return _BUILTIN_TERMS[decl.name](*args), returns, _all(defined)
+                args = [to_real(a) if k == INT else a for a, k in zip(args, kinds, strict=True)]
+            return _BUILTIN_TERMS[decl.name](*args), returns, _and(*defined)
         key = (decl.name, tuple(kinds), returns)
         function = self._functions.get(key)
         if function is None:
@@ -221,7 +223,7 @@ class Translator:
         application = function(*args)
         if self._term is not None:
             self._term.calls[self._text[node.start:node.end] or node.func] = application
-        return application, returns, _all(defined)
+        return application, returns, _and(*defined)
 
     # ---- names -----------------------------------------------------------------------------
 
@@ -268,7 +270,7 @@ class Translator:
             variable = z3.Const(key, _sort(kind))
             self.variables[key] = (kind, variable)
             if kind == INT:
-                self.bounds.append(z3.And(variable >= INT64_MIN, variable <= INT64_MAX))
+                self.bounds.append(conj(variable >= INT64_MIN, variable <= INT64_MAX))
             low, high = self.ranges.get(shown.removeprefix("robot."), (None, None))
             if kind != BOOL:
                 if low is not None:
@@ -319,30 +321,66 @@ def _static_kind(node: Expr, ctx: ConditionContext) -> str:
 def _promote(a: z3.ExprRef, ka: str, b: z3.ExprRef, kb: str) -> tuple[z3.ExprRef, z3.ExprRef]:
     """Int with float compares (and computes) as reals."""
     if ka == INT and kb != INT:
-        return z3.ToReal(a), b
+        return to_real(a), b
     if kb == INT and ka != INT:
-        return a, z3.ToReal(b)
+        return a, to_real(b)
     return a, b
 
 
 def _c_mod(a: z3.ArithRef, b: z3.ArithRef, kind: str) -> z3.ArithRef:
     """``a % b`` as C computes it: ``a - b * trunc(a / b)`` (``fmod`` for floats)."""
     if kind == INT:
-        quotient = z3.If(a >= 0, a / b, -((-a) / b))  # z3's int division is Euclidean
+        quotient = ite(a >= 0, a / b, -((-a) / b))  # z3's int division is Euclidean
         return a - b * quotient
     ratio = a / b
-    truncated = z3.If(ratio >= 0, z3.ToReal(z3.ToInt(ratio)), -z3.ToReal(z3.ToInt(-ratio)))
+    truncated = ite(ratio >= 0, to_real(z3.ToInt(ratio)), -to_real(z3.ToInt(-ratio)))
     return a - b * truncated
 
 
-def _all(terms: list[z3.BoolRef]) -> z3.BoolRef:
-    return z3.And(*terms) if terms else z3.BoolVal(True)
+def _and(*terms: z3.BoolRef | None) -> z3.BoolRef | None:
+    """The conjunction of the definedness conditions given (None: always defined)."""
+    needed = [t for t in terms if t is not None]
+    if not needed:
+        return None
+    return needed[0] if len(needed) == 1 else conj(*needed)
+
+
+# ---- term constructors -----------------------------------------------------------------------
+# z3's own And/Or/Not/If/ToReal check and coerce their arguments in Python (about 0.1 ms a
+# call); the terms here are always z3 terms of the right sorts, so they go to the C API
+# directly (about 0.015 ms).
+
+
+def conj(*terms: z3.BoolRef) -> z3.BoolRef:
+    ctx = terms[0].ctx
+    array = (z3.Ast * len(terms))(*(t.as_ast() for t in terms))
+    return z3.BoolRef(z3.Z3_mk_and(ctx.ref(), len(terms), array), ctx)
+
+
+def disj(*terms: z3.BoolRef) -> z3.BoolRef:
+    ctx = terms[0].ctx
+    array = (z3.Ast * len(terms))(*(t.as_ast() for t in terms))
+    return z3.BoolRef(z3.Z3_mk_or(ctx.ref(), len(terms), array), ctx)
+
+
+def negation(term: z3.BoolRef) -> z3.BoolRef:
+    return z3.BoolRef(z3.Z3_mk_not(term.ctx.ref(), term.as_ast()), term.ctx)
+
+
+def ite(condition: z3.BoolRef, then: z3.ExprRef, otherwise: z3.ExprRef) -> z3.ExprRef:
+    ctx = condition.ctx
+    return _to_expr_ref(z3.Z3_mk_ite(ctx.ref(), condition.as_ast(), then.as_ast(),
+                                        otherwise.as_ast()), ctx)
+
+
+def to_real(term: z3.ArithRef) -> z3.ArithRef:
+    return z3.ArithRef(z3.Z3_mk_int2real(term.ctx.ref(), term.as_ast()), term.ctx)
 
 
 _BUILTIN_TERMS: dict[str, Callable[..., z3.ExprRef]] = {
-    "abs": lambda x: z3.If(x >= 0, x, -x),
-    "min": lambda x, y: z3.If(x <= y, x, y),
-    "max": lambda x, y: z3.If(x >= y, x, y),
+    "abs": lambda x: ite(x >= 0, x, -x),
+    "min": lambda x, y: ite(x <= y, x, y),
+    "max": lambda x, y: ite(x >= y, x, y),
 }
 """The solver's reading of each function of the built-in table (one entry per name there)."""
 assert set(_BUILTIN_TERMS) == set(BUILTIN_FUNCTIONS), "a built-in function without a z3 term"
