@@ -16,7 +16,7 @@ from lxml import etree
 
 from fsc.errors import FscError
 from fsc.layout import Box, design_boxes
-from fsc.model import Machine, State, Transition
+from fsc.model import Machine, State, Transition, is_identifier
 
 SVG_NS = "http://www.w3.org/2000/svg"
 FONT = "DejaVu Sans, Arial, Helvetica, sans-serif"
@@ -49,6 +49,9 @@ def _initial_of(states: list[State], initial: str | None) -> State | None:
 
 
 def _dot_string(text: str) -> str:
+    """Any text as one quoted DOT string: a name or id can never end the string and start a
+    statement of its own (``x [image="/etc/passwd"]``)."""
+    text = "".join(c if c == "\n" or ord(c) >= 32 else " " for c in text)
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
 
 
@@ -63,26 +66,27 @@ def to_dot(machine: Machine) -> str:
     anchor: dict[str, str] = {}
     composite: dict[str, bool] = {}  # first state of each id, as machine.state(id) finds it
     for state in machine.all_states():
-        anchor[state.id] = f"{state.id}__anchor" if state.is_composite else state.id
+        anchor[state.id] = _dot_id(f"{state.id}__anchor" if state.is_composite else state.id)
         composite.setdefault(state.id, state.is_composite)
 
     def emit(states: list[State], initial: str | None, scope: str, indent: str) -> None:
         first = _initial_of(states, initial)
         if first is not None:
-            start = f"__start_{scope}"
+            start = _dot_id(f"__start_{scope}")
             lines.append(f'{indent}{start} [shape=point, width=0.15, label=""];')
             lines.append(f"{indent}{start} -> {anchor[first.id]}"
-                         + (f" [lhead=cluster_{first.id}]" if first.is_composite else "") + ";")
+                         + (f" [lhead={_cluster(first.id)}]" if first.is_composite else "") + ";")
         for state in states:
             if state.is_composite:
-                lines.append(f"{indent}subgraph cluster_{state.id} {{")
+                lines.append(f"{indent}subgraph {_cluster(state.id)} {{")
                 lines.append(f"{indent}  label={_dot_string(_state_text(state))};")
                 lines.append(f'{indent}  style="rounded";')
                 lines.append(f'{indent}  {anchor[state.id]} [shape=point, style=invis, label=""];')
                 emit(state.children, state.initial, state.id, indent + "  ")
                 lines.append(f"{indent}}}")
             else:
-                lines.append(f"{indent}{state.id} [label={_dot_string(_state_text(state))}];")
+                lines.append(f"{indent}{anchor[state.id]} "
+                             f"[label={_dot_string(_state_text(state))}];")
 
     emit(machine.states, machine.initial, "root", "  ")
     for source, t in machine.all_transitions():
@@ -91,14 +95,27 @@ def to_dot(machine: Machine) -> str:
             continue  # a dangling target: the checker reports it; nothing to draw to
         attrs = [f"label={_dot_string(edge_label(t))}"]
         if source.is_composite:
-            attrs.append(f"ltail=cluster_{source.id}")
+            attrs.append(f"ltail={_cluster(source.id)}")
         if composite[target]:  # a lookup, not two walks of the tree per arrow
-            attrs.append(f"lhead=cluster_{target}")
+            attrs.append(f"lhead={_cluster(target)}")
         if t.target is None:
             attrs.append("style=dashed")
         lines.append(f"  {anchor[source.id]} -> {anchor[target]} [{', '.join(attrs)}];")
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+_DOT_KEYWORDS = frozenset({"node", "edge", "graph", "digraph", "subgraph", "strict"})
+
+
+def _dot_id(text: str) -> str:
+    """A DOT id: as it is when it is a plain identifier, else quoted."""
+    plain = is_identifier(text) and text.lower() not in _DOT_KEYWORDS
+    return text if plain else _dot_string(text)
+
+
+def _cluster(state_id: str) -> str:
+    return _dot_id(f"cluster_{state_id}")  # Graphviz: a cluster's name starts so
 
 
 def _state_text(state: State) -> str:
@@ -110,16 +127,33 @@ def _state_text(state: State) -> str:
 # ---- Mermaid --------------------------------------------------------------------------------
 
 
+_MERMAID_PLAIN = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                           " _.,:()+-*/=!&|\"'[]")
+
+
 def _mermaid_text(text: str) -> str:
-    # Mermaid ends a label at the line end and reads ';' and '#' specially: use its entity
-    # codes so conditions survive as written.
-    return "".join({"#": "#35;", ";": "#59;"}.get(c, c) for c in " ".join(text.split()))
+    """A label on one line with every other character as Mermaid's entity code (``#35;``):
+    Mermaid ends a label at the line end, reads ';', '#' and '%%' specially and renders
+    labels as HTML, so conditions survive as written and no text becomes a directive."""
+    return "".join(c if c in _MERMAID_PLAIN else f"#{ord(c)};" for c in " ".join(text.split()))
+
+
+def _mermaid_names(machine: Machine) -> dict[str, str]:
+    """The name each state goes by in Mermaid: its id when that is an identifier, else
+    ``s_N`` (declared with its id as the label), so no id can start a line of its own."""
+    names: dict[str, str] = {}
+    for number, state in enumerate(machine.all_states(), 1):
+        if state.id not in names:
+            names[state.id] = state.id if is_identifier(state.id) and state.id != "state" \
+                else f"s_{number}"
+    return names
 
 
 def to_mermaid(machine: Machine) -> str:
     """A Mermaid ``stateDiagram-v2``: composites are nested ``state X { ... }`` blocks."""
     lines = ["stateDiagram-v2"]
     ids = machine.state_ids()
+    name = _mermaid_names(machine)
     parent_of = {c.id: s.id for s in machine.all_states() for c in s.children}
 
     def arrows(scope: str | None, indent: str) -> None:
@@ -131,22 +165,24 @@ def to_mermaid(machine: Machine) -> str:
                 continue
             same = parent_of.get(source.id) == parent_of.get(target)
             if (same and parent_of.get(source.id) == scope) or (not same and scope is None):
-                lines.append(f"{indent}{source.id} --> {target} : "
+                lines.append(f"{indent}{name[source.id]} --> {name[target]} : "
                              f"{_mermaid_text(edge_label(t))}")
 
     def emit(states: list[State], initial: str | None, scope: str | None, indent: str) -> None:
         first = _initial_of(states, initial)
         if first is not None:
-            lines.append(f"{indent}[*] --> {first.id}")
+            lines.append(f"{indent}[*] --> {name[first.id]}")
         for state in states:
+            if name[state.id] != state.id:  # the id as a label of a safe name
+                lines.append(f'{indent}state "{_mermaid_text(state.id)}" as {name[state.id]}')
             if state.is_composite:
-                lines.append(f"{indent}state {state.id} {{")
+                lines.append(f"{indent}state {name[state.id]} {{")
                 emit(state.children, state.initial, state.id, indent + "    ")
                 lines.append(f"{indent}}}")
             else:
-                lines.append(f"{indent}{state.id}")
+                lines.append(f"{indent}{name[state.id]}")
             for action in state.actions:
-                lines.append(f"{indent}{state.id} : {action.id}")
+                lines.append(f"{indent}{name[state.id]} : {_mermaid_text(action.id)}")
         arrows(scope, indent)
 
     emit(machine.states, machine.initial, None, "    ")
@@ -304,8 +340,29 @@ def _draw_transition(parent: etree._Element, t: Transition, source: Box, target:
 # ---- PNG ------------------------------------------------------------------------------------
 
 
+MAX_PNG_SIDE = 8192
+"""Longest side of an exported PNG, in pixels."""
+MAX_PNG_PIXELS = 24_000_000
+"""Most pixels of an exported PNG (about 100 MB while it is drawn): one state far away
+(40000, 40000) once made a 6.4 GB picture; a drawing larger than this is scaled down."""
+
+
+def png_size(width: float, height: float, scale: float = 1.0) -> tuple[int, int]:
+    """The pixel size of the PNG of a ``width`` x ``height`` drawing at ``scale``, scaled
+    down (keeping its proportions) to at most MAX_PNG_SIDE a side and MAX_PNG_PIXELS."""
+    width, height = width * scale, height * scale
+    if not (math.isfinite(width) and math.isfinite(height)):
+        raise FscError("the design's positions are too large to draw")
+    fit = min(1.0, MAX_PNG_SIDE / max(width, 1.0), MAX_PNG_SIDE / max(height, 1.0),
+              math.sqrt(MAX_PNG_PIXELS / max(width * height, 1.0)))
+    if fit < 1.0:  # rounded down, so the bounds hold exactly
+        return max(1, math.floor(width * fit)), max(1, math.floor(height * fit))
+    return max(1, round(width)), max(1, round(height))
+
+
 def to_png(machine: Machine, *, scale: float = 1.0) -> bytes:
-    """The SVG drawing rendered to PNG by Qt (no display needed: offscreen platform)."""
+    """The SVG drawing rendered to PNG by Qt (no display needed: offscreen platform), at
+    ``scale``, scaled down to fit :func:`png_size`'s bounds."""
     import os
 
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
@@ -326,7 +383,7 @@ def to_png(machine: Machine, *, scale: float = 1.0) -> bytes:
     if not renderer.isValid():
         raise FscError("Qt could not read the SVG drawing of this design")
     size = renderer.defaultSize()
-    width, height = max(1, round(size.width() * scale)), max(1, round(size.height() * scale))
+    width, height = png_size(size.width(), size.height(), scale)
     image = QImage(width, height, QImage.Format.Format_ARGB32)
     image.fill(QColor("white"))
     painter = QPainter(image)
