@@ -1,10 +1,13 @@
-"""Automatic layered layout of a design, nested states included (grandalf's Sugiyama layout).
+"""Automatic layered layout of a design, nested states included (igraph's Sugiyama layering
+and crossing reduction, written in C; the boxes are placed here with their real sizes).
 
 Used by ``fsc import`` for designs without positions and by the designer's "auto layout"
 command. The layout is computed bottom-up: the children of every composite state are laid out
 first, which fixes the composite's size; then each level (the top level, or the children of one
-composite) is laid out as one layered graph whose edges are the transitions between the
-subtrees of its members. Transitions are laid out top to bottom in the direction they point.
+composite) is laid out as layered graphs whose edges are the transitions between the subtrees
+of its members. Transitions are laid out top to bottom in the direction they point. The
+connected parts of a level are packed in rows (the drawing stays near a square, not one long
+line of unconnected states).
 
 :func:`auto_layout` does not touch the machine: it returns a :class:`Box` for every state
 (centre in absolute scene units, as ``State.x``/``State.y``, and size). The designer applies it
@@ -15,15 +18,14 @@ place, for readers and importers.
 
 from __future__ import annotations
 
-import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
-from types import FrameType
+import math
+from collections import defaultdict
+from collections.abc import Callable
 from typing import NamedTuple
 
-from grandalf.graphs import Edge, Graph, Vertex
-from grandalf.layouts import SugiyamaLayout
+import igraph
 
+from fsc.errors import FscError
 from fsc.model import Machine, State
 
 STATE_WIDTH = 140.0
@@ -48,13 +50,12 @@ class Box(NamedTuple):
     h: float
 
 
-class _View:
-    """What grandalf needs of a vertex: its size, and it stores the centre in ``xy``."""
+Progress = Callable[[int, int], bool]
+"""``progress(done, total)`` after each level laid out; False cancels the layout."""
 
-    def __init__(self, w: float, h: float) -> None:
-        self.w = w
-        self.h = h
-        self.xy = (0.0, 0.0)
+
+class LayoutCancelled(FscError):
+    """The progress callback asked to stop: nothing was changed."""
 
 
 def state_size(state: State) -> tuple[float, float]:
@@ -64,10 +65,27 @@ def state_size(state: State) -> tuple[float, float]:
     return STATE_WIDTH, STATE_HEIGHT
 
 
-def auto_layout(machine: Machine) -> dict[str, Box]:
-    """A layered layout of every state: id -> :class:`Box`. The machine is not changed."""
+def auto_layout(machine: Machine, progress: Progress | None = None,
+                states: list[State] | None = None) -> dict[str, Box]:
+    """A layered layout of every state: id -> :class:`Box`. The machine is not changed.
+
+    ``states``: lay out only these siblings (and what they hold), around where they are now;
+    ``progress`` is told after each level and may cancel (:class:`LayoutCancelled`)."""
     boxes: dict[str, Box] = {}
-    w, h = _layout_level(machine.states, boxes)
+    levels = [0, 1 + sum(1 for s in (states or machine.states) for t in s.walk()
+                         if t.is_composite)]
+
+    def step() -> None:
+        levels[0] += 1
+        if progress is not None and not progress(levels[0], levels[1]):
+            raise LayoutCancelled("auto layout cancelled")
+
+    if states is not None:
+        w, h = _layout_level(states, boxes, step)
+        cx = sum(s.x for s in states) / len(states) if states else 0.0
+        cy = sum(s.y for s in states) / len(states) if states else 0.0
+        return {i: Box(b.x + cx, b.y + cy, b.w, b.h) for i, b in boxes.items()}
+    w, h = _layout_level(machine.states, boxes, step)
     # The level is centred on the origin; move it so the drawing starts at (MARGIN, MARGIN).
     dx, dy = MARGIN + w / 2, MARGIN + h / 2
     return {i: Box(b.x + dx, b.y + dy, b.w, b.h) for i, b in boxes.items()}
@@ -113,7 +131,8 @@ def apply_layout(machine: Machine, layout: dict[str, Box]) -> None:
             state.w, state.h = box.w, box.h
 
 
-def _layout_level(states: list[State], boxes: dict[str, Box]) -> tuple[float, float]:
+def _layout_level(states: list[State], boxes: dict[str, Box],
+                  step: Callable[[], None]) -> tuple[float, float]:
     """Lay out ``states`` (siblings) around (0, 0), recursively; store absolute boxes in
     ``boxes`` relative to the origin, return the bounding size. Callers shift afterwards."""
     if not states:
@@ -123,48 +142,33 @@ def _layout_level(states: list[State], boxes: dict[str, Box]) -> tuple[float, fl
     for state in states:
         if state.is_composite:
             child_boxes: dict[str, Box] = {}
-            w, h = _layout_level(state.children, child_boxes)
+            w, h = _layout_level(state.children, child_boxes, step)
             inner[state.id] = child_boxes
             sizes[state.id] = (w + 2 * PADDING, h + 2 * PADDING + HEADER)
         else:
             sizes[state.id] = state_size(state)
 
-    member = {}
+    index = {state.id: i for i, state in enumerate(states)}
+    member: dict[str, int] = {}
     for state in states:
         for s in state.walk():
-            member[s.id] = state.id
-    vertices = {state.id: Vertex(state.id) for state in states}
-    for state in states:
-        vertices[state.id].view = _View(*sizes[state.id])
-    edges: list[Edge] = []
-    seen: set[tuple[str, str]] = set()
+            member[s.id] = index[state.id]
+    edges: set[tuple[int, int]] = set()
     for state in states:
         for source in state.walk():
             for t in source.transitions:
                 a, b = member.get(source.id), member.get(t.target or "")
                 # Self loops and transitions leaving this level do not order this level.
-                if a is None or b is None or a == b or (a, b) in seen:
-                    continue
-                seen.add((a, b))
-                edges.append(Edge(vertices[a], vertices[b]))
-    graph = Graph(list(vertices.values()), edges)
+                if a is not None and b is not None and a != b:
+                    edges.add((a, b))
+    graph = igraph.Graph(n=len(states), edges=sorted(edges), directed=True)
+    ids = [state.id for state in states]
 
-    centres: dict[str, tuple[float, float]] = {}
-    left = 0.0
-    for component in graph.C:
-        layout = SugiyamaLayout(component)
-        layout.xspace = H_GAP
-        layout.yspace = V_GAP
-        with _recursion_room(len(component.sV)):
-            layout.init_all()
-            layout.draw()
-        placed = {v.data: v.view.xy for v in component.sV}
-        min_x = min(x - sizes[i][0] / 2 for i, (x, _) in placed.items())
-        max_x = max(x + sizes[i][0] / 2 for i, (x, _) in placed.items())
-        min_y = min(y - sizes[i][1] / 2 for i, (_, y) in placed.items())
-        for i, (x, y) in placed.items():
-            centres[i] = (x - min_x + left, y - min_y)
-        left += max_x - min_x + H_GAP
+    parts: list[tuple[float, float, dict[str, tuple[float, float]]]] = []
+    for component in graph.connected_components(mode="weak"):
+        parts.append(_layered(graph.subgraph(component), [ids[i] for i in component], sizes))
+    centres = _pack(parts)
+    step()
 
     # Centre the level's bounding box on the origin, then place the children inside.
     min_x = min(centres[i][0] - sizes[i][0] / 2 for i in centres)
@@ -185,20 +189,52 @@ def _layout_level(states: list[State], boxes: dict[str, Box]) -> tuple[float, fl
     return max_x - min_x, max_y - min_y
 
 
-@contextmanager
-def _recursion_room(depth: int) -> Iterator[None]:
-    """Room on the stack for grandalf's recursive walks, which go as deep as a component is
-    long. grandalf raises the limit to the graph's size only, forgetting the frames already on
-    the stack (the designer's, pytest's), so a cycle of ~1,100 states hit RecursionError."""
-    limit = sys.getrecursionlimit()
-    frames = 0
-    frame: FrameType | None = sys._getframe()
-    while frame is not None:
-        frames, frame = frames + 1, frame.f_back
-    needed = frames + 2 * depth + 200
-    if needed > limit:
-        sys.setrecursionlimit(needed)
-    try:
-        yield
-    finally:
-        sys.setrecursionlimit(limit)
+def _layered(graph: igraph.Graph, ids: list[str], sizes: dict[str, tuple[float, float]]
+             ) -> tuple[float, float, dict[str, tuple[float, float]]]:
+    """One connected part: (width, height, centres from its top-left corner). igraph gives
+    each state a layer and an order in it (cycles broken, crossings reduced); here each layer
+    becomes rows of boxes of their real size in igraph's order, without overlaps."""
+    if len(ids) == 1:
+        w, h = sizes[ids[0]]
+        return w, h, {ids[0]: (w / 2, h / 2)}
+    coords = graph.layout_sugiyama(hgap=1, vgap=1).coords[:len(ids)]
+    layers: dict[int, list[tuple[float, str]]] = defaultdict(list)
+    for state_id, (x, layer) in zip(ids, coords, strict=True):
+        layers[int(round(layer))].append((x, state_id))
+    # a densely connected part has few, very wide layers: each is cut into rows of at most
+    # `cap` boxes, so the drawing stays near a square
+    cap = max(4, math.ceil(math.sqrt(len(ids)) * 1.5))
+    rows = [[i for _, i in ordered[k:k + cap]]
+            for layer in sorted(layers) for ordered in [sorted(layers[layer])]
+            for k in range(0, len(ordered), cap)]
+    widths = [sum(sizes[i][0] for i in row) + H_GAP * (len(row) - 1) for row in rows]
+    width = max(widths)
+    centres: dict[str, tuple[float, float]] = {}
+    top = 0.0
+    for row, row_width in zip(rows, widths, strict=True):
+        height = max(sizes[i][1] for i in row)
+        left = (width - row_width) / 2  # each row centred under the widest
+        for state_id in row:
+            w = sizes[state_id][0]
+            centres[state_id] = (left + w / 2, top + height / 2)
+            left += w + H_GAP
+        top += height + V_GAP
+    return width, top - V_GAP, centres
+
+
+def _pack(parts: list[tuple[float, float, dict[str, tuple[float, float]]]]
+          ) -> dict[str, tuple[float, float]]:
+    """Put the connected parts of a level in rows, the tallest first, wrapping at about the
+    width of a square of their total area (and never narrower than the widest part)."""
+    area = sum((w + H_GAP) * (h + V_GAP) for w, h, _ in parts)
+    width = max(max(w for w, _, _ in parts), area ** 0.5 * 1.3)
+    centres: dict[str, tuple[float, float]] = {}
+    x = y = row_h = 0.0
+    for w, h, placed in sorted(parts, key=lambda p: (-p[1], -p[0], min(p[2]))):
+        if x > 0 and x + w > width:
+            x, y, row_h = 0.0, y + row_h + V_GAP, 0.0
+        for state_id, (cx, cy) in placed.items():
+            centres[state_id] = (cx + x, cy + y)
+        x += w + H_GAP
+        row_h = max(row_h, h)
+    return centres

@@ -251,8 +251,8 @@ def test_fsc_export_refuses_scxml_for_a_design_with_errors(tmp_path: Path) -> No
 
 
 def test_a_long_cycle_lays_out_without_running_out_of_stack():
-    """grandalf recurses as deep as a component is long; a 1,500-state cycle used to raise
-    RecursionError from inside it (the stack already in use was not counted)."""
+    """A 1,500-state cycle lays out (the layout library once recursed as deep as a component
+    is long and raised RecursionError)."""
     import sys
 
     n = 1500
