@@ -25,7 +25,8 @@ code                       level    what
 ``unreachable-state``      warning  no sequence of transitions leads to the state
 =========================  =======  ==========================================================
 
-Condition and action rules (the condition language, the platform profile) are added to
+Condition and action rules (the condition language, the platform profile) and the rules of
+SPEC section 8 (:mod:`fsc.behaviour_rules`: parameters, step order, includes) are added to
 :data:`RULES` by their own modules.
 """
 
@@ -36,6 +37,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
 
+from fsc.behaviour_rules import rules as behaviour_rules
 from fsc.conditions.design import rules as condition_rules
 from fsc.diagnostics import Diagnostic, Severity, error, sort_key, warning
 from fsc.errors import ModelError
@@ -261,6 +263,7 @@ RULES: list[Rule] = [
     rule_shadowed,
     rule_unreachable,
     condition_rules,  # conditions, actions and constant types (fsc.conditions.design)
+    behaviour_rules,  # parameters, step order, includes (fsc.behaviour_rules)
 ]
 
 

@@ -30,9 +30,19 @@ class OpenedDesign:
 
     path: Path
     machine: Machine
+    """The design to run, generate or export: with its includes resolved (SPEC section 8.3:
+    states reused from other files appear as composites with full ids, ``fsc.includes``);
+    the design itself when it includes nothing or an include failed (then ``ok`` is False)."""
     profile: Profile | None
     diagnostics: list[Diagnostic] = field(default_factory=list)
     """Reader, profile and checker diagnostics in file order (an SCXML hint last)."""
+    design: Machine | None = None
+    """The design as read from its file, ``src=`` states unresolved (what an editor edits
+    and saves); None: the same as :attr:`machine`."""
+
+    @property
+    def as_read(self) -> Machine:
+        return self.design if self.design is not None else self.machine
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -88,9 +98,19 @@ def open_design(path: str | Path, platform: str | Profile | None = None, *,
         from fsc.checker import check as check_machine
 
         found += check_machine(machine, profile=profile, file=file)
+    runnable = machine
+    if any(True for _ in machine.includes()):
+        from fsc.includes import resolve_includes
+
+        resolution = resolve_includes(machine, design, profile=profile)
+        if not check:  # the checker reports them itself (fsc.behaviour_rules)
+            found += resolution.diagnostics
+        if resolution.ok:
+            runnable = resolution.machine
     found.sort(key=sort_key)
     found += scxml_hint(file, found)
-    return OpenedDesign(design, machine, profile, found)
+    return OpenedDesign(design, runnable, profile, found,
+                        None if runnable is machine else machine)
 
 
 def open_engine(path: str | Path, **kw: Any) -> Engine:

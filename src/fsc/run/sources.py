@@ -15,7 +15,7 @@ from typing import Any
 
 from fsc.errors import FscError
 from fsc.run.simulator import BuildEngine, Episode, Simulator, get_simulator
-from fsc.trace import InputRobot, read_inputs
+from fsc.trace import TIME_KEY, InputRobot, read_inputs
 
 __all__ = ["BuildEngine", "ManualSource", "RecordedSource", "RobotSource", "SimulatorSource",
            "SourceError", "design_fields"]
@@ -127,13 +127,19 @@ class RecordedSource(RobotSource):
             return False
         if self.robot is None:
             raise SourceError(f"{self.path}: the recorded inputs are not open yet")
+        now = None
         if self.position < len(self.lines):
+            line = self.lines[self.position]
             try:
-                self.robot.apply(self.lines[self.position])
+                self.robot.apply(line)
             except ValueError as exc:
                 raise SourceError(f"{self.path}:{self.position + 1}: {exc}") from exc
+            now = line.get(TIME_KEY)
         self.position += 1
-        engine.step()
+        if now is not None and getattr(engine, "timed", None) is not None:
+            engine.step(now)  # the line's "@time" (SPEC section 8.1), for a design using time
+        else:
+            engine.step()
         return True
 
     def describe(self) -> str:
