@@ -24,6 +24,8 @@ PROFILE = parse_profile(dedent("""\
     seen = "bool"
     near = "bool"
     count = "int"
+    p = "int"
+    q = "int"
     level = "float"
     x = "float"
     y = "float"
@@ -271,11 +273,11 @@ def test_raw_code_after_an_unconditional_transition_is_still_shadowed():
 
 
 def test_a_query_out_of_time_is_unknown_never_a_claim():
-    # cubes: nonlinear integer arithmetic, which no solver decides in general
-    fermat = ("robot.count > 0 && robot.count * robot.count * robot.count == "
-              "7 * robot.count * robot.count + 1000003")
+    # Fermat's last theorem for cubes: nonlinear integer arithmetic, beyond any solver
+    fermat = ("robot.p > 0 && robot.q > 0 && robot.count > 0 && robot.p * robot.p * robot.p "
+              "+ robot.q * robot.q * robot.q == robot.count * robot.count * robot.count")
     body = state("A", ("Hard", fermat, "A"))
-    found = findings(body, timeout_ms=1)
+    found = findings(body, timeout_ms=20)
     assert [(c, e) for c, e, _ in found] == [("guard-unknown", "Hard")]
     assert found[0][2] == ("transition 'Hard' of state 'A': the solver ran out of time; "
                            "nothing is claimed about whether it can fire")

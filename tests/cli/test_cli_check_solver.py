@@ -81,12 +81,19 @@ def test_json_of_unusable_input_exits_2(tmp_path):
 
 
 def test_solver_timeout_makes_hard_queries_unknown(tmp_path):
+    # Fermat's last theorem for cubes: nonlinear integer arithmetic, beyond any solver
+    (tmp_path / "ints.platform.toml").write_text(
+        'name = "ints"\n[robot]\na = "int"\nb = "int"\nc = "int"\n')
     path = tmp_path / "hard.fsc"
-    path.write_text(DESIGN.replace(
-        'robot.x &gt; 2 &amp;&amp; robot.x &lt; 1',
-        'robot.n &gt; 0 &amp;&amp; robot.n * robot.n * robot.n == '
-        '7 * robot.n * robot.n + 1000003'))
-    result = run(path, "--solver-timeout", "1")
-    assert result.exit_code == 0
-    assert (f"{path}:6:5: note: transition 'Never' of state 'A': the solver ran out of time; "
-            "nothing is claimed about whether it can fire") in result.output.splitlines()
+    cond = ("robot.a &gt; 0 &amp;&amp; robot.b &gt; 0 &amp;&amp; robot.c &gt; 0 &amp;&amp; "
+            "robot.a * robot.a * robot.a + robot.b * robot.b * robot.b == "
+            "robot.c * robot.c * robot.c")
+    path.write_text(
+        '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" initial="A" '
+        'platform="ints.platform.toml">\n'
+        f'  <state id="A">\n    <transition id="Hard" cond="{cond}" target="A"/>\n'
+        '  </state>\n</scxml>\n')
+    result = run(path, "--solver-timeout", "20")
+    assert (result.exit_code, result.output) == (0, (
+        f"{path}:3:5: note: transition 'Hard' of state 'A': the solver ran out of time; "
+        "nothing is claimed about whether it can fire\n"))

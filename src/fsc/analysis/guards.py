@@ -34,7 +34,7 @@ from fractions import Fraction
 
 import z3
 
-from fsc.analysis.smt import Opaque, Term, Translator, conj, negation
+from fsc.analysis.smt import Opaque, Term, Translator, conj, implies, negation
 from fsc.conditions.analysis import cached_analysis
 from fsc.conditions.context import ConditionContext
 from fsc.conditions.errors import ConditionError
@@ -164,6 +164,7 @@ class _Chain:
         self.opaque: list[str] = []
         self.true: list[z3.BoolRef] = []
         self.false: list[z3.BoolRef] = []
+        self.when_true: list[z3.BoolRef] = []
         self._by_name: dict[str, int] = {}
         self._models: dict[tuple[int, int], z3.ModelRef] = {}
 
@@ -191,18 +192,23 @@ class _Chain:
             self.terms.append(term)
             self.exprs.append(expr)
             self.opaque.append(why)
+            # t stands for "guard i is true (without an error)", f for "false": queries assume
+            # them. Implications, not equivalences: a guard no query assumes is then left
+            # alone by the solver, so one hard guard does not slow down its neighbours'.
             t, f = z3.Bool(f"true#{i}"), z3.Bool(f"false#{i}")
             self._by_name[f"false#{i}"] = i
             if term is None:  # opaque: a free Boolean, always defined
                 free = z3.Bool(f"opaque#{i}")
-                self.solver.add(t == free, f == negation(free))
+                when_true, when_false = free, negation(free)
             elif term.defined is None:
-                self.solver.add(t == term.value, f == negation(term.value))
+                when_true, when_false = term.value, negation(term.value)
             else:
-                self.solver.add(t == conj(term.value, term.defined),
-                                f == conj(negation(term.value), term.defined))
+                when_true = conj(term.value, term.defined)
+                when_false = conj(negation(term.value), term.defined)
+            self.solver.add(implies(t, when_true), implies(f, when_false))
             self.true.append(t)
             self.false.append(f)
+            self.when_true.append(when_true)
         for inner in range(scopes):
             for outer in range(inner + 1, scopes + 1):
                 self.translator.time_order(str(inner), str(outer))
@@ -250,7 +256,7 @@ class _Chain:
         model = self.solver.model()
         for j in range(i + 1, len(self.guards)):
             if (i, j) not in self._models and z3.is_true(
-                    model.eval(self.true[j], model_completion=True)):
+                    model.eval(self.when_true[j], model_completion=True)):
                 self._models[(i, j)] = model
 
     def _core(self) -> list[int]:
