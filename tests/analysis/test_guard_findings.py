@@ -409,3 +409,30 @@ def test_transition_findings_while_typing_solve_only_the_edited_state():
     assert machine.find_transition("High")[1].cond == "robot.x > 1"  # the model is untouched
     assert transition_findings(machine, PROFILE, "High", "robot.x > 1") == []
     assert transition_findings(machine, PROFILE, "Nope", "true") == []
+
+
+# ---- ranges ----------------------------------------------------------------------------------
+
+RANGED = parse_profile(dedent("""\
+    name = "ranged"
+    [robot]
+    distance = { type = "float", min = 0.0, max = 12.0 }
+    battery = { type = "int", min = 0, max = 100 }
+    seen = "bool"
+    """))
+
+
+def test_profile_ranges_bound_the_fields():
+    body = state("A",
+                 ("Negative", "robot.distance < 0", "A"),
+                 ("TooFull", "robot.battery > 100", "A"),
+                 ("Empty", "robot.battery <= 0 && robot.seen", "A"),
+                 ("Far", "robot.distance >= 12 && robot.battery == 0", "A"))
+    found = [(c, e) for c, e, _ in findings(body, profile=RANGED)]
+    # at the range's ends the guards can still be true: Far needs distance 12, battery 0
+    assert found == [("dead-transition", "Negative"), ("dead-transition", "TooFull"),
+                     ("overlapping-transitions", "Far")]
+    [overlap] = [d for d in check(design(body), profile=RANGED)
+                 if d.code == "overlapping-transitions"]
+    assert dict(overlap.witness) == {"robot.battery": 0, "robot.distance": 12.0,
+                                     "robot.seen": True}

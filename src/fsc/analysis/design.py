@@ -84,9 +84,8 @@ def field_ranges(profile) -> Ranges:
     """Per robot field (dotted, without ``robot.``): its profile range (``min``, ``max``)."""
     ranges: Ranges = {}
     for name, f in (profile.fields.items() if profile is not None else ()):
-        low, high = getattr(f, "min", None), getattr(f, "max", None)
-        if low is not None or high is not None:
-            ranges[name] = (low, high)
+        if f.min is not None or f.max is not None:
+            ranges[name] = (f.min, f.max)
     return ranges
 
 
