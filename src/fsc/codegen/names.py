@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import keyword
 import re
+import unicodedata
+from collections.abc import Iterable
 
 from fsc.reserved import CPP_KEYWORDS as LANGUAGE_CPP_KEYWORDS
 
@@ -60,3 +62,26 @@ def snake(text: str) -> str:
     if not text or text[0].isdigit():
         text = "fsc_" + text
     return text
+
+
+MAKE_FILES = frozenset({"makefile", "gnumakefile"})
+"""Names make reads as its rules (a program called ``makefile`` would break the next build)."""
+
+
+def program_name(machine_name: str, fallback: str, taken: Iterable[str]) -> str:
+    """The program's file name (the C++ binary, ``PROGRAM_controller.py``): the machine's name
+    in snake case, its letters folded to ASCII (``Señal`` -> ``senal``); a name with none left
+    (``Стратег``) takes ``fallback`` (the design file's stem), else ``controller``. It never
+    meets a file or folder the generator writes itself (``taken``, compared as a
+    case-insensitive file system would) or a make file, and is at most 64 characters."""
+    reserved = {name.lower() for name in taken} | MAKE_FILES
+    for candidate in (machine_name, fallback, "controller"):
+        folded = unicodedata.normalize("NFKD", candidate).encode("ascii", "ignore").decode()
+        if re.search(r"[A-Za-z]", folded):
+            name = snake(folded)[:64].rstrip("_")
+            break
+    else:  # unreachable: "controller" has letters
+        name = "controller"
+    while name.lower() in reserved:
+        name = f"{name}_program"[:64] if len(name) < 56 else f"{name[:50]}_program"
+    return name

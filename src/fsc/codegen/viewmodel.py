@@ -14,7 +14,7 @@ import re
 from pathlib import Path
 from typing import Any
 
-from fsc.codegen.names import snake, target_names
+from fsc.codegen.names import program_name, target_names
 from fsc.codegen.targets import CodegenError, Target
 from fsc.diagnostics import error
 from fsc.model import Machine, State, is_identifier
@@ -216,9 +216,10 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         raise CodegenError(f"the initial state {machine.initial!r} {where}")
     used = {call["id"] for leaf in leaves for call in leaf["calls"]}
     chunks = [leaves[i:i + STEP_CHUNK] for i in range(0, len(leaves), STEP_CHUNK)]
-    # a file name (PROGRAM_controller.py, the binary): long names are cut, file systems
-    # refuse names over 255 bytes
-    program = snake(machine_name)[:64].rstrip("_")
+    # a file name (PROGRAM_controller.py, the binary): safe, short, and none of the files and
+    # folders the target writes itself (the runtime's own fsc/ folder, the Makefile)
+    program = program_name(machine.name or "", design_path.stem if design_path else "",
+                           _own_names(target))
     return {
         "header": header_line(design_name),
         "user_header": user_header_line(design_name),
@@ -261,6 +262,16 @@ def _checks(chain: list[dict], leaf: int) -> list[dict]:
             if t["kind"] == "empty":
                 return checks
     return checks
+
+
+def _own_names(target: Target) -> set[str]:
+    """The top-level files and folders a target writes whatever the design is called."""
+    names = {o.path.split("/")[0] for o in target.outputs if "{" not in o.path}
+    names |= {Path(o.path).stem for o in target.outputs if "{" not in o.path}
+    if target.static is not None and target.static.is_dir():
+        names |= {p.name for p in target.static.iterdir()} | \
+            {p.stem for p in target.static.iterdir()}
+    return names
 
 
 def _condition_prelude(target: Target) -> str:
