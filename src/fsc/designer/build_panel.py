@@ -6,7 +6,7 @@ cancel and mapping compiler errors back to the design) and reports each output l
 signal, so the event loop goes on while gcc runs. :class:`BuildPanel` streams that output,
 has Cancel, shows the exit status and lists the diagnostics; clicking one emits
 :attr:`BuildPanel.diagnosticActivated` (the window selects the element and opens the Code
-Editor at the error, see :mod:`fsc.designer.dct`).
+Editor at the error, see :func:`fsc.designer.design_menu.open_diagnostic`).
 """
 
 from __future__ import annotations
@@ -163,6 +163,10 @@ class BuildPanel(QWidget):
     """A :class:`Diagnostic` the user clicked."""
     finished = Signal(object)
     """The :class:`JobResult` of a job that ended."""
+
+    def set_document(self, document) -> None:
+        """Nothing to do: a job works on the design file given when it starts, and its
+        output stays until the next one."""
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)

@@ -9,9 +9,8 @@ Dialogs that would block a test are reached through small methods (``ask_save_ch
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import cast
 
 from PySide6.QtCore import QMimeData, QPointF, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import (
@@ -29,13 +28,16 @@ from PySide6.QtWidgets import (
     QLabel,
     QLineEdit,
     QMainWindow,
+    QMenu,
     QMessageBox,
     QToolBar,
     QWidget,
 )
 
+from fsc.designer.design_menu import DESIGN_ACTIONS, DESIGN_MENU, DESIGN_TOOLBAR
 from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
 from fsc.designer.items import GRID, snap
+from fsc.designer.panels import PANELS, Panel
 from fsc.designer.problems_panel import summary as problem_summary
 from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
 from fsc.designer.scene import DiagramScene
@@ -66,7 +68,10 @@ class MainWindow(QMainWindow):
         self.setCentralWidget(self.view)
         self.toolbox = Toolbox(self.scene)
         self.panels: dict[str, QWidget] = {}
+        """Every panel of :data:`fsc.designer.panels.PANELS` by key."""
         self.docks: dict[str, QDockWidget] = {}
+        self.menus: dict[str, QMenu] = {}
+        """The menus by id: ``file``, ``recent``, ``edit``, ``view``, ``panels``, ``design``."""
         # the window's actions by key (the designer's API since its first version): shadows
         # QWidget.actions(), which nothing here calls
         self.actions: dict[str, QAction] = {}  # type: ignore[assignment]
@@ -89,11 +94,7 @@ class MainWindow(QMainWindow):
         # Problems and Build sit under the canvas only
         self.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
         self.setCorner(Qt.Corner.BottomRightCorner, Qt.DockWidgetArea.RightDockWidgetArea)
-        self._dock("toolbox", "Toolbox", self.toolbox, Qt.DockWidgetArea.LeftDockWidgetArea)
         self._create_panels()
-        from fsc.designer.dct import install  # Generate, Build, Run, Auto layout: their docks
-
-        install(self)
         self.statusBar().addPermanentWidget(self.problems_label)
         self.statusBar().addPermanentWidget(self.zoom_label)
 
@@ -154,38 +155,37 @@ class MainWindow(QMainWindow):
         a("zoom_out", "Zoom &Out", self.view.zoom_out, S.ZoomOut)
         a("zoom_reset", "&Actual Size", self.view.reset_zoom, "Ctrl+0")
         a("fit", "&Fit to Window", self.view.fit, "Ctrl+1")
-        a("check", "&Check", self.check, "F7", "Check the design and list its problems")
-        # wired by the design-code-test issue through register_design_hook()
-        for key, text, shortcut in (("generate", "&Generate", "Ctrl+G"),
-                                    ("build", "&Build", "Ctrl+B"), ("run", "&Run", "F5")):
-            action = a(key, text, lambda k=key: self._design_hook(k), shortcut)
-            action.setEnabled(False)
-            action.setStatusTip(f"{text.replace('&', '')}: not available in this version yet")
-        self._design_hooks: dict[str, Callable[[MainWindow], object]] = {}
+        for spec in DESIGN_ACTIONS:
+            a(spec.key, spec.text, lambda s=spec: s.slot(self), spec.shortcut, spec.tip)
 
     def _create_menus(self) -> None:
         bar = self.menuBar()
         acts = self.actions
-        file_menu = bar.addMenu("&File")
+        menus = self.menus
+        file_menu = menus["file"] = bar.addMenu("&File")
         file_menu.addActions([acts["new"], acts["open"]])
-        self.recent_menu = file_menu.addMenu("Open &Recent")
+        self.recent_menu = menus["recent"] = file_menu.addMenu("Open &Recent")
         file_menu.addSeparator()
         file_menu.addActions([acts["save"], acts["save_as"], acts["export"]])
         file_menu.addSeparator()
         file_menu.addAction(acts["quit"])
-        edit = bar.addMenu("&Edit")
+        edit = menus["edit"] = bar.addMenu("&Edit")
         edit.addActions([acts["undo"], acts["redo"]])
         edit.addSeparator()
         edit.addActions([acts["cut"], acts["copy"], acts["paste"], acts["delete"],
                          acts["rename"]])
         edit.addSeparator()
         edit.addActions([acts["select_all"], acts["find"]])
-        view = bar.addMenu("&View")
+        view = menus["view"] = bar.addMenu("&View")
         view.addActions([acts["zoom_in"], acts["zoom_out"], acts["zoom_reset"], acts["fit"]])
         view.addSeparator()
-        self.panels_menu = view.addMenu("&Panels")
-        design = bar.addMenu("&Design")
-        design.addActions([acts["check"], acts["generate"], acts["build"], acts["run"]])
+        menus["panels"] = view.addMenu("&Panels")
+        design = menus["design"] = bar.addMenu("&Design")
+        for key in DESIGN_MENU:
+            if key is None:
+                design.addSeparator()
+            else:
+                design.addAction(acts[key])
         self._rebuild_recent_menu()
 
     def _create_toolbar(self) -> None:
@@ -193,7 +193,7 @@ class MainWindow(QMainWindow):
         bar.setObjectName("mainToolbar")
         bar.setIconSize(QSize(16, 16))
         for key in ("new", "open", "save", None, "undo", "redo", None, "zoom_in", "zoom_out",
-                    "fit", None, "check"):
+                    "fit", None, "check", None, *DESIGN_TOOLBAR):
             if key is None:
                 bar.addSeparator()
             elif key in ("undo", "redo"):
@@ -231,48 +231,21 @@ class MainWindow(QMainWindow):
         self.actions[f"toolbar_{key}"] = twin
         return twin
 
-    def _dock(self, key: str, title: str, widget: QWidget, area: Qt.DockWidgetArea
-              ) -> QDockWidget:
-        dock = QDockWidget(title, self)
-        dock.setObjectName(f"{key}Dock")
-        dock.setWidget(widget)
-        self.addDockWidget(area, dock)
-        self.docks[key] = dock
-        self.panels_menu.addAction(dock.toggleViewAction())
-        return dock
-
     def _create_panels(self) -> None:
-        """The panels engineer's widgets, each as a dock; one that cannot load is left out
-        rather than taking the whole window down."""
-        Area = Qt.DockWidgetArea
-        specs = [
-            ("object_browser", "Object Browser", "fsc.designer.object_browser",
-             "ObjectBrowser", Area.LeftDockWidgetArea),
-            ("property_browser", "Properties", "fsc.designer.property_browser",
-             "PropertyBrowser", Area.RightDockWidgetArea),
-            ("problems", "Problems", "fsc.designer.problems_panel", "ProblemsPanel",
-             Area.BottomDockWidgetArea),
-        ]
-        import importlib
-
-        for key, title, module_name, class_name, area in specs:
-            try:
-                cls = getattr(importlib.import_module(module_name), class_name)
-            except (ImportError, AttributeError):
-                continue
-            widget = cls(self.document)
-            self.panels[key] = widget
-            self._dock(key, title, widget, area)
-        # a panel loaded by name (and left out when it cannot load): duck-typed
-        browser: Any = self.panels.get("property_browser")
-        if browser is not None and hasattr(browser, "placement"):
-            browser.placement = self.scene.spot_for
-            browser.drawn_rect = self.scene.state_rect
-        problems = self.panels.get("problems")
-        if problems is not None and hasattr(problems, "diagnosticActivated"):
-            problems.diagnosticActivated.connect(lambda d: self.reveal(d.element))
-        if problems is not None and hasattr(problems, "diagnosticOpened"):
-            problems.diagnosticOpened.connect(self.open_problem)
+        """Every panel of :data:`~fsc.designer.panels.PANELS` in its dock."""
+        for spec in PANELS:
+            widget = spec.factory(self)
+            dock = QDockWidget(spec.title, self)
+            dock.setObjectName(f"{spec.key}Dock")
+            dock.setWidget(widget)
+            self.addDockWidget(spec.area, dock)
+            if spec.tabify_with is not None:
+                front = self.docks[spec.tabify_with]
+                self.tabifyDockWidget(front, dock)
+                front.raise_()
+            self.panels[spec.key] = widget
+            self.docks[spec.key] = dock
+            self.menus["panels"].addAction(dock.toggleViewAction())
 
     # ---- the document --------------------------------------------------------------------
 
@@ -290,9 +263,8 @@ class MainWindow(QMainWindow):
         if self.scene.document is not document:
             self.scene.set_document(document)
         for panel in self.panels.values():
-            if getattr(panel, "document", None) is not document and hasattr(panel,
-                                                                             "set_document"):
-                panel.set_document(document)
+            if getattr(panel, "document", None) is not document:
+                cast(Panel, panel).set_document(document)
         document.modifiedChanged.connect(self._update_title)
         document.pathChanged.connect(self._update_title)
         document.changed.connect(self._problem_timer.start)
@@ -679,7 +651,7 @@ class MainWindow(QMainWindow):
         self.reveal(diagnostic.element)
         if (diagnostic.element and self.document.kind_of(diagnostic.element) == "transition"
                 and diagnostic.code not in self.NOT_ABOUT_CONDITIONS):
-            from fsc.designer.dct import open_diagnostic
+            from fsc.designer.design_menu import open_diagnostic
 
             open_diagnostic(self, diagnostic, self.document.machine)
 
@@ -708,36 +680,21 @@ class MainWindow(QMainWindow):
     def check(self) -> None:
         diagnostics = self.document.diagnostics()
         self._update_problem_count()
-        dock = self.docks.get("problems")
-        if dock is not None:
-            dock.show()
-            dock.raise_()
+        dock = self.docks["problems"]
+        dock.show()
+        dock.raise_()
         self.show_message("The design is clean" if not diagnostics
                           else problem_summary(diagnostics))
-
-    def register_design_hook(self, key: str, callback: Callable[[MainWindow], object]) -> None:
-        """Wire Generate, Build or Run (``key``) to ``callback(window)``."""
-        self._design_hooks[key] = callback
-        self.actions[key].setEnabled(True)
-        self.actions[key].setStatusTip("")
-
-    def _design_hook(self, key: str) -> None:
-        callback = self._design_hooks.get(key)
-        if callback is not None:
-            callback(self)
 
     # ---- layout and closing --------------------------------------------------------------
 
     def _default_layout(self) -> None:
         """Dock sizes for a first start (a saved layout replaces them)."""
         vertical, horizontal = Qt.Orientation.Vertical, Qt.Orientation.Horizontal
-        left = [d for k, d in self.docks.items() if k in ("toolbox", "object_browser")]
-        if len(left) == 2:
-            self.resizeDocks(left, [150, 600], vertical)
-        sides = [d for k, d in self.docks.items() if k in ("toolbox", "property_browser")]
-        self.resizeDocks(sides, [260, 330][:len(sides)], horizontal)
-        if "problems" in self.docks:
-            self.resizeDocks([self.docks["problems"]], [150], vertical)
+        docks = self.docks
+        self.resizeDocks([docks["toolbox"], docks["object_browser"]], [150, 600], vertical)
+        self.resizeDocks([docks["toolbox"], docks["property_browser"]], [260, 330], horizontal)
+        self.resizeDocks([docks["problems"]], [150], vertical)
 
     def _restore_layout(self) -> None:
         geometry, state = self.settings.layout()

@@ -126,6 +126,9 @@ class Toolbox(QWidget):
         button.setMinimumWidth(120)
         return button
 
+    def set_document(self, document) -> None:
+        """Nothing to do: the tools work on the scene, which follows the document itself."""
+
     def set_scene(self, scene: DiagramScene) -> None:
         if self.scene is not None:
             self.scene.modeChanged.disconnect(self._mode_changed)

@@ -27,17 +27,20 @@ def test_menus_hold_the_issues_commands_with_standard_shortcuts(window):
     assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Rename", "Select All",
                                  "Find…"]
     assert menus["View"] == ["Zoom In", "Zoom Out", "Actual Size", "Fit to Window", "Panels"]
-    assert menus["Design"][:4] == ["Check", "Generate", "Build", "Run"]
+    assert menus["Design"] == ["Check", "Generate", "Build", "Run", "Step", "Pause",
+                               "Reset Run", "Toggle Breakpoint", "Auto Layout"]
+    assert window.menus["design"].title() == "&Design"  # kept by id, not found by its label
     standard = QKeySequence.StandardKey
     for key, seq in [("new", standard.New), ("open", standard.Open), ("save", standard.Save),
                      ("undo", standard.Undo), ("redo", standard.Redo), ("copy", standard.Copy),
                      ("paste", standard.Paste), ("find", standard.Find)]:
         assert window.actions[key].shortcut() == QKeySequence(seq), key
-    # Generate/Build/Run call the hook the design-code-test part registers
-    called = []
-    window.register_design_hook("build", called.append)
-    window.actions["build"].trigger()
-    assert called == [window]
+    # the Design actions work from the start, each saying what it does
+    for key, shortcut in [("generate", "Ctrl+G"), ("build", "Ctrl+B"), ("run", "F5"),
+                          ("step", "F10"), ("pause", "F6"), ("breakpoint", "F9")]:
+        action = window.actions[key]
+        assert action.isEnabled() and action.shortcut() == QKeySequence(shortcut), key
+        assert action.statusTip() and "not available" not in action.statusTip()
 
 
 def test_panels_are_docked_and_follow_the_scene_selection(striker_window):

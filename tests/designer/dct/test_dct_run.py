@@ -12,9 +12,9 @@ from PySide6.QtGui import QKeySequence
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QCheckBox
 
-from fsc.run.simulator import Episode, Simulator, register_simulator, unregister_simulator
 from fsc.engine import Engine
 from fsc.layout import auto_layout
+from fsc.run.simulator import Episode, Simulator, register_simulator, unregister_simulator
 from fsc.trace import InputRobot
 
 
