@@ -14,13 +14,15 @@ type, and Qt hands an integral double over as an int.
 
 from __future__ import annotations
 
+from lxml import etree
 from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QObject, QUrl, Slot
 from PySide6.QtQml import QJSValue, QQmlComponent, QQmlEngine
 from PySide6.QtScxml import QScxmlStateMachine
 from PySide6.QtWidgets import QApplication
-from lxml import etree
 
 from fsc.io.scxml import FSC_NS, SCXML_NS
+
+TIME_KEY = "@time"
 
 _CONNECTION = b"""import QtQml
 import QtScxml
@@ -144,11 +146,14 @@ class QtScxmlRun:
     def step(self, robot: dict, now: float | None = None) -> dict:
         """One planner step; returns SPEC section 7's trace line (with 8.2's ``args``).
 
-        ``now`` is the step's time in seconds (SPEC 8.1); without it, ``k * period``.
+        ``now`` is the step's time in seconds (SPEC 8.1), also given as the key ``"@time"``
+        of ``robot`` (an inputs line); without either, ``k * period``.
         """
         before = self.active()
+        robot = dict(robot)
+        given = robot.pop(TIME_KEY, None)
         if now is None:
-            now = self.count * self.document.period
+            now = given if given is not None else self.count * self.document.period
         data_model = self.machine.dataModel()
         data_model.setScxmlProperty("robot", nest(robot), "")
         data_model.setScxmlProperty("fsc_now", float(now), "")

@@ -49,11 +49,13 @@ def choose_format(fmt: str | None, out: str) -> str:
     return fmt
 
 
-def _render(fmt: str, machine, profile, scale: float) -> bytes:
+def _render(fmt: str, opened, scale: float) -> bytes:
+    machine, profile = opened.machine, opened.profile
     if fmt == "scxml":
         from fsc.io.scxml import export_scxml
 
-        return export_scxml(machine, profile)
+        # the design as read: the export flattens its includes and marks them for the import
+        return export_scxml(opened.as_read, profile, design_path=opened.path)
     from fsc.io import pictures
 
     if fmt == "dot":
@@ -104,13 +106,12 @@ def command(file: str, fmt: str | None, out: str, scale: float) -> None:
         _show([error(exc.message, file=file, line=exc.line, column=exc.column,
                      code="unusable-input")])
         sys.exit(EXIT_UNUSABLE)
-    machine, profile = opened.machine, opened.profile
     _show(opened.diagnostics)
     if fmt == "scxml" and not opened.ok:
         click.echo(f"{file}: not exported: fix the errors above first", err=True)
         sys.exit(EXIT_ERRORS)
     try:
-        data = _render(fmt, machine, profile, scale)
+        data = _render(fmt, opened, scale)
     except FscError as exc:
         click.echo(f"{file}: error: {exc}", err=True)
         sys.exit(EXIT_ERRORS)

@@ -13,6 +13,12 @@ sends ``fsc.transition.ID`` so the host can write SPEC section 7's trace. Consta
 ``<data>``; layout is kept twice, in our own namespace (``fsc:x``...) for a lossless round trip
 and in Qt Creator's ``qt:editorinfo`` so that its editor shows the same diagram.
 
+SPEC section 8 adds one thing to the contract: the host also assigns ``fsc_now``, the step's
+time. Action arguments are ``<param>``s of the action's ``<send>``; ``state.time`` and
+``state.steps`` read per-state clock variables (:class:`_Clock`) that only designs using them
+get; includes are exported flattened with full ids; in decide-act order the actions run on an
+internal event ``fsc.step.act`` raised after the transition (or none) was taken.
+
 Import (:func:`import_scxml`) reads our own export back into an equal machine, and general
 SCXML by taking what maps onto an FSC (states, nesting, initial states, transitions with their
 conditions, constants with literal values, layout) and reporting everything else as a
@@ -32,24 +38,31 @@ from pathlib import Path
 
 from lxml import etree
 
-from fsc.conditions.analysis import analyse_condition
-from fsc.conditions.context import ConditionContext
-from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary
+from fsc.conditions.analysis import analyse_condition, analyse_expression
+from fsc.conditions.context import STATE_NAMES, ConditionContext
+from fsc.conditions.errors import ConditionError
+from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary, walk
+from fsc.conditions.parser import parse_condition
+from fsc.conditions.translate import StateNames
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError, FscError, ModelError
+from fsc.includes import resolve_includes
 from fsc.io.fsc_format import LoadResult, format_number
 from fsc.io.xmlsafe import ParsedXml, parse_xml
 from fsc.layout import apply_layout, auto_layout, design_boxes
 from fsc.model import (
+    DECIDE_ACT,
     Action,
     Constant,
     Machine,
+    Param,
     Source,
     State,
     Transition,
     is_identifier,
     parse_literal,
 )
+from fsc.platform.profile import DEFAULT_PERIOD
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
 FSC_NS = "https://fsc-designer.org/ns/scxml/1"
@@ -59,12 +72,20 @@ QT_NS = "http://www.qt.io/2015/02/scxml-ext"
 
 STEP_EVENT = "fsc.step"
 SELECT_EVENT = "fsc.step.select"
+ACT_EVENT = "fsc.step.act"
+"""decide-act order: raised after the transition (or none) was taken; the actions run on it."""
 ACTION_EVENT = "fsc.action."
 TRANSITION_EVENT = "fsc.transition."
 ROBOT = "robot"
 ACTIONS_COND = f"_event.name == '{STEP_EVENT}'"
 """Guard of the actions transition: only the host's event, not our internal one."""
 RAW_LANGS = ("ecmascript", "js", "javascript")
+NOW = "fsc_now"
+"""The step's time in seconds, assigned by the host before each step (SPEC section 8.1)."""
+STEP_COUNTER = "fsc_k"
+CLOCK_PREFIX = "fsc_"
+"""The export's own data model variables start so; a design constant may not."""
+
 """Raw conditions in these languages are passed to the SCXML ``cond`` verbatim."""
 
 # Names the ECMAScript data model or the language itself already uses: a constant with one of
@@ -86,14 +107,25 @@ class ScxmlExportError(FscError):
 _JS_FUNCTIONS = {"abs": "Math.abs", "min": "Math.min", "max": "Math.max"}
 
 
-def to_ecmascript(expr: Expr, context: ConditionContext | None = None) -> str:
+def to_ecmascript(expr: Expr, context: ConditionContext | None = None, *,
+                  state_names: StateNames | None = None) -> str:
     """ECMAScript source of a condition tree, fully parenthesised.
 
     The shared semantics hold in JavaScript as written: ``/`` is real division, ``%``
     truncates toward zero with the sign of the dividend (C's ``fmod``), ``&&``/``||``
     short-circuit, and ``==`` compares int with float by value. Names are read as written:
-    ``robot.ball.distance`` from the ``robot`` object, constants from their ``<data>``.
+    ``robot.ball.distance`` from the ``robot`` object, constants from their ``<data>``;
+    ``state.time`` and ``state.steps`` as ``state_names`` spells them (the export's clock
+    variables of the state that holds the condition; default: read from an object ``state``).
     """
+    return _to_js(expr, context,
+                  state_names if state_names is not None else _DEFAULT_STATE_NAMES)
+
+
+_DEFAULT_STATE_NAMES = {"time": "state.time", "steps": "state.steps"}
+
+
+def _to_js(expr: Expr, context: ConditionContext | None, names: StateNames) -> str:
     if isinstance(expr, Literal):
         if isinstance(expr.value, bool):
             return "true" if expr.value else "false"
@@ -101,23 +133,28 @@ def to_ecmascript(expr: Expr, context: ConditionContext | None = None) -> str:
             return str(expr.value)
         return repr(float(expr.value))
     if isinstance(expr, Name):
+        if expr.parts[0] == "state" and len(expr.parts) == 2:
+            spelling = names.get(expr.parts[1])
+            if spelling is None:
+                raise ScxmlExportError(f"'{expr.dotted}' cannot be read here")
+            return f"({spelling})"
         return expr.dotted
     if isinstance(expr, Unary):
-        return f"({expr.op}{to_ecmascript(expr.operand, context)})"
+        return f"({expr.op}{_to_js(expr.operand, context, names)})"
     if isinstance(expr, Binary):
-        return f"({to_ecmascript(expr.left, context)} {expr.op} " \
-               f"{to_ecmascript(expr.right, context)})"
+        left, right = _to_js(expr.left, context, names), _to_js(expr.right, context, names)
+        return f"({left} {expr.op} {right})"
     if isinstance(expr, Call):
         callee = _JS_FUNCTIONS.get(expr.func)
         if callee is None and context is not None:
             decl = context.functions.get(expr.func)
             if decl is not None:
-                callee = decl.extra.get("ecmascript") or None
+                callee = decl.ecmascript or None
         if callee is None:
             raise ScxmlExportError(
                 f"function {expr.func!r} has no ECMAScript spelling: give it one in the "
                 "platform profile (ecmascript = \"...\") to export this design to SCXML")
-        args = ", ".join(to_ecmascript(a, context) for a in expr.args)
+        args = ", ".join(_to_js(a, context, names) for a in expr.args)
         return f"{callee}({args})"
     raise TypeError(f"not a condition node: {expr!r}")
 
@@ -137,15 +174,22 @@ def _num(value: float) -> str:
     return format_number(value)
 
 
-def export_scxml(machine: Machine, profile=None) -> bytes:
+def export_scxml(machine: Machine, profile=None, *,
+                 design_path: str | os.PathLike[str] | None = None) -> bytes:
     """The W3C SCXML document of ``machine`` (deterministic bytes).
 
-    ``profile`` supplies platform constants (written as ``<data>`` after the design's own)
-    and the functions' ECMAScript spellings. Raises :class:`ScxmlExportError` listing every
-    condition that cannot run in ECMAScript.
+    ``profile`` supplies platform constants (written as ``<data>`` after the design's own),
+    the functions' ECMAScript spellings, the period and the actions' parameters.
+    ``design_path`` is the design's file: states that reuse a design (``src=``) are read
+    relative to it and exported flattened, with full ids. Raises :class:`ScxmlExportError`
+    listing every condition that cannot run in ECMAScript.
     """
-    context = ConditionContext.for_design(machine, profile)
-    problems: list[str] = []
+    resolution = resolve_includes(machine, design_path, profile=profile)
+    problems: list[str] = [f"{_where(d)}{d.message}" for d in resolution.diagnostics
+                           if d.is_error]
+    flat = resolution.machine
+    included = {s.id: s for s in machine.includes()}
+    context = ConditionContext.for_design(flat, profile)
     root = etree.Element(_q(SCXML_NS, "scxml"),
                          nsmap={None: SCXML_NS, "fsc": FSC_NS, "qt": QT_NS})
     root.set("version", "1.0")
@@ -161,13 +205,16 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
         root.set("initial", machine.initial)
     if machine.platform is not None:
         root.set(_q(FSC_NS, "platform"), machine.platform)
+    if machine.order is not None:
+        root.set(_q(FSC_NS, "order"), machine.order)
+    decide_act = flat.step_order == DECIDE_ACT
 
     datamodel = etree.SubElement(root, _q(SCXML_NS, "datamodel"))
     robot = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=ROBOT, expr="({})")
     robot.set(_q(FSC_NS, "role"), "robot")
     design_ids = set()
     for constant in machine.constants:
-        if constant.id in _JS_RESERVED or constant.id.startswith("_"):
+        if constant.id in _JS_RESERVED or constant.id.startswith(("_", CLOCK_PREFIX)):
             problems.append(f"constant {constant.id!r}: the name is reserved in SCXML's "
                             "ECMAScript data model; rename it")
         if constant.id in design_ids:
@@ -187,24 +234,49 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
 
     # SCXML gives states and <data> one xs:ID space: a state named like a constant (or like
     # the robot variable) would make a document that is not valid SCXML
-    state_ids = machine.state_ids()
+    state_ids = flat.state_ids()
     for data_id in sorted(state_ids & {str(d.get("id")) for d in datamodel}):
         problems.append(f"state {data_id!r} has the id of a data model variable (a constant or "
                         "'robot'); SCXML gives states and data one id space: rename one")
 
-    boxes = design_boxes(machine)
+    clock = _Clock.of(flat, context)
+    if clock.used:
+        root.set(_q(FSC_NS, "period"), _num(_period(profile)))
+        clock.declare(datamodel, decide_act)
+    boxes = design_boxes(flat)
+    parents = {c.id: s for s in flat.all_states() for c in s.children}
+
+    def descends(state_id: str | None, ancestor: State) -> bool:
+        while state_id is not None and state_id in parents:
+            state_id = parents[state_id].id
+            if state_id == ancestor.id:
+                return True
+        return False
+
+    def sends(parent: etree._Element, chain: list[State]) -> None:
+        for owner in chain:
+            for a in owner.actions:
+                send = etree.SubElement(parent, _q(SCXML_NS, "send"),
+                                        event=ACTION_EVENT + a.id)
+                send.set(_q(FSC_NS, "state"), owner.id)
+                _action_params(send, owner, a, profile, context, clock, problems)
 
     def state(parent: etree._Element, s: State, chain: list[State],
               origin: tuple[float, float]) -> None:
         e = etree.SubElement(parent, _q(SCXML_NS, "state"), id=s.id)
         if s.initial is not None:
             e.set("initial", s.initial)
+        include = included.get(s.id)
+        written = include or s  # an include's size as its own file gives it, if at all
         e.set(_q(FSC_NS, "x"), _num(s.x))
         e.set(_q(FSC_NS, "y"), _num(s.y))
-        if s.w is not None:
-            e.set(_q(FSC_NS, "w"), _num(s.w))
-        if s.h is not None:
-            e.set(_q(FSC_NS, "h"), _num(s.h))
+        if written.w is not None:
+            e.set(_q(FSC_NS, "w"), _num(written.w))
+        if written.h is not None:
+            e.set(_q(FSC_NS, "h"), _num(written.h))
+        if include is not None:
+            # the import takes the state back as the include it is, not its flattened contents
+            e.set(_q(FSC_NS, "src"), str(include.src))
         box = boxes[s.id]
         # Qt Creator: item position relative to the parent item, then the box around it.
         info = etree.SubElement(e, _q(QT_NS, "editorinfo"))
@@ -212,41 +284,237 @@ def export_scxml(machine: Machine, profile=None) -> bytes:
             box.x - origin[0], box.y - origin[1], -box.w / 2, -box.h / 2, box.w, box.h)))
         info.set("scenegeometry", ";".join(_num(round(v, 2)) for v in (
             box.x, box.y, box.x - box.w / 2, box.y - box.h / 2, box.w, box.h)))
+        if include is not None:
+            for p in include.overrides:
+                etree.SubElement(e, _q(FSC_NS, "override"), name=p.name, expr=p.expr)
+        clock.on_entry(e, s, decide_act)
         chain = chain + [s]
         if not s.children:
-            actions = etree.SubElement(e, _q(SCXML_NS, "transition"), event=STEP_EVENT,
-                                       cond=ACTIONS_COND)
-            actions.set(_q(FSC_NS, "role"), "actions")
-            for owner in chain:
-                for a in owner.actions:
-                    send = etree.SubElement(actions, _q(SCXML_NS, "send"),
-                                            event=ACTION_EVENT + a.id)
-                    send.set(_q(FSC_NS, "state"), owner.id)
-            etree.SubElement(actions, _q(SCXML_NS, "raise"), event=SELECT_EVENT)
+            if decide_act:
+                select = etree.SubElement(e, _q(SCXML_NS, "transition"), event=STEP_EVENT,
+                                          cond=ACTIONS_COND)
+                select.set(_q(FSC_NS, "role"), "select")
+                clock.start_step(select, chain, decide_act)
+                etree.SubElement(select, _q(SCXML_NS, "raise"), event=SELECT_EVENT)
+                actions = etree.SubElement(e, _q(SCXML_NS, "transition"), event=ACT_EVENT)
+                actions.set(_q(FSC_NS, "role"), "actions")
+                clock.mark_entries(actions, chain)
+                sends(actions, chain)
+                clock.end_step(actions)
+            else:
+                actions = etree.SubElement(e, _q(SCXML_NS, "transition"), event=STEP_EVENT,
+                                           cond=ACTIONS_COND)
+                actions.set(_q(FSC_NS, "role"), "actions")
+                clock.start_step(actions, chain, decide_act)
+                sends(actions, chain)
+                etree.SubElement(actions, _q(SCXML_NS, "raise"), event=SELECT_EVENT)
         for t in s.transitions:
             te = etree.SubElement(e, _q(SCXML_NS, "transition"), event=STEP_EVENT)
-            cond = _transition_cond(s, t, context, problems)
+            cond = _transition_cond(s, t, context, clock, problems)
             if cond:
                 te.set("cond", cond)
             if t.target is not None:
                 te.set("target", t.target)
+                if descends(t.target, s):
+                    # SPEC section 2 keeps the source when its descendant is the target;
+                    # SCXML's default (external) transition would exit and re-enter it
+                    te.set("type", "internal")
             te.set(_q(FSC_NS, "id"), t.id)
             if t.cond and t.cond != cond:
                 te.set(_q(FSC_NS, "cond"), t.cond)
             if t.lang is not None:
                 te.set(_q(FSC_NS, "lang"), t.lang)
             etree.SubElement(te, _q(SCXML_NS, "send"), event=TRANSITION_EVENT + t.id)
+            if decide_act:
+                etree.SubElement(te, _q(SCXML_NS, "raise"), event=ACT_EVENT)
+        if decide_act and len(chain) == 1:
+            # no transition of the chain was taken: the actions run all the same
+            idle = etree.SubElement(e, _q(SCXML_NS, "transition"), event=SELECT_EVENT)
+            idle.set(_q(FSC_NS, "role"), "idle")
+            etree.SubElement(idle, _q(SCXML_NS, "raise"), event=ACT_EVENT)
         for child in s.children:
             state(e, child, chain, (box.x, box.y))
 
-    for s in machine.states:
+    for s in flat.states:
         state(root, s, [], (0.0, 0.0))
-    problems += _initial_problems(machine)
+    problems += _initial_problems(flat)
     if problems:
         raise ScxmlExportError("cannot export to SCXML:\n  " + "\n  ".join(problems))
     etree.indent(root, space="  ")
     return (b'<?xml version="1.0" encoding="UTF-8"?>\n'
             + etree.tostring(root, encoding="utf-8") + b"\n")
+
+
+def _where(d: Diagnostic) -> str:
+    return f"{d.file}:{d.line}:{d.column}: " if d.file and d.line else ""
+
+
+def _period(profile) -> float:
+    return profile.period if profile is not None else DEFAULT_PERIOD
+
+
+def _reads_state(text: str, lang: str | None = None) -> set[str]:
+    """Which of ``state.time`` / ``state.steps`` an expression reads (``time``, ``steps``)."""
+    if lang is not None or not text:
+        return set()
+    try:
+        expr = parse_condition(text)
+    except ConditionError:
+        return set()
+    if expr is None:
+        return set()
+    return {n.parts[1] for n in walk(expr) if isinstance(n, Name) and len(n.parts) == 2
+            and n.parts[0] == "state" and n.parts[1] in STATE_NAMES}
+
+
+@dataclass
+class _Clock:
+    """SPEC section 8.1 in the data model, for the states whose conditions or parameters read
+    ``state.time`` or ``state.steps``: each such state's entry step (``fsc_e_ID``, set by its
+    ``<onentry>``) and, for ``state.time``, the time of that step (``fsc_t_ID``, set when that
+    step begins: in act-decide order it is the step after the transition, whose time the host
+    has not given yet). ``fsc_k`` counts the steps; the host gives ``fsc_now``. A design that
+    reads neither gets none of this markup."""
+
+    entry: dict[str, str] = field(default_factory=dict)
+    """State id -> data id of its entry step."""
+    since: dict[str, str] = field(default_factory=dict)
+    """State id -> data id of its entry step's time (only states that read state.time)."""
+
+    @classmethod
+    def of(cls, machine: Machine, context: ConditionContext) -> _Clock:
+        reads: dict[str, set[str]] = {}
+        for s in machine.all_states():
+            names: set[str] = set()
+            for t in s.transitions:
+                names |= _reads_state(t.cond, t.lang)
+            for a in s.actions:
+                for p in a.params:
+                    names |= _reads_state(p.expr)
+            if names:
+                reads[s.id] = names
+        clock = cls()
+        taken: set[str] = set()
+        for sid, names in reads.items():  # document order: deterministic names
+            base = re.sub(r"[^A-Za-z0-9_]", "_", sid)
+            name, n = base, 1
+            while name in taken:
+                n += 1
+                name = f"{base}_{n}"
+            taken.add(name)
+            clock.entry[sid] = f"{CLOCK_PREFIX}e_{name}"
+            if "time" in names:
+                clock.since[sid] = f"{CLOCK_PREFIX}t_{name}"
+        return clock
+
+    @property
+    def used(self) -> bool:
+        return bool(self.entry)
+
+    def names(self, state_id: str) -> dict[str, str]:
+        """ECMAScript for ``state.time`` / ``state.steps`` of ``state_id``."""
+        out = {"steps": f"{STEP_COUNTER} - {self.entry[state_id]}"} \
+            if state_id in self.entry else {}
+        if state_id in self.since:
+            out["time"] = f"{NOW} - {self.since[state_id]}"
+        return out
+
+    def declare(self, datamodel: etree._Element, decide_act: bool) -> None:
+        now = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=NOW, expr="0")
+        now.set(_q(FSC_NS, "role"), "now")
+        # act-decide counts each step at its start, decide-act at its end: either way the
+        # counter is the step's number k while its conditions and parameters are evaluated
+        counter = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=STEP_COUNTER,
+                                   expr="0" if decide_act else "-1")
+        counter.set(_q(FSC_NS, "role"), "step")
+        for sid, data_id in self.entry.items():
+            data = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=data_id, expr="0")
+            data.set(_q(FSC_NS, "role"), "entry")
+            data.set(_q(FSC_NS, "state"), sid)
+            if sid in self.since:
+                data = etree.SubElement(datamodel, _q(SCXML_NS, "data"), id=self.since[sid],
+                                        expr="0")
+                data.set(_q(FSC_NS, "role"), "since")
+                data.set(_q(FSC_NS, "state"), sid)
+
+    def on_entry(self, e: etree._Element, s: State, decide_act: bool) -> None:
+        if s.id not in self.entry:
+            return
+        onentry = etree.SubElement(e, _q(SCXML_NS, "onentry"))
+        onentry.set(_q(FSC_NS, "role"), "clock")
+        # entered in step k: act-decide runs its actions from k + 1, decide-act at once
+        etree.SubElement(onentry, _q(SCXML_NS, "assign"), location=self.entry[s.id],
+                         expr=STEP_COUNTER if decide_act else f"{STEP_COUNTER} + 1")
+
+    def start_step(self, parent: etree._Element, chain: list[State], decide_act: bool
+                   ) -> None:
+        if not self.used:
+            return
+        if not decide_act:
+            etree.SubElement(parent, _q(SCXML_NS, "assign"), location=STEP_COUNTER,
+                             expr=f"{STEP_COUNTER} + 1")
+        self.mark_entries(parent, chain)
+
+    def mark_entries(self, parent: etree._Element, chain: list[State]) -> None:
+        """The states of ``chain`` whose entry step is this one learn its time."""
+        for s in chain:
+            if s.id in self.since:
+                check = etree.SubElement(parent, _q(SCXML_NS, "if"),
+                                         cond=f"{self.entry[s.id]} == {STEP_COUNTER}")
+                etree.SubElement(check, _q(SCXML_NS, "assign"), location=self.since[s.id],
+                                 expr=NOW)
+
+    def end_step(self, parent: etree._Element) -> None:
+        if self.used:
+            etree.SubElement(parent, _q(SCXML_NS, "assign"), location=STEP_COUNTER,
+                             expr=f"{STEP_COUNTER} + 1")
+
+
+def _action_params(send: etree._Element, owner: State, action: Action, profile,
+                   context: ConditionContext, clock: _Clock, problems: list[str]) -> None:
+    """The action's arguments as ``<param>``s of its ``<send>``: what the design gives, then
+    the profile's defaults (``fsc:default``), in the profile's declaration order (document
+    order without a platform); ``fsc:type`` tells the host the type ECMAScript cannot."""
+    where = f"action {action.id!r} of state {owner.id!r}"
+    decl = profile.actions.get(action.id) if profile is not None else None
+    declared = decl.params if decl is not None else {}
+    given = {p.name: p for p in action.params}
+    names = list(declared) + [p.name for p in action.params if p.name not in declared]
+    # where the design lists its arguments in another order, the import needs it back
+    position = {p.name: i for i, p in enumerate(action.params)}
+    reordered = [n for n in names if n in given] != [p.name for p in action.params]
+    for name in names:
+        p = given.get(name)
+        param_decl = declared.get(name)
+        if p is None:
+            if param_decl is None or param_decl.default is None:
+                problems.append(f"{where}: parameter {name!r} has no value and no default")
+                continue
+            text, default = _literal(param_decl.default), True
+        else:
+            text, default = p.expr, False
+        analysis = analyse_expression(text, context=context,
+                                      expected=param_decl.type if param_decl else None)
+        if analysis.expr is None or analysis.errors:
+            message = analysis.errors[0].message if analysis.errors else "it does not parse"
+            problems.append(f"{where}: parameter {name!r} = {text!r}: {message}")
+            continue
+        try:
+            js = to_ecmascript(analysis.expr, context, state_names=clock.names(owner.id))
+        except ScxmlExportError as exc:
+            problems.append(f"{where}: parameter {name!r}: {exc}")
+            continue
+        param = etree.SubElement(send, _q(SCXML_NS, "param"), name=name, expr=js)
+        kind = param_decl.type if param_decl is not None else analysis.type
+        if kind in ("bool", "int", "float"):
+            param.set(_q(FSC_NS, "type"), kind)
+        if default:
+            param.set(_q(FSC_NS, "default"), "true")
+            continue
+        if text != js:
+            param.set(_q(FSC_NS, "expr"), text)  # as written, for the import
+        if reordered:
+            param.set(_q(FSC_NS, "at"), str(position[name]))
 
 
 def _literal(value: bool | int | float) -> str:
@@ -282,7 +550,7 @@ def _initial_problems(machine: Machine) -> list[str]:
 
 
 def _transition_cond(source: State, t: Transition, context: ConditionContext,
-                     problems: list[str]) -> str:
+                     clock: _Clock, problems: list[str]) -> str:
     where = f"transition {t.id!r} of state {source.id!r}"
     if t.lang is not None:
         if t.lang.lower() in RAW_LANGS:
@@ -300,7 +568,7 @@ def _transition_cond(source: State, t: Transition, context: ConditionContext,
         problems.append(f"{where}: condition {t.cond!r}: {message}")
         return ""
     try:
-        return to_ecmascript(analysis.expr, context)
+        return to_ecmascript(analysis.expr, context, state_names=clock.names(source.id))
     except ScxmlExportError as exc:
         problems.append(f"{where}: {exc}")
         return ""
@@ -448,6 +716,8 @@ class _Importer:
                         if isinstance(e.tag, str) for k in e.attrib)
         machine = Machine(name=root.get(_q(FSC_NS, "name"), root.get("name", "")), source=src)
         machine.platform = root.get(_q(FSC_NS, "platform"))
+        if self.ours:
+            machine.order = root.get(_q(FSC_NS, "order"))
         datamodel = root.get("datamodel")
         if datamodel not in (None, "ecmascript", "null"):
             self.say(warning, f"datamodel {datamodel!r}: conditions are kept as written and "
@@ -536,6 +806,9 @@ class _Importer:
             self.unsupported(element, f"final state {sid!r}", sid,
                              "imported as an ordinary state; no done event is raised")
         pos = self.position(element, state, parent_pos)
+        if self.ours and element.get(_q(FSC_NS, "src")) is not None:
+            self.include(element, state)
+            return state
         initial = element.get("initial")
         if initial:
             state.initial = self.initial_ref(initial, element)
@@ -545,6 +818,9 @@ class _Importer:
             ns, local = _local(child)
             if ns == QT_NS:
                 continue  # layout: read by position()
+            if self.ours and ns == SCXML_NS and local == "onentry" \
+                    and child.get(_q(FSC_NS, "role")) == "clock":
+                continue  # the export's time keeping (SPEC section 8.1)
             if ns not in (SCXML_NS, None):
                 self.say(note, f"element <{child.tag}> of another namespace ignored", child,
                          "scxml-foreign", sid)
@@ -613,6 +889,31 @@ class _Importer:
             self.positioned[state.id] = False
         return item_pos
 
+    def include(self, element: etree._Element, state: State) -> None:
+        """Our export of a state that reuses a design: its ``src``, overrides, own actions
+        and transitions come back; its contents, which the export flattened in from the
+        sub-design, do not (they are the other file's)."""
+        state.src = element.get(_q(FSC_NS, "src"))
+        inner = [c for c in element.iter(_q(SCXML_NS, "state")) if c is not element]
+        for child in element:
+            if not isinstance(child.tag, str):
+                continue
+            if child.tag == _q(FSC_NS, "override"):
+                state.overrides.append(Param(child.get("name") or "", child.get("expr") or "",
+                                             source=self.source(child)))
+            elif child.tag == _q(SCXML_NS, "transition") \
+                    and child.get(_q(FSC_NS, "role")) is None:
+                self.transition(child, state)
+        # the including state's own actions (and its ancestors') are sent by every leaf
+        # inside it: the first leaf tells them
+        leaves = [c for c in inner if not any(isinstance(g.tag, str) and g.tag == c.tag
+                                              for g in c)]
+        prefix = f"{element.get('id')}."
+        for leaf in leaves[:1]:
+            for t in leaf.iterchildren(_q(SCXML_NS, "transition")):
+                if t.get(_q(FSC_NS, "role")) == "actions":
+                    self.actions_transition(t, state, skip=prefix)
+
     def initial_element(self, element: etree._Element, state: State) -> None:
         transition = next((c for c in element if isinstance(c.tag, str)
                            and _local(c)[1] == "transition"), None)
@@ -627,9 +928,12 @@ class _Importer:
                                  state.id, "executable content is not imported")
 
     def transition(self, element: etree._Element, state: State) -> None:
-        if element.get(_q(FSC_NS, "role")) == "actions":
+        role = element.get(_q(FSC_NS, "role")) if self.ours else None
+        if role == "actions":
             self.actions_transition(element, state)
             return
+        if role in ("select", "idle"):
+            return  # the export's phases of a decide-act step (SPEC section 8.4)
         event = element.get("event")
         tid = element.get(_q(FSC_NS, "id"))
         if tid is None or not is_identifier(tid):
@@ -653,6 +957,8 @@ class _Importer:
             if (self.ours and local == "send"
                     and (content.get("event") or "").startswith(TRANSITION_EVENT)):
                 continue  # our own report of the taken transition
+            if self.ours and local == "raise" and content.get("event") == ACT_EVENT:
+                continue  # decide-act: the actions run after the transition
             self.unsupported(content, f"<{local}> in a transition", state.id,
                              "executable content is not imported")
         targets = (element.get("target") or "").split()
@@ -663,8 +969,11 @@ class _Importer:
         self.pending.append(_Pending(t, targets[:1], element, state.id))
         state.transitions.append(t)
 
-    def actions_transition(self, element: etree._Element, state: State) -> None:
-        """Our export's per-leaf transition: its sends are the actions of the leaf's chain."""
+    def actions_transition(self, element: etree._Element, state: State,
+                           skip: str | None = None) -> None:
+        """Our export's per-leaf transition: its sends are the actions of the leaf's chain,
+        their ``<param>``s the actions' arguments (without the profile's defaults, which the
+        export fills in). ``skip``: owners with this prefix (an include's own states)."""
         for send in element:
             if not isinstance(send.tag, str) or _local(send)[1] != "send":
                 continue
@@ -672,7 +981,20 @@ class _Importer:
             owner = send.get(_q(FSC_NS, "state"))
             if not event.startswith(ACTION_EVENT) or owner is None:
                 continue
+            if skip is not None and owner.startswith(skip):
+                continue
             action = Action(event[len(ACTION_EVENT):], source=self.source(send))
+            placed: list[tuple[int, Param]] = []
+            for param in send.iterchildren(_q(SCXML_NS, "param")):
+                if param.get(_q(FSC_NS, "default")) == "true":
+                    continue
+                at = param.get(_q(FSC_NS, "at"), "")
+                placed.append((int(at) if at.isdigit() else len(placed), Param(
+                    param.get("name") or "",
+                    param.get(_q(FSC_NS, "expr"), param.get("expr") or ""),
+                    source=self.source(param))))
+            # the export writes the profile's order; fsc:at is the design's
+            action.params = [p for _, p in sorted(placed, key=lambda pair: pair[0])]
             self.chain_actions.setdefault(state.id, []).append((owner, action))
 
     def datamodel(self, element: etree._Element) -> list[Constant]:
@@ -685,7 +1007,7 @@ class _Importer:
                          data, "scxml-unknown")
                 continue
             role = data.get(_q(FSC_NS, "role"))
-            if role in ("robot", "platform"):
+            if role in ("robot", "platform", "now", "step", "entry", "since"):
                 continue  # written by our export for the host; not part of the design
             constant = self.constant(data)
             if constant is not None:
