@@ -55,6 +55,7 @@ from PySide6.QtWidgets import (
 )
 
 from fsc.conditions import ConditionContext, analyse_condition, completions
+from fsc.conditions.analysis import ConditionAnalysis
 
 # Raw-code languages offered besides the checked condition language (SPEC section 4).
 LANGUAGES: list[tuple[str, str | None]] = [
@@ -217,10 +218,14 @@ class ConditionEdit(QPlainTextEdit):
     def issues(self) -> list[Issue]:
         return list(self._issues)
 
+    def analyse(self, text: str) -> ConditionAnalysis:
+        """The analysis :meth:`check` shows (a parameter's field analyses an expression)."""
+        return analyse_condition(text, lang=self._lang, context=self._context)
+
     def check(self) -> list[Issue]:
         """Analyse the text, underline its issues and emit ``issuesChanged``."""
         text = self.toPlainText()
-        analysis = analyse_condition(text, lang=self._lang, context=self._context)
+        analysis = self.analyse(text)
         issues = []
         for issue in analysis.issues:
             start = max(0, min(issue.start, len(text)))

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 from PySide6.QtGui import QUndoCommand
 
 from fsc.errors import ModelError
-from fsc.model import Constant, Machine, RemovedState, State, Transition
+from fsc.model import Constant, Machine, Param, RemovedState, State, Transition
 
 if TYPE_CHECKING:
     from fsc.designer.document import Document
@@ -507,13 +507,20 @@ class MoveTransitionCommand(EditCommand):
 
 class AddActionCommand(EditCommand):
     def __init__(self, document: Document, state_id: str, action_id: str,
-                 index: int | None = None) -> None:
+                 index: int | None = None, params: list[Param] | None = None) -> None:
         super().__init__(document, f"Add action {action_id} to {state_id}")
         self.state_id, self.action_id, self.index = state_id, action_id, index
+        self.params = [Param(p.name, p.expr) for p in params or ()]
         self.at = 0
 
     def apply(self) -> None:
         self.at = self.machine.add_action(self.state_id, self.action_id, self.index)
+        if self.params:
+            try:
+                self.machine.set_action_params(self.state_id, self.at, self.params)
+            except ModelError:
+                self.machine.remove_action(self.state_id, self.at)
+                raise
 
     def revert(self) -> None:
         self.machine.remove_action(self.state_id, self.at)
@@ -527,12 +534,15 @@ class RemoveActionCommand(EditCommand):
         super().__init__(document, f"Remove action from {state_id}")
         self.state_id, self.index = state_id, index
         self.action_id = ""
+        self.params: list[Param] = []
 
     def apply(self) -> None:
-        self.action_id = self.machine.remove_action(self.state_id, self.index).id
+        removed = self.machine.remove_action(self.state_id, self.index)
+        self.action_id, self.params = removed.id, removed.params
 
     def revert(self) -> None:
-        self.machine.add_action(self.state_id, self.action_id, self.index)
+        at = self.machine.add_action(self.state_id, self.action_id, self.index)
+        self.machine.set_action_params(self.state_id, at, self.params)  # its arguments too
 
     def change(self) -> Change:
         return Change(content={self.state_id})
@@ -554,7 +564,45 @@ class MoveActionCommand(EditCommand):
         return Change(content={self.state_id})
 
 
+class SetActionParamsCommand(EditCommand):
+    """Give the action at ``index`` of a state these arguments (SPEC section 8.2)."""
+
+    def __init__(self, document: Document, state_id: str, index: int,
+                 params: list[Param]) -> None:
+        super().__init__(document, f"Set arguments of an action of {state_id}")
+        self.state_id, self.index = state_id, index
+        self.params = [Param(p.name, p.expr) for p in params]
+        self.old: list[Param] = []
+
+    def apply(self) -> None:
+        self.old = self.machine.set_action_params(self.state_id, self.index, self.params)
+
+    def revert(self) -> None:
+        self.machine.set_action_params(self.state_id, self.index, self.old)
+
+    def change(self) -> Change:
+        return Change(content={self.state_id})
+
+
 # ---- the machine -------------------------------------------------------------------------
+
+
+class SetOrderCommand(EditCommand):
+    """The machine's step order (SPEC section 8.4); None: not written, act-decide."""
+
+    def __init__(self, document: Document, order: str | None) -> None:
+        super().__init__(document, "Set step order")
+        self.order = order
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        self.old = self.machine.set_order(self.order)
+
+    def revert(self) -> None:
+        self.machine.set_order(self.old)
+
+    def change(self) -> Change:
+        return Change(content={""})
 
 
 class SetMachineNameCommand(EditCommand):

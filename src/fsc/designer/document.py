@@ -22,7 +22,7 @@ from fsc.designer import commands as cmd
 from fsc.designer.commands import Change, EditCommand
 from fsc.diagnostics import Diagnostic
 from fsc.errors import FscError, ModelError
-from fsc.model import Action, Machine, State, Transition
+from fsc.model import Action, Machine, Param, State, Transition
 
 if TYPE_CHECKING:
     from fsc.platform.profile import Profile
@@ -284,17 +284,29 @@ class Document(QObject):
         if old_index != new_index:
             self._push(cmd.MoveActionCommand(self, state_id, old_index, new_index))
 
-    def set_actions(self, state_id: str, action_ids: list[str]) -> None:
-        """Replace a state's actions with ``action_ids`` as one undo step."""
+    def set_actions(self, state_id: str, actions: list[str] | list[Action]) -> None:
+        """Replace a state's actions as one undo step: ids, or actions with their arguments
+        (an id alone keeps no arguments)."""
         state = self.machine.state(state_id)
-        if [a.id for a in state.actions] == action_ids:
+        wanted = [a if isinstance(a, Action) else Action(a) for a in actions]
+        if state.actions == wanted:
             return
         macro = cmd.StepMacroCommand(self, f"Set actions of {state_id}")
         for i in range(len(state.actions) - 1, -1, -1):
             macro.add(cmd.RemoveActionCommand(self, state_id, i))
-        for action_id in action_ids:
-            macro.add(cmd.AddActionCommand(self, state_id, action_id))
+        for action in wanted:
+            macro.add(cmd.AddActionCommand(self, state_id, action.id, params=action.params))
         self._push(macro)
+
+    def set_action_params(self, state_id: str, index: int, params: list[Param]) -> None:
+        """The arguments of the action at ``index`` (one undo step)."""
+        if self.machine.state(state_id).actions[index].params != params:
+            self._push(cmd.SetActionParamsCommand(self, state_id, index, params))
+
+    def set_order(self, order: str | None) -> None:
+        """The step order (SPEC section 8.4); None: not written (act-decide)."""
+        if order != self.machine.order:
+            self._push(cmd.SetOrderCommand(self, order))
 
     # ---- edits: the machine --------------------------------------------------------------
 

@@ -113,7 +113,7 @@ class StateItem(QGraphicsItem):
         self._size = (rect.width(), rect.height())
         self._composite = state.is_composite
         self._initial = scene.is_initial(self.element_id)
-        self._actions = [a.id for a in state.actions]
+        self._actions = [action_text(a) for a in state.actions]
         self.setPos(rect.topLeft())
         self.setZValue(scene.depth(self.element_id) * 10.0)
         self.setToolTip(self._tooltip())
@@ -236,9 +236,27 @@ class StateItem(QGraphicsItem):
         super().hoverMoveEvent(event)
 
 
+ARGUMENTS_SHOWN = 48
+"""An action line longer than this many characters is cut (its tooltip has it whole)."""
+
+
+def action_text(action, limit: int | None = None) -> str:
+    """``GoToPose(x=robot.ball.x, speed=0.5)``: an action with the arguments the design gives
+    (SPEC section 8.2); just the id without any. Cut to ``limit`` characters with an
+    ellipsis."""
+    if not action.params:
+        return action.id
+    text = f"{action.id}({', '.join(f'{p.name}={p.expr}' for p in action.params)})"
+    if limit is not None and len(text) > limit:
+        text = text[:limit - 2] + "\u2026)"
+    return text
+
+
 def _action_lines(actions: list[str]) -> list[str]:
+    actions = [a if len(a) <= ARGUMENTS_SHOWN else a[:ARGUMENTS_SHOWN - 2] + "\u2026)"
+               for a in actions]
     if len(actions) <= MAX_ACTION_LINES:
-        return list(actions)
+        return actions
     return actions[:MAX_ACTION_LINES - 1] + [f"+{len(actions) - MAX_ACTION_LINES + 1} more"]
 
 
@@ -246,7 +264,7 @@ def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, floa
     """Size of an atomic state's box: wide enough for its id and actions."""
     title = metrics or QFontMetricsF(TITLE_FONT)
     small = QFontMetricsF(SMALL_FONT)
-    lines = _action_lines([a.id for a in state.actions])
+    lines = _action_lines([action_text(a) for a in state.actions])
     width = max([title.horizontalAdvance(state.id) + 28]
                 + [small.horizontalAdvance(line) + 24 for line in lines] + [STATE_MIN_W])
     height = TITLE_H + 8 + ACTION_H * len(lines) if lines else TITLE_H + 14

@@ -47,8 +47,9 @@ from PySide6.QtWidgets import (
 
 from fsc.designer.action_selector import edit_actions
 from fsc.designer.code_editor import edit_condition
+from fsc.designer.items import action_text
 from fsc.errors import FscError, ModelError
-from fsc.model import is_identifier
+from fsc.model import ACT_DECIDE, DECIDE_ACT, is_identifier
 from fsc.platform import builtin_profile_names
 
 if TYPE_CHECKING:
@@ -310,6 +311,17 @@ class PropertyBrowser(QWidget):
         self.platform_info = QLabel()
         self.platform_info.setWordWrap(True)
         form.addRow("", self.platform_info)
+        # SPEC section 8.4: ChoiceComboBox, so browsing the closed box is not an edit
+        self.machine_order = ChoiceComboBox()
+        self.machine_order.setObjectName("machineOrder")
+        self.machine_order.addItem("act-decide: act, then choose the transition", ACT_DECIDE)
+        self.machine_order.addItem("decide-act: choose, then act in the new state",
+                                   DECIDE_ACT)
+        self.machine_order.setToolTip(
+            "The step order. act-decide (the paper's): a step runs the active states' actions, "
+            "then takes a transition. decide-act (CABSL, XABSL): a step takes a transition "
+            "first, then runs the actions of the states now active.")
+        form.addRow("Step order:", self.machine_order)
         form.addRow("Constants:", self.constants)
         form.addRow("", _row(self.add_constant_button, self.remove_constant_button))
         self.stack.addWidget(self.machine_page)
@@ -317,6 +329,7 @@ class PropertyBrowser(QWidget):
         self.machine_name.editingFinished.connect(self._name_edited)
         self.machine_platform.committed.connect(lambda _i: self._platform_edited())
         platform_edit.editingFinished.connect(self._platform_edited)
+        self.machine_order.committed.connect(lambda _i: self._order_chosen())
         self.constants.cellChanged.connect(self._constant_cell_changed)
         self.add_constant_button.clicked.connect(self.add_constant)
         self.remove_constant_button.clicked.connect(self.remove_constant)
@@ -397,7 +410,7 @@ class PropertyBrowser(QWidget):
         combo.setCurrentIndex(max(0, combo.findData(parent.id if parent else None)))
         combo.settle()
         self.state_actions.clear()
-        self.state_actions.addItems([a.id for a in state.actions] or ["(no actions)"])
+        self.state_actions.addItems([action_text(a) for a in state.actions] or ["(no actions)"])
         self.state_x.setValue(state.x)
         self.state_y.setValue(state.y)
         composite = state.is_composite or state.w is not None
@@ -454,6 +467,8 @@ class PropertyBrowser(QWidget):
             self.platform_info.setText("not loaded: see the Problems panel")
         else:
             self.platform_info.setText("none: conditions are checked for syntax only")
+        self.machine_order.setCurrentIndex(self.machine_order.findData(machine.step_order))
+        self.machine_order.settle()
         self.constants.setRowCount(len(machine.constants))
         for row, constant in enumerate(machine.constants):
             for column, text in ((0, constant.id), (1, constant.expr)):
@@ -570,6 +585,14 @@ class PropertyBrowser(QWidget):
         ref = self.machine_platform.currentText().strip() or None
         if ref != self.document.machine.platform:
             self._apply(self.document.set_platform, ref)
+
+    def _order_chosen(self) -> None:
+        if self._filling or self.document is None:
+            return
+        chosen = self.machine_order.currentData()
+        if chosen != self.document.machine.step_order:
+            # the default is not written into the file: act-decide is "no order attribute"
+            self._apply(self.document.set_order, None if chosen == ACT_DECIDE else chosen)
 
     def _constant_cell_changed(self, row: int, column: int) -> None:
         if self._filling or self.document is None:

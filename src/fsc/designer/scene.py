@@ -40,6 +40,7 @@ from fsc.designer.items import (
     TITLE_H,
     StateItem,
     TransitionItem,
+    action_text,
     snap,
     state_size,
 )
@@ -347,7 +348,7 @@ class DiagramScene(QGraphicsScene):
         for state_id, state in self._states.items():
             signatures[state_id] = sig = (self._rects[state_id].getRect(), state.is_composite,
                                           self.is_initial(state_id),
-                                          tuple(a.id for a in state.actions),
+                                          tuple(action_text(a) for a in state.actions),
                                           self._depth[state_id])
             item = self.state_items.get(state_id)
             if item is None:
