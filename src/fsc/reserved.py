@@ -42,3 +42,10 @@ def reserved_in(name: str) -> str | None:
     if name in _ECMASCRIPT.split():
         return "ECMAScript"
     return None
+
+
+ROBOT_ATTRIBUTES: frozenset[str] = frozenset({"apply", "set", "for_profile"})
+"""Names the robot object itself uses (``fsc.trace.InputRobot`` and the generated Python
+runtime's ``Robot``: ``robot.apply(line)``, ``robot.set(name, value)``). A field of that name
+would hide the method, or a condition reading it would read the method: no top-level field,
+input or condition may use them."""

@@ -26,6 +26,8 @@ from pathlib import Path
 from typing import IO, Any, NamedTuple
 
 from fsc.errors import FscError
+from fsc.quoting import brief
+from fsc.reserved import ROBOT_ATTRIBUTES
 from fsc.values import TYPE_DEFAULTS
 
 
@@ -165,12 +167,19 @@ def _json_lines(path: str | Path) -> Iterator[tuple[int, dict[str, Any]]]:
             data = json.loads(line)
         except json.JSONDecodeError as exc:
             raise TraceError(f"{path}:{lineno}:{exc.colno}: not JSON: {exc.msg}") from None
+        except RecursionError:  # Python's JSON reader gives up near 1,000 levels
+            raise TraceError(f"{path}:{lineno}: objects or arrays nested too deeply "
+                             f"(at most {MAX_INPUT_NESTING})") from None
         if not isinstance(data, dict):
-            raise TraceError(f"{path}:{lineno}: expected a JSON object, got {data!r}")
+            raise TraceError(f"{path}:{lineno}: expected a JSON object, got {brief(data)}")
         yield lineno, data
 
 
 # ---- inputs ---------------------------------------------------------------------------------
+
+
+MAX_INPUT_NESTING = 32
+"""How deep an inputs line may nest field groups (``{"a": {"b": ...}}``)."""
 
 
 def flatten_input(data: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -182,15 +191,21 @@ def flatten_input(data: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     flat: dict[str, Any] = {}
     for key, value in data.items():
         name = f"{prefix}{key}"
-        if not all(part.isidentifier() and not part.startswith("_")
-                   for part in name.split(".")):
-            raise ValueError(f"{name!r} is not a robot field name")
+        parts = name.split(".")
+        if not all(part.isidentifier() and not part.startswith("_") for part in parts):
+            raise ValueError(f"{brief(name)} is not a robot field name")
+        if parts[0] in ROBOT_ATTRIBUTES:
+            raise ValueError(f"{name!r} cannot be a robot field: the robot object uses the "
+                             f"name {parts[0]!r} itself")
+        if len(parts) > MAX_INPUT_NESTING:
+            raise ValueError(f"{brief(name)} is nested more than {MAX_INPUT_NESTING} deep")
         if isinstance(value, dict):
             flat.update(flatten_input(value, name + "."))
         elif isinstance(value, bool | int | float):
             flat[name] = value
         else:
-            raise ValueError(f"field {name!r}: {value!r} is not a number or true/false")
+            raise ValueError(f"field {brief(name)}: {brief(value)} is not a number or "
+                             "true/false")
     return flat
 
 
@@ -223,7 +238,7 @@ def input_time(value: Any, last: float | None) -> float:
     number or earlier than ``last``."""
     if isinstance(value, bool) or not isinstance(value, int | float) or value != value \
             or value in (float("inf"), float("-inf")):
-        raise ValueError(f"'{TIME_KEY}' must be a number of seconds, not {value!r}")
+        raise ValueError(f"'{TIME_KEY}' must be a number of seconds, not {brief(value)}")
     if last is not None and value < last:
         raise ValueError(f"'{TIME_KEY}' goes backwards: {value!r} after {last!r}")
     return float(value)
@@ -277,15 +292,18 @@ class InputRobot(_Fields):
 
     def set(self, name: str, value: Any) -> None:
         """Set a dotted field, creating the nested levels it needs."""
+        if name.partition(".")[0] in ROBOT_ATTRIBUTES:  # would hide this very method
+            raise ValueError(f"{brief(name)} cannot be a robot field: the robot object uses "
+                             f"the name {name.partition('.')[0]!r} itself")
         types = self._types
         if types is not None:
             if name not in types:
-                raise ValueError(f"the platform declares no robot field {name!r}")
+                raise ValueError(f"the platform declares no robot field {brief(name)}")
             allowed = _TYPES.get(types[name], (bool, int, float))
             if not isinstance(value, allowed) or (
                 isinstance(value, bool) and types[name] != "bool"
             ):
-                raise ValueError(f"field {name!r} is {types[name]}, not {value!r}")
+                raise ValueError(f"field {name!r} is {types[name]}, not {brief(value)}")
             if types[name] == "float" and isinstance(value, int):
                 value = float(value)  # an int is accepted for a float field; floats stay
         *parents, leaf = name.split(".")

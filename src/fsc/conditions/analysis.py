@@ -52,6 +52,7 @@ from fsc.conditions.nodes import (
 )
 from fsc.conditions.parser import parse_condition, too_long
 from fsc.diagnostics import Severity
+from fsc.reserved import ROBOT_ATTRIBUTES
 from fsc.suggest import did_you_mean
 
 # The paper's Figure 3 writes conditions as C++ statements: `if (EXPR) return true;`.
@@ -398,6 +399,10 @@ class _TypeChecker:
                 example = next(iter(sorted(ctx.fields or ())), "ballknown")
                 self.error(node, f"'robot' is the robot itself: name one of its fields, e.g. "
                            f"'robot.{example}'", "unknown-name")
+                return None
+            if node.parts[1] in ROBOT_ATTRIBUTES:
+                self.error(node, f"'{node.dotted}' cannot be a robot field: the robot object "
+                           f"uses the name '{node.parts[1]}' itself", "reserved-name")
                 return None
             t = ctx.field_type(node.field)
             if t is not None:

@@ -47,7 +47,7 @@ from pathlib import Path
 from fsc.conditions.functions import BUILTIN_FUNCTIONS, FunctionDecl
 from fsc.errors import DesignLoadError
 from fsc.quoting import brief
-from fsc.reserved import reserved_in
+from fsc.reserved import ROBOT_ATTRIBUTES, reserved_in
 from fsc.suggest import did_you_mean
 from fsc.values import TYPE_DEFAULTS, TYPES, value_type
 
@@ -430,9 +430,14 @@ class _Reader:
                           "a header name (letters, digits, '_', '.', '-', '+', '/')")
 
     def fields(self, table: dict, path: tuple[str, ...], out: dict[str, Field]) -> None:
+        if len(path) > MAX_NESTING:
+            raise self.fail(path, f"field groups nested more than {MAX_NESTING} deep")
         for key, spec in table.items():
             here = path + (key,)
             self.name(key, here, "field")
+            if len(here) == 2 and key in ROBOT_ATTRIBUTES:
+                raise self.fail(here, f"field {key!r} cannot be a robot field: the robot "
+                                "object uses the name itself; choose another")
             dotted = ".".join(here[1:])
             if isinstance(spec, str):
                 out[dotted] = Field(dotted, self.type_name(spec, here))
