@@ -72,7 +72,7 @@ def test_an_ordinary_picture_keeps_its_size():
 def test_the_png_of_a_far_state_is_scaled_down():
     import struct
 
-    from fsc.io.pictures import to_png
+    from fsc.raster import to_png
 
     machine = Machine(name="Far", initial="A", states=[
         State("A", x=0, y=0, transitions=[Transition("T", "B")]), State("B", x=40000, y=40000)])

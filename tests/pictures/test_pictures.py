@@ -12,9 +12,10 @@ from click.testing import CliRunner
 from lxml import etree
 
 from fsc.io.fsc_format import read_fsc, save_fsc
-from fsc.io.pictures import SVG_NS, to_dot, to_mermaid, to_png, to_svg
+from fsc.io.pictures import SVG_NS, to_dot, to_mermaid, to_svg
 from fsc.layout import HEADER, apply_layout, auto_layout
 from fsc.model import Action, Machine, State, Transition
+from fsc.raster import to_png
 from helpers.machines import random_machine
 
 DATA = Path(__file__).parents[1] / "data"

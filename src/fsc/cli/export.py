@@ -64,7 +64,9 @@ def _render(fmt: str, opened, scale: float) -> bytes:
         return pictures.to_mermaid(machine).encode("utf-8")
     if fmt == "svg":
         return pictures.to_svg(machine)
-    return pictures.to_png(machine, scale=scale)
+    from fsc.raster import to_png
+
+    return to_png(machine, scale=scale)
 
 
 def _show(diagnostics: list[Diagnostic]) -> None:

@@ -37,13 +37,7 @@ class LazyGroup(click.Group):
     def get_command(self, ctx: click.Context, name: str) -> click.Command | None:
         if name in SUBCOMMANDS:
             module_name, attribute, _ = SUBCOMMANDS[name]
-            try:
-                module = importlib.import_module(module_name)
-            except ModuleNotFoundError as exc:
-                if exc.name != module_name:
-                    raise
-                return _unavailable(name)
-            return getattr(module, attribute)
+            return getattr(importlib.import_module(module_name), attribute)
         return super().get_command(ctx, name)
 
     def invoke(self, ctx: click.Context):
@@ -74,16 +68,6 @@ class LazyGroup(click.Group):
 
 def _who(ctx: click.Context) -> str:
     return f"fsc {ctx.invoked_subcommand}" if ctx.invoked_subcommand else "fsc"
-
-
-def _unavailable(name: str) -> click.Command:
-    @click.command(name, context_settings={"ignore_unknown_options": True})
-    @click.argument("args", nargs=-1, type=click.UNPROCESSED)
-    def stub(args: tuple[str, ...]) -> None:
-        click.echo(f"fsc {name}: not available in this version yet", err=True)
-        sys.exit(2)
-
-    return stub
 
 
 EPILOG = """\b

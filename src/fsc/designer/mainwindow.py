@@ -656,20 +656,16 @@ class MainWindow(QMainWindow):
             open_diagnostic(self, diagnostic, self.document.machine)
 
     def edit_condition(self, transition_id: str) -> None:
-        try:
-            from fsc.designer.code_editor import edit_condition
-        except ImportError:
-            return
+        from fsc.designer.code_editor import edit_condition
+
         try:
             edit_condition(self.document, transition_id, self, exec_dialog=self.exec_dialog)
         except ModelError as exc:
             self.show_message(str(exc))
 
     def edit_actions(self, state_id: str) -> None:
-        try:
-            from fsc.designer.action_selector import edit_actions
-        except ImportError:
-            return
+        from fsc.designer.action_selector import edit_actions
+
         try:
             edit_actions(self.document, state_id, self, exec_dialog=self.exec_dialog)
         except ModelError as exc:

@@ -974,7 +974,7 @@ class DiagramScene(QGraphicsScene):
             break
         return new_id
 
-    # ---- showing a run (the design-code-test issue drives this) --------------------------
+    # ---- showing a run (the Run panel drives this) ----------------------------------------
 
     def show_run(self, active: list[str], taken: str | None = None,
                  checked: list[tuple[str, bool]] | None = None) -> None:
@@ -1032,7 +1032,7 @@ class DiagramScene(QGraphicsScene):
             y += step
         painter.drawLines(lines)
 
-    # ---- a run's state (design-code-test; drawn by fsc.designer.run_overlay) ----------------
+    # ---- a run's state (drawn by fsc.designer.run_overlay) ---------------------------------
 
     def run_overlay(self):
         """The overlay that shows a run on this diagram (created on first use)."""

@@ -1,10 +1,10 @@
-"""Pictures of a design: Graphviz DOT, Mermaid, SVG and PNG, all without a display.
+"""Pictures of a design: Graphviz DOT, Mermaid and SVG, all without a display or Qt.
 
 DOT and Mermaid are text for other tools to draw (composite states become clusters /
 composite states). SVG is drawn here from the model's own positions with lxml (a design
 without positions is laid out with :func:`fsc.layout.auto_layout` first), so it looks like the
-designer's canvas; PNG renders that SVG with Qt's ``QSvgRenderer`` onto a ``QImage``, which
-works under the ``offscreen`` platform. Qt is imported only by :func:`to_png`.
+designer's canvas; :func:`fsc.raster.to_png` renders that SVG as PNG (within
+:func:`png_size`'s bounds).
 """
 
 from __future__ import annotations
@@ -358,45 +358,3 @@ def png_size(width: float, height: float, scale: float = 1.0) -> tuple[int, int]
     if fit < 1.0:  # rounded down, so the bounds hold exactly
         return max(1, math.floor(width * fit)), max(1, math.floor(height * fit))
     return max(1, round(width)), max(1, round(height))
-
-
-def to_png(machine: Machine, *, scale: float = 1.0) -> bytes:
-    """The SVG drawing rendered to PNG by Qt (no display needed: offscreen platform), at
-    ``scale``, scaled down to fit :func:`png_size`'s bounds."""
-    import os
-
-    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QRectF
-    from PySide6.QtGui import QColor, QGuiApplication, QImage, QPainter
-    from PySide6.QtSvg import QSvgRenderer
-
-    if QGuiApplication.instance() is None:
-        # A QApplication (not just a QGuiApplication) so that a later GUI in this process
-        # still works; fonts need at least the GUI application.
-        from PySide6.QtWidgets import QApplication
-
-        _keep_alive.append(QApplication([]))
-    elif not isinstance(QGuiApplication.instance(), QGuiApplication):
-        raise FscError("PNG export needs a Qt GUI application; this process runs a "
-                       "QCoreApplication")
-    renderer = QSvgRenderer(QByteArray(to_svg(machine)))
-    if not renderer.isValid():
-        raise FscError("Qt could not read the SVG drawing of this design")
-    size = renderer.defaultSize()
-    width, height = png_size(size.width(), size.height(), scale)
-    image = QImage(width, height, QImage.Format.Format_ARGB32)
-    image.fill(QColor("white"))
-    painter = QPainter(image)
-    painter.setRenderHint(QPainter.RenderHint.Antialiasing)
-    renderer.render(painter, QRectF(0, 0, width, height))
-    painter.end()
-    buffer = QBuffer()
-    buffer.open(QIODevice.OpenModeFlag.WriteOnly)
-    # PySide6's stubs type format as bytes, but at run time only a str is accepted.
-    if not image.save(buffer, "PNG"):  # type: ignore[call-overload]
-        raise FscError("Qt could not encode the PNG image")
-    return bytes(buffer.data().data())
-
-
-_keep_alive: list[object] = []
-"""The application object to_png created: Qt needs it alive as long as it is used."""

@@ -14,6 +14,7 @@ import os
 from pathlib import Path
 
 from fsc.errors import FscError
+from fsc.raster import gui_application
 from fsc.sim.frame import Frame, state_colour
 
 GRASS = "#3f8f3f"
@@ -29,22 +30,6 @@ def _qt():
     from PySide6 import QtCore, QtGui
 
     return QtCore, QtGui
-
-
-def ensure_gui_application():
-    """The Qt application fonts and images need; offscreen when there is no display.
-
-    A QApplication (not a mere QGuiApplication), so that widgets made later in the same
-    process (the designer, a test's) still work."""
-    _, QtGui = _qt()
-    app = QtGui.QGuiApplication.instance()
-    if app is None:
-        from PySide6 import QtWidgets
-
-        if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
-            os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-        app = QtWidgets.QApplication([])
-    return app
 
 
 def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
@@ -193,7 +178,7 @@ def _legend(painter, frame: Frame, width: int, top: float) -> None:
 def save_png(frame: Frame, path: str | os.PathLike[str], *, width: int = 1200) -> Path:
     """Write ``frame`` as a PNG ``width`` pixels wide (height follows the pitch's shape)."""
     _, QtGui = _qt()
-    ensure_gui_application()
+    gui_application()
     height = int(round(width * frame.half_width / frame.half_length)) + LEGEND_H
     image = QtGui.QImage(width, height, QtGui.QImage.Format.Format_ARGB32)
     painter = QtGui.QPainter(image)
