@@ -299,18 +299,24 @@ or usage, 130 interrupted (the steps done are still written)."""
                    "repeat for several.")
 @click.option("--picture", "picture_path", type=click.Path(dir_okay=False), metavar="OUT.png",
               help="--sim: write a top-down PNG of the episode (paths coloured by state).")
+@click.option("--save-test", "test_path", type=click.Path(dir_okay=False), metavar="OUT.jsonl",
+              help="Also save the run as a regression test (the trace with each step's "
+                   "inputs) for fsc test.")
 def command(file: str, inputs_path: str | None, steps: int | None, trace_path: str | None,
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
             pretty: bool, sim: str | None = None, episodes: int = 1, seed: int = 0,
-            sim_option: tuple[str, ...] = (), picture_path: str | None = None) -> None:
+            sim_option: tuple[str, ...] = (), picture_path: str | None = None,
+            test_path: str | None = None) -> None:
     """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
     # an output that cannot be written is refused before the run, not after it
     check_output_file(trace_path, "--trace", "run")
     check_output_file(picture_path, "--picture", "run")
+    check_output_file(test_path, "--save-test", "run")
     refuse_overwriting(trace_path, "--trace", "run", file, inputs_path)
     refuse_overwriting(picture_path, "--picture", "run", file, inputs_path)
+    refuse_overwriting(test_path, "--save-test", "run", file, inputs_path)
     try:
         machine, profile, warnings = load_design(file)
         for w in warnings:
@@ -321,7 +327,7 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
                                 "leave out --inputs, --actions and --backend", EXIT_UNUSABLE)
             run_simulator(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
                           options=sim_options(sim_option), steps=steps, trace=trace_path,
-                          picture=picture_path, explain=explain)
+                          picture=picture_path, explain=explain, save_test=test_path)
             return
         inputs = load_inputs(inputs_path, profile) if inputs_path else []
         if steps is None:
@@ -353,6 +359,22 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
     _emit_or_exit(records, trace_path, pretty)
     if trace_path is not None:
         _written(records, trace_path)
+    if test_path is not None:
+        _save_test(test_path, machine, records, inputs, f"inputs {inputs_path or 'none'}")
+
+
+def _save_test(path: str | Path, machine: Machine, records: list[StepRecord],
+               inputs: list[dict[str, Any]], source: str) -> None:
+    """``--save-test``: the run and its inputs as a test for ``fsc test``."""
+    from fsc.regression import write_test
+
+    try:
+        write_test(path, machine, records, inputs, source=source)
+    except OSError as exc:
+        _report(RunFailed(f"cannot write --save-test {path}: {os_reason(exc, path)}",
+                          EXIT_UNUSABLE))
+        sys.exit(EXIT_UNUSABLE)
+    click.echo(f"fsc run: test of {len(records)} steps saved to {path}", err=True)
 
 
 def _written(records: list[StepRecord], trace_path: str) -> None:
@@ -390,9 +412,9 @@ def _located_message(message: str) -> bool:
 
 def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episodes: int,
                   seed: int, options: dict[str, str], steps: int | None, trace: str | None,
-                  picture: str | None, explain: bool) -> None:
+                  picture: str | None, explain: bool, save_test: str | None = None) -> None:
     """``--sim NAME``: play the episodes, print one summary line each (and a total), write
-    traces and pictures (``OUT-2.jsonl`` ... for the episodes after the first)."""
+    traces, pictures and tests (``OUT-2.jsonl`` ... for the episodes after the first)."""
     try:
         simulator = get_simulator(sim)
         simulator.option_values(options)  # a bad option is refused before anything runs
@@ -400,7 +422,8 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
         if picture is not None and simulator.draws is None:
             raise SimulatorError(f"--picture: the {sim} simulator draws no pictures")
         _play(simulator, machine, profile, file=file, episodes=episodes, seed=seed,
-              options=options, steps=steps, trace=trace, picture=picture, explain=explain)
+              options=options, steps=steps, trace=trace, picture=picture, explain=explain,
+              save_test=save_test)
     except EngineLoadError as exc:
         raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
                         EXIT_ERRORS) from None
@@ -416,7 +439,7 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
 
 
 def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, options, steps,
-          trace, picture, explain) -> None:
+          trace, picture, explain, save_test=None) -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
@@ -437,8 +460,15 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
                    MofNCompleteColumn(), TextColumn("steps"), console=console,
                    disable=not live, transient=True)
     done = [0]
+    recorders: dict[int, Any] = {}  # seed -> the inputs read off the robot, for --save-test
 
     def on_step(episode) -> None:
+        if save_test is not None:
+            if episode.seed not in recorders:
+                from fsc.regression import recorder_for
+
+                recorders[episode.seed] = recorder_for(machine, profile)
+            recorders[episode.seed].capture(episode.engine.robot)
         done[0] += 1
         if done[0] % 20 == 0 or episode.done:
             index = episode.seed - seed
@@ -455,6 +485,13 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
         if picture is not None:
             out = simulator.save_picture(result, numbered(picture, index, episodes))
             say(f"fsc run: picture written to {out}", err=True)
+        if save_test is not None:
+            from fsc.regression import write_test
+
+            out = numbered(save_test, index, episodes)
+            write_test(out, machine, result.records, recorders.pop(result.seed).lines,
+                       source=f"{simulator.name} seed {result.seed}")
+            say(f"fsc run: test of {len(result.records)} steps saved to {out}", err=True)
 
     with bar:
         task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
