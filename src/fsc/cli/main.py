@@ -27,6 +27,8 @@ SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
     "designer": ("fsc.cli.designer", "command", "Open the visual designer."),
     "diff": ("fsc.cli.diff", "command", "Show what changed between two designs."),
     "merge": ("fsc.cli.merge", "command", "Three-way merge of designs (git's merge driver)."),
+    "test": ("fsc.cli.test", "command", "Replay saved runs of a design as regression tests."),
+    "eval": ("fsc.cli.eval", "command", "Play designs on the same seeds and compare them."),
 }
 
 
