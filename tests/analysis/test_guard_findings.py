@@ -436,3 +436,24 @@ def test_profile_ranges_bound_the_fields():
                  if d.code == "overlapping-transitions"]
     assert dict(overlap.witness) == {"robot.battery": 0, "robot.distance": 12.0,
                                      "robot.seen": True}
+
+
+def test_a_time_budget_leaves_states_for_a_later_call():
+    from fsc.analysis import CHAIN_CACHE
+
+    body = "".join(state(f"S{i}", (f"T{i}", f"robot.x > {i} && robot.x < {i - 1}", "S0"))
+                   for i in range(30))
+    machine = design(body)
+    CHAIN_CACHE.clear()
+    first = check(machine, profile=PROFILE, budget_s=0)
+    pending = [d for d in first if d.code == "guard-analysis-pending"]
+    assert [d.message for d in pending] == [
+        "the guard analysis is still proving 29 of 30 states"]  # the first chain is solved
+    assert [d.element for d in first if d.code == "dead-transition"] == ["T0"]
+    calls, done = 1, first
+    while any(d.code == "guard-analysis-pending" for d in done):
+        done = check(machine, profile=PROFILE, budget_s=0)
+        calls += 1
+    assert calls == 30  # each call solves one state at least, then stops
+    assert sorted(d.element for d in done if d.code == "dead-transition") == sorted(
+        f"T{i}" for i in range(30))

@@ -18,7 +18,7 @@ Every solver query has a time limit; a query that runs out claims nothing ("unkn
 Nothing here imports Qt.
 """
 
-from fsc.analysis.checking import check, solver_rules
+from fsc.analysis.checking import PENDING, check, solver_rules
 from fsc.analysis.design import (
     DesignAnalysis,
     Finding,
@@ -38,7 +38,7 @@ from fsc.analysis.guards import (
 )
 
 __all__ = [
-    "CHAIN_CACHE", "DEFAULT_TIMEOUT_MS", "ChainResult", "DesignAnalysis", "Equivalence",
+    "CHAIN_CACHE", "DEFAULT_TIMEOUT_MS", "PENDING", "ChainResult", "DesignAnalysis", "Equivalence",
     "Finding", "Guard", "Overlap", "Verdict", "analyse_chain", "analyse_design", "chains",
     "check", "equivalent", "solver_rules", "transition_findings",
 ]

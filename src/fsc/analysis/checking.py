@@ -14,23 +14,37 @@ from typing import Any
 from fsc import checker
 from fsc.analysis.design import DesignAnalysis, Finding, analyse_design, reachable_with
 from fsc.analysis.guards import DEFAULT_TIMEOUT_MS
-from fsc.diagnostics import Diagnostic, warning
+from fsc.diagnostics import Diagnostic, note, warning
 from fsc.model import Machine, State
+
+PENDING = "guard-analysis-pending"
+"""Code of the note saying that the guard analysis has states left to prove (with a budget)."""
 
 
 def check(machine: Machine, *, profile: Any | None = None, file: str | None = None,
-          solver: bool = True, timeout_ms: int = DEFAULT_TIMEOUT_MS) -> list[Diagnostic]:
-    """Every rule of the checker; with ``solver``, the guard analysis's findings too."""
+          solver: bool = True, timeout_ms: int = DEFAULT_TIMEOUT_MS,
+          budget_s: float | None = None) -> list[Diagnostic]:
+    """Every rule of the checker; with ``solver``, the guard analysis's findings too.
+
+    ``budget_s``: see :func:`fsc.analysis.analyse_design`; when states are left, a
+    :data:`PENDING` note says how many (call again to go on: solved states are cached)."""
     if not solver:
         return checker.check(machine, profile=profile, file=file)
-    return checker.check(machine, profile=profile, file=file, rules=solver_rules(timeout_ms))
+    return checker.check(machine, profile=profile, file=file,
+                         rules=solver_rules(timeout_ms, budget_s))
 
 
-def solver_rules(timeout_ms: int = DEFAULT_TIMEOUT_MS) -> list[checker.Rule]:
+def solver_rules(timeout_ms: int = DEFAULT_TIMEOUT_MS, budget_s: float | None = None
+                 ) -> list[checker.Rule]:
     """The checker's rules, its shadowing and reachability rules replaced by the solver's."""
     def rule_guards(ctx: checker.Context) -> Iterator[Diagnostic]:
-        analysis = analyse_design(ctx.machine, ctx.profile, timeout_ms=timeout_ms)
+        analysis = analyse_design(ctx.machine, ctx.profile, timeout_ms=timeout_ms,
+                                  budget_s=budget_s)
         yield from diagnostics(analysis, ctx)
+        if analysis.pending:
+            yield note(f"the guard analysis is still proving {analysis.pending} of "
+                       f"{analysis.chains} states", code=PENDING, file=ctx.file)
+        # sound with states pending too: their transitions are not among those never firing
         yield from unreachable(analysis, ctx)
 
     replaced = (checker.rule_shadowed, checker.rule_unreachable)

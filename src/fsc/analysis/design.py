@@ -21,11 +21,13 @@ code                       level    finding
                                     the guard may be true or false
 ``guard-unknown``          note     the solver could not decide a query in its time limit:
                                     nothing is claimed about the transition
+``guard-analysis-pending`` note     (with a time budget) states left to prove in a later pass
 =========================  =======  ===========================================================
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
@@ -75,6 +77,8 @@ class DesignAnalysis:
     chains: int = 0
     solved: int = 0
     """How many chains were solved (not found in the cache)."""
+    pending: int = 0
+    """How many chains were left unsolved (the time budget was spent)."""
 
     def by_code(self, code: str) -> list[Finding]:
         return [f for f in self.findings if f.code == code]
@@ -105,22 +109,30 @@ def chains(machine: Machine) -> Iterator[tuple[State, list[State]]]:
 def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_TIMEOUT_MS,
                    context: ConditionContext | None = None, overlaps: bool = True,
                    only: str | None = None,
-                   replace: dict[str, tuple[str, str | None]] | None = None
-                   ) -> DesignAnalysis:
+                   replace: dict[str, tuple[str, str | None]] | None = None,
+                   budget_s: float | None = None) -> DesignAnalysis:
     """Prove what the guards of ``machine`` do (see the module docstring).
 
     ``only``: a state id; only the chains through it are analysed (the states inside it and
     itself), as after an edit of one of its transitions. ``replace``: transition id ->
-    (condition, lang) read instead of the model's, as the Code Editor asks while typing."""
+    (condition, lang) read instead of the model's, as the Code Editor asks while typing.
+    ``budget_s``: once this much time is spent (and at least one chain was solved, so that
+    calls again make progress), chains not in the cache are left for a later call
+    (:attr:`DesignAnalysis.pending`) and nothing is said about their transitions: the
+    designer proves a big design a slice at a time, between the user's edits."""
+    deadline = None if budget_s is None else time.monotonic() + budget_s
     if context is None:
         context = ConditionContext.for_design(machine, profile)
     ranges = field_ranges(profile)
     # the context's fingerprint is hashed once here, not once per chain
     prefix = hash((context.fingerprint, tuple(sorted(ranges.items())), timeout_ms, overlaps))
     result = DesignAnalysis()
-    per_transition: dict[str, list[tuple[list[tuple[State, Transition]], int, ChainResult]]] = {}
+    # keyed by the transition object: a duplicated id (an error the checker reports) must not
+    # mix two transitions' verdicts
+    per_transition: dict[int, list[tuple[list[tuple[State, Transition]], int, ChainResult]]] = {}
     overlap_seen: set[tuple[str, str]] = set()
-    holder: dict[str, State] = {}
+    holder: dict[int, tuple[State, Transition]] = {}
+    undecided: set[int] = set()
     replace = replace or {}
     for leaf, chain in chains(machine):
         if only is not None and all(s.id != only for s in chain):
@@ -131,15 +143,19 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
                        for s, t in members)
         key = (prefix, guards)
         found = CHAIN_CACHE.get(key)
+        result.chains += 1
         if found is None:
+            if deadline is not None and result.solved and time.monotonic() > deadline:
+                result.pending += 1
+                undecided.update(id(t) for _, t in members)
+                continue
             found = analyse_chain(guards, context, ranges=ranges, timeout_ms=timeout_ms,
                                   overlaps=overlaps)
             CHAIN_CACHE.put(key, found)
             result.solved += 1
-        result.chains += 1
         for index, (s, t) in enumerate(members):
-            per_transition.setdefault(t.id, []).append((members, index, found))
-            holder.setdefault(t.id, s)
+            per_transition.setdefault(id(t), []).append((members, index, found))
+            holder.setdefault(id(t), (s, t))
         if found.stuck:
             ids = ", ".join(repr(t.id) for _, t in members)
             result.findings.append(Finding(
@@ -152,8 +168,11 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
                 continue
             overlap_seen.add((t1.id, t2.id))
             result.findings.append(_overlap_finding(leaf, chain, s1, t1, s2, t2, overlap))
-    for transition_id, seen in per_transition.items():
-        result.findings.extend(_transition_findings(transition_id, holder[transition_id], seen,
+    for serial, seen in per_transition.items():
+        if serial in undecided:
+            continue  # in a chain left for later: what the others say may not hold there
+        state, transition = holder[serial]
+        result.findings.extend(_transition_findings(transition.id, state, seen,
                                                     result.never_fires))
     return result
 

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 from collections import OrderedDict
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
@@ -43,6 +44,12 @@ from fsc.conditions.nodes import Expr
 
 DEFAULT_TIMEOUT_MS = 500
 """Time limit of one solver query. Hand-written guards take well under a millisecond."""
+CHAIN_BUDGET_QUERIES = 10
+"""A chain's analysis may take this many query time limits in all (5 s by default): a state
+with hundreds of transitions (a generated or hostile file) ends with "unknown" verdicts rather
+than minutes of solving."""
+MAX_OVERLAP_QUERIES = 400
+"""Overlap queries per chain (pairs a model already shows need none); the rest are skipped."""
 
 Value = bool | int | float
 Witness = tuple[tuple[str, Value], ...]
@@ -159,6 +166,8 @@ class _Chain:
         self.translator = Translator(context, ranges)
         self.solver = z3.Solver()
         self.solver.set("timeout", max(1, int(timeout_ms)))
+        self.deadline = time.monotonic() + CHAIN_BUDGET_QUERIES * max(1, timeout_ms) / 1000
+        self._out_of_budget = False
         self.terms: list[Term | None] = []
         self.exprs: list[Expr | None] = []
         self.opaque: list[str] = []
@@ -174,10 +183,15 @@ class _Chain:
         found: list[Overlap] = []
         if with_overlaps:
             able = [i for i, v in enumerate(verdicts) if v.status == FIRES and not v.opaque]
+            queries = MAX_OVERLAP_QUERIES
             for a, i in enumerate(able):
                 for j in able[a + 1:]:
                     if self.exprs[j] is None:
                         continue  # an unconditional "otherwise": overlapping is its purpose
+                    if (i, j) not in self._models:
+                        if queries <= 0 or self._out_of_budget:
+                            continue
+                        queries -= 1
                     overlap = self._overlap(i, j)
                     if overlap is not None:
                         found.append(overlap)
@@ -231,6 +245,9 @@ class _Chain:
     # ---- queries ---------------------------------------------------------------------------
 
     def _check(self, *assumptions: z3.BoolRef) -> z3.CheckSatResult:
+        if self._out_of_budget or time.monotonic() > self.deadline:
+            self._out_of_budget = True
+            return z3.unknown
         return self.solver.check(*assumptions)
 
     def _verdict(self, i: int) -> Verdict:
@@ -274,6 +291,9 @@ class _Chain:
         return tuple(kept)
 
     def _reason(self) -> str:
+        if self._out_of_budget:
+            return (f"the analysis of this state ran out of time ({len(self.guards)} "
+                    "transitions to check)")
         reason = self.solver.reason_unknown()
         if reason in ("timeout", "canceled"):
             return "the solver ran out of time"
