@@ -106,10 +106,11 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
         app.processEvents()
         figures["undo move"] = time.perf_counter() - start
 
+        doc.select([])  # the whole design
+        index = doc.undo_stack.index()
         start = time.perf_counter()
         window.actions["auto_layout"].trigger()
         # the layout may run in the background: wait for it to land on the undo stack
-        index = doc.undo_stack.index()
         deadline = time.perf_counter() + 120
         while doc.undo_stack.index() == index and time.perf_counter() < deadline:
             app.processEvents()

@@ -304,6 +304,40 @@ class MoveStatesCommand(EditCommand):
         return True
 
 
+class SetBoxesCommand(EditCommand):
+    """Give many states new centres and (composites) sizes at once: an auto layout. Each state
+    is set where the layout puts it (none is moved along with its parent), so undo and redo
+    are one pass over the design whatever its size."""
+
+    def __init__(self, document: Document, boxes: dict[str, tuple[float, float,
+                                                                  float | None, float | None]],
+                 text: str = "Auto layout") -> None:
+        super().__init__(document, text)
+        self.boxes = dict(boxes)
+        self.old: dict[str, tuple[float, float, float | None, float | None]] = {}
+
+    def _set(self, boxes: dict[str, tuple[float, float, float | None, float | None]]) -> None:
+        index = {s.id: s for s in self.machine.all_states()}
+        unknown = [i for i in boxes if i not in index]
+        if unknown:
+            raise ModelError(f"no state {unknown[0]!r}")
+        for state_id, (x, y, w, h) in boxes.items():
+            state = index[state_id]
+            state.x, state.y, state.w, state.h = x, y, w, h
+
+    def apply(self) -> None:
+        index = {s.id: s for s in self.machine.all_states()}
+        self.old = {i: (index[i].x, index[i].y, index[i].w, index[i].h)
+                    for i in self.boxes if i in index}
+        self._set(self.boxes)
+
+    def revert(self) -> None:
+        self._set(self.old)
+
+    def change(self) -> Change:
+        return Change(geometry=set(self.boxes))
+
+
 class ResizeStateCommand(EditCommand):
     ID = 1002
 

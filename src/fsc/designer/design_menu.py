@@ -91,11 +91,32 @@ DESIGN_ACTIONS: tuple[ActionSpec, ...] = (
     ActionSpec("auto_layout", "&Auto Layout", "Ctrl+Shift+L",
                "Lay the states out automatically (one undo step)",
                lambda w: auto_layout(w)),
+    ActionSpec("save_test", "Save Run as Te&st…", "",
+               "Save the run on the timeline as a regression test beside the design",
+               lambda w: _regression().save_run_as_test(w)),
+    ActionSpec("run_tests", "Run &Tests", "Ctrl+T",
+               "Replay the design's saved tests; a failure is marked on the timeline",
+               lambda w: _regression().run_tests(w)),
+    ActionSpec("compare", "Co&mpare With…", "",
+               "Show what changed against another version of the design",
+               lambda w: _compare().compare_with(w)),
 )
 DESIGN_MENU = ("check", "generate", "build", "run", "step", "pause", "reset", "breakpoint",
-               None, "auto_layout")
+               None, "save_test", "run_tests", "compare", None, "auto_layout")
 """The Design menu's actions in order (None: a separator)."""
 DESIGN_TOOLBAR = ("generate", "build", "run", "step", "pause", "reset")
+
+
+def _regression():
+    from fsc.designer import regression_tests
+
+    return regression_tests
+
+
+def _compare():
+    from fsc.designer import compare_view
+
+    return compare_view
 
 
 def design_file(window: MainWindow) -> Path | None:
@@ -145,32 +166,12 @@ def open_condition_at(window: MainWindow, transition_id: str, offset: int | None
 
 
 def auto_layout(window: MainWindow) -> bool:
-    """Apply :func:`fsc.layout.auto_layout` through the document as one undo step; returns
-    whether anything moved."""
-    from fsc.layout import auto_layout as compute
+    """Auto layout of the selection (one composite: its children; sibling states: those) or
+    of the whole design, with progress and Cancel, as one undo step; returns whether anything
+    moved (see :mod:`fsc.designer.auto_layout`)."""
+    from fsc.designer.auto_layout import lay_out
 
-    document = window.document
-    machine = document.machine
-    boxes = compute(machine)
-    # outermost first (document order): moving a composite moves its children, which are
-    # then put where the layout wants them
-    positions = {s.id: (boxes[s.id].x, boxes[s.id].y) for s in machine.all_states()
-                 if s.id in boxes}
-    sizes = {s.id: (boxes[s.id].w, boxes[s.id].h) for s in machine.all_states()
-             if s.is_composite and s.id in boxes}
-    same = all((s.x, s.y) == positions.get(s.id, (s.x, s.y)) for s in machine.all_states()) \
-        and all((s.w, s.h) == sizes[s.id] for s in machine.all_states() if s.id in sizes)
-    if same:
-        window.show_message("The layout is already the automatic one")
-        return False
-    stack = document.undo_stack
-    stack.beginMacro("Auto layout")
-    try:
-        document.move_states(positions)
-        for state_id, (w, h) in sizes.items():
-            document.resize_state(state_id, w, h)
-    finally:
-        stack.endMacro()
-    window.view.fit()
-    window.show_message(f"Laid out {len(positions)} states (Undo puts them back)")
-    return True
+    moved = lay_out(window.document, window, message=window.show_message)
+    if moved and not window.document.selected_ids():
+        window.view.fit()
+    return moved

@@ -15,11 +15,12 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QObject, QTimer, Signal
 from PySide6.QtGui import QUndoStack
 
 from fsc.designer import commands as cmd
 from fsc.designer.commands import Change, EditCommand
+from fsc.designer.included import DESIGNS, IncludeCache, Preview, include_path, preview
 from fsc.diagnostics import Diagnostic
 from fsc.errors import FscError, ModelError
 from fsc.model import Action, Machine, Param, State, Transition
@@ -42,6 +43,14 @@ class Document(QObject):
     modifiedChanged = Signal(bool)
     pathChanged = Signal()
     profileChanged = Signal()
+    includesChanged = Signal()
+    diagnosticsChanged = Signal()
+    """More of the guard analysis is done (no model change): read :meth:`diagnostics` again."""
+
+    PROOF_SLICE_S = 0.2
+    """How long one :meth:`diagnostics` call may prove guards; a big design is proved a slice
+    at a time, between events, so opening it never blocks for the whole analysis."""
+    """A file this design reuses as a state (``src=``) was saved: included states redraw."""
 
     def __init__(self, machine: Machine | None = None, path: Path | None = None,
                  load_diagnostics: list[Diagnostic] | None = None,
@@ -55,7 +64,10 @@ class Document(QObject):
         self._profile_problems: list[Diagnostic] = []
         self._load_diagnostics = list(load_diagnostics or [])
         self._diagnostics: list[Diagnostic] | None = None
+        self._proving = False
         self._selection: list[str] = []
+        self.includes = IncludeCache()
+        DESIGNS.saved.connect(self._design_saved)
         self._reload_profile()
 
     # ---- files ---------------------------------------------------------------------------
@@ -76,6 +88,7 @@ class Document(QObject):
         if target is None:
             raise FscError("the design has no file yet: choose where to save it")
         save_fsc(self.machine, target)
+        DESIGNS.saved.emit(str(target.resolve()))  # every window including it redraws
         moved = target != self.path
         self.path = target
         self._load_diagnostics = []  # the file now holds the repaired design
@@ -84,6 +97,26 @@ class Document(QObject):
         if moved:
             self._reload_profile()  # a relative platform path depends on the file's folder
             self.pathChanged.emit()
+
+    # ---- designs reused as states (SPEC section 8.3) -------------------------------------
+
+    def included_path(self, state_id: str) -> Path | None:
+        """The file state ``state_id`` reuses (None: it is an ordinary state)."""
+        return include_path(self.machine.state(state_id), self.path)
+
+    def include_preview(self, state_id: str) -> Preview | None:
+        """What the including state shows of its file (None: not an include)."""
+        state = self.machine.state(state_id)
+        path = include_path(state, self.path)
+        if path is None or state.src is None:
+            return None
+        machine, why = self.includes.get(path)
+        return preview(state.src, path, machine, why)
+
+    def _design_saved(self, path: str) -> None:
+        if self.includes.forget(Path(path)):
+            self._diagnostics = None  # the checker reads the included file too
+            self.includesChanged.emit()
 
     def _on_clean_changed(self, clean: bool) -> None:
         self.modifiedChanged.emit(not clean)
@@ -110,16 +143,30 @@ class Document(QObject):
     def diagnostics(self) -> list[Diagnostic]:
         """What the checker and the guard analysis say about the design now (cached until
         the next change; the analysis keeps each state's results by its guards' texts, so
-        after an edit only the edited state is solved again)."""
+        after an edit only the edited state is solved again). While states are left to prove
+        (a ``guard-analysis-pending`` note), the next slice follows once events are handled
+        and :attr:`diagnosticsChanged` tells when it is there."""
         if self._diagnostics is None:
-            from fsc.analysis import check
+            from fsc.analysis import PENDING, check
 
             file = str(self.path) if self.path else None
             found: list[Diagnostic] = list(self._load_diagnostics)
             found.extend(self._profile_problems)
-            found.extend(check(self.machine, profile=self.profile, file=file))
+            found.extend(check(self.machine, profile=self.profile, file=file,
+                               budget_s=self.PROOF_SLICE_S))
             self._diagnostics = found
+            if not self._proving and any(d.code == PENDING for d in found):
+                self._proving = True
+                QTimer.singleShot(0, self._prove_more)
         return self._diagnostics
+
+    def _prove_more(self) -> None:
+        from fsc.analysis import PENDING
+
+        self._proving = False
+        if self._diagnostics is not None and any(d.code == PENDING for d in self._diagnostics):
+            self._diagnostics = None
+            self.diagnosticsChanged.emit()
 
     # ---- selection -----------------------------------------------------------------------
 
@@ -150,7 +197,9 @@ class Document(QObject):
 
     def _notify(self, change: Change) -> None:
         """Called by every command after its redo or undo."""
-        self._diagnostics = None
+        if change.structure or change.content or change.renamed:
+            # where states are drawn means nothing to the checker: a move keeps its findings
+            self._diagnostics = None
         if change.renamed or change.structure:
             selection = [change.renamed.get(i, i) for i in self._selection]
             selection = [i for i in selection if self.kind_of(i) is not None]
@@ -227,6 +276,12 @@ class Document(QObject):
         if w is not None and w <= 0 or h is not None and h <= 0:
             raise ModelError("a state's size must be positive")
         self._push(cmd.ResizeStateCommand(self, state_id, w, h, merge_key))
+
+    def set_boxes(self, boxes: dict[str, tuple[float, float, float | None, float | None]],
+                  text: str = "Auto layout") -> None:
+        """Put states at new centres with new sizes (None: drawn to fit), one undo step."""
+        if boxes:
+            self._push(cmd.SetBoxesCommand(self, boxes, text))
 
     def reparent_state(self, state_id: str, parent_id: str | None,
                        index: int | None = None) -> None:

@@ -62,6 +62,12 @@ ACTIVE = QColor("#2e7d32")
 ACTIVE_FILL = QColor("#dcf2de")
 CHECKED_TRUE = QColor("#c8ecc9")
 CHECKED_FALSE = QColor("#f8d2d0")
+INCLUDE_FILL = QBrush(QColor("#eef1f4"), Qt.BrushStyle.Dense6Pattern)
+"""The body of a state whose contents are another file's (read only)."""
+INCLUDE_STATE = QColor(255, 255, 255, 200)
+INCLUDE_EDGE = QColor("#8795a1")
+INCLUDE_SIZE = (300.0, 190.0)
+"""The box of a state that reuses a design: room for the design in miniature."""
 DROP_FILL = QColor(224, 108, 0, 40)
 
 TITLE_FONT = QFont()
@@ -97,6 +103,8 @@ class StateItem(QGraphicsItem):
         """What the item was last drawn from (the scene skips re-syncing an unchanged item)."""
         self.run_mark: str | None = None
         """``"active"`` while a run shows this state in the active chain (not model data)."""
+        self._include = None
+        """The preview of the design this state reuses (``src=``), or None."""
         self.drop_mark = False
         """True while dragged states would be nested in this one on release."""
 
@@ -114,6 +122,7 @@ class StateItem(QGraphicsItem):
         self._composite = state.is_composite
         self._initial = scene.is_initial(self.element_id)
         self._actions = [action_text(a) for a in state.actions]
+        self._include = scene.include_preview(self.element_id) if state.is_include else None
         self.setPos(rect.topLeft())
         self.setZValue(scene.depth(self.element_id) * 10.0)
         self.setToolTip(self._tooltip())
@@ -123,6 +132,10 @@ class StateItem(QGraphicsItem):
         lines = [self.element_id]
         if self._actions:
             lines.append("actions: " + ", ".join(self._actions))
+        if self._include is not None:
+            lines.append(f"reuses {self._include.src}" + (
+                f" ({self._include.error})" if self._include.error else
+                " (read only here: double-click to open it)"))
         return "\n".join(lines)
 
     def box(self) -> QRectF:
@@ -173,7 +186,9 @@ class StateItem(QGraphicsItem):
         border = SELECTED if selected else ACTIVE if active else STATE_PEN
         pen = QPen(border, 2.4 if selected or active else 1.4)
         painter.setPen(pen)
-        if self._composite:
+        if self._include is not None:
+            self._paint_include(painter, box, pen, active)
+        elif self._composite:
             painter.setBrush(ACTIVE_FILL if active else COMPOSITE_FILL)
             painter.drawRoundedRect(box, 8, 8)
             title = QPainterPath()
@@ -214,6 +229,47 @@ class StateItem(QGraphicsItem):
             painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
                              Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
                              ", ".join(self._actions))
+
+    def _paint_include(self, painter: QPainter, box: QRectF, pen: QPen, active: bool) -> None:
+        """A composite drawn from another file: a dashed border, a hatched body and the
+        sub-design's states in miniature, none of which can be selected here."""
+        include = self._include
+        assert include is not None
+        pen.setStyle(Qt.PenStyle.DashLine)
+        painter.setPen(pen)
+        painter.setBrush(ACTIVE_FILL if active else INCLUDE_FILL)
+        painter.drawRoundedRect(box, 8, 8)
+        title = QPainterPath()
+        title.addRoundedRect(self.title_rect(), 8, 8)
+        painter.fillPath(title, TITLE_FILL)
+        body = box.adjusted(6, TITLE_H + ACTION_H + 4, -6, -6)
+        painter.setPen(QPen(ACTION_TEXT, 1))
+        painter.setFont(SMALL_FONT)
+        painter.drawText(QRectF(8, TITLE_H, box.width() - 16, ACTION_H),
+                         Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter,
+                         f"\u2197 {include.src}" + (f": {include.error}" if include.error
+                                                   else "  (read only)"))
+        if include.error or body.height() < 10:
+            return
+        side = min(body.width(), body.height())
+        area = QRectF(body.center().x() - body.width() / 2, body.top(), body.width(), side)
+        scale_x, scale_y = area.width(), side
+
+        def rect_of(b) -> QRectF:
+            return QRectF(area.left() + b.x * scale_x, area.top() + b.y * scale_y,
+                          max(b.w * scale_x, 6.0), max(b.h * scale_y, 6.0))
+
+        rects = {b.id: rect_of(b) for b in include.boxes}
+        painter.setPen(QPen(INCLUDE_EDGE, 1))
+        for source, target in include.arrows:
+            painter.drawLine(rects[source].center(), rects[target].center())
+        for b in include.boxes:
+            r = rects[b.id]
+            painter.setPen(QPen(INCLUDE_EDGE, 1.6 if b.initial else 1))
+            painter.setBrush(INCLUDE_STATE)
+            painter.drawRoundedRect(r, 4, 4)
+            painter.setPen(ACTION_TEXT)
+            painter.drawText(r, Qt.AlignmentFlag.AlignCenter, b.id)
 
     def _paint_initial_marker(self, painter: QPainter) -> None:
         y = min(TITLE_H / 2, self._size[1] / 2) if self._composite else self._size[1] / 2
@@ -264,6 +320,8 @@ def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, floa
     """Size of an atomic state's box: wide enough for its id and actions."""
     title = metrics or QFontMetricsF(TITLE_FONT)
     small = QFontMetricsF(SMALL_FONT)
+    if state.is_include:
+        return INCLUDE_SIZE  # the sub-design in miniature (its own file says what is in it)
     lines = _action_lines([action_text(a) for a in state.actions])
     width = max([title.horizontalAdvance(state.id) + 28]
                 + [small.horizontalAdvance(line) + 24 for line in lines] + [STATE_MIN_W])
@@ -476,7 +534,45 @@ def _edge(a: QRectF, b: QRectF, lane: int, lanes: int, forward: bool
     mid = QPointF((ca.x() + cb.x()) / 2, (ca.y() + cb.y()) / 2)
     # the curve's apex sits at `offset` from the straight line: the control point at twice it
     ctrl = QPointF(mid.x() + nx * offset * 2, mid.y() + ny * offset * 2)
-    return _clip(a, ctrl), _clip(b, ctrl), ctrl
+    # the part of the centre-to-centre curve between the boxes: where it leaves the source
+    # and where it meets the target (clipping each box towards the control point instead
+    # turned the head around when the control point fell inside a large target box)
+    t0 = _leaves(a, ca, ctrl, cb, forward=True)
+    t1 = _leaves(b, ca, ctrl, cb, forward=False)
+    if t0 is None or t1 is None or t1 <= t0:  # the boxes overlap: the old way
+        return _clip(a, ctrl), _clip(b, ctrl), ctrl
+    return _quad(ca, ctrl, cb, t0), _quad(ca, ctrl, cb, t1), _blossom(ca, ctrl, cb, t0, t1)
+
+
+def _quad(p0: QPointF, p1: QPointF, p2: QPointF, t: float) -> QPointF:
+    u = 1.0 - t
+    return p0 * (u * u) + p1 * (2 * u * t) + p2 * (t * t)
+
+
+def _blossom(p0: QPointF, p1: QPointF, p2: QPointF, t0: float, t1: float) -> QPointF:
+    """The control point of the piece [t0, t1] of a quadratic curve."""
+    return (p0 * ((1 - t0) * (1 - t1)) + p1 * ((1 - t0) * t1 + t0 * (1 - t1))
+            + p2 * (t0 * t1))
+
+
+def _leaves(rect: QRectF, p0: QPointF, p1: QPointF, p2: QPointF, forward: bool
+            ) -> float | None:
+    """The parameter where the curve, from its start (``forward``) or from its end, first
+    goes out of ``rect``; None if it never does."""
+    steps = 48
+    back = -1.0 / steps if forward else 1.0 / steps
+    for k in range(1, steps + 1):
+        outside = k / steps if forward else 1.0 - k / steps
+        if not rect.contains(_quad(p0, p1, p2, outside)):
+            inside = outside + back
+            for _ in range(14):
+                middle = (inside + outside) / 2
+                if rect.contains(_quad(p0, p1, p2, middle)):
+                    inside = middle
+                else:
+                    outside = middle
+            return outside
+    return None
 
 
 def _nested_edge(a: QRectF, b: QRectF, lane: int, lanes: int

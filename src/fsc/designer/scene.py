@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import itertools
 from collections import defaultdict
+from collections.abc import Callable
 from collections.abc import Set as AbstractSet
 
 from PySide6.QtCore import QLineF, QPointF, QRect, QRectF, Qt, Signal
@@ -89,6 +90,17 @@ class RectGrid:
         self._cells.clear()
         self._rects.clear()
 
+    def any_meeting(self, rect: QRectF, wanted: Callable[[str], bool]) -> bool:
+        """Whether a wanted rectangle meets ``rect`` (the cheap test first, then geometry)."""
+        seen: set[str] = set()
+        for cell in self._span(rect):
+            for key in self._cells.get(cell, ()):
+                if key not in seen:
+                    seen.add(key)
+                    if wanted(key) and self._rects[key].intersects(rect):
+                        return True
+        return False
+
     def meeting(self, rect: QRectF) -> set[str]:
         found: set[str] = set()
         for cell in self._span(rect):
@@ -145,6 +157,8 @@ class DiagramScene(QGraphicsScene):
     transitionActivated = Signal(str)
     """The user double-clicked a transition's arrow (open its condition in the Code Editor)."""
     stateActivated = Signal(str)
+    includeActivated = Signal(str)
+    """A state that reuses a design (``src=``) was double-clicked: open that design."""
     """The user asked to edit a state's actions (double-click on its action list)."""
     modeChanged = Signal(str)
 
@@ -197,9 +211,11 @@ class DiagramScene(QGraphicsScene):
         if self.document is not None:
             self.document.modelChanged.disconnect(self._model_changed)
             self.document.selectionChanged.disconnect(self._document_selection_changed)
+            self.document.includesChanged.disconnect(self._includes_changed)
         self.document = document
         document.modelChanged.connect(self._model_changed)
         document.selectionChanged.connect(self._document_selection_changed)
+        document.includesChanged.connect(self._includes_changed)
         self.reconcile()
         self._document_selection_changed()
 
@@ -216,6 +232,17 @@ class DiagramScene(QGraphicsScene):
 
     def has_state(self, state_id: str) -> bool:
         return state_id in self._states
+
+    def include_preview(self, state_id: str):
+        """What a state that reuses a design shows of that design's file (None: it does
+        not reuse one)."""
+        return self._doc.include_preview(state_id)
+
+    def _includes_changed(self) -> None:
+        """A reused design was saved: its including states draw its new contents."""
+        for state_id, item in self.state_items.items():
+            if self._states[state_id].is_include:
+                item.sync(self)
 
     def state_rect(self, state_id: str) -> QRectF:
         return QRectF(self._rects[state_id])
@@ -245,7 +272,7 @@ class DiagramScene(QGraphicsScene):
 
     def label_hidden(self, rect: QRectF, z: float) -> bool:
         """Whether a state drawn over an arrow at z value ``z`` covers ``rect`` (its label)."""
-        return any(self._depth[i] * 10.0 > z for i in self._state_grid.meeting(rect))
+        return self._state_grid.any_meeting(rect, lambda i: self._depth[i] * 10.0 > z)
 
     def set_label_home(self, transition_id: str, rect: QRectF) -> None:
         """Where a transition's label sits when nothing covers it (kept to find the labels a
@@ -577,7 +604,14 @@ class DiagramScene(QGraphicsScene):
                                  "key": ("resize", next(_drag_keys))}
                 event.accept()
                 return
-        super().mousePressEvent(event)  # selection (Ctrl toggles) and rubber band
+        if dragging_selection and self._mode == self.SELECT and not (
+                event.modifiers() & Qt.KeyboardModifier.ControlModifier):
+            # Qt would give the press to whatever is drawn on top (an arrow) and select it
+            # alone: the selection is kept for the drag (a click without a move selects
+            # the state alone on release, as Qt does)
+            event.accept()
+        else:
+            super().mousePressEvent(event)  # selection (Ctrl toggles) and rubber band
         if item is not None and self._mode == self.SELECT:
             ctrl = bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier)
             if not item.isSelected():
@@ -592,7 +626,8 @@ class DiagramScene(QGraphicsScene):
                 "origins": {i: (self._states[i].x, self._states[i].y) for i in moving},
                 "anchor": (self._states[item.element_id].x, self._states[item.element_id].y),
                 "members": members, "shown": (0.0, 0.0), "arrows": None,
-                "moved": False, "drop": None,
+                "moved": False, "drop": None, "pressed": item.element_id,
+                "kept_selection": dragging_selection,
             }
 
     def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
@@ -633,6 +668,8 @@ class DiagramScene(QGraphicsScene):
         if g["kind"] == "move":
             if g["moved"]:
                 self._drop(g, pos)
+            elif g.get("kept_selection"):
+                self._doc.select([g["pressed"]])
             super().mouseReleaseEvent(event)
         elif g["kind"] == "connect":
             target = self.state_item_at(pos)
@@ -665,6 +702,11 @@ class DiagramScene(QGraphicsScene):
             event.accept()
             return
         item = self.state_item_at(pos)
+        if item is not None and self._states[item.element_id].is_include \
+                and item.mapFromScene(pos).y() > TITLE_H:
+            self.includeActivated.emit(item.element_id)  # its contents are another file's
+            event.accept()
+            return
         if item is not None:
             local = item.mapFromScene(pos)
             if local.y() > TITLE_H and not self._states[item.element_id].is_composite:
