@@ -1,0 +1,90 @@
+"""SPEC section 8 through the back ends: random designs that read ``state.time`` and
+``state.steps`` at thresholds on and beside multiples of the period, give their actions typed
+parameters, run in either step order and get ``"@time"`` from their inputs or not, give the same
+trace (``args`` included) on the engine and on Qt SCXML running the exported document.
+
+Hypothesis draws the cases (helpers/behaviour_machines.py builds each from its seed, so a
+failure replays from the seed it prints). The same cases are meant for the generated Python
+and C++ programs as soon as their templates run section 8 (``run_backend`` and the C++ bundle
+of tests/codegen take them unchanged).
+"""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from fsc.engine import Engine
+from fsc.io.scxml import export_scxml
+from helpers.behaviour_machines import BehaviourCase, behaviour_case
+
+pytest.importorskip("PySide6.QtScxml")
+from scxml.qt_runner import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
+
+N_CASES = 24
+"""Seeded cases the generator check below looks at."""
+
+
+def engine_trace(case: BehaviourCase) -> list[dict]:
+    engine = Engine(case.machine, profile=case.profile, explain=True)
+    return [r.to_json_dict() for r in engine.run(inputs=case.inputs)]
+
+
+def qt_trace(case: BehaviourCase) -> list[dict]:
+    robot = {name: f.initial for name, f in case.profile.fields.items()}
+    run = QtScxmlRun(export_scxml(case.machine, case.profile))
+    try:
+        out = []
+        for line in case.inputs:
+            robot.update(line)
+            out.append(run.step(robot))
+            robot.pop("@time", None)
+        return out
+    finally:
+        run.close()
+
+
+def without_checked(trace: list[dict]) -> list[dict]:
+    return [{k: v for k, v in line.items() if k != "checked"} for line in trace]
+
+
+def first_difference(name: str, case: BehaviourCase, expected: list[dict],
+                     got: list[dict]) -> str:
+    for e, g, line in zip(expected, got, case.inputs, strict=False):
+        if e != g:
+            return (f"seed {case.seed} ({case.machine.step_order}, period "
+                    f"{case.profile.period}): {name}: step {e['step']} with {line}:\n"
+                    f"  engine {e}\n  {name} {g}")
+    return f"seed {case.seed}: {name}: {len(expected)} lines expected, {len(got)} got"
+
+
+def assert_same(name: str, case: BehaviourCase, expected: list[dict], got: list[dict]
+                ) -> None:
+    assert got == expected, first_difference(name, case, expected, got)
+
+
+@settings(max_examples=30, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**31))
+def test_engine_and_qt_scxml_agree(seed: int) -> None:
+    case = behaviour_case(seed)
+    assert_same("Qt SCXML", case, without_checked(engine_trace(case)), qt_trace(case))
+
+
+def test_the_cases_reach_the_boundaries_they_are_made_for() -> None:
+    """The generator is worth running: its cases take transitions on time conditions, give
+    arguments, run decide-act and timed inputs, and some ``state.time`` comparison lands on a
+    boundary where ``now(k) - now(e)`` differs from ``(k - e) * period``."""
+    cases = [behaviour_case(seed) for seed in range(N_CASES)]
+    traces = [engine_trace(c) for c in cases]
+    assert sum(1 for t in traces for line in t if line["transition"]) > 100
+    assert sum(1 for t in traces for line in t if "args" in line) > 100
+    assert {c.machine.step_order for c in cases} == {"act-decide", "decide-act"}
+    assert any("@time" in c.inputs[0] for c in cases)
+    assert any(c.profile.period in (0.01, 0.1) for c in cases)
+    off = 0
+    for c in cases:
+        p = c.profile.period
+        off += any((k * p - e * p) != (k - e) * p for k in range(30) for e in range(k))
+    assert off  # some periods round: the subtraction is what SPEC 8.1 says, not a product
