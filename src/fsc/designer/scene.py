@@ -769,7 +769,8 @@ class DiagramScene(QGraphicsScene):
         g["shown"] = (dx, dy)
         members: set[str] = g["members"]
         if g["arrows"] is None:
-            inside, across = [], []
+            inside: list[str] = []
+            across: list[str] = []
             for state_id in members:
                 for tid in self._adjacent.get(state_id, ()):
                     source, transition = self._trans[tid][:2]
