@@ -15,7 +15,8 @@ def labels(text, cursor=None, ctx=CTX):
 
 
 def test_robot_fields_after_robot_dot():
-    assert labels("robot.ba") == ["ball.angle", "ball.distance", "ball.lastseen", "ballknown"]
+    assert labels("robot.ba") == ["ball.angle", "ball.distance", "ball.lastseen", "ball.x",
+                                  "ball.y", "ballknown"]
     assert labels("robot.ball.d") == ["ball.distance"]
     found = completions("robot.ball.d", None, CTX)
     assert found[0].kind == "field" and found[0].start == len("robot.")

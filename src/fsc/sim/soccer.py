@@ -166,6 +166,8 @@ class Perception:
         ox, oy = _xy(obs["team_goal_mid"])
         upright = _flat(obs["world_zaxis"])[2]
         lastseen = time - self._last_seen if self._last_seen is not None else time + 1e6
+        ball_x, ball_y = pose.to_world(bx, by)
+        own_x, own_y = pose.to_world(ox, oy)
         fields: dict[str, bool | float] = {
             "ballknown": known,
             "ball.distance": gap,
@@ -177,6 +179,10 @@ class Perception:
             "pose.x": pose.x,
             "pose.y": pose.y,
             "pose.theta": pose.theta,
+            "ball.x": ball_x,
+            "ball.y": ball_y,
+            "own_goal.x": own_x,
+            "own_goal.y": own_y,
         }
         return Percept(
             fields=fields,
@@ -429,6 +435,45 @@ class BoxHeadControls:
         """A BoxHead rights itself (its wheel is its foot); keep still and let it."""
         self.stand()
 
+    # --- actions with parameters (SPEC section 8.2; defaults as the profile declares) --------
+
+    def walk_to(self, robot=None, *, x: float = 0.0, y: float = 0.0, speed: float = 1.0
+                ) -> None:
+        """Walk to the point (x, y) of the player's own pitch frame and stop there, facing
+        the ball; ``speed`` is a fraction of the cruising speed."""
+        p = self._p()
+        ex, ey = p.pose.to_ego(x, y)
+        if math.hypot(ex, ey) < 0.3:
+            bx, by = p.ball_ego
+            self.command.forward = self._speed(0.0)
+            self.command.turn = self._turn_to(math.atan2(by, bx))
+            return
+        self._drive_to(ex, ey, top=_clip(speed, 0.0, 1.0))
+
+    def turn_to(self, robot=None, *, angle: float = 0.0) -> None:
+        """Turn the head (the BoxHead's whole body) to the egocentric bearing ``angle`` (rad),
+        leaving rolling as it is."""
+        self.command.turn = self._turn_to(angle)
+
+    def shoot(self, robot=None, *, strength: float = 1.0) -> None:
+        """Kick with a strength in [0, 1]: charge at the ball, dead ahead, at that fraction of
+        the cruising speed (the BoxHead kicks with its wheel; see :meth:`kick`)."""
+        bx, by = self._p().ball_ego
+        bearing = math.atan2(by, bx)
+        self.command.turn = self._turn_to(bearing)
+        power = _clip(strength, 0.0, 1.0)
+        self.command.forward = self._speed(self.gains.cruise * power *
+                                           max(0.3, math.cos(bearing)))
+
+    def line_up(self, robot=None, *, behind: float = 1.8) -> None:
+        """:meth:`align_to_goal` with the spot ``behind`` metres behind the ball."""
+        kept = self.gains.behind
+        self.gains.behind = max(0.8, behind)
+        try:
+            self.align_to_goal()
+        finally:
+            self.gains.behind = kept
+
     def actions(self) -> dict[str, Callable[[object], None]]:
         """The action mapping for ``fsc.engine.Engine(actions=...)``: profile id → callable."""
         return {
@@ -442,6 +487,10 @@ class BoxHeadControls:
             "TurnHead": self.turn_head,
             "Dive": self.dive,
             "StandUp": self.stand_up,
+            "WalkTo": self.walk_to,
+            "TurnTo": self.turn_to,
+            "Shoot": self.shoot,
+            "LineUp": self.line_up,
         }
 
 
