@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from panel_helpers import click_index, find_row
 from PySide6.QtWidgets import QApplication
 
 from fsc.designer.document import Document
 from fsc.designer.problems_panel import ProblemsPanel, summary
 from fsc.diagnostics import error, note, warning
+from helpers.panels import click_index, find_row
 
-FIGURE3 = Path(__file__).parents[2] / "data" / "figure3.fsc"
+FIGURE3 = Path(__file__).parents[1] / "data" / "figure3.fsc"
 
 
 def rows(panel) -> list[tuple[str, ...]]:

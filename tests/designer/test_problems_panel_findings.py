@@ -7,7 +7,6 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from panel_helpers import click_index, find_row
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QDialogButtonBox
 
@@ -15,6 +14,7 @@ from fsc.designer.code_editor import CodeEditorDialog, edit_condition
 from fsc.designer.document import Document
 from fsc.designer.problems_panel import ProblemsPanel
 from fsc.model import Machine, State, Transition
+from helpers.panels import click_index, find_row
 
 SHOTS = Path(os.environ.get("FSC_SCREENSHOTS", "/tmp/fsc-screenshots"))
 

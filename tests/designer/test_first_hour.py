@@ -4,13 +4,13 @@ widget, the clipboard, the property browser's fields)."""
 
 from __future__ import annotations
 
-from core_ui import click, send_drop, state_centre
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QToolBar
 
 from fsc.designer.toolbox import tool_mime_data
 from fsc.designer.view import DiagramView
+from helpers.designer_ui import click, send_drop, state_centre
 
 
 def toolbar_button(window, key: str):
@@ -395,8 +395,9 @@ def test_the_run_panel_note_about_no_fields_is_read_whole(window, qtbot):
 
 
 def test_double_click_on_a_state_with_an_arrow_under_it_renames_the_state(window):
-    from core_ui import double_click
     from PySide6.QtCore import QPointF
+
+    from helpers.designer_ui import double_click
 
     doc = window.document
     doc.add_state(0, 0, state_id="A")

@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
-from test_bad_input import CASES
 
 from fsc.cli.main import cli
+from helpers.bad_designs import CASES
 
 DATA = Path(__file__).parent.parent / "data"
 FIGURE3 = DATA / "figure3.fsc"

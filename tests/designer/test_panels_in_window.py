@@ -5,14 +5,14 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from panel_helpers import click_index, find_row
 from PySide6.QtCore import QSettings, Qt
 from PySide6.QtTest import QTest
 
 from fsc.designer.document import Document
 from fsc.designer.mainwindow import MainWindow
+from helpers.panels import click_index, find_row
 
-EXAMPLES = Path(__file__).parents[3] / "examples"
+EXAMPLES = Path(__file__).parents[2] / "examples"
 
 
 @pytest.fixture

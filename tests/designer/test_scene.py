@@ -6,7 +6,6 @@ from __future__ import annotations
 import copy
 
 import pytest
-from core_ui import click, double_click, drag, send_drop, state_centre, state_edge, vp
 from PySide6.QtCore import QPoint, QPointF, Qt
 from PySide6.QtGui import QDrag, QDragEnterEvent, QDragMoveEvent, QKeySequence
 from PySide6.QtTest import QTest
@@ -15,6 +14,7 @@ from PySide6.QtWidgets import QApplication
 from fsc.designer.items import GRID
 from fsc.designer.scene import TOOL_MIME
 from fsc.designer.toolbox import tool_mime_data
+from helpers.designer_ui import click, double_click, drag, send_drop, state_centre, state_edge, vp
 
 SHIFT = Qt.KeyboardModifier.ShiftModifier
 

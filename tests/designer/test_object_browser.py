@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import pytest
-from panel_helpers import click_index, find_row
 from PySide6.QtCore import Qt
 
 from fsc.designer.object_browser import KIND_ROLE, ObjectBrowser
 from fsc.designer.property_browser import PropertyBrowser
+from helpers.panels import click_index, find_row
 
 
 @pytest.fixture

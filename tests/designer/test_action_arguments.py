@@ -17,7 +17,7 @@ from fsc.designer.document import Document
 from fsc.designer.property_browser import PropertyBrowser
 from fsc.model import Action, Param
 
-BEHAVIOUR = Path(__file__).parents[2] / "data" / "behaviour"
+BEHAVIOUR = Path(__file__).parents[1] / "data" / "behaviour"
 SHOTS = Path(os.environ.get("FSC_SCREENSHOTS", "/tmp/fsc-screenshots"))
 
 

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from core_ui import click, double_click, state_centre
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtGui import QImage, QKeySequence
 from PySide6.QtTest import QTest
+
+from helpers.designer_ui import click, double_click, state_centre
 
 
 def menu_texts(window) -> dict[str, list[str]]:

@@ -20,7 +20,7 @@ from fsc.designer.code_editor import (
 from fsc.designer.document import Document
 from fsc.designer.property_browser import PropertyBrowser
 
-EXAMPLES = Path(__file__).parents[3] / "examples"
+EXAMPLES = Path(__file__).parents[2] / "examples"
 CONTEXT = ConditionContext.typed(
     {"ballknown": "bool", "ball.distance": "float", "ball.angle": "float"},
     {"threshold": 0.3})

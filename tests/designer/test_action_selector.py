@@ -13,7 +13,7 @@ from fsc.designer.action_selector import ActionSelectorDialog, edit_actions
 from fsc.designer.document import Document
 from fsc.designer.property_browser import PropertyBrowser
 
-EXAMPLES = Path(__file__).parents[3] / "examples"
+EXAMPLES = Path(__file__).parents[2] / "examples"
 SOCCER = {
     "SearchObject": "Turn on the spot until the ball is seen",
     "GoToPose": "Walk to the target pose",

@@ -116,7 +116,7 @@ def test_breakpoints_pause_a_running_run(qtbot, striker):
     assert not panel.running and panel.status.text().startswith("Paused")
 
 
-def test_timeline_scrubs_back_and_the_trace_saves_and_reopens(striker, make_window,
+def test_timeline_scrubs_back_and_the_trace_saves_and_reopens(striker, make_run_window,
                                                               striker_file, tmp_path):
     panel = striker.panels["run"]
     for flip in (False, False, True, True):
@@ -145,7 +145,7 @@ def test_timeline_scrubs_back_and_the_trace_saves_and_reopens(striker, make_wind
     assert lines == expected
     assert lines[2]["checked"] == [["BallKnownT", True]]
 
-    other = make_window(striker_file)
+    other = make_run_window(striker_file)
     viewer = other.panels["run"]
     viewer.ask_trace_path = lambda save: out
     other.docks["run"].raise_()
@@ -280,8 +280,8 @@ def fake_plugin():
     unregister_simulator("fake")
 
 
-def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_window, striker_file):
-    window = make_window(striker_file)
+def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_run_window, striker_file):
+    window = make_run_window(striker_file)
     panel = window.panels["run"]
     combo = panel.source_combo
     labels = [combo.itemText(i) for i in range(combo.count())]
@@ -310,7 +310,7 @@ def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_window, stri
     assert [r.state for r in panel.timeline.records] == ["SearchBallState"] * 3
 
 
-def test_auto_layout_is_one_undo_step_outermost_first(make_window, tmp_path):
+def test_auto_layout_is_one_undo_step_outermost_first(make_run_window, tmp_path):
     design = tmp_path / "nested.fsc"
     design.write_text(
         '<?xml version="1.0" encoding="UTF-8"?>\n'
@@ -327,7 +327,7 @@ def test_auto_layout_is_one_undo_step_outermost_first(make_window, tmp_path):
         '    <transition id="Stood" event="" cond="!robot.fallen" target="Play"/>\n'
         '  </state>\n'
         '</scxml>\n', encoding="utf-8")
-    window = make_window(design)
+    window = make_run_window(design)
     machine = window.document.machine
     before = {s.id: (s.x, s.y, s.w, s.h) for s in machine.all_states()}
     count = window.document.undo_stack.count()
@@ -379,11 +379,11 @@ def test_steps_made_while_scrubbed_back_keep_the_earlier_step_in_view(striker):
     assert slider.value() == slider.maximum() == 4  # at the end it follows the run again
 
 
-def test_without_a_platform_the_controls_are_the_fields_the_conditions_read(make_window,
+def test_without_a_platform_the_controls_are_the_fields_the_conditions_read(make_run_window,
                                                                             striker_file):
     text = striker_file.read_text().replace(' platform="soccer"', "")
     striker_file.write_text(text)
-    window = make_window(striker_file)
+    window = make_run_window(striker_file)
     panel = window.panels["run"]
     assert window.document.profile is None
     widgets = panel.field_widgets

@@ -12,19 +12,18 @@ import time
 from pathlib import Path
 
 import pytest
-from core_ui import double_click, drag, state_centre, state_edge
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QMessageBox
-from test_core_canvas import send_drop
 
 from fsc.designer.document import Document
 from fsc.designer.mainwindow import MainWindow
 from fsc.designer.recovery import RecoveryStore
 from fsc.designer.toolbox import tool_mime_data
+from helpers.designer_ui import double_click, drag, send_drop, state_centre, state_edge
 
 DATA = Path(__file__).parent / "data"
-REPO = Path(__file__).resolve().parents[3]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def rename_inline(window, state_or_transition: str, new_id: str) -> None:

@@ -109,8 +109,8 @@ def slow_design(tmp_path):
     return design
 
 
-def test_cancel_stops_a_running_build(qtbot, make_window, tmp_path):
-    window = make_window(slow_design(tmp_path))
+def test_cancel_stops_a_running_build(qtbot, make_run_window, tmp_path):
+    window = make_run_window(slow_design(tmp_path))
     panel = window.panels["build"]
     press(window, "Ctrl+B")
     qtbot.waitUntil(lambda: "started" in panel.output.toPlainText() or not panel.running,
@@ -136,10 +136,10 @@ def test_design_errors_stop_generation_with_a_clear_status(qtbot, striker):
         panel.output.toPlainText()
 
 
-def test_a_build_outlives_its_closed_panel_and_ends_cleanly(qtbot, make_window, tmp_path):
+def test_a_build_outlives_its_closed_panel_and_ends_cleanly(qtbot, make_run_window, tmp_path):
     from fsc.designer import build_panel
 
-    window = make_window(slow_design(tmp_path))
+    window = make_run_window(slow_design(tmp_path))
     panel = window.panels["build"]
     press(window, "Ctrl+B")
     qtbot.waitUntil(lambda: "started" in panel.output.toPlainText(), timeout=30_000)

@@ -1,6 +1,6 @@
 """Render docs/screenshots/run-in-progress.png and build-failed.png offscreen.
 
-Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/dct/make_screenshots.py
+Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/make_screenshots_run.py
 Works on a copy of examples/striker.fsc in a temporary folder (a build writes beside the
 design). The run: the striker on the soccer simulator, a few hundred steps in and still running,
 with a breakpoint on KickState. The failed build: a typo in a raw C++ condition, built with
@@ -21,7 +21,7 @@ os.environ.setdefault("MUJOCO_GL", "disable")
 
 from PySide6.QtCore import QSettings, Qt  # noqa: E402
 
-REPO = Path(__file__).resolve().parents[3]
+REPO = Path(__file__).resolve().parents[2]
 OUT = REPO / "docs" / "screenshots"
 SIZE = (1500, 940)
 

@@ -6,12 +6,12 @@ from __future__ import annotations
 
 import random
 
-from core_ui import LEFT, NONE, drag, state_centre, vp
 from PySide6.QtCore import QPointF
 from PySide6.QtTest import QTest
 from tests.helpers.machines import random_machine
 
 from fsc.designer.view import MIN_ZOOM
+from helpers.designer_ui import LEFT, NONE, drag, state_centre, vp
 
 
 def composite_with_two(window):

@@ -1,6 +1,6 @@
 """Render docs/screenshots/action-selector.png and code-editor.png offscreen.
 
-Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/panels/make_screenshots.py
+Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/make_screenshots_panels.py
 The dialogs are shown on the bundled striker example with its soccer platform, in the state a
 user would see them: the Action Selector filtered, the Code Editor with an error and the
 completion popup open.
@@ -19,7 +19,7 @@ from PySide6.QtGui import QPainter, QPixmap  # noqa: E402
 from PySide6.QtTest import QTest  # noqa: E402
 from PySide6.QtWidgets import QApplication  # noqa: E402
 
-REPO = Path(__file__).resolve().parents[3]
+REPO = Path(__file__).resolve().parents[2]
 OUT = REPO / "docs" / "screenshots"
 
 

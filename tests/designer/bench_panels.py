@@ -1,6 +1,6 @@
 """What the panels cost on a large design (1,000 states, 3,000 transitions).
 
-Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/panels/bench_panels.py
+Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/bench_panels.py
 Prints seconds for: building the object browser; one state move with a transition or a state
 shown in the property browser (document + object browser + property browser, no scene); one
 structural change (the object browser rebuilds); the checker's diagnostics and the Problems

@@ -1,1 +1,0 @@
-"""Pictures (dot, mermaid, svg, png), layout and the export/import commands."""
