@@ -116,9 +116,12 @@ class ProblemsPanel(QWidget):
     def set_document(self, document) -> None:
         if self.document is not None:
             self.document.changed.disconnect(self.schedule_refresh)
+            self.document.diagnosticsChanged.disconnect(self.schedule_refresh)
         self.document = document
         if document is not None:
             document.changed.connect(self.schedule_refresh)
+            # the guard analysis proves a big design a slice at a time: more findings come
+            document.diagnosticsChanged.connect(self.schedule_refresh)
         self.refresh()
 
     def schedule_refresh(self) -> None:
