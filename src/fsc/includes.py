@@ -151,15 +151,15 @@ class _Resolver:
         here = chain + ((path.resolve(),) if path is not None else ())
         if target in here:
             names = " -> ".join(p.name for p in here[here.index(target):] + (target,))
-            self.fail(f"state {state.id}: including {src!r} makes a cycle of includes: "
+            self.fail(f"state {state.id!r}: including {src!r} makes a cycle of includes: "
                       f"{names}", path, state.source, "src", state.id, "include-cycle")
             return
         if len(here) >= MAX_DEPTH:
-            self.fail(f"state {state.id}: includes nested more than {MAX_DEPTH} deep",
+            self.fail(f"state {state.id!r}: includes nested more than {MAX_DEPTH} deep",
                       path, state.source, "src", state.id, "include-depth")
             return
         if state.children:
-            self.fail(f"state {state.id}: a state that reuses a design (src={src!r}) cannot "
+            self.fail(f"state {state.id!r}: a state that reuses a design (src={src!r}) cannot "
                       "have child states of its own", path, state.source, "src", state.id,
                       "include-children")
             return
@@ -167,17 +167,17 @@ class _Resolver:
             sub, reader_diagnostics = self.read(target)
         except (DesignLoadError, OSError) as exc:
             reason = getattr(exc, "message", None) or str(exc)
-            self.fail(f"state {state.id}: cannot include {src!r}: {reason}", path,
+            self.fail(f"state {state.id!r}: cannot include {src!r}: {reason}", path,
                       state.source, "src", state.id, "include-unreadable")
             return
         if not _same_platform(includer.platform, path, sub.platform, target):
-            self.fail(f"state {state.id}: {src!r} is designed for platform "
+            self.fail(f"state {state.id!r}: {src!r} is designed for platform "
                       f"{sub.platform!r}, this design for {includer.platform!r} (an included "
                       "design has the includer's platform or none)", path, state.source, "src",
                       state.id, "include-platform")
             return
         if not sub.states:
-            self.fail(f"state {state.id}: {src!r} has no states to include", path,
+            self.fail(f"state {state.id!r}: {src!r} has no states to include", path,
                       state.source, "src", state.id, "include-empty")
             return
         constants = self.constants_of(state, sub, overrides, path)
@@ -202,14 +202,14 @@ class _Resolver:
             declared = next((c.expr for c in sub.constants if c.id == p.name), None)
             if declared is None:
                 names = ", ".join(c.id for c in sub.constants) or "none"
-                self.fail(f"state {state.id}: {sub.name or state.src!r} declares no constant "
+                self.fail(f"state {state.id!r}: {sub.name or state.src!r} declares no constant "
                           f"{p.name!r} to override (its constants: {names})", path, p.source,
                           "name", state.id, "unknown-override")
                 continue
             try:
                 value = parse_literal(p.expr)
             except ModelError as exc:
-                self.fail(f"state {state.id}: override of {p.name!r}: {exc}", path, p.source,
+                self.fail(f"state {state.id!r}: override of {p.name!r}: {exc}", path, p.source,
                           "expr", state.id, "bad-override")
                 continue
             try:
@@ -217,7 +217,7 @@ class _Resolver:
             except ModelError:
                 wanted = value  # the sub-design's own check reports its bad constant
             if not _literal_fits(value, wanted):
-                self.fail(f"state {state.id}: override of {p.name!r} is "
+                self.fail(f"state {state.id!r}: override of {p.name!r} is "
                           f"{_kind(value)} {p.expr.strip()!r}, but the constant is "
                           f"{_kind(wanted)}", path, p.source, "expr", state.id,
                           "override-type")

@@ -113,7 +113,7 @@ def test_fsc_check_reports_an_include_cycle_and_exits_1(tmp_path):
     design(tmp_path, '  <state id="InA" src="a.fsc"/>', name="b.fsc")
     result = CliRunner().invoke(cli, ["check", "--no-solver", str(tmp_path / "a.fsc")])
     assert result.exit_code == 1, result.output
-    assert "b.fsc:3:24: error: state InA: including 'a.fsc' makes a cycle of includes: " \
+    assert "b.fsc:3:24: error: state 'InA': including 'a.fsc' makes a cycle of includes: " \
         "a.fsc -> b.fsc -> a.fsc" in result.output
 
 
