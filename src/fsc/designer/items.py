@@ -66,7 +66,7 @@ INCLUDE_FILL = QBrush(QColor("#eef1f4"), Qt.BrushStyle.Dense6Pattern)
 """The body of a state whose contents are another file's (read only)."""
 INCLUDE_STATE = QColor(255, 255, 255, 200)
 INCLUDE_EDGE = QColor("#8795a1")
-INCLUDE_SIZE = (300.0, 190.0)
+INCLUDE_SIZE = (260.0, 170.0)
 """The box of a state that reuses a design: room for the design in miniature."""
 DROP_FILL = QColor(224, 108, 0, 40)
 

@@ -104,6 +104,7 @@ class MainWindow(QMainWindow):
         self.scene.message.connect(self.show_message)
         self.scene.transitionActivated.connect(self.edit_condition)
         self.scene.stateActivated.connect(self.edit_actions)
+        self.scene.includeActivated.connect(self.open_included)
         # a click (no drag) on the toolbox's State adds one where the user is looking
         self.toolbox.state_button.clicked.connect(
             lambda: self.scene.add_state_at(self.centre_of_view()))
@@ -186,6 +187,10 @@ class MainWindow(QMainWindow):
                 design.addSeparator()
             else:
                 design.addAction(acts[key])
+        design.addSeparator()
+        design.addAction(self._action(
+            "open_included", "Open &Included Design", self.open_included, "Ctrl+Shift+I",
+            "Open the design the selected state reuses (src=) in a window of its own"))
         self._rebuild_recent_menu()
 
     def _create_toolbar(self) -> None:
@@ -255,6 +260,7 @@ class MainWindow(QMainWindow):
             old.modifiedChanged.disconnect(self._update_title)
             old.pathChanged.disconnect(self._update_title)
             old.changed.disconnect(self._problem_timer.start)
+            old.diagnosticsChanged.disconnect(self._problem_timer.start)
             self.undo_group.removeStack(old.undo_stack)
         self.document = document
         self._attached = document
@@ -268,6 +274,7 @@ class MainWindow(QMainWindow):
         document.modifiedChanged.connect(self._update_title)
         document.pathChanged.connect(self._update_title)
         document.changed.connect(self._problem_timer.start)
+        document.diagnosticsChanged.connect(self._problem_timer.start)
         self.autosaver.set_document(document)
         self._paste_count = 0
         self._update_title()
@@ -662,6 +669,35 @@ class MainWindow(QMainWindow):
             edit_condition(self.document, transition_id, self, exec_dialog=self.exec_dialog)
         except ModelError as exc:
             self.show_message(str(exc))
+
+    def open_included(self, state_id: str | None = None) -> MainWindow | None:
+        """Open the design a state reuses (the selected one by default) in a window of its
+        own, or bring up the window that has it already. Saving it there redraws this
+        window's including states (:data:`fsc.designer.included.DESIGNS`)."""
+        if state_id is None:
+            chosen = [i for i in self.document.selected_ids()
+                      if self.document.kind_of(i) == "state"]
+            state_id = chosen[0] if len(chosen) == 1 else None
+        path = self.document.included_path(state_id) if state_id is not None else None
+        if path is None:
+            self.show_message("Select a state that reuses a design (src=) to open it")
+            return None
+        for widget in QApplication.topLevelWidgets():
+            if isinstance(widget, MainWindow) and widget.document.path is not None \
+                    and widget.document.path.resolve() == path:
+                widget.show()
+                widget.raise_()
+                widget.activateWindow()
+                return widget
+        window = MainWindow(settings=self.settings.qsettings,
+                            recovery_dir=self.recovery_store.directory,
+                            autosave_ms=self.autosaver.timer.interval())
+        window.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+        if not window.open_file(path):
+            window.deleteLater()
+            return None
+        window.show()
+        return window
 
     def edit_actions(self, state_id: str) -> None:
         from fsc.designer.action_selector import edit_actions
