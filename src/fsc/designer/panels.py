@@ -82,9 +82,12 @@ def _build(window: MainWindow) -> QWidget:
 
 
 def _run(window: MainWindow) -> QWidget:
+    from fsc.designer.regression_tests import attach
     from fsc.designer.run_panel import RunPanel
 
-    return RunPanel(window.document, window.scene)
+    panel = RunPanel(window.document, window.scene)
+    attach(panel)  # records each step's inputs, for Save Run as Test
+    return panel
 
 
 Area = Qt.DockWidgetArea
