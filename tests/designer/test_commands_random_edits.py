@@ -62,7 +62,11 @@ def assert_scene_matches(scene: DiagramScene, doc: Document) -> None:
         item = scene.state_items[s.id]
         centre = item.sceneBoundingRect().center()
         box = item.mapRectToScene(item.box())
-        assert (box.center().x(), box.center().y()) == (s.x, s.y), s.id
+        if s.is_composite and (s.w is None or s.h is None):
+            # drawn to fit its children (around them, not around its centre)
+            assert all(box.contains(scene.state_rect(c.id)) for c in s.children), s.id
+        else:
+            assert (box.center().x(), box.center().y()) == (s.x, s.y), s.id
         assert centre is not None
         assert item._actions == [a.id for a in s.actions]
     for source, t in m.all_transitions():

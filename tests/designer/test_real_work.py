@@ -151,3 +151,55 @@ def test_a_large_selection_moves_as_one_piece_without_redrawing_every_arrow(wind
         item = window.scene.state_items[s.id]
         assert item.mapRectToScene(item.box()).center() == QPointF(s.x, s.y) or s.children
 
+
+
+def test_arrows_into_a_large_composite_nearby_end_on_its_border_pointing_in(window, tmp_path):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Big")
+    doc.add_state(-150, 40, parent_id="Big", state_id="Child")
+    doc.resize_state("Big", 600, 400)
+    doc.add_state(420, 0, state_id="Near")
+    for _ in range(3):  # parallel arrows: their control points fall inside Big
+        doc.add_transition("Near", "Big")
+    doc.add_transition("Big", "Near")
+    window.view.centerOn(150, 0)
+    window.grab().save(str(tmp_path / "arrows_into_composite.png"))
+    big = window.scene.state_rect("Big")
+    near = window.scene.state_rect("Near")
+    for tid in ("T1", "T2", "T3", "T4"):
+        arrow = window.scene.transition_items[tid]
+        path = arrow.path()
+        into, out_of = (big, near) if tid != "T4" else (near, big)
+        tip = path.pointAtPercent(1.0)
+        inner = into.adjusted(1, 1, -1, -1)
+        assert into.adjusted(-1, -1, 1, 1).contains(tip) and not inner.contains(tip), tid
+        # the head points into the box: a step on along it from the tip is inside
+        before_tip = path.pointAtPercent(0.97)
+        ahead = tip + (tip - before_tip) * 2
+        assert into.contains(ahead), tid
+        # and the curve runs between the boxes, not under either
+        for k in range(1, 20):
+            p = path.pointAtPercent(k / 20)
+            assert not inner.contains(p) and not out_of.adjusted(1, 1, -1, -1).contains(p), tid
+
+
+def test_a_composite_drawn_to_fit_grows_only_where_a_child_goes_and_lets_it_out(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Box")  # no size: drawn around its children
+    doc.add_state(-60, 40, parent_id="Box", state_id="Stay")
+    doc.add_state(60, 120, parent_id="Box", state_id="Leave")
+    doc.add_state(-400, 0, state_id="Neighbour")
+    doc.undo_stack.clear()
+    scene = window.scene
+    before = scene.state_rect("Box")
+    # a child moved right inside: the box grows to the right only, its left side stays
+    drag(window, state_centre(window, "Leave"), (130, 120))  # the pointer in the box
+    after = scene.state_rect("Box")
+    assert after.left() == before.left() and after.right() > before.right()
+    # dragged out: while the mouse moves the box keeps its size, then the child is out
+    end = press_and_move(window, state_centre(window, "Leave"), (600, 300))
+    assert scene.state_rect("Box") == after
+    QTest.mouseRelease(window.view.viewport(), LEFT, NONE, end)
+    assert doc.machine.parent_of("Leave") is None
+    assert not scene.state_rect("Box").intersects(scene.state_rect("Leave"))
+    assert not scene.state_rect("Box").intersects(scene.state_rect("Neighbour"))

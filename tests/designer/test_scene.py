@@ -376,10 +376,18 @@ def test_resizing_a_container_by_its_corner(window):
     r = window.scene.state_rect("Box")
     drag(window, (r.right() - 4, r.bottom() - 4), (r.right() + 46, r.bottom() + 26))
     box = doc.machine.state("Box")
-    assert (box.w, box.h) == (500, 360)  # centred: both sides grow
+    # the corner follows the pointer, the opposite corner stays, the child stays
+    assert (box.w, box.h) == (450, 330)
+    assert window.scene.state_rect("Box").topLeft() == r.topLeft()
+    assert (doc.machine.state("Inner").x, doc.machine.state("Inner").y) == (0, 40)
     assert doc.undo_stack.count() == 1
     doc.undo_stack.undo()
-    assert (box.w, box.h) == (400, 300)
+    assert (box.x, box.y, box.w, box.h) == (0, 0, 400, 300)
+    # never smaller than its children need: they stay inside, under the title bar
+    drag(window, (r.right() - 4, r.bottom() - 4), (r.left() + 20, r.top() + 20))
+    inner = window.scene.state_rect("Inner")
+    outer = window.scene.state_rect("Box")
+    assert outer.contains(inner) and inner.top() >= outer.top() + 26
 
 
 def test_select_all_and_find(window):

@@ -309,11 +309,14 @@ class SetBoxesCommand(EditCommand):
     is set where the layout puts it (none is moved along with its parent), so undo and redo
     are one pass over the design whatever its size."""
 
+    ID = 1010
+
     def __init__(self, document: Document, boxes: dict[str, tuple[float, float,
                                                                   float | None, float | None]],
-                 text: str = "Auto layout") -> None:
+                 text: str = "Auto layout", merge_key: object = None) -> None:
         super().__init__(document, text)
         self.boxes = dict(boxes)
+        self.merge_key = merge_key
         self.old: dict[str, tuple[float, float, float | None, float | None]] = {}
 
     def _set(self, boxes: dict[str, tuple[float, float, float | None, float | None]]) -> None:
@@ -336,6 +339,19 @@ class SetBoxesCommand(EditCommand):
 
     def change(self) -> Change:
         return Change(geometry=set(self.boxes))
+
+    def id(self) -> int:
+        return self.ID
+
+    def mergeWith(self, other: QUndoCommand) -> bool:
+        # one resize gesture is one undo step
+        if (not isinstance(other, SetBoxesCommand) or self.merge_key is None
+                or other.merge_key != self.merge_key):
+            return False
+        for state_id, box in other.old.items():
+            self.old.setdefault(state_id, box)
+        self.boxes.update(other.boxes)
+        return True
 
 
 class ResizeStateCommand(EditCommand):

@@ -278,10 +278,11 @@ class Document(QObject):
         self._push(cmd.ResizeStateCommand(self, state_id, w, h, merge_key))
 
     def set_boxes(self, boxes: dict[str, tuple[float, float, float | None, float | None]],
-                  text: str = "Auto layout") -> None:
-        """Put states at new centres with new sizes (None: drawn to fit), one undo step."""
+                  text: str = "Auto layout", merge_key: object = None) -> None:
+        """Put states at new centres with new sizes (None: drawn to fit), one undo step;
+        children stay where they are. One ``merge_key`` = one undo step (a resize drag)."""
         if boxes:
-            self._push(cmd.SetBoxesCommand(self, boxes, text))
+            self._push(cmd.SetBoxesCommand(self, boxes, text, merge_key))
 
     def reparent_state(self, state_id: str, parent_id: str | None,
                        index: int | None = None) -> None:

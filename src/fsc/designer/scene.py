@@ -319,6 +319,17 @@ class DiagramScene(QGraphicsScene):
             for lane, (s, t, i) in enumerate(members):
                 self._trans[t.id] = (s, t, i + 1, lane, len(members))
 
+    def _room_for_children(self, state_id: str, left: float, top: float
+                           ) -> tuple[float, float]:
+        """The least width and height of a composite whose top-left corner is (left, top)
+        that still holds its children with a margin below its title bar."""
+        children = [self._rects[c.id] for c in self._states[state_id].children]
+        w = max([COMPOSITE_MIN[0] / 2] + [r.right() + COMPOSITE_MARGIN - left
+                                          for r in children])
+        h = max([COMPOSITE_MIN[1] / 2] + [r.bottom() + COMPOSITE_MARGIN - top
+                                          for r in children])
+        return snap(w + GRID / 2), snap(h + GRID / 2)
+
     def _layout(self, state: State) -> QRectF:
         """Compute (and store) the box of a state and, first, of its children."""
         if state.children:
@@ -326,14 +337,18 @@ class DiagramScene(QGraphicsScene):
             if state.w is not None and state.h is not None:
                 w, h = state.w, state.h
             else:
-                # centred on (x, y) and wide enough to hold every child with a margin
-                half_w = max(max(abs(r.left() - state.x), abs(r.right() - state.x))
-                             for r in child_rects) + COMPOSITE_MARGIN
+                # drawn to fit: around its children with a margin and room for the title,
+                # growing only on the side a child went (not evenly around its centre, which
+                # crowded the neighbours)
+                left = min(r.left() for r in child_rects) - COMPOSITE_MARGIN
+                right = max(r.right() for r in child_rects) + COMPOSITE_MARGIN
                 top = min(r.top() for r in child_rects) - TITLE_H - COMPOSITE_MARGIN
                 bottom = max(r.bottom() for r in child_rects) + COMPOSITE_MARGIN
-                half_h = max(abs(top - state.y), abs(bottom - state.y))
-                w = max(COMPOSITE_MIN[0], 2 * half_w)
-                h = max(COMPOSITE_MIN[1], 2 * half_h)
+                w = max(COMPOSITE_MIN[0], right - left)
+                h = max(COMPOSITE_MIN[1], bottom - top)
+                rect = QRectF((left + right - w) / 2, (top + bottom - h) / 2, w, h)
+                self._rects[state.id] = rect
+                return rect
         else:
             w, h = state_size(state)
         rect = QRectF(state.x - w / 2, state.y - h / 2, w, h)
@@ -600,6 +615,7 @@ class DiagramScene(QGraphicsScene):
             if item.on_handle(local):
                 rect = self.state_rect(item.element_id)
                 self._gesture = {"kind": "resize", "id": item.element_id, "start": pos,
+                                 "top_left": (rect.left(), rect.top()),
                                  "size": (rect.width(), rect.height()),
                                  "key": ("resize", next(_drag_keys))}
                 event.accept()
@@ -649,11 +665,17 @@ class DiagramScene(QGraphicsScene):
                 self._preview_move(g, dx, dy)
             self._show_drop_target(g, pos)
         elif g["kind"] == "resize":
-            w = max(COMPOSITE_MIN[0] / 2, snap(g["size"][0] + 2 * (pos.x() - g["start"].x())))
-            h = max(COMPOSITE_MIN[1] / 2, snap(g["size"][1] + 2 * (pos.y() - g["start"].y())))
+            # the corner follows the pointer, the opposite corner stays; never smaller than
+            # what the children need (they would spill out and look top-level)
+            left, top = g["top_left"]
+            min_w, min_h = self._room_for_children(g["id"], left, top)
+            w = max(min_w, snap(g["size"][0] + pos.x() - g["start"].x()))
+            h = max(min_h, snap(g["size"][1] + pos.y() - g["start"].y()))
             state = self._states[g["id"]]
-            if (w, h) != (state.w, state.h):
-                self._doc.resize_state(g["id"], w, h, merge_key=g["key"])
+            box = (left + w / 2, top + h / 2, w, h)
+            if box != (state.x, state.y, state.w, state.h):
+                self._doc.set_boxes({g["id"]: box}, f"Resize state {g['id']}",
+                                    merge_key=g["key"])
         elif g["kind"] == "connect":
             self._update_rubber_line(pos)
         event.accept()
