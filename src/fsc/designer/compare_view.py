@@ -136,8 +136,8 @@ class CompareDialog(QDialog):
         for source, transition in self.new.all_transitions():
             start = boxes[source.id]
             end = boxes.get(transition.target or source.id, start)
-            pair = between[frozenset((source.id, transition.target or source.id))]
-            offset = (pair.index(transition.id) - (len(pair) - 1) / 2) * 16.0
+            side_by_side = between[frozenset((source.id, transition.target or source.id))]
+            offset = (side_by_side.index(transition.id) - (len(side_by_side) - 1) / 2) * 16.0
             self._arrow(transition.id, start, end, self.status.get(transition.id), offset)
 
     def _state(self, state: State, rect: QRectF, status: str | None) -> None:
