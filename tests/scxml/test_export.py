@@ -10,6 +10,7 @@ import pytest
 from lxml import etree
 
 from fsc.conditions.parser import parse_condition
+from fsc.conditions.translate import to_ecmascript
 from fsc.io.fsc_format import read_fsc
 from fsc.io.scxml import (
     FSC_NS,
@@ -17,7 +18,6 @@ from fsc.io.scxml import (
     SCXML_NS,
     ScxmlExportError,
     export_scxml,
-    to_ecmascript,
 )
 from fsc.model import Action, Constant, Machine, State, Transition
 from fsc.platform import load_profile

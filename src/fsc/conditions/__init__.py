@@ -24,7 +24,7 @@ from fsc.conditions.evaluate import evaluate
 from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary
 from fsc.conditions.parser import parse_condition
 from fsc.conditions.runtime import python_prelude, runtime_globals
-from fsc.conditions.translate import compile_condition, to_cpp, to_python
+from fsc.conditions.translate import compile_condition, to_cpp, to_ecmascript, to_python
 
 __all__ = [
     "BOOL", "DYNAMIC", "FLOAT", "INT", "Binary", "Call", "Completion", "ConditionAnalysis",
@@ -32,5 +32,5 @@ __all__ = [
     "ConditionSyntaxError", "ConstantValue", "Expr", "Literal", "Name", "Unary",
     "analyse_condition", "check_condition", "compile_condition", "completions", "evaluate",
     "infer_types", "parse_condition", "python_prelude", "runtime_globals", "to_cpp",
-    "to_python",
+    "to_ecmascript", "to_python",
 ]

@@ -22,6 +22,7 @@ from collections.abc import Callable, Mapping
 from fsc.conditions.analysis import infer_types
 from fsc.conditions.context import DYNAMIC, FLOAT, INT, ConditionContext
 from fsc.conditions.errors import ConditionError
+from fsc.conditions.functions import BUILTIN_FUNCTIONS
 from fsc.conditions.nodes import COMPARISON, LOGICAL, Binary, Call, Expr, Literal, Name, Unary
 from fsc.conditions.runtime import runtime_globals
 
@@ -90,6 +91,59 @@ def compile_condition(expr: Expr | None, context: ConditionContext,
     declared = [n for n, f in context.functions.items() if not f.builtin]
     namespace = runtime_globals(functions, declared)
     return eval(compile(source, "<condition>", "eval"), namespace)  # noqa: S307 - checked
+
+
+def to_ecmascript(expr: Expr, context: ConditionContext | None = None, *,
+                  state_names: StateNames | None = None) -> str:
+    """ECMAScript source of a condition tree, fully parenthesised (SCXML export).
+
+    The shared semantics hold in JavaScript as written: ``/`` is real division, ``%``
+    truncates toward zero with the sign of the dividend (C's ``fmod``), ``&&``/``||``
+    short-circuit, and ``==`` compares int with float by value. Names are read as written:
+    ``robot.ball.distance`` from the ``robot`` object, constants from their ``<data>``;
+    ``state.time`` and ``state.steps`` as ``state_names`` spells them (the export's clock
+    variables of the state that holds the condition; default: read from an object ``state``).
+    Functions are spelt as their :class:`~fsc.conditions.functions.FunctionDecl` says
+    (``ecmascript``); ConditionError for one without a spelling.
+    """
+    return _to_js(expr, context,
+                  state_names if state_names is not None else _DEFAULT_STATE_NAMES)
+
+
+_DEFAULT_STATE_NAMES = {"time": "state.time", "steps": "state.steps"}
+
+
+def _to_js(expr: Expr, context: ConditionContext | None, names: StateNames) -> str:
+    if isinstance(expr, Literal):
+        if isinstance(expr.value, bool):
+            return "true" if expr.value else "false"
+        if isinstance(expr.value, int):
+            return str(expr.value)
+        return repr(float(expr.value))
+    if isinstance(expr, Name):
+        if expr.parts[0] == "state" and len(expr.parts) == 2:
+            spelling = names.get(expr.parts[1])
+            if spelling is None:
+                raise ConditionError(f"'{expr.dotted}' cannot be read here", expr.start,
+                                     expr.end)
+            return f"({spelling})"
+        return expr.dotted
+    if isinstance(expr, Unary):
+        return f"({expr.op}{_to_js(expr.operand, context, names)})"
+    if isinstance(expr, Binary):
+        left, right = _to_js(expr.left, context, names), _to_js(expr.right, context, names)
+        return f"({left} {expr.op} {right})"
+    if isinstance(expr, Call):
+        functions = context.functions if context is not None else BUILTIN_FUNCTIONS
+        decl = functions.get(expr.func) or BUILTIN_FUNCTIONS.get(expr.func)
+        if decl is None or not decl.ecmascript:
+            raise ConditionError(
+                f"function {expr.func!r} has no ECMAScript spelling: give it one in the "
+                "platform profile (ecmascript = \"...\") to export this design to SCXML",
+                expr.start, expr.end)
+        args = ", ".join(_to_js(a, context, names) for a in expr.args)
+        return f"{decl.ecmascript}({args})"
+    raise TypeError(f"not a condition node: {expr!r}")
 
 
 def _float_literal(value: float) -> str:

@@ -41,9 +41,9 @@ from lxml import etree
 from fsc.conditions.analysis import analyse_condition, analyse_expression
 from fsc.conditions.context import STATE_NAMES, ConditionContext
 from fsc.conditions.errors import ConditionError
-from fsc.conditions.nodes import Binary, Call, Expr, Literal, Name, Unary, walk
+from fsc.conditions.nodes import Name, walk
 from fsc.conditions.parser import parse_condition
-from fsc.conditions.translate import StateNames
+from fsc.conditions.translate import to_ecmascript
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError, FscError, ModelError
 from fsc.includes import resolve_includes
@@ -100,63 +100,6 @@ protected public await arguments eval undefined NaN Infinity Math In robot
 
 class ScxmlExportError(FscError):
     """A design that cannot be exported to SCXML (raw C++ conditions, unknown functions)."""
-
-
-# ---- conditions to ECMAScript ---------------------------------------------------------------
-
-_JS_FUNCTIONS = {"abs": "Math.abs", "min": "Math.min", "max": "Math.max"}
-
-
-def to_ecmascript(expr: Expr, context: ConditionContext | None = None, *,
-                  state_names: StateNames | None = None) -> str:
-    """ECMAScript source of a condition tree, fully parenthesised.
-
-    The shared semantics hold in JavaScript as written: ``/`` is real division, ``%``
-    truncates toward zero with the sign of the dividend (C's ``fmod``), ``&&``/``||``
-    short-circuit, and ``==`` compares int with float by value. Names are read as written:
-    ``robot.ball.distance`` from the ``robot`` object, constants from their ``<data>``;
-    ``state.time`` and ``state.steps`` as ``state_names`` spells them (the export's clock
-    variables of the state that holds the condition; default: read from an object ``state``).
-    """
-    return _to_js(expr, context,
-                  state_names if state_names is not None else _DEFAULT_STATE_NAMES)
-
-
-_DEFAULT_STATE_NAMES = {"time": "state.time", "steps": "state.steps"}
-
-
-def _to_js(expr: Expr, context: ConditionContext | None, names: StateNames) -> str:
-    if isinstance(expr, Literal):
-        if isinstance(expr.value, bool):
-            return "true" if expr.value else "false"
-        if isinstance(expr.value, int):
-            return str(expr.value)
-        return repr(float(expr.value))
-    if isinstance(expr, Name):
-        if expr.parts[0] == "state" and len(expr.parts) == 2:
-            spelling = names.get(expr.parts[1])
-            if spelling is None:
-                raise ScxmlExportError(f"'{expr.dotted}' cannot be read here")
-            return f"({spelling})"
-        return expr.dotted
-    if isinstance(expr, Unary):
-        return f"({expr.op}{_to_js(expr.operand, context, names)})"
-    if isinstance(expr, Binary):
-        left, right = _to_js(expr.left, context, names), _to_js(expr.right, context, names)
-        return f"({left} {expr.op} {right})"
-    if isinstance(expr, Call):
-        callee = _JS_FUNCTIONS.get(expr.func)
-        if callee is None and context is not None:
-            decl = context.functions.get(expr.func)
-            if decl is not None:
-                callee = decl.ecmascript or None
-        if callee is None:
-            raise ScxmlExportError(
-                f"function {expr.func!r} has no ECMAScript spelling: give it one in the "
-                "platform profile (ecmascript = \"...\") to export this design to SCXML")
-        args = ", ".join(_to_js(a, context, names) for a in expr.args)
-        return f"{callee}({args})"
-    raise TypeError(f"not a condition node: {expr!r}")
 
 
 # ---- export ---------------------------------------------------------------------------------
@@ -501,8 +444,8 @@ def _action_params(send: etree._Element, owner: State, action: Action, profile,
             continue
         try:
             js = to_ecmascript(analysis.expr, context, state_names=clock.names(owner.id))
-        except ScxmlExportError as exc:
-            problems.append(f"{where}: parameter {name!r}: {exc}")
+        except ConditionError as exc:
+            problems.append(f"{where}: parameter {name!r}: {exc.message}")
             continue
         param = etree.SubElement(send, _q(SCXML_NS, "param"), name=name, expr=js)
         kind = param_decl.type if param_decl is not None else analysis.type
@@ -569,8 +512,8 @@ def _transition_cond(source: State, t: Transition, context: ConditionContext,
         return ""
     try:
         return to_ecmascript(analysis.expr, context, state_names=clock.names(source.id))
-    except ScxmlExportError as exc:
-        problems.append(f"{where}: {exc}")
+    except ConditionError as exc:
+        problems.append(f"{where}: {exc.message}")
         return ""
 
 

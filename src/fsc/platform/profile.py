@@ -508,7 +508,7 @@ class _Reader:
                 ecmascript = self.matching(ecmascript, JS_NAME, here + ("ecmascript",),
                                            "an ECMAScript function name (such as Math.hypot)")
             extra = {k: v for k, v in spec.items()
-                     if k not in ("params", "returns", "description", "cpp")}
+                     if k not in ("params", "returns", "description", "cpp", "ecmascript")}
             out[key] = FunctionDecl(key, types, returns, description, cpp=cpp,
                                     python=f"_fsc_fn_{key}", ecmascript=ecmascript,
                                     extra=extra)
