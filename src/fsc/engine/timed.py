@@ -15,8 +15,8 @@ generated ``_step(self, now=None)`` also keeps:
 * an action with parameters gets them as keyword arguments, each evaluated just before the
   action runs (after the previous action changed the robot), coerced to the declared type; the
   dicts of the last step are kept for its record (``args``);
-* per leaf one function that runs its actions (``_xN``) and one that decides (``_dN``); the
-  step calls them in the design's order.
+* per leaf one function (``_fN``) that runs its actions and then decides; in decide-act
+  two, one that decides (``_dN``) and one that acts (``_xN``), called in that order.
 """
 
 from __future__ import annotations
@@ -96,7 +96,7 @@ NEVER = float("-inf")
 def timed_globals(period: float, backwards) -> dict[str, Any]:
     """The names the timed step refers to besides those of the plain step."""
     return {"_period": float(period), "_float": float, "_NEVER": NEVER,
-            "_backwards": backwards, "_EMPTY": {}}
+            "_backwards": backwards}
 
 
 def build_timed_plan(machine: Machine, plan: Plan, context, profile, file: str | None
@@ -234,11 +234,26 @@ def generate_timed(plan: Plan, timed: TimedPlan, bound: Mapping[str, str], *, ex
     for d in range(depth):
         out(1, f"_es{d} = 0")
         out(1, f"_et{d} = 0.0")
+    decide_nonlocal = "nonlocal _s, _o, _tn, _p" + (", _ck" if explain else "")
     for leaf in plan.leaves:
-        _actions(out, leaf, timed, bound, resume)
-        _decide(out, leaf, timed, explain, resume)
-    out(1, "_X = (" + "".join(f"_x{leaf.index}, " for leaf in plan.leaves) + ")")
-    out(1, "_D = (" + "".join(f"_d{leaf.index}, " for leaf in plan.leaves) + ")")
+        if timed.decide_act:  # decide, enter, then act: two functions per leaf
+            out(1, f"def _x{leaf.index}():")
+            out(2, "nonlocal _ar")
+            out(2, "pass")
+            _actions(out, 2, leaf, timed, bound, resume)
+            out(1, f"def _d{leaf.index}():")
+            out(2, decide_nonlocal)
+            _decide(out, leaf, timed, explain, resume)
+        else:  # act, then decide: one function per leaf
+            out(1, f"def _f{leaf.index}():")
+            out(2, decide_nonlocal + ", _ar")
+            _actions(out, 2, leaf, timed, bound, resume)
+            _decide(out, leaf, timed, explain, resume)
+    if timed.decide_act:
+        out(1, "_X = (" + "".join(f"_x{leaf.index}, " for leaf in plan.leaves) + ")")
+        out(1, "_D = (" + "".join(f"_d{leaf.index}, " for leaf in plan.leaves) + ")")
+    else:
+        out(1, "_F = (" + "".join(f"_f{leaf.index}, " for leaf in plan.leaves) + ")")
     out(1, "def _step(self, now=None):")
     out(2, "nonlocal _n, _now, _p, " + ", ".join(entries))
     out(2, "if now is None:")
@@ -255,8 +270,7 @@ def generate_timed(plan: Plan, timed: TimedPlan, bound: Mapping[str, str], *, ex
             _enter(out, i, depth, "_n - 1")
             out(i, "_X[_s]()")
         else:
-            out(i, "_X[_s]()")
-            out(i, "_r = _D[_s]()")
+            out(i, "_r = _F[_s]()")
 
     if resume:
         body(2)
@@ -296,14 +310,13 @@ def _enter(out: _Writer, i: int, depth: int, step: str) -> None:
     out(i + 1, f"_p = {depth}")
 
 
-def _actions(out: _Writer, leaf: Leaf, timed: TimedPlan, bound: Mapping[str, str],
+def _actions(out: _Writer, i: int, leaf: Leaf, timed: TimedPlan, bound: Mapping[str, str],
              resume: bool) -> None:
-    calls = timed.calls[leaf.index]
-    out(1, f"def _x{leaf.index}():")
-    out(2, "nonlocal _ar")
+    """The leaf's actions, at indent ``i``. Each parameter is evaluated into a local just
+    before its action and passed as a keyword; the values of the step are kept as tuples
+    (``_ar``) for its record."""
     args: list[str] = []
-    wrote = False
-    for j, call in enumerate(calls):
+    for j, call in enumerate(calls_of(timed, leaf)):
         name = bound.get(call.action)
         site = Site("action", call.action, call.owner, leaf.id)
         if not call.params:
@@ -312,34 +325,47 @@ def _actions(out: _Writer, leaf: Leaf, timed: TimedPlan, bound: Mapping[str, str
                 continue
             lines = [f"{name}(_raw)"]
         else:
+            values = [f"_v{j}_{m}" for m in range(len(call.params))]
+            lines = [f"{v} = {src}" for v, (_, src) in zip(values, call.params, strict=True)]
+            lines.append(f"_v{j} = ({''.join(v + ', ' for v in values)})")
             args.append(f"_v{j}")
-            values = ", ".join(f"{n!r}: {src}" for n, src in call.params)
-            lines = [f"_v{j} = {{{values}}}"]
             if name is not None:
-                lines.append(f"{name}(_raw, **_v{j})")
-        wrote = True
+                if all(_keyword_safe(n) for n, _ in call.params):
+                    keywords = ", ".join(f"{n}={v}" for (n, _), v in
+                                         zip(call.params, values, strict=True))
+                else:  # a parameter spelt like a Python keyword (``from``)
+                    keywords = "**{" + ", ".join(f"{n!r}: {v}" for (n, _), v in
+                                                 zip(call.params, values, strict=True)) + "}"
+                lines.append(f"{name}(_raw, {keywords})")
         if resume:
             if call.params:
-                out(2, f"_v{j} = _EMPTY")
-            out(2, "try:")
+                out(i, f"_v{j} = None")
+            out(i, "try:")
             index = out.site(site)
             for line in lines:
-                out(3, line)
-            out(2, "except _Exception as _e:")
-            out(3, f"_fail(_e, {index}, _n)")
+                out(i + 1, line)
+            out(i, "except _Exception as _e:")
+            out(i + 1, f"_fail(_e, {index}, _n)")
         else:
             for line in lines:
                 out.site(site)
-                out(2, line)
+                out(i, line)
     if timed.has_args[leaf.index]:
-        out(2, "_ar = (" + "".join(f"{a}, " for a in args) + ")")
-    elif not wrote:
-        out(2, "pass")
+        out(i, "_ar = (" + "".join(f"{a}, " for a in args) + ")")
+
+
+def calls_of(timed: TimedPlan, leaf: Leaf) -> tuple[Call, ...]:
+    return timed.calls[leaf.index]
+
+
+def _keyword_safe(name: str) -> bool:
+    import keyword
+
+    return name.isidentifier() and not keyword.iskeyword(name)
 
 
 def _decide(out: _Writer, leaf: Leaf, timed: TimedPlan, explain: bool, resume: bool) -> None:
-    out(1, f"def _d{leaf.index}():")
-    out(2, "nonlocal _s, _o, _tn, _p" + (", _ck" if explain else ""))
+    """The leaf's transitions in order, at indent 2 of its function; every path returns."""
     if explain:
         out(2, "_k = []")
     for check, python in zip(leaf.checks, timed.checks[leaf.index], strict=True):
@@ -390,7 +416,10 @@ def _decide(out: _Writer, leaf: Leaf, timed: TimedPlan, explain: bool, resume: b
 
 
 def record_args(calls: tuple[Call, ...], args: tuple | None) -> tuple[dict, ...]:
-    """The ``args`` of a record: one dict per action, ``{}`` for one without parameters."""
+    """The ``args`` of a record: one dict per action (parameter -> value, from the values the
+    step kept), ``{}`` for one without parameters or whose parameters failed."""
     if args is None:
         return tuple({} for _ in calls)
-    return tuple(dict(a) if a else {} for a in args)
+    return tuple({name: value for (name, _), value in zip(call.params, values, strict=True)}
+                  if values is not None else {}
+                  for call, values in zip(calls, args, strict=True))
