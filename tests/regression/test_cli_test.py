@@ -96,3 +96,21 @@ def test_a_run_saved_from_the_simulator_replays_without_it(tmp_path):
     assert failed.exit_code == 1
     assert "transition: expected CloseEnoughT, got none" in failed.stdout
     assert "robot ball.distance=" in failed.stdout
+
+
+def test_a_changed_action_argument_fails_on_the_arguments(tmp_path):
+    from conftest import TESTS
+
+    source = TESTS / "data" / "behaviour"
+    for name in ("params_declared.fsc", "params_declared.inputs.jsonl", "clock.platform.toml"):
+        (tmp_path / name).write_text((source / name).read_text())
+    design = tmp_path / "params_declared.fsc"
+    test = tmp_path / "t.jsonl"
+    assert fsc("run", design, "--inputs", tmp_path / "params_declared.inputs.jsonl",
+               "--save-test", test).exit_code == 0
+    design.write_text(design.read_text().replace('<param name="speed" expr="1"/>',
+                                                 '<param name="speed" expr="2"/>'))
+    result = fsc("test", design, test)
+    assert result.exit_code == 1
+    assert "step 0: args: expected [{x=1.5, y=0.0, speed=1.0}], got [{x=1.5, y=0.0, " \
+           "speed=2.0}]" in result.stdout
