@@ -118,3 +118,12 @@ def test_run_refuses_time_going_backwards_in_inputs():
     engine = Engine(TIMER)
     with pytest.raises(EngineError, match="inputs line 2: '@time' goes backwards"):
         engine.run(inputs=[{"@time": 1.0}, {"@time": 0.5}])
+
+
+def test_an_unresolved_include_is_refused_with_its_place():
+    from fsc.engine import EngineLoadError
+
+    design = machine(b'<state id="A" src="getup.fsc"/>')
+    with pytest.raises(EngineLoadError, match="state A: it reuses 'getup.fsc'") as caught:
+        Engine(design, file="d.fsc")
+    assert (caught.value.line, caught.value.column) == (3, 20)

@@ -94,6 +94,11 @@ def validate_structure(machine: Machine, file: str | None = None) -> None:
     seen_states = _unique_ids(machine.all_states(), "state", file)
     _unique_ids((t for _, t in machine.all_transitions()), "transition", file)
     for state in machine.all_states():
+        if state.src is not None:
+            raise EngineLoadError(
+                f"state {state.id}: it reuses {state.src!r}, which is not resolved here: open "
+                "the design with fsc.app.open_design (or fsc.includes.resolve_includes) first",
+                element=state.id, **_where(state, file, "src"))
         if state.initial is not None and all(c.id != state.initial for c in state.children):
             raise EngineLoadError(
                 f"state {state.id}: initial child {state.initial!r} is not one of its children",
