@@ -41,8 +41,9 @@ from PySide6.QtWidgets import (
 )
 
 from fsc.conditions.fields import infer_fields
-from fsc.designer.timeline import Timeline
+from fsc.designer.timeline import Timeline, actions_text, value_text
 from fsc.errors import FscError
+from fsc.includes import resolve_includes
 from fsc.run import (
     ManualSource,
     RecordedSource,
@@ -122,6 +123,11 @@ class RunPanel(QWidget):
         self.status = QLabel("Not started: Step (F10) or Run (F5)")
         self.status.setObjectName("runStatus")
         self.status.setWordWrap(True)
+        # SPEC section 8: each active state's time and steps in state, the actions' arguments
+        self.clock_label = QLabel("")
+        self.clock_label.setObjectName("runClock")
+        self.clock_label.setWordWrap(True)
+        self.clock_label.setTextFormat(Qt.TextFormat.PlainText)
 
         # manual fields
         self.fields_box = QWidget()
@@ -179,6 +185,7 @@ class RunPanel(QWidget):
         top_layout.addLayout(self.sim_holder, 2)
         top_layout.addLayout(buttons)
         top_layout.addWidget(self.status)
+        top_layout.addWidget(self.clock_label)
         top_layout.addWidget(self.breakpoint_button)
         top_layout.addWidget(self.breakpoint_list)
         bottom = QWidget()
@@ -422,7 +429,7 @@ class RunPanel(QWidget):
             return False
         if self.session is None:
             try:
-                self.session = RunSession(copy.deepcopy(document.machine), document.profile,
+                self.session = RunSession(_runnable(document), document.profile,
                                           self.source, file=_file(document))
             except RunBlocked as exc:
                 self.session = None
@@ -438,8 +445,7 @@ class RunPanel(QWidget):
             renames, self._pending_renames = dict(self._pending_renames), {}
             self._design_changed = False
             try:
-                self.session.update_design(copy.deepcopy(document.machine), document.profile,
-                                           renames)
+                self.session.update_design(_runnable(document), document.profile, renames)
             except RunBlocked as exc:
                 self._design_changed = True  # try again on the next Step or Run
                 self._set_status(f"Cannot go on: {exc}", error=True)
@@ -464,9 +470,11 @@ class RunPanel(QWidget):
             self.pause(f"The robot source has nothing left ({self.source.describe()}): "
                        "Reset to run again")
             return False
-        self.timeline.append([record])
+        clock = self.session.state_clock()
+        self.timeline.append([record], [clock])
         if self.timeline.at_end:  # not while the user looks at an earlier step
             self._show_live(record)
+            self._show_clock(record, clock)
         self.stepped.emit(record)
         if outcome.breakpoint is not None:
             what = "taken" if outcome.breakpoint == record.transition else "entered"
@@ -546,6 +554,22 @@ class RunPanel(QWidget):
         self.scene.show_run_state(record.active, record.transition, record.checked)
         self._set_status(self._describe(record) + ("" if self.timeline.at_end else
                                                     " (scrubbed back)"))
+        position = self.timeline.position
+        clocks = self.timeline.model.clocks
+        self._show_clock(record, clocks[position] if position is not None
+                         and position < len(clocks) else None)
+
+    def _show_clock(self, record, clock) -> None:
+        """Each active state's time and steps in state during the step, and the arguments its
+        actions got (SPEC section 8), under the status line."""
+        lines = []
+        if clock:
+            lines.append("In state: " + "; ".join(
+                f"{state} {value_text(time)} s, {steps} step{'' if steps == 1 else 's'}"
+                for state, time, steps in clock))
+        if record is not None and record.args:
+            lines.append("Arguments: " + actions_text(record))
+        self.clock_label.setText("\n".join(lines))
 
     @staticmethod
     def _describe(record) -> str:
@@ -627,6 +651,14 @@ class RunPanel(QWidget):
         if records:
             self.timeline.show_step(0)
         return True
+
+
+def _runnable(document):
+    """A copy of the document's design to run: its includes resolved (SPEC section 8.3), so
+    a reused design runs as the composite it stands for."""
+    resolution = resolve_includes(copy.deepcopy(document.machine), document.path,
+                                  profile=document.profile)
+    return resolution.machine
 
 
 def _file(document) -> str | None:

@@ -1,7 +1,9 @@
 """The timeline: a run's trace as a table and a slider to scrub back through its steps.
 
 :class:`TraceModel` is a table model over :class:`~fsc.trace.StepRecord` rows (step, state,
-actions, transition; appended to as a run goes on, so a long run costs one row per step).
+actions with their arguments, transition, and each active state's time and steps in state, SPEC
+section 8.1, when the run kept them; appended to as a run goes on, so a long run costs one row
+per step).
 :class:`Timeline` puts the table and a ``QSlider`` together: moving the slider (or clicking a
 row) emits :attr:`Timeline.stepShown` with that step's record, and the Run panel shows it on
 the diagram (the chain active during that step, the transition taken, each condition evaluated
@@ -27,7 +29,37 @@ from PySide6.QtWidgets import (
 
 from fsc.trace import StepRecord, read_trace
 
-COLUMNS = ("Step", "State", "Actions", "Transition")
+COLUMNS = ("Step", "State", "Actions", "Transition", "Time in state")
+
+Clock = tuple[tuple[str, float, int], ...]
+"""Each active state's (id, state.time, state.steps) during a step, outermost first."""
+
+
+def actions_text(record: StepRecord) -> str:
+    """``Walk(x=1.5, speed=0.5), Kick``: the step's actions with their arguments' values."""
+    args = record.args or ()
+    out = []
+    for i, action in enumerate(record.actions):
+        given = args[i] if i < len(args) else {}
+        out.append(f"{action}({', '.join(f'{k}={value_text(v)}' for k, v in given.items())})"
+                   if given else action)
+    return ", ".join(out)
+
+
+def clock_text(clock: Clock | None) -> str:
+    """``Play 0.05 s / 5, Seek 0.01 s / 1``: time (seconds) and steps in each active state."""
+    return ", ".join(f"{state} {value_text(time)} s / {steps}"
+                     for state, time, steps in clock or ())
+
+
+def value_text(value) -> str:
+    """A trace value as the run shows it: true/false, 0.5, 0.0 (a float reads as one)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        text = repr(value)  # 0.5, 0.0: a float still reads as one
+        return text if len(text) <= 8 else f"{value:.6g}"
+    return str(value)
 AnyIndex = QModelIndex | QPersistentModelIndex
 """What Qt passes a model's methods (its stubs type the parameters so)."""
 
@@ -38,6 +70,8 @@ class TraceModel(QAbstractTableModel):
     def __init__(self, parent=None) -> None:
         super().__init__(parent)
         self.records: list[StepRecord] = []
+        self.clocks: list[Clock | None] = []
+        """Parallel to :attr:`records`: the step's clock (None: not known, e.g. a file)."""
 
     def rowCount(self, parent: AnyIndex = QModelIndex()) -> int:  # noqa: B008 (Qt's API)
         return 0 if parent.isValid() else len(self.records)
@@ -56,8 +90,10 @@ class TraceModel(QAbstractTableModel):
             if column == 1:
                 return " / ".join(record.active)
             if column == 2:
-                return ", ".join(record.actions)
-            return record.transition or ""
+                return actions_text(record)
+            if column == 3:
+                return record.transition or ""
+            return clock_text(self.clocks[index.row()])
         if role == Qt.ItemDataRole.ToolTipRole and record.checked is not None:
             return "\n".join(f"{tid}: {value}" for tid, value in record.checked) or \
                 "no condition evaluated"
@@ -68,17 +104,21 @@ class TraceModel(QAbstractTableModel):
             return COLUMNS[section]
         return None
 
-    def set_records(self, records: list[StepRecord]) -> None:
+    def set_records(self, records: list[StepRecord],
+                    clocks: list[Clock | None] | None = None) -> None:
         self.beginResetModel()
         self.records = list(records)
+        self.clocks = list(clocks) if clocks is not None else [None] * len(self.records)
         self.endResetModel()
 
-    def append(self, records: list[StepRecord]) -> None:
+    def append(self, records: list[StepRecord], clocks: list[Clock | None] | None = None
+               ) -> None:
         if not records:
             return
         first = len(self.records)
         self.beginInsertRows(QModelIndex(), first, first + len(records) - 1)
         self.records.extend(records)
+        self.clocks.extend(clocks if clocks is not None else [None] * len(records))
         self.endInsertRows()
 
 
@@ -142,10 +182,12 @@ class Timeline(QWidget):
         self.model.set_records(records)
         self._update_range(follow=True)
 
-    def append(self, records: list[StepRecord]) -> None:
-        """New steps of the live run; the view follows them unless scrubbed back."""
+    def append(self, records: list[StepRecord], clocks: list[Clock | None] | None = None
+               ) -> None:
+        """New steps of the live run (with each step's clock, when known); the view follows
+        them unless scrubbed back."""
         follow = self.at_end
-        self.model.append(records)
+        self.model.append(records, clocks)
         self._update_range(follow=follow)
 
     def clear(self) -> None:

@@ -280,13 +280,17 @@ class Engine:
                                         tuple(checked) if checked is not None else None, args))
 
     def state_clock(self) -> tuple[tuple[str, float, int], ...]:
-        """(state id, state.time, state.steps) of each state of the active chain, outermost
-        first, as of the last step (SPEC section 8.1); () before the first step. For a design
-        that does not use time the times are ``k * period`` (the default clock)."""
+        """(state id, state.time, state.steps) of each state of the chain whose actions ran
+        in the last step (its record's ``active``), outermost first (SPEC section 8.1); ()
+        before the first step. For a design that does not use time the times are ``k *
+        period`` (the default clock)."""
         n, s, _, _, _ = self._compiled.get()
         if n == self._placed_at:
             return ()
-        chain = self.plan.leaves[s].chain
+        record = self.last_record
+        # act-decide: a transition taken in the last step enters its states at the next one,
+        # so until then the entry steps and times are still those of the chain that ran
+        chain = record.active if record is not None else self.plan.leaves[s].chain
         clock = self._compiled.clock
         if clock is None:  # the plain step keeps no entry steps: only the engine's own
             return ()

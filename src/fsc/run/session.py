@@ -148,6 +148,13 @@ class RunSession:
     def last_record(self) -> StepRecord | None:
         return self.records[-1] if self.records else None
 
+    def state_clock(self) -> tuple[tuple[str, float, int], ...]:
+        """Each active state's (id, state.time, state.steps) in the last step, outermost first
+        (SPEC section 8.1); () before a step, or when the planner keeps no clock (a design that
+        does not use time, a plug-in planner without ``state_clock``)."""
+        clock = getattr(self.engine, "state_clock", None)  # optional in the planner protocol
+        return tuple(clock()) if clock is not None else ()
+
     def step(self) -> StepOutcome:
         """One planner step; says which breakpoint (if any) it hit. A step that fails (an
         action or condition raising, an input that does not fit) blocks the run:
