@@ -42,6 +42,11 @@ img { max-width: 100%; }
 """
 
 
+def _plain(text: str) -> str:
+    """A name as matplotlib draws it literally (``$...$`` would be typeset as maths)."""
+    return text.replace("$", r"\$")
+
+
 def _png(figure) -> str:
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=100, bbox_inches="tight")
@@ -52,7 +57,7 @@ def plots(report: Report) -> list[tuple[str, str]]:
     """(title, base64 PNG) of each plot."""
     from matplotlib.figure import Figure
 
-    names = [s.name for s in report.summaries]
+    names = [_plain(s.name) for s in report.summaries]
     found = []
     figure = Figure(figsize=(6, 3.2))
     ax = figure.subplots()
@@ -73,7 +78,8 @@ def plots(report: Report) -> list[tuple[str, str]]:
         for c in goals:
             low, high = min(c.differences), max(c.differences)
             bins = [x - 0.5 for x in range(int(low), int(high) + 2)]
-            ax.hist(c.differences, bins=bins, alpha=0.6, label=f"{c.other} − {c.baseline}")
+            ax.hist(c.differences, bins=bins, alpha=0.6,
+                    label=_plain(f"{c.other} − {c.baseline}"))
             ax.axvline(c.mean, color="black")
             ax.axvspan(c.low, c.high, color="grey", alpha=0.25)
         ax.set_xlabel("goals for, paired difference per episode (line: mean, band: 95 % CI)")
@@ -85,15 +91,15 @@ def plots(report: Report) -> list[tuple[str, str]]:
     for s in report.summaries:
         states += [name for name in s.time_in_state if name not in states]
     if states:
-        figure = Figure(figsize=(6, 0.6 + 0.5 * len(names)))
+        figure = Figure(figsize=(6, 1.0 + 0.5 * len(names)))
         ax = figure.subplots()
         left = [0.0] * len(names)
         for state in states:
             widths = [s.time_in_state.get(state, 0.0) for s in report.summaries]
-            ax.barh(names, widths, left=left, label=state)
+            ax.barh(names, widths, left=left, label=_plain(state))
             left = [a + b for a, b in zip(left, widths, strict=True)]
         ax.set_xlabel("seconds per episode in each state")
-        ax.legend(fontsize="small", ncols=2)
+        ax.legend(fontsize="small", ncols=3, loc="upper center", bbox_to_anchor=(0.5, -0.35))
         found.append(("Time per state", _png(figure)))
     return found
 
