@@ -102,3 +102,33 @@ def test_a_missing_file_is_said_on_the_state(including, tmp_path):
     assert "missing" in including.scene.state_items["Fall1"].toolTip()
     including.document.select(["Play"])
     assert including.open_included() is None  # not an include: nothing opens
+
+
+def test_reusing_a_design_and_overriding_its_constant_in_the_property_browser(including,
+                                                                               qtbot):
+    doc = including.document
+    browser = including.panels["property_browser"]
+    including.docks["property_browser"].raise_()
+    doc.select(["Play"])
+    assert not browser.state_overrides.isVisible()
+    browser.state_src.setFocus()
+    qtbot.keyClicks(browser.state_src, "getup.fsc")
+    qtbot.keyClick(browser.state_src, Qt.Key.Key_Return)
+    assert doc.machine.state("Play").src == "getup.fsc"
+    item = including.scene.state_items["Play"]
+    assert (item.box().width(), item.box().height()) == INCLUDE_SIZE
+    assert [b.id for b in item._include.boxes] == ["Rise", "Settle"]
+    # the reused design's constant is listed with its own value; a value here overrides it
+    table = browser.state_overrides
+    assert table.isVisible() and table.item(0, 0).text() == "settle"
+    assert table.item(0, 1).text() == "" and "1" in table.item(0, 1).toolTip()
+    table.item(0, 1).setText("4")
+    assert [(p.name, p.expr) for p in doc.machine.state("Play").overrides] == [("settle", "4")]
+    table.item(0, 1).setText("four")  # not a literal: refused, nothing changes
+    assert "literal" in browser.message.text()
+    assert [(p.name, p.expr) for p in doc.machine.state("Play").overrides] == [("settle", "4")]
+    doc.undo_stack.undo()
+    assert doc.machine.state("Play").overrides == []
+    doc.undo_stack.undo()
+    assert doc.machine.state("Play").src is None
+    assert including.scene.state_items["Play"]._include is None

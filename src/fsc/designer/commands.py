@@ -634,6 +634,51 @@ class SetActionParamsCommand(EditCommand):
         return Change(content={self.state_id})
 
 
+class SetStateSrcCommand(EditCommand):
+    """Make a state reuse a design file (SPEC section 8.3), or a plain state again (None)."""
+
+    def __init__(self, document: Document, state_id: str, src: str | None) -> None:
+        super().__init__(document, f"Reuse a design as {state_id}" if src
+                         else f"Make {state_id} a plain state")
+        self.state_id, self.src = state_id, src
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        self.old = self.machine.set_state_src(self.state_id, self.src)
+
+    def revert(self) -> None:
+        self.machine.set_state_src(self.state_id, self.old)
+
+    def change(self) -> Change:
+        return Change(geometry={self.state_id}, content={self.state_id})
+
+
+class SetOverrideCommand(EditCommand):
+    """Override (or, with None, stop overriding) a constant of the design a state reuses."""
+
+    def __init__(self, document: Document, state_id: str, name: str, expr: str | None) -> None:
+        super().__init__(document, f"Override {name} in {state_id}")
+        self.state_id, self.name, self.expr = state_id, name, expr
+        self.old: str | None = None
+        self.at = 0
+
+    def apply(self) -> None:
+        names = [p.name for p in self.machine.state(self.state_id).overrides]
+        self.at = names.index(self.name) if self.name in names else len(names)
+        self.old = self.machine.set_override(self.state_id, self.name, self.expr)
+
+    def revert(self) -> None:
+        self.machine.set_override(self.state_id, self.name, self.old)
+        overrides = self.machine.state(self.state_id).overrides
+        if self.old is not None:  # back where it was in the file's order
+            mine = next(p for p in overrides if p.name == self.name)
+            overrides.remove(mine)
+            overrides.insert(self.at, mine)
+
+    def change(self) -> Change:
+        return Change(content={self.state_id})
+
+
 # ---- the machine -------------------------------------------------------------------------
 
 

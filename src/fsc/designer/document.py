@@ -359,6 +359,20 @@ class Document(QObject):
         if self.machine.state(state_id).actions[index].params != params:
             self._push(cmd.SetActionParamsCommand(self, state_id, index, params))
 
+    def set_state_src(self, state_id: str, src: str | None) -> None:
+        """Make a state reuse the design at ``src`` (relative to this file), or with None a
+        plain state again (one undo step)."""
+        src = src or None
+        if src != self.machine.state(state_id).src:
+            self._push(cmd.SetStateSrcCommand(self, state_id, src))
+
+    def set_override(self, state_id: str, name: str, expr: str | None) -> None:
+        """Override constant ``name`` of the design a state reuses (None: stop)."""
+        state = self.machine.state(state_id)
+        current = next((p.expr for p in state.overrides if p.name == name), None)
+        if (expr or None) != current:
+            self._push(cmd.SetOverrideCommand(self, state_id, name, expr or None))
+
     def set_order(self, order: str | None) -> None:
         """The step order (SPEC section 8.4); None: not written (act-decide)."""
         if order != self.machine.order:

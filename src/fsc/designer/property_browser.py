@@ -170,6 +170,21 @@ class PropertyBrowser(QWidget):
             spin.setToolTip("The container's size; auto (0): just big enough for its children")
         self.state_size_label = QLabel("Size:")
         self.state_size = _row(QLabel("w"), self.state_w, QLabel("h"), self.state_h)
+        # SPEC section 8.3: a design reused as this state, and its constants overridden
+        self.state_src = QLineEdit()
+        self.state_src.setObjectName("stateSrc")
+        self.state_src.setPlaceholderText("(none) or a .fsc path beside this design")
+        self.state_src.setToolTip("Reuse another design as this state: it behaves as a "
+                                  "composite whose states are that file's (read only here; "
+                                  "Design > Open Included Design edits it)")
+        self.state_overrides = QTableWidget(0, 2)
+        self.state_overrides.setObjectName("stateOverrides")
+        self.state_overrides.setHorizontalHeaderLabels(["Constant", "Value here"])
+        self.state_overrides.horizontalHeader().setSectionResizeMode(
+            QHeaderView.ResizeMode.Stretch)
+        self.state_overrides.verticalHeader().hide()
+        self.state_overrides.setMaximumHeight(110)
+        self.state_overrides_label = QLabel("Overrides:")
         form.addRow("Id:", self.state_id)
         form.addRow("", self.state_initial)
         form.addRow("Parent:", self.state_parent)
@@ -177,7 +192,11 @@ class PropertyBrowser(QWidget):
         form.addRow("", self.edit_actions_button)
         form.addRow("Position:", _row(QLabel("x"), self.state_x, QLabel("y"), self.state_y))
         form.addRow(self.state_size_label, self.state_size)
+        form.addRow("Reuses design:", self.state_src)
+        form.addRow(self.state_overrides_label, self.state_overrides)
         self.stack.addWidget(self.state_page)
+        self.state_src.editingFinished.connect(self._src_edited)
+        self.state_overrides.cellChanged.connect(self._override_edited)
 
         self.state_id.editingFinished.connect(self._rename_from(self.state_id))
         self.state_initial.toggled.connect(self._initial_toggled)
@@ -354,7 +373,33 @@ class PropertyBrowser(QWidget):
         self.state_size.setVisible(composite)
         self.state_w.setValue(state.w or 0.0)
         self.state_h.setValue(state.h or 0.0)
+        self.state_src.setText(state.src or "")
+        self.state_src.setEnabled(not state.children)  # its contents would be the file's
+        self._fill_overrides(document, state)
         self.stack.setCurrentWidget(self.state_page)
+
+    def _fill_overrides(self, document: Document, state) -> None:
+        """One row per constant of the reused design: its own value as the placeholder, the
+        override (if any) as the cell."""
+        path = document.included_path(state.id)
+        sub = document.includes.get(path)[0] if path is not None else None
+        names = [c.id for c in sub.constants] if sub is not None else []
+        names += [p.name for p in state.overrides if p.name not in names]
+        given = {p.name: p.expr for p in state.overrides}
+        own = {c.id: c.expr for c in sub.constants} if sub is not None else {}
+        shown = state.src is not None
+        self.state_overrides_label.setVisible(shown)
+        self.state_overrides.setVisible(shown)
+        self.state_overrides.setRowCount(len(names))
+        for row, name in enumerate(names):
+            key = QTableWidgetItem(name)
+            key.setFlags(key.flags() & ~Qt.ItemFlag.ItemIsEditable)
+            key.setToolTip(f"{name} = {own[name]} in {state.src}" if name in own
+                           else f"{name}: not a constant of {state.src}")
+            self.state_overrides.setItem(row, 0, key)
+            value = QTableWidgetItem(given.get(name, ""))
+            value.setToolTip(f"empty: {own.get(name, '?')}, the design's own value")
+            self.state_overrides.setItem(row, 1, value)
 
     def _fill_transition(self, document: Document) -> None:
         machine = document.machine
@@ -521,6 +566,23 @@ class PropertyBrowser(QWidget):
         ref = self.machine_platform.currentText().strip() or None
         if ref != self.document.machine.platform:
             self._apply(self.document.set_platform, ref)
+
+    def _src_edited(self) -> None:
+        if self._filling or self.document is None or self.kind != "state":
+            return
+        src = self.state_src.text().strip() or None
+        if src != self.document.machine.state(self.element_id).src:
+            self._apply(self.document.set_state_src, self.element_id, src)
+
+    def _override_edited(self, row: int, column: int) -> None:
+        if self._filling or self.document is None or self.kind != "state" or column != 1:
+            return
+        name_item, value_item = self.state_overrides.item(row, 0), \
+            self.state_overrides.item(row, 1)
+        if name_item is None or value_item is None:
+            return
+        self._apply(self.document.set_override, self.element_id, name_item.text(),
+                    value_item.text().strip() or None)
 
     def _order_chosen(self) -> None:
         if self._filling or self.document is None:
