@@ -12,11 +12,11 @@ written. Nothing here needs a display.
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 import click
 
 from fsc.app.design import open_design
+from fsc.app.export import EXPORT_FORMATS, all_suffixes, format_of
 from fsc.cli.common import (
     CONTEXT_SETTINGS,
     EXIT_ERRORS,
@@ -29,44 +29,34 @@ from fsc.cli.common import (
 from fsc.diagnostics import Diagnostic, error
 from fsc.errors import DesignLoadError, FscError
 
-FORMATS = ("scxml", "dot", "mermaid", "svg", "png")
-TEXT_FORMATS = ("scxml", "dot", "mermaid", "svg")
-SUFFIXES = {".scxml": "scxml", ".dot": "dot", ".gv": "dot", ".mmd": "mermaid",
-            ".mermaid": "mermaid", ".svg": "svg", ".png": "png"}
+
+class FormatChoice(click.Choice):
+    """``--to``'s choices: the formats of the table as they are when the command runs."""
+
+    def __init__(self) -> None:
+        super().__init__(tuple(EXPORT_FORMATS))
+
+    @property  # type: ignore[override]
+    def choices(self):
+        return tuple(EXPORT_FORMATS)
+
+    @choices.setter
+    def choices(self, _value) -> None:
+        """Fixed by the table."""
 
 
 def choose_format(fmt: str | None, out: str) -> str:
     """``--to``, else the format OUT's suffix names; exits 2 when neither says."""
-    named = SUFFIXES.get(Path(out).suffix.lower()) if out != "-" else None
+    named = format_of(out) if out != "-" else None
     if fmt is None:
         if named is None:
-            fail("export", f"which format for {out}? Give --to {'|'.join(FORMATS)} "
-                 f"(or an OUT ending in {', '.join(sorted(SUFFIXES))})")
+            fail("export", f"which format for {out}? Give --to {'|'.join(EXPORT_FORMATS)} "
+                 f"(or an OUT ending in {', '.join(all_suffixes())})")
         return named
     if named is not None and named != fmt:
         click.echo(f"fsc export: warning: writing {fmt} into {out}, whose suffix says {named}",
                    err=True)
     return fmt
-
-
-def _render(fmt: str, opened, scale: float) -> bytes:
-    machine, profile = opened.machine, opened.profile
-    if fmt == "scxml":
-        from fsc.io.scxml import export_scxml
-
-        # the design as read: the export flattens its includes and marks them for the import
-        return export_scxml(opened.as_read, profile, design_path=opened.path)
-    from fsc.io import pictures
-
-    if fmt == "dot":
-        return pictures.to_dot(machine).encode("utf-8")
-    if fmt == "mermaid":
-        return pictures.to_mermaid(machine).encode("utf-8")
-    if fmt == "svg":
-        return pictures.to_svg(machine)
-    from fsc.raster import to_png
-
-    return to_png(machine, scale=scale)
 
 
 def _show(diagnostics: list[Diagnostic]) -> None:
@@ -88,7 +78,7 @@ without errors), 2 unusable input or an output that cannot be written."""
 
 @click.command("export", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--to", "fmt", type=click.Choice(FORMATS),
+@click.option("--to", "fmt", type=FormatChoice(),
               help="What to write: standard SCXML, Graphviz DOT, Mermaid, SVG or PNG "
                    "(default: as OUT's suffix says).")
 @click.argument("out", type=click.Path(dir_okay=False, allow_dash=True))
@@ -98,22 +88,23 @@ without errors), 2 unusable input or an output that cannot be written."""
 def command(file: str, fmt: str | None, out: str, scale: float) -> None:
     """Export a design to standard SCXML, Graphviz DOT, Mermaid, SVG or PNG."""
     fmt = choose_format(fmt, out)
-    if out == "-" and fmt not in TEXT_FORMATS:
-        fail("export", "PNG cannot go to standard output; name a file")
+    export = EXPORT_FORMATS[fmt]
+    if out == "-" and not export.text:
+        fail("export", f"{export.title} cannot go to standard output; name a file")
     check_output_file(out, "OUT", "export")
     refuse_overwriting(out, "OUT", "export", file)
     try:
-        opened = open_design(file, check=fmt == "scxml")
+        opened = open_design(file, check=export.needs_valid_design)
     except DesignLoadError as exc:
         _show([error(exc.message, file=file, line=exc.line, column=exc.column,
                      code="unusable-input")])
         sys.exit(EXIT_UNUSABLE)
     _show(opened.diagnostics)
-    if fmt == "scxml" and not opened.ok:
+    if export.needs_valid_design and not opened.ok:
         click.echo(f"{file}: not exported: fix the errors above first", err=True)
         sys.exit(EXIT_ERRORS)
     try:
-        data = _render(fmt, opened, scale)
+        data = export.render(opened, scale)
     except FscError as exc:
         click.echo(f"{file}: error: {exc}", err=True)
         sys.exit(EXIT_ERRORS)
