@@ -132,3 +132,11 @@ def test_reusing_a_design_and_overriding_its_constant_in_the_property_browser(in
     doc.undo_stack.undo()
     assert doc.machine.state("Play").src is None
     assert including.scene.state_items["Play"]._include is None
+
+
+def test_a_reused_design_changed_outside_the_designer_redraws(including, qtbot, tmp_path):
+    text = (tmp_path / "getup.fsc").read_text("utf-8")
+    (tmp_path / "getup.fsc").write_text(text.replace('id="Settle"', 'id="Steady"').replace(
+        'target="Settle"', 'target="Steady"'), "utf-8")
+    qtbot.waitUntil(lambda: [b.id for b in including.scene.state_items["Fall1"]._include.boxes]
+                    == ["Rise", "Steady"], timeout=5_000)

@@ -15,7 +15,7 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
-from PySide6.QtCore import QObject, QTimer, Signal
+from PySide6.QtCore import QFileSystemWatcher, QObject, QTimer, Signal
 from PySide6.QtGui import QUndoStack
 
 from fsc.designer import commands as cmd
@@ -68,6 +68,9 @@ class Document(QObject):
         self._selection: list[str] = []
         self.includes = IncludeCache()
         DESIGNS.saved.connect(self._design_saved)
+        # a reused design edited outside the designer (an editor, git checkout) redraws too
+        self._include_watcher = QFileSystemWatcher(self)
+        self._include_watcher.fileChanged.connect(self._design_saved)
         self._reload_profile()
 
     # ---- files ---------------------------------------------------------------------------
@@ -111,6 +114,8 @@ class Document(QObject):
         if path is None or state.src is None:
             return None
         machine, why = self.includes.get(path)
+        if path.exists() and str(path) not in self._include_watcher.files():
+            self._include_watcher.addPath(str(path))  # again after an atomic save replaced it
         return preview(state.src, path, machine, why)
 
     def _design_saved(self, path: str) -> None:
