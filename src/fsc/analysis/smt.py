@@ -11,8 +11,8 @@ term that says when evaluating it raises no error (a division or modulo by zero;
 - A robot field of a design without a platform takes its sort from how it is used (a bool
   where a bool is expected, a real elsewhere); a field used both ways makes the condition
   opaque.
-- constants are their values; ``abs``/``min``/``max`` are the built-in table's functions
-  (:data:`fsc.conditions.functions.BUILTIN_FUNCTIONS`) written as ``If`` terms; any other
+- constants are their values; a built-in function is its row's ``solver`` reading
+  (:data:`fsc.conditions.functions.BUILTIN_FUNCTIONS`: ``If`` terms for abs/min/max); any other
   platform function is an uninterpreted function of its declared signature (the solver knows
   only that equal arguments give equal results).
 - ``/`` is real division; ``%`` is C's (truncating, the sign of the dividend) on ints and
@@ -24,7 +24,6 @@ term that says when evaluating it raises no error (a division or modulo by zero;
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -32,7 +31,6 @@ import z3
 from z3.z3 import _to_expr_ref
 
 from fsc.conditions.context import BOOL, DYNAMIC, FLOAT, INT, ConditionContext
-from fsc.conditions.functions import BUILTIN_FUNCTIONS
 from fsc.conditions.nodes import ARITHMETIC, LOGICAL, Binary, Call, Expr, Literal, Name, Unary
 
 INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
@@ -210,10 +208,10 @@ class Translator:
         returns = decl.returns
         if returns == NUMBER:
             returns = FLOAT if FLOAT in numbers else INT
-        if decl.builtin and decl.name in _BUILTIN_TERMS:
+        if decl.builtin and decl.solver is not None:
             if FLOAT in numbers:  # a float among the arguments makes them all float
                 args = [to_real(a) if k == INT else a for a, k in zip(args, kinds, strict=True)]
-            return _BUILTIN_TERMS[decl.name](*args), returns, _and(*defined)
+            return decl.solver(ite, *args), returns, _and(*defined)
         key = (decl.name, tuple(kinds), returns)
         function = self._functions.get(key)
         if function is None:
@@ -382,10 +380,3 @@ def to_real(term: z3.ArithRef) -> z3.ArithRef:
     return z3.ArithRef(z3.Z3_mk_int2real(term.ctx.ref(), term.as_ast()), term.ctx)
 
 
-_BUILTIN_TERMS: dict[str, Callable[..., z3.ExprRef]] = {
-    "abs": lambda x: ite(x >= 0, x, -x),
-    "min": lambda x, y: ite(x <= y, x, y),
-    "max": lambda x, y: ite(x >= y, x, y),
-}
-"""The solver's reading of each function of the built-in table (one entry per name there)."""
-assert set(_BUILTIN_TERMS) == set(BUILTIN_FUNCTIONS), "a built-in function without a z3 term"

@@ -2,9 +2,10 @@
 
 :data:`BUILTIN_FUNCTIONS` is the one place that says what each built-in function does and how
 every back end spells it: the implementation (the engine's evaluator and translated Python
-call it), the Python name, the C++ callee and the ECMAScript callee (SCXML export). Adding a
-built-in function is one row here plus a test; the z3 reading of the guard analysis
-(:mod:`fsc.analysis.smt`) asserts it knows every row.
+call it), the Python name, the C++ callee, the ECMAScript callee (SCXML export) and its reading
+by the guard analysis's solver. Adding a built-in function is one row here plus a test (and,
+for a function a target language lacks, its helper in that target's runtime under
+``fsc/codegen/templates``).
 
 A parameter or return type ``"number"`` means int or float: the result is int when every
 argument is int, float otherwise (C's usual arithmetic conversions).
@@ -36,6 +37,10 @@ class FunctionDecl:
     builtin: bool = False
     implementation: Callable[..., Any] | None = field(default=None, compare=False, hash=False)
     """What a built-in computes (the evaluator and translated Python call it)."""
+    solver: Callable[..., Any] | None = field(default=None, compare=False, hash=False)
+    """The function over the guard analysis's solver terms: ``solver(ite, *args)``, with
+    ``ite(condition, then, else)`` the solver's if-then-else (None: an uninterpreted function,
+    as a platform's are)."""
     cpp_common_type: bool = False
     """The C++ callee is a template over one type (``std::min``): name the arguments' common
     type, since ``std::min(int64_t, double)`` does not deduce."""
@@ -51,13 +56,16 @@ BUILTIN_FUNCTIONS: dict[str, FunctionDecl] = {
     f.name: f
     for f in (
         FunctionDecl("abs", ("number",), "number", "absolute value", cpp="std::abs",
-                     python="abs", ecmascript="Math.abs", builtin=True, implementation=abs),
+                     python="abs", ecmascript="Math.abs", builtin=True, implementation=abs,
+                     solver=lambda ite, x: ite(x >= 0, x, -x)),
         FunctionDecl("min", ("number", "number"), "number", "the smaller of two numbers",
                      cpp="std::min", python="min", ecmascript="Math.min", builtin=True,
-                     implementation=min, cpp_common_type=True),
+                     implementation=min, cpp_common_type=True,
+                     solver=lambda ite, x, y: ite(x <= y, x, y)),
         FunctionDecl("max", ("number", "number"), "number", "the larger of two numbers",
                      cpp="std::max", python="max", ecmascript="Math.max", builtin=True,
-                     implementation=max, cpp_common_type=True),
+                     implementation=max, cpp_common_type=True,
+                     solver=lambda ite, x, y: ite(x >= y, x, y)),
     )
 }
 """Available in every design, with or without a platform."""
