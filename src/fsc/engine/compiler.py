@@ -32,7 +32,8 @@ on bench/engine.py's synthetic machines: the chain is faster up to about 8 leave
 call), the table from about 12 on (the chain's comparisons grow with the leaves)."""
 
 CHUNK = 32
-"""Leaf functions per nested chunk in table mode (keeps compiling linear in the states)."""
+"""Leaf functions (or chunks) per nested chunk in table mode (keeps compiling linear in the
+states)."""
 
 
 @dataclass(frozen=True)
@@ -99,18 +100,33 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     out(1, "_tn = -1")
     out(1, "_ck = None")
     if dispatch:
-        # Leaf functions in chunks: CPython's compiler copies the names of the enclosing
-        # scope for every nested function, so 1,000 siblings would cost O(n^2) to compile.
-        chunks = [plan.leaves[i:i + CHUNK] for i in range(0, len(plan.leaves), CHUNK)]
-        for c, chunk in enumerate(chunks):
-            out(1, f"def _chunk{c}():")
-            for leaf in chunk:
-                out(2, f"def _f{leaf.index}():")
-                out(3, "nonlocal _s, _o, _tn" + (", _ck" if explain else ""))
-                _guarded(out, 3, resume, lambda i, leaf=leaf: _leaf_body(
-                    out, i, leaf, bound, explain, resume))
-            out(2, "return (" + "".join(f"_f{leaf.index}, " for leaf in chunk) + ")")
-        out(1, "_table = " + " + ".join(f"_chunk{c}()" for c in range(len(chunks))))
+        # Leaf functions in a tree of chunks: CPython's compiler copies the names of the
+        # enclosing scope for every nested function, so 1,000 siblings would cost O(n^2) to
+        # compile; a tree with at most CHUNK names a level keeps it linear (80,000 states in
+        # one level of 2,500 chunks took 78 s to compile).
+        groups = iter(range(len(plan.leaves)))
+
+        def group(indent: int, leaves: list[Leaf]) -> str:
+            name = f"_g{next(groups)}"
+            out(indent, f"def {name}():")
+            if len(leaves) <= CHUNK:
+                for leaf in leaves:
+                    out(indent + 1, f"def _f{leaf.index}():")
+                    out(indent + 2, "nonlocal _s, _o, _tn" + (", _ck" if explain else ""))
+                    _guarded(out, indent + 2, resume, lambda i, leaf=leaf: _leaf_body(
+                        out, i, leaf, bound, explain, resume))
+                out(indent + 1, "return (" + "".join(f"_f{leaf.index}, " for leaf in leaves)
+                    + ")")
+                return name
+            size = CHUNK
+            while size * CHUNK < len(leaves):
+                size *= CHUNK
+            parts = [group(indent + 1, leaves[i:i + size])
+                     for i in range(0, len(leaves), size)]
+            out(indent + 1, "return (" + "".join(f"*{p}(), " for p in parts) + ")")
+            return name
+
+        out(1, f"_table = {group(1, plan.leaves)}()")
         out(1, "def _step(self):")
         out(2, "nonlocal _n")
         out(2, "_n += 1")

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 from fsc.engine.errors import EngineLoadError
 from fsc.model import Machine, Transition
+from fsc.quoting import brief
 
 if TYPE_CHECKING:
     from fsc.conditions.analysis import ConditionAnalysis
@@ -53,11 +54,11 @@ def translate_conditions(machine: Machine, context, file: str | None = None
         if errors:
             first = errors[0]
             raise EngineLoadError(
-                f"transition {t.id} (state {state.id}): condition {t.cond.strip()!r}: "
+                f"transition {t.id} (state {state.id}): condition {brief(t.cond.strip())}: "
                 f"{first.message}", file=file, element=t.id, **_position(t, first.start))
         if analysis.kind == "raw":
             raise EngineLoadError(
-                f"transition {t.id} (state {state.id}): condition {t.cond.strip()!r} is not in "
+                f"transition {t.id} (state {state.id}): condition {brief(t.cond.strip())} is not in "
                 "the condition language and cannot run on the Python engine",
                 file=file, element=t.id, **_position(t, None))
         if analysis.kind == "empty" or analysis.expr is None:

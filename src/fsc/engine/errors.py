@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from fsc.errors import DesignLoadError, FscError
+from fsc.quoting import brief
 
 
 class EngineError(FscError):
@@ -42,5 +43,5 @@ class StepError(EngineError):
         where = f"step {step}, state {state}"
         held = "" if owner == state else f" (of state {owner})"
         what = f"action {element}{held}" if kind == "action" else \
-            f"transition {element}{held}, condition {detail!r}"
+            f"transition {element}{held}, condition {brief(detail)}"
         super().__init__(f"{where}: {what} raised {type(cause).__name__}: {cause}")
