@@ -8,6 +8,8 @@ deterministic inputs in the same polled way (set the robot's fields, then step) 
 the same state trace as the engine (checked before anything is timed):
 
 * ``engine``: ``fsc.engine.Engine.step()`` (conditions compiled from the design);
+* ``generated Python``: ``step()`` of the controller that ``fsc generate --target python``
+  writes for the design, imported here;
 * ``hand if/elif step()``: a ``step()`` function holding one if/elif chain over an int state,
   what the issue calls the fair floor for any step API;
 * ``hand table step()``: a ``step()`` function calling the active state's function from a
@@ -30,8 +32,11 @@ import argparse
 import gc
 import random
 import sys
+import tempfile
 import time
+import types
 from dataclasses import dataclass
+from pathlib import Path
 
 from fsc.engine import Engine
 from fsc.model import Action, Constant, Machine, State, Transition
@@ -182,6 +187,29 @@ def _exec(lines: list[str], robot: Robot) -> dict:
     namespace = {"robot": robot, "noop": noop}
     exec(compile("\n".join(lines) + "\n", "<hand-written>", "exec"), namespace)
     return namespace
+
+
+# ---- generated Python (fsc generate --target python), imported in this process -------------
+
+_WORK = tempfile.TemporaryDirectory(prefix="fsc-bench-python-")
+
+
+def generated_python(machine: Machine, robot: Robot, target: str | None = None):
+    """A controller of the generated Python module for ``machine`` over ``robot``, every action
+    the same no-op (``target``: another Python target folder, e.g. an older one)."""
+    from fsc.codegen import generate
+    from fsc.codegen.backends import load_python_controller
+
+    outdir = Path(_WORK.name) / f"{machine.name}-{len(list(machine.all_states()))}"
+    result = generate(machine, target or GENERATED_PYTHON_TARGET or "python", outdir)
+    controller_class, _ = load_python_controller(result)
+    actions = types.SimpleNamespace(**{a: noop for s in machine.states for a in
+                                       (x.id for x in s.actions)})
+    return controller_class(actions, robot=robot)
+
+
+GENERATED_PYTHON_TARGET: str | None = None
+"""``--python-target DIR`` (bench/steps.py): time another Python target instead."""
 
 
 # ---- the libraries (driven in the same polled way) ------------------------------------------
@@ -360,6 +388,13 @@ def bench(spec: Spec, check_steps: int, timed_steps: int, lib_steps: int, repeat
         fast.append((label, "hand", timed_loop(spec, robot, "step()", {"step": ns["step"]}),
                      reset))
 
+    controller = generated_python(machine, robot)
+    check("generated Python", state_trace(controller.step, lambda: controller.active_state,
+                                          rows, spec, robot))
+    fast.append(("generated Python step()", "generated",
+                 timed_loop(spec, robot, "controller.step()", {"controller": controller}),
+                 controller.reset))
+
     inline = inline_chain_loop(spec, robot)["loop"]
     trace: list[int] = []
     inline(rows, trace)
@@ -390,7 +425,7 @@ def main() -> None:
           f"{timed_steps} steps (libraries {lib_steps}), best of {repeats} repeats (short "
           f"loops, so a preempted one is simply not the best); Python "
           f"{sys.version.split()[0]}\n")
-    worst = 0.0
+    worst = worst_generated = 0.0
     for spec in (striker(), synthetic(100), synthetic(1000)):
         results, compile_ms, visited = bench(spec, check_steps, timed_steps, lib_steps,
                                              repeats)
@@ -406,14 +441,15 @@ def main() -> None:
             ratio = ns / floor
             net = f"{(ns - empty) / (floor - empty):11.2f}x" if label != results[0][0] else ""
             print(f"  {label:30} {ns:10.0f} {ratio:13.2f}x {net:>12}")
-        engine_ratio = by["engine step()"] / floor
-        worst = max(worst, engine_ratio)
+        worst = max(worst, by["engine step()"] / floor)
+        worst_generated = max(worst_generated, by["generated Python step()"] / floor)
         print(f"  engine vs fastest library: {fastest_lib / by['engine step()']:.0f}x faster\n")
     print("'/ hand step()': ns/step over the faster of the two hand-written step() functions "
           "(the if/elif chain is\nO(states): a good programmer switches to the table); "
           "'net of loop': the same ratio after\nsubtracting the loop's own cost, i.e. step "
           "against step.")
-    print(f"worst engine / hand-written step(): {worst:.2f}x (target <= 1.3x)")
+    print(f"worst engine / hand-written step(): {worst:.2f}x (target <= 1.15x); generated "
+          f"Python: {worst_generated:.2f}x (target <= 1.2x)")
 
 
 if __name__ == "__main__":

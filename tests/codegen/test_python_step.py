@@ -1,6 +1,7 @@
 """The generated Python step: plain code over the active leaf (an ``if`` chain for few leaves,
-a table of per-leaf functions for many), records built only when asked, one ``try`` around the
-step and the culprit found from the failing line only when something fails."""
+a table of per-leaf functions for many) run over each controller's own namespace, records
+built only when asked, one ``try`` around the step and the culprit found from the failing line
+only when something fails."""
 
 from __future__ import annotations
 
@@ -46,7 +47,7 @@ def test_a_machine_of_many_leaves_steps_through_a_table_and_agrees_with_the_engi
     machine = ring(80)
     (controller_class, actions), result = controller_of(machine, tmp_path)
     source = (tmp_path / "out" / f"{result.program}_controller.py").read_text()
-    assert "table = leaves_0_31() + leaves_32_63() + leaves_64_79()" in source
+    assert "table = (leaf_0, leaf_1, " in source and "\ndef leaf_79():" in source
     fields = [f.removeprefix("robot.") for f in BOOL_FIELDS]
     inputs = [{f: rng.random() < 0.5 for f in fields} for _ in range(400)]
     expected = [r.to_json_dict() for r in Engine(machine, explain=True).run(inputs=inputs)]
@@ -56,26 +57,36 @@ def test_a_machine_of_many_leaves_steps_through_a_table_and_agrees_with_the_engi
     assert controller_class(actions).run(inputs, explain=True) == expected
 
 
-def test_step_returns_the_transition_and_record_is_built_on_demand(tmp_path):
+def test_step_returns_the_transition_and_step_record_builds_the_line(tmp_path):
     machine = Machine("Two", states=[
         State("A", actions=[Action("Go")], transitions=[Transition("AB", "B", "robot.go")]),
         State("B", transitions=[Transition("Stay", None, "")])])
     (controller_class, actions), _ = controller_of(machine, tmp_path)
     controller = controller_class(actions)
-    assert controller.record() is None
     controller.robot.set("go", False)
     assert controller.step() is None
-    assert controller.record() == {"step": 0, "state": "A", "active": ["A"],
-                                   "actions": ["Go"], "transition": None}
     controller.robot.set("go", True)
     assert controller.step() == "AB"
-    assert controller.record()["transition"] == "AB" and controller.active_state == "B"
+    assert controller.active_state == "B"
     assert controller.step() == "Stay"  # targetless: stays
-    assert controller.record() == {"step": 2, "state": "B", "active": ["B"], "actions": [],
-                                   "transition": "Stay"}
     controller.reset()
-    assert controller.record() is None and controller.active_state == "A"
-    assert controller.step_count == 0
+    assert controller.active_state == "A"
+    assert controller.step_record() == {"step": 0, "state": "A", "active": ["A"],
+                                        "actions": ["Go"], "transition": "AB"}
+    assert controller.step_record(explain=True) == {
+        "step": 1, "state": "B", "active": ["B"], "actions": [], "transition": "Stay",
+        "checked": [["Stay", True]]}
+
+
+def test_two_controllers_of_one_module_keep_their_own_state_and_robot(tmp_path):
+    machine = Machine("Two", states=[
+        State("A", transitions=[Transition("AB", "B", "robot.go")]), State("B")])
+    (controller_class, actions), _ = controller_of(machine, tmp_path)
+    first, second = controller_class(actions), controller_class(actions)
+    first.robot.set("go", True)
+    second.robot.set("go", False)
+    assert (first.step(), second.step()) == ("AB", None)
+    assert (first.active_state, second.active_state) == ("B", "A")
 
 
 @pytest.mark.parametrize("n_states", [3, 40])  # the if chain and the table
@@ -98,10 +109,21 @@ def test_a_failing_action_or_condition_names_step_state_and_element(tmp_path, n_
     controller.step()  # S0 -> S1
     from fsc_runtime import ControllerError
 
-    with pytest.raises(ControllerError, match="^step 1: state S1: transition T1: .*zero"):
+    with pytest.raises(ControllerError, match="^state S1: transition T1: .*zero"):
         controller.step()
     controller.robot.set("d", 1.0)
     controller.robot.set("x", 2.0)
-    controller.step()  # step 2 in S1 again, now S1 -> S2
-    with pytest.raises(ControllerError, match="^step 3: state S2: action Go failed: motor"):
+    controller.step()  # S1 -> S2
+    with pytest.raises(ControllerError, match="^state S2: action Go failed: motor"):
         controller.step()
+    controller.reset()  # numbered by step_record, in both steps
+    for explain in (False, True):
+        controller.robot.set("d", 0.0)
+        controller.step_record(explain)
+        with pytest.raises(ControllerError, match="^step 1: state S1: transition T1: "):
+            controller.step_record(explain)
+        controller.robot.set("d", 1.0)
+        controller.step_record(explain)
+        with pytest.raises(ControllerError, match="^step 3: state S2: action Go failed"):
+            controller.step_record(explain)
+        controller.reset()

@@ -29,6 +29,7 @@ PYTHON_KEYWORDS = frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | {"
                                                                                "False"}
 
 def _mangle(name: str, language: str) -> str:
+    name = name.replace(".", "_")  # a full id of an included state (SPEC section 8.3)
     if language == "cpp":
         while "__" in name:  # any double underscore is reserved in C++
             name = name.replace("__", "_u_")

@@ -17,7 +17,7 @@ from typing import Any
 from fsc.codegen.names import program_name, target_names
 from fsc.codegen.targets import CodegenError, Target
 from fsc.diagnostics import error
-from fsc.model import Machine, State, is_identifier
+from fsc.model import Machine, State, is_full_id, is_identifier
 from fsc.values import TYPE_DEFAULTS
 
 LINE_RESET = "#line @FSC_LINE_RESET@"
@@ -43,6 +43,8 @@ _RETURN = re.compile(r"\breturn\b")
 _RESERVED_CLASS_NAMES = frozenset({
     "Robot", "states", "transitions", "actions", "set_field", "fsc", "std",  # C++ target
     "Controller", "State", "Transition", "math", "fsc_runtime",  # Python target
+    "step", "step_traced", "leaf", "robot", "fail", "backwards", "table", "checked", "args",
+    "k", "clock_now", "enter_from", "value", "controller",  # the Python step's globals
 })
 """Names the generated code defines or imports beside the controller class."""
 
@@ -82,11 +84,12 @@ def _c_string_body(text: str) -> str:
 
 
 def _require_identifiers(machine: Machine) -> None:
-    """Ids become class, function and file names: anything but an identifier is refused."""
+    """Ids become class, function and file names: anything but an identifier (for a state or a
+    transition an included design brought in, identifiers joined by dots) is refused."""
     for state in machine.all_states():
         for what, ident in ([("state", state.id)] + [("action", a.id) for a in state.actions]
                             + [("transition", t.id) for t in state.transitions]):
-            if not is_identifier(ident):
+            if not (is_identifier(ident) or (what != "action" and is_full_id(ident))):
                 raise CodegenError(f"{what} id {ident!r} is not an identifier "
                                    "([A-Za-z_][A-Za-z0-9_]*): it cannot become a name in code")
 
@@ -118,7 +121,9 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
     if not cls or cls[0].isdigit():
         cls = "Fsc" + cls
     cls = target_names([cls], lang, "machine")[cls]
-    if cls in _RESERVED_CLASS_NAMES or cls.startswith(("State_", "Transition_", "_fsc")):
+    if cls in _RESERVED_CLASS_NAMES or cls.startswith(
+            ("State_", "Transition_", "_fsc", "do_", "leaf_", "decide_", "act_", "traced_",
+             "entry_")):
         cls += "Controller"  # would clash with a name the generated code itself defines
 
     all_states = list(machine.all_states())
@@ -126,9 +131,15 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
     state_cls = target_names([s.id for s in all_states], lang, "state")
     transition_cls = target_names([t.id for _, t in all_transitions], lang, "transition")
 
-    conditions, inferred = _conditions(machine, profile, target)
+    from fsc.codegen import behaviour as section8
+
+    depth_of = section8.depths(machine)
+    behaviour = section8.analyse(machine, profile, _context(machine, profile))
+    conditions, inferred, context = _conditions(machine, profile, target, depth_of,
+                                                behaviour.param_exprs)
+    section8.translate_params(behaviour, context, target.conditions)
     robot = _robot(profile, inferred)
-    actions = _actions(machine, profile, lang)
+    actions = _actions(machine, profile, lang, behaviour)
 
     # leaves, numbered in document order; a transition's resulting leaf is its target's
     # initial descendant (re-entering when the target is the source or an ancestor)
@@ -183,8 +194,9 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             "leaf_index": leaf_index.get(s.id),
             "children": [c.id for c in s.children],
             "actions": [{"id": a.id, "cls": actions["names"][a.id],
-                         "line": a.source.line if a.source is not None else None}
-                        for a in s.actions],
+                         "line": a.source.line if a.source is not None else None,
+                         "args": behaviour.params.get((s.id, i), [])}
+                        for i, a in enumerate(s.actions)],
             "transitions": by_source.get(s.id, []),
         }
 
@@ -208,6 +220,14 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             "calls": [dict(a, owner=v["id"]) for v in chain for a in v["actions"]],
             "checks": _checks(chain, index),
         })
+        leaves[-1]["has_args"] = any(c["args"] for c in leaves[-1]["calls"])
+    chain_ids = {leaf["index"]: [v["id"] for v in leaf["chain"]] for leaf in leaves}
+    for leaf in leaves:
+        for check in leaf["checks"]:
+            t = check["transition"]
+            entered = section8.keep(chain_ids[leaf["index"]], chain_ids[check["next_leaf"]],
+                                    t["target"])
+            check["keep"] = entered
 
     initial = machine.initial_state
     if initial is None:
@@ -234,6 +254,12 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "leaves": leaves,
         "initial_leaf": leaf_index[descend(initial).id],
         "dispatch": "chain" if len(leaves) <= STEP_CHAIN_LIMIT else "table",
+        "decide_act": section8.is_decide_act(behaviour),
+        "clock": behaviour.clock,
+        "period": repr(behaviour.period),
+        "depth": behaviour.depth,
+        "entry_names": ", ".join(f"entry_step_{d}, entry_time_{d}"
+                                 for d in range(behaviour.depth)),
         "chunks": [{"first": c[0]["index"], "last": c[-1]["index"], "leaves": c}
                    for c in chunks],
         "chunk_size": STEP_CHUNK,
@@ -291,10 +317,13 @@ def _context(machine: Machine, profile):
     return ConditionContext.for_design(machine, profile)
 
 
-def _conditions(machine: Machine, profile, target: Target
-                ) -> tuple[dict[str, tuple[str, str]], dict[str, str]]:
+def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, int],
+                param_exprs: list) -> tuple[dict[str, tuple[str, str]], dict[str, str], object]:
     """(transition id -> (kind, code in the target language), robot field types inferred for a
-    design without a platform); raises CodegenError on any error."""
+    design without a platform, the context translations use); raises CodegenError on any
+    error. ``state.time``/``state.steps`` read the clock of the transition's source (its
+    depth in ``depth_of``); ``param_exprs`` also say how fields are used."""
+    from fsc.codegen.behaviour import state_names
     from fsc.conditions import (
         ConditionAnalysis,
         ConditionError,
@@ -338,12 +367,13 @@ def _conditions(machine: Machine, profile, target: Target
         from fsc.conditions.fields import infer_field_types
 
         fields = dict(sorted(infer_field_types(
-            [a.expr for a in analyses.values() if a.expr is not None]).items()))
+            [a.expr for a in analyses.values() if a.expr is not None]
+            + list(param_exprs)).items()))
         context = dataclasses.replace(context, fields=fields)
     else:
         fields = {}
     out = {}
-    for _state, t in machine.all_transitions():
+    for state, t in machine.all_transitions():
         analysis = analyses[t.id]
         if analysis.kind == "empty":
             out[t.id] = ("empty", "")
@@ -353,14 +383,16 @@ def _conditions(machine: Machine, profile, target: Target
             # any condition without its tree had errors, and CodegenError was raised above
             assert analysis.expr is not None, f"transition {t.id}: no tree without errors"
             try:
-                out[t.id] = ("expr", translate(analysis.expr, context))
+                out[t.id] = ("expr", translate(
+                    analysis.expr, context,
+                    state_names=state_names(target.conditions, depth_of[state.id])))
             except ConditionError as exc:
                 where = _where(t)
                 if "column" in where:
                     where["column"] += exc.start
                 problem = error(f"transition {t.id}: {exc.message}", element=t.id, **where)
                 raise CodegenError(problem.message, [problem]) from None
-    return out, fields
+    return out, fields, context
 
 
 def _where(t) -> dict:
@@ -402,17 +434,36 @@ def _robot(profile, inferred: dict[str, str]) -> dict:
     return {"platform": platform, "fields": flat, "tree": tree, "dynamic": profile is None}
 
 
-def _actions(machine: Machine, profile, lang: str) -> dict:
+def _actions(machine: Machine, profile, lang: str, behaviour) -> dict:
+    """Every action of the platform and the design, each with its parameters (``name``,
+    ``type``, ``ctype``): the profile's declaration, or else (no platform) what the design
+    gives it, which must then be the same names and types wherever it runs."""
     decls: dict[str, str] = {}
+    params: dict[str, list[dict]] = {}
     if profile is not None:
         decls.update({a.id: label(a.description) for a in profile.actions.values()})
+        for a in profile.actions.values():
+            params[a.id] = [{"name": p.name, "type": p.type, "ctype": CTYPES[p.type][0]}
+                            for p in getattr(a, "params", {}).values()]
     for s in machine.all_states():
-        for a in s.actions:
+        for index, a in enumerate(s.actions):
             decls.setdefault(a.id, "")
+            if a.id in params and (profile is None or a.id in profile.actions):
+                if profile is None and [(p["name"], p["type"]) for p in params[a.id]] != \
+                        [(g["name"], g["type"]) for g in behaviour.params[(s.id, index)]]:
+                    raise CodegenError(
+                        f"action {a.id} is given different parameters in different states; "
+                        "without a platform it must take the same names and types everywhere "
+                        "(a platform profile declares them)")
+                continue
+            params[a.id] = [{"name": g["name"], "type": g["type"],
+                             "ctype": CTYPES.get(g["type"] or "float", CTYPES["float"])[0]}
+                            for g in behaviour.params[(s.id, index)]]
     names = target_names(list(decls), lang, "action")
     codegen = _profile_codegen(profile)
     return {
-        "decls": [{"id": i, "cls": names[i], "description": d} for i, d in decls.items()],
+        "decls": [{"id": i, "cls": names[i], "description": d, "params": params.get(i, [])}
+                  for i, d in decls.items()],
         "names": names,
         "header": str(codegen.get("actions_header", "actions.hpp")),
     }

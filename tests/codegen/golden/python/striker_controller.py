@@ -3,9 +3,11 @@
 
 Classes extend the stand-alone runtime ``fsc_runtime``; actions are the functions of the
 ``actions`` module given to the controller (``actions.py`` next to this file by default).
-``Striker.build_step`` is the step itself: plain code over the active leaf, what one
-would write by hand; the state and transition classes describe the machine for trace records
-and explain mode.
+``step`` below is the step itself, plain code over the active leaf as one would write it by
+hand; each controller runs it over a namespace of its own (a copy of this module's globals
+holding its robot, its actions and its state). ``step_traced`` is the same step noting the
+conditions checked and the arguments given, for trace records; the state and transition
+classes describe the machine.
 """
 
 import math  # noqa: F401  (the condition helpers below use it)
@@ -101,6 +103,70 @@ class State_GoToBallState(State):
     transitions = (Transition_CloseEnoughT, )
 
 
+# ---- the step ---------------------------------------------------------------------------------
+# Globals of a controller's own namespace: robot; do_ACTION, its actions; leaf, the active
+# leaf (an index of Striker.leaves); fail(exc), which says what failed.
+
+
+def step(controller):
+    """One planner step; returns the id of the transition taken (None: none)."""
+    global leaf
+    try:
+        if leaf == 0:  # SearchBallState
+            do_SearchObject(robot)  # action SearchObject of state SearchBallState
+            if robot.ballknown:  # transition BallKnownT of state SearchBallState
+                leaf = 2
+                return "BallKnownT"
+            return None
+        if leaf == 1:  # KickState
+            do_Kick(robot)  # action Kick of state KickState
+            if not robot.ballknown:  # transition BallUnknownT of state KickState
+                leaf = 0
+                return "BallUnknownT"
+            return None
+        # GoToBallState
+        do_GoToPose(robot)  # action GoToPose of state GoToBallState
+        if robot.ball.distance < 0.3:  # transition CloseEnoughT of state GoToBallState
+            leaf = 1
+            return "CloseEnoughT"
+        return None
+    except Exception as exc:
+        fail(exc)
+
+
+def step_traced(controller):
+    """One planner step, noting what a trace record shows; returns the id of the transition taken (None: none)."""
+    global leaf, checked, args
+    checked = []
+    try:
+        if leaf == 0:  # SearchBallState
+            do_SearchObject(robot)  # action SearchObject of state SearchBallState
+            value = bool(robot.ballknown)  # transition BallKnownT of state SearchBallState
+            checked.append(("BallKnownT", value))
+            if value:
+                leaf = 2
+                return "BallKnownT"
+            return None
+        if leaf == 1:  # KickState
+            do_Kick(robot)  # action Kick of state KickState
+            value = bool(not robot.ballknown)  # transition BallUnknownT of state KickState
+            checked.append(("BallUnknownT", value))
+            if value:
+                leaf = 0
+                return "BallUnknownT"
+            return None
+        # GoToBallState
+        do_GoToPose(robot)  # action GoToPose of state GoToBallState
+        value = bool(robot.ball.distance < 0.3)  # transition CloseEnoughT of state GoToBallState
+        checked.append(("CloseEnoughT", value))
+        if value:
+            leaf = 1
+            return "CloseEnoughT"
+        return None
+    except Exception as exc:
+        fail(exc)
+
+
 class Striker(Controller):
     name = "Striker"
     initial_leaf = 0
@@ -138,71 +204,26 @@ class Striker(Controller):
         "pose.theta": 0.0,
     }
 
-    @staticmethod
-    def build_step(robot, act, fail):
-        """The step of one controller over ``robot`` calling the actions of ``act``.
+    # SPEC section 8: the step order, whether the step keeps time, the period (s), the longest
+    # chain, whether records carry args
+    order = "act-decide"
+    clock = False
+    period = 0.01
+    depth = 1
+    has_args = False
 
-        Returns ``(step, get, put)``: ``step(controller)`` makes one planner step (SPEC
-        section 2) and returns the id of the transition taken (None: none); ``get()`` is
-        ``(steps made, active leaf, (leaf that ran, transition) of the last transition,
-        the step count when it was taken)``; ``put(...)`` sets them. A failing action or
-        condition calls ``fail(exception, leaf, steps)``, which finds the culprit from the
-        line (``sites``).
-        """
-        do_SearchObject = act.SearchObject
-        do_GoToPose = act.GoToPose
-        do_Kick = act.Kick
-        steps = 0
-        leaf = 0
-        last = None
-        taken_at = -1
-
-        def step(controller):
-            nonlocal steps, leaf, last, taken_at
-            steps += 1
-            try:
-                if leaf == 0:  # SearchBallState
-                    do_SearchObject(robot)  # action SearchObject of state SearchBallState
-                    if robot.ballknown:  # transition BallKnownT of state SearchBallState
-                        leaf = 2
-                        last = (0, "BallKnownT")
-                        taken_at = steps
-                        return "BallKnownT"
-                    return None
-                if leaf == 1:  # KickState
-                    do_Kick(robot)  # action Kick of state KickState
-                    if not robot.ballknown:  # transition BallUnknownT of state KickState
-                        leaf = 0
-                        last = (1, "BallUnknownT")
-                        taken_at = steps
-                        return "BallUnknownT"
-                    return None
-                # GoToBallState
-                do_GoToPose(robot)  # action GoToPose of state GoToBallState
-                if robot.ball.distance < 0.3:  # transition CloseEnoughT of state GoToBallState
-                    leaf = 1
-                    last = (2, "CloseEnoughT")
-                    taken_at = steps
-                    return "CloseEnoughT"
-                return None
-            except Exception as exc:
-                fail(exc, leaf, steps)
-
-        def get():
-            return steps, leaf, last, taken_at
-
-        def put(steps_, leaf_, last_, taken_at_):
-            nonlocal steps, leaf, last, taken_at
-            steps, leaf, last, taken_at = steps_, leaf_, last_, taken_at_
-
-        return step, get, put
-
-    # line of the step above -> (kind, id, state that holds it), for failures
+    # line of the steps above -> (kind, id, state that holds it), for failures
     sites = {
-        165: ("action", "SearchObject", "SearchBallState"),
-        166: ("transition", "BallKnownT", "SearchBallState"),
-        173: ("action", "Kick", "KickState"),
-        174: ("transition", "BallUnknownT", "KickState"),
-        181: ("action", "GoToPose", "GoToBallState"),
-        182: ("transition", "CloseEnoughT", "GoToBallState"),
+        116: ("action", "SearchObject", "SearchBallState"),
+        117: ("transition", "BallKnownT", "SearchBallState"),
+        122: ("action", "Kick", "KickState"),
+        123: ("transition", "BallUnknownT", "KickState"),
+        128: ("action", "GoToPose", "GoToBallState"),
+        129: ("transition", "CloseEnoughT", "GoToBallState"),
+        143: ("action", "SearchObject", "SearchBallState"),
+        144: ("transition", "BallKnownT", "SearchBallState"),
+        151: ("action", "Kick", "KickState"),
+        152: ("transition", "BallUnknownT", "KickState"),
+        159: ("action", "GoToPose", "GoToBallState"),
+        160: ("transition", "CloseEnoughT", "GoToBallState"),
     }

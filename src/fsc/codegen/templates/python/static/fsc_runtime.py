@@ -9,7 +9,9 @@ true condition is taken. Trace lines are SPEC section 7's.
 
 import argparse
 import json
+import math
 import sys
+import types
 
 
 class ControllerError(Exception):
@@ -120,19 +122,25 @@ class _Unbound:
         return _nothing
 
 
-def _nothing(robot):
+def _nothing(robot, **params):
     pass
 
 
-class Controller:
-    """Base of generated controllers: ``leaves`` (the chain of each leaf), ``initial_leaf``
-    and ``build_step`` (the step, generated).
+_STEP_FUNCTIONS = ("step", "step_traced")
+_LEAF_FUNCTIONS = ("leaf_", "decide_", "act_", "traced_leaf_", "traced_decide_", "traced_act_")
 
-    ``step()`` is the hot call: it returns the id of the transition taken (None: none) and
-    builds nothing. ``record()`` is the trace line (SPEC section 7) of the last step, built on
-    demand; ``step_record(explain=False)`` steps and returns it. Each controller is an
-    instance of its own subclass whose ``step`` method is its generated step (a method call
-    is Python's cheapest call).
+
+class Controller:
+    """Base of generated controllers: ``leaves`` (the chain of each leaf), ``initial_leaf`` and
+    the module's step functions (``step``, ``step_traced``, per-leaf functions and tables).
+
+    Each controller runs the module's step functions over a namespace of its own: a copy of
+    the module's globals that holds its robot, its actions and its state, so the generated
+    step reads them as a hand-written step function reads its globals. ``step()`` is the hot
+    call: it returns the id of the transition taken (None: none) and builds nothing;
+    ``step_record(explain=False)`` makes a step and returns its trace line (SPEC section 7).
+    Each controller is an instance of its own subclass whose ``step`` method is its step (a
+    method call is Python's cheapest call).
     """
 
     name = ""
@@ -142,6 +150,11 @@ class Controller:
     initial: dict = {}  # field name -> value before any input; each controller sets its own
     functions = ()
     sites: dict = {}
+    order = "act-decide"
+    clock = False
+    period = 0.01
+    depth = 1
+    has_args = False
 
     def __new__(cls, *args, **kwargs):
         own = type(cls.__name__, (cls,), {"__module__": cls.__module__,
@@ -149,157 +162,153 @@ class Controller:
         return super().__new__(own)
 
     def __init__(self, actions=None, robot=None):
+        self._module = sys.modules[type(self).__module__]
         # the conditions call platform functions as globals of the generated module
-        generated = sys.modules[type(self).__module__]
         for name, function in self.functions:
             implementation = getattr(actions, function, None)
             if implementation is None:
                 raise ControllerError(f"platform function {function} has no implementation "
                                       f"in {getattr(actions, '__file__', actions)}")
-            setattr(generated, name, implementation)
-        self._actions = actions if actions is not None else _Unbound()
-        self._plan = [self._plan_leaf(chain, actions) for chain in self.leaves]
-        self._rows = [(plan[0], plan[1], [c[0] for c in plan[2]]) for plan in self._plan]
-        self._placed_at = 0
-        self._checked = None
-        self._get = None
+            setattr(self._module, name, implementation)
+        self._rows = []
+        bound = {}
+        for chain in self.leaves:
+            calls = []
+            for state in chain:
+                for action_id, function in state.actions:
+                    implementation = getattr(actions, function, None) if actions else None
+                    if implementation is None and actions is not None:
+                        raise ControllerError(f"action {action_id} has no implementation in "
+                                              f"{getattr(actions, '__file__', actions)}")
+                    bound["do_" + function] = implementation or _nothing
+                    calls.append(action_id)
+            self._rows.append((chain[-1].id, [s.id for s in chain], calls))
+        self._ns = dict(vars(self._module))
+        self._ns.update(bound, fail=self._fail, backwards=self._backwards)
+        functions = {}
+        for name, value in vars(self._module).items():
+            if isinstance(value, types.FunctionType) and value.__module__ == \
+                    self._module.__name__ and (name in _STEP_FUNCTIONS or
+                                               name.startswith(_LEAF_FUNCTIONS)):
+                functions[value] = self._ns[name] = types.FunctionType(
+                    value.__code__, self._ns, name, value.__defaults__)
+        for name, value in vars(self._module).items():
+            if isinstance(value, tuple) and value and all(v in functions for v in value
+                                                          if isinstance(v, types.FunctionType)):
+                if all(isinstance(v, types.FunctionType) for v in value):
+                    self._ns[name] = tuple(functions[v] for v in value)
+        type(self).step = self._ns["step"]
+        self._traced = self._ns["step_traced"]
         self.robot = robot if robot is not None else Robot(self.fields, self.initial)
+        self.reset()
 
     @property
     def robot(self):
-        return self._robot
+        return self._ns["robot"]
 
     @robot.setter
     def robot(self, robot):
-        """Attach a robot: the step is built over it, going on where it was."""
-        position = self._get() if self._get is not None else (0, self.initial_leaf, None, -1)
-        self._robot = robot
-        step, self._get, self._put = self.build_step(robot, self._actions, self._fail)
-        type(self).step = step
-        self._put(*position)
+        self._ns["robot"] = robot
 
-    @staticmethod
-    def _plan_leaf(chain, module):
-        calls = []
-        for state in chain:
-            for action_id, function in state.actions:
-                implementation = getattr(module, function, None) if module else None
-                if implementation is None and module is not None:
-                    raise ControllerError(f"action {action_id} has no implementation in "
-                                          f"{getattr(module, '__file__', module)}")
-                calls.append((action_id, implementation, state.id))
-        selecting = [t for state in reversed(chain) for t in state.transitions]
-        return (chain[-1].id, [s.id for s in chain], calls,
-                [(t.id, t.condition, t.target_leaf) for t in selecting])
-
-    def step(self):  # replaced per instance by the generated step
+    def step(self, now=None):  # replaced per instance by the generated step
         """One planner step (SPEC section 2); returns the id of the transition taken."""
         raise AssertionError("unreachable: __init__ installs the generated step")
 
     def reset(self):
-        """Back to before the first step."""
-        self._put(0, self.initial_leaf, None, -1)
-        self._placed_at = 0
-        self._checked = None
+        """Back to before the first step: the initial configuration, step 0."""
+        ns = self._ns
+        ns["leaf"] = self.initial_leaf
+        ns["checked"] = ns["args"] = None
+        if self.clock:
+            ns["k"] = -1
+            ns["clock_now"] = float("-inf")
+            ns["enter_from"] = 0
+            for d in range(self.depth):
+                ns[f"entry_step_{d}"] = 0
+                ns[f"entry_time_{d}"] = 0.0
+        self.step_count = 0
 
     @property
     def leaf(self):
-        return self._get()[1]
-
-    @property
-    def step_count(self):
-        return self._get()[0]
+        return self._ns["leaf"]
 
     @property
     def active_state(self):
-        return self._plan[self.leaf][0]
+        return self._rows[self.leaf][0]
 
-    def record(self):
-        """The trace line of the last step (a dict; None before the first step)."""
-        steps, leaf, last, taken_at = self._get()
-        if steps == self._placed_at:
-            return None
-        if taken_at == steps:  # the last step took a transition: it ran in that leaf
-            leaf, transition = last
-        else:
-            transition = None
-        state, active, actions = self._rows[leaf]
-        line = {"step": steps - 1, "state": state, "active": list(active),
-                "actions": list(actions), "transition": transition}
-        if self._checked is not None and self._checked[0] == steps:
-            line["checked"] = self._checked[1]
+    def step_record(self, explain=False, now=None):
+        """One step; its trace line (explain: with every condition checked, in order)."""
+        ns = self._ns
+        before = ns["leaf"]
+        traced = explain or self.has_args
+        step = self._traced if traced else type(self).step
+        try:
+            taken = (step(self) if now is None else step(self, now)) if self.clock \
+                else step(self)
+        except ControllerError as exc:
+            self.step_count += 1  # the failed step was made, as far as it went
+            raise ControllerError(f"step {self.step_count - 1}: {exc}") from exc.__cause__
+        ran = ns["leaf"] if self.order == "decide-act" else before
+        state, active, actions = self._rows[ran]
+        line = {"step": self.step_count, "state": state, "active": list(active),
+                "actions": list(actions)}
+        if self.has_args:
+            args = ns["args"] or (None,) * len(actions)
+            if any(a for a in args):
+                line["args"] = [dict(a) if a else {} for a in args]
+        line["transition"] = taken
+        if explain:
+            line["checked"] = [list(c) for c in ns["checked"]]
+        self.step_count += 1
         return line
 
-    def step_record(self, explain=False):
-        """One step (explain: every condition checked is recorded); its trace line."""
-        if explain:
-            self._step_explain()
-        else:
-            self.step()
-        return self.record()
-
-    def _step_explain(self):
-        """The step of explain mode: the machine's classes walked, every condition noted."""
-        steps, leaf, last, taken_at = self._get()
-        state, _active, calls, candidates = self._plan[leaf]
-        robot = self._robot
-        for action_id, implementation, owner in calls:
-            if implementation is not None:
-                try:
-                    implementation(robot)
-                except Exception as exc:
-                    raise ControllerError(f"step {steps}: state {owner}: action {action_id} "
-                                          f"failed: {exc}") from exc
-        checked = []
-        for transition_id, condition, target in candidates:
-            try:
-                value = condition(robot)
-            except Exception as exc:
-                raise ControllerError(f"step {steps}: state {state}: transition "
-                                      f"{transition_id}: {exc}") from exc
-            checked.append([transition_id, value])
-            if value:
-                last, taken_at = (leaf, transition_id), steps + 1
-                if target is not None:
-                    leaf = target
-                break
-        self._put(steps + 1, leaf, last, taken_at)
-        self._checked = (steps + 1, checked)
-
-    def _fail(self, exc, leaf, steps):
+    def _fail(self, exc):
         """The step raised ``exc``: say which action or condition from the failing line."""
         site = None
         tb = exc.__traceback__
-        code = type(self).build_step.__code__.co_filename
+        path = self._module.__file__
         while tb is not None:
-            if tb.tb_frame.f_code.co_filename == code:
+            if tb.tb_frame.f_code.co_filename == path:
                 site = self.sites.get(tb.tb_lineno, site)
             tb = tb.tb_next
         if site is None:
             raise exc
         kind, element, owner = site
-        state = self._plan[leaf][0]
         if kind == "action":
-            raise ControllerError(f"step {steps - 1}: state {owner}: action {element} failed: "
-                                  f"{exc}") from exc
-        raise ControllerError(f"step {steps - 1}: state {state}: transition {element}: "
-                              f"{exc}") from exc
+            raise ControllerError(f"state {owner}: action {element} failed: {exc}") from exc
+        raise ControllerError(f"state {self.active_state}: transition {element}: {exc}") \
+            from exc
+
+    def _backwards(self, now, last):
+        raise ControllerError(f"the time {now!r} is before the last step's {last!r} (a step's "
+                              "time never goes backwards)")
 
     def run(self, inputs, steps=None, explain=False):
         """Trace lines for ``inputs`` (flattened dicts, one per step; a field keeps its value
-        when a later line omits it); ``steps`` beyond the inputs repeat the last values."""
+        when a later line omits it; ``"@time"``: the step's time); ``steps`` beyond the inputs
+        repeat the last values."""
         lines = []
         count = len(inputs) if steps is None else steps
         for k in range(count):
+            now = None
             if k < len(inputs):
                 for name, value in inputs[k].items():
-                    self.robot.set(name, value)
-            lines.append(self.step_record(explain))
+                    if name == TIME_KEY:
+                        now = value
+                    else:
+                        self.robot.set(name, value)
+            lines.append(self.step_record(explain, now))
         return lines
 
 
+TIME_KEY = "@time"
+"""The key of an inputs line that gives the step's time in seconds (SPEC section 8.1)."""
+
+
 def read_inputs(stream, name):
+    """One flattened dict per line; ``"@time"`` kept as a float that never goes backwards."""
     inputs = []
+    last = None
     for number, text in enumerate(stream, 1):
         if not text.strip():
             continue
@@ -307,7 +316,16 @@ def read_inputs(stream, name):
             data = json.loads(text)
             if not isinstance(data, dict):
                 raise ValueError("expected a JSON object")
-            inputs.append(flatten(data))
+            time = data.pop(TIME_KEY, None)
+            line = flatten(data)
+            if time is not None:
+                if isinstance(time, bool) or not isinstance(time, int | float) or \
+                        not math.isfinite(time):
+                    raise ValueError(f"'{TIME_KEY}' must be a number of seconds, not {time!r}")
+                if last is not None and time < last:
+                    raise ValueError(f"'{TIME_KEY}' goes backwards: {time!r} after {last!r}")
+                line[TIME_KEY] = last = float(time)
+            inputs.append(line)
         except ValueError as exc:
             raise ControllerError(f"{name}:{number}: {exc}") from None
     return inputs
@@ -328,13 +346,17 @@ def main(controller_class, actions, argv=None):
         controller = controller_class(actions)
         count = len(inputs) if args.steps is None else args.steps
         for k in range(count):
+            now = None
             if k < len(inputs):
                 for name, value in inputs[k].items():
+                    if name == TIME_KEY:
+                        now = value
+                        continue
                     try:
                         controller.robot.set(name, value)
                     except ValueError as exc:
                         raise ControllerError(f"{args.inputs}: step {k}: {exc}") from None
-            line = controller.step_record(args.explain)
+            line = controller.step_record(args.explain, now)
             print(json.dumps(line, separators=(", ", ": ")))
     except (OSError, ControllerError) as exc:
         print(f"error: {exc}", file=sys.stderr)
