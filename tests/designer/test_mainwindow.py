@@ -29,7 +29,9 @@ def test_menus_hold_the_issues_commands_with_standard_shortcuts(window):
                                  "Find…"]
     assert menus["View"] == ["Zoom In", "Zoom Out", "Actual Size", "Fit to Window", "Panels"]
     assert menus["Design"] == ["Check", "Generate", "Build", "Run", "Step", "Pause",
-                               "Reset Run", "Toggle Breakpoint", "Auto Layout"]
+                               "Reset Run", "Toggle Breakpoint", "Save Run as Test…",
+                               "Run Tests", "Compare With…", "Auto Layout",
+                               "Open Included Design"]
     assert window.menus["design"].title() == "&Design"  # kept by id, not found by its label
     standard = QKeySequence.StandardKey
     for key, seq in [("new", standard.New), ("open", standard.Open), ("save", standard.Save),
