@@ -19,7 +19,10 @@ code                       level    what
 ``unknown-initial``        error    the machine's or a composite state's ``initial`` names no
                                     state it could enter
 ``initial-on-atomic``      warning  ``initial`` on a state without children (ignored)
-``bad-constant``           error    a constant whose ``expr`` is not a literal
+``bad-constant``           error    a constant whose ``expr`` is not a literal (or an int
+                                    outside 64 bits)
+``too-deep-nesting``       error    states nested deeper than ``MAX_STATE_DEPTH`` (250): such
+                                    a design cannot be saved, exported and read back
 ``targetless-transition``  warning  a transition without a target (taken, it stays put)
 ``shadowed-transition``    warning  a transition after an unconditional one of the same state
 ``unreachable-state``      warning  no sequence of transitions leads to the state
@@ -41,7 +44,15 @@ from fsc.behaviour_rules import rules as behaviour_rules
 from fsc.conditions.design import rules as condition_rules
 from fsc.diagnostics import Diagnostic, Severity, error, sort_key, warning
 from fsc.errors import ModelError
-from fsc.model import Machine, Source, State, Transition, is_identifier, parse_literal
+from fsc.model import (
+    MAX_STATE_DEPTH,
+    Machine,
+    Source,
+    State,
+    Transition,
+    is_identifier,
+    parse_literal,
+)
 
 
 @dataclass
@@ -181,6 +192,16 @@ def rule_constants(ctx: Context) -> Iterator[Diagnostic]:
                         **ctx.where(constant, "expr"))
 
 
+def rule_nesting(ctx: Context) -> Iterator[Diagnostic]:
+    level: list[State] = list(ctx.machine.states)
+    for _ in range(MAX_STATE_DEPTH):
+        level = [c for s in level for c in s.children]
+    if level:  # the first state one level too deep
+        yield error(f"state {level[0].id!r} is nested {MAX_STATE_DEPTH + 1} deep; at most "
+                    f"{MAX_STATE_DEPTH} levels can be saved, exported and read back",
+                    element=level[0].id, code="too-deep-nesting", **ctx.where(level[0]))
+
+
 def rule_shadowed(ctx: Context) -> Iterator[Diagnostic]:
     for state in ctx.states:
         blocker: Transition | None = None
@@ -260,6 +281,7 @@ RULES: list[Rule] = [
     rule_initial,
     rule_targets,
     rule_constants,
+    rule_nesting,
     rule_shadowed,
     rule_unreachable,
     condition_rules,  # conditions, actions and constant types (fsc.conditions.design)

@@ -21,6 +21,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from fsc.errors import ModelError
+from fsc.quoting import brief
 
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
@@ -216,6 +217,29 @@ _FLOAT_LITERAL = re.compile(
     r"[+-]?(?:(?:0|[1-9][0-9]*)(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z", re.ASCII)
 
 
+MAX_STATE_DEPTH = 250
+"""How deep states may nest. The ``.fsc`` and SCXML readers stop at 256 nested XML elements, and
+below a state sit up to four more levels (SCXML's ``onentry``/``send``/``param``, an action's
+``param``): a design at most this deep is saved, exported and read back alike."""
+
+
+def nesting_depth(states: list[State]) -> int:
+    """How many levels ``states`` and their descendants span (0 for none); no recursion."""
+    deepest, level = 0, list(states)
+    while level:
+        deepest += 1
+        level = [c for s in level for c in s.children]
+    return deepest
+
+
+def require_shallow(machine: Machine) -> None:
+    """ModelError when the states nest deeper than MAX_STATE_DEPTH."""
+    depth = nesting_depth(machine.states)
+    if depth > MAX_STATE_DEPTH:
+        raise ModelError(f"states nest {depth} deep; at most {MAX_STATE_DEPTH} levels can be "
+                         "saved and read back: move some states up a level")
+
+
 def parse_literal(text: str) -> bool | int | float:
     t = text.strip()
     if t == "true":
@@ -223,13 +247,19 @@ def parse_literal(text: str) -> bool | int | float:
     if t == "false":
         return False
     if _INT_LITERAL.match(t):
-        return int(t)
+        # ints are 64-bit in every back end (a bigger one ran as a Python big int and broke
+        # the C++ build); the length check comes first: int() of 5,000 digits refuses itself
+        value = int(t) if len(t) <= 21 else None
+        if value is None or not -(2**63) <= value < 2**63:
+            raise ModelError(f"{brief(t)} does not fit a 64-bit int (from -2**63 to "
+                             "2**63 - 1)")
+        return value
     if not _FLOAT_LITERAL.match(t):
-        raise ModelError(f"{text!r} is not a literal (a number such as 3 or -0.25, true or "
-                         "false)")
+        raise ModelError(f"{brief(text)} is not a literal (a number such as 3 or -0.25, true "
+                         "or false)")
     value = float(t)
     if value in (float("inf"), float("-inf")):
-        raise ModelError(f"{text!r} is not a finite number")
+        raise ModelError(f"{brief(text)} is not a finite number")
     return value
 
 
@@ -403,10 +433,22 @@ class Machine:
                     raise ModelError(f"a transition with id {t.id!r} already exists")
                 transition_ids.add(t.id)
 
+    def _require_room(self, parent_id: str | None, state: State) -> None:
+        """ModelError when ``state``'s subtree under ``parent_id`` would nest too deep."""
+        above = 0
+        while parent_id is not None:
+            above += 1
+            parent = self.parent_of(parent_id)
+            parent_id = parent.id if parent else None
+        if above + nesting_depth([state]) > MAX_STATE_DEPTH:
+            raise ModelError(f"states may nest at most {MAX_STATE_DEPTH} deep (files deeper "
+                             "than that cannot be read back)")
+
     def add_state(self, state: State, parent_id: str | None = None,
                   index: int | None = None) -> State:
         """Insert ``state`` (with its subtree) at top level or into ``parent_id``."""
         self._require_new_state_ids(state)
+        self._require_room(parent_id, state)
         siblings = self.siblings_of(parent_id)
         siblings.insert(len(siblings) if index is None else index, state)
         return state
@@ -498,6 +540,7 @@ class Machine:
             new_parent = self.state(new_parent_id)
             if any(s.id == new_parent_id for s in state.walk()):
                 raise ModelError(f"cannot move {state_id!r} into itself or its own descendant")
+        self._require_room(new_parent_id, state)
         old_parent = self.parent_of(state_id)
         old_siblings = self.siblings_of(old_parent.id if old_parent else None)
         old_index = old_siblings.index(state)

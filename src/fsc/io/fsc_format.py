@@ -28,7 +28,16 @@ from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError, ModelError
 from fsc.io.atomic import atomic_write
 from fsc.io.xmlsafe import ParsedXml, gc_paused, parse_xml, read_bytes
-from fsc.model import Action, Constant, Machine, Param, Source, State, Transition
+from fsc.model import (
+    Action,
+    Constant,
+    Machine,
+    Param,
+    Source,
+    State,
+    Transition,
+    require_shallow,
+)
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
 XML_DECLARATION = b'<?xml version="1.0" encoding="UTF-8"?>\n'
@@ -245,7 +254,9 @@ def format_number(value: float) -> str:
 
 
 def write_fsc(machine: Machine) -> bytes:
-    """The ``.fsc`` bytes of ``machine``: the same machine always gives the same bytes."""
+    """The ``.fsc`` bytes of ``machine``: the same machine always gives the same bytes.
+    ModelError for a design nested deeper than the reader accepts."""
+    require_shallow(machine)
     def tag(name: str) -> str:
         return f"{{{SCXML_NS}}}{name}"
 
