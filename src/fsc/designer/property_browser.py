@@ -269,9 +269,8 @@ class PropertyBrowser(QWidget):
         # SPEC section 8.4: ChoiceComboBox, so browsing the closed box is not an edit
         self.machine_order = ChoiceComboBox()
         self.machine_order.setObjectName("machineOrder")
-        self.machine_order.addItem("act-decide: act, then choose the transition", ACT_DECIDE)
-        self.machine_order.addItem("decide-act: choose, then act in the new state",
-                                   DECIDE_ACT)
+        self.machine_order.addItem("act, then decide", ACT_DECIDE)
+        self.machine_order.addItem("decide, then act", DECIDE_ACT)
         self.machine_order.setToolTip(
             "The step order. act-decide (the paper's): a step runs the active states' actions, "
             "then takes a transition. decide-act (CABSL, XABSL): a step takes a transition "
