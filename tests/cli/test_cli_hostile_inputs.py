@@ -88,3 +88,19 @@ def test_a_ten_megabyte_value_is_not_echoed(tmp_path):
     result = run("run", str(design(tmp_path)), "--inputs", str(inputs))
     assert result.exit_code == 2
     one_error_line(result.output)
+
+
+def test_a_design_file_name_that_is_not_utf8(tmp_path):
+    import os
+    import shutil
+    import subprocess
+
+    good = design(tmp_path)
+    bad = tmp_path / os.fsdecode(b"bad\xff.fsc")
+    good.rename(bad)
+    assert run("check", str(bad)).exit_code == 0
+    result = run("generate", str(bad), "--target", "cpp", "-o", str(tmp_path / "out"))
+    assert result.exit_code == 0, result.output
+    if shutil.which("g++") and shutil.which("make"):  # the #line name compiles as written
+        done = subprocess.run(["make"], cwd=tmp_path / "out", capture_output=True, check=False)
+        assert done.returncode == 0, done.stdout + done.stderr

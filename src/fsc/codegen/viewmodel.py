@@ -80,7 +80,11 @@ def _c_string_body(text: str) -> str:
     """``text`` inside a C string literal (the ``#line`` file name must stay exact)."""
     if any(ord(c) < 32 or ord(c) == 127 for c in text):
         raise CodegenError(f"the design's path {text!r} holds control characters; rename it")
-    return text.replace("\\", "\\\\").replace('"', '\\"')
+    text = text.replace("\\", "\\\\").replace('"', '\\"')
+    # a byte of a file name that is not UTF-8 (Python holds it as a lone surrogate) is written
+    # as an octal escape, which the compiler reads back as that very byte
+    return "".join(f"\\{ord(c) - 0xDC00:03o}" if 0xDC80 <= ord(c) <= 0xDCFF else c
+                   for c in text)
 
 
 def _require_identifiers(machine: Machine) -> None:
