@@ -64,7 +64,7 @@ def test_same_seed_same_episode_other_seed_another():
 
 
 def test_the_design_drives_the_robot_and_a_do_nothing_robot_stays():
-    moved = SoccerEpisode(machine(BETTER), seed=1, time_limit=5.0).run()
+    moved = run_episodes(machine(BETTER), seed=1, time_limit=5.0)[0]
     still = SoccerEpisode(None, seed=1, time_limit=5.0).run()
     assert path_length(moved.frame.robot_path) > 3.0
     assert path_length(still.frame.robot_path) < 0.2
@@ -94,7 +94,7 @@ def test_a_ball_in_a_goal_counts_for_the_right_side(into, expected):
 
 
 def test_first_touch_is_measured():
-    result = SoccerEpisode(machine(BETTER), seed=0, time_limit=7.5).run()
+    result = run_episodes(machine(BETTER), seed=0, time_limit=7.5)[0]
     assert result.first_touch is not None and 0.0 < result.first_touch <= 7.5
     assert "never" not in summary_lines([result])[0]
 

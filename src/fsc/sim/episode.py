@@ -261,7 +261,11 @@ class SoccerEpisode(Episode):
             close()
 
     def run(self, on_step: Callable[[SoccerEpisode], None] | None = None) -> EpisodeResult:
-        """Play to the end (the do-nothing baseline has no design to run a session on)."""
+        """Play the do-nothing baseline to the end. An episode with a design is stepped by a
+        :class:`fsc.run.session.RunSession` (:func:`fsc.run.simulate.play`), the one loop
+        that steps a design."""
+        if self.engine is not None:
+            raise FscError("an episode with a design is played by fsc.run.simulate.play")
         while not self.done:
             self.step()
             if on_step is not None:
@@ -299,7 +303,16 @@ def run_episodes(
     after each episode."""
     from fsc.run.simulate import play
 
-    if profile is None and machine is not None and machine.platform in (None, "soccer"):
+    if machine is None:  # the do-nothing baseline: no design, no session
+        results = []
+        for i in range(episodes):
+            episode = SoccerEpisode(None, seed=seed + i, opponent=opponent,
+                                    time_limit=time_limit)
+            results.append(episode.run(on_step))
+            if on_episode is not None:
+                on_episode(results[-1])
+        return results
+    if profile is None and machine.platform in (None, "soccer"):
         profile = default_profile()
     return play(SOCCER, machine, profile, episodes=episodes, seed=seed,
                 steps=int(round(time_limit / CONTROL_TIMESTEP)),
