@@ -203,3 +203,55 @@ def test_a_composite_drawn_to_fit_grows_only_where_a_child_goes_and_lets_it_out(
     assert doc.machine.parent_of("Leave") is None
     assert not scene.state_rect("Box").intersects(scene.state_rect("Leave"))
     assert not scene.state_rect("Box").intersects(scene.state_rect("Neighbour"))
+
+
+def big_design(tmp_path, n=1200):
+    from fsc.io.fsc_format import save_fsc
+
+    path = tmp_path / "big.fsc"
+    save_fsc(random_machine(random.Random(1), n_states=n), path)
+    return path
+
+
+def test_opening_a_huge_design_shows_progress_and_cancel_keeps_the_open_one(
+        window, tmp_path, monkeypatch):
+    from PySide6.QtCore import QTimer
+    from PySide6.QtWidgets import QProgressDialog, QPushButton
+
+    import fsc.designer.progress as progress
+
+    monkeypatch.setattr(progress, "SHOW_AFTER_S", 0.0)
+    window.document.add_state(0, 0, state_id="Mine")
+    window.document.undo_stack.setClean()
+    seen = []
+
+    def press_cancel():
+        dialog = window.findChild(QProgressDialog, "progressDialog")
+        seen.append(dialog.labelText())
+        dialog.grab().save(str(tmp_path / "opening.png"))
+        QTest.mouseClick(dialog.findChild(QPushButton), LEFT)
+
+    QTimer.singleShot(0, press_cancel)
+    assert not window.open_file(big_design(tmp_path))
+    assert seen and "states" in seen[0]
+    assert [s.id for s in window.document.machine.states] == ["Mine"]
+    assert set(window.scene.state_items) == {"Mine"}
+    assert window.findChild(QProgressDialog, "progressDialog") is None or not \
+        window.findChild(QProgressDialog, "progressDialog").isVisible()
+    # without Cancel the whole design is drawn
+    assert window.open_file(big_design(tmp_path))
+    assert len(window.scene.state_items) == 1200
+
+
+def test_far_out_a_big_design_is_drawn_as_plain_boxes_and_lines(window, tmp_path):
+    from fsc.designer.items import SIMPLE_BELOW
+
+    assert window.open_file(big_design(tmp_path, 600))
+    window.view.set_zoom(SIMPLE_BELOW / 2)
+    far = window.view.viewport().grab()
+    far.save(str(tmp_path / "far.png"))
+    image = far.toImage()
+    # boxes are drawn (not an empty canvas) and no text: few distinct colours
+    colours = {image.pixel(x, y) for x in range(0, image.width(), 3)
+               for y in range(0, image.height(), 3)}
+    assert 3 <= len(colours) <= 40

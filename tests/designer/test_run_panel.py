@@ -216,6 +216,7 @@ def test_recorded_inputs_run_to_their_end(qtbot, striker, tmp_path):
     striker.docks["run"].raise_()
     panel.source_combo.setFocus()
     QTest.keyClick(panel.source_combo, Qt.Key.Key_Down)  # "Recorded inputs (JSONL)…"
+    QTest.keyClick(panel.source_combo, Qt.Key.Key_Return)  # browsing is no choice yet
     assert panel.source_kind == "recorded"
     assert not panel.fields_scroll.isVisible()
     type_number(panel.rate, "200")
@@ -290,6 +291,7 @@ def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_run_window, 
     combo.setFocus()
     QTest.keyClick(combo, Qt.Key.Key_End)
     QTest.keyClick(combo, Qt.Key.Key_Up)  # the fake one
+    QTest.keyClick(combo, Qt.Key.Key_Return)
     assert panel.source_kind == "sim:fake"
     type_number(panel.rate, "200")
     click(panel.run_button)
@@ -301,6 +303,7 @@ def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_run_window, 
     assert "nothing left (fake step 6)" in panel.status.text()
 
     QTest.keyClick(combo, Qt.Key.Key_End)  # the soccer simulator, with its live view
+    QTest.keyClick(combo, Qt.Key.Key_Return)
     assert panel.source_kind == "sim:soccer"
     for _ in range(3):
         press(window, "F10")

@@ -48,6 +48,8 @@ LANE = 34.0
 LONG_EDGE_PX = 1500.0
 FAR_OUT = 0.5
 """Below this zoom, arrows are drawn without antialiasing (and below half of it, unlabelled)."""
+SIMPLE_BELOW = 0.15
+"""Below this zoom, states are plain boxes and arrows plain lines (a huge design seen whole)."""
 
 STATE_FILL = QColor("#eaf2fb")
 COMPOSITE_FILL = QColor("#f6f8fa")
@@ -184,6 +186,16 @@ class StateItem(QGraphicsItem):
         selected = self.isSelected()
         active = self.run_mark == "active"
         border = SELECTED if selected else ACTIVE if active else STATE_PEN
+        if lod < SIMPLE_BELOW:
+            # a design seen whole: a box a few pixels wide, its text would be a smudge
+            painter.setPen(QPen(border, 0))
+            fill = ACTIVE_FILL if active else (COMPOSITE_FILL if self._composite
+                                               else STATE_FILL)
+            painter.setBrush(fill)
+            painter.drawRect(box)
+            if self._composite:
+                painter.fillRect(self.title_rect(), TITLE_FILL)
+            return
         pen = QPen(border, 2.4 if selected or active else 1.4)
         painter.setPen(pen)
         if self._include is not None:
@@ -350,6 +362,7 @@ class TransitionItem(QGraphicsItem):
         # goes behind it, as in FlexBE and Groot) but over the containers they run inside;
         # a selected arrow comes to the front (see sync and itemChange)
         self._base_z = -5.0
+        self._lifted = False
         self.setZValue(self._base_z)
         self._path = QPainterPath()
         self._arrow = QPolygonF()
@@ -382,7 +395,7 @@ class TransitionItem(QGraphicsItem):
         if transition.target is not None and scene.has_state(transition.target):
             depth = max(depth, scene.depth(transition.target))
         self._base_z = depth * 10.0 - 5.0
-        self.setZValue(self._base_z + (SELECTED_LIFT if self.isSelected() else 0.0))
+        self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
         self.prepareGeometryChange()
         self.setPos(0.0, 0.0)  # the geometry below is in scene coordinates
         self._label = f"{transition.id} ({priority})"
@@ -434,7 +447,7 @@ class TransitionItem(QGraphicsItem):
                     break
             else:
                 self._base_z = OVER_STATES
-                self.setZValue(self._base_z + (SELECTED_LIFT if self.isSelected() else 0.0))
+                self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
         # the hit shape (a stroke around the path) is built on first use: most arrows of a big
         # design are never hovered or clicked
         self._shape = None
@@ -453,10 +466,11 @@ class TransitionItem(QGraphicsItem):
     def boundingRect(self) -> QRectF:
         return self._bounds
 
-    def itemChange(self, change, value):  # noqa: N802 (Qt's name)
-        if change == QGraphicsItem.GraphicsItemChange.ItemSelectedHasChanged:
-            self.setZValue(self._base_z + (SELECTED_LIFT if value else 0.0))
-        return super().itemChange(change, value)
+    def set_lifted(self, lifted: bool) -> None:
+        """Drawn over everything while selected (the scene calls this on selection changes:
+        an itemChange override would be called from C++ for every move of every arrow)."""
+        self._lifted = lifted
+        self.setZValue(self._base_z + (SELECTED_LIFT if lifted else 0.0))
 
     def shape(self) -> QPainterPath:
         if self._shape is None:
@@ -478,6 +492,14 @@ class TransitionItem(QGraphicsItem):
                               extent < LONG_EDGE_PX and lod >= FAR_OUT)
         taken = self.run_mark == "taken"
         color = SELECTED if self.isSelected() else ACTIVE if taken else EDGE
+        if lod < SIMPLE_BELOW:
+            # a design seen whole: the line only (no head, no label), one pixel wide
+            painter.setPen(QPen(color, 0))
+            if self._line is not None:
+                painter.drawLine(self._line)
+            else:
+                painter.drawPath(self._path)
+            return
         pen = QPen(color, 2.2 if self.isSelected() or taken else 1.3)
         if self._targetless:
             pen.setStyle(Qt.PenStyle.DashLine)
@@ -537,6 +559,8 @@ def _edge(a: QRectF, b: QRectF, lane: int, lanes: int, forward: bool
     # the part of the centre-to-centre curve between the boxes: where it leaves the source
     # and where it meets the target (clipping each box towards the control point instead
     # turned the head around when the control point fell inside a large target box)
+    if offset == 0:
+        return _clip(a, cb), _clip(b, ca), mid  # a straight line: clipping is exact
     t0 = _leaves(a, ca, ctrl, cb, forward=True)
     t1 = _leaves(b, ca, ctrl, cb, forward=False)
     if t0 is None or t1 is None or t1 <= t0:  # the boxes overlap: the old way
@@ -558,21 +582,35 @@ def _blossom(p0: QPointF, p1: QPointF, p2: QPointF, t0: float, t1: float) -> QPo
 def _leaves(rect: QRectF, p0: QPointF, p1: QPointF, p2: QPointF, forward: bool
             ) -> float | None:
     """The parameter where the curve, from its start (``forward``) or from its end, first
-    goes out of ``rect``; None if it never does."""
-    steps = 48
-    back = -1.0 / steps if forward else 1.0 / steps
-    for k in range(1, steps + 1):
-        outside = k / steps if forward else 1.0 - k / steps
-        if not rect.contains(_quad(p0, p1, p2, outside)):
-            inside = outside + back
-            for _ in range(14):
-                middle = (inside + outside) / 2
-                if rect.contains(_quad(p0, p1, p2, middle)):
-                    inside = middle
-                else:
-                    outside = middle
-            return outside
-    return None
+    crosses the border of ``rect`` (the curve starts, or ends, inside it); None if it never
+    does. Solved per side: each coordinate of the curve is a quadratic in t."""
+    found: list[float] = []
+    edges = ((0, rect.left()), (0, rect.right()), (1, rect.top()), (1, rect.bottom()))
+    xs = (p0.x(), p1.x(), p2.x())
+    ys = (p0.y(), p1.y(), p2.y())
+    for axis, at in edges:
+        c0, c1, c2 = xs if axis == 0 else ys
+        a, b, c = c0 - 2 * c1 + c2, 2 * (c1 - c0), c0 - at
+        if abs(a) < 1e-9:
+            roots = [-c / b] if abs(b) > 1e-12 else []
+        else:
+            disc = b * b - 4 * a * c
+            if disc < 0:
+                continue
+            root = math.sqrt(disc)
+            roots = [(-b - root) / (2 * a), (-b + root) / (2 * a)]
+        for t in roots:
+            if 0.0 <= t <= 1.0:
+                u = 1.0 - t
+                ox, oy = (ys, xs) if axis == 0 else (xs, ys)
+                other = ox[0] * u * u + ox[1] * 2 * u * t + ox[2] * t * t
+                low, high = ((rect.top(), rect.bottom()) if axis == 0
+                             else (rect.left(), rect.right()))
+                if low - 1e-6 <= other <= high + 1e-6:
+                    found.append(t)
+    if not found:
+        return None
+    return min(found) if forward else max(found)
 
 
 def _nested_edge(a: QRectF, b: QRectF, lane: int, lanes: int

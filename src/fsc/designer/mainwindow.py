@@ -39,8 +39,9 @@ from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
 from fsc.designer.items import GRID, snap
 from fsc.designer.panels import PANELS, Panel
 from fsc.designer.problems_panel import summary as problem_summary
+from fsc.designer.progress import Progress
 from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
-from fsc.designer.scene import DiagramScene
+from fsc.designer.scene import BuildCancelled, DiagramScene
 from fsc.designer.settings import DesignerSettings
 from fsc.designer.toolbox import Toolbox
 from fsc.designer.view import DiagramView
@@ -51,6 +52,8 @@ CLIPBOARD_SPAN_MIME = "application/x-fsc-fragment-span"
 """The width of the copied states on the canvas: each paste goes that far to the right."""
 CLIPBOARD_PARENT_MIME = "application/x-fsc-fragment-parent"
 """The id of the state the copied states were in (absent: top level); a paste goes there."""
+BIG_FILE = 2_000_000
+"""A design file this large (bytes) shows its progress dialog from the start."""
 FILE_FILTER = "FSC designs (*.fsc);;All files (*)"
 
 
@@ -349,19 +352,43 @@ class MainWindow(QMainWindow):
         path = Path(path) if path is not None else self.ask_open_path()
         if path is None:
             return False
+        progress = Progress(self, "Open", f"Reading {Path(path).name}…")
         try:
+            if Path(path).is_file() and Path(path).stat().st_size > BIG_FILE:
+                progress.show_now()  # a huge design: say so before the reading starts
             document = Document.open(path)
         except (FscError, OSError) as exc:
+            progress.close()
             if not Path(path).exists():
                 self.settings.remove_recent(Path(path))  # a recent file since deleted
                 self._rebuild_recent_menu()
             self.show_error(f"Cannot open {path}:\n{exc}")
             return False
-        self.autosaver.discard()
-        self._attach(document)
+        try:
+            if not self._draw_with_progress(document, progress):
+                return False
+            self.autosaver.discard()
+            self._attach(document)
+        finally:
+            progress.close()
         self._remember(path)
         repairs = [d for d in document.diagnostics() if d.line is not None]
         self.show_message(f"Opened {path}" + (f" ({len(repairs)} notes)" if repairs else ""))
+        return True
+
+    def _draw_with_progress(self, document: Document, progress: Progress) -> bool:
+        """Draw a just-opened design on the canvas, telling ``progress`` (a huge design
+        takes a while); Cancel keeps the design the window had."""
+        old = self.document
+        total = sum(1 for _ in document.machine.all_states())
+        try:
+            self.scene.set_document(document, lambda done, of: progress.step(
+                done, of, f"Drawing {total} states of {document.display_name()}…"))
+        except BuildCancelled:
+            self.scene.set_document(old)
+            self.show_message(f"Opening {document.display_name()} cancelled")
+            return False
+        progress.step(1, 1, "Filling the panels…")
         return True
 
     def save(self) -> bool:

@@ -45,13 +45,15 @@ class Progress:
     def step(self, done: int, total: int, label: str | None = None) -> bool:
         """Report ``done`` of ``total``; False when the user cancelled."""
         now = time.perf_counter()
+        if label is not None:
+            self._label = label
         if self._dialog is None and now - self._started >= SHOW_AFTER_S:
             self._show(total)
         if self._dialog is not None:
             self._dialog.setMaximum(max(total, 1))
             self._dialog.setValue(min(done, total))
-            if label is not None:
-                self._dialog.setLabelText(label)
+            if self._dialog.labelText() != self._label:
+                self._dialog.setLabelText(self._label)
         if now - self._last_events >= EVENTS_EVERY_S:
             self._last_events = now
             QApplication.processEvents()

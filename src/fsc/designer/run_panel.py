@@ -24,7 +24,6 @@ from typing import TYPE_CHECKING
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QCheckBox,
-    QComboBox,
     QDoubleSpinBox,
     QFileDialog,
     QFormLayout,
@@ -41,6 +40,7 @@ from PySide6.QtWidgets import (
 )
 
 from fsc.conditions.fields import infer_fields
+from fsc.designer.choice_box import ChoiceComboBox
 from fsc.designer.timeline import Timeline, actions_text, value_text
 from fsc.errors import FscError
 from fsc.includes import resolve_includes
@@ -88,13 +88,16 @@ class RunPanel(QWidget):
         self.timer.timeout.connect(self._tick)
 
         # source
-        self.source_combo = QComboBox()
+        # a choice applies once made: arrow keys on the closed box only show the entries
+        # (each one applied would open a file dialog or start a simulator)
+        self.source_combo = ChoiceComboBox()
         self.source_combo.setObjectName("runSource")
         self.source_combo.addItem("Manual controls", MANUAL)
         self.source_combo.addItem("Recorded inputs (JSONL)…", RECORDED)
         for name in simulator_names():
             self.source_combo.addItem(f"Simulator: {name}", f"sim:{name}")
-        self.source_combo.activated.connect(self._source_chosen)
+        self.source_combo.committed.connect(self._source_chosen)
+        self.source_combo.settle()
         self.source_info = QLabel("")
         self.source_info.setObjectName("runSourceInfo")
 
@@ -299,6 +302,7 @@ class RunPanel(QWidget):
         index = self.source_combo.findData(kind)
         if index >= 0:
             self.source_combo.setCurrentIndex(index)
+            self.source_combo.settle()
 
     def use_manual(self) -> None:
         self._switch(ManualSource(), MANUAL, "Set the robot's fields; they hold until changed")

@@ -45,11 +45,21 @@ from fsc.designer.items import (
     snap,
     state_size,
 )
-from fsc.errors import ModelError
+from fsc.errors import FscError, ModelError
 from fsc.model import State, Transition
 
 TOOL_MIME = "application/x-fsc-tool"
 """Mime type of a toolbox drag; the payload names the tool (``b"state"``)."""
+
+Progress = Callable[[int, int], bool]
+"""``progress(done, total)`` while a design is drawn; False cancels."""
+PROGRESS_EVERY = 250
+"""Items made between two progress reports."""
+
+
+class BuildCancelled(FscError):
+    """Drawing a design was cancelled through its progress callback."""
+
 
 _drag_keys = itertools.count(1)
 DEFAULT_RECT = QRectF(-2000, -2000, 6000, 5000)
@@ -62,7 +72,7 @@ class RectGrid:
     cost that does not grow with the design (Qt's own item index is not queried while items
     are being changed and removed: that crashed)."""
 
-    CELL = 256.0
+    CELL = 128.0
 
     def __init__(self) -> None:
         self._cells: dict[tuple[int, int], set[str]] = defaultdict(set)
@@ -90,14 +100,17 @@ class RectGrid:
         self._cells.clear()
         self._rects.clear()
 
-    def any_meeting(self, rect: QRectF, wanted: Callable[[str], bool]) -> bool:
-        """Whether a wanted rectangle meets ``rect`` (the cheap test first, then geometry)."""
-        seen: set[str] = set()
+    def any_above(self, rect: QRectF, level: dict[str, float], z: float) -> bool:
+        """Whether a rectangle whose ``level`` is above ``z`` meets ``rect`` (the label
+        cover test: one pass over the few cells a label spans, no set built)."""
+        left, top, right, bottom = rect.left(), rect.top(), rect.right(), rect.bottom()
+        rects = self._rects
         for cell in self._span(rect):
             for key in self._cells.get(cell, ()):
-                if key not in seen:
-                    seen.add(key)
-                    if wanted(key) and self._rects[key].intersects(rect):
+                if level[key] > z:
+                    r = rects[key]
+                    if r.left() < right and left < r.right() and r.top() < bottom \
+                            and top < r.bottom():
                         return True
         return False
 
@@ -174,10 +187,12 @@ class DiagramScene(QGraphicsScene):
         self._states: dict[str, State] = {}
         self._parent: dict[str, str | None] = {}
         self._depth: dict[str, int] = {}
+        self._z_of: dict[str, float] = {}
         self._rects: dict[str, QRectF] = {}
         self._trans: dict[str, tuple[State, Transition, int, int, int]] = {}
         self._adjacent: dict[str, set[str]] = defaultdict(set)
         self._exporting = False
+        self._lifted: set[str] = set()
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._syncing_selection = False
@@ -207,7 +222,10 @@ class DiagramScene(QGraphicsScene):
 
     # ---- the document --------------------------------------------------------------------
 
-    def set_document(self, document: Document) -> None:
+    def set_document(self, document: Document, progress: Progress | None = None) -> None:
+        """Draw ``document``; ``progress(done, total)`` is told while the items are made
+        and may cancel (:class:`BuildCancelled`: call set_document again with another
+        document, the scene is half drawn)."""
         if self.document is not None:
             self.document.modelChanged.disconnect(self._model_changed)
             self.document.selectionChanged.disconnect(self._document_selection_changed)
@@ -216,7 +234,7 @@ class DiagramScene(QGraphicsScene):
         document.modelChanged.connect(self._model_changed)
         document.selectionChanged.connect(self._document_selection_changed)
         document.includesChanged.connect(self._includes_changed)
-        self.reconcile()
+        self.reconcile(progress)
         self._document_selection_changed()
 
     @property
@@ -272,7 +290,7 @@ class DiagramScene(QGraphicsScene):
 
     def label_hidden(self, rect: QRectF, z: float) -> bool:
         """Whether a state drawn over an arrow at z value ``z`` covers ``rect`` (its label)."""
-        return self._state_grid.any_meeting(rect, lambda i: self._depth[i] * 10.0 > z)
+        return self._state_grid.any_above(rect, self._z_of, z)
 
     def set_label_home(self, transition_id: str, rect: QRectF) -> None:
         """Where a transition's label sits when nothing covers it (kept to find the labels a
@@ -287,12 +305,14 @@ class DiagramScene(QGraphicsScene):
         self._states.clear()
         self._parent.clear()
         self._depth.clear()
+        self._z_of.clear()
 
         def visit(states: list[State], parent: str | None, depth: int) -> None:
             for s in states:
                 self._states[s.id] = s
                 self._parent[s.id] = parent
                 self._depth[s.id] = depth
+                self._z_of[s.id] = depth * 10.0  # the z value its item is drawn at
                 visit(s.children, s.id, depth + 1)
 
         visit(self._doc.machine.states, None, 0)
@@ -357,19 +377,19 @@ class DiagramScene(QGraphicsScene):
 
     # ---- reacting to the document --------------------------------------------------------
 
-    def reconcile(self) -> None:
+    def reconcile(self, progress: Progress | None = None) -> None:
         """Bring the items in line with the model: add, remove, re-sync."""
         # removing a selected item makes Qt report a selection change; that is not the user's
         # choice and must not reach the document (which already knows the new selection)
         self._syncing_selection = True
         try:
-            self._reconcile()
+            self._reconcile(progress)
         finally:
             self._syncing_selection = False
         self._document_selection_changed()
         self._fit_scene_rect(reset=True)
 
-    def _reconcile(self) -> None:
+    def _reconcile(self, progress: Progress | None = None) -> None:
         self.cancel_gesture()
         self._index_states()
         self._rects.clear()
@@ -387,7 +407,15 @@ class DiagramScene(QGraphicsScene):
         # re-sync only the items whose drawing inputs changed: a structural edit of a big
         # design then costs a walk over the model, not a redraw of every item
         signatures: dict[str, tuple] = {}
-        for state_id, state in self._states.items():
+        total = len(self._states) + len(self._trans)
+
+        def tell(done: int) -> None:
+            if progress is not None and done % PROGRESS_EVERY == 0 and not progress(done,
+                                                                                    total):
+                raise BuildCancelled("drawing the design was cancelled")
+
+        for done, (state_id, state) in enumerate(self._states.items()):
+            tell(done)
             signatures[state_id] = sig = (self._rects[state_id].getRect(), state.is_composite,
                                           self.is_initial(state_id),
                                           tuple(action_text(a) for a in state.actions),
@@ -400,7 +428,9 @@ class DiagramScene(QGraphicsScene):
                 continue
             item.sync(self)
             item.signature = sig
-        for tid, (source, t, priority, lane, lanes) in self._trans.items():
+        for done, (tid, (source, t, priority, lane, lanes)) in enumerate(self._trans.items(),
+                                                                        len(self._states)):
+            tell(done)
             target_sig = signatures.get(t.target) if t.target is not None else None
             arrow_sig = (signatures[source.id], target_sig, t.target, t.cond, priority,
                          lane, lanes)
@@ -491,6 +521,7 @@ class DiagramScene(QGraphicsScene):
     def _scene_selection_changed(self) -> None:
         if self._syncing_selection or self.document is None:
             return
+        self._lift_selected_arrows()
         ids = [item.element_id for item in self.selectedItems()
                if isinstance(item, (StateItem, TransitionItem))]
         # keep the document's order for what stays selected, then the new ones
@@ -515,6 +546,18 @@ class DiagramScene(QGraphicsScene):
                         item.setSelected(selected)
         finally:
             self._syncing_selection = False
+        self._lift_selected_arrows()
+
+    def _lift_selected_arrows(self) -> None:
+        """A selected arrow is drawn over the states (the one being edited is never hidden)."""
+        now = {item.element_id for item in self.selectedItems()
+               if isinstance(item, TransitionItem)}
+        for tid in self._lifted - now:
+            if tid in self.transition_items:
+                self.transition_items[tid].set_lifted(False)
+        for tid in now - self._lifted:
+            self.transition_items[tid].set_lifted(True)
+        self._lifted = now
 
     def select_all(self) -> None:
         """Select every state (the transitions among them go along with a copy, a delete or
@@ -1083,6 +1126,8 @@ class DiagramScene(QGraphicsScene):
             return
         painter.fillRect(rect, QColor("#fcfcfd"))
         step = GRID * 5
+        if step * painter.worldTransform().m11() < 6:
+            return  # grid lines closer than a few pixels: a grey veil, and slow to draw
         left = int(rect.left() // step) * step
         top = int(rect.top() // step) * step
         painter.setPen(QPen(QColor("#eceef1"), 0))
