@@ -4,7 +4,7 @@ the designer's Run panel.
 :class:`SimView` is a plain ``QWidget``: the Run panel feeds it with :meth:`SimView.update_frame`
 (an :class:`fsc.sim.frame.Frame`, e.g. ``episode.frame`` after each step or every few steps)
 and it repaints the field, goals, ball, opponent and the robot's path coloured by the design's
-active state, with the same painter as ``fsc run --sim soccer --picture``. It keeps the pitch's
+active state, with the same painter as ``fsc run --sim NAME --picture``. It keeps the pitch's
 aspect ratio whatever its size. :class:`SimRunner` steps a ``SoccerEpisode`` from a ``QTimer``
 so the GUI stays responsive while the view follows it.
 """
@@ -50,7 +50,7 @@ class SimView(QtWidgets.QWidget):
                 painter.fillRect(self.rect(), QtGui.QColor("#202020"))
                 painter.setPen(QtGui.QColor("#bbbbbb"))
                 painter.drawText(self.rect(), QtCore.Qt.AlignmentFlag.AlignCenter,
-                                 "Run the design on the soccer simulator to see it play here")
+                                 "Run the design on a simulator to see it play here")
                 return
             paint_frame(painter, self._frame, self.width(), self.height())
         finally:
