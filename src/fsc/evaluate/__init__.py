@@ -14,7 +14,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from fsc.evaluate.episodes import EvaluationError, Job, Outcome, design_hash
+from fsc.evaluate.episodes import EvaluationError, Job, Outcome, PortableProfile, design_hash
 from fsc.evaluate.report import Entry, Report
 from fsc.evaluate.runner import WorkerLost, run_cluster, run_local
 from fsc.evaluate.store import ResultStore
@@ -88,7 +88,8 @@ def evaluate(contenders: Sequence[Contender], seeds: Sequence[int], opponents: S
     todo = [j for j in all_jobs if (j.design, j.seed, j.opponent, j.steps, j.sim) not in done]
     if on_start is not None:
         on_start(len(done), len(todo))
-    designs = {h: (c.machine, c.profile) for c, h in zip(contenders, hashes, strict=True)}
+    designs = {h: (c.machine, PortableProfile.of(c.profile))
+               for c, h in zip(contenders, hashes, strict=True)}
 
     def arrived(outcome: Outcome) -> None:
         store.add(outcome)

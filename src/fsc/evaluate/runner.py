@@ -13,7 +13,7 @@ not depend on the engine or on how many workers ran.
   (``dask scheduler`` and ``dask worker ADDRESS`` on the machines; docs/evaluation.md). Dask
   re-runs the episode of a worker that dies on another worker.
 
-A design (its model and profile, plain data of a few kilobytes) travels with each job.
+A design (its model and its profile's text, a few kilobytes) travels with each job.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from fsc.evaluate.episodes import EvaluationError, Job, Outcome, play_job
 from fsc.model import Machine
 
 Designs = Mapping[str, tuple[Machine, Any]]
-"""design hash -> (machine, profile)."""
+"""design hash -> (machine, profile: a PortableProfile, a loaded one or None)."""
 
 
 class WorkerLost(EvaluationError):
