@@ -23,8 +23,8 @@ def test_figure3_prints_the_three_warnings_and_exits_0():
     assert result.exit_code == 0
     lines = result.output.splitlines()
     assert not any(": error: " in line for line in lines)
-    # The condition checker adds its notes and warnings about the legacy conditions; these
-    # are the foundation's, in this order among them.
+    # The condition rules add notes and warnings about the legacy conditions; these are the
+    # structural rules', in this order among them.
     assert [line for line in lines if "legacy" not in line and "constant" not in line] == [
         f"{FIGURE3}:4:5: warning: transition 'BallKnownT' of state 'SearchBallState' has no "
         "target: taken, it leaves the state unchanged and later transitions are not tried",

@@ -20,7 +20,7 @@ def menu_texts(window) -> dict[str, list[str]]:
     return menus
 
 
-def test_menus_hold_the_issues_commands_with_standard_shortcuts(window):
+def test_menus_hold_every_command_with_standard_shortcuts(window):
     menus = menu_texts(window)
     assert menus["File"] == ["New", "Open…", "Open Recent", "Save", "Save As…",
                              "Export Image…", "Quit"]
