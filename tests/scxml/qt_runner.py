@@ -175,7 +175,8 @@ class QtScxmlRun:
         declared = self.document.sends.get(active[-1], []) if active else []
         assert len(declared) == len(sent), (declared, sent)
         if any(declared):
-            record["args"] = [{name: _CAST[kind](data[name]) for name, kind in params}
+            record["args"] = [{name: _CAST[kind](data[name]) if kind else data[name]
+                               for name, kind in params}
                               for params, (_, data) in zip(declared, sent, strict=True)]
         self.count += 1
         return record

@@ -44,7 +44,8 @@ def qt_trace(case: Case) -> list[dict]:
 
 
 @pytest.mark.parametrize("case", [
-    pytest.param(c, marks=pytest.mark.xfail(strict=True, reason=CAVEAT[c.name]))
+    pytest.param(c, marks=pytest.mark.xfail(strict=True, raises=AssertionError,
+                                            reason=CAVEAT[c.name]))
     if c.name in CAVEAT else c for c in CASES], ids=lambda c: c.name)
 def test_qt_scxml_prints_the_golden_trace(case: Case) -> None:
     expected = [{k: v for k, v in line.items() if k != "checked"} for line in case.golden()]
