@@ -255,3 +255,34 @@ def test_far_out_a_big_design_is_drawn_as_plain_boxes_and_lines(window, tmp_path
     colours = {image.pixel(x, y) for x in range(0, image.width(), 3)
                for y in range(0, image.height(), 3)}
     assert 3 <= len(colours) <= 40
+
+
+def test_problems_are_marked_on_the_canvas_not_only_in_the_panel(window, qtbot, tmp_path):
+    from fsc.designer.items import ERROR_MARK
+
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(300, 0, state_id="B")
+    doc.add_state(300, 200, state_id="Lost")  # nothing leads here
+    doc.add_transition("A", "B", "robot.b0 &&", transition_id="Broken")
+    doc.add_transition("B", "A", "false", transition_id="Never")
+    scene = window.scene
+    qtbot.waitUntil(lambda: bool(scene.transition_items["Broken"].marks), timeout=5000)
+    broken = scene.transition_items["Broken"]
+    assert any(d.severity == "error" for d in broken.marks)
+    assert "error:" in broken.toolTip()
+    qtbot.waitUntil(lambda: any(d.code == "dead-transition"
+                                for d in scene.transition_items["Never"].marks), timeout=8000)
+    assert scene.state_items["Lost"].marks  # unreachable: a badge on the state
+    window.view.centerOn(150, 100)
+    shot = window.view.viewport().grab()
+    shot.save(str(tmp_path / "marks.png"))
+    image = shot.toImage()
+    red = sum(1 for x in range(image.width()) for y in range(0, image.height(), 2)
+              if image.pixelColor(x, y) == ERROR_MARK)
+    assert red > 20  # the broken arrow and its badge are drawn red
+    # fixed: the marks go away
+    doc.set_condition("Broken", "robot.b0")
+    qtbot.waitUntil(lambda: not any(d.severity == "error"
+                                    for d in scene.transition_items["Broken"].marks),
+                    timeout=5000)

@@ -77,10 +77,45 @@ TITLE_FONT.setPointSizeF(10.0)
 TITLE_FONT.setBold(True)
 SMALL_FONT = QFont()
 SMALL_FONT.setPointSizeF(8.5)
+BADGE_FONT = QFont()
+BADGE_FONT.setPointSizeF(8.0)
+BADGE_FONT.setBold(True)
 
 
 def snap(value: float) -> float:
     return round(value / GRID) * GRID
+
+
+ERROR_MARK = QColor("#c62828")
+WARNING_MARK = QColor("#e69500")
+DASHED_CODES = frozenset({"dead-transition", "shadowed-transition"})
+"""Findings that mean a transition can never be taken: its arrow is dashed."""
+OVERLAP_CODES = frozenset({"overlapping-transitions"})
+"""Findings drawn as an amber dot on the label (both transitions of the pair)."""
+
+
+def worst_mark(marks) -> QColor | None:
+    """The colour of the worst problem among ``marks`` (None: none worth colouring)."""
+    severities = {str(d.severity) for d in marks}
+    if "error" in severities:
+        return ERROR_MARK
+    if "warning" in severities:
+        return WARNING_MARK
+    return None
+
+
+def marks_text(marks) -> str:
+    return "".join(f"\n{d.severity}: {d.message}" for d in marks)
+
+
+def paint_badge(painter: QPainter, centre: QPointF, colour: QColor) -> None:
+    """A small round "!" badge: a problem of the element it sits on."""
+    painter.setPen(QPen(QColor("white"), 1.2))
+    painter.setBrush(colour)
+    painter.drawEllipse(centre, 6.5, 6.5)
+    painter.setFont(BADGE_FONT)
+    painter.drawText(QRectF(centre.x() - 6.5, centre.y() - 6.5, 13, 13),
+                     Qt.AlignmentFlag.AlignCenter, "!")
 
 
 class StateItem(QGraphicsItem):
@@ -109,6 +144,8 @@ class StateItem(QGraphicsItem):
         """The preview of the design this state reuses (``src=``), or None."""
         self.drop_mark = False
         """True while dragged states would be nested in this one on release."""
+        self.marks: tuple = ()
+        """The diagnostics about this state (the scene sets them): a badge and the tooltip."""
 
     def type(self) -> int:
         return self.Type
@@ -138,7 +175,13 @@ class StateItem(QGraphicsItem):
             lines.append(f"reuses {self._include.src}" + (
                 f" ({self._include.error})" if self._include.error else
                 " (read only here: double-click to open it)"))
-        return "\n".join(lines)
+        return "\n".join(lines) + marks_text(self.marks)
+
+    def set_marks(self, marks: tuple) -> None:
+        if marks != self.marks:
+            self.marks = marks
+            self.setToolTip(self._tooltip())
+            self.update()
 
     def box(self) -> QRectF:
         return QRectF(0, 0, *self._size)
@@ -221,6 +264,9 @@ class StateItem(QGraphicsItem):
                          Qt.AlignmentFlag.AlignCenter, self.element_id)
         if self._initial:
             self._paint_initial_marker(painter)
+        colour = worst_mark(self.marks)
+        if colour is not None:
+            paint_badge(painter, QPointF(box.width() - 10, TITLE_H / 2), colour)
         if self.drop_mark:
             painter.setPen(QPen(SELECTED, 3.0, Qt.PenStyle.DashLine))
             painter.setBrush(DROP_FILL)
@@ -374,6 +420,10 @@ class TransitionItem(QGraphicsItem):
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
         self.signature: tuple | None = None
+        self.marks: tuple = ()
+        """The diagnostics about this transition (the scene sets them): colour, dashes, a
+        badge on the label, and the tooltip."""
+        self._tip = ""
         self.run_mark: str | bool | None = None
         """While a run is shown: ``"taken"``, or the value its condition had (True/False)."""
 
@@ -451,12 +501,21 @@ class TransitionItem(QGraphicsItem):
         # the hit shape (a stroke around the path) is built on first use: most arrows of a big
         # design are never hovered or clicked
         self._shape = None
+        # (room for a problem badge on the label's corner)
         self._bounds = (path.boundingRect().united(self._label_rect)
-                        .united(self._arrow.boundingRect()).adjusted(-6, -6, 6, 6))
-        self.setToolTip(f"{transition.id}: {transition.cond or '(always)'}"
-                        + ("\n(no target)" if transition.target is None else
-               f"\n(target {transition.target!r} does not exist)" if dangling else ""))
+                        .united(self._arrow.boundingRect()).adjusted(-8, -8, 8, 8))
+        self._tip = (f"{transition.id}: {transition.cond or '(always)'}"
+                     + ("\n(no target)" if transition.target is None else
+                        f"\n(target {transition.target!r} does not exist)" if dangling
+                        else ""))
+        self.setToolTip(self._tip + marks_text(self.marks))
         self.update()
+
+    def set_marks(self, marks: tuple) -> None:
+        if marks != self.marks:
+            self.marks = marks
+            self.setToolTip(self._tip + marks_text(marks))
+            self.update()
 
     def shift(self, dx: float, dy: float) -> None:
         """Move the whole arrow by (dx, dy): both its ends moved by that much (the drawing
@@ -491,7 +550,9 @@ class TransitionItem(QGraphicsItem):
         painter.setRenderHint(QPainter.RenderHint.Antialiasing,
                               extent < LONG_EDGE_PX and lod >= FAR_OUT)
         taken = self.run_mark == "taken"
-        color = SELECTED if self.isSelected() else ACTIVE if taken else EDGE
+        problem = worst_mark(self.marks)
+        color = SELECTED if self.isSelected() else ACTIVE if taken else problem or EDGE
+        never = any(d.code in DASHED_CODES for d in self.marks)
         if lod < SIMPLE_BELOW:
             # a design seen whole: the line only (no head, no label), one pixel wide
             painter.setPen(QPen(color, 0))
@@ -500,9 +561,11 @@ class TransitionItem(QGraphicsItem):
             else:
                 painter.drawPath(self._path)
             return
-        pen = QPen(color, 2.2 if self.isSelected() or taken else 1.3)
+        pen = QPen(color, 2.2 if self.isSelected() or taken else 1.8 if problem else 1.3)
         if self._targetless:
             pen.setStyle(Qt.PenStyle.DashLine)
+        elif never:
+            pen.setStyle(Qt.PenStyle.DotLine)  # it can never be taken
         painter.setPen(pen)
         painter.setBrush(Qt.BrushStyle.NoBrush)
         if self._line is not None:
@@ -525,6 +588,13 @@ class TransitionItem(QGraphicsItem):
         painter.setPen(color if self.isSelected() else TEXT)
         painter.setFont(SMALL_FONT)
         painter.drawText(self._label_rect, Qt.AlignmentFlag.AlignCenter, self._label)
+        label = self._label_rect
+        if problem is not None:
+            paint_badge(painter, QPointF(label.right(), label.top()), problem)
+        elif any(d.code in OVERLAP_CODES for d in self.marks):
+            painter.setPen(Qt.PenStyle.NoPen)
+            painter.setBrush(WARNING_MARK)
+            painter.drawEllipse(QPointF(label.left(), label.center().y()), 3.5, 3.5)
 
 
 # ---- transition geometry -----------------------------------------------------------------

@@ -21,7 +21,7 @@ from collections import defaultdict
 from collections.abc import Callable
 from collections.abc import Set as AbstractSet
 
-from PySide6.QtCore import QLineF, QPointF, QRect, QRectF, Qt, Signal
+from PySide6.QtCore import QLineF, QPointF, QRect, QRectF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QFocusEvent, QKeyEvent, QPainter, QPen, QTextCursor
 from PySide6.QtWidgets import (
     QGraphicsItem,
@@ -37,6 +37,7 @@ from fsc.designer.items import (
     COMPOSITE_MARGIN,
     COMPOSITE_MIN,
     GRID,
+    OVERLAP_CODES,
     TITLE_FONT,
     TITLE_H,
     StateItem,
@@ -53,6 +54,8 @@ TOOL_MIME = "application/x-fsc-tool"
 
 Progress = Callable[[int, int], bool]
 """``progress(done, total)`` while a design is drawn; False cancels."""
+MARKS_DELAY_MS = 250
+"""The pause after an edit before the problems are marked on the canvas."""
 PROGRESS_EVERY = 250
 """Items made between two progress reports."""
 
@@ -193,6 +196,12 @@ class DiagramScene(QGraphicsScene):
         self._adjacent: dict[str, set[str]] = defaultdict(set)
         self._exporting = False
         self._lifted: set[str] = set()
+        # the problems are marked on the canvas once typing or a drag pauses (the checker
+        # runs on the whole design; the Problems panel reads the same cached result)
+        self._marks_timer = QTimer(self)
+        self._marks_timer.setSingleShot(True)
+        self._marks_timer.setInterval(MARKS_DELAY_MS)
+        self._marks_timer.timeout.connect(self.refresh_marks)
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._syncing_selection = False
@@ -227,15 +236,20 @@ class DiagramScene(QGraphicsScene):
         and may cancel (:class:`BuildCancelled`: call set_document again with another
         document, the scene is half drawn)."""
         if self.document is not None:
+            self.document.changed.disconnect(self._marks_timer.start)
+            self.document.diagnosticsChanged.disconnect(self._marks_timer.start)
             self.document.modelChanged.disconnect(self._model_changed)
             self.document.selectionChanged.disconnect(self._document_selection_changed)
             self.document.includesChanged.disconnect(self._includes_changed)
         self.document = document
+        document.changed.connect(self._marks_timer.start)
+        document.diagnosticsChanged.connect(self._marks_timer.start)
         document.modelChanged.connect(self._model_changed)
         document.selectionChanged.connect(self._document_selection_changed)
         document.includesChanged.connect(self._includes_changed)
         self.reconcile(progress)
         self._document_selection_changed()
+        self._marks_timer.start()
 
     @property
     def _doc(self) -> Document:
@@ -515,6 +529,23 @@ class DiagramScene(QGraphicsScene):
                 self._label_grid.put(tid, arrow.label_rect())
             else:
                 arrow.sync(self)  # an end moved alone, resized, or a state near its label
+
+    # ---- problems on the canvas -----------------------------------------------------------
+
+    def refresh_marks(self) -> None:
+        """Mark each state and transition with the diagnostics about it (an overlap marks
+        both transitions of the pair)."""
+        found: dict[str, list] = defaultdict(list)
+        for diagnostic in self._doc.diagnostics():
+            if diagnostic.element:
+                found[diagnostic.element].append(diagnostic)
+            if diagnostic.code in OVERLAP_CODES:
+                for other in diagnostic.related:
+                    found[other].append(diagnostic)
+        items = itertools.chain[StateItem | TransitionItem](self.state_items.values(),
+                                                            self.transition_items.values())
+        for item in items:
+            item.set_marks(tuple(found.get(item.element_id, ())))
 
     # ---- selection, both ways ------------------------------------------------------------
 
