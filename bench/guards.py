@@ -33,7 +33,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from timing import best  # noqa: E402
 
-from fsc.analysis import CHAIN_CACHE, analyse_design, transition_findings  # noqa: E402
+from fsc.analysis import analyse_design, clear_caches, transition_findings  # noqa: E402
 from fsc.analysis import check as check_with_solver  # noqa: E402
 from fsc.checker import check as check_structure  # noqa: E402
 from fsc.io.fsc_format import read_fsc  # noqa: E402
@@ -54,7 +54,7 @@ def measure(name: str, machine, profile, repeat: int) -> None:
     transitions = sum(1 for _ in machine.all_transitions())
 
     def cold():
-        CHAIN_CACHE.clear()
+        clear_caches()
         return check_with_solver(machine, profile=profile)
 
     structure_time, _ = best(repeat, lambda: check_structure(machine, profile=profile))

@@ -37,8 +37,17 @@ from fsc.analysis.guards import (
     analyse_chain,
 )
 
+
+def clear_caches() -> None:
+    """Forget every proved chain and translated condition (benchmarks: a cold start)."""
+    from fsc.analysis import smt
+
+    CHAIN_CACHE.clear()
+    smt._TERMS.clear()
+
+
 __all__ = [
-    "CHAIN_CACHE", "DEFAULT_TIMEOUT_MS", "PENDING", "ChainResult", "DesignAnalysis", "Equivalence",
-    "Finding", "Guard", "Overlap", "Verdict", "analyse_chain", "analyse_design", "chains",
-    "check", "equivalent", "solver_rules", "transition_findings",
+    "CHAIN_CACHE", "DEFAULT_TIMEOUT_MS", "PENDING", "ChainResult", "DesignAnalysis",
+    "Equivalence", "Finding", "Guard", "Overlap", "Verdict", "analyse_chain", "analyse_design",
+    "chains", "check", "clear_caches", "equivalent", "solver_rules", "transition_findings",
 ]

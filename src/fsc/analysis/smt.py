@@ -53,6 +53,16 @@ class Term:
     """Name shown in a witness (``robot.ball.distance``, ``state.time``) -> its variable."""
     calls: dict[str, z3.ExprRef] = field(default_factory=dict)
     """Source text of a platform function call -> its (uninterpreted) application."""
+    variables: dict[str, tuple[str, str, z3.ExprRef]] = field(default_factory=dict)
+    """Variable key -> (name shown, kind, variable): what a translator reusing the term must
+    know of its inputs (their bounds)."""
+
+
+_TERMS: dict[tuple, Term] = {}
+"""Translated conditions of typed designs by (context fingerprint, text, scope): a guard of a
+composite state is in the chain of every state inside it, and after an edit only the edited
+text is new. z3 terms are immutable and shared by name, so any translator may reuse them."""
+_TERMS_KEPT = 65_536
 
 
 def _sort(kind: str) -> z3.SortRef:
@@ -94,6 +104,14 @@ class Translator:
         term = Term(z3.BoolVal(True), None)
         if expr is None:
             return term
+        # a platform-less field's sort depends on the chain's other guards: not reused then
+        key = None if self.ctx.dynamic or not text else (self.ctx.fingerprint, text, scope)
+        cached = _TERMS.get(key) if key is not None else None
+        if cached is not None:
+            self._term = None
+            for name, (shown, kind, _) in cached.variables.items():
+                self._variable(name, shown, kind)
+            return cached
         self._scope, self._text, self._term = scope, text, term
         try:
             value, kind, defined = self._node(expr, BOOL)
@@ -102,6 +120,10 @@ class Translator:
         if kind != BOOL:
             raise Opaque("the condition is not bool")
         term.value, term.defined = value, defined
+        if key is not None:
+            if len(_TERMS) >= _TERMS_KEPT:
+                _TERMS.clear()
+            _TERMS[key] = term
         return term
 
     def time_order(self, inner: str, outer: str) -> None:
@@ -215,7 +237,8 @@ class Translator:
         key = (decl.name, tuple(kinds), returns)
         function = self._functions.get(key)
         if function is None:
-            function = z3.Function(f"{decl.name}#{len(self._functions)}",
+            # named by its signature: the same function in every chain and cached term
+            function = z3.Function(f"{decl.name}({','.join(kinds)})->{returns}",
                                    *(_sort(k) for k in kinds), _sort(returns))
             self._functions[key] = function
         application = function(*args)
@@ -238,12 +261,8 @@ class Translator:
         if node.dotted in (STATE_TIME, STATE_STEPS):
             kind = FLOAT if node.dotted == STATE_TIME else INT
             key = self._state_key(node.dotted, self._scope)
-            new = key not in self.variables
             outer = self._scope not in ("", "0")  # an ancestor's time: named apart
-            variable = self._variable(key, key if outer else node.dotted, kind)
-            if new:
-                self.bounds.append(variable >= 0)
-            return variable, kind
+            return self._variable(key, key if outer else node.dotted, kind), kind
         constant = self.ctx.constants.get(node.dotted)
         if constant is None:
             raise Opaque(f"{node.dotted!r} has no value")
@@ -269,6 +288,8 @@ class Translator:
             self.variables[key] = (kind, variable)
             if kind == INT:
                 self.bounds.append(conj(variable >= INT64_MIN, variable <= INT64_MAX))
+            if key.startswith("state."):
+                self.bounds.append(variable >= 0)  # time and steps since the state's entry
             low, high = self.ranges.get(shown.removeprefix("robot."), (None, None))
             if kind != BOOL:
                 if low is not None:
@@ -277,6 +298,7 @@ class Translator:
                     self.bounds.append(variable <= _number(high, kind))
         if self._term is not None:
             self._term.inputs[shown] = variable
+            self._term.variables[key] = (shown, kind, variable)
         return variable
 
 
