@@ -282,8 +282,8 @@ class Engine:
     def state_clock(self) -> tuple[tuple[str, float, int], ...]:
         """(state id, state.time, state.steps) of each state of the chain whose actions ran
         in the last step (its record's ``active``), outermost first (SPEC section 8.1); ()
-        before the first step. For a design that does not use time the times are ``k *
-        period`` (the default clock)."""
+        before the first step, and for a design that uses no section 8 feature (its plain
+        step keeps no clock)."""
         n, s, _, _, _ = self._compiled.get()
         if n == self._placed_at:
             return ()
