@@ -29,7 +29,7 @@ import importlib.util
 import logging
 import re
 import sys
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -161,12 +161,16 @@ def _trace_message(exc: TraceError, path: str) -> str:
 
 def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
                *, file: str, inputs_path: str = "-", explain: bool = False,
-               actions: Mapping | None = None, on_error: str = "raise") -> list[StepRecord]:
-    """Run ``steps`` steps on the Python engine, feeding ``inputs`` line by line."""
+               actions: Mapping | None = None, on_error: str = "raise",
+               on_record: Callable[[StepRecord], None] | None = None) -> list[StepRecord]:
+    """Run ``steps`` steps on the Python engine, feeding ``inputs`` line by line. With
+    ``on_record`` each record goes there as it is made and none is kept (the list is
+    empty): a run of 10^9 steps needs no more memory than one of ten."""
     source = RecordedSource(inputs_path, inputs, steps=steps)
     try:
         session = RunSession(machine, profile, source, file=file, explain=explain,
-                             actions=actions, on_error=on_error)
+                             actions=actions, on_error=on_error,
+                             keep_records=on_record is None, on_record=on_record)
     except RunBlocked as exc:
         cause = exc.__cause__
         if isinstance(cause, EngineLoadError):
@@ -183,7 +187,7 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
                             session.records) from None
         raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, session.records) from None
     except KeyboardInterrupt:
-        raise RunFailed(f"interrupted after {len(session.records)} steps", EXIT_INTERRUPTED,
+        raise RunFailed(f"interrupted after {session.steps_made} steps", EXIT_INTERRUPTED,
                         session.records) from None
     return session.records
 
@@ -339,8 +343,14 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
                                 "(give --steps N to run on the fields' defaults)",
                                 EXIT_UNUSABLE)
             steps = len(inputs)
+        refuse_overwriting(trace_path, "--trace", "run", getattr(profile, "path", None),
+                           _module_file(actions_ref))
         if backend == "engine":
             actions = load_actions(actions_ref) if actions_ref else None
+            if not pretty and test_path is None:  # nothing needs the records afterwards
+                _stream_engine(machine, profile, inputs, steps, file=file, explain=explain,
+                               actions=actions, on_error=on_error, trace=trace_path)
+                return
             records = run_engine(machine, profile, inputs, steps, file=file,
                                  explain=explain, actions=actions, on_error=on_error)
         else:
@@ -363,6 +373,57 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         _save_test(test_path, machine, records, inputs, f"inputs {inputs_path or 'none'}")
 
 
+def _module_file(actions_ref: str | None) -> str | None:
+    """The ``.py`` file ``--actions FILE.py:NAME`` reads, if it names one."""
+    module = (actions_ref or "").rpartition(":")[0]
+    return module if module.endswith(".py") or "/" in module else None
+
+
+def _stream_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
+                   *, file: str, explain: bool, actions: Mapping | None, on_error: str,
+                   trace: str | None) -> None:
+    """Run on the engine writing each trace line as the step is made, to ``trace`` (replaced
+    atomically when the run ends, the steps done included when it fails) or stdout."""
+    import io
+
+    from fsc.io.atomic import atomic_open
+
+    done: list[StepRecord] = []  # the last record only, for the closing message
+    count = [0]
+
+    def run_into(write: Callable[[str], object]) -> RunFailed | None:
+        def on_record(record: StepRecord) -> None:
+            write(record.to_json() + "\n")
+            done[:] = [record]
+            count[0] += 1
+        try:
+            run_engine(machine, profile, inputs, steps, file=file, explain=explain,
+                       actions=actions, on_error=on_error, on_record=on_record)
+        except RunFailed as exc:
+            return exc
+        return None
+
+    failed: RunFailed | None
+    if trace is None:
+        failed = run_into(sys.stdout.write)
+    else:
+        try:
+            with atomic_open(trace) as handle:
+                text = io.TextIOWrapper(handle, encoding="utf-8", newline="\n")
+                failed = run_into(text.write)
+                text.detach()  # flushed into the file atomic_open commits
+        except OSError as exc:
+            _report(RunFailed(f"cannot write --trace {trace}: {os_reason(exc, trace)}",
+                              EXIT_UNUSABLE))
+            sys.exit(EXIT_UNUSABLE)
+    if failed is not None:
+        _report(failed)
+    if trace is not None and (failed is None or done):
+        _written(done, trace, count=count[0])
+    if failed is not None:
+        sys.exit(failed.status)
+
+
 def _save_test(path: str | Path, machine: Machine, records: list[StepRecord],
                inputs: list[dict[str, Any]], source: str) -> None:
     """``--save-test``: the run and its inputs as a test for ``fsc test``."""
@@ -377,9 +438,10 @@ def _save_test(path: str | Path, machine: Machine, records: list[StepRecord],
     click.echo(f"fsc run: test of {len(records)} steps saved to {path}", err=True)
 
 
-def _written(records: list[StepRecord], trace_path: str) -> None:
+def _written(records: list[StepRecord], trace_path: str, count: int | None = None) -> None:
     last = records[-1].state if records else "-"
-    click.echo(f"fsc run: {len(records)} steps written to {trace_path} (last state {last})",
+    count = len(records) if count is None else count
+    click.echo(f"fsc run: {count} steps written to {trace_path} (last state {last})",
                err=True)
 
 

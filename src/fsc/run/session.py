@@ -55,10 +55,14 @@ class RunSession:
 
     def __init__(self, machine, profile, source: RobotSource, *, file: str | None = None,
                  explain: bool = True, actions: Mapping[str, Callable] | None = None,
-                 on_error: str = "raise", planner: Callable[..., Any] | None = None) -> None:
+                 on_error: str = "raise", planner: Callable[..., Any] | None = None,
+                 keep_records: bool = True,
+                 on_record: Callable[[StepRecord], None] | None = None) -> None:
         """``actions`` binds the design's actions when the source brings no bindings of its
         own (a simulator does); ``planner(machine, profile=, actions=, robot=, explain=,
-        on_error=, file=)`` makes the planner (default: :class:`fsc.engine.Engine`)."""
+        on_error=, file=)`` makes the planner (default: :class:`fsc.engine.Engine`).
+        ``on_record`` gets each step's record as it is made; with ``keep_records`` False the
+        session keeps none itself (a run of 10^9 steps streamed to a file)."""
         self.machine = machine
         self.profile = profile
         self.source = source
@@ -67,7 +71,12 @@ class RunSession:
         self.actions = actions
         self.on_error = on_error
         self.planner = planner
+        self.keep_records = keep_records
+        self.on_record = on_record
         self.records: list[StepRecord] = []
+        self.steps_made = 0
+        """Steps made since the last reset (also when the records are not kept)."""
+        self._last: StepRecord | None = None
         self.breakpoints: set[str] = set()
         self.blocked: str | None = None
         """Why the run cannot go on (None: it can)."""
@@ -96,6 +105,8 @@ class RunSession:
         """Back to the start: a fresh engine in the initial state, an empty trace.
         Raises :class:`RunBlocked` when the design cannot run at all."""
         self.records.clear()
+        self.steps_made = 0
+        self._last = None
         try:
             self.engine = self.source.open(self.machine, self.profile, self._build)
         except FscError as exc:
@@ -146,7 +157,7 @@ class RunSession:
 
     @property
     def last_record(self) -> StepRecord | None:
-        return self.records[-1] if self.records else None
+        return self._last
 
     def state_clock(self) -> tuple[tuple[str, float, int], ...]:
         """Each active state's (id, state.time, state.steps) in the last step, outermost first
@@ -171,7 +182,12 @@ class RunSession:
             raise RunBlocked(self.blocked) from exc
         record = self.engine.last_record
         assert record is not None, "a step was just made"
-        self.records.append(record)
+        self._last = record
+        self.steps_made += 1
+        if self.keep_records:
+            self.records.append(record)
+        if self.on_record is not None:
+            self.on_record(record)
         if not self.breakpoints:
             return StepOutcome(record)
         hit = None
@@ -186,8 +202,8 @@ class RunSession:
     def run(self, steps: int | None = None) -> list[StepRecord]:
         """Step until the source has nothing left, a breakpoint is hit or ``steps`` steps are
         made; the records of this call's steps. RunBlocked as :meth:`step`."""
-        start = len(self.records)
-        while steps is None or len(self.records) - start < steps:
+        start, made = len(self.records), self.steps_made
+        while steps is None or self.steps_made - made < steps:
             outcome = self.step()
             if outcome.finished or outcome.breakpoint is not None:
                 break
