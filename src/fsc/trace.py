@@ -137,8 +137,15 @@ def _strings(value: Any) -> bool:
 def write_trace(records: Iterable[StepRecord], out: str | Path | IO[str]) -> None:
     """Write records as JSON Lines to a path or an open text stream."""
     if isinstance(out, str | Path):
-        with open(out, "w", encoding="utf-8") as stream:
+        import io
+
+        from fsc.io.atomic import atomic_open
+
+        # atomically, never through a link planted at the name
+        with atomic_open(out) as handle:
+            stream = io.TextIOWrapper(handle, encoding="utf-8", newline="\n")
             write_trace(records, stream)
+            stream.detach()
         return
     for record in records:
         out.write(record.to_json() + "\n")

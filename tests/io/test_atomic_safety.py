@@ -62,3 +62,14 @@ def test_streamed_and_private_writes(tmp_path):
         handle.write(b"b\n")
     assert path.read_bytes() == b"a\nb\n"
     assert path.stat().st_mode & 0o777 == 0o600
+
+
+def test_a_trace_file_is_never_written_through_a_link(tmp_path):
+    from fsc.trace import StepRecord, write_trace
+
+    victim = tmp_path / "victim"
+    victim.write_bytes(b"precious")
+    (tmp_path / "trace.jsonl").symlink_to(victim)
+    write_trace([StepRecord(0, "A", ("A",), (), None)], tmp_path / "trace.jsonl")
+    assert victim.read_bytes() == b"precious"
+    assert (tmp_path / "trace.jsonl").read_text(encoding="utf-8").startswith('{"step": 0')
