@@ -286,3 +286,89 @@ def test_problems_are_marked_on_the_canvas_not_only_in_the_panel(window, qtbot, 
     qtbot.waitUntil(lambda: not any(d.severity == "error"
                                     for d in scene.transition_items["Broken"].marks),
                     timeout=5000)
+
+
+def right_click(window, x, y):
+    """A real right-click on the canvas; returns the menu it opened."""
+    from PySide6.QtCore import Qt
+    from PySide6.QtGui import QContextMenuEvent
+    from PySide6.QtWidgets import QApplication, QMenu
+
+    viewport = window.view.viewport()
+    at = vp(window, x, y)
+    QTest.mouseClick(viewport, Qt.MouseButton.RightButton, NONE, at)
+    event = QContextMenuEvent(QContextMenuEvent.Reason.Mouse, at, viewport.mapToGlobal(at))
+    QApplication.sendEvent(viewport, event)
+    menu = QApplication.activePopupWidget()
+    assert isinstance(menu, QMenu)
+    return menu
+
+
+def choose(menu, text):
+    action = next(a for a in menu.actions() if a.text().replace("&", "") == text)
+    assert action.isEnabled(), text
+    menu.close()
+    action.trigger()
+
+
+def test_context_menus_on_states_transitions_and_the_canvas(window, tmp_path):
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(300, 0, state_id="B")
+    doc.add_transition("A", "B", "robot.b0", transition_id="First")
+    doc.add_transition("A", "B", "robot.b1", transition_id="Second")
+    menu = right_click(window, *state_centre(window, "B"))
+    menu.grab().save(str(tmp_path / "state_menu.png"))
+    texts = [a.text().replace("&", "") for a in menu.actions() if a.text()]
+    assert {"Rename", "Edit Actions…", "Set as Initial State", "Delete"} <= set(texts)
+    choose(menu, "Set as Initial State")
+    assert doc.machine.initial == "B"
+    label = window.scene.transition_items["Second"].label_rect().center()
+    menu = right_click(window, label.x(), label.y())
+    assert doc.selected_ids() == ["Second"]
+    choose(menu, "Raise Priority")
+    assert [t.id for t in doc.machine.state("A").transitions] == ["Second", "First"]
+    menu = right_click(window, 150, 300)
+    choose(menu, "Add State Here")
+    added = doc.selected_ids()[0]
+    assert (doc.machine.state(added).x, doc.machine.state(added).y) == (150, 300)
+    doc.undo_stack.undo()
+    assert doc.kind_of(added) is None
+
+
+def test_make_composite_from_selection_keeps_the_initial_state(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(300, 0, state_id="B")
+    doc.add_state(0, 300, state_id="C")
+    doc.add_transition("A", "B")
+    doc.select(["A", "B"])
+    count = doc.undo_stack.count()
+    menu = right_click(window, *state_centre(window, "A"))
+    choose(menu, "Make Composite from Selection")
+    new = doc.selected_ids()[0]
+    assert [c.id for c in doc.machine.state(new).children] == ["A", "B"]
+    assert window.scene.is_initial(new) and window.scene.is_initial("A")
+    box = window.scene.state_rect(new)
+    assert box.contains(window.scene.state_rect("A")) and box.contains(
+        window.scene.state_rect("B"))
+    assert doc.undo_stack.count() == count + 1
+    doc.undo_stack.undo()
+    assert doc.machine.parent_of("A") is None and doc.kind_of(new) is None
+
+
+def test_arrow_labels_show_the_condition_on_demand(window, tmp_path):
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(400, 0, state_id="B")
+    long = "robot.ball.distance < 0.5 && robot.ball.seen && !robot.fallen"
+    doc.add_transition("A", "B", long, transition_id="Go")
+    arrow = window.scene.transition_items["Go"]
+    assert arrow._label == "Go (1)"
+    window.actions["labels_condition"].trigger()
+    assert arrow._label.startswith("[1] robot.ball.distance") and arrow._label.endswith("…")
+    assert long in arrow.toolTip()  # the whole text on hover
+    window.actions["labels_both"].trigger()
+    assert arrow._label.startswith("Go (1): robot.")
+    window.view.centerOn(200, 0)
+    window.view.viewport().grab().save(str(tmp_path / "labels.png"))

@@ -448,7 +448,7 @@ class TransitionItem(QGraphicsItem):
         self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
         self.prepareGeometryChange()
         self.setPos(0.0, 0.0)  # the geometry below is in scene coordinates
-        self._label = f"{transition.id} ({priority})"
+        self._label = scene.arrow_label(transition, priority)
         dangling = transition.target is not None and not scene.has_state(transition.target)
         self._targetless = transition.target is None or dangling
         a = scene.state_rect(source.id)

@@ -34,6 +34,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fsc.designer import canvas_menu
 from fsc.designer.design_menu import DESIGN_ACTIONS, DESIGN_MENU, DESIGN_TOOLBAR
 from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
 from fsc.designer.items import GRID, snap
@@ -108,6 +109,7 @@ class MainWindow(QMainWindow):
         self.scene.transitionActivated.connect(self.edit_condition)
         self.scene.stateActivated.connect(self.edit_actions)
         self.scene.includeActivated.connect(self.open_included)
+        canvas_menu.install(self)  # right-click menus, View > Arrow Labels
         # a click (no drag) on the toolbox's State adds one where the user is looking
         self.toolbox.state_button.clicked.connect(
             lambda: self.scene.add_state_at(self.centre_of_view()))

@@ -21,12 +21,13 @@ from collections import defaultdict
 from collections.abc import Callable
 from collections.abc import Set as AbstractSet
 
-from PySide6.QtCore import QLineF, QPointF, QRect, QRectF, Qt, QTimer, Signal
+from PySide6.QtCore import QLineF, QPoint, QPointF, QRect, QRectF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QFocusEvent, QKeyEvent, QPainter, QPen, QTextCursor
 from PySide6.QtWidgets import (
     QGraphicsItem,
     QGraphicsLineItem,
     QGraphicsScene,
+    QGraphicsSceneContextMenuEvent,
     QGraphicsSceneDragDropEvent,
     QGraphicsSceneMouseEvent,
     QGraphicsTextItem,
@@ -54,6 +55,8 @@ TOOL_MIME = "application/x-fsc-tool"
 
 Progress = Callable[[int, int], bool]
 """``progress(done, total)`` while a design is drawn; False cancels."""
+LABEL_COND_CHARS = 32
+"""A condition longer than this is cut on its arrow's label."""
 MARKS_DELAY_MS = 250
 """The pause after an edit before the problems are marked on the canvas."""
 PROGRESS_EVERY = 250
@@ -177,6 +180,9 @@ class DiagramScene(QGraphicsScene):
     """A state that reuses a design (``src=``) was double-clicked: open that design."""
     """The user asked to edit a state's actions (double-click on its action list)."""
     modeChanged = Signal(str)
+    contextMenuRequested = Signal(str, QPointF, QPoint)
+    """A right-click: (the state or transition under it, "" for the canvas; the scene
+    position; the screen position for the menu)."""
 
     SELECT, TRANSITION = "select", "transition"
     LABEL_RECHECK_LIMIT = 200
@@ -196,6 +202,7 @@ class DiagramScene(QGraphicsScene):
         self._adjacent: dict[str, set[str]] = defaultdict(set)
         self._exporting = False
         self._lifted: set[str] = set()
+        self._label_mode = "id"
         # the problems are marked on the canvas once typing or a drag pauses (the checker
         # runs on the whole design; the Problems panel reads the same cached result)
         self._marks_timer = QTimer(self)
@@ -530,6 +537,49 @@ class DiagramScene(QGraphicsScene):
             else:
                 arrow.sync(self)  # an end moved alone, resized, or a state near its label
 
+    # ---- arrow labels ----------------------------------------------------------------------
+
+    @property
+    def label_mode(self) -> str:
+        """What an arrow's label shows: "id" (``T1 (2)``), "condition" or "both"."""
+        return self._label_mode
+
+    def set_label_mode(self, mode: str) -> None:
+        if mode not in ("id", "condition", "both"):
+            raise ValueError(f"no label mode {mode!r}")
+        if mode != self._label_mode:
+            self._label_mode = mode
+            for arrow in self.transition_items.values():
+                arrow.sync(self)
+
+    def arrow_label(self, transition: Transition, priority: int) -> str:
+        """The label of an arrow in the current mode; a long condition is cut (the tooltip
+        has it whole)."""
+        cond = transition.cond.strip() or "always"
+        if len(cond) > LABEL_COND_CHARS:
+            cond = cond[:LABEL_COND_CHARS - 1] + "\u2026"
+        if self._label_mode == "condition":
+            return f"[{priority}] {cond}"
+        if self._label_mode == "both":
+            return f"{transition.id} ({priority}): {cond}"
+        return f"{transition.id} ({priority})"
+
+    # ---- context menus --------------------------------------------------------------------
+
+    def contextMenuEvent(self, event: QGraphicsSceneContextMenuEvent) -> None:
+        pos = event.scenePos()
+        top = next((i for i in self.items(pos) if isinstance(i, (StateItem, TransitionItem))),
+                   None)
+        if isinstance(top, TransitionItem):
+            element = top.element_id
+        else:
+            item = self.state_item_at(pos)
+            element = item.element_id if item is not None else ""
+        if element and element not in self._doc.selected_ids():
+            self._doc.select([element])  # the menu acts on what is right-clicked
+        self.contextMenuRequested.emit(element, pos, event.screenPos())
+        event.accept()
+
     # ---- problems on the canvas -----------------------------------------------------------
 
     def refresh_marks(self) -> None:
@@ -655,6 +705,9 @@ class DiagramScene(QGraphicsScene):
         if self._editor is not None and not self._editor.sceneBoundingRect().contains(
                 event.scenePos()):
             self.finish_rename(commit=True)
+        if event.button() == Qt.MouseButton.RightButton:
+            event.accept()  # the context menu follows: a right-press keeps the selection
+            return
         if event.button() != Qt.MouseButton.LeftButton:
             super().mousePressEvent(event)
             return
