@@ -7,12 +7,15 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from lxml import etree
 
 from fsc.io.fsc_format import read_fsc, read_fsc_bytes
 from fsc.io.scxml import FSC_NS, QT_NS, SCXML_NS, ScxmlExportError, export_scxml, import_scxml_bytes
 from fsc.model import Action, Machine, Param, State, Transition
 from fsc.platform import load_profile
+from helpers.behaviour_machines import behaviour_case
 
 TESTS = Path(__file__).parents[1]
 BEHAVIOUR = TESTS / "data" / "behaviour"
@@ -157,3 +160,15 @@ def test_arguments_without_a_platform_round_trip_as_written() -> None:
         ("speed", "(robot.v * 2)", "robot.v * 2", None),
         ("far", "((fsc_k - fsc_e_A) > 3)", "state.steps > 3", "bool")]
     assert import_scxml_bytes(data).machine == machine
+
+
+@settings(max_examples=40, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**31))
+def test_random_behaviour_designs_read_back_equal_and_stay_valid(schema, seed: int) -> None:
+    """Arguments in any order (given or defaulted), both step orders, clocks on every kind of
+    state: the import gives back the design the export was made from."""
+    case = behaviour_case(seed, steps=1)
+    data = export_scxml(case.machine, case.profile)
+    assert schema.validate(etree.fromstring(data)), (seed, schema.error_log)
+    assert import_scxml_bytes(data).machine == case.machine
