@@ -72,11 +72,12 @@ class ResultStore:
         """The stored outcome of each job that has one (by its key)."""
         wanted = {job_key(j) for j in jobs}
         found = {}
-        for row in self._db.execute("SELECT * FROM episodes"):
-            outcome = Outcome(row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7],
-                              json.loads(row[8]), row[9])
-            if outcome.key in wanted:
-                found[outcome.key] = outcome
+        for design in {key[0] for key in wanted}:  # the rows of these designs only
+            for row in self._db.execute("SELECT * FROM episodes WHERE design = ?", (design,)):
+                outcome = Outcome(row[0], row[1], row[2], row[3], row[4], row[5], row[6],
+                                  row[7], json.loads(row[8]), row[9])
+                if outcome.key in wanted:
+                    found[outcome.key] = outcome
         return found
 
     def count(self) -> int:
