@@ -13,13 +13,22 @@ from fsc.codegen import generate
 CXXFLAGS = ["-std=c++17", "-Wall", "-Wextra", "-Werror"]
 
 
-def build_bundle(designs, workdir: Path, *, optimise: str = "-O0") -> tuple[Path, list[str]]:
-    """designs: (machine, profile, design_path) tuples; returns (binary, namespaces)."""
+def build_bundle(designs, workdir: Path, *, optimise: str = "-O0",
+                 action_bodies: list[dict[str, str]] | None = None) -> tuple[Path, list[str]]:
+    """designs: (machine, profile, design_path) tuples; returns (binary, namespaces).
+    ``action_bodies``: per design, action id -> C++ statements its stub runs instead of
+    nothing (the robot is ``robot``)."""
     includes, cases, namespaces = [], [], []
     for k, (machine, profile, design_path) in enumerate(designs):
         ns = f"d{k}"
         result = generate(machine, "cpp", workdir / ns, design_path=design_path,
                           profile=profile, namespace=ns)
+        for action, body in (action_bodies[k] if action_bodies else {}).items():
+            stubs = workdir / ns / "actions.cpp"
+            text = stubs.read_text(encoding="utf-8")
+            at = text.index("(void)robot;", text.index(f"void {action}("))
+            stubs.write_text(text[:at] + body + text[at + len("(void)robot;"):],
+                             encoding="utf-8")
         cls = result.view["machine"]["cls"]
         includes.append(f'#include "{ns}/controller.hpp"\n#include "{ns}/actions.cpp"\n')
         cases.append(f'  if (which == "{ns}") return ::fsc::jsonl_main<::{ns}::{cls}, '

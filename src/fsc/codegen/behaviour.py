@@ -30,8 +30,8 @@ DEFAULT_PERIOD = 0.01
 def state_names(language: str, depth: int) -> dict[str, str]:
     """``state.time`` / ``state.steps`` of the state at ``depth`` in generated code."""
     if language == "cpp":
-        return {"time": f"clock.now - clock.entry_time[{depth}]",
-                "steps": f"clock.step - clock.entry_step[{depth}]"}
+        return {"time": f"fsc_clock.now - fsc_clock.entry_time[{depth}]",
+                "steps": f"fsc_clock.step - fsc_clock.entry_step[{depth}]"}
     return {"time": f"now - entry_time_{depth}", "steps": f"k - entry_step_{depth}"}
 
 

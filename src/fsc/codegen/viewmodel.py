@@ -199,7 +199,10 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             "children": [c.id for c in s.children],
             "actions": [{"id": a.id, "cls": actions["names"][a.id],
                          "line": a.source.line if a.source is not None else None,
-                         "args": behaviour.params.get((s.id, i), [])}
+                         "args": [dict(arg, ctype=CTYPES.get(arg["type"] or "float",
+                                                             CTYPES["float"])[0])
+                                  for arg in behaviour.params.get((s.id, i), [])],
+                         "position": i}
                         for i, a in enumerate(s.actions)],
             "transitions": by_source.get(s.id, []),
         }
@@ -225,6 +228,11 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             "checks": _checks(chain, index),
         })
         leaves[-1]["has_args"] = any(c["args"] for c in leaves[-1]["calls"])
+        offsets, first = {}, 0
+        for v in chain:
+            offsets[v["id"]] = first
+            first += len(v["actions"])
+        leaves[-1]["offsets"] = offsets
     chain_ids = {leaf["index"]: [v["id"] for v in leaf["chain"]] for leaf in leaves}
     for leaf in leaves:
         for check in leaf["checks"]:
@@ -262,6 +270,9 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "clock": behaviour.clock,
         "period": repr(behaviour.period),
         "depth": behaviour.depth,
+        "clock_param": (f", [[maybe_unused]] const ::fsc::Clock<{behaviour.depth}>& fsc_clock"
+                        if behaviour.clock else ""),
+        "clock_arg": ", fsc_clock" if behaviour.clock else "",
         "entry_names": ", ".join(f"entry_step_{d}, entry_time_{d}"
                                  for d in range(behaviour.depth)),
         "chunks": [{"first": c[0]["index"], "last": c[-1]["index"], "leaves": c}
@@ -466,11 +477,20 @@ def _actions(machine: Machine, profile, lang: str, behaviour) -> dict:
     names = target_names(list(decls), lang, "action")
     codegen = _profile_codegen(profile)
     return {
-        "decls": [{"id": i, "cls": names[i], "description": d, "params": params.get(i, [])}
-                  for i, d in decls.items()],
+        "decls": [{"id": i, "cls": names[i], "description": d,
+                   "params": _param_names(params.get(i, []), lang)} for i, d in decls.items()],
         "names": names,
         "header": str(codegen.get("actions_header", "actions.hpp")),
     }
+
+
+def _param_names(params: list[dict], lang: str) -> list[dict]:
+    """Parameters named in the target language (arguments are passed in order, so a name
+    that is a keyword there can change)."""
+    if lang != "cpp":
+        return params
+    names = target_names([p["name"] for p in params], lang, "parameter")
+    return [dict(p, name=names[p["name"]]) for p in params]
 
 
 def _functions(profile, lang: str) -> list[dict]:

@@ -68,57 +68,39 @@ namespace states {
 struct SearchBallState final : ::fsc::State<::striker_fsc::Robot, SearchBallState> {
   static constexpr const char* id = "SearchBallState";
 
-  static void actions(::striker_fsc::Robot& robot) {
+  // its actions in order; `first`: the place of the first in the step's list of actions
+  template <class Trace>
+  static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
+                      [[maybe_unused]] int first) {
 #line 5 "../striker.fsc"
     ::striker_fsc::actions::SearchObject(robot);
-#line 75 "controller.hpp"
-  }
-
-  template <class Trace>
-  static int select(const ::striker_fsc::Robot& robot, Trace& trace, int& leaf) {
-    if (::striker_fsc::transitions::BallKnownT::check(robot, trace)) {
-      ::striker_fsc::transitions::BallKnownT::take(leaf);
-      return ::striker_fsc::transitions::BallKnownT::index;
-    }
-    return -1;
+#line 78 "controller.hpp"
   }
 };
 // state KickState
 struct KickState final : ::fsc::State<::striker_fsc::Robot, KickState> {
   static constexpr const char* id = "KickState";
 
-  static void actions(::striker_fsc::Robot& robot) {
+  // its actions in order; `first`: the place of the first in the step's list of actions
+  template <class Trace>
+  static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
+                      [[maybe_unused]] int first) {
 #line 9 "../striker.fsc"
     ::striker_fsc::actions::Kick(robot);
-#line 94 "controller.hpp"
-  }
-
-  template <class Trace>
-  static int select(const ::striker_fsc::Robot& robot, Trace& trace, int& leaf) {
-    if (::striker_fsc::transitions::BallUnknownT::check(robot, trace)) {
-      ::striker_fsc::transitions::BallUnknownT::take(leaf);
-      return ::striker_fsc::transitions::BallUnknownT::index;
-    }
-    return -1;
+#line 91 "controller.hpp"
   }
 };
 // state GoToBallState
 struct GoToBallState final : ::fsc::State<::striker_fsc::Robot, GoToBallState> {
   static constexpr const char* id = "GoToBallState";
 
-  static void actions(::striker_fsc::Robot& robot) {
+  // its actions in order; `first`: the place of the first in the step's list of actions
+  template <class Trace>
+  static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
+                      [[maybe_unused]] int first) {
 #line 13 "../striker.fsc"
     ::striker_fsc::actions::GoToPose(robot);
-#line 113 "controller.hpp"
-  }
-
-  template <class Trace>
-  static int select(const ::striker_fsc::Robot& robot, Trace& trace, int& leaf) {
-    if (::striker_fsc::transitions::CloseEnoughT::check(robot, trace)) {
-      ::striker_fsc::transitions::CloseEnoughT::take(leaf);
-      return ::striker_fsc::transitions::CloseEnoughT::index;
-    }
-    return -1;
+#line 104 "controller.hpp"
   }
 };
 }  // namespace states
@@ -130,32 +112,45 @@ class Striker final : public ::fsc::Controller<::striker_fsc::Robot, Striker> {
   static constexpr int initial_leaf = 0;
   static constexpr int leaf_count = 3;
   static constexpr int transition_count = 3;
+  static constexpr bool decide_act = false;  // step order
 
   using ::fsc::Controller<Robot, Striker>::Controller;
 
-  // One step for the active leaf: actions of the chain outermost first, then transitions from
-  // the leaf outward (SPEC section 2). Returns the next leaf and the transition taken or -1.
+  // One step for the active leaf: actions of
+  // the chain outermost first, transitions from the leaf outward (SPEC section 2); a transition
+  // taken stores the next leaf. Returns the index of the transition taken or -1.
   template <class Trace>
-  static ::fsc::StepResult dispatch(int leaf, [[maybe_unused]] Robot& robot,
-                                    [[maybe_unused]] Trace& trace) {
+  int dispatch([[maybe_unused]] Trace& trace, [[maybe_unused]] double now,
+               [[maybe_unused]] bool given) {
+    [[maybe_unused]] Robot& robot = robot_;
+    int& leaf = leaf_;
     switch (leaf) {
       case 0: {  // SearchBallState
-        ::striker_fsc::states::SearchBallState::actions(robot);
-        int taken = ::striker_fsc::states::SearchBallState::select(robot, trace, leaf);
-        return {leaf, taken};
+        ::striker_fsc::states::SearchBallState::actions(robot, trace, 0);
+        if (::striker_fsc::transitions::BallKnownT::check(robot, trace)) {
+          leaf = 2;
+          return 0;
+        }
+        return -1;
       }
       case 1: {  // KickState
-        ::striker_fsc::states::KickState::actions(robot);
-        int taken = ::striker_fsc::states::KickState::select(robot, trace, leaf);
-        return {leaf, taken};
+        ::striker_fsc::states::KickState::actions(robot, trace, 0);
+        if (::striker_fsc::transitions::BallUnknownT::check(robot, trace)) {
+          leaf = 0;
+          return 1;
+        }
+        return -1;
       }
       case 2: {  // GoToBallState
-        ::striker_fsc::states::GoToBallState::actions(robot);
-        int taken = ::striker_fsc::states::GoToBallState::select(robot, trace, leaf);
-        return {leaf, taken};
+        ::striker_fsc::states::GoToBallState::actions(robot, trace, 0);
+        if (::striker_fsc::transitions::CloseEnoughT::check(robot, trace)) {
+          leaf = 1;
+          return 2;
+        }
+        return -1;
       }
       default:
-        return {leaf, -1};
+        return -1;
     }
   }
 
@@ -167,9 +162,9 @@ class Striker final : public ::fsc::Controller<::striker_fsc::Robot, Striker> {
     static constexpr const char* active2[] = {"GoToBallState", nullptr};
     static constexpr const char* actions2[] = {"GoToPose", nullptr};
     static constexpr ::fsc::LeafInfo table[] = {
-        {"SearchBallState", active0, actions0},
-        {"KickState", active1, actions1},
-        {"GoToBallState", active2, actions2},
+        {"SearchBallState", active0, actions0, false},
+        {"KickState", active1, actions1, false},
+        {"GoToBallState", active2, actions2, false},
     };
     return table[leaf];
   }

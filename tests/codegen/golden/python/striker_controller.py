@@ -104,12 +104,20 @@ class State_GoToBallState(State):
 
 
 # ---- the step ---------------------------------------------------------------------------------
-# Globals of a controller's own namespace: robot; do_ACTION, its actions; leaf, the active
-# leaf (an index of Striker.leaves); fail(exc), which says what failed.
+# Each controller runs the functions below over a copy of this module's globals in which these
+# names are its own (the values here are those before the first step):
+robot = None  # the robot
+leaf = 0  # the active leaf, an index of Striker.leaves
+do_SearchObject = None  # action SearchObject
+do_GoToPose = None  # action GoToPose
+do_Kick = None  # action Kick
+checked = None  # step_traced: the conditions checked, in order, with their values
+args = None  # step_traced: the arguments of each action of the step (None: it has none)
+fail = None  # fail(exception): says which action or condition failed
 
 
 def step(controller):
-    """One planner step; returns the id of the transition taken (None: none)."""
+    """One planner step; returns the transition taken or None."""
     global leaf
     try:
         if leaf == 0:  # SearchBallState
@@ -135,7 +143,7 @@ def step(controller):
 
 
 def step_traced(controller):
-    """One planner step, noting what a trace record shows; returns the id of the transition taken (None: none)."""
+    """One planner step noting what a trace record shows; returns the transition taken or None."""
     global leaf, checked, args
     checked = []
     try:
@@ -214,16 +222,16 @@ class Striker(Controller):
 
     # line of the steps above -> (kind, id, state that holds it), for failures
     sites = {
-        116: ("action", "SearchObject", "SearchBallState"),
-        117: ("transition", "BallKnownT", "SearchBallState"),
-        122: ("action", "Kick", "KickState"),
-        123: ("transition", "BallUnknownT", "KickState"),
-        128: ("action", "GoToPose", "GoToBallState"),
-        129: ("transition", "CloseEnoughT", "GoToBallState"),
-        143: ("action", "SearchObject", "SearchBallState"),
-        144: ("transition", "BallKnownT", "SearchBallState"),
-        151: ("action", "Kick", "KickState"),
-        152: ("transition", "BallUnknownT", "KickState"),
-        159: ("action", "GoToPose", "GoToBallState"),
-        160: ("transition", "CloseEnoughT", "GoToBallState"),
+        124: ("action", "SearchObject", "SearchBallState"),
+        125: ("transition", "BallKnownT", "SearchBallState"),
+        130: ("action", "Kick", "KickState"),
+        131: ("transition", "BallUnknownT", "KickState"),
+        136: ("action", "GoToPose", "GoToBallState"),
+        137: ("transition", "CloseEnoughT", "GoToBallState"),
+        151: ("action", "SearchObject", "SearchBallState"),
+        152: ("transition", "BallKnownT", "SearchBallState"),
+        159: ("action", "Kick", "KickState"),
+        160: ("transition", "BallUnknownT", "KickState"),
+        167: ("action", "GoToPose", "GoToBallState"),
+        168: ("transition", "CloseEnoughT", "GoToBallState"),
     }

@@ -9,6 +9,7 @@
 #define FSC_RUNTIME_HPP
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,13 +28,78 @@ namespace fsc {
 
 // ---- tracing hooks: the default costs nothing (empty inline functions) ----------------------
 
+// A trace hook is called only when it is on (if constexpr): without one, nothing of it is
+// compiled into the step. `enabled`: the conditions checked; `records_args`: the arguments
+// each action is given (SPEC section 8.2).
 struct NoTrace {
+  static constexpr bool enabled = false;
+  static constexpr bool records_args = false;
   static void checked(int /*transition*/, bool /*value*/) {}
+  template <class T>
+  static void arg(int /*action*/, const char* /*name*/, const T& /*value*/) {}
 };
 
-struct ExplainTrace {
+// The arguments of the actions of one step, as the JSON of the trace's "args".
+struct ArgsTrace {
+  static constexpr bool enabled = false;
+  static constexpr bool records_args = true;
+  std::vector<std::string> args;  // per action of the step: "" (none) or `"x": 1.5, ...`
+  static void checked(int /*transition*/, bool /*value*/) {}
+  template <class T>
+  void arg(int action, const char* name, const T& value) {
+    if (args.size() <= static_cast<std::size_t>(action)) args.resize(action + 1);
+    std::string& out = args[action];
+    if (!out.empty()) out += ", ";
+    out += '"';
+    out += name;
+    out += "\": ";
+    if constexpr (std::is_same_v<T, bool>) {
+      out += value ? "true" : "false";
+    } else if constexpr (std::is_integral_v<T>) {
+      out += std::to_string(value);
+    } else {
+      char buffer[32];
+      const auto end = std::to_chars(buffer, buffer + sizeof buffer, static_cast<double>(value));
+      out.append(buffer, end.ptr);
+    }
+  }
+};
+
+struct ExplainTrace : ArgsTrace {
+  static constexpr bool enabled = true;
   std::vector<std::pair<int, bool>> checks;
   void checked(int transition, bool value) { checks.emplace_back(transition, value); }
+};
+
+// The clock of a design that reads state.time or state.steps (SPEC section 8.1): the number
+// and time of the step, and per depth of the active chain the entry step and time of the
+// state there; `enter_from`: the depth from which the chain is still to be entered.
+template <int Depth>
+struct Clock {
+  std::int64_t step = -1;
+  double now = -HUGE_VAL;
+  std::int64_t entry_step[Depth] = {};
+  double entry_time[Depth] = {};
+  int enter_from = 0;
+
+  // A new step: its time is the host's, else step * period.
+  void tick(double host_now, bool given, double period) {
+    ++step;
+    const double t = given ? host_now : static_cast<double>(step) * period;
+    if (!(t >= now)) {
+      throw std::runtime_error("the time " + std::to_string(t) + " is before the last step's " +
+                               std::to_string(now) + " (a step's time never goes backwards)");
+    }
+    now = t;
+  }
+  // The states of the chain from enter_from on are entered in this step.
+  void enter() {
+    for (int d = enter_from; d < Depth; ++d) {
+      entry_step[d] = step;
+      entry_time[d] = now;
+    }
+    enter_from = Depth;
+  }
 };
 
 // ---- base classes ---------------------------------------------------------------------------
@@ -51,10 +118,10 @@ template <class Robot, class Derived>
 struct Transition {
   using robot_type = Robot;
 
-  template <class Trace>
-  static bool check(const Robot& robot, Trace& trace) {
-    const bool value = Derived::condition(robot);
-    trace.checked(Derived::index, value);
+  template <class Trace, class... Clock>
+  static bool check(const Robot& robot, Trace& trace, const Clock&... clock) {
+    const bool value = Derived::condition(robot, clock...);
+    if constexpr (Trace::enabled) trace.checked(Derived::index, value);
     return value;
   }
 
@@ -67,22 +134,18 @@ struct Transition {
   }
 };
 
-// What a controller's dispatch returns: the active leaf from the next step on, and the index
-// of the transition taken (-1: none).
-struct StepResult {
-  int leaf;
-  int taken;
-};
-
 // What the driver prints about a leaf: its id, the active chain and the actions run (lists
 // end with nullptr: plain constant data, no code to run or compile).
 struct LeafInfo {
   const char* id;
   const char* const* active;
   const char* const* actions;
+  bool has_args;  // an action there has parameters: the trace line has "args"
 };
 
-// The controller: Derived provides `initial_leaf`, `dispatch(int leaf, Robot&, Trace&)`,
+// The controller: Derived provides `initial_leaf`, `dispatch(Trace&, double now, bool given)`
+// (one step: runs the active leaf's actions, tries its transitions, stores the next leaf in
+// `leaf_` itself and returns the index of the transition taken or -1), `decide_act`,
 // `leaf_info(int)` and `transition_id(int)`.
 template <class Robot, class Derived>
 class Controller {
@@ -92,14 +155,11 @@ class Controller {
   explicit Controller(Robot& robot) : robot_(robot), leaf_(Derived::initial_leaf) {}
 
   // One planner step (SPEC section 2); returns the index of the transition taken, or -1.
-  // (dispatch takes the leaf by value and returns the next one with the transition, both in
-  // registers whether or not the compiler inlines it; the leaf is stored only when a
-  // transition was taken, as a hand-written switch does)
+  // (the switch of dispatch stores the next leaf where a transition is taken, as a
+  // hand-written switch does: nothing is packed, returned and tested in between)
   template <class Trace>
   int step(Trace& trace) {
-    const StepResult r = Derived::dispatch(leaf_, robot_, trace);
-    if (r.taken >= 0) leaf_ = r.leaf;
-    return r.taken;
+    return static_cast<Derived&>(*this).dispatch(trace, 0.0, false);
   }
 
   int step() {
@@ -107,11 +167,18 @@ class Controller {
     return step(trace);
   }
 
+  // A step at the host's time `now` (seconds; SPEC section 8.1): a design that reads
+  // state.time measures it from there instead of step * period.
+  template <class Trace>
+  int step_at(Trace& trace, double now) {
+    return static_cast<Derived&>(*this).dispatch(trace, now, true);
+  }
+
   void reset() { leaf_ = Derived::initial_leaf; }
   int leaf() const { return leaf_; }
   Robot& robot() { return robot_; }
 
- private:
+ protected:
   Robot& robot_;
   int leaf_;
 };
@@ -184,7 +251,10 @@ class JsonLine {
 
   // Stores every number or boolean of the object into the robot; nested objects give dotted
   // names (`{"ball": {"distance": 1}}` sets `ball.distance`).
-  void parse(SetField set, void* robot) {
+  // "@time" (SPEC section 8.1) is not a field: its number goes to `time` and `given`.
+  void parse(SetField set, void* robot, double* time = nullptr, bool* given = nullptr) {
+    time_ = time;
+    given_ = given;
     skip();
     object(std::string(), set, robot);
     skip();
@@ -194,6 +264,8 @@ class JsonLine {
  private:
   std::string_view s_;
   std::size_t p_ = 0;
+  double* time_ = nullptr;
+  bool* given_ = nullptr;
 
   [[noreturn]] void fail(const char* what) const {
     throw std::runtime_error(std::string(what) + " at column " + std::to_string(p_ + 1));
@@ -256,6 +328,13 @@ class JsonLine {
       } else {
         v = number();
       }
+      if (prefix.empty() && name == "@time") {
+        if (v.kind == Value::Bool || time_ == nullptr) fail("'@time' must be a number of seconds");
+        *time_ = v.as_double();
+        if (!std::isfinite(*time_)) fail("'@time' must be a finite number of seconds");
+        *given_ = true;
+        continue;
+      }
       store(set, robot, name, v);
     } while (eat(','));
     if (!eat('}')) fail("expected ',' or '}'");
@@ -294,13 +373,16 @@ struct Program {
   void* controller;
   SetField set;
   int (*leaf)(void* controller);
-  int (*step)(void* controller, ExplainTrace* explain);  // explain null: no tracing
+  bool decide_act;  // the line describes the leaf active after the step (SPEC 8.4)
+  // one step; the trace notes the arguments, and with explain the conditions; `given`: the
+  // inputs line gave the step's time `now`
+  int (*step)(void* controller, ExplainTrace& trace, bool explain, double now, bool given);
   const LeafInfo& (*leaf_info)(int leaf);
   const char* (*transition_id)(int transition);
 };
 
 inline void write_trace_line(std::ostream& out, const Program& p, long step, int leaf, int taken,
-                             const ExplainTrace* explain) {
+                             const ExplainTrace* explain, bool checked) {
   const LeafInfo& info = p.leaf_info(leaf);
   out << "{\"step\": " << step << ", \"state\": \"" << info.id << "\", \"active\": [";
   for (std::size_t k = 0; info.active[k] != nullptr; ++k) {
@@ -310,13 +392,23 @@ inline void write_trace_line(std::ostream& out, const Program& p, long step, int
   for (std::size_t k = 0; info.actions[k] != nullptr; ++k) {
     out << (k ? ", \"" : "\"") << info.actions[k] << '"';
   }
-  out << "], \"transition\": ";
+  out << "]";
+  if (info.has_args) {
+    out << ", \"args\": [";
+    std::size_t k = 0;
+    for (; info.actions[k] != nullptr; ++k) {
+      const bool given = explain != nullptr && k < explain->args.size();
+      out << (k ? ", {" : "{") << (given ? explain->args[k] : std::string()) << '}';
+    }
+    out << ']';
+  }
+  out << ", \"transition\": ";
   if (taken >= 0) {
     out << '"' << p.transition_id(taken) << '"';
   } else {
     out << "null";
   }
-  if (explain != nullptr) {
+  if (explain != nullptr && checked) {
     out << ", \"checked\": [";
     for (std::size_t k = 0; k < explain->checks.size(); ++k) {
       out << (k ? ", [\"" : "[\"") << p.transition_id(explain->checks[k].first) << "\", "
@@ -335,35 +427,44 @@ inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ost
   std::string line;
   long number = 0;
   bool more = true;
+  double last_time = -HUGE_VAL;
   for (long step = 0; steps < 0 || step < steps; ++step) {
+    double now = 0.0;
+    bool given = false;
     if (more) {
       more = false;
       while (std::getline(in, line)) {
         ++number;
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
         try {
-          JsonLine(line).parse(p.set, p.robot);
+          JsonLine(line).parse(p.set, p.robot, &now, &given);
+          if (given && now < last_time) {
+            throw std::runtime_error("'@time' goes backwards: " + std::to_string(now) +
+                                     " after " + std::to_string(last_time));
+          }
         } catch (const std::exception& e) {
           std::cerr << in_name << ":" << number << ": error: " << e.what() << "\n";
           return 2;
         }
+        if (given) last_time = now;
         more = true;
         break;
       }
       if (!more && steps < 0) break;  // without --steps: one step per input line
     }
-    const int leaf = p.leaf(p.controller);
+    const int before = p.leaf(p.controller);
     ExplainTrace trace;
     int taken = -1;
     try {
-      taken = p.step(p.controller, explain ? &trace : nullptr);
-    } catch (const UnsetField& e) {
+      taken = p.step(p.controller, trace, explain, now, given);
+    } catch (const std::runtime_error& e) {
       out.flush();
-      std::cerr << "error: step " << step << ": state " << p.leaf_info(leaf).id << ": "
+      std::cerr << "error: step " << step << ": state " << p.leaf_info(before).id << ": "
                 << e.what() << "\n";
       return 1;
     }
-    write_trace_line(out, p, step, leaf, taken, explain ? &trace : nullptr);
+    const int ran = p.decide_act ? p.leaf(p.controller) : before;
+    write_trace_line(out, p, step, ran, taken, &trace, explain);
   }
   out.flush();
   return 0;
@@ -409,9 +510,14 @@ int jsonl_main(int argc, char** argv) {
               return Set(*static_cast<Robot*>(r), name, value);
             },
             [](void* c) { return static_cast<C*>(c)->leaf(); },
-            [](void* c, ExplainTrace* explain) {
-              return explain != nullptr ? static_cast<C*>(c)->step(*explain)
-                                        : static_cast<C*>(c)->step();
+            C::decide_act,
+            [](void* c, ExplainTrace& trace, bool explain, double now, bool given) {
+              C& controller = *static_cast<C*>(c);
+              if (explain) {
+                return given ? controller.step_at(trace, now) : controller.step(trace);
+              }
+              ArgsTrace& args = trace;  // arguments only: the conditions stay unrecorded
+              return given ? controller.step_at(args, now) : controller.step(args);
             },
             &C::leaf_info,
             &C::transition_id};
