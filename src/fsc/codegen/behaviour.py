@@ -32,7 +32,7 @@ def state_names(language: str, depth: int) -> dict[str, str]:
     if language == "cpp":
         return {"time": f"fsc_clock.now - fsc_clock.entry_time[{depth}]",
                 "steps": f"fsc_clock.step - fsc_clock.entry_step[{depth}]"}
-    return {"time": f"now - entry_time_{depth}", "steps": f"k - entry_step_{depth}"}
+    return {"time": f"clock_now - entry_time_{depth}", "steps": f"k - entry_step_{depth}"}
 
 
 @dataclass

@@ -242,6 +242,7 @@ class Controller:
         before = ns["leaf"]
         traced = explain or self.has_args
         step = self._traced if traced else type(self).step
+        ns["args"] = None  # a step in a leaf without parameters leaves it so
         try:
             taken = (step(self) if now is None else step(self, now)) if self.clock \
                 else step(self)
