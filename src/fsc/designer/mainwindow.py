@@ -36,6 +36,7 @@ from PySide6.QtWidgets import (
 
 from fsc.designer import canvas_menu
 from fsc.designer.design_menu import DESIGN_ACTIONS, DESIGN_MENU, DESIGN_TOOLBAR
+from fsc.designer.disk_stamp import DiskStamp, changed_since
 from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
 from fsc.designer.items import GRID, snap
 from fsc.designer.panels import PANELS, Panel
@@ -269,6 +270,7 @@ class MainWindow(QMainWindow):
             self.undo_group.removeStack(old.undo_stack)
         self.document = document
         self._attached = document
+        self._disk_stamp: DiskStamp | None = None  # the file as this window last read it
         self.undo_group.addStack(document.undo_stack)
         self.undo_group.setActiveStack(document.undo_stack)
         if self.scene.document is not document:
@@ -374,6 +376,7 @@ class MainWindow(QMainWindow):
         finally:
             progress.close()
         self._remember(path)
+        self._disk_stamp = DiskStamp.of(path)
         repairs = [d for d in document.diagnostics() if d.line is not None]
         self.show_message(f"Opened {path}" + (f" ({len(repairs)} notes)" if repairs else ""))
         return True
@@ -406,12 +409,27 @@ class MainWindow(QMainWindow):
             path = path.with_suffix(".fsc")
         return self._save_to(path)
 
+    def ask_overwrite_changed(self, path: Path) -> bool:
+        answer = QMessageBox.question(
+            self, APP_NAME, f"{path.name} was changed on disk since this window opened or "
+            "saved it (another window or program wrote it).\n\nReplace it with this design? "
+            "(No leaves the file as it is; use Save As to keep both.)",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+            QMessageBox.StandardButton.No)
+        return answer == QMessageBox.StandardButton.Yes
+
     def _save_to(self, path: Path) -> bool:
+        same = self.document.path is not None and _same_file(path, self.document.path)
+        if same and changed_since(path, self._disk_stamp) and \
+                not self.ask_overwrite_changed(path):
+            self.show_message(f"Not saved: {path.name} changed on disk")
+            return False
         try:
             self.document.save(path)
         except (FscError, OSError) as exc:
             self.show_error(f"Cannot save {path}:\n{exc}\nThe file on disk is unchanged.")
             return False
+        self._disk_stamp = DiskStamp.of(path)
         self.autosaver.discard()
         self._remember(path)
         self._update_title()
@@ -526,6 +544,9 @@ class MainWindow(QMainWindow):
         window of its own, so restoring never closes the file the user asked for.
         "No" keeps the copy for next time; "Discard" deletes it."""
         pending = self.recovery_store.pending()
+        for problem in self.recovery_store.problems:  # said once: the file is set aside
+            self.show_message(f"A recovery file could not be read: {problem}")
+        self.recovery_store.problems.clear()
         restored: list[MainWindow] = []
         for number, recovery in enumerate(pending, 1):
             answer = self.ask_restore(recovery, number, len(pending))
@@ -568,6 +589,8 @@ class MainWindow(QMainWindow):
         document = Document(result.machine, recovery.original)
         document.undo_stack.resetClean()  # it differs from the file on disk: unsaved
         window._attach(document)
+        # the copy is meant to replace its original as that file is now
+        window._disk_stamp = DiskStamp.of(recovery.original) if recovery.original else None
         self.recovery_store.discard(recovery.key)
         window.autosaver.autosave()  # keep a copy until the user saves
         window.show_message(f"Restored {recovery.describe()}; save it to keep it")
