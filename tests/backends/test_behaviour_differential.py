@@ -1,20 +1,24 @@
-"""SPEC section 8 through the back ends: random designs that read ``state.time`` and
+"""SPEC section 8 through every back end: random designs that read ``state.time`` and
 ``state.steps`` at thresholds on and beside multiples of the period, give their actions typed
 parameters, run in either step order and get ``"@time"`` from their inputs or not, give the same
-trace (``args`` included) on the engine and on Qt SCXML running the exported document.
+trace (``args`` included; ``checked`` too, but on Qt SCXML) on the engine, the generated Python
+program, the generated C++ program and Qt SCXML running the exported document.
 
 Hypothesis draws the cases (helpers/behaviour_machines.py builds each from its seed, so a
-failure replays from the seed it prints). The same cases are meant for the generated Python
-and C++ programs as soon as their templates run section 8 (``run_backend`` and the C++ bundle
-of tests/codegen take them unchanged).
+failure replays from the seed it prints) for the engine, generated Python and Qt SCXML; the
+C++ of a batch of seeded cases is compiled as one program (tests/codegen/cpp_bundle.py).
 """
 
 from __future__ import annotations
+
+import sys
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from fsc.codegen.backends import run_backend
 from fsc.engine import Engine
 from fsc.io.scxml import export_scxml
 from helpers.behaviour_machines import BehaviourCase, behaviour_case
@@ -22,8 +26,11 @@ from helpers.behaviour_machines import BehaviourCase, behaviour_case
 pytest.importorskip("PySide6.QtScxml")
 from scxml.qt_runner import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
 
+sys.path.insert(0, str(Path(__file__).parents[1] / "codegen"))
+from cpp_bundle import build_bundle, run_bundle  # noqa: E402
+
 N_CASES = 24
-"""Seeded cases the generator check below looks at."""
+"""Seeded cases compiled into one C++ program, and looked at by the generator check."""
 
 
 def engine_trace(case: BehaviourCase) -> list[dict]:
@@ -67,9 +74,23 @@ def assert_same(name: str, case: BehaviourCase, expected: list[dict], got: list[
 @settings(max_examples=30, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2**31))
-def test_engine_and_qt_scxml_agree(seed: int) -> None:
+def test_engine_generated_python_and_qt_scxml_agree(seed: int, tmp_path_factory) -> None:
     case = behaviour_case(seed)
-    assert_same("Qt SCXML", case, without_checked(engine_trace(case)), qt_trace(case))
+    expected = engine_trace(case)
+    python = run_backend("python", case.machine, case.profile, case.inputs, len(case.inputs),
+                         None, explain=True, workdir=tmp_path_factory.mktemp("py"))
+    assert_same("generated Python", case, expected, python)
+    assert_same("Qt SCXML", case, without_checked(expected), qt_trace(case))
+
+
+def test_generated_cpp_agrees_with_every_other_backend(tmp_path: Path) -> None:
+    cases = [behaviour_case(seed) for seed in range(N_CASES)]
+    binary, namespaces = build_bundle([(c.machine, c.profile, None) for c in cases], tmp_path)
+    for case, ns in zip(cases, namespaces, strict=True):
+        expected = engine_trace(case)
+        cpp = run_bundle(binary, ns, case.inputs, len(case.inputs))
+        assert_same("generated C++", case, expected, cpp)
+        assert_same("Qt SCXML", case, without_checked(expected), qt_trace(case))
 
 
 def test_the_cases_reach_the_boundaries_they_are_made_for() -> None:
