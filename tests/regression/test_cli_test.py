@@ -4,12 +4,16 @@ JUnit XML; a run saved from the soccer simulator replays without the simulator."
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
 from recording import LINEBOT_INPUTS, copy_design
 
 from fsc.cli.main import cli
+
+TESTS = Path(__file__).resolve().parents[1]
+REPO = TESTS.parent
 
 
 def fsc(*args):
@@ -80,8 +84,6 @@ def test_a_broken_test_file_names_its_line(tmp_path):
 
 def test_a_run_saved_from_the_simulator_replays_without_it(tmp_path):
     pytest.importorskip("dm_control")
-    from conftest import REPO
-
     design = tmp_path / "striker.fsc"
     design.write_text((REPO / "examples" / "striker.fsc").read_text())
     test = tmp_path / "striker.tests" / "seed2.jsonl"
@@ -99,8 +101,6 @@ def test_a_run_saved_from_the_simulator_replays_without_it(tmp_path):
 
 
 def test_a_changed_action_argument_fails_on_the_arguments(tmp_path):
-    from conftest import TESTS
-
     source = TESTS / "data" / "behaviour"
     for name in ("params_declared.fsc", "params_declared.inputs.jsonl", "clock.platform.toml"):
         (tmp_path / name).write_text((source / name).read_text())
