@@ -372,3 +372,32 @@ def test_arrow_labels_show_the_condition_on_demand(window, tmp_path):
     assert arrow._label.startswith("Go (1): robot.")
     window.view.centerOn(200, 0)
     window.view.viewport().grab().save(str(tmp_path / "labels.png"))
+
+
+def test_labels_keep_clear_of_each_other_and_of_titles(window, tmp_path):
+    doc = window.document
+    doc.add_state(0, 0, state_id="West")
+    doc.add_state(400, 0, state_id="East")
+    doc.add_state(200, -240, state_id="North")
+    doc.add_state(200, 240, state_id="South")
+    doc.add_transition("West", "East", transition_id="Across")
+    doc.add_transition("North", "South", transition_id="Down")  # both midpoints at (200, 0)
+    doc.add_state(700, 0, state_id="Box")
+    doc.add_state(700, 80, parent_id="Box", state_id="Kid")
+    doc.resize_state("Box", 220, 220)
+    doc.add_action("Box", "SearchObject")
+    doc.add_action("Box", "TurnHead")
+    doc.rename("Box", "AVeryLongContainerName")
+    scene = window.scene
+    across = scene.transition_items["Across"].label_rect()
+    down = scene.transition_items["Down"].label_rect()
+    assert not across.intersects(down)
+    # a state dropped on a container's title bar lands below it
+    doc.add_state(1100, 0, state_id="Late")
+    title = scene.state_rect("AVeryLongContainerName")
+    drag(window, state_centre(window, "Late"), (title.center().x() + 40, title.top() + 12))
+    assert doc.machine.parent_of("Late").id == "AVeryLongContainerName"
+    assert scene.state_rect("Late").top() >= scene.state_rect(
+        "AVeryLongContainerName").top() + 26
+    window.view.centerOn(450, 0)
+    window.view.viewport().grab().save(str(tmp_path / "labels_and_titles.png"))

@@ -144,6 +144,7 @@ class StateItem(QGraphicsItem):
         """The preview of the design this state reuses (``src=``), or None."""
         self.drop_mark = False
         """True while dragged states would be nested in this one on release."""
+        self._title_rest = QRectF()
         self.marks: tuple = ()
         """The diagnostics about this state (the scene sets them): a badge and the tooltip."""
 
@@ -260,8 +261,20 @@ class StateItem(QGraphicsItem):
             painter.drawRoundedRect(box, 10, 10)
         painter.setPen(TEXT)
         painter.setFont(TITLE_FONT)
-        painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
-                         Qt.AlignmentFlag.AlignCenter, self.element_id)
+        title_box = self.title_rect().adjusted(8, 0, -8, 0)
+        if self._composite and self._actions:
+            # the id on the left, the container's own actions after it in what room is left
+            # (cut with an ellipsis: a narrow container's title and actions never overlap)
+            name = QFontMetricsF(TITLE_FONT).elidedText(
+                self.element_id, Qt.TextElideMode.ElideRight, title_box.width() * 0.6)
+            painter.drawText(title_box,
+                             Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft, name)
+            used = QFontMetricsF(TITLE_FONT).horizontalAdvance(name) + 12
+            self._title_rest = title_box.adjusted(used, 0, 0, 0)
+        else:
+            name = QFontMetricsF(TITLE_FONT).elidedText(
+                self.element_id, Qt.TextElideMode.ElideRight, title_box.width())
+            painter.drawText(title_box, Qt.AlignmentFlag.AlignCenter, name)
         if self._initial:
             self._paint_initial_marker(painter)
         colour = worst_mark(self.marks)
@@ -284,9 +297,11 @@ class StateItem(QGraphicsItem):
                 y += ACTION_H
         elif lines:
             # a container lists its own actions in its title bar, after the id
-            painter.drawText(self.title_rect().adjusted(8, 0, -8, 0),
-                             Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
-                             ", ".join(self._actions))
+            rest = self._title_rest
+            text = QFontMetricsF(SMALL_FONT).elidedText(
+                ", ".join(self._actions), Qt.TextElideMode.ElideRight, rest.width())
+            painter.drawText(rest, Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
+                             text)
 
     def _paint_include(self, painter: QPainter, box: QRectF, pen: QPen, active: bool) -> None:
         """A composite drawn from another file: a dashed border, a hatched body and the
@@ -485,19 +500,25 @@ class TransitionItem(QGraphicsItem):
         h = metrics.height() + 2
         self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
         scene.set_label_home(self.element_id, self._label_rect)
-        if start is not None and scene.label_hidden(self._label_rect, self._base_z):
-            # the middle of the arrow runs under a state: the label moves along the arrow to
-            # where it can be read; with no such place (a short arrow, from a child to its own
-            # container...) the arrow is drawn over the states instead
-            for t in (0.3, 0.7, 0.18, 0.82):
-                at = path.pointAtPercent(t)
-                rect = QRectF(at.x() - w / 2, at.y() - h / 2, w, h)
-                if not scene.label_hidden(rect, self._base_z):
-                    self._label_rect = rect
+        if start is not None:
+            # the label goes to the first place along the arrow where no state covers it and
+            # no other label or container title is in the way; a place that is only crowded
+            # beats one under a state; with no readable place at all (a short arrow, from a
+            # child to its own container...) the arrow is drawn over the states instead
+            readable: list[QRectF] = []
+            for rect in self._label_places(path, w, h):
+                if scene.label_hidden(rect, self._base_z):
+                    continue
+                if not scene.label_crowded(rect, self.element_id):
+                    readable.insert(0, rect)
                     break
+                readable.append(rect)
+            if readable:
+                self._label_rect = readable[0]
             else:
                 self._base_z = OVER_STATES
                 self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
+        scene.set_label_spot(self.element_id, self._label_rect)
         # the hit shape (a stroke around the path) is built on first use: most arrows of a big
         # design are never hovered or clicked
         self._shape = None
@@ -516,6 +537,13 @@ class TransitionItem(QGraphicsItem):
             self.marks = marks
             self.setToolTip(self._tip + marks_text(marks))
             self.update()
+
+    def _label_places(self, path: QPainterPath, w: float, h: float):
+        """The label's middle place first, then others along the arrow."""
+        yield QRectF(self._label_rect)
+        for t in (0.3, 0.7, 0.18, 0.82, 0.4, 0.6):
+            at = path.pointAtPercent(t)
+            yield QRectF(at.x() - w / 2, at.y() - h / 2, w, h)
 
     def shift(self, dx: float, dy: float) -> None:
         """Move the whole arrow by (dx, dy): both its ends moved by that much (the drawing

@@ -211,6 +211,7 @@ class DiagramScene(QGraphicsScene):
         self._marks_timer.timeout.connect(self.refresh_marks)
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
+        self._label_spots = RectGrid()
         self._syncing_selection = False
         self._mode = self.SELECT
         self._gesture: dict | None = None
@@ -312,6 +313,21 @@ class DiagramScene(QGraphicsScene):
     def label_hidden(self, rect: QRectF, z: float) -> bool:
         """Whether a state drawn over an arrow at z value ``z`` covers ``rect`` (its label)."""
         return self._state_grid.any_above(rect, self._z_of, z)
+
+    def label_crowded(self, rect: QRectF, transition_id: str) -> bool:
+        """Whether another arrow's label or a container's title is where ``rect`` is."""
+        if any(other != transition_id for other in self._label_spots.meeting(rect)):
+            return True
+        for state_id in self._state_grid.meeting(rect):
+            if self._states[state_id].is_composite:
+                box = self._rects[state_id]
+                if QRectF(box.left(), box.top(), box.width(), TITLE_H).intersects(rect):
+                    return True
+        return False
+
+    def set_label_spot(self, transition_id: str, rect: QRectF) -> None:
+        """Where a transition's label is drawn (other labels keep out of it)."""
+        self._label_spots.put(transition_id, rect)
 
     def set_label_home(self, transition_id: str, rect: QRectF) -> None:
         """Where a transition's label sits when nothing covers it (kept to find the labels a
@@ -425,6 +441,7 @@ class DiagramScene(QGraphicsScene):
         for tid in [i for i in self.transition_items if i not in self._trans]:
             self.removeItem(self.transition_items.pop(tid))
             self._label_grid.discard(tid)
+            self._label_spots.discard(tid)
         # re-sync only the items whose drawing inputs changed: a structural edit of a big
         # design then costs a walk over the model, not a redraw of every item
         signatures: dict[str, tuple] = {}
@@ -519,11 +536,14 @@ class DiagramScene(QGraphicsScene):
         edges: set[str] = set()
         for state_id in touched:
             edges |= self._adjacent.get(state_id, set())
+        nearby: set[str] = set()
         if len(touched) <= self.LABEL_RECHECK_LIMIT:
             # labels whose place a moved state covered, or covers now, are placed again (a
             # move of very many states leaves the other arrows' labels where they are)
             for rect in itertools.chain(before.values(), (self._rects[i] for i in touched)):
-                edges |= self._label_grid.meeting(rect)
+                nearby |= self._label_grid.meeting(rect)
+        for tid in nearby - edges:
+            self.transition_items[tid].sync(self)
         for tid in edges:
             arrow = self.transition_items[tid]
             source, transition = self._trans[tid][:2]
@@ -531,11 +551,14 @@ class DiagramScene(QGraphicsScene):
                 source.id, transition.target}
             steps = {shift.get(i, (0.0, 0.0)) for i in ends}
             step = steps.pop() if len(steps) == 1 else None
-            if step is not None and step != (0.0, 0.0):
+            if step == (0.0, 0.0):
+                continue  # its ends are where they were drawn (a drag's preview put them)
+            if step is not None:
                 arrow.shift(*step)
                 self._label_grid.put(tid, arrow.label_rect())
+                self._label_spots.put(tid, arrow.label_rect())
             else:
-                arrow.sync(self)  # an end moved alone, resized, or a state near its label
+                arrow.sync(self)  # an end moved alone, or was resized
 
     # ---- arrow labels ----------------------------------------------------------------------
 
@@ -950,8 +973,6 @@ class DiagramScene(QGraphicsScene):
             return None, (f"Cannot drop onto {under.element_id}: only a composite state "
                           "takes states inside it")
         container = under.element_id if under is not None else None
-        if container is not None and self._title_at(container, pos):
-            container = self._parent[container]
         for state_id in g["origins"]:
             old = self._parent[state_id]
             if container != old and self.is_initial(state_id):
@@ -959,10 +980,6 @@ class DiagramScene(QGraphicsScene):
                 return None, (f"{state_id} is {where} initial state: make another state "
                               "initial before moving it out")
         return container, None
-
-    def _title_at(self, state_id: str, pos: QPointF) -> bool:
-        rect = self._rects[state_id]
-        return rect.top() <= pos.y() <= rect.top() + TITLE_H
 
     def _show_drop_target(self, g: dict, pos: QPointF) -> None:
         container, refusal = self._drop_target(g, pos)
@@ -999,6 +1016,12 @@ class DiagramScene(QGraphicsScene):
             self._relayout(set(g["origins"]))
             self.message.emit(refusal + " (the states went back)")
             return
+        if container is not None:
+            # not on the container's title bar, where the drop would hide its name
+            limit = self._rects[container].top() + TITLE_H + GRID
+            low = min(self._rects[i].top() for i in g["origins"])
+            if low < limit:
+                dy += snap(limit - low + GRID / 2)
         positions = {i: (x + dx, y + dy) for i, (x, y) in g["origins"].items()}
         parents = {i: container for i in g["origins"] if self._parent[i] != container}
         try:
