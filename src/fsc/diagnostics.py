@@ -11,6 +11,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from enum import StrEnum
 
+from fsc.quoting import shorten
+
 
 class Severity(StrEnum):
     ERROR = "error"
@@ -46,7 +48,7 @@ class Diagnostic:
         """``FILE:LINE:COL: severity: message`` (SPEC section 7); missing parts are left out."""
         where = ":".join(str(p) for p in (self.file, self.line, self.column) if p is not None)
         prefix = f"{where}: " if where else ""
-        return f"{prefix}{self.severity}: {self.message}"
+        return f"{prefix}{self.severity}: {shorten(self.message)}"
 
     def __str__(self) -> str:
         return self.format()

@@ -104,3 +104,15 @@ def test_a_design_file_name_that_is_not_utf8(tmp_path):
     if shutil.which("g++") and shutil.which("make"):  # the #line name compiles as written
         done = subprocess.run(["make"], cwd=tmp_path / "out", capture_output=True, check=False)
         assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_a_megabyte_id_is_not_echoed_whole(tmp_path):
+    big = "x" * 1_000_000
+    path = tmp_path / "m.fsc"
+    path.write_text(DESIGN.format(cond="robot.go", platform="").replace(
+        'id="T"', f'id="T{big}-"').replace('target="B"', f'target="B{big}"'),
+        encoding="utf-8")
+    result = run("check", str(path))
+    assert result.exit_code == 1
+    lines = [line for line in result.output.splitlines() if "error:" in line]
+    assert lines and all(len(line) < 400 for line in lines)
