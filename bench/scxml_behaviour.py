@@ -6,7 +6,7 @@ Run: ``QT_QPA_PLATFORM=offscreen .venv/bin/python bench/scxml_behaviour.py [--qu
 
 Both documents are checked first against the engine (same states, same arguments). A step is
 the whole host round trip (assign ``robot`` and ``fsc_now``, raise ``fsc.step``, let Qt run the
-macrostep and deliver the events), the way tests/scxml/qt_runner.py, the test suite's host,
+macrostep and deliver the events), the way tests/helpers/qt_scxml.py, the test suite's host,
 does it; figures are the best of several repeats.
 """
 
@@ -24,7 +24,7 @@ from fsc.io.fsc_format import read_fsc_bytes
 from fsc.io.scxml import export_scxml
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
-from scxml.qt_runner import QtScxmlRun  # noqa: E402  (the suite's host of the contract)
+from helpers.qt_scxml import QtScxmlRun  # noqa: E402  (the suite's host of the contract)
 
 
 def lines(rows) -> list[dict]:

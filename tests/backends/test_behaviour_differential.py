@@ -24,7 +24,7 @@ from fsc.io.scxml import export_scxml
 from helpers.behaviour_machines import BehaviourCase, behaviour_case
 
 pytest.importorskip("PySide6.QtScxml")
-from scxml.qt_runner import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
+from helpers.qt_scxml import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "codegen"))
 from cpp_bundle import build_bundle, run_bundle  # noqa: E402

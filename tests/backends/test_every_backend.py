@@ -32,7 +32,7 @@ from fsc.platform import load_profile
 from fsc.trace import read_inputs
 
 pytest.importorskip("PySide6.QtScxml")
-from scxml.qt_runner import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
+from helpers.qt_scxml import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
 
 TESTS = Path(__file__).parents[1]
 REPO = TESTS.parent

@@ -22,7 +22,7 @@ from fsc.platform import load_profile
 from helpers.machines import random_machine
 
 pytest.importorskip("PySide6.QtScxml")
-from scxml.qt_runner import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
+from helpers.qt_scxml import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
 
 DATA = Path(__file__).parents[1] / "data"
 

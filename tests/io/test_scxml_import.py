@@ -214,7 +214,7 @@ def test_unicode_and_duplicate_ids_become_unique_identifiers() -> None:
 def test_every_corpus_file_imports_or_is_refused() -> None:
     if not CORPUS.exists():
         pytest.skip("corpus not present")
-    from scxml.corpus_report import import_all
+    from helpers.scxml_corpus import import_all
 
     outcomes = import_all(CORPUS)
     assert len(outcomes) >= 270

@@ -21,7 +21,7 @@ from fsc.io.scxml import export_scxml
 from helpers.behaviour import CASES, Case
 
 pytest.importorskip("PySide6.QtScxml")
-from scxml.qt_runner import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
+from helpers.qt_scxml import QtScxmlRun  # noqa: E402  (after the skip: needs PySide6-Addons)
 
 CAVEAT = {"params_after_action": "an argument reads what an earlier action of its step "
                                  "changed: SCXML sends the actions before the host runs them"}

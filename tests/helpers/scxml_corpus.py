@@ -1,6 +1,6 @@
 """Import every file of the SCXML corpus and summarise per group (docs/corpus-import.md).
 
-Run as a script to print the Markdown table: ``.venv/bin/python tests/scxml/corpus_report.py``.
+Run as a script to print the Markdown table: ``.venv/bin/python tests/helpers/scxml_corpus.py``.
 """
 
 from __future__ import annotations

@@ -1,1 +1,0 @@
-"""SCXML export/import tests and the Qt SCXML differential test."""
