@@ -11,6 +11,7 @@ C++ of a batch of seeded cases is compiled as one program (tests/codegen/cpp_bun
 
 from __future__ import annotations
 
+import random
 import sys
 from pathlib import Path
 
@@ -18,6 +19,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from fsc.app.design import open_design
 from fsc.codegen.backends import run_backend
 from fsc.engine import Engine
 from fsc.io.scxml import export_scxml
@@ -109,3 +111,53 @@ def test_the_cases_reach_the_boundaries_they_are_made_for() -> None:
         p = c.profile.period
         off += any((k * p - e * p) != (k - e) * p for k in range(30) for e in range(k))
     assert off  # some periods round: the subtraction is what SPEC 8.1 says, not a product
+
+
+EXAMPLES = Path(__file__).parents[2] / "examples" / "behaviour"
+DESIGNS = sorted(EXAMPLES.glob("*.fsc"))
+
+
+@pytest.fixture(scope="module")
+def examples_bundle(tmp_path_factory):
+    """The bundled designs' generated C++ in one program: (binary, {design stem: namespace})."""
+    opened = [open_design(path) for path in DESIGNS]
+    binary, namespaces = build_bundle([(o.machine, o.profile, o.path) for o in opened],
+                                      tmp_path_factory.mktemp("examples-cpp"))
+    return binary, {path.stem: ns for path, ns in zip(DESIGNS, namespaces, strict=True)}
+
+
+@pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.stem)
+def test_the_bundled_behaviour_designs_run_the_same_everywhere(path: Path, tmp_path,
+                                                               examples_bundle) -> None:
+    """The soccer designs written in behaviour language 2 (arguments, timeouts, decide-act, a
+    reused get-up), opened as the command line opens them (includes resolved), on seeded
+    random robot inputs: generated Python, generated C++ and Qt SCXML print the engine's
+    trace."""
+    opened = open_design(path)
+    assert opened.ok, opened.diagnostics
+    rng = random.Random(path.stem)
+    fields = opened.profile.fields
+    inputs = [{name: (rng.random() < 0.5) if f.type == "bool"
+               else rng.randint(-3, 3) if f.type == "int" else round(rng.uniform(-4, 4), 2)
+               for name, f in fields.items() if k == 0 or rng.random() < 0.3}
+              for k in range(60)]
+    engine = Engine(opened.machine, profile=opened.profile, explain=True)
+    expected = [r.to_json_dict() for r in engine.run(inputs=inputs)]
+    assert len({line["transition"] for line in expected}) > 2  # the inputs move it about
+    case = BehaviourCase(opened.machine, opened.profile, inputs, seed=-1)
+    python = run_backend("python", opened.machine, opened.profile, inputs, len(inputs), path,
+                         explain=True, workdir=tmp_path)
+    assert_same("generated Python", case, expected, python)
+    binary, namespaces = examples_bundle
+    cpp = run_bundle(binary, namespaces[path.stem], inputs, len(inputs))
+    assert_same("generated C++", case, expected, cpp)
+    robot = {name: f.initial for name, f in fields.items()}
+    run = QtScxmlRun(export_scxml(opened.as_read, opened.profile, design_path=path))
+    try:
+        got = []
+        for line in inputs:
+            robot.update(line)
+            got.append(run.step(robot))
+    finally:
+        run.close()
+    assert_same("Qt SCXML", case, without_checked(expected), got)
