@@ -401,3 +401,39 @@ def test_labels_keep_clear_of_each_other_and_of_titles(window, tmp_path):
         "AVeryLongContainerName").top() + 26
     window.view.centerOn(450, 0)
     window.view.viewport().grab().save(str(tmp_path / "labels_and_titles.png"))
+
+
+def test_zoom_to_selection_shows_the_selected_states_large(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Here")
+    doc.add_state(5000, 3000, state_id="Far")
+    window.view.fit()
+    doc.select(["Far"])
+    window.actions["zoom_selection"].trigger()
+    view = window.view
+    visible = view.mapToScene(view.viewport().rect()).boundingRect()
+    assert visible.contains(window.scene.state_rect("Far"))
+    assert not visible.intersects(window.scene.state_rect("Here"))
+    assert view.zoom() > 1.0
+
+
+def test_help_lists_every_shortcut_and_opens_the_guide(window, monkeypatch):
+    from PySide6.QtCore import QUrl
+    from PySide6.QtGui import QDesktopServices
+    from PySide6.QtWidgets import QDialog, QTableWidget
+
+    from fsc.designer import help_menu
+
+    opened: list[QUrl] = []
+    monkeypatch.setattr(QDesktopServices, "openUrl", lambda url: opened.append(url) or True)
+    titles = [a.text().replace("&", "") for a in window.menuBar().actions()]
+    assert titles[-1] == "Help"
+    window.actions["shortcuts"].trigger()
+    dialog = window.findChild(QDialog, "shortcutsDialog")
+    table = dialog.findChild(QTableWidget)
+    rows = {table.item(r, 0).text(): table.item(r, 1).text() for r in range(table.rowCount())}
+    assert rows["Undo"] and rows["Auto Layout"] == "Ctrl+Shift+L" and "Draw a transition" in \
+        rows.values()
+    dialog.close()
+    window.actions["guide"].trigger()
+    assert opened and opened[0].toLocalFile() == str(help_menu.GUIDE)

@@ -318,10 +318,21 @@ def test_zoom_by_wheel_and_shortcuts_and_fit(window):
     view = window.view
     z0 = view.zoom()
     centre = QPointF(view.viewport().rect().center())
-    wheel = QWheelEvent(centre, QPointF(view.mapToGlobal(centre.toPoint())), QPoint(0, 0),
-                        QPoint(0, 120), Qt.MouseButton.NoButton, Qt.KeyboardModifier.NoModifier,
-                        Qt.ScrollPhase.NoScrollPhase, False)
-    QApplication.sendEvent(view.viewport(), wheel)
+
+    def wheel(modifiers):
+        event = QWheelEvent(centre, QPointF(view.mapToGlobal(centre.toPoint())), QPoint(0, 0),
+                            QPoint(0, -120), Qt.MouseButton.NoButton, modifiers,
+                            Qt.ScrollPhase.NoScrollPhase, False)
+        QApplication.sendEvent(view.viewport(), event)
+
+    # the wheel scrolls (as in most editors and with a touchpad), Ctrl+wheel zooms
+    top = view.verticalScrollBar().value()
+    wheel(Qt.KeyboardModifier.NoModifier)
+    assert view.zoom() == z0 and view.verticalScrollBar().value() > top
+    wheel(Qt.KeyboardModifier.ControlModifier)
+    assert view.zoom() == pytest.approx(z0 / 1.2)
+    window.actions["zoom_in"].trigger()
+    window.actions["zoom_in"].trigger()
     assert view.zoom() == pytest.approx(z0 * 1.2)
     window.actions["zoom_out"].trigger()
     window.actions["zoom_out"].trigger()

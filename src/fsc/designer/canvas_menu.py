@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QPoint, QPointF, QRectF
-from PySide6.QtGui import QAction, QActionGroup
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QApplication, QMenu
 
 from fsc.designer.document import CLIPBOARD_MIME
@@ -30,6 +30,12 @@ def install(window: MainWindow) -> None:
     """Context menus on the window's canvas; Arrow Labels in its View menu."""
     window.scene.contextMenuRequested.connect(
         lambda element, pos, screen: show_menu(window, element, pos, screen))
+    zoom = QAction("Zoom to &Selection", window)
+    zoom.setShortcut(QKeySequence("Ctrl+2"))
+    zoom.setStatusTip("Show the selected states and transitions as large as they fit")
+    zoom.triggered.connect(lambda checked=False: zoom_to_selection(window))
+    window.actions["zoom_selection"] = zoom
+    window.menus["view"].insertAction(window.actions["fit"], zoom)
     labels = window.menus["view"].addMenu("Arrow &Labels")
     labels.setObjectName("arrowLabelsMenu")
     group = QActionGroup(labels)
@@ -41,6 +47,21 @@ def install(window: MainWindow) -> None:
         group.addAction(action)
         labels.addAction(action)
         window.actions[f"labels_{mode}"] = action
+
+
+def zoom_to_selection(window: MainWindow) -> bool:
+    """Zoom the canvas to the selected elements; False when nothing is selected."""
+    scene = window.scene
+    rect = QRectF()
+    for element_id in window.document.selected_ids():
+        item = scene.state_items.get(element_id) or scene.transition_items.get(element_id)
+        if item is not None:
+            rect = rect.united(item.sceneBoundingRect())
+    if rect.isEmpty():
+        window.show_message("Select states or transitions to zoom to")
+        return False
+    window.view.zoom_to(rect)
+    return True
 
 
 def show_menu(window: MainWindow, element_id: str, pos: QPointF, screen: QPoint) -> QMenu:

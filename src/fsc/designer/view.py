@@ -98,10 +98,21 @@ class DiagramView(QGraphicsView):
         super().mouseReleaseEvent(event)
 
     def wheelEvent(self, event: QWheelEvent) -> None:
+        # as in most editors: the wheel (and a touchpad's two fingers) scrolls, Ctrl+wheel
+        # (and a pinch, which Qt sends as Ctrl+wheel) zooms under the pointer
         delta = event.angleDelta().y()
-        if delta == 0:
+        if delta == 0 or not event.modifiers() & Qt.KeyboardModifier.ControlModifier:
             super().wheelEvent(event)
             return
         # one notch (120) is one zoom step; touchpads send smaller deltas
         self.set_zoom(self.zoom() * STEP ** (delta / 120.0))
         event.accept()
+
+    def zoom_to(self, rect: QRectF) -> None:
+        """Show ``rect`` (scene units) as large as fits, within the zoom range."""
+        if rect.isEmpty():
+            return
+        self.fitInView(rect.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
+        self.set_zoom(min(MAX_ZOOM / 4, max(MIN_ZOOM, self.zoom())))
+        self.centerOn(rect.center())
+        self.zoomChanged.emit(self.zoom())
