@@ -51,6 +51,8 @@ def test_generate_then_build_the_example_from_the_window(qtbot, striker, striker
     text = panel.output.toPlainText()
     assert "$ make" in text and "g++" in text  # streamed lines, in order
     assert text.index("$ make") < text.index("g++")
+    command_line = next(line for line in text.splitlines() if line.startswith("$ make"))
+    assert "command of platform profile 'soccer'" in command_line  # says whose it runs
     assert (out / "striker").is_file()
     assert panel.diagnostic_items() == []
     assert striker.docks["build"].isVisible()

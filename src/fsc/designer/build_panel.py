@@ -58,7 +58,14 @@ def run_job(kind: str, design: Path, emit: Callable[[str], None],
     """Generate (and, for ``build``, build) ``design`` through :mod:`fsc.app.codegen`, as the
     command line does; Qt-free.
     Output lines go to ``emit`` as they come; ``on_build`` receives the running Build."""
-    from fsc.app.codegen import Stop, build_command, generate, prepare, report
+    from fsc.app.codegen import (
+        Stop,
+        build_command,
+        build_command_origin,
+        generate,
+        prepare,
+        report,
+    )
     from fsc.codegen import Build
 
     try:
@@ -79,7 +86,7 @@ def run_job(kind: str, design: Path, emit: Callable[[str], None],
     command, cwd = build_command(prepared, generated)
     if not command.strip():
         return JobResult(kind, "ok", "the target has nothing to build", machine=prepared.machine)
-    emit(f"$ {command}  (in {cwd})")
+    emit(f"$ {command}  (in {cwd}; {build_command_origin(prepared)})")
     build = Build(command, cwd, design_path=prepared.design, machine=prepared.machine)
     if on_build is not None:
         on_build(build)
