@@ -16,9 +16,8 @@ engine and refuses to step until the design can run again or the run is reset.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from fsc.errors import FscError
 from fsc.run.sources import RobotSource
@@ -32,8 +31,9 @@ class RunBlocked(FscError):
     """The run cannot go on with the design as it is now; the message says why."""
 
 
-@dataclass(frozen=True)
-class StepOutcome:
+class StepOutcome(NamedTuple):
+    """What one step came to (a tuple: made once per step, it must cost next to nothing)."""
+
     record: StepRecord | None
     """The step's trace record; None when the source had nothing left."""
     breakpoint: str | None = None
