@@ -210,9 +210,9 @@ def recorder_for(machine: Machine, profile: Any) -> InputRecorder:
     design's conditions read)."""
     if profile is not None:
         return InputRecorder(list(profile.fields))
-    from fsc.run.sources import design_fields
+    from fsc.conditions.fields import infer_fields
 
-    return InputRecorder(list(design_fields(machine)))
+    return InputRecorder(list(infer_fields(machine)))
 
 
 class TestRefused(FscError):

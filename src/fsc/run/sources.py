@@ -13,24 +13,17 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from fsc.conditions.fields import infer_fields
 from fsc.errors import FscError
 from fsc.run.simulator import BuildEngine, Episode, Simulator, get_simulator
 from fsc.trace import TIME_KEY, InputRobot, read_inputs
 
 __all__ = ["BuildEngine", "ManualSource", "RecordedSource", "RobotSource", "SimulatorSource",
-           "SourceError", "design_fields"]
+           "SourceError"]
 
 
 class SourceError(FscError):
     """A robot source that cannot start or go on (a missing simulator, a bad input line)."""
-
-
-def design_fields(machine) -> dict[str, str]:
-    """For a design without a platform: the robot fields its conditions read, with the type
-    their use implies, in first-use order (:func:`fsc.conditions.infer_fields`)."""
-    from fsc.conditions.fields import infer_fields
-
-    return infer_fields(machine)
 
 
 class RobotSource:
@@ -75,7 +68,7 @@ class ManualSource(RobotSource):
     def open(self, machine, profile, build_engine: BuildEngine):
         if profile is None:
             # no platform: the fields the conditions read, so the user can set them
-            fields = design_fields(machine)
+            fields = infer_fields(machine)
             if self.robot is None or self._profile is not None or fields != self._fields:
                 self.robot = InputRobot(fields)
                 self._fields = fields
