@@ -35,7 +35,6 @@ def test_soccer_has_what_the_paper_and_a_soccer_robot_need():
     assert soccer.fields["ball.distance"].initial == 10.0
     assert soccer.fields["fallen"].initial is False
     assert (soccer.target, soccer.output, soccer.build_command) == ("cpp", "generated", "make")
-    assert soccer.target_dir is None
 
 
 def test_load_by_path_relative_to_the_design(tmp_path):
@@ -46,7 +45,7 @@ def test_load_by_path_relative_to_the_design(tmp_path):
     a = load_profile("robots/mine.platform.toml", design_path=design)
     b = load_profile("robots/mine", design_path=design)  # the suffix may be left out
     assert a == b and a.name == "mine"
-    assert a.target_dir == tmp_path / "robots" / "templates"
+    assert a.target == "templates" and a.path == tmp_path / "robots" / "mine.platform.toml"
     assert a.codegen["header"] == "mine.hpp"  # unknown [codegen] keys are kept
 
 

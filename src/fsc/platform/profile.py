@@ -51,7 +51,6 @@ from fsc.reserved import ROBOT_ATTRIBUTES, reserved_in
 from fsc.suggest import did_you_mean
 from fsc.values import TYPE_DEFAULTS, TYPES, value_type
 
-BUILTIN_TARGETS = ("cpp", "python")
 SUFFIX = ".platform.toml"
 _ARTICLE = {"bool": "a", "int": "an", "float": "a"}
 _TOP_KEYS = ("name", "description", "period", "robot", "constants", "functions", "actions",
@@ -153,7 +152,8 @@ class Profile:
     """The profile's own functions and the built-in ones (``FunctionDecl.builtin``)."""
     actions: dict[str, ActionDecl] = field(default_factory=dict)
     target: str = "cpp"
-    """``cpp``, ``python`` or a template folder (see :attr:`target_dir`)."""
+    """A built-in target's name or a template folder relative to the profile file (both
+    resolved by :func:`fsc.codegen.load_target`)."""
     output: str = "generated"
     """Output folder as written (the generator resolves it against the design's folder)."""
     build_command: str = "make"
@@ -167,14 +167,6 @@ class Profile:
     build: dict = field(default_factory=dict, compare=False, hash=False)
     period: float = DEFAULT_PERIOD
     """Seconds per planner step: ``now(k) = k * period`` when the host gives no time."""
-
-    @property
-    def target_dir(self) -> Path | None:
-        """The user's template folder (relative to the profile file); None for built-ins."""
-        if self.target in BUILTIN_TARGETS:
-            return None
-        base = self.path.parent if self.path is not None else Path.cwd()
-        return (base / self.target).resolve()
 
 
 def builtin_profile_names() -> list[str]:
