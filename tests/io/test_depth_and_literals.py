@@ -59,3 +59,20 @@ def test_an_int_outside_64_bits_is_refused_where_written(text):
 def test_the_64_bit_ends_pass():
     assert parse_literal("9223372036854775807") == 2**63 - 1
     assert parse_literal("-9223372036854775808") == -(2**63)
+
+
+@pytest.mark.parametrize("depth", [253, 254])
+def test_exports_of_designs_the_reader_still_takes_re_import(depth):
+    imported = import_scxml_bytes(export_scxml(nested(depth))).machine
+    assert len(list(imported.all_states())) == depth
+    assert [d.code for d in check(imported) if d.is_error] == ["too-deep-nesting"]
+
+
+def test_hostile_depth_is_one_error():
+    from fsc.errors import DesignLoadError
+
+    data = b'<scxml xmlns="http://www.w3.org/2005/07/scxml">' + b"<state>" * 5000 + \
+        b"</state>" * 5000 + b"</scxml>"
+    for reader in (read_fsc_bytes, import_scxml_bytes):
+        with pytest.raises(DesignLoadError, match="nested more than"):
+            reader(data)

@@ -107,5 +107,5 @@ def test_many_repairs_are_summarised_and_deep_nesting_is_refused_clearly():
     assert len(result.diagnostics) == 21
     assert result.diagnostics[-1].message.startswith("... and 70 more")
     deep = ROOT + b"<state>" * 300 + b"</state>" * 300 + b"</scxml>"
-    with pytest.raises(DesignLoadError, match="nested more than 256 deep"):
+    with pytest.raises(DesignLoadError, match="nested more than 260 deep"):
         read_fsc_bytes(deep)

@@ -289,11 +289,29 @@ def _repair(s: str, repairs: list[int]) -> str:
     return "".join(pieces)
 
 
-def _parser() -> etree.XMLParser:
+MAX_XML_DEPTH = 260
+"""Deepest nesting of elements read: a design nested ``fsc.model.MAX_STATE_DEPTH`` (250) deep
+and its SCXML export (``onentry``, ``send``, ``param`` below a state) fit, with room for files
+written before that limit."""
+
+
+def _parser(*, deep: bool = False) -> etree.XMLParser:
+    """No entities, no DTD, no network. ``deep``: libxml2's "huge" mode, for files nested more
+    than its usual 256 levels; :func:`_require_depth` then holds them to MAX_XML_DEPTH."""
     return etree.XMLParser(
         resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
-        huge_tree=False, collect_ids=False, encoding="utf-8",
+        huge_tree=deep, collect_ids=False, encoding="utf-8",
     )
+
+
+def _require_depth(root: etree._Element, text: _Text, file: str | None) -> None:
+    depth = 0
+    for event, element in etree.iterwalk(root, events=("start", "end")):
+        depth += 1 if event == "start" else -1
+        if depth > MAX_XML_DEPTH:
+            raise DesignLoadError(f"malformed XML: elements nested more than {MAX_XML_DEPTH} "
+                                  "deep are not supported", file=file,
+                                  line=element.sourceline or 1, column=1)
 
 
 def parse_xml(data: bytes, file: str | None = None) -> ParsedXml:
@@ -329,7 +347,15 @@ def _parse_xml(data: bytes, file: str | None) -> ParsedXml:
             "from here on", file=file, line=line, column=column, code="xml-repair"))
     fixed = _repair(text.text, repairs)
     try:
-        root = etree.fromstring(fixed.encode("utf-8"), _parser())
+        try:
+            root = etree.fromstring(fixed.encode("utf-8"), _parser())
+        except etree.XMLSyntaxError as exc:
+            if "Excessive depth" not in (exc.msg or ""):
+                raise
+            # libxml2 stops at 256 levels unless told otherwise; a design nested
+            # MAX_STATE_DEPTH deep exports to SCXML a few levels deeper than that
+            root = etree.fromstring(fixed.encode("utf-8"), _parser(deep=True))
+            _require_depth(root, text, file)
     except etree.XMLSyntaxError as exc:
         line, column = exc.position if exc.position else (exc.lineno or 1, 1)
         line, column = _original_position(text, fixed, repairs, line, column)
@@ -337,7 +363,8 @@ def _parse_xml(data: bytes, file: str | None) -> ParsedXml:
         if "Start tag expected" in message or "Document is empty" in message:
             message = f"not an XML document ({message})"
         elif "Excessive depth" in message:
-            message = "malformed XML: elements nested more than 256 deep are not supported"
+            message = (f"malformed XML: elements nested more than {MAX_XML_DEPTH} deep are "
+                       "not supported")
         else:
             message = f"malformed XML: {message}"
         raise DesignLoadError(message, file=file, line=line, column=column) from None
