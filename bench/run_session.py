@@ -1,7 +1,7 @@
 """What running through fsc.run costs: ``fsc run --inputs`` steps a RunSession over recorded
 inputs; the baseline is the loop it replaced (apply the line, ``engine.step_record()``).
 
-    .venv/bin/python bench/run_session.py [--steps 200000] [--repeat 5]
+    .venv/bin/python bench/run_session.py [--steps 50000] [--repeat 3]
 
 Prints the best time of each and their ratio, for the striker example without explain mode
 (as ``fsc run`` runs by default) and with it (as the Run panel runs).
@@ -31,8 +31,8 @@ def inputs(n: int) -> list[dict]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=200_000)
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--steps", type=int, default=50_000)
+    parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args(argv)
     design = open_design(STRIKER)
     lines = inputs(args.steps)
