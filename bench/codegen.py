@@ -1,27 +1,27 @@
-"""Generated C++ step against a hand-written switch-case controller, and generation time.
+"""Generated C++ step against a hand-written switch in the same program, and generation time.
 
-Run: ``.venv/bin/python bench/codegen.py [--quick]``
+Run: ``.venv/bin/python bench/codegen.py [--quick] [--cpp-target DIR]``
 
-For the same machines (a 3-state striker and a random 1,000-state machine, each state with one
-action and two or three conditional transitions), two controllers are compiled into ONE program
-with ``g++ -std=c++17 -O2`` and timed side by side on the same inputs:
+The machines are bench/engine.py's: the paper's striker and synthetic machines of 100 and 1,000
+states (one action and five transitions each, mostly false). For each, two controllers are
+compiled into ONE program with ``g++ -std=c++17 -O2`` (so both get the same inlining) and timed
+side by side on the same inputs:
 
-* ``generated``: fsc's C++ target as it is: final state/transition classes extending
-  ``fsc::State`` / ``fsc::Transition``, a controller extending ``fsc::Controller``, static
-  dispatch (a switch over the active leaf calling the classes' static members);
-* ``hand switch``: what a programmer would type: one ``switch (state)`` whose cases run the
-  action and test the conditions with ``if (...) { state = N; }``, written by this script with
-  plain string formatting from the same transitions and the same condition text;
-* for scale, ``plain virtual classes``: the straightforward object-oriented design (virtual
-  State/Transition classes, one virtual call per state and per condition), the design the
-  issue measured at 2.2x and 3.8x the switch.
+* ``generated``: fsc's C++ target as it is (``--cpp-target DIR``: another C++ target folder,
+  e.g. an older one): final state/transition classes extending ``fsc::State`` /
+  ``fsc::Transition``, a controller extending ``fsc::Controller``, a switch over the active
+  leaf;
+* ``hand switch``: what a programmer would type: one ``switch (state)`` whose cases call the
+  action and test the conditions with ``if (...) { state = N; return k; }``, written by this
+  script with plain string formatting from the same transitions and the design's condition
+  text (C syntax already; the constant written as its value).
 
-Actions are the same inline functions for both (they count calls into the robot), so neither
-side pays an opaque call. Each step first copies the next input (from a precomputed table of
-4,096) into the robot; that loop cost is measured alone and included in both figures. Before
-timing, all three controllers must produce the same state sequence. ns/step is the best of several
-repeats. Finally: the time to generate (render and write) the C++ and Python code of a
-10,000-state machine.
+Actions are the same inline functions for both (they count calls into the robot). Each step
+first copies the next input (from a table of 4,096 rows) into the robot; that loop is timed
+alone too and is part of both figures. Before timing, both controllers must give the engine's
+state after every one of 4,096 steps (the trace, verified). ns/step is the best of several
+interleaved repeats. Finally: the time to generate the C++ and Python code of a 10,000-state
+machine.
 """
 
 from __future__ import annotations
@@ -34,85 +34,74 @@ import tempfile
 import time
 from pathlib import Path
 
+from engine import Robot, Spec, inputs, noop, striker, synthetic, to_machine
+
 from fsc.codegen import generate
-from fsc.conditions import ConditionContext, analyse_condition, to_cpp
+from fsc.engine import Engine
 from fsc.model import Action, Machine, State, Transition
 from fsc.platform.profile import parse_profile
 
-PROFILE = parse_profile("""
-name = "bench"
-description = "fields the bench machines read"
-[robot]
-x = { type = "int" }
-y = { type = "float" }
-b = { type = "bool" }
-ticks = { type = "int" }
-[actions]
-Act0 = "count"
-Act1 = "count"
-Act2 = "count"
-""")
+ROWS = 4096
 
 
-def striker() -> Machine:
-    return Machine(name="Striker", states=[
-        State("Search", actions=[Action("Act0")],
-              transitions=[Transition("Seen", "Approach", "robot.b && robot.x % 3 != 0")]),
-        State("Approach", actions=[Action("Act1")], transitions=[
-            Transition("Lost", "Search", "!robot.b"),
-            Transition("Close", "Kick", "robot.y < 0.25")]),
-        State("Kick", actions=[Action("Act2")],
-              transitions=[Transition("Done", "Search", "robot.x % 2 == 0 || robot.y > 0.8")]),
-    ])
+def profile_for(specs: list[Spec]):
+    """A platform typing every field the machines read, with every action they run."""
+    actions = sorted({a for spec in specs for a in spec.actions})
+    text = ['name = "bench"', 'description = "fields the bench machines read"', "[robot]",
+            'ballknown = { type = "bool" }', 'ball.distance = { type = "float" }',
+            'a = { type = "float" }', 'b = { type = "float" }', 'c = { type = "float" }',
+            'k = { type = "int" }', 'ticks = { type = "int" }', "[constants]",
+            'threshold = { type = "float", value = 0.3 }', "[actions]"]
+    text += [f'{a} = "count"' for a in actions]
+    return parse_profile("\n".join(text) + "\n")
 
 
-def big(n: int, seed: int = 1) -> Machine:
-    rng = random.Random(seed)
-    states = []
-    for i in range(n):
-        transitions = []
-        for k in range(rng.randint(2, 3)):
-            cond = rng.choice([f"robot.x == {rng.randrange(16)}",
-                               f"robot.b && robot.y < {rng.randrange(1, 10000) / 10000}",
-                               f"robot.x % {rng.randint(2, 7)} == 1 && !robot.b"])
-            transitions.append(Transition(f"T{i}_{k}", f"S{rng.randrange(n)}", cond))
-        states.append(State(f"S{i}", actions=[Action(f"Act{i % 3}")], transitions=transitions))
-    return Machine(name=f"Big{n}", states=states)
-
-
-def hand_switch(machine: Machine, ns: str) -> str:
+def hand_switch(spec: Spec, ns: str) -> str:
     """The baseline a programmer would type: one switch, conditions inline."""
-    context = ConditionContext.for_design(machine, PROFILE)
-    index = {s.id: i for i, s in enumerate(machine.states)}
     lines = [f"namespace {ns} {{", "struct Hand {", "  int state = 0;",
              "  int step(Robot& robot) {", "    switch (state) {"]
-    for s in machine.states:
-        lines.append(f"      case {index[s.id]}:")
-        for a in s.actions:
-            lines.append(f"        actions::{a.id}(robot);")
-        for k, t in enumerate(s.transitions):
-            cond = to_cpp(analyse_condition(t.cond, context=context).expr, context)
-            lines.append(f"        if ({cond}) {{ state = {index[t.target]}; return {k}; }}")
+    for i, rows in enumerate(spec.transitions):
+        lines.append(f"      case {i}:")
+        lines.append(f"        actions::{spec.actions[i]}(robot);")
+        for k, (_, cond, _, target) in enumerate(rows):
+            for name, value in spec.constants.items():
+                cond = cond.replace(name, repr(value))
+            lines.append(f"        if ({cond}) {{ state = {target}; return {k}; }}")
         lines.append("        return -1;")
     lines += ["    }", "    return -1;", "  }", "};", f"}}  // namespace {ns}"]
     return "\n".join(lines) + "\n"
 
 
+def engine_states(spec: Spec, rows: list[tuple]) -> list[int]:
+    """The engine's state (index in spec.states) after each step: the reference trace."""
+    robot = Robot()
+    engine = Engine(to_machine(spec), actions={a: noop for a in spec.actions}, robot=robot)
+    index = {s: i for i, s in enumerate(spec.states)}
+    out = []
+    for row in rows:
+        for field, value in zip(spec.fields, row, strict=True):
+            obj, name = (robot.ball, "distance") if field == "ball.distance" else (robot, field)
+            setattr(obj, name, value)
+        engine.step()
+        out.append(index[engine.active_state])
+    return out
+
+
 DRIVER = r"""
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
-#include <random>
 
-// One timed run of n steps; the barrier makes every step read its inputs from memory, as a
-// controller fed by sensors does (otherwise the compiler could keep them in registers).
-template <class Step, class Robot>
-double time_loop(Step&& step, long n, Robot& robot, const Input* in) {
+// One timed run of n steps; the barrier makes every step read its inputs and its state from
+// memory, as a controller that lives in a robot program and is fed by sensors does (without
+// it the compiler could keep a local controller's state in a register across the loop).
+template <class Step, class Robot, class Row, class Feed>
+double time_loop(Step&& step, long n, Robot& robot, const Row* rows, Feed&& feed,
+                 const void* controller) {
   auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i < n; ++i) {
-    const Input& v = in[i & 4095];
-    robot.x = v.x; robot.y = v.y; robot.b = v.b;
-    asm volatile("" : : "g"(&robot) : "memory");
+    feed(robot, rows[i & 4095]);
+    asm volatile("" : : "g"(&robot), "g"(controller) : "memory");
     step(robot);
   }
   auto t1 = std::chrono::steady_clock::now();
@@ -121,121 +110,135 @@ double time_loop(Step&& step, long n, Robot& robot, const Input* in) {
 """
 
 
-def plain_virtual(machine: Machine, ns: str) -> str:
-    """For scale only: the plain object-oriented design the issue measured (virtual State and
-    Transition classes, each state with its list of transitions, a virtual call per state and
-    per condition). Objects are static, so the timing holds no allocation."""
-    context = ConditionContext.for_design(machine, PROFILE)
-    index = {s.id: i for i, s in enumerate(machine.states)}
-    lines = [f"namespace {ns}::virt {{",
-             "struct VTransition { virtual bool condition(const Robot& robot) const = 0; };",
-             "struct VState { virtual void actions(Robot& robot) const = 0; };",
-             "struct Out { const VTransition* t; int target; };"]
-    for s in machine.states:
-        calls = " ".join(f"actions::{a.id}(robot);" for a in s.actions)
-        lines.append(f"struct {s.id}_c final : VState {{ void actions(Robot& robot) const "
-                     f"override {{ {calls} }} }}; const {s.id}_c {s.id}{{}};")
-        for t in s.transitions:
-            cond = to_cpp(analyse_condition(t.cond, context=context).expr, context)
-            lines.append(f"struct {t.id}_c final : VTransition {{ bool condition(const Robot& "
-                         f"robot) const override {{ return {cond}; }} }};")
-            lines.append(f"const {t.id}_c {t.id}{{}};")
-        outs = ", ".join(f"{{&{t.id}, {index[t.target]}}}" for t in s.transitions)
-        lines.append(f"const Out out_{s.id}[] = {{{outs}, {{nullptr, 0}}}};")
-    states = ", ".join(f"{{&{s.id}, out_{s.id}}}" for s in machine.states)
-    lines += ["struct Entry { const VState* s; const Out* out; };",
-              f"const Entry table[] = {{{states}}};",
-              "struct Machine {", "  int state = 0;",
-              "  int step(Robot& robot) {", "    const Entry& e = table[state];",
-              "    e.s->actions(robot);",
-              "    for (int k = 0; e.out[k].t != nullptr; ++k) {",
-              "      if (e.out[k].t->condition(robot)) { state = e.out[k].target; return k; }",
-              "    }", "    return -1;", "  }", "};", f"}}  // namespace {ns}::virt"]
-    return "\n".join(lines) + "\n"
+def _literal(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(value)
 
 
-def bench_source(cases: list[tuple[str, Machine, int]], repeats: int) -> str:
-    parts = ["#include <cstdint>\n"
-             "struct Input { std::int64_t x; double y; bool b; };\n"]
-    for ns, _machine, _ in cases:
-        parts.append(f'#include "{ns}/controller.hpp"\n')
-        parts.append(f"namespace {ns}::actions {{\n" + "".join(
-            f"void Act{k}(Robot& robot) {{ robot.ticks += {k + 1}; }}\n" for k in range(3))
-            + "}\n")
-    parts.append(DRIVER)
-    for ns, machine, _ in cases:
-        parts.append(hand_switch(machine, ns))
-        parts.append(plain_virtual(machine, ns))
-    parts.append("int main() {\n  static Input in[4096];\n  std::mt19937_64 rng(42);\n"
-                 "  for (auto& v : in) { v.x = static_cast<std::int64_t>(rng() % 16); "
-                 "v.y = (rng() % 1000) / 1000.0; v.b = rng() % 2; }\n")
-    for ns, machine, n in cases:
-        cls = machine.name
-        parts.append(f"""  {{
-    {ns}::Robot r1{{}}, r2{{}}, r3{{}}, r4{{}};
-    {ns}::{cls} gen(r1);
-    {ns}::Hand hand;
-    {ns}::virt::Machine virt;
-    for (long i = 0; i < 100000; ++i) {{  // same state sequence before timing
-      const Input& v = in[i & 4095];
-      r1.x = r2.x = r4.x = v.x; r1.y = r2.y = r4.y = v.y; r1.b = r2.b = r4.b = v.b;
-      gen.step(); hand.step(r2); virt.step(r4);
-      if (gen.leaf() != hand.state || virt.state != hand.state) {{
-        std::printf("MISMATCH {ns} at %ld\\n", i);
-        return 1;
-      }}
+def case_source(spec: Spec, ns: str, cls: str, steps: int, repeats: int) -> str:
+    rows = inputs(spec, ROWS)
+    expected = engine_states(spec, rows)
+    members = {"ballknown": "bool", "ball.distance": "double", "a": "double", "b": "double",
+               "c": "double", "k": "std::int64_t"}
+    fields = [f"{members[f]} f{i};" for i, f in enumerate(spec.fields)]
+    feed = " ".join(f"r.{f} = v.f{i};" for i, f in enumerate(spec.fields))
+    table = ",\n".join("{" + ", ".join(_literal(v) for v in row) + "}" for row in rows)
+    actions = "".join(f"void {a}(Robot& robot) {{ robot.ticks += {i % 3 + 1}; }}\n"
+                      for i, a in enumerate(spec.actions))
+    return f"""
+#include "{ns}/controller.hpp"
+namespace {ns}::actions {{
+{actions}}}
+namespace {ns}::bench {{
+struct Row {{ {' '.join(fields)} }};
+const Row rows[{ROWS}] = {{
+{table}}};
+const int expected[{ROWS}] = {{{', '.join(map(str, expected))}}};
+}}
+{hand_switch(spec, ns)}
+int run_{ns}() {{
+  using namespace {ns}::bench;
+  auto feed = [](auto& r, const Row& v) {{ {feed} }};
+  {ns}::Robot r2{{}}, r3{{}};
+  {ns}::{cls} gen;  // holds its robot
+  {ns}::Robot& r1 = gen.robot();
+  {ns}::Hand hand;
+  for (long i = 0; i < {ROWS}; ++i) {{  // the engine's trace, before timing
+    feed(r1, rows[i]);
+    feed(r2, rows[i]);
+    gen.step();
+    hand.step(r2);
+    if (gen.leaf() != expected[i] || hand.state != expected[i]) {{
+      std::printf("TRACE DIFFERS {ns} at step %ld: engine %d generated %d hand %d\\n", i,
+                  expected[i], gen.leaf(), hand.state);
+      return 1;
     }}
-    const long n = {n};
-    double loop = 1e30, g = 1e30, h = 1e30, vi = 1e30;
-    for (int rep = 0; rep < {repeats}; ++rep) {{  // interleaved: load changes hit both alike
-      loop = std::min(loop, time_loop([](auto& r) {{ (void)r; }}, n, r3, in));
-      g = std::min(g, time_loop([&](auto& r) {{ (void)r; gen.step(); }}, n, r1, in));
-      h = std::min(h, time_loop([&](auto& r) {{ hand.step(r); }}, n, r2, in));
-      vi = std::min(vi, time_loop([&](auto& r) {{ virt.step(r); }}, n, r4, in));
-    }}
-    std::printf("%-9s %5zu states | generated %6.2f ns/step | hand switch %6.2f ns/step | "
-                "generated/hand %.2fx | (plain virtual classes %6.2f ns, %.2fx; input loop "
-                "alone %.2f ns) [%lld]\\n", "{cls}", (size_t){len(machine.states)}, g, h, g / h,
-                vi, vi / h, loop, (long long)(r1.ticks + r2.ticks + r3.ticks + r4.ticks) % 10);
   }}
-""")
-    parts.append("  return 0;\n}\n")
-    return "".join(parts)
+  const long n = {steps};
+  double loop = 1e30, g = 1e30, h = 1e30;
+  for (int rep = 0; rep < {repeats}; ++rep) {{  // interleaved: load changes hit both alike
+    loop = std::min(loop, time_loop([](auto& r) {{ (void)r; }}, n, r3, rows, feed, nullptr));
+    g = std::min(g, time_loop([&](auto& r) {{ (void)r; gen.step(); }}, n, r1, rows, feed,
+                              &gen));
+    h = std::min(h, time_loop([&](auto& r) {{ hand.step(r); }}, n, r2, rows, feed, &hand));
+  }}
+  std::printf("RESULT %s generated %.3f hand %.3f loop %.3f [%lld]\\n", "{ns}", g, h, loop,
+              (long long)(r1.ticks + r2.ticks + r3.ticks) % 10);
+  return 0;
+}}
+"""
+
+
+CASES = (("striker", striker), ("s100", lambda: synthetic(100)),
+         ("s1000", lambda: synthetic(1000)))
+
+
+def build(work: Path, steps: int, repeats: int, target: str = "cpp") -> Path:
+    """Generate every case, compile the one program; returns the binary."""
+    specs = [make() for _, make in CASES]
+    profile = profile_for(specs)
+    parts = ["#include <cstdint>\n", DRIVER]
+    for (ns, _), spec in zip(CASES, specs, strict=True):
+        result = generate(to_machine(spec), target, work / ns, profile=profile, namespace=ns)
+        parts.append(case_source(spec, ns, result.view["machine"]["cls"], steps, repeats))
+    parts.append("int main() {\n" + "".join(f"  if (run_{ns}()) return 1;\n"
+                                               for ns, _ in CASES) + "  return 0;\n}\n")
+    (work / "bench.cpp").write_text("".join(parts), encoding="utf-8")
+    subprocess.run(["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-o", "bench",
+                    "bench.cpp"], cwd=work, check=True)
+    return work / "bench"
+
+
+def run(binary: Path) -> dict[str, tuple[float, float, float]]:
+    """case -> (generated, hand, loop) ns/step."""
+    done = subprocess.run([str(binary)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit(done.stdout + done.stderr)
+    out = {}
+    for line in done.stdout.splitlines():
+        _, ns, _, g, _, h, _, loop, _ = line.split()
+        out[ns] = (float(g), float(h), float(loop))
+    return out
+
+
+def big(n: int, seed: int = 1) -> Machine:
+    rng = random.Random(seed)
+    states = []
+    for i in range(n):
+        transitions = [Transition(f"T{i}_{k}", f"S{rng.randrange(n)}",
+                                  rng.choice([f"robot.k == {rng.randrange(16)}",
+                                              f"robot.ballknown && robot.a < 0.{k + 1}"]))
+                       for k in range(rng.randint(2, 3))]
+        states.append(State(f"S{i}", actions=[Action(f"Act{i % 3}")], transitions=transitions))
+    return Machine(name=f"Big{n}", states=states)
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer steps and repeats")
+    parser.add_argument("--cpp-target", default="cpp", help="C++ target folder to time")
     parser.add_argument("--keep", metavar="DIR", help="work in DIR and keep the sources")
     args = parser.parse_args()
-    steps = 1_000_000 if args.quick else 4_000_000
-    repeats = 5 if args.quick else 25
-    cases = [("small", striker(), steps), ("large", big(1000), steps)]
+    steps, repeats = (500_000, 5) if args.quick else (2_000_000, 15)
     with tempfile.TemporaryDirectory(prefix="fsc-bench-") as tmp:
         work = Path(args.keep or tmp)
-        for ns, machine, _ in cases:
-            generate(machine, "cpp", work / ns, profile=PROFILE, namespace=ns)
-        (work / "bench.cpp").write_text(bench_source(cases, repeats), encoding="utf-8")
         t0 = time.perf_counter()
-        subprocess.run(["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-o",
-                        "bench", "bench.cpp"], cwd=work, check=True)
-        print(f"compiled both controllers for both machines in {time.perf_counter() - t0:.1f} s"
-              " (g++ -std=c++17 -O2)")
-        done = subprocess.run([str(work / "bench")], capture_output=True, text=True)
-        print(done.stdout, end="")
-        if done.returncode != 0:
-            print(done.stderr, file=sys.stderr)
-            return 1
-
+        binary = build(work, steps, repeats, args.cpp_target)
+        print(f"compiled both controllers of the three machines into one program in "
+              f"{time.perf_counter() - t0:.1f} s (g++ -std=c++17 -O2); traces verified")
+        for ns, (g, h, loop) in run(binary).items():
+            print(f"{ns:8} generated {g:6.2f} ns/step | hand switch {h:6.2f} ns/step | "
+                  f"generated/hand {g / h:.3f}x (input loop alone {loop:.2f} ns)")
         huge = big(10_000, seed=3)
+        profile = profile_for([make() for _, make in CASES])
         for target in ("cpp", "python"):
             t0 = time.perf_counter()
-            result = generate(huge, target, work / f"huge-{target}", profile=PROFILE)
+            result = generate(huge, target, work / f"huge-{target}", profile=profile)
             seconds = time.perf_counter() - t0
             size = sum(p.stat().st_size for p in result.files)
-            transitions = sum(len(s.transitions) for s in huge.states)
-            print(f"generated {target:6} for 10,000 states ({transitions:,} transitions) in "
-                  f"{seconds:.2f} s, {size / 1e6:.1f} MB")
+            print(f"generated {target:6} for 10,000 states in {seconds:.2f} s, "
+                  f"{size / 1e6:.1f} MB")
     return 0
 
 

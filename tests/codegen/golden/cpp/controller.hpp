@@ -23,7 +23,7 @@ struct BallKnownT final : ::fsc::Transition<::striker_fsc::Robot, BallKnownT> {
   static constexpr int index = 0;
   static constexpr int target_leaf = 2;
 
-  static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
+  FSC_INLINE static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
     return (
 #line 4 "../striker.fsc"
                                                robot.ballknown
@@ -37,7 +37,7 @@ struct BallUnknownT final : ::fsc::Transition<::striker_fsc::Robot, BallUnknownT
   static constexpr int index = 1;
   static constexpr int target_leaf = 0;
 
-  static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
+  FSC_INLINE static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
     return (
 #line 8 "../striker.fsc"
                                                  !robot.ballknown
@@ -51,7 +51,7 @@ struct CloseEnoughT final : ::fsc::Transition<::striker_fsc::Robot, CloseEnoughT
   static constexpr int index = 2;
   static constexpr int target_leaf = 1;
 
-  static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
+  FSC_INLINE static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
     return (
 #line 12 "../striker.fsc"
                                                  robot.ball.distance < 0.3
@@ -70,7 +70,7 @@ struct SearchBallState final : ::fsc::State<::striker_fsc::Robot, SearchBallStat
 
   // its actions in order; `first`: the place of the first in the step's list of actions
   template <class Trace>
-  static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
+  FSC_INLINE static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
                       [[maybe_unused]] int first) {
 #line 5 "../striker.fsc"
     ::striker_fsc::actions::SearchObject(robot);
@@ -83,7 +83,7 @@ struct KickState final : ::fsc::State<::striker_fsc::Robot, KickState> {
 
   // its actions in order; `first`: the place of the first in the step's list of actions
   template <class Trace>
-  static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
+  FSC_INLINE static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
                       [[maybe_unused]] int first) {
 #line 9 "../striker.fsc"
     ::striker_fsc::actions::Kick(robot);
@@ -96,7 +96,7 @@ struct GoToBallState final : ::fsc::State<::striker_fsc::Robot, GoToBallState> {
 
   // its actions in order; `first`: the place of the first in the step's list of actions
   template <class Trace>
-  static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
+  FSC_INLINE static void actions(::striker_fsc::Robot& robot, [[maybe_unused]] Trace& trace,
                       [[maybe_unused]] int first) {
 #line 13 "../striker.fsc"
     ::striker_fsc::actions::GoToPose(robot);

@@ -24,6 +24,15 @@
 #include <utility>
 #include <vector>
 
+// The step's own functions (conditions, a state's actions, the dispatch) are inlined into
+// the step whatever the compiler's size heuristics say, as a hand-written switch has them
+// inline; a design of a thousand states would otherwise pay a call per condition.
+#if defined(__GNUC__) || defined(__clang__)
+#define FSC_INLINE inline __attribute__((always_inline))
+#else
+#define FSC_INLINE inline
+#endif
+
 namespace fsc {
 
 // ---- tracing hooks: the default costs nothing (empty inline functions) ----------------------
@@ -119,7 +128,7 @@ struct Transition {
   using robot_type = Robot;
 
   template <class Trace, class... Clock>
-  static bool check(const Robot& robot, Trace& trace, const Clock&... clock) {
+  FSC_INLINE static bool check(const Robot& robot, Trace& trace, const Clock&... clock) {
     const bool value = Derived::condition(robot, clock...);
     if constexpr (Trace::enabled) trace.checked(Derived::index, value);
     return value;
@@ -152,7 +161,11 @@ class Controller {
  public:
   using robot_type = Robot;
 
-  explicit Controller(Robot& robot) : robot_(robot), leaf_(Derived::initial_leaf) {}
+  // The controller holds its robot (the sensors write it, the actions act on it): the step
+  // reads its fields where they are, as a hand-written switch over a robot of its own does,
+  // with no pointer to follow first.
+  Controller() = default;
+  explicit Controller(const Robot& robot) : robot_(robot) {}
 
   // One planner step (SPEC section 2); returns the index of the transition taken, or -1.
   // (the switch of dispatch stores the next leaf where a transition is taken, as a
@@ -179,8 +192,8 @@ class Controller {
   Robot& robot() { return robot_; }
 
  protected:
-  Robot& robot_;
-  int leaf_;
+  Robot robot_{};
+  int leaf_ = Derived::initial_leaf;
 };
 
 // ---- robots of designs without a platform -------------------------------------------------------
@@ -502,9 +515,8 @@ inline int program_main(int argc, char** argv, Program& p) {
 // main() of a generated driver: controller C over robot type Robot, inputs stored by Set.
 template <class C, class Robot, bool (*Set)(Robot&, std::string_view, const Value&)>
 int jsonl_main(int argc, char** argv) {
-  Robot robot{};
-  C controller(robot);
-  Program p{&robot,
+  C controller;
+  Program p{&controller.robot(),
             &controller,
             [](void* r, std::string_view name, const Value& value) {
               return Set(*static_cast<Robot*>(r), name, value);
