@@ -35,7 +35,6 @@ import time
 from pathlib import Path
 
 from engine import Robot, Spec, inputs, noop, striker, synthetic, to_machine
-
 from fsc.codegen import generate
 from fsc.engine import Engine
 from fsc.model import Action, Machine, State, Transition
