@@ -249,11 +249,11 @@ def parse_literal(text: str) -> bool | int | float:
     if _INT_LITERAL.match(t):
         # ints are 64-bit in every back end (a bigger one ran as a Python big int and broke
         # the C++ build); the length check comes first: int() of 5,000 digits refuses itself
-        value = int(t) if len(t) <= 21 else None
-        if value is None or not -(2**63) <= value < 2**63:
+        whole = int(t) if len(t) <= 21 else None
+        if whole is None or not -(2**63) <= whole < 2**63:
             raise ModelError(f"{brief(t)} does not fit a 64-bit int (from -2**63 to "
                              "2**63 - 1)")
-        return value
+        return whole
     if not _FLOAT_LITERAL.match(t):
         raise ModelError(f"{brief(text)} is not a literal (a number such as 3 or -0.25, true "
                          "or false)")

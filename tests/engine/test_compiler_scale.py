@@ -25,8 +25,8 @@ def test_no_scope_holds_more_than_a_chunk_of_functions():
     table = next(node for node in ast.walk(tree) if isinstance(node, ast.Assign)
                  and isinstance(node.targets[0], ast.Name) and node.targets[0].id == "_table")
     assert _depth(table) < 10  # not a chain of one "+" per chunk
-    leaves = [node.name for node in ast.walk(tree)
-              if isinstance(node, ast.FunctionDef) and node.name[:2] == "_f" and node.name[2:].isdigit()]
+    leaves = [node.name for node in ast.walk(tree) if isinstance(node, ast.FunctionDef)
+              and node.name[:2] == "_f" and node.name[2:].isdigit()]
     assert len(leaves) == n
 
 

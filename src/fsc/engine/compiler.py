@@ -21,7 +21,7 @@ hand-written ``if``/``elif`` step function costs instead of a walk over objects:
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from fsc.engine.plan import Leaf, Plan
@@ -106,7 +106,7 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
         # one level of 2,500 chunks took 78 s to compile).
         groups = iter(range(len(plan.leaves)))
 
-        def group(indent: int, leaves: list[Leaf]) -> str:
+        def group(indent: int, leaves: Sequence[Leaf]) -> str:
             name = f"_g{next(groups)}"
             out(indent, f"def {name}():")
             if len(leaves) <= CHUNK:

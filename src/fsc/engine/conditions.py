@@ -58,8 +58,8 @@ def translate_conditions(machine: Machine, context, file: str | None = None
                 f"{first.message}", file=file, element=t.id, **_position(t, first.start))
         if analysis.kind == "raw":
             raise EngineLoadError(
-                f"transition {t.id} (state {state.id}): condition {brief(t.cond.strip())} is not in "
-                "the condition language and cannot run on the Python engine",
+                f"transition {t.id} (state {state.id}): condition {brief(t.cond.strip())} is not "
+                "in the condition language and cannot run on the Python engine",
                 file=file, element=t.id, **_position(t, None))
         if analysis.kind == "empty" or analysis.expr is None:
             translated[t.id] = None
