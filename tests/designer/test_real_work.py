@@ -437,3 +437,14 @@ def test_help_lists_every_shortcut_and_opens_the_guide(window, monkeypatch):
     dialog.close()
     window.actions["guide"].trigger()
     assert opened and opened[0].toLocalFile() == str(help_menu.GUIDE)
+
+
+def test_a_new_design_greets_with_a_hint_not_a_red_error(window, tmp_path):
+    assert not any(d.is_error for d in window.document.diagnostics())
+    assert "error" not in window.problems_label.text().replace("0 errors", "")
+    window.view.centerOn(0, 0)
+    window.view.viewport().grab().save(str(tmp_path / "new_design.png"))
+    added = window.document.add_state(0, 0)
+    window.document.remove_elements([added])
+    window.save_as(tmp_path / "empty.fsc")  # a saved empty design is one the checker reports
+    assert any(d.code == "no-states" for d in window.document.diagnostics())

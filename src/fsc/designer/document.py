@@ -159,6 +159,9 @@ class Document(QObject):
             found.extend(self._profile_problems)
             found.extend(check(self.machine, profile=self.profile, file=file,
                                budget_s=self.PROOF_SLICE_S))
+            if self.path is None and not self.machine.states:
+                # a new design is not an error yet: the canvas says how to start instead
+                found = [d for d in found if d.code != "no-states"]
             self._diagnostics = found
             if not self._proving and any(d.code == PENDING for d in found):
                 self._proving = True

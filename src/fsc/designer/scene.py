@@ -55,6 +55,8 @@ TOOL_MIME = "application/x-fsc-tool"
 
 Progress = Callable[[int, int], bool]
 """``progress(done, total)`` while a design is drawn; False cancels."""
+EMPTY_HINT = ("An empty design: drag a State from the toolbox here (or click State),\n"
+              "then drag from a state's edge to another state to add a transition")
 LABEL_COND_CHARS = 32
 """A condition longer than this is cut on its arrow's label."""
 MARKS_DELAY_MS = 250
@@ -1248,6 +1250,12 @@ class DiagramScene(QGraphicsScene):
             lines.append(QLineF(rect.left(), y, rect.right(), y))
             y += step
         painter.drawLines(lines)
+        if not self._states:
+            hint = QRectF(-320, -60, 640, 120)
+            painter.fillRect(hint, QColor("#fcfcfd"))
+            painter.setPen(QColor("#6a737d"))
+            painter.setFont(TITLE_FONT)
+            painter.drawText(hint, Qt.AlignmentFlag.AlignCenter, EMPTY_HINT)
 
     # ---- a run's state (drawn by fsc.designer.run_overlay) ---------------------------------
 
