@@ -1,15 +1,20 @@
-"""A big design is proved a slice at a time: the document's diagnostics come at once, the
-guard analysis's findings follow between events, and the Problems panel fills in."""
+"""The guard analysis in the window: a big design is proved a slice at a time (the document's
+diagnostics come at once, the solver's findings follow between events, the Problems panel
+fills in); the canvas marks the findings."""
 
 from __future__ import annotations
 
+import os
 import random
+from pathlib import Path
 
 from fsc.analysis import CHAIN_CACHE, PENDING, check
 from fsc.designer.document import Document
 from fsc.designer.problems_panel import ProblemsPanel
 from helpers.guards import guard, guard_profile
 from helpers.machines import random_machine
+
+SHOTS = Path(os.environ.get("FSC_SCREENSHOTS", "/tmp/fsc-screenshots"))
 
 
 def test_the_problems_panel_fills_in_as_the_guards_are_proved(qtbot, monkeypatch):
@@ -33,3 +38,43 @@ def test_the_problems_panel_fills_in_as_the_guards_are_proved(qtbot, monkeypatch
                     timeout=20_000)
     assert len(slices) > 1  # many slices, each after the events of the one before
     assert sorted((d.code, d.element, d.related) for d in panel.diagnostics()) == expected
+
+
+GUARDED = """\
+<?xml version="1.0" encoding="UTF-8"?>
+<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" initial="Search" name="Guards">
+  <state id="Search" x="150" y="150">
+    <transition id="Close" event="" cond="robot.d &lt;= 1" target="Kick"/>
+    <transition id="Far" event="" cond="robot.d &gt; 1 &amp;&amp; !robot.seen" target="Kick"/>
+    <transition id="Seen" event="" cond="robot.seen &amp;&amp; robot.d &lt; 0" target="Lost"/>
+  </state>
+  <state id="Kick" x="450" y="150">
+    <transition id="Near" event="" cond="robot.d &lt; 0.5" target="Search"/>
+    <transition id="Flag" event="" cond="robot.seen" target="Search"/>
+  </state>
+  <state id="Lost" x="300" y="380"/>
+</scxml>
+"""
+
+
+def test_the_window_marks_findings_on_the_canvas_and_lists_them(make_window, tmp_path,
+                                                                 qtbot):
+    """The canvas draws what the Problems panel lists: a shadowed transition dotted with the
+    reason in its tooltip, both transitions of an overlap, the unreachable state."""
+    path = tmp_path / "guards.fsc"
+    path.write_text(GUARDED, encoding="utf-8")
+    window = make_window(path, size=(1300, 820))
+    scene = window.scene
+    seen = scene.transition_items["Seen"]
+    qtbot.waitUntil(lambda: bool(seen.marks), timeout=5_000)
+    assert [d.code for d in seen.marks] == ["shadowed-transition"]
+    assert "can never fire: whenever it is true, the earlier transition 'Close'" in \
+        seen.toolTip()
+    # an overlap marks both transitions of the pair
+    assert [d.code for d in scene.transition_items["Flag"].marks] == ["overlapping-transitions"]
+    assert [d.code for d in scene.transition_items["Near"].marks] == ["overlapping-transitions"]
+    assert scene.transition_items["Close"].marks == ()
+    assert "unreachable-state" in [d.code for d in scene.state_items["Lost"].marks]
+    window.view.fit()
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    window.grab().save(str(SHOTS / "guards-window.png"))
