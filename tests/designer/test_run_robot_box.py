@@ -24,3 +24,19 @@ def test_arrow_keys_on_the_run_panels_robot_box_only_browse(window):
     assert asked == ["dialog"]
     assert box.currentIndex() == 0  # no file chosen: back to the manual controls
 
+
+
+def test_a_click_on_a_bool_fields_name_toggles_it(striker, tmp_path):
+    from PySide6.QtCore import QPoint, Qt
+
+    panel = striker.panels["run"]
+    striker.docks["run"].show()
+    striker.docks["run"].raise_()
+    box = panel.field_widgets["ballknown"]
+    assert box.text() == "ballknown" and not box.isChecked()
+    # on the middle of the text, right of the square
+    on_text = 24 + box.fontMetrics().horizontalAdvance("ballknown") // 2
+    QTest.mouseClick(box, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     QPoint(on_text, box.height() // 2))
+    assert box.isChecked()
+    panel.grab().save(str(tmp_path / "run_fields.png"))

@@ -367,7 +367,8 @@ class RunPanel(QWidget):
         for name, (type_, initial, description) in self._shown_fields.items():
             widget: FieldWidget
             if type_ == "bool":
-                widget = QCheckBox()
+                # the name is the check box's own text: a click on it toggles the field
+                widget = QCheckBox(name)
                 widget.setChecked(bool(initial))
                 widget.toggled.connect(lambda on, n=name: self.set_field(n, bool(on)))
             elif type_ == "int":
@@ -385,7 +386,10 @@ class RunPanel(QWidget):
             widget.setObjectName(f"field:{name}")
             widget.setToolTip(f"robot.{name} ({type_}): {description}")
             self.field_widgets[name] = widget
-            self.fields_form.addRow(f"{name}:", widget)
+            if isinstance(widget, QCheckBox):
+                self.fields_form.addRow("", widget)
+            else:
+                self.fields_form.addRow(f"{name}:", widget)
 
     def _fields(self) -> dict[str, tuple[str, bool | int | float, str]]:
         """name -> (type, initial value, description) of the manual controls: the
