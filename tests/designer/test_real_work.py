@@ -448,3 +448,45 @@ def test_a_new_design_greets_with_a_hint_not_a_red_error(window, tmp_path):
     window.document.remove_elements([added])
     window.save_as(tmp_path / "empty.fsc")  # a saved empty design is one the checker reports
     assert any(d.code == "no-states" for d in window.document.diagnostics())
+
+
+def test_code_editor_asks_before_applying_an_error_and_ctrl_enter_beats_the_list(window,
+                                                                                  qtbot):
+    from PySide6.QtCore import Qt
+
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    doc.add_state(300, 0, state_id="B")
+    doc.add_transition("A", "B", "robot.b0", transition_id="Go")
+    asked = []
+
+    def broken(dialog):
+        dialog.ask_keep_errors = lambda message: asked.append(message) or len(asked) > 1
+        dialog.editor.moveCursor(dialog.editor.textCursor().MoveOperation.End)
+        qtbot.keyClicks(dialog.editor, " &&")
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Return, Qt.KeyboardModifier.ControlModifier)
+        assert asked and dialog.result() != dialog.DialogCode.Accepted  # No: still editing
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Return, Qt.KeyboardModifier.ControlModifier)
+        return dialog.result() == dialog.DialogCode.Accepted  # Yes: applied as it is
+
+    window.exec_dialog = broken
+    window.edit_condition("Go")
+    assert doc.machine.transition("Go")[1].cond == "robot.b0 &&"
+
+
+def test_ctrl_enter_applies_with_the_completion_list_open(striker_window, qtbot):
+    from PySide6.QtCore import Qt
+
+    window = striker_window
+    tid = next(t.id for _, t in window.document.machine.all_transitions() if t.cond)
+
+    def with_the_list_open(dialog):
+        dialog.editor.selectAll()
+        qtbot.keyClicks(dialog.editor, "robot.ballknown")
+        assert dialog.editor.completer.popup().isVisible()
+        qtbot.keyClick(dialog.editor, Qt.Key.Key_Return, Qt.KeyboardModifier.ControlModifier)
+        return dialog.result() == dialog.DialogCode.Accepted
+
+    window.exec_dialog = with_the_list_open
+    window.edit_condition(tid)
+    assert window.document.machine.transition(tid)[1].cond == "robot.ballknown"

@@ -320,15 +320,16 @@ class ConditionEdit(QPlainTextEdit):
 
     def keyPressEvent(self, event: QKeyEvent) -> None:  # noqa: N802 (Qt's name)
         popup = self._popup()
+        ctrl = bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier)
+        if ctrl and event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
+            popup.hide()  # Ctrl+Enter applies even with the completion list open
+            self.submitted.emit()
+            return
         if popup.isVisible() and event.key() in (
             Qt.Key.Key_Enter, Qt.Key.Key_Return, Qt.Key.Key_Escape, Qt.Key.Key_Tab,
             Qt.Key.Key_Backtab,
         ):
             event.ignore()  # the completer's popup takes these
-            return
-        ctrl = bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier)
-        if ctrl and event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
-            self.submitted.emit()
             return
         if ctrl and event.key() == Qt.Key.Key_Space:
             self.update_completions(force=True)
@@ -388,7 +389,7 @@ class CodeEditorDialog(QDialog):
 
         self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
                                         | QDialogButtonBox.StandardButton.Cancel)
-        self.buttons.accepted.connect(self.accept)
+        self.buttons.accepted.connect(self.apply)
         self.buttons.rejected.connect(self.cancel)
 
         form = QFormLayout()
@@ -401,7 +402,7 @@ class CodeEditorDialog(QDialog):
         layout.addWidget(self.buttons)
 
         self.editor.issuesChanged.connect(self._show_issues)
-        self.editor.submitted.connect(self.accept)
+        self.editor.submitted.connect(self.apply)
         self.lang_combo.currentIndexChanged.connect(
             lambda _i: self.editor.set_lang(self.lang_combo.currentData()))
         if guard_findings is not None:
@@ -415,6 +416,26 @@ class CodeEditorDialog(QDialog):
     def is_changed(self) -> bool:
         """Whether the text or the language differs from what the dialog opened with."""
         return (self.condition(), self.lang()) != self._original
+
+    def apply(self) -> bool:
+        """OK or Ctrl+Enter: close and apply, after asking when the condition has errors
+        (the design would not build); on No the user keeps editing. True when closed."""
+        errors = [i for i in self.editor.issues() if i.severity == "error"]
+        if errors and not self.ask_keep_errors(errors[0].message):
+            self.editor.setFocus()
+            return False
+        self.accept()
+        return True
+
+    def ask_keep_errors(self, message: str) -> bool:
+        """Whether to apply a condition with errors (tests replace this: no modal box)."""
+        answer = QMessageBox.question(
+            self, self.windowTitle(),
+            f"The condition has an error:\n{message}\n\nApply it anyway? (The design will "
+            "not build until it is fixed.)",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+            QMessageBox.StandardButton.No)
+        return answer == QMessageBox.StandardButton.Yes
 
     def ask_discard(self) -> bool:
         """Whether to throw the typed changes away (tests replace this: no modal box)."""
