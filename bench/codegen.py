@@ -139,9 +139,9 @@ const int expected[{ROWS}] = {{{', '.join(map(str, expected))}}};
 int run_{ns}() {{
   using namespace {ns}::bench;
   auto feed = [](auto& r, const Row& v) {{ {feed} }};
-  {ns}::Robot r2{{}}, r3{{}};
-  {ns}::{cls} gen;  // holds its robot
-  {ns}::Robot& r1 = gen.robot();
+  {ns}::Robot r0{{}}, r2{{}}, r3{{}};
+  {ns}::{cls} gen(r0);
+  {ns}::Robot& r1 = gen.robot();  // its own copy (an older runtime's: r0 itself)
   {ns}::Hand hand;
   for (long i = 0; i < {ROWS}; ++i) {{  // the engine's trace, before timing
     feed(r1, rows[i]);

@@ -187,6 +187,11 @@ class Controller {
     return static_cast<Derived&>(*this).dispatch(trace, now, true);
   }
 
+  int step_at(double now) {
+    NoTrace trace;
+    return step_at(trace, now);
+  }
+
   void reset() { leaf_ = Derived::initial_leaf; }
   int leaf() const { return leaf_; }
   Robot& robot() { return robot_; }
