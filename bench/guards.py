@@ -6,7 +6,8 @@ designs, one edited state, and how many findings each has; no assertions on spee
 Baseline, side by side on the same design: the structural checker alone (``fsc check
 --no-solver``); the ratio says what the solver adds. Figures per design:
 
-- *cold*: ``fsc check`` in a fresh process (every state's chain solved; the chain cache empty);
+- *cold*: ``fsc check`` in a fresh process (every state's chain solved; the caches empty); also
+  as processor time (z3 solves in this thread), which other load on the machine hardly moves;
 - *warm*: the check again, as the designer's Problems panel runs it after an edit elsewhere
   (every chain found in the cache by its guards' texts);
 - *edited state*: what the Code Editor runs while typing (``transition_findings``: the chains
@@ -25,6 +26,7 @@ from __future__ import annotations
 import argparse
 import random
 import sys
+import time
 from collections import Counter
 from pathlib import Path
 
@@ -59,6 +61,7 @@ def measure(name: str, machine, profile, repeat: int) -> None:
 
     structure_time, _ = best(repeat, lambda: check_structure(machine, profile=profile))
     cold_time, found = best(repeat, cold)
+    cold_cpu = cpu_time(cold)
     warm_time, _ = best(repeat, lambda: check_with_solver(machine, profile=profile))
     counts = Counter(d.code for d in found if d.code in CODES)
 
@@ -87,22 +90,35 @@ def measure(name: str, machine, profile, repeat: int) -> None:
     shown = " ".join(f"{SHORT[c]} {counts[c]}" for c in CODES if counts[c])
     print(f"{name:<28} {states:>5} st {transitions:>5} tr | --no-solver "
           f"{structure_time * 1e3:8.1f} ms | cold {cold_time * 1e3:8.1f} ms "
-          f"({cold_time / structure_time:6.1f}x) | warm {warm_time * 1e3:7.1f} ms | "
+          f"(cpu {cold_cpu * 1e3:7.1f} ms, {cold_time / structure_time:6.1f}x) | "
+          f"warm {warm_time * 1e3:7.1f} ms | "
           f"edited state {edit_time * 1e3:6.1f} ms, composite{inside} "
           f"{composite_time * 1e3:6.1f} ms | after an edit "
           f"{after_edit_time * 1e3:7.1f} ms | {shown or 'no findings'}")
 
 
+def cpu_time(work) -> float:
+    """The processor time of one run of ``work``: z3 solves in this thread, so this figure
+    hardly moves with other load on the machine, where the wall-clock ones do."""
+    start = time.process_time()
+    work()
+    return time.process_time() - start
+
+
 def typing(machine, profile, edited, repeat: int) -> float:
     """The Code Editor's solver pass for a condition typed into ``edited`` (state,
-    transition): each run a new text, so nothing comes from the cache."""
+    transition): each run a new text, so nothing comes from the cache. The lesser of the best
+    wall-clock time and one run's processor time."""
     if edited is None:
         return float("nan")
     _, transition = edited
     variants = iter(f"({transition.cond}) && robot.m != {k}" for k in range(10**6))
-    elapsed, _ = best(repeat, lambda: transition_findings(machine, profile, transition.id,
-                                                          next(variants)))
-    return elapsed
+
+    def one():
+        return transition_findings(machine, profile, transition.id, next(variants))
+
+    elapsed, _ = best(repeat, one)
+    return min(elapsed, cpu_time(one))  # the processor time, when others load the machine
 
 
 def main() -> None:
