@@ -40,3 +40,16 @@ def test_a_click_on_a_bool_fields_name_toggles_it(striker, tmp_path):
                      QPoint(on_text, box.height() // 2))
     assert box.isChecked()
     panel.grab().save(str(tmp_path / "run_fields.png"))
+
+
+def test_the_achieved_step_rate_shows_beside_the_requested_one(striker, qtbot):
+    panel = striker.panels["run"]
+    striker.docks["run"].show()
+    striker.docks["run"].raise_()
+    panel.rate.setValue(50)
+    panel.run()
+    qtbot.waitUntil(lambda: panel.achieved.text().startswith("achieved"), timeout=5000)
+    panel.pause()
+    rate = int(panel.achieved.text().split()[1].rstrip("/s"))
+    assert 5 <= rate <= 60
+    assert panel.achieved.isVisible()

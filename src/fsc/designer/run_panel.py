@@ -18,6 +18,7 @@ and does not step. File dialogs go through ``ask_*`` methods that tests replace.
 from __future__ import annotations
 
 import copy
+import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -60,6 +61,8 @@ if TYPE_CHECKING:
     from fsc.designer.sim_view import SimView
 
 MANUAL, RECORDED = "manual", "recorded"
+ACHIEVED_WINDOW_S = 2.0
+"""The achieved step rate is measured over the steps of this last stretch of time."""
 FieldWidget = QCheckBox | QSpinBox | QDoubleSpinBox
 
 
@@ -119,6 +122,11 @@ class RunPanel(QWidget):
         self.rate.setValue(5)
         self.rate.setSuffix(" steps/s")
         self.rate.valueChanged.connect(self._rate_changed)
+        # the rate the run keeps up, beside the one asked for (a slow simulator or design
+        # may fall behind); the times of the last steps made while running
+        self.achieved = QLabel("")
+        self.achieved.setObjectName("runAchieved")
+        self._step_times: list[float] = []
         self.step_button.clicked.connect(self.step)
         self.run_button.clicked.connect(self.run)
         self.pause_button.clicked.connect(self.pause)
@@ -170,6 +178,7 @@ class RunPanel(QWidget):
             w.setMinimumWidth(w.fontMetrics().horizontalAdvance(w.text()) + 20)
             buttons.addWidget(w)
         buttons.addWidget(self.rate)
+        buttons.addWidget(self.achieved)
         source_row = QHBoxLayout()
         source_row.addWidget(QLabel("Robot:"))
         source_row.addWidget(self.source_combo, 1)
@@ -497,6 +506,8 @@ class RunPanel(QWidget):
         if self.running or not self._ensure_session():
             return
         self._rate_changed(self.rate.value())
+        self._step_times = []
+        self.achieved.setText("")
         self.timer.start()
         self.run_button.setEnabled(False)
         self.step_button.setEnabled(False)
@@ -530,6 +541,14 @@ class RunPanel(QWidget):
     def _tick(self) -> None:
         if not self.step():
             self.pause()
+            return
+        now = time.perf_counter()
+        self._step_times = [t for t in self._step_times if now - t < ACHIEVED_WINDOW_S]
+        self._step_times.append(now)
+        if len(self._step_times) >= 3:
+            span = self._step_times[-1] - self._step_times[0]
+            rate = (len(self._step_times) - 1) / span if span > 0 else 0.0
+            self.achieved.setText(f"achieved {rate:.0f}/s")
 
     def _rate_changed(self, value: int) -> None:
         self.timer.setInterval(max(1, round(1000 / value)))
