@@ -53,3 +53,28 @@ def test_the_achieved_step_rate_shows_beside_the_requested_one(striker, qtbot):
     rate = int(panel.achieved.text().split()[1].rstrip("/s"))
     assert 5 <= rate <= 60
     assert panel.achieved.isVisible()
+
+
+def test_the_first_simulator_step_says_it_is_starting(make_run_window, striker_file):
+    from test_run_panel import FakeSimulator
+
+    from fsc.run.simulator import register_simulator, unregister_simulator
+
+    fake = FakeSimulator()
+    register_simulator(fake)
+    try:
+        window = make_run_window(striker_file)
+        panel = window.panels["run"]
+        shown: list[str] = []
+        panel.status.setText = lambda text, set_text=panel.status.setText: (
+            shown.append(text), set_text(text))[1]
+        assert panel.use_simulator("fake")
+        assert panel.step()
+        starting = [t for t in shown if t.startswith("Starting")]
+        assert starting and "first step" in starting[0]
+        assert shown.index(starting[0]) < len(shown) - 1  # then the step's own status
+        shown.clear()
+        assert panel.step()
+        assert not any(t.startswith("Starting") for t in shown)  # only the first time
+    finally:
+        unregister_simulator("fake")

@@ -477,6 +477,12 @@ class RunPanel(QWidget):
         if not self._ensure_session() or self.session is None:  # True: it made a session
             self.pause()
             return False
+        if self.source_kind.startswith("sim:") and self.session.last_record is None:
+            # the first step builds the simulation (seconds for the soccer one): say so
+            # before the window stops answering for that long
+            self._set_status(f"Starting {self.source.describe()}: the first step builds the "
+                             "simulation, a few seconds…")
+            self.status.repaint()
         try:
             outcome = self.session.step()
         except (RunBlocked, FscError) as exc:
