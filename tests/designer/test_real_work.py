@@ -490,3 +490,24 @@ def test_ctrl_enter_applies_with_the_completion_list_open(striker_window, qtbot)
     window.exec_dialog = with_the_list_open
     window.edit_condition(tid)
     assert window.document.machine.transition(tid)[1].cond == "robot.ballknown"
+
+
+def test_a_run_shows_the_active_leaf_apart_from_its_active_parent(window, tmp_path):
+    from fsc.designer.items import ACTIVE_FILL
+
+    doc = window.document
+    doc.add_state(0, 0, state_id="Outer")
+    doc.add_state(0, 40, parent_id="Outer", state_id="Inner")
+    doc.resize_state("Outer", 400, 300)
+    window.scene.show_run(["Outer", "Inner"])
+    assert window.scene.state_items["Inner"].run_leaf
+    assert not window.scene.state_items["Outer"].run_leaf
+    window.view.centerOn(0, 0)
+    image = window.view.viewport().grab().toImage()
+    window.view.viewport().grab().save(str(tmp_path / "active_leaf.png"))
+
+    def colour_at(x, y):
+        return image.pixelColor(window.view.mapFromScene(x, y))
+
+    assert colour_at(0, 40) == ACTIVE_FILL  # the leaf is filled green
+    assert colour_at(-150, 110) != ACTIVE_FILL  # its parent is not

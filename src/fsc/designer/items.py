@@ -140,6 +140,8 @@ class StateItem(QGraphicsItem):
         """What the item was last drawn from (the scene skips re-syncing an unchanged item)."""
         self.run_mark: str | None = None
         """``"active"`` while a run shows this state in the active chain (not model data)."""
+        self.run_leaf = False
+        """While a run is shown: this state is the active leaf (the innermost active one)."""
         self._include = None
         """The preview of the design this state reuses (``src=``), or None."""
         self.drop_mark = False
@@ -240,12 +242,18 @@ class StateItem(QGraphicsItem):
             if self._composite:
                 painter.fillRect(self.title_rect(), TITLE_FILL)
             return
-        pen = QPen(border, 2.4 if selected or active else 1.4)
+        # the active leaf: a green box with a thick border; the active states around it: a
+        # dashed green border only, so the leaf stands out (and both differ from the orange
+        # of the selection)
+        leaf = active and self.run_leaf
+        pen = QPen(border, 3.0 if leaf else 2.4 if selected or active else 1.4)
+        if active and not leaf and not selected:
+            pen = QPen(ACTIVE, 2.0, Qt.PenStyle.DashLine)
         painter.setPen(pen)
         if self._include is not None:
-            self._paint_include(painter, box, pen, active)
+            self._paint_include(painter, box, pen, leaf)
         elif self._composite:
-            painter.setBrush(ACTIVE_FILL if active else COMPOSITE_FILL)
+            painter.setBrush(ACTIVE_FILL if leaf else COMPOSITE_FILL)
             painter.drawRoundedRect(box, 8, 8)
             title = QPainterPath()
             title.addRoundedRect(self.title_rect(), 8, 8)

@@ -1202,6 +1202,7 @@ class DiagramScene(QGraphicsScene):
             item = self.state_items.get(state_id)
             if item is not None:
                 item.run_mark = "active"
+                item.run_leaf = state_id == active[-1]
                 item.update()
         for tid, value in checked or []:
             arrow = self.transition_items.get(tid)
