@@ -37,7 +37,7 @@ from pathlib import Path
 from engine import Robot, Spec, inputs, noop, striker, synthetic, to_machine
 from fsc.codegen import generate
 from fsc.engine import Engine
-from fsc.model import Action, Machine, State, Transition
+from fsc.model import Action, Machine, Param, State, Transition
 from fsc.platform.profile import parse_profile
 
 ROWS = 4096
@@ -169,6 +169,139 @@ int run_{ns}() {{
 """
 
 
+# ---- SPEC section 8: what time in state and parameters cost ---------------------------------
+
+SECTION8_PROFILE = """
+name = "bench8"
+period = 0.025
+[robot]
+ballknown = { type = "bool" }
+ball.distance = { type = "float" }
+ticks = { type = "int" }
+[actions]
+SearchObject = "count"
+[actions.GoToPose]
+description = "count"
+params = { speed = { type = "float", default = 1.0 } }
+[actions.Kick]
+description = "count"
+params = { power = { type = "int", default = 3 } }
+"""
+
+
+def striker8() -> Machine:
+    """The striker with a timeout in search, a minimum search time, a walking speed and a kick
+    strength: time in state and parameters in every state."""
+    return Machine(name="Striker8", states=[
+        State("SearchBallState", actions=[Action("SearchObject")], transitions=[
+            Transition("BallKnownT", "GoToBallState", "robot.ballknown && state.time >= 0.1")]),
+        State("GoToBallState", actions=[Action("GoToPose", params=[
+            Param("speed", "robot.ball.distance * 0.5")])], transitions=[
+            Transition("CloseEnoughT", "KickState", "robot.ball.distance < 0.3"),
+            Transition("TooLongT", "SearchBallState", "state.time > 0.5")]),
+        State("KickState", actions=[Action("Kick", params=[Param("power", "state.steps + 1")])],
+              transitions=[Transition("BallUnknownT", "SearchBallState", "!robot.ballknown")]),
+    ])
+
+
+HAND8 = """
+namespace s8 {
+// What a programmer would type for the same behaviour: the state, the step number and the
+// step the state was entered in (stored on the transition), the time as k * period.
+struct Hand {
+  int state = 0;
+  std::int64_t k = -1;
+  std::int64_t entered = 0;
+  static constexpr double period = 0.025;
+  int step(Robot& robot) {
+    ++k;
+    const double now = static_cast<double>(k) * period;
+    const double time = now - static_cast<double>(entered) * period;
+    switch (state) {
+      case 0:
+        actions::SearchObject(robot);
+        if (robot.ballknown && time >= 0.1) { state = 1; entered = k + 1; return 0; }
+        return -1;
+      case 1:
+        actions::GoToPose(robot, robot.ball.distance * 0.5);
+        if (robot.ball.distance < 0.3) { state = 2; entered = k + 1; return 0; }
+        if (time > 0.5) { state = 0; entered = k + 1; return 1; }
+        return -1;
+      case 2:
+        actions::Kick(robot, k - entered + 1);
+        if (!robot.ballknown) { state = 0; entered = k + 1; return 0; }
+        return -1;
+    }
+    return -1;
+  }
+};
+}  // namespace s8
+"""
+
+
+def section8_source(steps: int, repeats: int) -> str:
+    """The striker8 case: generated against hand-written, both against the engine's trace."""
+    spec = striker()
+    rows = inputs(spec, ROWS)
+    machine = striker8()
+    robot = Robot()
+    engine = Engine(machine, profile=parse_profile(SECTION8_PROFILE),
+                    actions={a: lambda robot, **args: None
+                             for a in ("SearchObject", "GoToPose", "Kick")}, robot=robot)
+    index = {s.id: i for i, s in enumerate(machine.states)}
+    expected = []
+    for known, distance in rows:
+        robot.ballknown, robot.ball.distance = known, distance
+        engine.step()
+        expected.append(index[engine.active_state])
+    table = ",\n".join("{" + ", ".join(_literal(v) for v in row) + "}" for row in rows)
+    return f"""
+#include "s8/controller.hpp"
+namespace s8::actions {{
+void SearchObject(Robot& robot) {{ robot.ticks += 1; }}
+void GoToPose(Robot& robot, double speed) {{ robot.ticks += static_cast<std::int64_t>(speed * 8); }}
+void Kick(Robot& robot, std::int64_t power) {{ robot.ticks += power; }}
+}}
+namespace s8::bench {{
+struct Row {{ bool f0; double f1; }};
+const Row rows[{ROWS}] = {{
+{table}}};
+const int expected[{ROWS}] = {{{', '.join(map(str, expected))}}};
+}}
+{HAND8}
+int run_s8() {{
+  using namespace s8::bench;
+  auto feed = [](auto& r, const Row& v) {{ r.ballknown = v.f0; r.ball.distance = v.f1; }};
+  s8::Robot r0{{}}, r2{{}}, r3{{}};
+  s8::Striker8 gen(r0);
+  s8::Robot& r1 = gen.robot();
+  s8::Hand hand;
+  for (long i = 0; i < {ROWS}; ++i) {{
+    feed(r1, rows[i]);
+    feed(r2, rows[i]);
+    gen.step();
+    hand.step(r2);
+    if (gen.leaf() != expected[i] || hand.state != expected[i] || r1.ticks != r2.ticks) {{
+      std::printf("TRACE DIFFERS s8 at step %ld: engine %d generated %d hand %d\\n", i,
+                  expected[i], gen.leaf(), hand.state);
+      return 1;
+    }}
+  }}
+  const long n = {steps};
+  double loop = 1e30, g = 1e30, h = 1e30;
+  for (int rep = 0; rep < {repeats}; ++rep) {{
+    loop = std::min(loop, time_loop([](auto& r) {{ (void)r; }}, n, r3, rows, feed, nullptr));
+    g = std::min(g, time_loop([&](auto& r) {{ (void)r; gen.step(); }}, n, r1, rows, feed,
+                              &gen));
+    h = std::min(h, time_loop([&](auto& r) {{ hand.step(r); }}, n, r2, rows, feed, &hand));
+  }}
+  std::printf("RESULT %s generated %.3f hand %.3f loop %.3f [%lld]\\n", "s8", g, h, loop,
+              (long long)(r1.ticks + r2.ticks + r3.ticks) % 10);
+  return 0;
+}}
+"""
+
+
 CASES = (("striker", striker), ("s100", lambda: synthetic(100)),
          ("s1000", lambda: synthetic(1000)))
 
@@ -181,8 +314,12 @@ def build(work: Path, steps: int, repeats: int, target: str = "cpp") -> Path:
     for (ns, _), spec in zip(CASES, specs, strict=True):
         result = generate(to_machine(spec), target, work / ns, profile=profile, namespace=ns)
         parts.append(case_source(spec, ns, result.view["machine"]["cls"], steps, repeats))
+    generate(striker8(), target, work / "s8", profile=parse_profile(SECTION8_PROFILE),
+             namespace="s8")
+    parts.append(section8_source(steps, repeats))
     parts.append("int main() {\n" + "".join(f"  if (run_{ns}()) return 1;\n"
-                                               for ns, _ in CASES) + "  return 0;\n}\n")
+                                               for ns, _ in CASES)
+                 + "  if (run_s8()) return 1;\n  return 0;\n}\n")
     (work / "bench.cpp").write_text("".join(parts), encoding="utf-8")
     subprocess.run(["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-o", "bench",
                     "bench.cpp"], cwd=work, check=True)
@@ -226,7 +363,8 @@ def main() -> int:
         binary = build(work, steps, repeats, args.cpp_target)
         print(f"compiled both controllers of the three machines into one program in "
               f"{time.perf_counter() - t0:.1f} s (g++ -std=c++17 -O2); traces verified")
-        for ns, (g, h, loop) in run(binary).items():
+        results = run(binary)
+        for ns, (g, h, loop) in results.items():
             print(f"{ns:8} generated {g:6.2f} ns/step | hand switch {h:6.2f} ns/step | "
                   f"generated/hand {g / h:.3f}x (input loop alone {loop:.2f} ns)")
         huge = big(10_000, seed=3)

@@ -80,6 +80,11 @@ struct ExplainTrace : ArgsTrace {
   void checked(int transition, bool value) { checks.emplace_back(transition, value); }
 };
 
+[[noreturn]] [[gnu::cold]] inline void backwards(double now, double last) {
+  throw std::runtime_error("the time " + std::to_string(now) + " is before the last step's " +
+                           std::to_string(last) + " (a step's time never goes backwards)");
+}
+
 // The clock of a design that reads state.time or state.steps (SPEC section 8.1): the number
 // and time of the step, and per depth of the active chain the entry step and time of the
 // state there; `enter_from`: the depth from which the chain is still to be entered.
@@ -91,18 +96,18 @@ struct Clock {
   double entry_time[Depth] = {};
   int enter_from = 0;
 
-  // A new step: its time is the host's, else step * period.
-  void tick(double host_now, bool given, double period) {
+  // A new step: its time is the host's (never earlier than the last), else step * period.
+  FSC_INLINE void tick(double host_now, bool given, double period) {
     ++step;
-    const double t = given ? host_now : static_cast<double>(step) * period;
-    if (!(t >= now)) {
-      throw std::runtime_error("the time " + std::to_string(t) + " is before the last step's " +
-                               std::to_string(now) + " (a step's time never goes backwards)");
+    if (given) {
+      if (!(host_now >= now)) backwards(host_now, now);
+      now = host_now;
+    } else {
+      now = static_cast<double>(step) * period;
     }
-    now = t;
   }
   // The states of the chain from enter_from on are entered in this step.
-  void enter() {
+  FSC_INLINE void enter() {
     for (int d = enter_from; d < Depth; ++d) {
       entry_step[d] = step;
       entry_time[d] = now;
