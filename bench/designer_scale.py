@@ -7,6 +7,8 @@ The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 2
 1,447 transitions), saved to a file. Figures (wall clock, one run each; no assertion on speed):
 
 - open: from the file to the main window shown and painted once (Open in the window);
+- analysis settles: how long the guard analysis goes on in slices after that (the gestures
+  below are timed once it is done);
 - drag: Ctrl+A, then a press on a state and mouse steps across the canvas, each step's time
   with the repaint (the median and the worst of 8 steps);
 - undo of that drag (one undo step, with the repaint);
@@ -34,6 +36,17 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # tests.helpers
+
+
+def settle(app, window, limit_s: float = 120.0) -> None:
+    """Handle events until the document has no analysis left to do (or ``limit_s``)."""
+    deadline = time.perf_counter() + limit_s
+    while time.perf_counter() < deadline:
+        app.processEvents()
+        if not any(d.code == "guard-analysis-pending" for d in window.document.diagnostics()):
+            break
+        time.sleep(0.01)
+    app.processEvents()
 
 
 def measure(states: int, seed: int, huge: int) -> dict[str, float]:
@@ -68,6 +81,12 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
         window.repaint()
         app.processEvents()
         figures["open"] = time.perf_counter() - start
+
+        # the guard analysis may go on in slices after the window is shown (a background
+        # proof between events): the gestures are timed once it has settled
+        start = time.perf_counter()
+        settle(app, window)
+        figures["analysis settles after open"] = time.perf_counter() - start
 
         view, scene = window.view, window.scene
         viewport = view.viewport()

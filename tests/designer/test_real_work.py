@@ -511,3 +511,33 @@ def test_a_run_shows_the_active_leaf_apart_from_its_active_parent(window, tmp_pa
 
     assert colour_at(0, 40) == ACTIVE_FILL  # the leaf is filled green
     assert colour_at(-150, 110) != ACTIVE_FILL  # its parent is not
+
+
+def test_align_and_distribute_the_selected_states(window):
+    doc = window.document
+    for name, x, y in (("A", 0, 0), ("B", 130, 60), ("Wide", 460, -40)):
+        doc.add_state(x, y, state_id=name)
+    doc.add_action("Wide", "AVeryLongActionNameIndeed")
+    doc.select(["A", "B", "Wide"])
+    scene = window.scene
+    menu = right_click(window, *state_centre(window, "A"))
+    arrange = next(a.menu() for a in menu.actions() if a.menu() is not None)
+    choose(arrange, "Align Left")
+    lefts = {scene.state_rect(i).left() for i in ("A", "B", "Wide")}
+    assert len(lefts) == 1
+    doc.undo_stack.undo()
+    menu = right_click(window, *state_centre(window, "A"))
+    arrange = next(a.menu() for a in menu.actions() if a.menu() is not None)
+    choose(arrange, "Distribute Horizontally")
+    xs = sorted(scene.state_rect(i).center().x() for i in ("A", "B", "Wide"))
+    assert xs[1] - xs[0] == xs[2] - xs[1]
+    count = doc.undo_stack.count()
+    window.actions["undo"].trigger()
+    assert doc.undo_stack.index() == count - 1  # one step
+
+
+def test_export_to_pdf_for_printing(striker_window, tmp_path):
+    pdf = tmp_path / "striker.pdf"
+    assert striker_window.export_image(pdf)
+    data = pdf.read_bytes()
+    assert data.startswith(b"%PDF") and b"/Font" in data  # vector text, not a picture

@@ -22,6 +22,11 @@ from fsc.errors import FscError, ModelError
 if TYPE_CHECKING:
     from fsc.designer.mainwindow import MainWindow
 
+ARRANGEMENTS = (("left", "Align &Left"), ("hcentre", "Align &Centres"),
+                ("right", "Align &Right"), ("top", "Align &Top"),
+                ("vcentre", "Align &Middles"), ("bottom", "Align &Bottom"),
+                ("distribute_h", "Distribute &Horizontally"),
+                ("distribute_v", "Distribute &Vertically"))
 LABEL_MODES = (("id", "&Id and Priority"), ("condition", "&Condition"),
                ("both", "Id, Priority &and Condition"))
 
@@ -112,6 +117,14 @@ def _state_entries(window: MainWindow, state_id: str, pos: QPointF, add, menu: Q
     siblings = _selected_siblings(window)
     add("&Make Composite from Selection", lambda: make_composite(window, siblings),
         bool(siblings))
+    selected = [i for i in doc.selected_ids() if doc.kind_of(i) == "state"]
+    if len(selected) >= 2:
+        arrange = menu.addMenu("A&lign and Distribute")
+        for key, text in ARRANGEMENTS:
+            action = arrange.addAction(text)
+            action.setEnabled(len(selected) >= (3 if key.startswith("distribute") else 2))
+            action.triggered.connect(
+                lambda checked=False, k=key: _run(window, lambda: arrange_states(window, k)))
     menu.addSeparator()
     add("&Delete", window.delete_selection)
 
@@ -212,3 +225,50 @@ def make_composite(window: MainWindow, ids: list[str]) -> str | None:
     doc.select([new_id])
     window.show_message(f"Made {new_id} around {', '.join(ids)} (F2 renames it)")
     return new_id
+
+
+def arrange_states(window: MainWindow, how: str) -> bool:
+    """Align the selected states' boxes (left, hcentre, right, top, vcentre, bottom) or
+    spread them evenly (distribute_h, distribute_v), as one undo step."""
+    doc, scene = window.document, window.scene
+    ids = [i for i in doc.selected_ids() if doc.kind_of(i) == "state"]
+    chosen = set(ids)
+    # a state inside another selected one moves with it
+    ids = [i for i in ids if not any(a.id in chosen for a in doc.machine.ancestors(i)[:-1])]
+    if len(ids) < 2:
+        return False
+    rects = {i: scene.state_rect(i) for i in ids}
+    moves: dict[str, tuple[float, float]] = {}
+    if how.startswith("distribute"):
+        horizontal = how == "distribute_h"
+        order = sorted(ids, key=lambda i: rects[i].center().x() if horizontal
+                       else rects[i].center().y())
+        first = rects[order[0]].center()
+        last = rects[order[-1]].center()
+        for k, state_id in enumerate(order):
+            t = k / (len(order) - 1)
+            c = rects[state_id].center()
+            moves[state_id] = ((first.x() + (last.x() - first.x()) * t, c.y()) if horizontal
+                               else (c.x(), first.y() + (last.y() - first.y()) * t))
+    else:
+        edge = {"left": min(r.left() for r in rects.values()),
+                "right": max(r.right() for r in rects.values()),
+                "top": min(r.top() for r in rects.values()),
+                "bottom": max(r.bottom() for r in rects.values()),
+                "hcentre": sum(r.center().x() for r in rects.values()) / len(rects),
+                "vcentre": sum(r.center().y() for r in rects.values()) / len(rects)}[how]
+        for state_id, r in rects.items():
+            c = r.center()
+            x = {"left": edge + r.width() / 2, "right": edge - r.width() / 2,
+                 "hcentre": edge}.get(how, c.x())
+            y = {"top": edge + r.height() / 2, "bottom": edge - r.height() / 2,
+                 "vcentre": edge}.get(how, c.y())
+            moves[state_id] = (x, y)
+    # the model keeps each state's centre; a composite drawn to fit may differ from its box
+    positions = {}
+    for state_id, (x, y) in moves.items():
+        state = doc.machine.state(state_id)
+        c = rects[state_id].center()
+        positions[state_id] = (state.x + x - c.x(), state.y + y - c.y())
+    doc.move_states(positions)
+    return True

@@ -482,11 +482,14 @@ class MainWindow(QMainWindow):
 
     def export_image(self, path: Path | str | None = None) -> bool:
         path = Path(path) if path is not None else self.ask_save_path(
-            "Export image", "PNG image (*.png);;SVG drawing (*.svg)", ".png")
+            "Export image", "PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)",
+            ".png")
         if path is None:
             return False
         if path.suffix.lower() == ".svg":
             ok = self._export_svg(path)
+        elif path.suffix.lower() == ".pdf":
+            ok = self._export_pdf(path)
         else:
             ok = self.render_image().save(str(path))
         if not ok:
@@ -494,6 +497,33 @@ class MainWindow(QMainWindow):
             return False
         self.show_message(f"Exported {path}")
         return True
+
+    def _export_pdf(self, path: Path) -> bool:
+        """The diagram on one PDF page of its own size (vector text and lines: it prints
+        sharp at any size)."""
+        from PySide6.QtCore import QMarginsF, QSizeF
+        from PySide6.QtGui import QPageLayout, QPageSize, QPdfWriter
+
+        rect = self.scene.items_rect().adjusted(-20, -20, 20, 20)
+        if rect.isEmpty():
+            rect = QRectF(0, 0, 200, 100)
+        writer = QPdfWriter(str(path))
+        writer.setTitle(self.document.machine.name or self.document.display_name())
+        writer.setResolution(72)  # one scene unit a point
+        writer.setPageLayout(QPageLayout(
+            QPageSize(QSizeF(rect.width(), rect.height()), QPageSize.Unit.Point),
+            QPageLayout.Orientation.Portrait, QMarginsF(0, 0, 0, 0)))
+        selection = self.document.selected_ids()
+        self.document.select([])
+        painter = QPainter(writer)
+        self.scene.exporting = True
+        try:
+            self.scene.render(painter, QRectF(0, 0, rect.width(), rect.height()), rect)
+        finally:
+            self.scene.exporting = False
+            painter.end()
+            self.document.select(selection)
+        return path.is_file() and path.stat().st_size > 0
 
     def _export_svg(self, path: Path) -> bool:
         from PySide6.QtSvg import QSvgGenerator
