@@ -541,3 +541,20 @@ def test_export_to_pdf_for_printing(striker_window, tmp_path):
     assert striker_window.export_image(pdf)
     data = pdf.read_bytes()
     assert data.startswith(b"%PDF") and b"/Font" in data  # vector text, not a picture
+
+
+def test_the_overview_frames_the_shown_part_and_a_click_there_goes_there(window, tmp_path):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Here")
+    doc.add_state(4000, 2500, state_id="Far")
+    window.view.reset_zoom()
+    window.view.centerOn(0, 0)
+    window.actions["overview"].trigger()
+    overview = window.docks["overview"].widget()
+    assert overview.isVisible()
+    window.docks["overview"].grab().save(str(tmp_path / "overview.png"))
+    shown = overview.shown_rect()
+    assert shown.contains(window.scene.state_rect("Here").center())
+    QTest.mouseClick(overview.viewport(), LEFT, NONE, overview.mapFromScene(4000, 2500))
+    assert window.view.mapToScene(window.view.viewport().rect()).boundingRect().contains(
+        window.scene.state_rect("Far").center())
