@@ -73,3 +73,17 @@ def test_a_trace_file_is_never_written_through_a_link(tmp_path):
     write_trace([StepRecord(0, "A", ("A",), (), None)], tmp_path / "trace.jsonl")
     assert victim.read_bytes() == b"precious"
     assert (tmp_path / "trace.jsonl").read_text(encoding="utf-8").startswith('{"step": 0')
+
+
+def test_a_simulator_picture_is_never_written_through_a_link(tmp_path):
+    from fsc.sim.frame import Frame
+    from fsc.sim.picture import save_png
+
+    victim = tmp_path / "victim"
+    victim.write_bytes(b"precious")
+    (tmp_path / "episode.png").symlink_to(victim)
+    frame = Frame(half_length=32.0, half_width=24.0, field_x=28.0, field_y=20.0,
+                  goal_half_width=4.0, goal_depth=2.0)
+    save_png(frame, tmp_path / "episode.png", width=120)
+    assert victim.read_bytes() == b"precious"
+    assert (tmp_path / "episode.png").read_bytes().startswith(b"\x89PNG")

@@ -187,6 +187,16 @@ def save_png(frame: Frame, path: str | os.PathLike[str], *, width: int = 1200) -
     finally:
         painter.end()
     out = Path(path)
-    if not image.save(str(out), "PNG"):
-        raise FscError(f"{out}: could not write the picture (is the folder writable?)")
+    QtCore, _ = _qt()
+    buffer = QtCore.QBuffer()
+    buffer.open(QtCore.QIODevice.OpenModeFlag.WriteOnly)
+    if not image.save(buffer, "PNG"):  # type: ignore[call-overload]  # str works at run time
+        raise FscError(f"{out}: could not encode the picture")
+    from fsc.io.atomic import atomic_write
+
+    try:  # atomically, never through a link planted at ``out``
+        atomic_write(out, bytes(buffer.data().data()))
+    except OSError as exc:
+        raise FscError(f"{out}: could not write the picture: "
+                       f"{exc.strerror or exc}") from None
     return out
