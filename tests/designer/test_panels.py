@@ -27,6 +27,7 @@ def test_every_panel_is_docked_and_follows_the_document(qtbot, tmp_path):
         assert isinstance(w.panels[spec.key], Panel), spec.key
         assert w.docks[spec.key].windowTitle() == spec.title
         assert w.dockWidgetArea(w.docks[spec.key]) == spec.area
+        assert w.docks[spec.key].isHidden() is (not spec.shown), spec.key
         if spec.tabify_with:
             assert w.docks[spec.tabify_with] in w.tabifiedDockWidgets(w.docks[spec.key])
     other = Document()

@@ -11,13 +11,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QPoint, QPointF, QRectF, Qt
+from PySide6.QtCore import QPoint, QPointF, QRectF
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
-from PySide6.QtWidgets import QApplication, QDockWidget, QMenu
+from PySide6.QtWidgets import QApplication, QMenu
 
 from fsc.designer.document import CLIPBOARD_MIME
 from fsc.designer.items import COMPOSITE_MARGIN, TITLE_H, snap
-from fsc.designer.overview import Overview
 from fsc.errors import FscError, ModelError
 
 if TYPE_CHECKING:
@@ -42,14 +41,7 @@ def install(window: MainWindow) -> None:
     zoom.triggered.connect(lambda checked=False: zoom_to_selection(window))
     window.actions["zoom_selection"] = zoom
     window.menus["view"].insertAction(window.actions["fit"], zoom)
-    overview = Overview(window.scene, window.view)
-    dock = QDockWidget("Overview", window)
-    dock.setObjectName("overviewDock")
-    dock.setWidget(overview)
-    window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
-    dock.hide()  # for large designs: View > Overview
-    window.docks["overview"] = dock
-    toggle = dock.toggleViewAction()
+    toggle = window.docks["overview"].toggleViewAction()  # for large designs: View > Overview
     toggle.setText("&Overview")
     window.actions["overview"] = toggle
     window.menus["view"].insertAction(window.actions["fit"], toggle)

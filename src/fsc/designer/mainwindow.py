@@ -251,6 +251,8 @@ class MainWindow(QMainWindow):
             dock.setObjectName(f"{spec.key}Dock")
             dock.setWidget(widget)
             self.addDockWidget(spec.area, dock)
+            if not spec.shown:
+                dock.hide()
             if spec.tabify_with is not None:
                 front = self.docks[spec.tabify_with]
                 self.tabifyDockWidget(front, dock)

@@ -39,6 +39,9 @@ class Overview(QGraphicsView):
         canvas.zoomChanged.connect(lambda _z: self.viewport().update())
         self._fitted = QRectF()
 
+    def set_document(self, document) -> None:
+        """Nothing to do: it shows the window's scene, which follows the document itself."""
+
     def _fit_later(self) -> None:
         if self.isVisible():
             self.fit()

@@ -39,6 +39,8 @@ class PanelSpec:
     factory: Callable[[MainWindow], QWidget]
     tabify_with: str | None = None
     """A panel (listed before) whose dock this one shares as a tab; that one stays in front."""
+    shown: bool = True
+    """Shown on a first start (a hidden one is opened from View ▸ Panels)."""
 
 
 def _toolbox(window: MainWindow) -> QWidget:
@@ -81,6 +83,12 @@ def _build(window: MainWindow) -> QWidget:
     return panel
 
 
+def _overview(window: MainWindow) -> QWidget:
+    from fsc.designer.overview import Overview
+
+    return Overview(window.scene, window.view)
+
+
 def _run(window: MainWindow) -> QWidget:
     from fsc.designer.regression_tests import attach
     from fsc.designer.run_panel import RunPanel
@@ -98,5 +106,6 @@ PANELS: tuple[PanelSpec, ...] = (
     PanelSpec("problems", "Problems", Area.BottomDockWidgetArea, _problems),
     PanelSpec("build", "Build", Area.BottomDockWidgetArea, _build, tabify_with="problems"),
     PanelSpec("run", "Run", Area.RightDockWidgetArea, _run, tabify_with="property_browser"),
+    PanelSpec("overview", "Overview", Area.RightDockWidgetArea, _overview, shown=False),
 )
 """Every panel of the window, in docking order."""
