@@ -84,3 +84,11 @@ def test_the_trace_may_not_replace_a_file_the_run_reads(tmp_path, which):
     assert result.exit_code == 2, result.output
     assert "also an input" in result.output
     assert target.read_bytes() == before
+
+
+def test_an_export_may_not_replace_the_profile(tmp_path):
+    path = design(tmp_path)
+    profile = tmp_path / "p.platform.toml"
+    result = CliRunner().invoke(cli, ["export", str(path), "--to", "dot", str(profile)])
+    assert result.exit_code == 2, result.output
+    assert profile.read_text(encoding="utf-8") == PROFILE

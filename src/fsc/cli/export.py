@@ -100,6 +100,8 @@ def command(file: str, fmt: str | None, out: str, scale: float) -> None:
                      code="unusable-input")])
         sys.exit(EXIT_UNUSABLE)
     _show(opened.diagnostics)
+    # the profile is read too: exporting over it would destroy it
+    refuse_overwriting(out, "OUT", "export", getattr(opened.profile, "path", None))
     if export.needs_valid_design and not opened.ok:
         click.echo(f"{file}: not exported: fix the errors above first", err=True)
         sys.exit(EXIT_ERRORS)
