@@ -61,3 +61,16 @@ def test_a_new_panel_is_one_entry(qtbot, tmp_path, monkeypatch):
     assert any(a.text() == "Notes" for a in w.menus["panels"].actions())
     w._attach(Document())
     assert w.panels["notes"].text() == "untitled.fsc"
+
+
+def test_only_the_window_docks_and_only_from_the_list():
+    """A dock made anywhere else would be a second way to assemble the window."""
+    from pathlib import Path
+
+    import fsc.designer
+
+    folder = Path(fsc.designer.__file__).parent
+    docking = sorted(p.name for p in folder.glob("*.py")
+                     if "addDockWidget(" in p.read_text(encoding="utf-8")
+                     or "QDockWidget(" in p.read_text(encoding="utf-8"))
+    assert docking == ["mainwindow.py"]
