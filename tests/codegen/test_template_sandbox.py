@@ -59,3 +59,14 @@ def test_known_placeholders_are_filled():
     assert fill_placeholders("make {{ program }} && ./{{program}} {{ other }}",
                              {"program": "striker"}) == \
         "make striker && ./striker {{ other }}"
+
+
+def test_a_broken_build_template_of_a_target_is_an_error_at_its_line(tmp_path):
+    folder = _target(tmp_path / "t", "x")
+    description = folder / "target.toml"
+    text = description.read_text(encoding="utf-8").replace(
+        'conditions = "python"\n', 'conditions = "python"\nbuild = "echo {{ nope"\n')
+    description.write_text(text, encoding="utf-8")
+    with pytest.raises(CodegenError) as caught:
+        load_target(folder)
+    assert caught.value.line == 3 and "not a valid template" in caught.value.message

@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import jinja2
+
 from fsc.errors import DesignLoadError, FscError
 from fsc.platform.profile import ProfileError, _KeyLines, load_toml
 
@@ -122,6 +124,16 @@ def _target_from(data: dict, folder: Path, description: Path, keys: _KeyLines) -
         raise fail(("conditions",), "'conditions' must be \"cpp\" or \"python\"")
     static = data.get("static")
     run = data.get("run", [])
+    # the short templates of target.toml are checked now, so a mistake in one is an error at
+    # its line when the target is loaded, not a crash when the build starts
+    strings = [(("build",), data.get("build", "make"))] + [(("run",), a) for a in run] + \
+        [(("output",), o.path) for o in outputs]
+    for key, text in strings:
+        try:
+            jinja2.Environment().parse(str(text))
+        except jinja2.TemplateSyntaxError as exc:
+            raise fail(key, f"'{key[0]}' {str(text)!r} is not a valid template: "
+                       f"{exc.message}") from None
     known = {"name", "description", "conditions", "keywords", "templates", "output", "static",
              "build", "run"}
     return Target(
