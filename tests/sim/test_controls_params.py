@@ -16,7 +16,10 @@ from helpers.soccer import observation
 SOCCER = load_profile("soccer")
 
 
-def controls_for(ball=(3.0, 0.0), pose=Pose(0.0, 0.0, 0.0), speed=0.0) -> BoxHeadControls:
+ORIGIN = Pose(0.0, 0.0, 0.0)
+
+
+def controls_for(ball=(3.0, 0.0), pose: Pose = ORIGIN, speed=0.0) -> BoxHeadControls:
     percept = Perception().update(observation(ball=ball, speed=speed), pose, 0.0)
     controls = BoxHeadControls()
     controls.begin_step(percept, 0.0)
