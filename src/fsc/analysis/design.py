@@ -179,16 +179,19 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
 
 def transition_findings(machine: Machine, profile, transition_id: str, cond: str,
                         lang: str | None = None, *, timeout_ms: int = DEFAULT_TIMEOUT_MS,
-                        context: ConditionContext | None = None) -> list[Finding]:
+                        context: ConditionContext | None = None,
+                        budget_s: float | None = None) -> list[Finding]:
     """What the analysis would say about ``transition_id`` with condition ``cond``: only the
     chains through its state are solved again (the rest of the design is not looked at).
-    Its own findings, and the findings of other transitions that name it."""
+    Its own findings, and the findings of other transitions that name it. ``budget_s``: as
+    for :func:`analyse_design` (a composite state has a chain per state inside it)."""
     found = machine.find_transition(transition_id)
     if found is None:
         return []
     holder, _ = found
     analysis = analyse_design(machine, profile, timeout_ms=timeout_ms, context=context,
-                              only=holder.id, replace={transition_id: (cond, lang)})
+                              only=holder.id, replace={transition_id: (cond, lang)},
+                              budget_s=budget_s)
     return [f for f in analysis.findings
             if f.element == transition_id or transition_id in f.related]
 

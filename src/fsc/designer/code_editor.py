@@ -499,6 +499,10 @@ class CodeEditorDialog(QDialog):
 
 LIVE_SOLVER_TIMEOUT_MS = 100
 """Time limit of each solver query while typing: an undecided one claims nothing."""
+LIVE_BUDGET_S = 0.3
+"""How long one pass may solve while typing (a composite state has a chain per state inside
+it); a transition in a chain left unsolved shows nothing here (the Problems panel proves it
+after OK)."""
 
 
 def condition_context(document):
@@ -521,7 +525,7 @@ def edit_condition(document, transition_id: str, parent: QWidget | None = None,
 
         return [f.message for f in transition_findings(
             document.machine, document.profile, transition_id, cond, lang,
-            timeout_ms=LIVE_SOLVER_TIMEOUT_MS, context=context)]
+            timeout_ms=LIVE_SOLVER_TIMEOUT_MS, context=context, budget_s=LIVE_BUDGET_S)]
 
     dialog = CodeEditorDialog(transition.cond, transition.lang, context=context,
                               title=f"Condition of {transition_id}", parent=parent,
