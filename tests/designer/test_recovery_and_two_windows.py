@@ -79,3 +79,17 @@ def test_a_file_saved_by_another_window_is_not_overwritten_silently(make_window,
     _edit(second, "Again")
     second.ask_overwrite_changed = lambda path: asked.append(path) or False
     assert second.save() and asked == []  # its own last save: no question
+
+
+@pytest.mark.parametrize("suffix", [".png", ".svg", ".pdf"])
+def test_an_image_export_never_writes_through_a_link(make_window, tmp_path, suffix):
+    design = tmp_path / "d.fsc"
+    design.write_bytes((DATA / "built_by_hand.fsc").read_bytes())
+    window = make_window(design)
+    victim = tmp_path / "victim"
+    victim.write_bytes(b"precious")
+    out = tmp_path / f"picture{suffix}"
+    out.symlink_to(victim)
+    assert window.export_image(out)
+    assert victim.read_bytes() == b"precious"
+    assert not out.is_symlink() and out.stat().st_size > 100

@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import cast
 
-from PySide6.QtCore import QMimeData, QPointF, QRectF, QSize, Qt, QTimer
+from PySide6.QtCore import QBuffer, QIODevice, QMimeData, QPointF, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import (
     QAction,
     QCloseEvent,
@@ -48,6 +48,7 @@ from fsc.designer.settings import DesignerSettings
 from fsc.designer.toolbox import Toolbox
 from fsc.designer.view import DiagramView
 from fsc.errors import FscError, ModelError
+from fsc.io.atomic import atomic_write
 
 APP_NAME = "FSC Designer"
 CLIPBOARD_SPAN_MIME = "application/x-fsc-fragment-span"
@@ -488,19 +489,28 @@ class MainWindow(QMainWindow):
             ".png")
         if path is None:
             return False
+        buffer = QBuffer()
+        buffer.open(QIODevice.OpenModeFlag.WriteOnly)
         if path.suffix.lower() == ".svg":
-            ok = self._export_svg(path)
+            self._export_svg(buffer)
         elif path.suffix.lower() == ".pdf":
-            ok = self._export_pdf(path)
+            self._export_pdf(buffer)
         else:
-            ok = self.render_image().save(str(path))
+            self.render_image().save(buffer, "PNG")  # type: ignore[call-overload]
+        data = bytes(buffer.data().data())
+        ok = bool(data)
+        try:  # drawn in memory, then written atomically: never through a link at ``path``
+            if ok:
+                atomic_write(path, data)
+        except OSError:
+            ok = False
         if not ok:
             self.show_error(f"Cannot write {path}")
             return False
         self.show_message(f"Exported {path}")
         return True
 
-    def _export_pdf(self, path: Path) -> bool:
+    def _export_pdf(self, device: QIODevice) -> None:
         """The diagram on one PDF page of its own size (vector text and lines: it prints
         sharp at any size)."""
         from PySide6.QtCore import QMarginsF, QSizeF
@@ -509,7 +519,7 @@ class MainWindow(QMainWindow):
         rect = self.scene.items_rect().adjusted(-20, -20, 20, 20)
         if rect.isEmpty():
             rect = QRectF(0, 0, 200, 100)
-        writer = QPdfWriter(str(path))
+        writer = QPdfWriter(device)
         writer.setTitle(self.document.machine.name or self.document.display_name())
         writer.setResolution(72)  # one scene unit a point
         writer.setPageLayout(QPageLayout(
@@ -525,14 +535,13 @@ class MainWindow(QMainWindow):
             self.scene.exporting = False
             painter.end()
             self.document.select(selection)
-        return path.is_file() and path.stat().st_size > 0
 
-    def _export_svg(self, path: Path) -> bool:
+    def _export_svg(self, device: QIODevice) -> None:
         from PySide6.QtSvg import QSvgGenerator
 
         rect = self.scene.items_rect().adjusted(-20, -20, 20, 20)
         generator = QSvgGenerator()
-        generator.setFileName(str(path))
+        generator.setOutputDevice(device)
         generator.setSize(rect.size().toSize())
         generator.setViewBox(QRectF(0, 0, rect.width(), rect.height()))
         generator.setTitle(self.document.machine.name or self.document.display_name())
@@ -543,7 +552,6 @@ class MainWindow(QMainWindow):
         finally:
             self.scene.exporting = False
             painter.end()
-        return path.is_file()
 
     # ---- recovery ------------------------------------------------------------------------
 
