@@ -2,9 +2,10 @@
 crash (exit 3), on mutated real files and on arbitrary input.
 
 A fixed, deterministic budget (``derandomize``: the same examples on every CI run, no example
-database) (300 examples a reader) keeps the whole module near 10 s; a longer
-local hunt raises ``FSC_FUZZ_EXAMPLES``. Covered: the ``.fsc`` reader and the checker, SCXML
-import, the condition language (analysis and translation), platform profiles, inputs lines.
+database; 200 examples a reader) keeps the whole module near 10 s on an idle machine; a longer
+local hunt raises ``FSC_FUZZ_EXAMPLES``. Covered: the ``.fsc`` reader and the checker (without a
+platform and against the soccer profile), SCXML import, the condition language (analysis and
+translation), platform profiles, inputs lines.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from fsc.conditions import (
 from fsc.errors import DesignLoadError, FscError
 from fsc.io.fsc_format import read_fsc_bytes
 from fsc.io.scxml import export_scxml, import_scxml_bytes
+from fsc.platform import load_profile
 from fsc.platform.profile import ProfileError, parse_profile
 from fsc.trace import InputRobot, TraceError, read_inputs
 
@@ -45,7 +47,7 @@ CONDITIONS = ["robot.ballknown && robot.ball.distance < threshold", "!(a || b) =
               "if (robot.x > 1) return true;", "abs(robot.x - 0.5) >= min(1, 2) % 3",
               "not robot.a and robot.b or true"]
 
-BUDGET = settings(max_examples=int(os.environ.get("FSC_FUZZ_EXAMPLES", "300")),
+BUDGET = settings(max_examples=int(os.environ.get("FSC_FUZZ_EXAMPLES", "200")),
                   deadline=None, derandomize=True, database=None,
                   suppress_health_check=list(HealthCheck))
 
@@ -75,13 +77,17 @@ def mutated(draw, seeds: list[bytes]) -> bytes:
     return bytes(data)
 
 
+SOCCER = load_profile("soccer")
+
+
 def read_and_check(data: bytes, reader) -> None:
     try:
         loaded = reader(data, "fuzz.fsc")
     except DesignLoadError:
         return
-    for diagnostic in check(loaded.machine, file="fuzz.fsc"):
-        diagnostic.format()
+    for profile in (None, SOCCER):  # syntax only, and typed against a platform
+        for diagnostic in check(loaded.machine, profile=profile, file="fuzz.fsc"):
+            diagnostic.format()
 
 
 @BUDGET
