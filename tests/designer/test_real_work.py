@@ -558,3 +558,21 @@ def test_the_overview_frames_the_shown_part_and_a_click_there_goes_there(window,
     QTest.mouseClick(overview.viewport(), LEFT, NONE, overview.mapFromScene(4000, 2500))
     assert window.view.mapToScene(window.view.viewport().rect()).boundingRect().contains(
         window.scene.state_rect("Far").center())
+
+
+def test_the_guard_proof_waits_while_a_drag_is_under_way(window):
+    from fsc.analysis import PENDING
+    from fsc.diagnostics import note
+
+    doc = window.document
+    doc.add_state(0, 0, state_id="A")
+    emitted = []
+    doc.diagnosticsChanged.connect(lambda: emitted.append(1))
+    doc._diagnostics = [note("more to prove", code=PENDING)]
+    viewport = window.view.viewport()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, 300, 300))
+    doc._prove_more()
+    assert emitted == []  # not during the drag
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, 300, 300))
+    doc._prove_more()
+    assert emitted == [1]

@@ -15,8 +15,8 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
-from PySide6.QtCore import QFileSystemWatcher, QObject, QTimer, Signal
-from PySide6.QtGui import QUndoStack
+from PySide6.QtCore import QFileSystemWatcher, QObject, Qt, QTimer, Signal
+from PySide6.QtGui import QGuiApplication, QUndoStack
 
 from fsc.designer import commands as cmd
 from fsc.designer.commands import Change, EditCommand
@@ -50,6 +50,8 @@ class Document(QObject):
     PROOF_SLICE_S = 0.2
     """How long one :meth:`diagnostics` call may prove guards; a big design is proved a slice
     at a time, between events, so opening it never blocks for the whole analysis."""
+    PROOF_PAUSE_MS = 100
+    """While a mouse button is held (a drag), the next proof slice waits this long."""
     """A file this design reuses as a state (``src=``) was saved: included states redraw."""
 
     def __init__(self, machine: Machine | None = None, path: Path | None = None,
@@ -171,6 +173,10 @@ class Document(QObject):
     def _prove_more(self) -> None:
         from fsc.analysis import PENDING
 
+        if QGuiApplication.mouseButtons() != Qt.MouseButton.NoButton:
+            # a drag is under way: its steps come first, the proof goes on after it
+            QTimer.singleShot(self.PROOF_PAUSE_MS, self._prove_more)
+            return
         self._proving = False
         if self._diagnostics is not None and any(d.code == PENDING for d in self._diagnostics):
             self._diagnostics = None

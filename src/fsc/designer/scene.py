@@ -57,6 +57,8 @@ Progress = Callable[[int, int], bool]
 """``progress(done, total)`` while a design is drawn; False cancels."""
 EMPTY_HINT = ("An empty design: drag a State from the toolbox here (or click State),\n"
               "then drag from a state's edge to another state to add a transition")
+MANY_MOVING = 100
+"""A drag of more states than this moves them without Qt's item index."""
 LABEL_COND_CHARS = 32
 """A condition longer than this is cut on its arrow's label."""
 MARKS_DELAY_MS = 250
@@ -942,6 +944,10 @@ class DiagramScene(QGraphicsScene):
         step_x, step_y = dx - g["shown"][0], dy - g["shown"][1]
         g["shown"] = (dx, dy)
         members: set[str] = g["members"]
+        if g["arrows"] is None and len(members) > MANY_MOVING:
+            # Qt's tree index is for scenes that keep still: with hundreds of items moving
+            # every step, a plain list is cheaper until the drop (then the tree is rebuilt)
+            self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
         if g["arrows"] is None:
             inside: list[str] = []
             across: list[str] = []
@@ -964,6 +970,8 @@ class DiagramScene(QGraphicsScene):
     def _end_preview(self, g: dict) -> None:
         self._set_drop_mark(None)
         g["shown"] = (0.0, 0.0)
+        if self.itemIndexMethod() != QGraphicsScene.ItemIndexMethod.BspTreeIndex:
+            self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.BspTreeIndex)
 
     def _drop_target(self, g: dict, pos: QPointF) -> tuple[str | None, str | None]:
         """(container, refusal) for dragged states released at ``pos``: the innermost
