@@ -1,4 +1,6 @@
-"""``fsc import IN.scxml [-o OUT.fsc]``: standard SCXML into an ``.fsc`` design.
+"""``fsc import IN.scxml [-o OUT.fsc]``: standard SCXML into an ``.fsc`` design;
+``fsc import IN.xabsl|FOLDER --from xabsl [-o FOLDER]``: an XABSL behaviour into one ``.fsc``
+per option and a generated platform profile (docs/import.md).
 
 Takes what maps onto an FSC and prints a diagnostic, with its line, for every construct that
 does not (docs/scxml.md lists them). States without positions are laid out automatically;
@@ -18,6 +20,7 @@ import click
 from fsc.cli.common import CONTEXT_SETTINGS, EXIT_UNUSABLE, check_output_file, fail, os_reason
 from fsc.diagnostics import error, sort_key
 from fsc.errors import DesignLoadError, FscError
+from fsc.io import xabsl
 from fsc.io.fsc_format import save_fsc
 from fsc.io.scxml import import_scxml
 from fsc.layout import apply_layout, auto_layout
@@ -26,6 +29,7 @@ EPILOG = """\b
 Examples:
   fsc import robot.scxml                 # writes robot.fsc beside it
   fsc import robot.scxml -o designs/robot.fsc --auto-layout
+  fsc import Behavior/agents.xabsl -o imported/   # one .fsc per option
 
 \b
 Exit status: 0 imported (what does not map onto an FSC is reported with its
@@ -33,14 +37,23 @@ line), 2 refused: not SCXML, unreadable, or an output that cannot be written."""
 
 
 @click.command("import", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
-@click.argument("source", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", type=click.Path(dir_okay=False),
-              help="The .fsc file to write (default: SOURCE with the suffix .fsc).")
+@click.argument("source", type=click.Path())
+@click.option("-o", "--output", type=click.Path(),
+              help="The .fsc file to write (default: SOURCE with the suffix .fsc); for XABSL "
+                   "the folder (default: SOURCE without its suffix, plus -fsc).")
+@click.option("--from", "language", type=click.Choice(["scxml", "xabsl"]),
+              help="The source language (default: guessed from the file).")
 @click.option("--auto-layout", "relayout", is_flag=True,
               help="Lay out every state automatically.")
 @click.option("--quiet", "-q", is_flag=True, help="Print errors only.")
-def command(source: str, output: str | None, relayout: bool, quiet: bool) -> None:
-    """Import a standard SCXML file into an .fsc design."""
+def command(source: str, output: str | None, language: str | None, relayout: bool,
+            quiet: bool) -> None:
+    """Import a standard SCXML file or an XABSL behaviour into .fsc designs."""
+    if (language or _guess(Path(source))) == "xabsl":
+        _import_xabsl(Path(source), Path(output) if output else None, quiet)
+        return
+    if Path(source).is_dir():
+        fail("import", f"{source} is a folder: name an SCXML file, or --from xabsl")
     target = Path(output) if output else Path(source).with_suffix(".fsc")
     if Path(source).exists() and target.exists() and target.resolve() == Path(source).resolve():
         fail("import", f"{target} is the file being imported; name another with -o OUT.fsc")
@@ -69,4 +82,42 @@ def command(source: str, output: str | None, relayout: bool, quiet: bool) -> Non
     states = sum(1 for _ in machine.all_states())
     transitions = sum(1 for _ in machine.all_transitions())
     click.echo(f"wrote {target}: {states} states, {transitions} transitions, "
+               f"{len(result.diagnostics)} diagnostics", err=True)
+
+
+def _guess(source: Path) -> str:
+    if source.is_dir() or source.suffix == xabsl.SUFFIX:
+        return "xabsl"
+    try:
+        head = source.read_text(encoding="utf-8", errors="replace")[:4096]
+    except OSError:
+        return "scxml"
+    return "xabsl" if not head.lstrip().startswith("<") and xabsl.looks_like_xabsl(head) \
+        else "scxml"
+
+
+def _import_xabsl(source: Path, output: Path | None, quiet: bool) -> None:
+    if not source.exists():
+        fail("import", f"{source}: no such file or folder")
+    folder = output or source.with_name(source.stem + "-fsc")
+    if folder.exists() and not folder.is_dir():
+        fail("import", f"{folder} is a file: name a folder with -o")
+    try:
+        result = xabsl.import_xabsl(source)
+    except DesignLoadError as exc:
+        click.echo(error(exc.message, file=exc.file or str(source), line=exc.line,
+                         column=exc.column, code="unusable-input").format(), err=True)
+        sys.exit(EXIT_UNUSABLE)
+    for d in sorted(result.diagnostics, key=sort_key):
+        if not quiet or d.is_error:
+            click.echo(d.format(), err=True)
+    if any(d.is_error for d in result.diagnostics) and not result.designs:
+        sys.exit(EXIT_UNUSABLE)
+    try:
+        written = xabsl.write_import(result, folder)
+    except OSError as exc:
+        fail("import", f"cannot write into {folder}: {os_reason(exc, folder)}")
+    click.echo(f"wrote {folder}: {len(written) - 1} designs and {written[0].name}; "
+               f"{result.portable_transitions} of {result.transitions} transitions portable, "
+               f"{result.mapped_arguments} of {result.arguments} arguments mapped, "
                f"{len(result.diagnostics)} diagnostics", err=True)
