@@ -105,7 +105,7 @@ class PairedDifference:
         else:
             claim = (f"{self.other} first touches the ball {size:.2f} s "
                      f"{'later' if more else 'sooner'} than {self.baseline}")
-        text = (f"{claim} (95 % CI {self.low:.2f} to {self.high:.2f}, p = {_p(self.p_value)}, "
+        text = (f"{claim} (95 % CI {self.low:.2f} to {self.high:.2f}, {_p(self.p_value)}, "
                 f"Wilcoxon signed-rank over {self.pairs} paired episodes)")
         if not self.significant:
             text += ": not a clear difference at the 5 % level"
@@ -113,9 +113,8 @@ class PairedDifference:
 
 
 def _p(p: float) -> str:
-    if p < 0.001:
-        return "< 0.001"
-    return f"{p:.3f}"
+    """``p < 0.001`` or ``p = 0.012``."""
+    return "p < 0.001" if p < 0.001 else f"p = {p:.3f}"
 
 
 def bootstrap_ci(differences: Sequence[float]) -> tuple[float, float]:
