@@ -1,0 +1,41 @@
+"""A run publishing its steps: the hook :class:`fsc.run.RunSession` (``on_record``) calls, and
+the publisher of a design opened for running."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+from fsc.link.protocol import hello_for
+from fsc.link.publisher import Publisher
+from fsc.platform.profile import DEFAULT_PERIOD
+from fsc.trace import StepRecord
+
+
+def period_of(profile) -> float:
+    """Seconds per step: the profile's period, else SPEC 8.1's default."""
+    return getattr(profile, "period", None) or DEFAULT_PERIOD
+
+
+def publisher_for(machine, profile, port: int, *, file: str | Path | None,
+                  host: str = "127.0.0.1", **options) -> Publisher:
+    """A publisher on ``host:port`` saying hello for ``machine`` built from ``file``."""
+    hello = hello_for(machine, file=file, period=period_of(profile))
+    return Publisher(port, hello, host=host, **options)
+
+
+def publishing(publisher: Publisher, profile,
+               then: Callable[[StepRecord], None] | None = None
+               ) -> Callable[[StepRecord], None]:
+    """An ``on_record`` hook publishing each record with ``"@time"`` = step x period (SPEC
+    8.1's clock when the host gives no time), then passing it to ``then``."""
+    period = period_of(profile)
+    publish = publisher.publish
+    if then is None:
+        def on_record(record: StepRecord) -> None:
+            publish(record, record.step * period)
+    else:
+        def on_record(record: StepRecord) -> None:
+            publish(record, record.step * period)
+            then(record)
+    return on_record
