@@ -94,7 +94,7 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     dispatch = len(plan.leaves) > chain_limit
     cells = "_n, _s, _o, _tn, _ck" if explain else "_n, _s, _o, _tn"
     out(0, "def _factory():")
-    out(1, "_n = 0")
+    out(1, "_n = 0.0  # a float: adding to one costs less than to an int (no new int object)")
     out(1, f"_s = {plan.initial_leaf}")
     out(1, "_o = -1")
     out(1, "_tn = -1")
@@ -129,27 +129,25 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
         out(1, f"_table = {group(1, plan.leaves)}()")
         out(1, "def _step(self):")
         out(2, "nonlocal _n")
-        out(2, "_n += 1")
+        out(2, "_n += 1.0")
         out(2, "return _table[_s]()")
     else:
         out(1, "def _step(self):")
         out(2, f"nonlocal {cells}")
-        out(2, "_n += 1")
+        out(2, "_n += 1.0")
 
         def chain(i: int) -> None:
-            if len(plan.leaves) > 1:
-                out(i, "_c = _s")
             for leaf in plan.leaves[:-1]:
-                out(i, f"if _c == {leaf.index}:")
+                out(i, f"if _s == {leaf.index}:")
                 _leaf_body(out, i + 1, leaf, bound, explain, resume)
             _leaf_body(out, i, plan.leaves[-1], bound, explain, resume)
 
         _guarded(out, 2, resume, chain)
     out(1, "def _get():")
-    out(2, "return _n, _s, _o, _tn, _ck")
+    out(2, "return _int(_n), _s, _o, _int(_tn), _ck")
     out(1, "def _put(n, s, o, tn):")
     out(2, f"nonlocal {cells}")
-    out(2, "_n = n")
+    out(2, "_n = n + 0.0")
     out(2, "_s = s")
     out(2, "_o = o")
     out(2, "_tn = tn")
@@ -167,7 +165,7 @@ def _guarded(out: _Writer, i: int, resume: bool, body) -> None:
     out(i, "try:")
     body(i + 1)
     out(i, "except _Exception as _e:")
-    out(i + 1, "_fail_at(_e, _n)")
+    out(i + 1, "_fail_at(_e, _int(_n))")
 
 
 def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], explain: bool,
@@ -182,7 +180,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
             site = out.site(Site("action", action, owner, leaf.id))
             out(i + 1, f"{name}(_raw)")
             out(i, "except _Exception as _e:")
-            out(i + 1, f"_fail(_e, {site}, _n)")
+            out(i + 1, f"_fail(_e, {site}, _int(_n))")
         else:
             out.site(Site("action", action, owner, leaf.id))
             out(i, f"{name}(_raw)")
@@ -205,7 +203,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
                 site = out.site(site_info)
                 out(i + 1, f"_v = _bool({check.python})")
                 out(i, "except _Exception as _e:")
-                out(i + 1, f"_v = _fail(_e, {site}, _n)")
+                out(i + 1, f"_v = _fail(_e, {site}, _int(_n))")
             out(i, f"_k.append((_t{check.outcome}, _v))")
             out(i, "if _v:")
             for line in take:
@@ -222,7 +220,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
             for line in take:
                 out(i + 2, line)
             out(i, "except _Exception as _e:")
-            out(i + 1, f"_fail(_e, {site}, _n)")
+            out(i + 1, f"_fail(_e, {site}, _int(_n))")
         else:
             out.site(site_info)
             out(i, f"if {check.python}:")

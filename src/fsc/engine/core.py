@@ -387,6 +387,7 @@ class Engine:
         declared = [name for name, f in self._context.functions.items() if not f.builtin]
         namespace = runtime_globals(functions, declared)
         namespace["_bool"] = bool
+        namespace["_int"] = int  # the plain step counts in a float (see compiler.generate)
         namespace["_Exception"] = Exception
         for outcome_index, outcome in enumerate(self.plan.outcomes):
             if outcome.transition is not None:
