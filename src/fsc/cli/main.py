@@ -29,6 +29,7 @@ SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
     "merge": ("fsc.cli.merge", "command", "Three-way merge of designs (git's merge driver)."),
     "test": ("fsc.cli.test", "command", "Replay saved runs of a design as regression tests."),
     "eval": ("fsc.cli.eval", "command", "Play designs on the same seeds and compare them."),
+    "monitor": ("fsc.cli.monitor", "command", "Follow running controllers over the live link."),
 }
 
 

@@ -24,14 +24,15 @@ interrupted (Ctrl-C: the steps done are still written).
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.util
 import logging
 import re
 import sys
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import click
 
@@ -55,6 +56,9 @@ from fsc.run import RecordedSource, RunBlocked, RunSession, SourceError
 from fsc.run.simulate import play
 from fsc.run.simulator import Simulator, SimulatorError, get_simulator, simulator_names
 from fsc.trace import InputRobot, StepRecord, TraceError, read_inputs, write_trace
+
+if TYPE_CHECKING:
+    from fsc.link import Publisher
 
 
 class RunFailed(Exception):
@@ -162,15 +166,22 @@ def _trace_message(exc: TraceError, path: str) -> str:
 def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
                *, file: str, inputs_path: str = "-", explain: bool = False,
                actions: Mapping | None = None, on_error: str = "raise",
-               on_record: Callable[[StepRecord], None] | None = None) -> list[StepRecord]:
+               on_record: Callable[[StepRecord], None] | None = None,
+               link: Publisher | None = None) -> list[StepRecord]:
     """Run ``steps`` steps on the Python engine, feeding ``inputs`` line by line. With
     ``on_record`` each record goes there as it is made and none is kept (the list is
-    empty): a run of 10^9 steps needs no more memory than one of ten."""
+    empty): a run of 10^9 steps needs no more memory than one of ten. With ``link`` each
+    record is also published to the live link's viewers (SPEC section 9)."""
     source = RecordedSource(inputs_path, inputs, steps=steps)
+    keep_records = on_record is None
+    if link is not None:
+        from fsc.link.run import publishing
+
+        on_record = publishing(link, profile, on_record)
     try:
         session = RunSession(machine, profile, source, file=file, explain=explain,
                              actions=actions, on_error=on_error,
-                             keep_records=on_record is None, on_record=on_record)
+                             keep_records=keep_records, on_record=on_record)
     except RunBlocked as exc:
         cause = exc.__cause__
         if isinstance(cause, EngineLoadError):
@@ -262,6 +273,7 @@ Examples:
   fsc run striker.fsc --inputs inputs.jsonl --steps 100 --trace trace.jsonl
   fsc run striker.fsc --inputs inputs.jsonl --explain --pretty
   fsc run striker.fsc --inputs inputs.jsonl --backend cpp
+  fsc run striker.fsc --inputs inputs.jsonl --link 5555 --link-wait 1
   fsc run striker.fsc --sim soccer --episodes 3 --picture episode.png
   fsc run striker.fsc --sim soccer --sim-option opponent=baseline
 
@@ -303,6 +315,14 @@ or usage, 130 interrupted (the steps done are still written)."""
                    "repeat for several.")
 @click.option("--picture", "picture_path", type=click.Path(dir_okay=False), metavar="OUT.png",
               help="--sim: write a top-down PNG of the episode (paths coloured by state).")
+@click.option("--link", "link_port", type=click.IntRange(0, 65535), metavar="PORT",
+              help="Publish each step live to viewers (fsc monitor, the designer) on this "
+                   "TCP port (0: any free port, printed); records then have 'checked'.")
+@click.option("--link-host", default="127.0.0.1", show_default=True, metavar="HOST",
+              help="--link: the address to listen on (0.0.0.0: every network).")
+@click.option("--link-wait", type=click.IntRange(min=0), default=0, show_default=True,
+              metavar="N", help="--link: wait until N viewers are connected before the "
+                                "first step.")
 @click.option("--save-test", "test_path", type=click.Path(dir_okay=False), metavar="OUT.jsonl",
               help="Also save the run as a regression test (the trace with each step's "
                    "inputs) for fsc test.")
@@ -310,7 +330,8 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
             pretty: bool, sim: str | None = None, episodes: int = 1, seed: int = 0,
             sim_option: tuple[str, ...] = (), picture_path: str | None = None,
-            test_path: str | None = None) -> None:
+            test_path: str | None = None, link_port: int | None = None,
+            link_host: str = "127.0.0.1", link_wait: int = 0) -> None:
     """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
@@ -345,14 +366,21 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             steps = len(inputs)
         refuse_overwriting(trace_path, "--trace", "run", getattr(profile, "path", None),
                            _module_file(actions_ref))
+        if link_port is not None and backend != "engine":
+            raise RunFailed(f"--link: only --backend engine publishes so far, not --backend "
+                            f"{backend}", EXIT_UNUSABLE)
         if backend == "engine":
             actions = load_actions(actions_ref) if actions_ref else None
-            if not pretty and test_path is None:  # nothing needs the records afterwards
-                _stream_engine(machine, profile, inputs, steps, file=file, explain=explain,
-                               actions=actions, on_error=on_error, trace=trace_path)
-                return
-            records = run_engine(machine, profile, inputs, steps, file=file,
-                                 explain=explain, actions=actions, on_error=on_error)
+            with _linked(link_port, link_host, link_wait, machine, profile, file) as link:
+                explain = explain or link is not None  # the link's records say 'checked'
+                if not pretty and test_path is None:  # nothing needs the records afterwards
+                    _stream_engine(machine, profile, inputs, steps, file=file,
+                                   explain=explain, actions=actions, on_error=on_error,
+                                   trace=trace_path, link=link)
+                    return
+                records = run_engine(machine, profile, inputs, steps, file=file,
+                                     explain=explain, actions=actions, on_error=on_error,
+                                     link=link)
         else:
             if actions_ref:
                 raise RunFailed(f"--actions binds Python actions for --backend engine only, "
@@ -373,6 +401,31 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         _save_test(test_path, machine, records, inputs, f"inputs {inputs_path or 'none'}")
 
 
+@contextlib.contextmanager
+def _linked(port: int | None, host: str, wait: int, machine: Machine, profile: Any,
+            file: str) -> Iterator[Publisher | None]:
+    """``--link PORT``: a publisher for the run (None without), closed when it ends after
+    sending what is queued."""
+    if port is None:
+        yield None
+        return
+    from fsc.link.run import publisher_for
+
+    try:
+        publisher = publisher_for(machine, profile, port, file=file, host=host)
+    except OSError as exc:
+        raise RunFailed(f"--link {port}: cannot listen on {host}:{port}: {os_reason(exc)}",
+                        EXIT_UNUSABLE) from None
+    click.echo(f"fsc run: publishing on {host}:{publisher.port}", err=True)
+    try:
+        if wait:
+            click.echo(f"fsc run: waiting for {wait} viewer(s)", err=True)
+            publisher.wait_for_viewers(wait)
+        yield publisher
+    finally:
+        publisher.close(timeout=2.0)
+
+
 def _module_file(actions_ref: str | None) -> str | None:
     """The ``.py`` file ``--actions FILE.py:NAME`` reads, if it names one."""
     module = (actions_ref or "").rpartition(":")[0]
@@ -381,7 +434,7 @@ def _module_file(actions_ref: str | None) -> str | None:
 
 def _stream_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
                    *, file: str, explain: bool, actions: Mapping | None, on_error: str,
-                   trace: str | None) -> None:
+                   trace: str | None, link: Publisher | None = None) -> None:
     """Run on the engine writing each trace line as the step is made, to ``trace`` (replaced
     atomically when the run ends, the steps done included when it fails) or stdout."""
     import io
@@ -398,7 +451,7 @@ def _stream_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]],
             count[0] += 1
         try:
             run_engine(machine, profile, inputs, steps, file=file, explain=explain,
-                       actions=actions, on_error=on_error, on_record=on_record)
+                       actions=actions, on_error=on_error, on_record=on_record, link=link)
         except RunFailed as exc:
             return exc
         return None
