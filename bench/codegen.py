@@ -306,20 +306,23 @@ CASES = (("striker", striker), ("s100", lambda: synthetic(100)),
          ("s1000", lambda: synthetic(1000)))
 
 
-def build(work: Path, steps: int, repeats: int, target: str = "cpp") -> Path:
-    """Generate every case, compile the one program; returns the binary."""
+def build(work: Path, steps: int, repeats: int, target: str = "cpp",
+          section8: bool = True) -> Path:
+    """Generate every case, compile the one program; returns the binary. ``section8``: also
+    the striker with time and parameters (a target that predates them cannot run it)."""
     specs = [make() for _, make in CASES]
     profile = profile_for(specs)
     parts = ["#include <cstdint>\n", DRIVER]
     for (ns, _), spec in zip(CASES, specs, strict=True):
         result = generate(to_machine(spec), target, work / ns, profile=profile, namespace=ns)
         parts.append(case_source(spec, ns, result.view["machine"]["cls"], steps, repeats))
-    generate(striker8(), target, work / "s8", profile=parse_profile(SECTION8_PROFILE),
-             namespace="s8")
-    parts.append(section8_source(steps, repeats))
+    if section8:
+        generate(striker8(), target, work / "s8", profile=parse_profile(SECTION8_PROFILE),
+                 namespace="s8")
+        parts.append(section8_source(steps, repeats))
     parts.append("int main() {\n" + "".join(f"  if (run_{ns}()) return 1;\n"
                                                for ns, _ in CASES)
-                 + "  if (run_s8()) return 1;\n  return 0;\n}\n")
+                 + ("  if (run_s8()) return 1;\n" if section8 else "") + "  return 0;\n}\n")
     (work / "bench.cpp").write_text("".join(parts), encoding="utf-8")
     subprocess.run(["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-o", "bench",
                     "bench.cpp"], cwd=work, check=True)
@@ -360,7 +363,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="fsc-bench-") as tmp:
         work = Path(args.keep or tmp)
         t0 = time.perf_counter()
-        binary = build(work, steps, repeats, args.cpp_target)
+        binary = build(work, steps, repeats, args.cpp_target, args.cpp_target == "cpp")
         print(f"compiled both controllers of the three machines into one program in "
               f"{time.perf_counter() - t0:.1f} s (g++ -std=c++17 -O2); traces verified")
         results = run(binary)

@@ -59,13 +59,21 @@ def main() -> int:
     cpp_steps, cpp_repeats = (300_000, 5) if args.quick else (2_000_000, 15)
     ratios: dict[tuple[str, str], list[float]] = {}
     with tempfile.TemporaryDirectory(prefix="fsc-bench-") as tmp:
-        binary = codegen.build(Path(tmp), cpp_steps, cpp_repeats, args.cpp_target)
+        binary = codegen.build(Path(tmp), cpp_steps, cpp_repeats, args.cpp_target,
+                               section8=args.cpp_target == "cpp")
         for run in range(args.runs):
             print(f"run {run + 1} of {args.runs} ...", file=sys.stderr)
             for key, ratio in python_run(*python_sizes).items():
                 ratios.setdefault(key, []).append(ratio)
-            for (g, h, _), size in zip(codegen.run(binary).values(), SIZES, strict=True):
+            cpp = codegen.run(binary)
+            for ns, size in zip(("striker", "s100", "s1000"), SIZES, strict=True):
+                g, h, _ = cpp[ns]
                 ratios.setdefault(("generated C++", size), []).append(g / h)
+            if "s8" in cpp:  # the striker with time in state and parameters
+                g, h, _ = cpp["s8"]
+                ratios.setdefault(("section 8", "generated"), []).append(g / h)
+                ratios.setdefault(("section 8", "vs plain"), []).append(
+                    g / cpp["striker"][0])
     rows = [("hand-written Python step()", None), *[(r, r) for r in PYTHON_ROWS],
             ("hand-written C++ switch, same binary", None), ("generated C++", "generated C++")]
     print(f"\nratio to the hand-written step, median of {args.runs} runs (min-max); every "
@@ -75,6 +83,11 @@ def main() -> int:
     for label, key in rows:
         cells = ["1.00" if key is None else cell(ratios[(key, size)]) for size in SIZES]
         print(f"| {label} | {' | '.join(cells)} |")
+    if ("section 8", "generated") in ratios:
+        print("\nstriker with time in state and parameters (SPEC section 8), generated C++: "
+              f"{cell(ratios[('section 8', 'generated')])} the hand-written switch keeping "
+              f"its entry step; {cell(ratios[('section 8', 'vs plain')])} the plain "
+              "striker's generated step")
     return 0
 
 
