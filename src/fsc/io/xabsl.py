@@ -183,6 +183,14 @@ class _Importer:
         self.raw: dict[str, int] = {}
         for f in files:
             self.declarations(f)
+        # a symbol that is also the group of others ("game.state", "game.state.time") is
+        # the field "game.state.self" (a profile field is a value or a group, not both)
+        self.groups = {s.rsplit(".", i)[0] for s in self.symbols
+                       for i in range(1, s.count(".") + 1)}
+
+    def key(self, symbol: str) -> str:
+        key = _field_key(symbol)
+        return key + ".self" if symbol in self.groups else key
 
     # -- declarations -------------------------------------------------------------------
     def declarations(self, f: SourceFile) -> None:
@@ -247,7 +255,7 @@ class _Importer:
         if symbol.params:
             raise NotPortable("input symbol with parameters")
         self.used_fields[name] = symbol
-        return "robot." + ".".join(_mangle(part) for part in name.split("."))
+        return "robot." + self.key(name)
 
     def enum_constant(self, enum: str, value: str) -> str:
         values = self.enums.setdefault(enum, [])
@@ -550,9 +558,9 @@ class _Importer:
             lines.append(f"period = {self.period!r}")
         lines += ["", "[robot]"]
         fields = sorted(self.used_fields.values(), key=lambda s: s.name)
-        keys = {".".join(_mangle(p) for p in s.name.split(".")) for s in fields}
+        keys = {self.key(s.name) for s in fields}
         for s in fields:
-            key = ".".join(_mangle(p) for p in s.name.split("."))
+            key = self.key(s.name)
             if any(k.startswith(key + ".") for k in keys):
                 self.diagnostics.append(warning(f"symbol {s.name} is also a group of symbols: "
                                                 "left out of the profile", code="xabsl-import"))
@@ -576,6 +584,15 @@ class _Importer:
                 default = {"bool": "false", "int": "0", "float": "0.0"}[base]
                 lines.append(f'params.{pname} = {{ type = "{base}", default = {default} }}')
         return "\n".join(lines) + "\n"
+
+
+# keys of a field's table in a profile: a symbol part spelled like one gets a "_"
+_SPEC_KEYS = {"type", "description", "default", "min", "max", "unit", "value"}
+
+
+def _field_key(symbol: str) -> str:
+    parts = [_mangle(p) for p in symbol.split(".")]
+    return ".".join(p + "_" if p in _SPEC_KEYS else p for p in parts)
 
 
 def _seconds(ms: str) -> str:
