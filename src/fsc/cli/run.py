@@ -177,7 +177,7 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
     if link is not None:
         from fsc.link.run import publishing
 
-        on_record = publishing(link, profile, on_record)
+        on_record = publishing(link, profile, on_record, inputs=inputs)
     try:
         session = RunSession(machine, profile, source, file=file, explain=explain,
                              actions=actions, on_error=on_error,

@@ -7,7 +7,7 @@ From the controller to each viewer, in this order:
   every state and transition, so a viewer can tell whether the controller runs the design it
   has open (the SHA-256 of the design file's bytes) and map ids without it;
 * one SPEC section 7 record per step, with ``"checked"`` (when the controller explains) and
-  ``"@time"`` (the step's time in seconds, SPEC 8.1);
+  ``"@time"`` (the step's time in seconds, SPEC 8.1: the host's when it gave one);
 * ``{"dropped": N}`` before the next record when the viewer's queue was full and the N oldest
   records were dropped (a viewer that reads slower than the robot steps);
 * ``{"heartbeat": {"steps": N}}`` when no line was sent for a while (N: steps published so far),

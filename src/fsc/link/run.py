@@ -3,13 +3,14 @@ the publisher of a design opened for running."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 from fsc.link.protocol import hello_for
 from fsc.link.publisher import Publisher
 from fsc.platform.profile import DEFAULT_PERIOD
-from fsc.trace import StepRecord
+from fsc.trace import TIME_KEY, StepRecord
 
 
 def period_of(profile) -> float:
@@ -25,17 +26,24 @@ def publisher_for(machine, profile, port: int, *, file: str | Path | None,
 
 
 def publishing(publisher: Publisher, profile,
-               then: Callable[[StepRecord], None] | None = None
-               ) -> Callable[[StepRecord], None]:
-    """An ``on_record`` hook publishing each record with ``"@time"`` = step x period (SPEC
-    8.1's clock when the host gives no time), then passing it to ``then``."""
+               then: Callable[[StepRecord], None] | None = None, *,
+               inputs: Sequence[Mapping[str, Any]] = ()) -> Callable[[StepRecord], None]:
+    """An ``on_record`` hook publishing each record, then passing it to ``then``. Its
+    ``"@time"`` is the ``"@time"`` of the step's line in ``inputs`` when the host gave one,
+    else step x period (SPEC 8.1's clock)."""
     period = period_of(profile)
+    given = [line.get(TIME_KEY) for line in inputs]
     publish = publisher.publish
+
+    def time_of(step: int) -> float:
+        at = given[step] if step < len(given) else None
+        return step * period if at is None else at
+
     if then is None:
         def on_record(record: StepRecord) -> None:
-            publish(record, record.step * period)
+            publish(record, time_of(record.step))
     else:
         def on_record(record: StepRecord) -> None:
-            publish(record, record.step * period)
+            publish(record, time_of(record.step))
             then(record)
     return on_record
