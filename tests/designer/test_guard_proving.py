@@ -32,11 +32,14 @@ def test_the_problems_panel_fills_in_as_the_guards_are_proved(qtbot, monkeypatch
     assert [d.code for d in first].count(PENDING) == 1
     pending = next(d for d in first if d.code == PENDING)
     assert pending.message.startswith("the guard analysis is still proving ")
-    slices = []
-    doc.diagnosticsChanged.connect(lambda: slices.append(1))
+    slices, told = [], []
+    prove_more = doc._prove_more
+    monkeypatch.setattr(doc, "_prove_more", lambda: slices.append(1) or prove_more())
+    doc.diagnosticsChanged.connect(lambda: told.append(1))
     qtbot.waitUntil(lambda: PENDING not in [d.code for d in panel.diagnostics()],
                     timeout=20_000)
     assert len(slices) > 1  # many slices, each after the events of the one before
+    assert len(told) == 1  # the panel is told once, when every state is proved
     assert sorted((d.code, d.element, d.related) for d in panel.diagnostics()) == expected
 
 

@@ -45,9 +45,10 @@ class Document(QObject):
     profileChanged = Signal()
     includesChanged = Signal()
     diagnosticsChanged = Signal()
-    """More of the guard analysis is done (no model change): read :meth:`diagnostics` again."""
+    """The guard analysis has proved every state (no model change): read :meth:`diagnostics`
+    again."""
 
-    PROOF_SLICE_S = 0.2
+    PROOF_SLICE_S = 0.1
     """How long one :meth:`diagnostics` call may prove guards; a big design is proved a slice
     at a time, between events, so opening it never blocks for the whole analysis."""
     PROOF_PAUSE_MS = 100
@@ -68,6 +69,8 @@ class Document(QObject):
         self._diagnostics: list[Diagnostic] | None = None
         self._proving = False
         self._selection: list[str] = []
+        self.interacting = False
+        """True while a gesture on the canvas is under way (a drag): background work waits."""
         self.includes = IncludeCache()
         DESIGNS.saved.connect(self._design_saved)
         # a reused design edited outside the designer (an editor, git checkout) redraws too
@@ -173,14 +176,23 @@ class Document(QObject):
     def _prove_more(self) -> None:
         from fsc.analysis import PENDING
 
-        if QGuiApplication.mouseButtons() != Qt.MouseButton.NoButton:
+        if self.interacting or QGuiApplication.mouseButtons() != Qt.MouseButton.NoButton:
             # a drag is under way: its steps come first, the proof goes on after it
             QTimer.singleShot(self.PROOF_PAUSE_MS, self._prove_more)
             return
+        if self._diagnostics is None or not any(d.code == PENDING for d in self._diagnostics):
+            self._proving = False  # an edit came between: its diagnostics() goes on
+            return
+        # the next slice fills the analysis's cache only: the panels and the canvas read the
+        # diagnostics again once, when every state is proved, not after each slice
+        from fsc.analysis import analyse_design
+
+        if analyse_design(self.machine, self.profile, budget_s=self.PROOF_SLICE_S).pending:
+            QTimer.singleShot(0, self._prove_more)
+            return
         self._proving = False
-        if self._diagnostics is not None and any(d.code == PENDING for d in self._diagnostics):
-            self._diagnostics = None
-            self.diagnosticsChanged.emit()
+        self._diagnostics = None
+        self.diagnosticsChanged.emit()
 
     # ---- selection -----------------------------------------------------------------------
 
