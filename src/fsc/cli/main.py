@@ -23,7 +23,7 @@ SUBCOMMANDS: dict[str, tuple[str, str, str]] = {
     "generate": ("fsc.cli.generate", "command", "Generate code from a design."),
     "build": ("fsc.cli.build", "command", "Generate, then build with the platform's command."),
     "export": ("fsc.cli.export", "command", "Export to SCXML, Graphviz or pictures."),
-    "import": ("fsc.cli.import_", "command", "Import standard SCXML into an .fsc design."),
+    "import": ("fsc.cli.import_", "command", "Import SCXML or XABSL into .fsc designs."),
     "designer": ("fsc.cli.designer", "command", "Open the visual designer."),
     "diff": ("fsc.cli.diff", "command", "Show what changed between two designs."),
     "merge": ("fsc.cli.merge", "command", "Three-way merge of designs (git's merge driver)."),
