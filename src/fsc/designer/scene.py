@@ -205,6 +205,7 @@ class DiagramScene(QGraphicsScene):
         self._trans: dict[str, tuple[State, Transition, int, int, int]] = {}
         self._adjacent: dict[str, set[str]] = defaultdict(set)
         self._exporting = False
+        self._far_out = False
         self._lifted: set[str] = set()
         self._label_mode = "id"
         # the problems are marked on the canvas once typing or a drag pauses (the checker
@@ -235,11 +236,22 @@ class DiagramScene(QGraphicsScene):
     @exporting.setter
     def exporting(self, value: bool) -> None:
         self._exporting = value
-        mode = (QGraphicsItem.CacheMode.NoCache if value
+        self._apply_cache()
+
+    def set_far_out(self, far: bool) -> None:
+        """Zoomed far out, items are a few pixels: drawing them is cheaper than caching
+        thousands of tiny pictures (the first paint of a huge design seen whole)."""
+        if far != self._far_out:
+            self._far_out = far
+            self._apply_cache()
+
+    def _apply_cache(self) -> None:
+        mode = (QGraphicsItem.CacheMode.NoCache if self._exporting or self._far_out
                 else QGraphicsItem.CacheMode.DeviceCoordinateCache)
         for item in itertools.chain[QGraphicsItem](self.state_items.values(),
                                                    self.transition_items.values()):
-            item.setCacheMode(mode)
+            if item.cacheMode() != mode:
+                item.setCacheMode(mode)
 
     # ---- the document --------------------------------------------------------------------
 
@@ -465,6 +477,8 @@ class DiagramScene(QGraphicsScene):
             item = self.state_items.get(state_id)
             if item is None:
                 item = self.state_items[state_id] = StateItem(state_id)
+                if self._far_out:
+                    item.setCacheMode(QGraphicsItem.CacheMode.NoCache)
                 self.addItem(item)
             elif item.signature == sig:
                 continue
@@ -479,6 +493,8 @@ class DiagramScene(QGraphicsScene):
             arrow = self.transition_items.get(tid)
             if arrow is None:
                 arrow = self.transition_items[tid] = TransitionItem(tid)
+                if self._far_out:
+                    arrow.setCacheMode(QGraphicsItem.CacheMode.NoCache)
                 self.addItem(arrow)
             elif arrow.signature == arrow_sig:
                 continue
@@ -799,6 +815,7 @@ class DiagramScene(QGraphicsScene):
                 "moved": False, "drop": None, "pressed": item.element_id,
                 "kept_selection": dragging_selection,
             }
+            self._doc.interacting = True
 
     def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
         g = self._gesture
@@ -835,6 +852,7 @@ class DiagramScene(QGraphicsScene):
         event.accept()
 
     def mouseReleaseEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        self._doc.interacting = False
         g = self._gesture
         if g is None:
             super().mouseReleaseEvent(event)
@@ -928,6 +946,8 @@ class DiagramScene(QGraphicsScene):
         super().keyPressEvent(event)
 
     def cancel_gesture(self) -> None:
+        if self.document is not None:
+            self.document.interacting = False
         g, self._gesture = self._gesture, None
         self._pending_source = None
         self._remove_rubber_line()

@@ -10,6 +10,7 @@ from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QMouseEvent, QPainter, QPixmapCache, QWheelEvent
 from PySide6.QtWidgets import QGraphicsView
 
+from fsc.designer.items import SIMPLE_BELOW
 from fsc.designer.scene import DiagramScene
 
 MIN_ZOOM, MAX_ZOOM = 0.05, 8.0
@@ -43,7 +44,11 @@ class DiagramView(QGraphicsView):
         current = self.zoom()
         if current > 0 and abs(factor - current) > 1e-9:
             self.scale(factor / current, factor / current)
+            self._tell_far_out()
             self.zoomChanged.emit(self.zoom())
+
+    def _tell_far_out(self) -> None:
+        cast(DiagramScene, self.scene()).set_far_out(self.zoom() < SIMPLE_BELOW)
 
     def zoom_in(self) -> None:
         self.set_zoom(self.zoom() * STEP)
@@ -61,6 +66,7 @@ class DiagramView(QGraphicsView):
         if rect.isEmpty():
             rect = QRectF(-200, -150, 400, 300)
         self.fitInView(rect.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
+        self._tell_far_out()
         # within the zoom range: never magnified, and never below the smallest zoom (Zoom Out
         # after Fit would otherwise jump up to it, that is zoom in)
         self.set_zoom(min(1.0, max(MIN_ZOOM, self.zoom())))
