@@ -137,3 +137,24 @@ def test_a_port_in_use_is_refused_clearly():
 
 def test_a_bad_address_is_refused_clearly():
     assert_clean_failure(fsc("monitor", "robot:70000"), 2, "the port is a number")
+
+
+def test_a_simulated_episode_publishes_its_steps_too(tmp_path):
+    port = free_port()
+    trace = tmp_path / "sim.jsonl"
+    run = fsc_process("run", REPO / "examples" / "striker.fsc", "--sim", "soccer", "--steps", 10,
+                      "--link", port, "--link-wait", 1, "--trace", trace)
+    stop = threading.Event()
+    timer = threading.Timer(TIMEOUT, stop.set)
+    timer.start()
+    records = []
+    for event in follow("127.0.0.1", port, stop=stop, retry=0.05):
+        if event.kind == RECORD:
+            records.append(event.data)
+        elif event.kind == LOST and records:
+            break
+    timer.cancel()
+    _, err = run.communicate(timeout=TIMEOUT)
+    assert run.returncode == 0, err
+    assert without_time(records) == trace_lines(trace)
+    assert [r["@time"] for r in records] == [n * 0.025 for n in range(10)]  # soccer's period

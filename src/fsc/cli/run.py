@@ -352,7 +352,8 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
                                 "leave out --inputs, --actions and --backend", EXIT_UNUSABLE)
             run_simulator(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
                           options=sim_options(sim_option), steps=steps, trace=trace_path,
-                          picture=picture_path, explain=explain, save_test=test_path)
+                          picture=picture_path, explain=explain, save_test=test_path,
+                          link=(link_port, link_host, link_wait))
             return
         inputs = load_inputs(inputs_path, profile) if inputs_path else []
         if steps is None:
@@ -366,7 +367,7 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             steps = len(inputs)
         refuse_overwriting(trace_path, "--trace", "run", getattr(profile, "path", None),
                            _module_file(actions_ref))
-        if link_port is not None and backend != "engine":
+        if link_port is not None and backend != "engine" and sim is None:
             raise RunFailed(f"--link: only --backend engine publishes so far, not --backend "
                             f"{backend}", EXIT_UNUSABLE)
         if backend == "engine":
@@ -527,7 +528,8 @@ def _located_message(message: str) -> bool:
 
 def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episodes: int,
                   seed: int, options: dict[str, str], steps: int | None, trace: str | None,
-                  picture: str | None, explain: bool, save_test: str | None = None) -> None:
+                  picture: str | None, explain: bool, save_test: str | None = None,
+                  link: tuple[int | None, str, int] = (None, "127.0.0.1", 0)) -> None:
     """``--sim NAME``: play the episodes, print one summary line each (and a total), write
     traces, pictures and tests (``OUT-2.jsonl`` ... for the episodes after the first)."""
     try:
@@ -538,7 +540,7 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
             raise SimulatorError(f"--picture: the {sim} simulator draws no pictures")
         _play(simulator, machine, profile, file=file, episodes=episodes, seed=seed,
               options=options, steps=steps, trace=trace, picture=picture, explain=explain,
-              save_test=save_test)
+              save_test=save_test, link=link)
     except EngineLoadError as exc:
         raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
                         EXIT_ERRORS) from None
@@ -554,7 +556,8 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
 
 
 def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, options, steps,
-          trace, picture, explain, save_test=None) -> None:
+          trace, picture, explain, save_test=None,
+          link: tuple[int | None, str, int] = (None, "127.0.0.1", 0)) -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
@@ -575,9 +578,12 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
                    MofNCompleteColumn(), TextColumn("steps"), console=console,
                    disable=not live, transient=True)
     done = [0]
+    publish: Callable[[StepRecord], None] | None = None
     recorders: dict[int, Any] = {}  # seed -> the inputs read off the robot, for --save-test
 
     def on_step(episode) -> None:
+        if publish is not None:
+            publish(episode.engine.last_record)
         if save_test is not None:
             if episode.seed not in recorders:
                 from fsc.regression import recorder_for
@@ -608,7 +614,12 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
                        source=f"{simulator.name} seed {result.seed}")
             say(f"fsc run: test of {len(result.records)} steps saved to {out}", err=True)
 
-    with bar:
+    with _linked(*link, machine, profile, file) as publisher, bar:
+        if publisher is not None:  # each episode's steps follow the last one's
+            from fsc.link.run import publishing
+
+            publish = publishing(publisher, profile)
+            explain = True
         task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
         results = play(simulator, machine, profile, episodes=episodes, seed=seed, steps=steps,
                        options=options, explain=explain, file=file, on_step=on_step,
