@@ -71,6 +71,8 @@ class Publisher:
         self._wake_write.setblocking(False)
         self._closing = False
         self._deadline = 0.0
+        self._encoded: dict[int, bytes] = {}
+        """Sequence number -> its line, with several viewers (each record encoded once)."""
         self._selector = selectors.DefaultSelector()
         self._connected = threading.Condition()
         self._thread = threading.Thread(target=self._run, name=f"fsc-link:{self.port}",
@@ -223,10 +225,21 @@ class Publisher:
             pass
 
     def _fill_all(self) -> None:
-        for viewer in self._viewers:
+        viewers = self._viewers
+        for viewer in viewers:
             if viewer.queue:
                 self._fill(viewer)
                 self._send(viewer)
+        if self._encoded:  # forget the lines no viewer can still need
+            oldest = min((v.queue[0][0] if v.queue else v.last + 1 for v in viewers),
+                         default=self._seq + 1)
+            stale = []
+            for seq in self._encoded:  # in the order encoded: increasing
+                if seq >= oldest:
+                    break
+                stale.append(seq)
+            for seq in stale:
+                del self._encoded[seq]
 
     def _fill(self, viewer: _Viewer) -> None:
         """Encode queued records into the viewer's output, up to a chunk ahead."""
@@ -239,7 +252,13 @@ class Publisher:
             if seq > viewer.last + 1:
                 out += encode({DROPPED: seq - viewer.last - 1})
             viewer.last = seq
-            out += record_line(record, at)
+            if len(self._viewers) == 1:
+                out += record_line(record, at)
+                continue
+            line = self._encoded.get(seq)
+            if line is None:  # encoded once for every viewer
+                line = self._encoded[seq] = record_line(record, at)
+            out += line
 
     def _send(self, viewer: _Viewer) -> None:
         while viewer.out:
