@@ -116,11 +116,13 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
     ``only``: a state id; only the chains through it are analysed (the states inside it and
     itself), as after an edit of one of its transitions. ``replace``: transition id ->
     (condition, lang) read instead of the model's, as the Code Editor asks while typing.
-    ``budget_s``: once this much time is spent (and at least one chain was solved, so that
-    calls again make progress), chains not in the cache are left for a later call
+    ``budget_s``: once this much processor time is spent (and at least one chain was solved,
+    so that calls again make progress), chains not in the cache are left for a later call
     (:attr:`DesignAnalysis.pending`) and nothing is said about their transitions: the
     designer proves a big design a slice at a time, between the user's edits."""
-    deadline = None if budget_s is None else time.monotonic() + budget_s
+    # processor time, not the wall clock: a machine busy with other work does not cut the
+    # slice short (a small design is still proved in one call)
+    deadline = None if budget_s is None else time.process_time() + budget_s
     if context is None:
         context = ConditionContext.for_design(machine, profile)
     ranges = field_ranges(profile)
@@ -145,7 +147,7 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
         found = CHAIN_CACHE.get(key)
         result.chains += 1
         if found is None:
-            if deadline is not None and result.solved and time.monotonic() > deadline:
+            if deadline is not None and result.solved and time.process_time() > deadline:
                 result.pending += 1
                 undecided.update(id(t) for _, t in members)
                 continue
