@@ -527,13 +527,9 @@ class MainWindow(QMainWindow):
             QPageLayout.Orientation.Portrait, QMarginsF(0, 0, 0, 0)))
         selection = self.document.selected_ids()
         self.document.select([])
-        painter = QPainter(writer)
-        self.scene.exporting = True
         try:
-            self.scene.render(painter, QRectF(0, 0, rect.width(), rect.height()), rect)
+            self._paint_diagram(writer, rect)
         finally:
-            self.scene.exporting = False
-            painter.end()
             self.document.select(selection)
 
     def _export_svg(self, device: QIODevice) -> None:
@@ -545,7 +541,12 @@ class MainWindow(QMainWindow):
         generator.setSize(rect.size().toSize())
         generator.setViewBox(QRectF(0, 0, rect.width(), rect.height()))
         generator.setTitle(self.document.machine.name or self.document.display_name())
-        painter = QPainter(generator)
+        self._paint_diagram(generator, rect)
+
+    def _paint_diagram(self, device, rect: QRectF) -> None:
+        """Draw the diagram's ``rect`` onto a file's painting device (white behind, each
+        item painted itself: vectors, not the canvas's cached pictures)."""
+        painter = QPainter(device)
         self.scene.exporting = True
         try:
             self.scene.render(painter, QRectF(0, 0, rect.width(), rect.height()), rect)
