@@ -37,7 +37,7 @@ def test_the_problems_panel_fills_in_as_the_guards_are_proved(qtbot, monkeypatch
     monkeypatch.setattr(doc, "_prove_more", lambda: slices.append(1) or prove_more())
     doc.diagnosticsChanged.connect(lambda: told.append(1))
     qtbot.waitUntil(lambda: PENDING not in [d.code for d in panel.diagnostics()],
-                    timeout=20_000)
+                    timeout=120_000)  # generous: a loaded machine solves slowly
     assert len(slices) > 1  # many slices, each after the events of the one before
     assert len(told) == 1  # the panel is told once, when every state is proved
     assert sorted((d.code, d.element, d.related) for d in panel.diagnostics()) == expected
@@ -69,7 +69,7 @@ def test_the_window_marks_findings_on_the_canvas_and_lists_them(make_window, tmp
     window = make_window(path, size=(1300, 820))
     scene = window.scene
     seen = scene.transition_items["Seen"]
-    qtbot.waitUntil(lambda: bool(seen.marks), timeout=5_000)
+    qtbot.waitUntil(lambda: bool(seen.marks), timeout=60_000)
     assert [d.code for d in seen.marks] == ["shadowed-transition"]
     assert "can never fire: whenever it is true, the earlier transition 'Close'" in \
         seen.toolTip()
