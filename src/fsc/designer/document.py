@@ -15,8 +15,8 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
-from PySide6.QtCore import QFileSystemWatcher, QObject, Qt, QTimer, Signal
-from PySide6.QtGui import QGuiApplication, QUndoStack
+from PySide6.QtCore import QFileSystemWatcher, QObject, QTimer, Signal
+from PySide6.QtGui import QUndoStack
 
 from fsc.designer import commands as cmd
 from fsc.designer.commands import Change, EditCommand
@@ -176,8 +176,10 @@ class Document(QObject):
     def _prove_more(self) -> None:
         from fsc.analysis import PENDING
 
-        if self.interacting or QGuiApplication.mouseButtons() != Qt.MouseButton.NoButton:
-            # a drag is under way: its steps come first, the proof goes on after it
+        if self.interacting:
+            # a drag is under way (the scene says so): its steps come first, the proof goes on
+            # after it. Not the application's mouse state: a press that never saw its release
+            # would stop the proof for good
             QTimer.singleShot(self.PROOF_PAUSE_MS, self._prove_more)
             return
         if self._diagnostics is None or not any(d.code == PENDING for d in self._diagnostics):

@@ -745,6 +745,8 @@ class DiagramScene(QGraphicsScene):
     # ---- mouse gestures ------------------------------------------------------------------
 
     def mousePressEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        if self.document is not None and event.button() == Qt.MouseButton.LeftButton:
+            self.document.interacting = True  # the guard proof waits for the release
         if self._editor is not None and not self._editor.sceneBoundingRect().contains(
                 event.scenePos()):
             self.finish_rename(commit=True)
