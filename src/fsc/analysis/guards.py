@@ -28,8 +28,7 @@ from __future__ import annotations
 import math
 import threading
 import time
-from collections import OrderedDict
-from collections.abc import Hashable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -41,6 +40,7 @@ from fsc.conditions.context import ConditionContext
 from fsc.conditions.errors import ConditionError
 from fsc.conditions.evaluate import evaluate
 from fsc.conditions.nodes import Expr
+from fsc.lru import LruCache
 
 DEFAULT_TIMEOUT_MS = 500
 """Time limit of one solver query. Hand-written guards take well under a millisecond."""
@@ -107,44 +107,8 @@ class ChainResult:
         return bool(self.verdicts) and all(v.status == DEAD for v in self.verdicts)
 
 
-class ChainCache:
-    """A thread-safe LRU of chain results, keyed by the context and the guards' texts."""
-
-    def __init__(self, maxsize: int) -> None:
-        self.maxsize = maxsize
-        self._data: OrderedDict[Hashable, ChainResult] = OrderedDict()
-        self._lock = threading.Lock()
-        self.hits = 0
-        self.misses = 0
-
-    def __len__(self) -> int:
-        return len(self._data)
-
-    def get(self, key: Hashable) -> ChainResult | None:
-        with self._lock:
-            found = self._data.get(key)
-            if found is None:
-                self.misses += 1
-            else:
-                self.hits += 1
-                self._data.move_to_end(key)
-            return found
-
-    def put(self, key: Hashable, result: ChainResult) -> None:
-        with self._lock:
-            if self.maxsize <= 0:
-                return
-            self._data[key] = result
-            while len(self._data) > self.maxsize:
-                self._data.popitem(last=False)
-
-    def clear(self) -> None:
-        with self._lock:
-            self._data.clear()
-            self.hits = self.misses = 0
-
-
-CHAIN_CACHE = ChainCache(16_384)
+CHAIN_CACHE: LruCache[ChainResult] = LruCache(16_384)
+"""Chain results, keyed by the context and the guards' texts."""
 
 _SOLVER_LOCK = threading.Lock()
 """z3's default context is not thread safe: one analysis at a time."""

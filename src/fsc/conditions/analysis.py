@@ -22,9 +22,6 @@ from __future__ import annotations
 
 import itertools
 import re
-import threading
-from collections import OrderedDict
-from collections.abc import Hashable
 from dataclasses import dataclass, field
 
 from fsc.conditions.context import (
@@ -52,6 +49,7 @@ from fsc.conditions.nodes import (
 )
 from fsc.conditions.parser import parse_condition, too_long
 from fsc.diagnostics import Severity
+from fsc.lru import LruCache
 from fsc.reserved import ROBOT_ATTRIBUTES
 from fsc.suggest import did_you_mean
 
@@ -98,58 +96,9 @@ class ConditionAnalysis:
         return [i for i in self.issues if i.is_error]
 
 
-class AnalysisCache:
-    """A thread-safe LRU of condition analyses, at most ``maxsize`` of them (0: no caching).
-
-    Entries are shared: whoever reads one through :func:`cached_analysis` must not change it
-    (:func:`analyse_condition` hands out a copy of its own)."""
-
-    def __init__(self, maxsize: int) -> None:
-        self._data: OrderedDict[Hashable, ConditionAnalysis] = OrderedDict()
-        self._lock = threading.Lock()
-        self._maxsize = maxsize
-        self.hits = 0
-        self.misses = 0
-
-    @property
-    def maxsize(self) -> int:
-        return self._maxsize
-
-    @maxsize.setter
-    def maxsize(self, size: int) -> None:
-        if size < 0:
-            raise ValueError(f"the cache size must be 0 or more, not {size}")
-        with self._lock:
-            self._maxsize = size
-            while len(self._data) > size:
-                self._data.popitem(last=False)
-
-    def __len__(self) -> int:
-        return len(self._data)
-
-    def get(self, key: Hashable) -> ConditionAnalysis | None:
-        with self._lock:
-            found = self._data.get(key)
-            if found is None:
-                self.misses += 1
-            else:
-                self.hits += 1
-                self._data.move_to_end(key)
-            return found
-
-    def put(self, key: Hashable, analysis: ConditionAnalysis) -> None:
-        with self._lock:
-            if self._maxsize == 0:
-                return
-            self._data[key] = analysis
-            if len(self._data) > self._maxsize:
-                self._data.popitem(last=False)
-
-    def clear(self) -> None:
-        with self._lock:
-            self._data.clear()
-            self.hits = self.misses = 0
-
+AnalysisCache = LruCache[ConditionAnalysis]
+"""A thread-safe LRU of condition analyses. Entries are shared: whoever reads one through
+:func:`cached_analysis` must not change it (:func:`analyse_condition` hands out a copy)."""
 
 ANALYSIS_CACHE = AnalysisCache(8_192)
 """The analyses of the conditions analysed last. Sized for big designs (the 10,000-state
