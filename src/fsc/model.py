@@ -156,8 +156,17 @@ class State:
     """A design reused as this state (SPEC section 8.3): a ``.fsc`` path relative to the
     including file. Such a state has no children of its own in the file; its contents come
     from the sub-design (:mod:`fsc.includes` resolves them)."""
+    end: str | None = None
+    """``"target"`` or ``"aborted"``: reaching this state ends the design it is part of, as
+    CABSL's ``target_state`` / ``aborted_state``; the state holding it reads that as
+    ``state.done`` / ``state.aborted`` (:mod:`fsc.ends`). None: an ordinary state."""
     overrides: list[Param] = field(default_factory=list)
     """Constant overrides of the included sub-design (``expr`` a literal), document order."""
+    color: str | None = None
+    """The colour its box is drawn in, ``#rrggbb`` (designer view data, written in the
+    designer's namespace); None: the default colours."""
+    collapsed: bool = False
+    """A composite drawn as a closed box, its children hidden (designer view data)."""
     source: Source | None = _source_field()
 
     @property
@@ -193,6 +202,38 @@ def _depth_first(states: list[State]) -> Iterator[State]:
         yield state
         if state.children:
             stack.extend(reversed(state.children))
+
+
+COLOR = re.compile(r"#[0-9a-f]{6}\Z")
+"""A state's colour as the file holds it: ``#rrggbb``, lower case."""
+
+
+def normal_color(text: str) -> str:
+    """``text`` as a state colour (``#RRGGBB`` or ``#rrggbb``, lower-cased); ModelError
+    for anything else."""
+    color = text.strip().lower()
+    if not COLOR.match(color):
+        raise ModelError(f"colour {brief(text)!r} is not of the form #rrggbb")
+    return color
+
+
+@dataclass
+class Note:
+    """A text box on the canvas: a remark for the people reading the design, no part of the
+    behaviour (designer view data, written in the designer's namespace). ``x``, ``y`` is its
+    centre, as for a state."""
+
+    id: str
+    text: str = ""
+    x: float = 0.0
+    y: float = 0.0
+    w: float = 200.0
+    h: float = 80.0
+    source: Source | None = _source_field()
+
+
+NOTE_MIN = (60.0, 30.0)
+"""The smallest size of a note's box."""
 
 
 @dataclass
@@ -296,6 +337,11 @@ DECIDE_ACT = "decide-act"
 STEP_ORDERS = (ACT_DECIDE, DECIDE_ACT)
 """The values of the root attribute ``order`` (SPEC section 8.4); the first is the default."""
 
+END_TARGET = "target"
+END_ABORTED = "aborted"
+ENDS = (END_TARGET, END_ABORTED)
+"""The values of a state's ``end`` marking (``fsc:end`` in the file)."""
+
 
 @dataclass
 class Machine:
@@ -311,6 +357,8 @@ class Machine:
     order: str | None = None
     """Step order as written (``act-decide`` or ``decide-act``); None: not written, the
     default act-decide. Kept as written so a file reads and writes back unchanged."""
+    notes: list[Note] = field(default_factory=list)
+    """Text boxes on the canvas (no part of the behaviour), drawing order."""
     source: Source | None = _source_field()
 
     # ---- queries -------------------------------------------------------------------------
@@ -405,9 +453,22 @@ class Machine:
     def transition_ids(self) -> set[str]:
         return {transition.id for _, transition in self.all_transitions()}
 
+    def note_ids(self) -> set[str]:
+        return {note.id for note in self.notes}
+
+    def find_note(self, note_id: str) -> Note | None:
+        return next((n for n in self.notes if n.id == note_id), None)
+
+    def note(self, note_id: str) -> Note:
+        note = self.find_note(note_id)
+        if note is None:
+            raise ModelError(f"no note {note_id!r}")
+        return note
+
     def unique_id(self, prefix: str, taken: set[str] | None = None) -> str:
-        """A fresh id ``prefix``, ``prefix1``, ``prefix2``... unused by states and transitions."""
-        used = self.state_ids() | self.transition_ids() | (taken or set())
+        """A fresh id ``prefix``, ``prefix1``, ``prefix2``... unused by states, transitions
+        and notes."""
+        used = self.state_ids() | self.transition_ids() | self.note_ids() | (taken or set())
         if prefix not in used:
             return prefix
         n = 1
@@ -695,6 +756,15 @@ class Machine:
         old, self.order = self.order, order
         return old
 
+    def set_state_end(self, state_id: str, end: str | None) -> str | None:
+        """Mark a state as a target or aborted end of its design (None: unmark); returns
+        the old marking."""
+        if end is not None and end not in ENDS:
+            raise ModelError(f"end {end!r} is not one of {', '.join(ENDS)}")
+        state = self.state(state_id)
+        old, state.end = state.end, end
+        return old
+
     def set_state_src(self, state_id: str, src: str | None) -> str | None:
         """Make a state reuse the design at ``src`` (relative to this design's file), or with
         None a plain state again; returns the old src. A state with children cannot."""
@@ -715,6 +785,22 @@ class Machine:
         if expr is not None:
             parse_literal(expr)
         return _set_param(self.state(state_id).overrides, name, expr)
+
+    def set_state_color(self, state_id: str, color: str | None) -> str | None:
+        """Draw a state in ``color`` (``#rrggbb``; None: the default colours); returns the
+        old colour."""
+        state = self.state(state_id)
+        old, state.color = state.color, None if color is None else normal_color(color)
+        return old
+
+    def set_collapsed(self, state_id: str, collapsed: bool) -> bool:
+        """Draw a composite state closed (its children hidden) or open; returns the old
+        flag. Only a composite can be collapsed."""
+        state = self.state(state_id)
+        if collapsed and not state.children:
+            raise ModelError(f"state {state_id!r} has no child states to hide")
+        old, state.collapsed = state.collapsed, bool(collapsed)
+        return old
 
     def set_platform(self, platform: str | None) -> str | None:
         """Name the platform profile (built-in name or relative path); returns the old one."""
@@ -741,3 +827,40 @@ class Machine:
             if c.id == constant_id:
                 return i, self.constants.pop(i)
         raise ModelError(f"no constant {constant_id!r}")
+
+    # ---- editing: notes ------------------------------------------------------------------
+
+    def add_note(self, note: Note, index: int | None = None) -> Note:
+        """Put a note on the canvas (its id unused by any state, transition or note)."""
+        require_identifier(note.id, "note id")
+        if note.id in self.note_ids() | self.state_ids() | self.transition_ids():
+            raise ModelError(f"the id {note.id!r} is already used")
+        _require_note_box(note.w, note.h)
+        self.notes.insert(len(self.notes) if index is None else index, note)
+        return note
+
+    def remove_note(self, note_id: str) -> tuple[int, Note]:
+        """Take a note off the canvas; returns (its index, the note) for add_note."""
+        note = self.note(note_id)
+        index = self.notes.index(note)
+        return index, self.notes.pop(index)
+
+    def set_note_text(self, note_id: str, text: str) -> str:
+        """Change a note's text; returns the old text."""
+        note = self.note(note_id)
+        old, note.text = note.text, text
+        return old
+
+    def set_note_box(self, note_id: str, x: float, y: float, w: float, h: float
+                     ) -> tuple[float, float, float, float]:
+        """Move or resize a note (centre and size); returns the old (x, y, w, h)."""
+        note = self.note(note_id)
+        _require_note_box(w, h)
+        old = (note.x, note.y, note.w, note.h)
+        note.x, note.y, note.w, note.h = float(x), float(y), float(w), float(h)
+        return old
+
+
+def _require_note_box(w: float, h: float) -> None:
+    if not (w >= NOTE_MIN[0] and h >= NOTE_MIN[1]):
+        raise ModelError(f"a note is at least {NOTE_MIN[0]:g} x {NOTE_MIN[1]:g}")

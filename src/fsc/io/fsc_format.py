@@ -12,6 +12,13 @@ constant overrides (``<param>`` of an including state), transitions, actions (ea
 ``<param>`` arguments), child states (Figure 3 puts transitions first). Section 8 of the
 SPEC (``order``, ``src``, ``<param>``) is written only when the design uses it, so a file
 without it reads and writes back byte for byte as before.
+
+What only the designer needs (a state's colour, a composite drawn collapsed, notes on the
+canvas) is written in FSC's own namespace (:data:`FSC_NS`, prefix ``fsc``), declared only
+when a design has any: SCXML tools ignore foreign namespaces, and the engine, the checker
+and the code generators never look at it (see ``docs/file-format.md``). The one behaviour
+attribute there is ``fsc:end`` (a state marked as a target or aborted end of its design,
+:mod:`fsc.ends`), which SCXML has no word for.
 """
 
 from __future__ import annotations
@@ -29,17 +36,23 @@ from fsc.errors import DesignLoadError, ModelError
 from fsc.io.atomic import atomic_write
 from fsc.io.xmlsafe import ParsedXml, gc_paused, parse_xml, read_bytes
 from fsc.model import (
+    ENDS,
+    NOTE_MIN,
     Action,
     Constant,
     Machine,
+    Note,
     Param,
     Source,
     State,
     Transition,
+    normal_color,
     require_shallow,
 )
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
+FSC_NS = "https://fsc-designer.org/ns/scxml/1"
+"""FSC's own namespace (the SCXML export's too): designer view data in a ``.fsc``."""
 XML_DECLARATION = b'<?xml version="1.0" encoding="UTF-8"?>\n'
 
 # Standard SCXML elements the dialect leaves out (named in the warning when found).
@@ -51,7 +64,13 @@ SCXML_ONLY = frozenset({
 
 # Attributes each element may carry, in the order the writer emits them.
 ROOT_ATTRIBUTES = ("version", "initial", "name", "platform", "order")
-STATE_ATTRIBUTES = ("id", "x", "y", "w", "h", "initial", "src")
+COLOR_ATTRIBUTE = f"{{{FSC_NS}}}color"
+COLLAPSED_ATTRIBUTE = f"{{{FSC_NS}}}collapsed"
+END_ATTRIBUTE = f"{{{FSC_NS}}}end"
+NOTE_TAG = f"{{{FSC_NS}}}note"
+STATE_ATTRIBUTES = ("id", "x", "y", "w", "h", "initial", "src", END_ATTRIBUTE,
+                    COLOR_ATTRIBUTE, COLLAPSED_ATTRIBUTE)
+NOTE_ATTRIBUTES = ("id", "x", "y", "w", "h")
 PARAM_ATTRIBUTES = ("name", "expr")
 TRANSITION_ATTRIBUTES = ("id", "event", "cond", "target", "lang")
 
@@ -121,6 +140,7 @@ class _Reader:
         readers: dict[str, Callable] = {
             "state": lambda e: machine.states.append(self.state(e)),
             "datamodel": lambda e: machine.constants.extend(self.datamodel(e)),
+            NOTE_TAG: lambda e: machine.notes.append(self.note(e)),
         }
         self.children(root, readers, "<scxml>")
         return LoadResult(machine, self.diagnostics)
@@ -133,7 +153,8 @@ class _Reader:
             if not isinstance(tag, str):
                 continue  # comments and processing instructions
             # Plain string tests: this runs once per element of designs with 10^4 states.
-            reader = readers.get(tag[len(prefix):]) if tag.startswith(prefix) else None
+            # (FSC's own elements are keyed by their full name)
+            reader = readers.get(tag[len(prefix):] if tag.startswith(prefix) else tag)
             if reader is not None:
                 reader(child)
             else:
@@ -181,6 +202,9 @@ class _Reader:
             h=self.number(element, source, "h"),
             initial=element.get("initial"),
             src=element.get("src"),
+            end=self.end(element, source),
+            color=self.color(element, source),
+            collapsed=self.flag(element, source, COLLAPSED_ATTRIBUTE),
             source=source,
         )
         self.children(element, {
@@ -190,6 +214,54 @@ class _Reader:
             "param": lambda e: state.overrides.append(self.param(e)),
         }, f"state {state.id!r}")
         return state
+
+    def end(self, element: etree._Element, source: Source) -> str | None:
+        text = element.get(END_ATTRIBUTE)
+        if text is None or text in ENDS:
+            return text
+        self.diagnostics.append(error(
+            f"fsc:end={text!r}: write {' or '.join(ENDS)}", element=element.get("id"),
+            code="bad-end", **self.where(source, END_ATTRIBUTE)))
+        return None
+
+    def color(self, element: etree._Element, source: Source) -> str | None:
+        text = element.get(COLOR_ATTRIBUTE)
+        if text is None:
+            return None
+        try:
+            return normal_color(text)
+        except ModelError as exc:
+            self.diagnostics.append(warning(
+                f"fsc:color ignored: {exc}", element=element.get("id"), code="bad-color",
+                **self.where(source, COLOR_ATTRIBUTE)))
+            return None
+
+    def flag(self, element: etree._Element, source: Source, attribute: str) -> bool:
+        text = element.get(attribute)
+        if text is None or text in ("true", "false"):
+            return text == "true"
+        self.diagnostics.append(warning(
+            f"fsc:{etree.QName(attribute).localname}={text!r} ignored: write true or false",
+            element=element.get("id"), code="bad-flag", **self.where(source, attribute)))
+        return False
+
+    def note(self, element: etree._Element) -> Note:
+        source = self.parsed.source(element)
+        self.unknown_attributes(element, source, NOTE_ATTRIBUTES)
+        default = Note("")
+        w = self.number(element, source, "w")
+        h = self.number(element, source, "h")
+        note = Note(
+            id=element.get("id", ""),
+            text=element.text or "",
+            x=self.number(element, source, "x") or 0.0,
+            y=self.number(element, source, "y") or 0.0,
+            w=max(NOTE_MIN[0], default.w if w is None else w),
+            h=max(NOTE_MIN[1], default.h if h is None else h),
+            source=source,
+        )
+        self.children(element, {}, f"note {note.id!r}")
+        return note
 
     def transition(self, element: etree._Element) -> Transition:
         source = self.parsed.source(element)
@@ -260,7 +332,10 @@ def write_fsc(machine: Machine) -> bytes:
     def tag(name: str) -> str:
         return f"{{{SCXML_NS}}}{name}"
 
-    root = etree.Element(tag("scxml"), nsmap={None: SCXML_NS})
+    namespaces = {None: SCXML_NS}
+    if machine.notes or any(s.color or s.collapsed or s.end for s in machine.all_states()):
+        namespaces["fsc"] = FSC_NS  # declared only when used: older files stay byte-identical
+    root = etree.Element(tag("scxml"), nsmap=namespaces)
     _set(root, "version", "1.0")
     _set(root, "initial", machine.initial)
     _set(root, "name", machine.name or None)
@@ -282,6 +357,9 @@ def write_fsc(machine: Machine) -> bytes:
         _set(e, "h", None if s.h is None else format_number(s.h))
         _set(e, "initial", s.initial)
         _set(e, "src", s.src)
+        _set(e, END_ATTRIBUTE, s.end)
+        _set(e, COLOR_ATTRIBUTE, s.color)
+        _set(e, COLLAPSED_ATTRIBUTE, "true" if s.collapsed else None)
         for p in s.overrides:
             param(e, p)
         for t in s.transitions:
@@ -306,6 +384,12 @@ def write_fsc(machine: Machine) -> bytes:
 
     for s in machine.states:
         state(root, s)
+    for note in machine.notes:
+        ne = etree.SubElement(root, NOTE_TAG)
+        _set(ne, "id", note.id)
+        for name in ("x", "y", "w", "h"):
+            _set(ne, name, format_number(getattr(note, name)))
+        _set_text(ne, note.text)
     etree.indent(root, space="  ")
     return XML_DECLARATION + etree.tostring(root, encoding="utf-8") + b"\n"
 
@@ -322,6 +406,16 @@ def _set(element: etree._Element, name: str, value: str | None) -> None:
         raise ModelError(
             f"{name} of {what or etree.QName(element).localname!r} contains character "
             f"U+{ord(bad):04X}, which an XML file cannot hold") from None
+
+
+def _set_text(element: etree._Element, text: str) -> None:
+    if not text:
+        return
+    if not all(is_xml_char(c) for c in text):
+        bad = next(c for c in text if not is_xml_char(c))
+        raise ModelError(f"the text of note {element.get('id')!r} contains character "
+                         f"U+{ord(bad):04X}, which an XML file cannot hold")
+    element.text = text
 
 
 def is_xml_char(c: str) -> bool:

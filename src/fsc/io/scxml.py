@@ -47,7 +47,7 @@ from fsc.conditions.translate import to_ecmascript
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError, FscError, ModelError
 from fsc.includes import resolve_includes
-from fsc.io.fsc_format import LoadResult, format_number
+from fsc.io.fsc_format import FSC_NS, LoadResult, format_number
 from fsc.io.xmlsafe import ParsedXml, parse_xml
 from fsc.layout import apply_layout, auto_layout, design_boxes
 from fsc.model import (
@@ -65,8 +65,8 @@ from fsc.model import (
 from fsc.platform.profile import DEFAULT_PERIOD
 
 SCXML_NS = "http://www.w3.org/2005/07/scxml"
-FSC_NS = "https://fsc-designer.org/ns/scxml/1"
-"""Our attribute namespace: what standard SCXML has no place for (ids, positions, roles)."""
+# FSC_NS, our attribute namespace: what standard SCXML has no place for (ids, positions,
+# roles)
 QT_NS = "http://www.qt.io/2015/02/scxml-ext"
 """Qt Creator's namespace (``qt:editorinfo``)."""
 
