@@ -40,9 +40,17 @@ class SimOption:
     help: str = ""
     choices: tuple[str, ...] = ()
     """The allowed values of a choice option (empty: any value of ``type(default)``)."""
+    designs: bool = False
+    """The value may also name design files, comma-separated (``opponent=a.fsc,b.fsc``): a
+    front end opens them (``fsc.app.open_design``, the simulator layer cannot) and passes a
+    tuple of :class:`PlayerDesign` instead of the text."""
 
     def parse(self, text: str) -> Any:
-        """The value ``text`` gives this option; SimulatorError when it is not one."""
+        """The value ``text`` gives this option; SimulatorError when it is not one. The text
+        of a :attr:`designs` option that is none of its choices is kept as it is (file
+        names, for the front end to open)."""
+        if self.designs and text not in self.choices:
+            return text
         if self.choices:
             if text not in self.choices:
                 raise SimulatorError(f"{self.name}={text}: choose one of "
@@ -57,6 +65,21 @@ class SimOption:
             return kind(text)
         except ValueError:
             raise SimulatorError(f"{self.name}={text}: not a {kind.__name__}") from None
+
+
+@dataclass(frozen=True)
+class PlayerDesign:
+    """A design opened by a front end for a simulator option that names design files (a
+    teammate, an opponent of its own): the runnable machine, its profile and its file."""
+
+    machine: Any
+    profile: Any = None
+    file: str | None = None
+
+
+def design_files(value: Any) -> list[str]:
+    """The file names of a :attr:`SimOption.designs` option's text (comma-separated)."""
+    return [part.strip() for part in str(value).split(",") if part.strip()]
 
 
 class Episode(ABC):
@@ -105,6 +128,9 @@ class Simulator(ABC):
     steps_per_second: float = 1.0
     """Planner steps per simulated second (for a default episode length in seconds)."""
     default_steps: int = 1
+    players: tuple[str, ...] = ()
+    """The keys of the players a team simulator has (``home1``, ...; :meth:`player_traces`);
+    empty for one design on one robot."""
 
     @abstractmethod
     def make_episode(self, machine, profile, *, seed: int, steps: int | None,
@@ -116,6 +142,12 @@ class Simulator(ABC):
         and ``records`` (the StepRecord of every step)."""
         return [f"episode seed {r.seed}: {len(r.records)} steps" for r in results] + \
             [f"total over {len(results)} episode(s)"]
+
+    def player_traces(self, result: Any) -> dict[str, list[Any]]:
+        """Each player's records by a short key (``home1``, ``away2``: ``fsc run --trace-dir``
+        writes ``DIR/KEY.jsonl``); a simulator with one design refuses: use ``--trace``."""
+        raise SimulatorError(f"the {self.name} simulator plays one design: use --trace, "
+                             "not --trace-dir")
 
     def save_picture(self, result: Any, path: Path) -> Path:
         """Draw an episode's result into ``path`` (the file written); only a simulator that
@@ -154,6 +186,7 @@ class Simulator(ABC):
 
 BUILTIN: dict[str, str] = {
     "soccer": "fsc.sim.episode:SOCCER",
+    "soccer2": "fsc.sim.team:SOCCER_TEAM",
 }
 """The simulators that come with fsc: name -> ``module:attribute`` (imported on first use, so
 ``fsc check`` never pays for a simulator)."""

@@ -3,6 +3,10 @@
 The episode runner fills a :class:`Frame` as it goes; :mod:`fsc.sim.picture` paints one into a
 PNG and ``fsc.designer.sim_view`` onto a widget. Coordinates are the world's, in metres: the
 home player (the design) attacks the goal at +x.
+
+A team episode (several players a side) lists every player in :attr:`Frame.players`, each
+with its own path coloured by its own controller's state; the single-player fields
+(``robot_path``, ``opponent_path``) are then left empty.
 """
 
 from __future__ import annotations
@@ -16,6 +20,33 @@ class PathPoint:
     y: float
     state: str | None = None
     """The design's active state at this point (home robot only)."""
+
+
+@dataclass
+class PlayerTrack:
+    """One player of a team episode as the picture shows it."""
+
+    key: str
+    """Short and unique: ``home1``, ``away2``."""
+    team: str
+    """``home`` (attacks +x) or ``away``."""
+    label: str
+    """Who plays it: the design's name, or ``still`` / ``baseline``."""
+    states: list[str] = field(default_factory=list)
+    """Its design's states (empty for a player without a design)."""
+    path: list[PathPoint] = field(default_factory=list)
+    theta: float = 0.0
+    state: str | None = None
+    """Its controller's active state at the last point."""
+
+    @property
+    def number(self) -> str:
+        """The shirt number: the key's digits (``home2`` -> ``2``)."""
+        return "".join(c for c in self.key if c.isdigit())
+
+    def copy(self) -> PlayerTrack:
+        return PlayerTrack(**{**vars(self), "states": list(self.states),
+                              "path": list(self.path)})
 
 
 @dataclass
@@ -40,6 +71,8 @@ class Frame:
     goals_for: int = 0
     goals_against: int = 0
     title: str = ""
+    players: list[PlayerTrack] = field(default_factory=list)
+    """Every player of a team episode, home first (empty: one player a side)."""
 
     def copy(self) -> Frame:
         """A snapshot another thread may draw while the episode goes on."""
@@ -50,6 +83,7 @@ class Frame:
                 "robot_path": list(self.robot_path),
                 "ball_path": list(self.ball_path),
                 "opponent_path": list(self.opponent_path),
+                "players": [p.copy() for p in self.players],
             }
         )
 
@@ -66,6 +100,12 @@ STATE_COLOURS = [
     "#332288",
     "#117733",
     "#882255",
+    "#88CCEE",
+    "#DDCC77",
+    "#44AA99",
+    "#999933",
+    "#AA4499",
+    "#CC6677",
 ]
 
 
