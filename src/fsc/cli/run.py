@@ -54,7 +54,14 @@ from fsc.errors import DesignLoadError, FscError
 from fsc.model import Machine
 from fsc.run import RecordedSource, RunBlocked, RunSession, SourceError
 from fsc.run.simulate import play
-from fsc.run.simulator import Simulator, SimulatorError, get_simulator, simulator_names
+from fsc.run.simulator import (
+    PlayerDesign,
+    Simulator,
+    SimulatorError,
+    design_files,
+    get_simulator,
+    simulator_names,
+)
 from fsc.trace import InputRobot, StepRecord, TraceError, read_inputs, write_trace
 
 if TYPE_CHECKING:
@@ -276,6 +283,7 @@ Examples:
   fsc run striker.fsc --inputs inputs.jsonl --link 5555 --link-wait 1
   fsc run striker.fsc --sim soccer --episodes 3 --picture episode.png
   fsc run striker.fsc --sim soccer --sim-option opponent=baseline
+  fsc run striker.fsc --sim soccer2 --sim-option teammate=keeper.fsc --trace-dir traces
 
 \b
 INPUTS.jsonl holds one JSON object per step, e.g.
@@ -294,6 +302,9 @@ or usage, 130 interrupted (the steps done are still written)."""
               help="Number of steps (default: one per input line; last values hold).")
 @click.option("--trace", "trace_path", type=click.Path(dir_okay=False), metavar="OUT.jsonl",
               help="Write the trace here instead of printing it.")
+@click.option("--trace-dir", "trace_dir", type=click.Path(file_okay=False), metavar="DIR",
+              help="--sim with a team: write each controller's trace to DIR/PLAYER.jsonl "
+                   "(home1 is FILE's design; PLAYER-2.jsonl ... for later episodes).")
 @click.option("--explain", is_flag=True,
               help="Record every condition evaluated in each step, with its value.")
 @click.option("--actions", "actions_ref", metavar="MODULE:REGISTRY",
@@ -311,8 +322,9 @@ or usage, 130 interrupted (the steps done are still written)."""
               help="--sim: how many episodes (seeds S, S+1, ...).")
 @click.option("--seed", type=int, default=0, show_default=True, help="--sim: the first seed.")
 @click.option("--sim-option", "sim_option", multiple=True, metavar="NAME=VALUE",
-              help="--sim: an option of the simulator (soccer: opponent=still|baseline); "
-                   "repeat for several.")
+              help="--sim: an option of the simulator (soccer: opponent=still|baseline; "
+                   "soccer2: teammate=same|still|baseline|DESIGN.fsc, "
+                   "opponent=still|baseline|DESIGN.fsc[,DESIGN.fsc]); repeat for several.")
 @click.option("--picture", "picture_path", type=click.Path(dir_okay=False), metavar="OUT.png",
               help="--sim: write a top-down PNG of the episode (paths coloured by state).")
 @click.option("--link", "link_port", type=click.IntRange(0, 65535), metavar="PORT",
@@ -330,6 +342,7 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             explain: bool, actions_ref: str | None, backend: str, on_error: str,
             pretty: bool, sim: str | None = None, episodes: int = 1, seed: int = 0,
             sim_option: tuple[str, ...] = (), picture_path: str | None = None,
+            trace_dir: str | None = None,
             test_path: str | None = None, link_port: int | None = None,
             link_host: str = "127.0.0.1", link_wait: int = 0) -> None:
     """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
@@ -353,8 +366,11 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             run_simulator(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
                           options=sim_options(sim_option), steps=steps, trace=trace_path,
                           picture=picture_path, explain=explain, save_test=test_path,
-                          link=(link_port, link_host, link_wait))
+                          link=(link_port, link_host, link_wait), trace_dir=trace_dir)
             return
+        if trace_dir is not None:
+            raise RunFailed("--trace-dir writes one trace per player of a --sim team: "
+                            "use --trace", EXIT_UNUSABLE)
         inputs = load_inputs(inputs_path, profile) if inputs_path else []
         if steps is None:
             if not inputs_path:
@@ -529,18 +545,30 @@ def _located_message(message: str) -> bool:
 def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episodes: int,
                   seed: int, options: dict[str, str], steps: int | None, trace: str | None,
                   picture: str | None, explain: bool, save_test: str | None = None,
-                  link: tuple[int | None, str, int] = (None, "127.0.0.1", 0)) -> None:
-    """``--sim NAME``: play the episodes, print one summary line each (and a total), write
-    traces, pictures and tests (``OUT-2.jsonl`` ... for the episodes after the first)."""
+                  link: tuple[int | None, str, int] = (None, "127.0.0.1", 0),
+                  trace_dir: str | None = None) -> None:
+    """``--sim NAME``: play the episodes, print the summary of each (and a total), write
+    traces, pictures and tests (``OUT-2.jsonl`` ... for the episodes after the first), and
+    with ``trace_dir`` each player's trace of a team simulator."""
     try:
         simulator = get_simulator(sim)
         simulator.option_values(options)  # a bad option is refused before anything runs
         simulator.check_design(machine, profile)
         if picture is not None and simulator.draws is None:
             raise SimulatorError(f"--picture: the {sim} simulator draws no pictures")
+        if trace_dir is not None:
+            if not simulator.players:
+                raise SimulatorError(f"--trace-dir: the {sim} simulator plays one design: "
+                                     "use --trace")
+            try:
+                Path(trace_dir).mkdir(parents=True, exist_ok=True)
+            except OSError as exc:
+                raise RunFailed(f"--trace-dir {trace_dir}: {os_reason(exc, trace_dir)}",
+                                EXIT_UNUSABLE) from None
+        given = open_design_options(simulator, options)
         _play(simulator, machine, profile, file=file, episodes=episodes, seed=seed,
-              options=options, steps=steps, trace=trace, picture=picture, explain=explain,
-              save_test=save_test, link=link)
+              options=given, steps=steps, trace=trace, picture=picture, explain=explain,
+              save_test=save_test, link=link, trace_dir=trace_dir)
     except EngineLoadError as exc:
         raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
                         EXIT_ERRORS) from None
@@ -555,8 +583,31 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
         raise RunFailed(f"{exc}", EXIT_UNUSABLE) from None
 
 
+def open_design_options(simulator: Simulator, options: dict[str, str]) -> dict[str, Any]:
+    """``options`` with each value that names design files (a ``SimOption.designs`` option,
+    not one of its choices) replaced by the opened designs; RunFailed (``FILE:LINE:COL:
+    error: ...``) for one that cannot run."""
+    given: dict[str, Any] = dict(options)
+    for option in simulator.options:
+        value = options.get(option.name)
+        if not option.designs or value is None or value in option.choices:
+            continue
+        designs = []
+        for path in design_files(value):
+            machine, profile, warnings = load_design(path)
+            for w in warnings:
+                click.echo(w.format(), err=True)
+            simulator.check_design(machine, profile)
+            designs.append(PlayerDesign(machine, profile, path))
+        if not designs:
+            raise RunFailed(f"--sim-option {option.name}=: name a design file or one of "
+                            f"{', '.join(option.choices)}", EXIT_UNUSABLE)
+        given[option.name] = tuple(designs)
+    return given
+
+
 def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, options, steps,
-          trace, picture, explain, save_test=None,
+          trace, picture, explain, save_test=None, trace_dir: str | None = None,
           link: tuple[int | None, str, int] = (None, "127.0.0.1", 0)) -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
@@ -598,11 +649,17 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
 
     def on_episode(result) -> None:
         index = result.seed - seed
-        say(simulator.summary([result])[0])
+        for line in simulator.summary([result])[:-1]:  # the last is the total
+            say(line)
         if trace is not None:
             out = numbered(trace, index, episodes)
             write_trace(result.records, out)
             say(f"fsc run: {len(result.records)} steps written to {out}", err=True)
+        if trace_dir is not None:
+            for key, records in simulator.player_traces(result).items():
+                out = numbered(str(Path(trace_dir) / f"{key}.jsonl"), index, episodes)
+                write_trace(records, out)
+                say(f"fsc run: {key}: {len(records)} steps written to {out}", err=True)
         if picture is not None:
             out = simulator.save_picture(result, numbered(picture, index, episodes))
             say(f"fsc run: picture written to {out}", err=True)
