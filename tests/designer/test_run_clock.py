@@ -55,7 +55,7 @@ def test_each_active_states_time_and_steps_are_shown(window):
     w.docks["run"].raise_()
     step(panel, 3)
     assert panel.clock_label.text() == "In state: Play 0.02 s, 2 steps; Seek 0.02 s, 2 steps"
-    assert cells(panel, 0) == [0, "Play / Seek", "Look", "", "Play 0.0 s / 0, Seek 0.0 s / 0"]
+    assert cells(panel, 0)[:5] == [0, "Play / Seek", "Look", "", "Play 0.0 s / 0, Seek 0.0 s / 0"]
     assert cells(panel, 2)[4] == "Play 0.02 s / 2, Seek 0.02 s / 2"
     # scrubbing back shows that step's clock
     panel.timeline.show_step(1)

@@ -13,6 +13,13 @@ transitions (pause when taken).
 Edits made while paused take effect on resume: the engine is rebuilt from the current model in
 the active state (:meth:`RunSession.update_design`); when that is impossible the panel says why
 and does not step. File dialogs go through ``ask_*`` methods that tests replace.
+
+Attach to robot… follows running controllers over the live link (SPEC section 9,
+:mod:`fsc.designer.attach`): each one gets a row (its colour, connection state, a warning when
+it runs another design file than the open one, Detach), a trace tab of its own with its input
+values per step, and its active chain framed in its colour on the diagram
+(:mod:`fsc.designer.attach_overlay`); the tab in front also drives the diagram's run marks and
+condition values. Attaching never edits the design.
 """
 
 from __future__ import annotations
@@ -23,28 +30,37 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtGui import QColor, QIcon, QPixmap
 from PySide6.QtWidgets import (
     QCheckBox,
     QDoubleSpinBox,
     QFileDialog,
     QFormLayout,
     QHBoxLayout,
+    QInputDialog,
     QLabel,
     QListWidget,
     QListWidgetItem,
     QPushButton,
     QScrollArea,
+    QSizePolicy,
     QSpinBox,
     QSplitter,
+    QTabWidget,
     QVBoxLayout,
     QWidget,
 )
 
 from fsc.conditions.fields import infer_fields
+from fsc.designer.attach import COLOURS, AttachedController
+from fsc.designer.attach_overlay import AttachOverlay
 from fsc.designer.choice_box import ChoiceComboBox
 from fsc.designer.timeline import Timeline, actions_text, value_text
 from fsc.errors import FscError
 from fsc.includes import resolve_includes
+from fsc.link import parse_address
+from fsc.link.protocol import file_sha256
+from fsc.link.viewer import LinkError
 from fsc.run import (
     ManualSource,
     RecordedSource,
@@ -77,6 +93,8 @@ class RunPanel(QWidget):
     def __init__(self, document: Document, scene, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.document: Document | None = None
+        self._design_sha: str | None = None
+        """The SHA-256 of the open design's file, which attached controllers are compared to."""
         self.scene = scene
         self.session: RunSession | None = None
         self.source: RobotSource = ManualSource()
@@ -171,49 +189,90 @@ class RunPanel(QWidget):
         self.open_button.setObjectName("runOpenTrace")
         self.open_button.clicked.connect(lambda: self.open_trace())
 
-        buttons = QHBoxLayout()
-        for w in (self.step_button, self.run_button, self.pause_button, self.reset_button):
-            # the style's minimum push-button width made this row (and so the whole right
+        # attached controllers (SPEC section 9): a row each, a trace tab each
+        self.attach_button = QPushButton("Attach to robot…")
+        self.attach_button.setObjectName("runAttach")
+        self.attach_button.setToolTip("Follow running controllers over the live link "
+                                      "(HOST:PORT each): their steps in their own colour")
+        self.attach_button.clicked.connect(lambda: self.attach_dialog())
+        self.attached: dict[str, AttachedController] = {}
+        self.attached_timelines: dict[str, Timeline] = {}
+        self._attached_rows: dict[str, _AttachedRow] = {}
+        self.attached_box = QWidget()
+        self.attached_box.setObjectName("runAttached")
+        self.attached_layout = QVBoxLayout(self.attached_box)
+        self.attached_layout.setContentsMargins(0, 0, 0, 0)
+        self.attached_layout.setSpacing(2)
+        self.attached_box.setVisible(False)
+        self.attach_overlay = AttachOverlay(scene)
+        self.traces = QTabWidget()
+        self.traces.setObjectName("runTraces")
+        self.traces.setDocumentMode(True)
+        self.traces.addTab(self.timeline, "This run")
+        self.traces.currentChanged.connect(self._trace_tab_changed)
+
+        for w in (self.step_button, self.run_button, self.pause_button, self.reset_button,
+                  self.attach_button, self.save_button, self.open_button,
+                  self.breakpoint_button):
+            # the style's minimum push-button width made a row (and so the whole right
             # dock) ~450 px wide, taken from the canvas; the text and a margin are enough
             w.setMinimumWidth(w.fontMetrics().horizontalAdvance(w.text()) + 20)
-            buttons.addWidget(w)
-        buttons.addWidget(self.rate)
-        buttons.addWidget(self.achieved)
         source_row = QHBoxLayout()
         source_row.addWidget(QLabel("Robot:"))
         source_row.addWidget(self.source_combo, 1)
+        source_row.addWidget(self.attach_button)
+        buttons = QHBoxLayout()
+        for w in (self.step_button, self.run_button, self.pause_button, self.reset_button):
+            buttons.addWidget(w)
+        buttons.addWidget(self.rate)
+        buttons.addWidget(self.achieved, 1)
+        breakpoint_row = QHBoxLayout()
+        breakpoint_row.addWidget(self.breakpoint_button)
+        breakpoint_row.addStretch(1)
         trace_row = QHBoxLayout()
         trace_row.addWidget(self.save_button)
         trace_row.addWidget(self.open_button)
         trace_row.addStretch(1)
 
-        top = QWidget()
-        top_layout = QVBoxLayout(top)
-        top_layout.setContentsMargins(0, 0, 0, 0)
-        top_layout.addLayout(source_row)
-        top_layout.addWidget(self.source_info)
-        top_layout.addWidget(fields_scroll, 1)
-        self.sim_holder = QVBoxLayout()
-        top_layout.addLayout(self.sim_holder, 2)
-        top_layout.addLayout(buttons)
-        top_layout.addWidget(self.status)
-        top_layout.addWidget(self.clock_label)
-        top_layout.addWidget(self.breakpoint_button)
-        top_layout.addWidget(self.breakpoint_list)
+        # what stays put at the top: where the robot comes from and how the run goes; below
+        # it a splitter between the source's own view (manual fields or the simulator; none
+        # for recorded inputs) and the traces, so neither leaves empty room the other needs
+        controls = QWidget()
+        controls.setObjectName("runControls")
+        controls_layout = QVBoxLayout(controls)
+        controls_layout.setContentsMargins(0, 0, 0, 0)
+        controls_layout.setSpacing(4)
+        controls_layout.addLayout(source_row)
+        controls_layout.addWidget(self.source_info)
+        controls_layout.addWidget(self.attached_box)
+        controls_layout.addLayout(buttons)
+        controls_layout.addWidget(self.status)
+        controls_layout.addWidget(self.clock_label)
+        controls_layout.addLayout(breakpoint_row)
+        controls_layout.addWidget(self.breakpoint_list)
+        controls.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Maximum)
+        self.source_view = QWidget()
+        self.source_view.setObjectName("runSourceView")
+        self.sim_holder = QVBoxLayout(self.source_view)
+        self.sim_holder.setContentsMargins(0, 0, 0, 0)
+        self.sim_holder.addWidget(fields_scroll)
         bottom = QWidget()
         bottom_layout = QVBoxLayout(bottom)
         bottom_layout.setContentsMargins(0, 0, 0, 0)
-        bottom_layout.addWidget(self.timeline, 1)
+        bottom_layout.addWidget(self.traces, 1)
         bottom_layout.addLayout(trace_row)
-        split = QSplitter(Qt.Orientation.Vertical)
-        split.addWidget(top)
-        split.addWidget(bottom)
-        split.setSizes([480, 220])
-        split.setStretchFactor(0, 3)
-        split.setStretchFactor(1, 2)
+        self.split = QSplitter(Qt.Orientation.Vertical)
+        self.split.setObjectName("runSplit")
+        self.split.setChildrenCollapsible(False)
+        self.split.addWidget(self.source_view)
+        self.split.addWidget(bottom)
+        self.split.setStretchFactor(0, 3)
+        self.split.setStretchFactor(1, 2)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
-        layout.addWidget(split)
+        layout.addWidget(controls)
+        layout.addWidget(self.split, 1)
+        self.breakpoint_list.setVisible(False)
 
         self.set_document(document)
 
@@ -225,18 +284,28 @@ class RunPanel(QWidget):
         if self.document is not None:
             self.document.modelChanged.disconnect(self._model_changed)
             self.document.profileChanged.disconnect(self._profile_changed)
+            self.document.modifiedChanged.disconnect(self._file_may_have_changed)
+            self.document.pathChanged.disconnect(self._file_may_have_changed)
         self.pause()
         self._close_session()
         self.document = document
         document.modelChanged.connect(self._model_changed)
         document.profileChanged.connect(self._profile_changed)
+        # saved (no longer modified) or saved elsewhere: the file to compare hashes with
+        document.modifiedChanged.connect(self._file_may_have_changed)
+        document.pathChanged.connect(self._file_may_have_changed)
         self.breakpoints.clear()
         self._refresh_breakpoints()
         self.source = ManualSource()
         self.source_kind = MANUAL
         self.source_combo.setCurrentIndex(0)
+        self.fields_scroll.setVisible(True)
+        self.source_view.setVisible(True)
         self._build_field_controls()
         self._show_sim_view(False)
+        self._design_sha = _design_sha(document)
+        for controller in self.attached.values():
+            controller.recheck()  # another design is open now
         self.timeline.clear()
         self.scene.clear_run_state()
         self._set_status("Not started: Step (F10) or Run (F5)")
@@ -259,6 +328,7 @@ class RunPanel(QWidget):
                             if self.document.kind_of(i) in ("state", "transition")}
         self._refresh_breakpoints()
         self._redraw(change.renamed)
+        self.attach_overlay.redraw()
         if self.session is not None and self._design_changed and not self.running:
             self._set_status("The design changed: the run goes on with it on Step or Run")
 
@@ -343,6 +413,10 @@ class RunPanel(QWidget):
         self.source_info.setText(info)
         self.fields_scroll.setVisible(kind == MANUAL)
         self._show_sim_view(source.draws == "pitch")
+        # recorded inputs have nothing to show here: the traces get the room
+        self.source_view.setVisible(kind == MANUAL or source.draws == "pitch")
+        if source.draws == "pitch":
+            self.split.setSizes([3 * self.height() // 5, 2 * self.height() // 5])
         if kind == MANUAL:
             self._build_field_controls()
         self.timeline.clear()
@@ -354,7 +428,7 @@ class RunPanel(QWidget):
             from fsc.designer.sim_view import SimView
 
             self.sim_view = SimView()
-            self.sim_holder.addWidget(self.sim_view)
+            self.sim_holder.addWidget(self.sim_view, 1)
         if self.sim_view is not None:
             self.sim_view.setVisible(on)
             if not on:
@@ -494,8 +568,9 @@ class RunPanel(QWidget):
                        "Reset to run again")
             return False
         clock = self.session.state_clock()
-        self.timeline.append([record], [clock])
-        if self.timeline.at_end:  # not while the user looks at an earlier step
+        self.timeline.append([record], [clock], [self.session.input_values()])
+        if self.timeline.at_end and self.traces.currentIndex() == 0:
+            # (not while the user looks at an earlier step or at an attached robot)
             self._show_live(record)
             self._show_clock(record, clock)
         self.stepped.emit(record)
@@ -646,12 +721,141 @@ class RunPanel(QWidget):
             item = QListWidgetItem(f"● {element_id} ({kind}: pause when {what})")
             item.setData(Qt.ItemDataRole.UserRole, element_id)
             self.breakpoint_list.addItem(item)
+        self.breakpoint_list.setVisible(bool(self.breakpoints))
         self.scene.set_breakpoints(self.breakpoints)
+
+    # ---- attached controllers (the live link) ----------------------------------------------
+
+    def ask_addresses(self) -> str | None:
+        text, ok = QInputDialog.getText(
+            self, "Attach to robot",
+            "Controllers to follow, HOST:PORT each (several: separated by spaces or commas):",
+            text="127.0.0.1:")
+        return text if ok and text.strip() else None
+
+    def attach_dialog(self) -> list[AttachedController]:
+        text = self.ask_addresses()
+        if text is None:
+            return []
+        return self.attach(text.replace(",", " ").split())
+
+    def attach(self, addresses, *, retry: float = 0.2,
+               silence: float = 3.0) -> list[AttachedController]:
+        """Follow the controllers at ``addresses`` (``HOST:PORT`` each; one already attached
+        is kept as it is). A bad address is reported on the status line and left out."""
+        made = []
+        for text in addresses:
+            try:
+                host, port = parse_address(text)
+            except LinkError as exc:
+                self._set_status(f"Cannot attach: {exc}", error=True)
+                continue
+            address = f"{host}:{port}"
+            if address in self.attached:
+                continue
+            used = {c.colour for c in self.attached.values()}
+            colour = next((c for c in COLOURS if c not in used),
+                          COLOURS[len(self.attached) % len(COLOURS)])
+            controller = AttachedController(host, port, colour, lambda: self._design_sha,
+                                            retry=retry, silence=silence, parent=self)
+            self.attached[address] = controller
+            timeline = Timeline()
+            timeline.setObjectName(f"attachedTimeline:{address}")
+            timeline.source_label = address
+            self.attached_timelines[address] = timeline
+            timeline.stepShown.connect(
+                lambda record, a=address: self._show_attached_record(a, record))
+            self.traces.addTab(timeline, _swatch(colour), address)
+            row = _AttachedRow(controller, lambda a=address: self.detach(a))
+            self._attached_rows[address] = row
+            self.attached_layout.addWidget(row)
+            self.attached_box.setVisible(True)
+            controller.received.connect(
+                lambda records, inputs, a=address: self._received(a, records, inputs))
+            controller.changed.connect(row.refresh)
+            controller.restarted.connect(lambda a=address: self._restarted(a))
+            made.append(controller)
+        if made:
+            self._set_status("Attached to " + ", ".join(c.address for c in made)
+                             + ": their steps show in their colours as they come")
+        return made
+
+    def detach(self, address: str) -> None:
+        """Stop following one controller; its row, trace tab and marks go."""
+        controller = self.attached.pop(address, None)
+        if controller is None:
+            return
+        controller.detach()
+        self.attach_overlay.remove(address)
+        timeline = self.attached_timelines.pop(address)
+        front = self.traces.currentWidget() is timeline
+        self.traces.removeTab(self.traces.indexOf(timeline))
+        timeline.deleteLater()
+        row = self._attached_rows.pop(address)
+        self.attached_layout.removeWidget(row)
+        row.deleteLater()
+        self.attached_box.setVisible(bool(self.attached))
+        controller.deleteLater()
+        if front:
+            self.traces.setCurrentIndex(0)
+        self._set_status(f"Detached from {address}")
+
+    def detach_all(self) -> None:
+        for address in list(self.attached):
+            self.detach(address)
+
+    def _received(self, address: str, records, inputs) -> None:
+        controller = self.attached.get(address)
+        if controller is None:
+            return  # detached while the batch was on its way
+        timeline = self.attached_timelines[address]
+        timeline.append(records, None, inputs)
+        last = records[-1]
+        self.attach_overlay.show(address, controller.colour,
+                                 controller.machine or address, last.active, last.transition)
+        if self.traces.currentWidget() is timeline and timeline.at_end:
+            self.scene.show_run_state(last.active, last.transition, last.checked,
+                                      evaluated_in=last.active)
+
+    def _restarted(self, address: str) -> None:
+        """The controller started again: its trace starts afresh (the old one is gone, as
+        the controller's own would be)."""
+        self.attached_timelines[address].clear()
+
+    def _show_attached_record(self, address: str, record) -> None:
+        timeline = self.attached_timelines.get(address)
+        if record is None or timeline is None or self.traces.currentWidget() is not timeline:
+            return
+        self.scene.show_run_state(record.active, record.transition, record.checked)
+        self._set_status(f"{address}: " + self._describe(record)
+                         + ("" if timeline.at_end else " (scrubbed back)"))
+
+    def _trace_tab_changed(self, index: int) -> None:
+        """The diagram's run marks follow the trace in front."""
+        timeline = self.traces.widget(index)
+        if not isinstance(timeline, Timeline):
+            return
+        position = timeline.position
+        if position is None:
+            self.scene.clear_run_state()
+        elif timeline is self.timeline:
+            self._show_record(timeline.records[position])
+        else:
+            self._show_attached_record(timeline.source_label, timeline.records[position])
+
+    def _file_may_have_changed(self, *_) -> None:
+        sha = _design_sha(self.document)
+        if sha != self._design_sha:
+            self._design_sha = sha
+            for controller in self.attached.values():
+                controller.recheck()
 
     # ---- traces ----------------------------------------------------------------------------
 
     def save_trace(self, path: str | Path | None = None) -> bool:
-        records = self.timeline.records
+        """Save the trace in front (this run's, or an attached robot's)."""
+        front = self.traces.currentWidget()
+        records = (front if isinstance(front, Timeline) else self.timeline).records
         if not records:
             self._set_status("No steps to save yet")
             return False
@@ -684,6 +888,61 @@ class RunPanel(QWidget):
         if records:
             self.timeline.show_step(0)
         return True
+
+
+class _AttachedRow(QWidget):
+    """One attached controller in the Run panel: its colour, address and connection state, a
+    warning when it runs another design, and Detach."""
+
+    def __init__(self, controller: AttachedController, detach) -> None:
+        super().__init__()
+        self.controller = controller
+        self.setObjectName(f"attached:{controller.address}")
+        self.swatch = QLabel()
+        self.swatch.setPixmap(_swatch(controller.colour).pixmap(14, 14))
+        self.label = QLabel()
+        self.label.setObjectName("attachedState")
+        self.label.setTextFormat(Qt.TextFormat.PlainText)
+        self.warning = QLabel()
+        self.warning.setObjectName("attachedWarning")
+        self.warning.setWordWrap(True)
+        self.warning.setStyleSheet("color: #b26a00; font-weight: bold;")
+        self.warning.setTextFormat(Qt.TextFormat.PlainText)
+        self.warning.setVisible(False)
+        self.detach_button = QPushButton("Detach")
+        self.detach_button.setObjectName("attachedDetach")
+        self.detach_button.setMinimumWidth(
+            self.detach_button.fontMetrics().horizontalAdvance("Detach") + 20)
+        self.detach_button.clicked.connect(lambda: detach())
+        top = QHBoxLayout()
+        top.setContentsMargins(0, 0, 0, 0)
+        top.addWidget(self.swatch)
+        top.addWidget(self.label, 1)
+        top.addWidget(self.detach_button)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addLayout(top)
+        layout.addWidget(self.warning)
+        self.refresh()
+
+    def refresh(self) -> None:
+        controller = self.controller
+        self.label.setText(f"{controller.address}: {controller.describe()}")
+        warning = controller.mismatch
+        self.warning.setText(f"⚠ {warning}" if warning else "")
+        self.warning.setVisible(bool(warning))
+
+
+def _swatch(colour: str) -> QIcon:
+    pixmap = QPixmap(14, 14)
+    pixmap.fill(QColor(colour))
+    return QIcon(pixmap)
+
+
+def _design_sha(document) -> str | None:
+    """The SHA-256 of the open design's file as saved (None: never saved)."""
+    return file_sha256(document.path) if document is not None else None
 
 
 def _runnable(document):

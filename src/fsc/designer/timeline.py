@@ -1,9 +1,10 @@
 """The timeline: a run's trace as a table and a slider to scrub back through its steps.
 
 :class:`TraceModel` is a table model over :class:`~fsc.trace.StepRecord` rows (step, state,
-actions with their arguments, transition, and each active state's time and steps in state, SPEC
-section 8.1, when the run kept them; appended to as a run goes on, so a long run costs one row
-per step).
+actions with their arguments, transition, each active state's time and steps in state, SPEC
+section 8.1, when the run kept them, then one column per robot input field with the value the
+step's conditions read, when the run or the controller gave them; appended to as a run goes
+on, so a long run costs one row per step).
 :class:`Timeline` puts the table and a ``QSlider`` together: moving the slider (or clicking a
 row) emits :attr:`Timeline.stepShown` with that step's record, and the Run panel shows it on
 the diagram (the chain active during that step, the transition taken, each condition evaluated
@@ -30,9 +31,12 @@ from PySide6.QtWidgets import (
 from fsc.trace import StepRecord, read_trace
 
 COLUMNS = ("Step", "State", "Actions", "Transition", "Time in state")
+"""The fixed columns; the robot's input fields follow them."""
 
 Clock = tuple[tuple[str, float, int], ...]
 """Each active state's (id, state.time, state.steps) during a step, outermost first."""
+Inputs = dict[str, bool | int | float]
+"""The robot's input fields during a step: dotted name -> value."""
 
 
 def actions_text(record: StepRecord) -> str:
@@ -65,19 +69,24 @@ AnyIndex = QModelIndex | QPersistentModelIndex
 
 
 class TraceModel(QAbstractTableModel):
-    """Trace records as table rows."""
+    """Trace records as table rows; the robot's inputs as columns after :data:`COLUMNS`."""
 
     def __init__(self, parent=None) -> None:
         super().__init__(parent)
         self.records: list[StepRecord] = []
         self.clocks: list[Clock | None] = []
         """Parallel to :attr:`records`: the step's clock (None: not known, e.g. a file)."""
+        self.inputs: list[Inputs | None] = []
+        """Parallel to :attr:`records`: the step's input values (None: not known)."""
+        self.input_names: list[str] = []
+        """The input columns, in the order first seen."""
+        self._input_column: dict[str, int] = {}
 
     def rowCount(self, parent: AnyIndex = QModelIndex()) -> int:  # noqa: B008 (Qt's API)
         return 0 if parent.isValid() else len(self.records)
 
     def columnCount(self, parent: AnyIndex = QModelIndex()) -> int:  # noqa: B008
-        return 0 if parent.isValid() else len(COLUMNS)
+        return 0 if parent.isValid() else len(COLUMNS) + len(self.input_names)
 
     def data(self, index: AnyIndex, role: int = Qt.ItemDataRole.DisplayRole):
         if not index.isValid():
@@ -93,33 +102,66 @@ class TraceModel(QAbstractTableModel):
                 return actions_text(record)
             if column == 3:
                 return record.transition or ""
-            return clock_text(self.clocks[index.row()])
+            if column == 4:
+                return clock_text(self.clocks[index.row()])
+            given = self.inputs[index.row()]
+            name = self.input_names[column - len(COLUMNS)]
+            return value_text(given[name]) if given is not None and name in given else ""
         if role == Qt.ItemDataRole.ToolTipRole and record.checked is not None:
             return "\n".join(f"{tid}: {value}" for tid, value in record.checked) or \
                 "no condition evaluated"
         return None
 
     def headerData(self, section: int, orientation, role: int = Qt.ItemDataRole.DisplayRole):
-        if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole:
-            return COLUMNS[section]
+        if orientation == Qt.Orientation.Horizontal:
+            if role == Qt.ItemDataRole.DisplayRole:
+                return COLUMNS[section] if section < len(COLUMNS) else \
+                    self.input_names[section - len(COLUMNS)]
+            if role == Qt.ItemDataRole.ToolTipRole and section >= len(COLUMNS):
+                return f"robot.{self.input_names[section - len(COLUMNS)]}: its value in each step"
         return None
 
+    def input_value(self, row: int, name: str):
+        """The value of input ``name`` in row ``row`` (None when not known)."""
+        given = self.inputs[row]
+        return given.get(name) if given is not None else None
+
     def set_records(self, records: list[StepRecord],
-                    clocks: list[Clock | None] | None = None) -> None:
+                    clocks: list[Clock | None] | None = None,
+                    inputs: list[Inputs | None] | None = None) -> None:
         self.beginResetModel()
         self.records = list(records)
         self.clocks = list(clocks) if clocks is not None else [None] * len(self.records)
+        self.inputs = list(inputs) if inputs is not None else [None] * len(self.records)
+        if not self.records:
+            self.input_names, self._input_column = [], {}
+        for given in self.inputs:
+            self._add_names(given)
         self.endResetModel()
 
-    def append(self, records: list[StepRecord], clocks: list[Clock | None] | None = None
-               ) -> None:
+    def append(self, records: list[StepRecord], clocks: list[Clock | None] | None = None,
+               inputs: list[Inputs | None] | None = None) -> None:
         if not records:
             return
+        for given in inputs or ():
+            new = [n for n in given or () if n not in self._input_column]
+            if new:
+                first = len(COLUMNS) + len(self.input_names)
+                self.beginInsertColumns(QModelIndex(), first, first + len(new) - 1)
+                self._add_names(given)
+                self.endInsertColumns()
         first = len(self.records)
         self.beginInsertRows(QModelIndex(), first, first + len(records) - 1)
         self.records.extend(records)
         self.clocks.extend(clocks if clocks is not None else [None] * len(records))
+        self.inputs.extend(inputs if inputs is not None else [None] * len(records))
         self.endInsertRows()
+
+    def _add_names(self, given: Inputs | None) -> None:
+        for name in given or ():
+            if name not in self._input_column:
+                self._input_column[name] = len(self.input_names)
+                self.input_names.append(name)
 
 
 class Timeline(QWidget):
@@ -177,17 +219,18 @@ class Timeline(QWidget):
     def at_end(self) -> bool:
         return not self.records or self.slider.value() == len(self.records) - 1
 
-    def set_records(self, records: list[StepRecord], source_label: str = "run") -> None:
+    def set_records(self, records: list[StepRecord], source_label: str = "run",
+                    inputs: list[Inputs | None] | None = None) -> None:
         self.source_label = source_label
-        self.model.set_records(records)
+        self.model.set_records(records, inputs=inputs)
         self._update_range(follow=True)
 
-    def append(self, records: list[StepRecord], clocks: list[Clock | None] | None = None
-               ) -> None:
-        """New steps of the live run (with each step's clock, when known); the view follows
-        them unless scrubbed back."""
+    def append(self, records: list[StepRecord], clocks: list[Clock | None] | None = None,
+               inputs: list[Inputs | None] | None = None) -> None:
+        """New steps of the live run (with each step's clock and inputs, when known); the
+        view follows them unless scrubbed back."""
         follow = self.at_end
-        self.model.append(records, clocks)
+        self.model.append(records, clocks, inputs)
         self._update_range(follow=follow)
 
     def clear(self) -> None:

@@ -83,6 +83,7 @@ class RunSession:
         self.error: Exception | None = None
         """The error that blocked the run (an EngineLoadError, StepError, SourceError...)."""
         self._robot = None
+        self._input_names: list[str] | None = None
         self._actions = None
         self.engine: Engine | None = None
         self.reset()
@@ -98,6 +99,7 @@ class RunSession:
 
     def _build(self, robot, actions):
         self._robot = robot
+        self._input_names = None
         self._actions = actions if actions is not None else self.actions
         return self._make(self.machine, self.profile, robot, self._actions)
 
@@ -124,6 +126,7 @@ class RunSession:
 
         old = self.engine
         self.machine, self.profile = machine, profile
+        self._input_names = None
         if old is None:  # never started: try from the beginning
             self.reset()
             return
@@ -158,6 +161,21 @@ class RunSession:
     @property
     def last_record(self) -> StepRecord | None:
         return self._last
+
+    def input_values(self) -> dict[str, bool | int | float]:
+        """The robot's input fields now, dotted name -> value: after a step, the values its
+        conditions read (the profile's fields; without a platform the ones the conditions
+        read). A field no input has given yet is left out."""
+        if self._robot is None:
+            return {}
+        if self._input_names is None:
+            if self.profile is not None:
+                self._input_names = list(self.profile.fields)
+            else:
+                from fsc.conditions.fields import infer_fields
+
+                self._input_names = list(infer_fields(self.machine))
+        return robot_values(self._robot, self._input_names)
 
     def state_clock(self) -> tuple[tuple[str, float, int], ...]:
         """Each active state's (id, state.time, state.steps) in the last step, outermost first
@@ -233,6 +251,22 @@ class RunSession:
 
     def close(self) -> None:
         self.source.close()
+
+
+def robot_values(robot, names) -> dict[str, bool | int | float]:
+    """The scalar values of the dotted fields ``names`` of ``robot`` (one not given yet, or
+    not a number or a truth value, is left out)."""
+    values = {}
+    for name in names:
+        level = robot
+        try:
+            for part in name.split("."):
+                level = getattr(level, part)
+        except AttributeError:  # an InputRobot's field that no input gave yet
+            continue
+        if isinstance(level, bool | int | float):
+            values[name] = level
+    return values
 
 
 def _why(exc: Exception) -> str:

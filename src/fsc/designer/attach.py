@@ -1,0 +1,208 @@
+"""Controllers the designer is attached to: each one followed over the live link (SPEC
+section 9) by :func:`fsc.link.follow` on a thread of its own, so the window never waits for a
+robot.
+
+An :class:`AttachedController` says where its connection stands (connecting, connected, lost
+and reconnecting), whether the controller runs the design that is open (the SHA-256 in its
+hello against the open file's), and hands the steps it receives to the Run panel in batches
+(:attr:`AttachedController.received`): at a thousand steps a second the window redraws once
+per batch, not once per step. Attaching reads robots; it never edits the model.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import deque
+from collections.abc import Callable
+from typing import Any
+
+from PySide6.QtCore import QObject, Signal
+
+from fsc.link import LinkEvent, follow
+from fsc.link.protocol import DROPPED, HEARTBEAT
+from fsc.link.viewer import CONNECTED, LOST, RECORD
+from fsc.trace import StepRecord
+
+COLOURS = ("#1565c0", "#8e24aa", "#ef6c00", "#00897b", "#c2185b", "#6d4c41", "#5e35b1",
+           "#7cb342")
+"""One highlight colour per attached controller, in attaching order (then round again)."""
+
+CONNECTING, FOLLOWING, RECONNECTING = "connecting", "connected", "reconnecting"
+INPUTS_KEY = "inputs"
+"""The optional object of a record with the robot's input fields (dotted name -> value)."""
+
+
+class _Relay(QObject):
+    """Carries the follower thread's wake-up to the window's thread (a queued signal)."""
+
+    ready = Signal()
+
+
+class AttachedController(QObject):
+    """One controller at ``host:port``, followed until :meth:`detach`. ``expected_sha256()``
+    gives the open design file's hash (None: no file, nothing to compare)."""
+
+    received = Signal(object, object)
+    """A batch of steps: (list of StepRecord, list of their input dicts or None)."""
+    changed = Signal()
+    """The connection state, the hello, the hash warning or the counts changed."""
+    restarted = Signal()
+    """The controller started again from its first step: its trace starts afresh."""
+
+    def __init__(self, host: str, port: int, colour: str,
+                 expected_sha256: Callable[[], str | None], *, retry: float = 0.2,
+                 silence: float = 3.0, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.host, self.port = host, port
+        self.address = f"{host}:{port}"
+        self.colour = colour
+        self.expected_sha256 = expected_sha256
+        self.state = CONNECTING
+        self.reason = ""
+        """Why the last connection ended (shown while reconnecting)."""
+        self.hello: dict[str, Any] | None = None
+        self.steps = 0
+        """Steps received since the controller last started."""
+        self.dropped = 0
+        """Steps the controller dropped for this viewer (it read slower than the robot ran)."""
+        self.connections = 0
+        self.last_record: StepRecord | None = None
+        self.mismatch: str | None = None
+        """Why the controller may not run the open design (None: it does, or no hello yet);
+        checked on each hello and by :meth:`recheck`."""
+        self._relay = _Relay()
+        self._relay.ready.connect(self._drain)
+        self._events: deque[LinkEvent] = deque()
+        self._signalled = False
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._restart_check = False
+        # a daemon thread: a controller that never answers does not hold up quitting
+        self._thread = threading.Thread(target=self._follow, args=(retry, silence),
+                                        name=f"fsc-attach:{self.address}", daemon=True)
+        self._thread.start()
+
+    # ---- what the panel shows ---------------------------------------------------------------
+
+    @property
+    def machine(self) -> str:
+        return str(self.hello.get("machine", "")) if self.hello else ""
+
+    def recheck(self) -> None:
+        """Compare the hello's design hash with the open design's again (another design was
+        opened, or it was saved)."""
+        self.mismatch = None if self.hello is None else \
+            design_mismatch(self.hello.get("sha256"), self.expected_sha256())
+        self.changed.emit()
+
+    def describe(self) -> str:
+        """``connected · Striker · step 41`` (or why it is reconnecting, and where it was)."""
+        if self.state == CONNECTING:
+            return "connecting…"
+        parts = [self.state if self.state == FOLLOWING
+                 else f"lost ({self.reason}), reconnecting…"]
+        if self.machine:
+            parts.append(self.machine)
+        if self.last_record is not None:
+            parts.append(("step " if self.state == FOLLOWING else "last step ")
+                         + str(self.last_record.step))
+        elif self.state == FOLLOWING:
+            parts.append("no step yet")
+        if self.dropped:
+            parts.append(f"{self.dropped} dropped")
+        return " · ".join(parts)
+
+    def detach(self, timeout: float = 2.0) -> None:
+        """Stop following (the thread ends within ``retry`` seconds)."""
+        self._stop.set()
+        self._thread.join(timeout)
+
+    @property
+    def following(self) -> bool:
+        return self._thread.is_alive()
+
+    # ---- the follower thread ----------------------------------------------------------------
+
+    def _follow(self, retry: float, silence: float) -> None:
+        relay = self._relay
+        for event in follow(self.host, self.port, stop=self._stop, retry=retry,
+                            silence=silence):
+            self._events.append(event)
+            with self._lock:
+                if self._signalled:
+                    continue  # the window has a drain coming that will take this one too
+                self._signalled = True
+            try:
+                relay.ready.emit()
+            except RuntimeError:  # the window went away without detaching
+                return
+
+    # ---- the window's thread ----------------------------------------------------------------
+
+    def _drain(self) -> None:
+        with self._lock:
+            self._signalled = False  # from here on a new event brings a new drain
+        records: list[StepRecord] = []
+        inputs: list[dict[str, Any] | None] = []
+        changed = False
+        events = self._events
+        while events:
+            event = events.popleft()
+            if event.kind == RECORD:
+                record = _record(event.data)
+                if record is None:
+                    continue
+                if self._restart_check:
+                    self._restart_check = False
+                    if self.last_record is not None and record.step <= self.last_record.step:
+                        if records:  # the old run's last steps first, then the new run
+                            self.received.emit(records, inputs)
+                            records, inputs = [], []
+                        self.steps = 0
+                        self.restarted.emit()
+                records.append(record)
+                given = event.data.get(INPUTS_KEY)
+                inputs.append(given if isinstance(given, dict) else None)
+                self.last_record = record
+                self.steps += 1
+                continue
+            changed = True
+            if event.kind == CONNECTED:
+                self.hello = event.data
+                self.mismatch = design_mismatch(self.hello.get("sha256"),
+                                                self.expected_sha256())
+                self.state = FOLLOWING
+                self.connections += 1
+                self._restart_check = True
+            elif event.kind == LOST:
+                self.state = RECONNECTING
+                self.reason = str(event.data)
+            elif event.kind == DROPPED:
+                self.dropped += int(event.data)
+            elif event.kind == HEARTBEAT:
+                changed = False
+        if records:
+            self.received.emit(records, inputs)
+        if changed or records:
+            self.changed.emit()
+
+
+def design_mismatch(theirs: str | None, ours: str | None) -> str | None:
+    """Why a controller built from the design file with SHA-256 ``theirs`` may not run the
+    open design whose file has ``ours`` (None: the same file)."""
+    if ours is None:
+        return "the open design has no file to compare with (save it)"
+    if not theirs:
+        return "the controller does not say which design file it was built from"
+    if theirs != ours:
+        return (f"runs another design than the open one (its file's SHA-256 {theirs[:12]}…, "
+                f"the open file's {ours[:12]}…)")
+    return None
+
+
+def _record(data: dict[str, Any]) -> StepRecord | None:
+    """A record line as a StepRecord (None: a line that is not one, left out)."""
+    try:
+        return StepRecord.from_json_dict(data)
+    except ValueError:
+        return None
