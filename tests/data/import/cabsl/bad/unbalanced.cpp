@@ -1,0 +1,9 @@
+option((Behavior) Broken)
+{
+  initial_state(start)
+  {
+    transition
+    {
+      if(theBall.seen)
+        goto start;
+  }
