@@ -14,6 +14,10 @@ code                   level    what
                                 platform does not declare (as for conditions)
 ``state-name``         error    ``state`` used where it means nothing: a design constant named
                                 ``state``, or ``state.time``/``state.steps`` in a constant
+``end-name``           error    ``state.done``/``state.aborted`` read by a transition of an
+                                atomic state (nothing below it can end) or in a parameter
+``end-never``          warning  ``state.done``/``state.aborted`` of a composite with no state
+                                below it marked ``fsc:end`` so: never true
 ``include-*``          error    an include that cannot be used, at its ``src``: unreadable
                                 (``-unreadable``), platform mismatch (``-platform``), a cycle
                                 naming the chain of files (``-cycle``), children of its own
@@ -33,11 +37,12 @@ from typing import Any
 
 from fsc.conditions.analysis import analyse_expression
 from fsc.conditions.context import ConditionContext
-from fsc.diagnostics import Diagnostic, Severity, error
+from fsc.diagnostics import Diagnostic, Severity, error, warning
 from fsc.model import STEP_ORDERS, Action, Param, State
 from fsc.suggest import suggest
 
-_STATE_NAME = re.compile(r"(?<![\w.])state\s*\.\s*(time|steps)\b")
+_STATE_NAME = re.compile(r"(?<![\w.])state\s*\.\s*(time|steps|done|aborted)\b")
+_END_NAME = re.compile(r"(?<![\w.])state\s*\.\s*(done|aborted)\b")
 
 
 def rules(ctx: Any) -> Iterator[Diagnostic]:
@@ -45,6 +50,7 @@ def rules(ctx: Any) -> Iterator[Diagnostic]:
     yield from rule_order(ctx)
     yield from rule_params(ctx)
     yield from rule_state_names(ctx)
+    yield from rule_ends(ctx)
     yield from rule_includes(ctx)
 
 
@@ -53,6 +59,7 @@ def rules_of_included(ctx: Any) -> Iterator[Diagnostic]:
     yield from rule_order(ctx)
     yield from rule_params(ctx)
     yield from rule_state_names(ctx)
+    yield from rule_ends(ctx)
 
 
 def rule_order(ctx: Any) -> Iterator[Diagnostic]:
@@ -139,6 +146,50 @@ def rule_state_names(ctx: Any) -> Iterator[Diagnostic]:
                             "and state.steps have a value only in conditions and action "
                             "parameters", element=state.id, code="state-name",
                             **ctx.where(override, "expr"))
+
+
+def rule_ends(ctx: Any) -> Iterator[Diagnostic]:
+    """``state.done`` / ``state.aborted`` only where something below can end (fsc.ends)."""
+    from fsc.ends import END_NAMES, ends_below
+
+    for state in ctx.states:
+        for t in state.transitions:
+            if t.lang or not _END_NAME.search(t.cond):
+                continue
+            for name, offset in _end_names(t.cond):
+                line, column = _at(t, "cond", offset)
+                where = {"file": ctx.file, "line": line, "column": column, "element": t.id}
+                if not state.children and state.src is None:
+                    yield error(f"transition {t.id!r}: state.{name} of state {state.id!r}, "
+                                "which is atomic: only a composite state (or an included "
+                                "design) can reach a target or aborted state",
+                                code="end-name", **where)
+                elif state.children and not ends_below(state).marked[END_NAMES[name]]:
+                    yield warning(f"transition {t.id!r}: state.{name} is never true: no "
+                                  f"state below {state.id!r} is marked "
+                                  f"fsc:end=\"{END_NAMES[name]}\"", code="end-never", **where)
+        for action in state.actions:
+            for param in action.params:
+                for name, offset in _end_names(param.expr):
+                    line, column = _at(param, "expr", offset)
+                    yield error(f"state {state.id!r}: action {action.id!r}, parameter "
+                                f"{param.name!r}: state.{name} is read by transitions only",
+                                element=state.id, code="end-name", file=ctx.file, line=line,
+                                column=column)
+
+
+def _end_names(text: str) -> list[tuple[str, int]]:
+    """Each ``state.done`` / ``state.aborted`` in ``text``: (name, offset)."""
+    return [(m.group(1), m.start()) for m in _END_NAME.finditer(text)]
+
+
+def _at(element: Any, attribute: str, offset: int) -> tuple[int | None, int | None]:
+    source = element.source
+    if source is None:
+        return None, None
+    if attribute not in source.attributes:
+        return source.line, source.column
+    return source.locate(attribute, offset)
 
 
 def rule_includes(ctx: Any) -> Iterator[Diagnostic]:

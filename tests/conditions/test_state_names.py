@@ -58,5 +58,5 @@ def test_evaluate_reads_the_given_clock():
 
 def test_completion_offers_the_state_names():
     labels = [c.label for c in completions("state.", context=CONTEXTS[1])]
-    assert labels == ["time", "steps"]
+    assert labels == ["time", "steps", "done", "aborted"]
     assert "state" in [c.label for c in completions("sta", context=CONTEXTS[1])]

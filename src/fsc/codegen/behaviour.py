@@ -46,6 +46,9 @@ class Behaviour:
     """(state id, action index) -> its arguments: ``name``, ``type``, ``code``."""
     param_exprs: list = field(default_factory=list)
     """Every parameter's tree (field types of a design without a platform)."""
+    ends: bool = False
+    """A condition reads ``state.done`` / ``state.aborted`` (:mod:`fsc.ends`): only then do
+    generated C++ conditions get the active leaf."""
 
 
 def depths(machine: Machine) -> dict[str, int]:
@@ -66,6 +69,7 @@ def analyse(machine: Machine, profile, context) -> Behaviour:
     that the checker reports as an error."""
     from fsc.conditions.analysis import analyse_expression, cached_analysis
     from fsc.conditions.translate import uses_state
+    from fsc.ends import uses_ends
 
     depth_of = depths(machine)
     clock = any(not t.lang and uses_state(cached_analysis(t.cond, context=context).expr)
@@ -107,7 +111,19 @@ def analyse(machine: Machine, profile, context) -> Behaviour:
                 args.append({"name": name, "type": kind or analysis.type,
                              "expr": analysis.expr, "depth": depth_of[state.id]})
     behaviour.clock = clock
+    behaviour.ends = any(not t.lang and uses_ends(cached_analysis(t.cond, context=context).expr)
+                         for _, t in machine.all_transitions())
     return behaviour
+
+
+def end_names(language: str, state: State, leaf_index: dict[str, int]) -> dict[str, str]:
+    """``state.done`` / ``state.aborted`` of ``state``'s transitions in generated code: a
+    test of the active leaf (Python's ``leaf``, the C++ condition's ``fsc_leaf``)."""
+    from fsc.ends import cpp_names, ends_below, python_names
+
+    if language == "cpp":
+        return cpp_names(ends_below(state), leaf_index, "fsc_leaf")
+    return python_names(ends_below(state), leaf_index, "leaf")
 
 
 def translate_params(behaviour: Behaviour, context, language: str) -> None:

@@ -27,16 +27,23 @@ if TYPE_CHECKING:
     from fsc.model import Machine
     from fsc.platform.profile import Profile
 
-__all__ = ["BOOL", "DYNAMIC", "FLOAT", "INT", "STATE_DESCRIPTIONS", "STATE_NAMES", "TYPES",
+__all__ = ["BOOL", "CLOCK_NAMES", "DYNAMIC", "FLOAT", "INT", "STATE_DESCRIPTIONS", "STATE_NAMES",
+           "TYPES",
            "ConditionContext", "ConstantValue", "type_of_value"]
 
-STATE_NAMES = {"time": FLOAT, "steps": INT}
+STATE_NAMES = {"time": FLOAT, "steps": INT, "done": BOOL, "aborted": BOOL}
 """``state.time`` (seconds since the holding state's entry step) and ``state.steps`` (steps
 since then), SPEC section 8.1: valid in every condition and parameter, with or without a
-platform; a profile cannot declare them."""
+platform; a profile cannot declare them. ``state.done`` / ``state.aborted``: the composite
+state holding the transition has reached a target / aborted state (:mod:`fsc.ends`; the
+checker refuses them elsewhere)."""
+CLOCK_NAMES = ("time", "steps")
+"""The state names that need a clock at run time."""
 STATE_DESCRIPTIONS = {
     "time": "seconds since the state holding this transition (or action) was entered",
     "steps": "steps since the state holding this transition (or action) was entered",
+    "done": "the composite state holding this transition has reached a target state",
+    "aborted": "the composite state holding this transition has reached an aborted state",
 }
 
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 
 from fsc.conditions.analysis import infer_types
-from fsc.conditions.context import DYNAMIC, FLOAT, INT, ConditionContext
+from fsc.conditions.context import CLOCK_NAMES, DYNAMIC, FLOAT, INT, ConditionContext
 from fsc.conditions.errors import ConditionError
 from fsc.conditions.functions import BUILTIN_FUNCTIONS
 from fsc.conditions.nodes import COMPARISON, LOGICAL, Binary, Call, Expr, Literal, Name, Unary
@@ -62,7 +62,8 @@ def uses_state(expr: Expr | None) -> bool:
     from fsc.conditions.nodes import walk
 
     return expr is not None and any(
-        isinstance(n, Name) and n.parts[0] == "state" and len(n.parts) == 2 for n in walk(expr))
+        isinstance(n, Name) and n.parts[0] == "state" and len(n.parts) == 2
+        and n.parts[1] in CLOCK_NAMES for n in walk(expr))
 
 
 def _emit(printer: type[_Printer], expr: Expr, context: ConditionContext,
@@ -177,7 +178,10 @@ class _Printer:
             if node.is_robot:
                 return node.dotted, _ATOM
             if node.parts[0] == "state" and len(node.parts) == 2:
-                text = self.state_names[node.parts[1]]
+                text = self.state_names.get(node.parts[1])
+                if text is None:  # state.done/aborted where the back end was not told
+                    raise ConditionError(f"'{node.dotted}' cannot be read here", node.start,
+                                         node.end)
                 return (text if text.replace(".", "").replace("_", "").isalnum()
                         else f"({text})"), _ATOM
             return self.constant(node)

@@ -35,11 +35,13 @@ def translate_conditions(machine: Machine, context, file: str | None = None
     """Transition id -> Python expression source (None: empty condition, always true)."""
     from fsc.conditions.analysis import analyse_condition
     from fsc.conditions.translate import to_python
+    from fsc.ends import leaf_indices, uses_ends
 
     translated: dict[str, str | None] = {}
     # One analysis and one translation per distinct text: the context is the same for all.
     analysed: dict[str, ConditionAnalysis] = {}
     python: dict[str, str] = {}
+    leaf_index: dict[str, int] | None = None
     for state, t in machine.all_transitions():
         if t.lang:
             raise EngineLoadError(
@@ -64,12 +66,30 @@ def translate_conditions(machine: Machine, context, file: str | None = None
         if analysis.kind == "empty" or analysis.expr is None:
             translated[t.id] = None
             continue
+        if uses_ends(analysis.expr):  # it depends on the holding state: not shared
+            if leaf_index is None:
+                leaf_index = leaf_indices(machine)
+            # (state.time/steps as the plain spelling: the timed step translates those again)
+            names = {"time": "state.time", "steps": "state.steps",
+                     **end_names(state, leaf_index)}
+            own = to_python(analysis.expr, context, state_names=names)
+            _require_expression(own, t)
+            translated[t.id] = own
+            continue
         source = python.get(t.cond)
         if source is None:
             source = python[t.cond] = to_python(analysis.expr, context)
             _require_expression(source, t)
         translated[t.id] = source
     return translated
+
+
+def end_names(state, leaf_index: dict[str, int]) -> dict[str, str]:
+    """``state.done`` / ``state.aborted`` of ``state``'s transitions as a test of the active
+    leaf (the step's ``_s``): constant in a leaf, nothing kept for it (:mod:`fsc.ends`)."""
+    from fsc.ends import ends_below, python_names
+
+    return python_names(ends_below(state), leaf_index, "_s")
 
 
 def _require_expression(source: str, t: Transition) -> None:

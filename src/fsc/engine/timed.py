@@ -105,6 +105,8 @@ def build_timed_plan(machine: Machine, plan: Plan, context, profile, file: str |
     outcome's entry depth."""
     from fsc.conditions.analysis import analyse_condition
     from fsc.conditions.translate import to_python, uses_state
+    from fsc.ends import leaf_indices, uses_ends
+    from fsc.engine.conditions import end_names
 
     by_id = {s.id: s for s in machine.all_states()}
     transitions = {t.id: t for _, t in machine.all_transitions()}
@@ -130,8 +132,10 @@ def build_timed_plan(machine: Machine, plan: Plan, context, profile, file: str |
             if uses_state(analysis.expr):
                 assert analysis.expr is not None
                 depth = leaf.chain.index(check.owner)
-                leaf_checks.append(to_python(analysis.expr, context,
-                                             state_names=_clock(depth)))
+                names = _clock(depth)
+                if uses_ends(analysis.expr):
+                    names.update(end_names(by_id[check.owner], leaf_indices(machine)))
+                leaf_checks.append(to_python(analysis.expr, context, state_names=names))
             else:
                 leaf_checks.append(check.python)
         checks.append(tuple(leaf_checks))

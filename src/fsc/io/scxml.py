@@ -39,12 +39,13 @@ from pathlib import Path
 from lxml import etree
 
 from fsc.conditions.analysis import analyse_condition, analyse_expression
-from fsc.conditions.context import STATE_NAMES, ConditionContext
+from fsc.conditions.context import CLOCK_NAMES, ConditionContext
 from fsc.conditions.errors import ConditionError
 from fsc.conditions.nodes import Name, walk
 from fsc.conditions.parser import parse_condition
 from fsc.conditions.translate import to_ecmascript
 from fsc.diagnostics import Diagnostic, error, note, warning
+from fsc.ends import ecmascript_names, ends_below, uses_ends
 from fsc.errors import DesignLoadError, FscError, ModelError
 from fsc.includes import resolve_includes
 from fsc.io.fsc_format import FSC_NS, LoadResult, format_number
@@ -307,7 +308,7 @@ def _reads_state(text: str, lang: str | None = None) -> set[str]:
     if expr is None:
         return set()
     return {n.parts[1] for n in walk(expr) if isinstance(n, Name) and len(n.parts) == 2
-            and n.parts[0] == "state" and n.parts[1] in STATE_NAMES}
+            and n.parts[0] == "state" and n.parts[1] in CLOCK_NAMES}
 
 
 @dataclass
@@ -510,8 +511,11 @@ def _transition_cond(source: State, t: Transition, context: ConditionContext,
         message = analysis.errors[0].message if analysis.errors else "it does not parse"
         problems.append(f"{where}: condition {t.cond!r}: {message}")
         return ""
+    names = clock.names(source.id)
+    if uses_ends(analysis.expr):  # flattened: the first marked states below, by In()
+        names.update(ecmascript_names(ends_below(source)))
     try:
-        return to_ecmascript(analysis.expr, context, state_names=clock.names(source.id))
+        return to_ecmascript(analysis.expr, context, state_names=names)
     except ConditionError as exc:
         problems.append(f"{where}: {exc.message}")
         return ""
