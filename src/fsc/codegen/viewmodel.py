@@ -271,8 +271,10 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "period": repr(behaviour.period),
         "depth": behaviour.depth,
         "clock_param": (f", [[maybe_unused]] const ::fsc::Clock<{behaviour.depth}>& fsc_clock"
-                        if behaviour.clock else ""),
-        "clock_arg": ", fsc_clock" if behaviour.clock else "",
+                        if behaviour.clock else "")
+        + (", [[maybe_unused]] int fsc_leaf" if behaviour.ends else ""),  # state.done
+        "clock_arg": (", fsc_clock" if behaviour.clock else "")
+        + (", leaf" if behaviour.ends else ""),
         "entry_names": ", ".join(f"entry_step_{d}, entry_time_{d}"
                                  for d in range(behaviour.depth)),
         "chunks": [{"first": c[0]["index"], "last": c[-1]["index"], "leaves": c}
@@ -338,7 +340,7 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
     design without a platform, the context translations use); raises CodegenError on any
     error. ``state.time``/``state.steps`` read the clock of the transition's source (its
     depth in ``depth_of``); ``param_exprs`` also say how fields are used."""
-    from fsc.codegen.behaviour import state_names
+    from fsc.codegen.behaviour import end_names, state_names
     from fsc.conditions import (
         ConditionAnalysis,
         ConditionError,
@@ -359,6 +361,7 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
         if analysis is None:
             analysis = seen[key] = analyse_condition(t.cond, lang=t.lang, context=context)
         for issue in analysis.errors:
+    from fsc.ends import leaf_indices, uses_ends
             at = dict(where)
             if "column" in at:
                 at["column"] += issue.start
@@ -398,9 +401,8 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
             # any condition without its tree had errors, and CodegenError was raised above
             assert analysis.expr is not None, f"transition {t.id}: no tree without errors"
             try:
-                out[t.id] = ("expr", translate(
-                    analysis.expr, context,
-                    state_names=state_names(target.conditions, depth_of[state.id])))
+                out[t.id] = ("expr", translate(analysis.expr, context, state_names=names))
+    leaf_index: dict[str, int] | None = None
             except ConditionError as exc:
                 where = _where(t)
                 if "column" in where:
@@ -410,6 +412,11 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
     return out, fields, context
 
 
+            names = state_names(target.conditions, depth_of[state.id])
+            if uses_ends(analysis.expr):
+                if leaf_index is None:
+                    leaf_index = leaf_indices(machine)
+                names.update(end_names(target.conditions, state, leaf_index))
 def _where(t) -> dict:
     if t.source is None:
         return {}
