@@ -348,6 +348,7 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
         to_cpp,
         to_python,
     )
+    from fsc.ends import leaf_indices, uses_ends
 
     translate = to_cpp if target.conditions == "cpp" else to_python
     context = _context(machine, profile)
@@ -361,7 +362,6 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
         if analysis is None:
             analysis = seen[key] = analyse_condition(t.cond, lang=t.lang, context=context)
         for issue in analysis.errors:
-    from fsc.ends import leaf_indices, uses_ends
             at = dict(where)
             if "column" in at:
                 at["column"] += issue.start
@@ -391,6 +391,7 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
     else:
         fields = {}
     out = {}
+    leaf_index: dict[str, int] | None = None
     for state, t in machine.all_transitions():
         analysis = analyses[t.id]
         if analysis.kind == "empty":
@@ -400,9 +401,13 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
         else:
             # any condition without its tree had errors, and CodegenError was raised above
             assert analysis.expr is not None, f"transition {t.id}: no tree without errors"
+            names = state_names(target.conditions, depth_of[state.id])
+            if uses_ends(analysis.expr):
+                if leaf_index is None:
+                    leaf_index = leaf_indices(machine)
+                names.update(end_names(target.conditions, state, leaf_index))
             try:
                 out[t.id] = ("expr", translate(analysis.expr, context, state_names=names))
-    leaf_index: dict[str, int] | None = None
             except ConditionError as exc:
                 where = _where(t)
                 if "column" in where:
@@ -412,11 +417,6 @@ def _conditions(machine: Machine, profile, target: Target, depth_of: dict[str, i
     return out, fields, context
 
 
-            names = state_names(target.conditions, depth_of[state.id])
-            if uses_ends(analysis.expr):
-                if leaf_index is None:
-                    leaf_index = leaf_indices(machine)
-                names.update(end_names(target.conditions, state, leaf_index))
 def _where(t) -> dict:
     if t.source is None:
         return {}
