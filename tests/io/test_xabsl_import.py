@@ -18,7 +18,7 @@ from fsc.io.xabsl import import_xabsl, parse_file, write_import
 from fsc.trace import InputRobot
 
 DATA = Path(__file__).parents[1] / "data" / "import" / "xabsl"
-SOURCES = [DATA / "kicker", *sorted((DATA / "constructs").glob("*.xabsl"))]
+SOURCES = [DATA / "kicker", DATA / "fetch", *sorted((DATA / "constructs").glob("*.xabsl"))]
 
 
 @pytest.mark.parametrize("source", SOURCES, ids=lambda p: p.name)
@@ -73,6 +73,32 @@ def test_constructs_without_a_portable_meaning_are_kept_raw_and_reported_at_thei
         ("(option_time > 2000)", "xabsl"), ("(action_done)", "xabsl")]
     assert result.raw == {"option_time": 1, "action_done": 1, "conditional expression ?:": 1,
                           "input symbol with parameters": 2}
+
+
+def test_target_and_aborted_states_are_marked_and_action_done_reads_the_called_option():
+    result = import_xabsl(DATA / "fetch")
+    grab, fetch = result.designs["grab"], result.designs["fetch"]
+    assert [(s.id, s.end) for s in grab.states] == [
+        ("closing", None), ("holding", "target"), ("slipped", "aborted")]
+    assert fetch.state("carrying").end == "target"
+    grabbing = fetch.state("grabbing")
+    assert grabbing.src == "grab.fsc"
+    assert [(t.cond, t.lang) for t in grabbing.transitions] == [
+        ("state.done", None), ("(state.aborted || (state.time > 5.0))", None)]
+    assert not [d for d in result.diagnostics if d.code == "raw-code"]
+
+
+def test_an_imported_caller_leaves_when_its_option_reaches_its_target(tmp_path):
+    written = write_import(import_xabsl(DATA / "fetch"), tmp_path)
+    opened = open_design(tmp_path / "fetch.fsc")
+    assert opened.ok and written
+    engine = Engine(opened.machine, profile=opened.profile)
+    steps = [{}, {"gripper.closed": True}, {}, {"gripper.closed": False}]
+    states = [(r.state, r.transition) for r in engine.run(inputs=steps)]
+    # decide-act: the grab closes in step 1 (holding, its target); step 2 reads it as done
+    assert states == [("grabbing.closing", None),
+                      ("grabbing.holding", "grabbing.closing_to_holding"),
+                      ("carrying", "grabbing_to_carrying"), ("carrying", None)]
 
 
 def test_cli_imports_a_folder_and_the_result_passes_fsc_check(tmp_path):

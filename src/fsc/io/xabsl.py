@@ -8,8 +8,11 @@ can end without a transition (``stay``, a ``goto`` to the state itself, an ``if`
 negation. ``common decision`` comes before every state's own. Options called in an action
 become included sub-designs (SPEC section 8.3) with their parameters as constant overrides.
 Symbols (inputs, outputs, internals) become robot fields of a generated platform profile, enum
-values its int constants, output assignments ``set_NAME(value)`` actions. What has no portable
-meaning (``action_done``, ``option_time``, ``?:``, input symbols with parameters other than
+values its int constants, output assignments ``set_NAME(value)`` actions. ``target state`` /
+``aborted state`` are marked ``fsc:end`` (:mod:`fsc.ends`), and ``action_done`` /
+``action_aborted`` in a state that calls an option read that option's end: ``state.done`` /
+``state.aborted`` of the including state. What has no portable meaning (``action_done`` where
+no option is called, ``option_time``, ``?:``, input symbols with parameters other than
 abs/min/max) keeps its source text as raw ``lang="xabsl"`` code and is reported once, with its
 line; nothing is dropped without a diagnostic.
 """
@@ -24,9 +27,9 @@ from pathlib import Path
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 
-from fsc.diagnostics import Diagnostic, error, note, warning
+from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError
-from fsc.model import Action, Constant, Machine, Param, State, Transition
+from fsc.model import ENDS, Action, Constant, Machine, Param, State, Transition
 from fsc.reserved import reserved_in
 
 RAW_LANG = "xabsl"
@@ -181,6 +184,9 @@ class _Importer:
         self.actions: dict[str, dict[str, str]] = {}  # action -> param -> type
         self.result_counts = {"portable": 0, "transitions": 0, "mapped": 0, "arguments": 0}
         self.raw: dict[str, int] = {}
+        self.calls_option = False
+        """The state whose decisions are read calls an option (its action_done is that
+        option's end)."""
         for f in files:
             self.declarations(f)
         # a symbol that is also the group of others ("game.state", "game.state.time") is
@@ -290,7 +296,10 @@ class _Importer:
             name = str(kids[0])
             if name == "state_time":
                 return "(state.time * 1000)"
-            if name in ("option_time", "action_done"):
+            if name in ("action_done", "action_aborted") and self.calls_option:
+                # the option this state calls, included here: its end, read through it
+                return "state.done" if name == "action_done" else "state.aborted"
+            if name in ("option_time", "action_done", "action_aborted"):
                 raise NotPortable(name)
             if enum is not None and name not in self.symbols:
                 return self.enum_constant(enum, name)
@@ -371,16 +380,17 @@ class _Importer:
             state = State(_mangle(name))
             if "initial" in marks and machine.initial is None:
                 machine.initial = state.id
-            for mark in sorted(marks & {"target", "aborted"}):
-                self.report(note, f"{mark} state {name}: kept as an ordinary state (a caller's "
-                            "action_done is raw code)", f, s)
+            for mark in sorted(marks & set(ENDS)):
+                state.end = mark  # a caller's action_done / action_aborted reads it
             machine.states.append(state)
             decision = next((k for k in s.children if isinstance(k, Tree)
                              and k.data == "decision"), None)
             own = decision.children[0] if decision is not None and decision.children else None
-            self.transitions(state, name, common, own, names, option)
             block = next((k for k in s.children if isinstance(k, Tree)
                           and k.data == "action_block"), None)
+            self.calls_option = block is not None and _calls_option(block, self.options)
+            self.transitions(state, name, common, own, names, option)
+            self.calls_option = False
             if block is not None:
                 self.action_block(state, block, option)
         if machine.initial is None and machine.states:
@@ -600,9 +610,16 @@ def _seconds(ms: str) -> str:
     return repr(value)
 
 
+def _calls_option(block: Tree, options: dict) -> bool:
+    """An action block calls an option (which the import makes the state's include)."""
+    return any(isinstance(stmt, Tree) and stmt.data == "call_statement"
+               and str(stmt.children[0].children[0]) in options for stmt in block.children)
+
+
 def _bare(node: Tree | Token) -> bool:
     return isinstance(node, Tree) and node.data == "name" and "." not in str(node.children[0]) \
-        and str(node.children[0]) not in ("state_time", "option_time", "action_done")
+        and str(node.children[0]) not in ("state_time", "option_time", "action_done",
+                                          "action_aborted")
 
 
 def _is_name(node: Tree | Token, name: str) -> bool:
