@@ -332,7 +332,7 @@ def write_fsc(machine: Machine) -> bytes:
     def tag(name: str) -> str:
         return f"{{{SCXML_NS}}}{name}"
 
-    namespaces = {None: SCXML_NS}
+    namespaces: dict[str | None, str] = {None: SCXML_NS}
     if machine.notes or any(s.color or s.collapsed or s.end for s in machine.all_states()):
         namespaces["fsc"] = FSC_NS  # declared only when used: older files stay byte-identical
     root = etree.Element(tag("scxml"), nsmap=namespaces)
