@@ -194,7 +194,8 @@ def test_two_controllers_in_two_colours(qtbot, striker, tmp_path, detach_afterwa
                 if item.data(0) == "state"}
         assert pens == {"SearchBallState": panel.attached[one].colour,
                         "GoToBallState": panel.attached[two].colour}
-        assert [panel.traces.tabText(i) for i in range(3)] == ["This run", one, two]
+        assert [panel.traces.tabText(i) for i in range(3)] == ["This run", f":{a.port}",
+                                                               f":{b.port}"]
         striker.grab().save(str(tmp_path / "two-controllers.png"))
 
 
@@ -211,7 +212,7 @@ def test_a_controller_built_from_another_design_file_is_warned_about(qtbot, stri
                         and "connected" in row_text(panel, good), timeout=WAIT)
         warning = warning_of(panel, bad)
         assert warning.isVisible()
-        assert "another design" in warning.text()
+        assert "another design file" in warning.text()
         assert not warning_of(panel, good).isVisible()
         # the open design edited and saved: its file changed, so the controller that matched
         # runs the old version now

@@ -195,8 +195,8 @@ def design_mismatch(theirs: str | None, ours: str | None) -> str | None:
     if not theirs:
         return "the controller does not say which design file it was built from"
     if theirs != ours:
-        return (f"runs another design than the open one (its file's SHA-256 {theirs[:12]}…, "
-                f"the open file's {ours[:12]}…)")
+        return (f"runs another design file (SHA-256 {theirs[:8]}…, the open one's "
+                f"{ours[:8]}…)")
     return None
 
 

@@ -108,10 +108,11 @@ class AttachOverlay:
                               else Qt.PenStyle.DashLine))
             self._add(shown, frame, "state", state_id, Z_ATTACHED)
             if state_id == leaf:
+                # the tags of robots in one state stack up above it, one row per ring
                 tag = _Tag(shown.label, shown.colour)
-                width = tag.boundingRect().width()
-                tag.setPos(rect.right() - width - 6 - shown.ring * 8,
-                           rect.top() - tag.boundingRect().height() + 1)
+                box = tag.boundingRect()
+                tag.setPos(rect.right() - box.width() - 8,
+                           rect.top() - (box.height() + 1) * (shown.ring + 1) + grow + 2)
                 self._add(shown, tag, "tag", state_id, Z_ATTACHED + 1)
         arrow = scene.transition_items.get(shown.taken) if shown.taken else None
         if arrow is not None and shown.taken is not None:

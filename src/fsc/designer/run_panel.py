@@ -157,6 +157,7 @@ class RunPanel(QWidget):
         self.clock_label.setObjectName("runClock")
         self.clock_label.setWordWrap(True)
         self.clock_label.setTextFormat(Qt.TextFormat.PlainText)
+        self.clock_label.setVisible(False)
 
         # manual fields
         self.fields_box = QWidget()
@@ -250,7 +251,9 @@ class RunPanel(QWidget):
         controls_layout.addWidget(self.clock_label)
         controls_layout.addLayout(breakpoint_row)
         controls_layout.addWidget(self.breakpoint_list)
-        controls.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Maximum)
+        # its own height, always: the splitter below gives and takes, the controls never
+        # get squeezed into each other
+        controls.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
         self.source_view = QWidget()
         self.source_view.setObjectName("runSourceView")
         self.sim_holder = QVBoxLayout(self.source_view)
@@ -415,8 +418,9 @@ class RunPanel(QWidget):
         self._show_sim_view(source.draws == "pitch")
         # recorded inputs have nothing to show here: the traces get the room
         self.source_view.setVisible(kind == MANUAL or source.draws == "pitch")
-        if source.draws == "pitch":
-            self.split.setSizes([3 * self.height() // 5, 2 * self.height() // 5])
+        # the simulator's view is worth more room than the manual fields' long list
+        share = 3 if source.draws == "pitch" else 2
+        self.split.setSizes([share * self.height() // 5, (5 - share) * self.height() // 5])
         if kind == MANUAL:
             self._build_field_controls()
         self.timeline.clear()
@@ -678,6 +682,7 @@ class RunPanel(QWidget):
         if record is not None and record.args:
             lines.append("Arguments: " + actions_text(record))
         self.clock_label.setText("\n".join(lines))
+        self.clock_label.setVisible(bool(lines))  # no empty line in a design without time
 
     @staticmethod
     def _describe(record) -> str:
@@ -765,7 +770,8 @@ class RunPanel(QWidget):
             self.attached_timelines[address] = timeline
             timeline.stepShown.connect(
                 lambda record, a=address: self._show_attached_record(a, record))
-            self.traces.addTab(timeline, _swatch(colour), address)
+            tab = self.traces.addTab(timeline, _swatch(colour), short_address(host, port))
+            self.traces.setTabToolTip(tab, f"The steps of the controller at {address}")
             row = _AttachedRow(controller, lambda a=address: self.detach(a))
             self._attached_rows[address] = row
             self.attached_layout.addWidget(row)
@@ -812,7 +818,8 @@ class RunPanel(QWidget):
         timeline.append(records, None, inputs)
         last = records[-1]
         self.attach_overlay.show(address, controller.colour,
-                                 controller.machine or address, last.active, last.transition)
+                                 short_address(controller.host, controller.port),
+                                 last.active, last.transition)
         if self.traces.currentWidget() is timeline and timeline.at_end:
             self.scene.show_run_state(last.active, last.transition, last.checked,
                                       evaluated_in=last.active)
@@ -836,6 +843,8 @@ class RunPanel(QWidget):
         if not isinstance(timeline, Timeline):
             return
         position = timeline.position
+        if timeline.at_end:
+            timeline.table.scrollToBottom()  # it followed its steps while out of sight
         if position is None:
             self.scene.clear_run_state()
         elif timeline is self.timeline:
@@ -932,6 +941,14 @@ class _AttachedRow(QWidget):
         warning = controller.mismatch
         self.warning.setText(f"⚠ {warning}" if warning else "")
         self.warning.setVisible(bool(warning))
+        self.setToolTip(f"{controller.address}: {controller.describe()}"
+                        + (f"\n{warning}" if warning else ""))
+
+
+def short_address(host: str, port: int) -> str:
+    """``:5001`` for a controller on this machine, else ``HOST:PORT``: what tells robots
+    apart on a tab or a tag."""
+    return f":{port}" if host in ("127.0.0.1", "localhost", "::1") else f"{host}:{port}"
 
 
 def _swatch(colour: str) -> QIcon:

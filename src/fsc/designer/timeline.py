@@ -76,6 +76,8 @@ class TraceModel(QAbstractTableModel):
         self.records: list[StepRecord] = []
         self.clocks: list[Clock | None] = []
         """Parallel to :attr:`records`: the step's clock (None: not known, e.g. a file)."""
+        self.timed = False
+        """Whether any step has a clock (else the time column is left out of sight)."""
         self.inputs: list[Inputs | None] = []
         """Parallel to :attr:`records`: the step's input values (None: not known)."""
         self.input_names: list[str] = []
@@ -132,6 +134,7 @@ class TraceModel(QAbstractTableModel):
         self.beginResetModel()
         self.records = list(records)
         self.clocks = list(clocks) if clocks is not None else [None] * len(self.records)
+        self.timed = any(self.clocks)
         self.inputs = list(inputs) if inputs is not None else [None] * len(self.records)
         if not self.records:
             self.input_names, self._input_column = [], {}
@@ -154,6 +157,7 @@ class TraceModel(QAbstractTableModel):
         self.beginInsertRows(QModelIndex(), first, first + len(records) - 1)
         self.records.extend(records)
         self.clocks.extend(clocks if clocks is not None else [None] * len(records))
+        self.timed = self.timed or any(clocks or ())
         self.inputs.extend(inputs if inputs is not None else [None] * len(records))
         self.endInsertRows()
 
@@ -254,6 +258,7 @@ class Timeline(QWidget):
 
     def _update_range(self, follow: bool) -> None:
         n = len(self.records)
+        self.table.setColumnHidden(COLUMNS.index("Time in state"), not self.model.timed)
         self.slider.blockSignals(True)
         self.slider.setRange(0, max(0, n - 1))
         self.slider.setEnabled(n > 0)

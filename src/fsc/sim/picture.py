@@ -35,14 +35,16 @@ def _qt():
     return QtCore, QtGui
 
 
-def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
-    """Draw ``frame`` into the rectangle (0, 0, width, height) of ``painter``'s device."""
+def paint_frame(painter, frame: Frame, width: int, height: int, *, legend: bool = True) -> None:
+    """Draw ``frame`` into the rectangle (0, 0, width, height) of ``painter``'s device; with
+    ``legend`` False the pitch takes it all (a live view shows its legend as widgets that wrap
+    in a narrow window)."""
     QtCore, QtGui = _qt()
     painter.save()
     painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, True)
     painter.fillRect(QtCore.QRectF(0, 0, width, height), QtGui.QColor("#202020"))
 
-    pitch_h = max(1.0, height - legend_height(frame))
+    pitch_h = max(1.0, height - (legend_height(frame) if legend else 0))
     margin = 8.0
     span_x = 2.0 * frame.half_length
     span_y = 2.0 * frame.half_width
@@ -136,7 +138,8 @@ def paint_frame(painter, frame: Frame, width: int, height: int) -> None:
         last = path[-1]
         marker(last.x, last.y, frame.robot_theta, HOME, 0.5)
 
-    _legend(painter, frame, width, pitch_h)
+    if legend:
+        _legend(painter, frame, width, pitch_h)
     painter.restore()
 
 
