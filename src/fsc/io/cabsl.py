@@ -94,6 +94,7 @@ class Decl:
     name: str
     default: list[Piece] | None
     line: int | None
+    file: SourceFile | None = None  # where the default is written (a declaration's file)
 
 
 @dataclass
@@ -252,7 +253,7 @@ def _read_decls(kind: str, pieces: list[Piece], f: SourceFile) -> list[Decl]:
             continue
         type_ = _span(_inner(groups[0]), f) if isinstance(groups[0], Tree) else ""
         default = _inner(groups[1]) if len(groups) > 1 and isinstance(groups[1], Tree) else None
-        decls.append(Decl(kind, type_, str(names[-1]), default, _line(part[0])))
+        decls.append(Decl(kind, type_, str(names[-1]), default, _line(part[0]), f))
     return decls
 
 
@@ -342,10 +343,10 @@ def _statement(pieces: list[Piece], i: int) -> tuple[Stmt | None, int]:
 
 @dataclass
 class _Local:
-    """A local declared with an initialiser (``const float d = ...;``): its portable meaning,
-    or why it has none."""
+    """A local declared with an initialiser (``const float d = ...;``): the initialiser,
+    read where a condition uses the local (the local stands for it), or why it cannot be."""
 
-    expr: str | None
+    value: Piece | None
     why: str = ""
 
 
@@ -386,10 +387,10 @@ class _Importer:
                         option.file, option.line)
             return
         body, decls = (known, option) if known.body is not None else (option, known)
-        defaults = {d.name: d.default for d in decls.decls if d.default is not None}
+        defaults = {d.name: d for d in decls.decls if d.default is not None}
         for d in body.decls:
             if d.default is None and d.name in defaults:
-                d.default = defaults[d.name]
+                d.default, d.file = defaults[d.name].default, defaults[d.name].file
         if not body.decls:
             body.decls = decls.decls
         self.options[option.name] = body
@@ -493,9 +494,12 @@ class _Importer:
             return "state.done" if name == "action_done" else "state.aborted"
         if name in scope.locals:
             local = scope.locals[name]
-            if local.expr is None:
+            if local.value is None:
                 raise NotPortable(local.why)
-            return f"({local.expr})"
+            try:
+                return f"({self.expr(local.value, scope, want)})"
+            except NotPortable as exc:
+                raise NotPortable("local computed by C++ code") from exc
         decl = option.decl(name)
         if decl is not None:
             if decl.kind == "vars":
@@ -536,7 +540,7 @@ class _Importer:
             decl = scope.option.decl(base)
             if decl is not None and decl.kind == "vars":
                 raise NotPortable("option variable (vars)")
-            raise NotPortable(local.why if local is not None and local.expr is None
+            raise NotPortable(local.why if local is not None and local.value is None
                               else "member of a local or argument")
         if base == "this" or "::" in base:
             raise NotPortable("member of a class or this")
@@ -588,15 +592,19 @@ class _Importer:
             value = _inner(pieces[-1])  # type: ignore[arg-type]
         else:
             return False
+        type_words = [str(p) for p in (pieces[:eq - 1] if eq is not None else pieces[:-2])
+                      if str(p) not in ("const", "constexpr", "static", "&", "*")]
+        type_ = " ".join(type_words)
         if not value:
             scope.locals[name] = _Local(None, "local computed by C++ code")
-            return True
-        try:
-            scope.locals[name] = _Local(self.expr(self.parse_expr(value, scope.option.file),
-                                                  scope))
-        except NotPortable as exc:
-            scope.locals[name] = _Local(None, "local computed by C++ code"
-                                        if exc.construct != "lambda" else "lambda")
+        elif type_ != "auto" and _plain_type(type_) is None:
+            scope.locals[name] = _Local(None, "local of a C++ class type")
+        else:
+            try:
+                scope.locals[name] = _Local(self.parse_expr(value, scope.option.file))
+            except NotPortable as exc:
+                scope.locals[name] = _Local(None, "local computed by C++ code"
+                                            if exc.construct != "lambda" else "lambda")
         return True
 
     # -- options --------------------------------------------------------------------------------
@@ -617,7 +625,7 @@ class _Importer:
                             "is not a constant (only bool, int and float are): reading it "
                             "is raw code", f, d.line)
                 continue
-            value = self.literal(d.default, f, ptype)
+            value = self.literal(d.default, d.file or f, ptype)
             if d.kind == "load":
                 self.report(note, f"option {option.name}: {d.name} is loaded from a "
                             f"configuration file in CABSL: the constant starts as {value}", f,
@@ -723,8 +731,9 @@ class _Importer:
                 self.count_raw(exc.construct)
                 raw = self.raw_guard(path, stops, effects, f)
                 state.transitions.append(Transition(tid, _mangle(target), raw, lang=RAW_LANG))
+                where = _line(path[-1][0][0]) if path and path[-1][0] else line
                 self.report(warning, f"state {name}: condition of goto {target} kept as raw "
-                            f"CABSL code ({exc.construct}): {raw}", f, line, code="raw-code")
+                            f"CABSL code ({exc.construct}): {raw}", f, where, code="raw-code")
         for leftover in leftovers:
             if id(leftover) not in self.reported:  # a common_transition's: once
                 self.reported.add(id(leftover))
@@ -738,17 +747,26 @@ class _Importer:
             texts.append(f"!({inner})" if len(stop) > 1 else
                          self.part(stop[0][0], not stop[0][1], scope) if stop else "false")
         texts += [self.part(c, positive, scope) for c, positive in path]
+        # a stop's negation may repeat a conjunct of the path's own
+        texts = list(dict.fromkeys(c for t in texts for c in _conjuncts(t)))
         if len(texts) == 1 and texts[0].startswith("(") and _balanced(texts[0][1:-1]):
             return texts[0][1:-1]
         return " && ".join(texts) if texts else "true"
 
     def part(self, cond: list[Piece], positive: bool, scope: _Scope) -> str:
         node = self.parse_expr(cond, scope.option.file)
+        if positive and _binary(node, "&&"):
+            return self.expr(node, scope, "bool")  # joined by && anyway
         if not positive and isinstance(node, Tree) and node.data == "unary" and \
                 str(node.children[0]) == "!":
             text = self.expr(node.children[1], scope, "bool")
             inner = node.children[1]
             return text if _simple(inner) else f"({text})"
+        if not positive and isinstance(node, Tree) and node.data == "binary" and \
+                str(node.children[1]) in ("==", "!="):
+            flipped = Tree("binary", [node.children[0], Token("EQOP", "!=" if str(
+                node.children[1]) == "==" else "=="), node.children[2]], node.meta)
+            return f"({self.expr(flipped, scope, 'bool')})"
         text = self.expr(node, scope, "bool")
         wrapped = text if _simple(node) else f"({text})"
         return wrapped if positive else f"!{wrapped}"
@@ -818,7 +836,7 @@ class _Importer:
                 ptype = _plain_type(d.type)
                 if ptype is not None:
                     declared.setdefault(_mangle(d.name), ptype + "=" + self.literal(
-                        d.default, callee.file, ptype))
+                        d.default, d.file or callee.file, ptype))
         for arg, value in self.arguments(stmt, callee):
             self.counts["arguments"] += 1
             text = _span(value or [], f)
@@ -1054,6 +1072,21 @@ def _boolish(node: Piece) -> bool:
         if node.data == "unary":
             return str(node.children[0]) == "!"
     return False
+
+
+def _conjuncts(text: str) -> list[str]:
+    """``a && (b || c) && d`` -> [a, (b || c), d]: split at the && outside parentheses
+    (a text with a || outside parentheses stays whole: && binds tighter)."""
+    parts, depth, start = [], 0, 0
+    for k, ch in enumerate(text):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if depth == 0 and text.startswith(" || ", k):
+            return [text]
+        if depth == 0 and text.startswith(" && ", k):
+            parts.append(text[start:k])
+            start = k + 4
+    parts.append(text[start:])
+    return parts
 
 
 def _binary(node: Piece, op: str) -> bool:
