@@ -1264,7 +1264,7 @@ def write_import(result: CabslImport, folder: Path) -> list[Path]:
     atomic_write(profile, result.profile_text.encode("utf-8"))
     written = [profile]
     for name, machine in result.designs.items():
-        apply_layout(machine, auto_layout(machine))
+        _lay_out(machine, apply_layout, auto_layout)
         _place_notes(machine)
         path = folder / f"{name}.fsc"
         save_fsc(machine, path)
@@ -1272,9 +1272,32 @@ def write_import(result: CabslImport, folder: Path) -> list[Path]:
     return written
 
 
+# the designer draws an included state as its sub-design in miniature and an atomic state as
+# wide as its action lines: the layout leaves room for that
+_INCLUDE_BOX = (260.0, 170.0)
+_CHAR_W, _LINE_H, _TITLE_H = 7.0, 18.0, 40.0
+
+
+def _box_size(state: State) -> tuple[float, float]:
+    if state.src is not None:
+        return _INCLUDE_BOX
+    lines = [a.id + ("(" + ", ".join(f"{p.name}={p.expr}" for p in a.params) + ")"
+                     if a.params else "") for a in state.actions]
+    width = max([len(state.id) + 4] + [min(48, len(line)) for line in lines]) * _CHAR_W + 24
+    return max(140.0, width), _TITLE_H + _LINE_H * len(lines)
+
+
+def _lay_out(machine: Machine, apply_layout, auto_layout) -> None:
+    for state in machine.states:
+        state.w, state.h = _box_size(state)
+    apply_layout(machine, auto_layout(machine))
+    for state in machine.states:  # sizes of atomic states are the designer's to choose
+        state.w = state.h = None
+
+
 def _place_notes(machine: Machine) -> None:
-    right = max((s.x + (s.w or 120) / 2 for s in machine.states), default=0.0)
-    top = min((s.y for s in machine.states), default=0.0)
+    right = max((s.x + _box_size(s)[0] / 2 for s in machine.states), default=0.0)
+    top = min((s.y - _box_size(s)[1] / 2 for s in machine.states), default=0.0)
     y = top
     for n in machine.notes:
         lines = n.text.splitlines()
@@ -1282,5 +1305,6 @@ def _place_notes(machine: Machine) -> None:
         n.h = max(60.0, 16.0 * len(lines) + 16)
         owner = next((s for s in machine.states if n.id == _mangle(f"{s.id}_cabsl")), None)
         n.x = right + 60 + n.w / 2
-        n.y = owner.y if owner is not None and owner.y >= y else y + n.h / 2
+        # beside its state when there is room, else below the note before it
+        n.y = max(owner.y, y + n.h / 2) if owner is not None else y + n.h / 2
         y = n.y + n.h / 2 + 20
