@@ -274,3 +274,35 @@ def test_a_local_run_shows_the_robots_inputs_per_step(qtbot, striker):
     column = headers.index("ballknown")
     assert [model.index(r, column).data() for r in range(2)] == ["false", "true"]
     assert model.index(0, headers.index("ball.distance")).data() == "10.0"
+
+
+def test_a_controller_that_is_not_there_or_never_speaks_does_not_hold_up_the_window(
+        qtbot, striker, detach_afterwards):
+    panel = detach_afterwards
+    striker.docks["run"].raise_()
+    nobody = f"127.0.0.1:{free_port()}"
+    silent = socket.create_server(("127.0.0.1", 0))  # accepts (the kernel's backlog), says nothing
+    mute = f"127.0.0.1:{silent.getsockname()[1]}"
+    try:
+        panel.attach([nobody, mute], retry=0.05, silence=0.5)
+        assert row_text(panel, nobody).endswith("connecting…")
+        # the window goes on: a local run steps while both wait
+        click(panel.step_button)
+        click(panel.step_button)
+        assert len(panel.timeline.records) == 2
+        qtbot.waitUntil(lambda: "silent for 0.5 s" in row_text(panel, mute), timeout=WAIT)
+        assert "reconnecting" in row_text(panel, mute)
+        assert row_text(panel, nobody).endswith("connecting…")
+        assert panel.attached_timelines[mute].records == []
+    finally:
+        silent.close()
+
+
+def test_attaching_twice_or_to_a_bad_address_keeps_one_row_each(qtbot, striker,
+                                                               detach_afterwards):
+    panel = detach_afterwards
+    port = free_port()
+    attach_by_hand(panel, f"127.0.0.1:{port} localhost:notaport 127.0.0.1:{port}")
+    assert list(panel.attached) == [f"127.0.0.1:{port}"]
+    assert "expected HOST:PORT" in panel.status.text()
+    assert not striker.document.undo_stack.canUndo()  # attaching edits nothing

@@ -76,6 +76,8 @@ class AttachedController(QObject):
         self._signalled = False
         self._lock = threading.Lock()
         self._stop = threading.Event()
+        # the panel (and so this object) deleted without a detach: the thread stops too
+        self.destroyed.connect(self._stop.set)
         self._restart_check = False
         # a daemon thread: a controller that never answers does not hold up quitting
         self._thread = threading.Thread(target=self._follow, args=(retry, silence),

@@ -748,12 +748,12 @@ class RunPanel(QWidget):
                silence: float = 3.0) -> list[AttachedController]:
         """Follow the controllers at ``addresses`` (``HOST:PORT`` each; one already attached
         is kept as it is). A bad address is reported on the status line and left out."""
-        made = []
+        made, refused = [], []
         for text in addresses:
             try:
                 host, port = parse_address(text)
             except LinkError as exc:
-                self._set_status(f"Cannot attach: {exc}", error=True)
+                refused.append(str(exc))
                 continue
             address = f"{host}:{port}"
             if address in self.attached:
@@ -781,9 +781,14 @@ class RunPanel(QWidget):
             controller.changed.connect(row.refresh)
             controller.restarted.connect(lambda a=address: self._restarted(a))
             made.append(controller)
+        said = []
         if made:
-            self._set_status("Attached to " + ", ".join(c.address for c in made)
-                             + ": their steps show in their colours as they come")
+            said.append("Attached to " + ", ".join(c.address for c in made)
+                        + ": their steps show in their colours as they come")
+        if refused:
+            said.append("Cannot attach: " + "; ".join(refused))
+        if said:
+            self._set_status(". ".join(said), error=bool(refused))
         return made
 
     def detach(self, address: str) -> None:
