@@ -95,15 +95,19 @@ class ObjectBrowser(QWidget):
 
     def set_document(self, document: Document | None) -> None:
         if self.document is not None:
-            self.document.changed.disconnect(self.refresh)
+            self.document.modelChanged.disconnect(self._model_changed)
             self.document.selectionChanged.disconnect(self.sync_selection)
         self.document = document
         self._outline = None
         self._collapsed.clear()
         if document is not None:
-            document.changed.connect(self.refresh)
+            document.modelChanged.connect(self._model_changed)
             document.selectionChanged.connect(self.sync_selection)
         self.refresh()
+
+    def _model_changed(self, change) -> None:
+        if change.structure or change.content or change.renamed:
+            self.refresh()  # a move or resize changes nothing the tree shows
 
     def refresh(self) -> None:
         """Rebuild the tree if what it shows changed, then show the document's selection."""

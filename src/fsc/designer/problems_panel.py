@@ -78,6 +78,9 @@ class ProblemsPanel(QWidget):
         super().__init__(parent)
         self.document = None
         self._diagnostics: list[Diagnostic] = []
+        self._shown_from: list[Diagnostic] | None = None
+        """The document's list the rows were made from: the document keeps it until the
+        design changes (a move keeps it), so the same list means the same rows."""
         self.summary = QLabel()
         self.summary.setObjectName("problemsSummary")
         self.model = QStandardItemModel(0, 4, self)
@@ -135,12 +138,15 @@ class ProblemsPanel(QWidget):
         self._timer.stop()
         found: list[Diagnostic] = (self.document.diagnostics() if self.document is not None
                                    else [])
+        if found is self._shown_from and found:
+            return  # nothing new to show (a drag of a thousand states rebuilt every row)
+        self._shown_from = found
         self._diagnostics = sorted(
             found, key=lambda d: (_ORDER.get(d.severity, 3), d.line or 0, d.column or 0))
         self.model.removeRows(0, self.model.rowCount())
-        style = self.style()
+        icons = {severity: self.style().standardIcon(icon) for severity, icon in _ICONS.items()}
         for d in self._diagnostics:
-            severity = QStandardItem(style.standardIcon(_ICONS[d.severity]), str(d.severity))
+            severity = QStandardItem(icons[d.severity], str(d.severity))
             severity.setData(d, DIAGNOSTIC_ROLE)
             message = QStandardItem(d.message)
             message.setToolTip(d.format())
