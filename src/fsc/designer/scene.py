@@ -22,15 +22,26 @@ from collections.abc import Callable
 from collections.abc import Set as AbstractSet
 
 from PySide6.QtCore import QLineF, QPoint, QPointF, QRect, QRectF, Qt, QTimer, Signal
-from PySide6.QtGui import QColor, QFocusEvent, QKeyEvent, QPainter, QPen, QTextCursor
+from PySide6.QtGui import (
+    QColor,
+    QFocusEvent,
+    QKeyEvent,
+    QPainter,
+    QPen,
+    QPixmap,
+    QRegion,
+    QTextCursor,
+)
 from PySide6.QtWidgets import (
     QGraphicsItem,
     QGraphicsLineItem,
+    QGraphicsPixmapItem,
     QGraphicsScene,
     QGraphicsSceneContextMenuEvent,
     QGraphicsSceneDragDropEvent,
     QGraphicsSceneMouseEvent,
     QGraphicsTextItem,
+    QWidget,
 )
 
 from fsc.designer.document import Document
@@ -206,6 +217,7 @@ class DiagramScene(QGraphicsScene):
         self._adjacent: dict[str, set[str]] = defaultdict(set)
         self._exporting = False
         self._far_out = False
+        self._picture_pass = False
         self._lifted: set[str] = set()
         self._label_mode = "id"
         # the problems are marked on the canvas once typing or a drag pauses (the checker
@@ -962,14 +974,14 @@ class DiagramScene(QGraphicsScene):
     def _preview_move(self, g: dict, dx: float, dy: float) -> None:
         """Show the dragged states at offset (dx, dy) from where they were pressed, without
         editing the model: their boxes and items move, the arrows among them move along, the
-        arrows to the others are drawn again. The release makes it one edit."""
+        arrows to the others are drawn again. The release makes it one edit.
+
+        A drag of many states moves one picture of them instead (taken on the first step):
+        moving each item would re-index it, and every box whose device position moved by a
+        fraction of a pixel is painted again; the items go to the new place on release."""
         step_x, step_y = dx - g["shown"][0], dy - g["shown"][1]
         g["shown"] = (dx, dy)
         members: set[str] = g["members"]
-        if g["arrows"] is None and len(members) > MANY_MOVING:
-            # Qt's tree index is for scenes that keep still: with hundreds of items moving
-            # every step, a plain list is cheaper until the drop (then the tree is rebuilt)
-            self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
         if g["arrows"] is None:
             inside: list[str] = []
             across: list[str] = []
@@ -978,19 +990,79 @@ class DiagramScene(QGraphicsScene):
                     source, transition = self._trans[tid][:2]
                     ends = {source.id, transition.target} & self._states.keys()
                     (inside if ends <= members else across).append(tid)
-            g["arrows"] = (set(inside), set(across))
+            arrows = g["arrows"] = (set(inside), set(across))
+            if len(members) > MANY_MOVING and self.views():
+                g["picture"] = self._take_picture(members, arrows[0])
         for state_id in members:
-            rect = self._rects[state_id]
-            rect.translate(step_x, step_y)
-            self.state_items[state_id].setPos(rect.topLeft())
+            self._rects[state_id].translate(step_x, step_y)
         inside, across = g["arrows"]
-        for tid in inside:
-            self.transition_items[tid].shift(step_x, step_y)
+        picture = g.get("picture")
+        if picture is not None:
+            item, anchor = picture[0], picture[1]
+            item.setPos(anchor.x() + dx, anchor.y() + dy)
+        else:
+            for state_id in members:
+                self.state_items[state_id].setPos(self._rects[state_id].topLeft())
+            for tid in inside:
+                self.transition_items[tid].shift(step_x, step_y)
         for tid in across:
             self.transition_items[tid].sync(self)
 
+    def _take_picture(self, members: set[str], inside: set[str]):
+        """(picture item, its scene anchor, the items it stands for) of the dragged states
+        and the arrows among them as the view shows them; those items are made transparent
+        meanwhile (not hidden: a hidden item loses its selection, one signal each)."""
+        view = self.views()[0]
+        viewport = view.viewport()
+        moving: list[QGraphicsItem] = [self.state_items[i] for i in members]
+        moving += [self.transition_items[t] for t in inside]
+        moving_set = set(moving)
+        shown = [(i, i.opacity()) for i in moving if i.isVisible() and i.opacity() > 0.0]
+        others = [(i, i.opacity()) for i in self.items() if i.parentItem() is None
+                  and i not in moving_set and i.isVisible() and i.opacity() > 0.0]
+        for item, _ in others:
+            item.setOpacity(0.0)
+        ratio = viewport.devicePixelRatioF()
+        pixmap = QPixmap(viewport.size() * ratio)
+        pixmap.setDevicePixelRatio(ratio)
+        pixmap.fill(Qt.GlobalColor.transparent)
+        # no background: the picture is the items alone, transparent around them
+        self._picture_pass = True
+        filled = viewport.autoFillBackground()
+        viewport.setAutoFillBackground(False)
+        try:
+            viewport.render(pixmap, QPoint(), QRegion(), QWidget.RenderFlag.DrawChildren)
+        finally:
+            viewport.setAutoFillBackground(filled)
+            self._picture_pass = False
+            for item, opacity in others:
+                item.setOpacity(opacity)
+        for item, _ in shown:
+            item.setOpacity(0.0)
+        picture = QGraphicsPixmapItem(pixmap)
+        picture.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIgnoresTransformations)
+        picture.setZValue(1e7)
+        anchor = view.mapToScene(QPoint(0, 0))
+        picture.setPos(anchor)
+        self.addItem(picture)
+        return picture, anchor, shown
+
     def _end_preview(self, g: dict) -> None:
         self._set_drop_mark(None)
+        picture = g.pop("picture", None)
+        if picture is not None:
+            # the items go where the picture showed them (the drop's edit, or a cancel's
+            # relayout, then puts them where the model says), moved without the tree index
+            item, _, shown = picture
+            self.removeItem(item)
+            self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
+            step_x, step_y = g["shown"]
+            for state_id in g["members"]:
+                self.state_items[state_id].setPos(self._rects[state_id].topLeft())
+            for tid in g["arrows"][0]:
+                self.transition_items[tid].shift(step_x, step_y)
+            for hidden, opacity in shown:
+                hidden.setOpacity(opacity)
         g["shown"] = (0.0, 0.0)
         if self.itemIndexMethod() != QGraphicsScene.ItemIndexMethod.BspTreeIndex:
             self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.BspTreeIndex)
@@ -1261,6 +1333,8 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
+        if self._picture_pass:
+            return  # the picture of dragged states: transparent around them
         if self.exporting:
             painter.fillRect(rect, QColor("white"))  # a picture for a report: no grid
             return

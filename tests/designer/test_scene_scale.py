@@ -1,0 +1,107 @@
+"""The canvas with many states: a drag of a big selection moves one picture of it and lands
+as one edit; the items are back, opaque and in place, after the drop, a cancel or an undo."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QPointF, Qt
+from PySide6.QtGui import QColor
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QGraphicsPixmapItem
+
+from fsc.designer.items import STATE_FILL
+from fsc.designer.scene import MANY_MOVING
+from fsc.io.fsc_format import save_fsc
+from fsc.model import Machine, State, Transition
+from helpers.designer_ui import LEFT, NONE, vp
+
+COLUMNS = 12
+
+
+def grid_design(tmp_path, n: int = MANY_MOVING + 20):
+    """``n`` plain states in rows (each with a transition to the next) and one apart, far
+    to the right, that is not selected."""
+    states = [State(f"S{i}", (i % COLUMNS) * 160.0, (i // COLUMNS) * 90.0) for i in range(n)]
+    for i, s in enumerate(states[:-1]):
+        s.transitions.append(Transition(f"T{i}", f"S{i + 1}", "true"))
+    states.append(State("Apart", COLUMNS * 160.0 + 400.0, 0.0))
+    states[-2].transitions.append(Transition("TA", "Apart", "true"))  # crosses the selection
+    path = tmp_path / "grid.fsc"
+    save_fsc(Machine(name="Grid", states=states), path)
+    return path
+
+
+def picture_items(scene):
+    return [i for i in scene.items() if isinstance(i, QGraphicsPixmapItem)]
+
+
+def colour_at(window, x: float, y: float) -> QColor:
+    image = window.view.viewport().grab().toImage()
+    point = vp(window, x, y)
+    return image.pixelColor(point.x(), point.y())
+
+
+def test_a_drag_of_many_states_moves_a_picture_and_lands_as_one_edit(make_window, tmp_path):
+    window = make_window(grid_design(tmp_path))
+    window.view.set_zoom(0.5)
+    window.view.centerOn(COLUMNS * 80.0, 300.0)
+    scene, doc = window.scene, window.document
+    selected = [s.id for s in doc.machine.states if s.id != "Apart"]
+    doc.select(selected)
+    before = {s.id: (s.x, s.y) for s in doc.machine.states}
+    drawn_at = scene.state_items["S16"].pos()
+    viewport = window.view.viewport()
+    start = scene.state_rect("S16").center()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    for i in range(1, 5):
+        QTest.mouseMove(viewport, vp(window, start.x() + 10 * i, start.y() + 60 * i))
+    # while the mouse moves: one picture of the dragged states, the items themselves unseen
+    # and not moved, the model untouched; the state left out stays as it is
+    assert len(picture_items(scene)) == 1
+    assert all(scene.state_items[i].opacity() == 0.0 for i in selected)
+    assert scene.state_items["Apart"].opacity() == 1.0
+    assert scene.state_items["S16"].pos() == drawn_at
+    assert {s.id: (s.x, s.y) for s in doc.machine.states} == before
+    # the picture shows the dragged state where the pointer took it (its fill, not the grid)
+    moved = start + QPointF(40, 240)
+    body = QPointF(scene.state_rect("S16").left() + 40 + 14, moved.y())
+    assert colour_at(window, body.x(), body.y()) == STATE_FILL
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, moved.x(), moved.y()))
+
+    assert picture_items(scene) == []
+    after = {s.id: (s.x, s.y) for s in doc.machine.states}
+    assert after["Apart"] == before["Apart"]
+    assert all(after[i] == (before[i][0] + 40, before[i][1] + 240) for i in selected)
+    for state_id in selected:
+        item = scene.state_items[state_id]
+        assert item.opacity() == 1.0 and item.isSelected()
+        assert item.pos() == scene.state_rect(state_id).topLeft()
+    # an arrow among the moved states moved along; the one to the state apart was redrawn
+    inside = scene.transition_items["T3"]
+    assert inside.opacity() == 1.0
+    assert inside.sceneBoundingRect().contains(
+        (scene.state_rect("S3").center() + scene.state_rect("S4").center()) / 2)
+    across = scene.transition_items["TA"]
+    assert across.sceneBoundingRect().intersects(scene.state_rect("Apart"))
+    assert doc.undo_stack.count() == 1
+    doc.undo_stack.undo()
+    assert {s.id: (s.x, s.y) for s in doc.machine.states} == before
+    assert scene.state_items["S16"].pos() == scene.state_rect("S16").topLeft()
+
+
+def test_escape_during_a_big_drag_puts_every_item_back(make_window, tmp_path):
+    window = make_window(grid_design(tmp_path))
+    window.view.set_zoom(0.5)
+    scene, doc = window.scene, window.document
+    window.actions["select_all"].trigger()
+    before = {i: item.pos() for i, item in scene.state_items.items()}
+    viewport = window.view.viewport()
+    start = scene.state_rect("S0").center()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    QTest.mouseMove(viewport, vp(window, start.x() + 100, start.y() + 100))
+    assert len(picture_items(scene)) == 1
+    QTest.keyClick(viewport, Qt.Key.Key_Escape)
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, start.x() + 100, start.y() + 100))
+    assert picture_items(scene) == []
+    assert {i: item.pos() for i, item in scene.state_items.items()} == before
+    assert all(item.opacity() == 1.0 for item in scene.transition_items.values())
+    assert doc.undo_stack.count() == 0
