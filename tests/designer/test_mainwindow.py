@@ -23,12 +23,13 @@ def menu_texts(window) -> dict[str, list[str]]:
 def test_menus_hold_every_command_with_standard_shortcuts(window):
     menus = menu_texts(window)
     assert menus["File"] == ["New", "Open…", "Open Recent", "Save", "Save As…",
-                             "Export Image…", "Quit"]
+                             "Export Image…", "Print…", "Quit"]
     assert menus["Edit"][:2] == ["Undo", "Redo"]
-    assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Rename", "Select All",
-                                 "Find…"]
+    assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Rename", "Add Note",
+                                 "Select All", "Find…"]
     assert menus["View"] == ["Zoom In", "Zoom Out", "Actual Size", "Zoom to Selection",
-                             "Overview", "Fit to Window", "Panels", "Arrow Labels"]
+                             "Overview", "Collapse or Expand", "Fit to Window", "Panels",
+                             "Arrow Labels"]
     assert menus["Design"] == ["Check", "Generate", "Build", "Run", "Step", "Pause",
                                "Reset Run", "Toggle Breakpoint", "Save Run as Test…",
                                "Run Tests", "Compare With…", "Auto Layout",
@@ -37,7 +38,8 @@ def test_menus_hold_every_command_with_standard_shortcuts(window):
     standard = QKeySequence.StandardKey
     for key, seq in [("new", standard.New), ("open", standard.Open), ("save", standard.Save),
                      ("undo", standard.Undo), ("redo", standard.Redo), ("copy", standard.Copy),
-                     ("paste", standard.Paste), ("find", standard.Find)]:
+                     ("paste", standard.Paste), ("find", standard.Find),
+                     ("print", standard.Print)]:
         assert window.actions[key].shortcut() == QKeySequence(seq), key
     # the Design actions work from the start, each saying what it does
     for key, shortcut in [("generate", "Ctrl+G"), ("build", "Ctrl+B"), ("run", "F5"),

@@ -62,3 +62,40 @@ def send_drop(window, x: float, y: float, mime) -> None:
     drop = QDropEvent(pos, copy_action, mime, LEFT, NONE)
     QApplication.sendEvent(viewport, drop)
     assert drop.isAccepted()
+
+
+def right_click(window, x: float, y: float):
+    """A real right-click on the canvas at scene point (x, y); returns the menu it opened."""
+    from PySide6.QtGui import QContextMenuEvent
+    from PySide6.QtWidgets import QMenu
+
+    viewport = window.view.viewport()
+    at = vp(window, x, y)
+    QTest.mouseClick(viewport, Qt.MouseButton.RightButton, NONE, at)
+    event = QContextMenuEvent(QContextMenuEvent.Reason.Mouse, at, viewport.mapToGlobal(at))
+    QApplication.sendEvent(viewport, event)
+    menu = QApplication.activePopupWidget()
+    assert isinstance(menu, QMenu)
+    return menu
+
+
+def menu_entry(menu, text: str):
+    """The enabled action ``text`` (without its ``&``) of ``menu`` or of one of its
+    submenus."""
+    for action in menu.actions():
+        if action.text().replace("&", "") == text:
+            assert action.isEnabled(), text
+            return action
+        if action.menu() is not None:
+            found = next((a for a in action.menu().actions()
+                          if a.text().replace("&", "") == text), None)
+            if found is not None:
+                return found
+    raise AssertionError(f"no {text!r} in the menu")
+
+
+def choose(menu, text: str) -> None:
+    """Pick entry ``text`` of a menu ``right_click`` opened (closing the menu first)."""
+    action = menu_entry(menu, text)
+    menu.close()
+    action.trigger()

@@ -2,9 +2,10 @@
 
 A right-click on a state, a transition or the empty canvas opens a menu of what can be done
 there (as in Qt Creator's SCXML editor and yEd): rename, edit the condition or the actions,
-make initial, raise or lower a priority, delete, lay out a composite's states, open a reused
-design, add a state or paste here, make a composite of the selected states. Every entry is
-an edit through the document (one undo step each) or a window command.
+make initial, raise or lower a priority, delete, lay out a composite's states, collapse or
+expand a composite, colour states, open a reused design, add a state, a note or paste here,
+make a composite of the selected states, edit or delete a note. Every entry is an edit
+through the document (one undo step each) or a window command.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from PySide6.QtCore import QPoint, QPointF, QRectF
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QApplication, QMenu
 
+from fsc.designer import presentation
 from fsc.designer.document import CLIPBOARD_MIME
 from fsc.designer.items import COMPOSITE_MARGIN, TITLE_H, snap
 from fsc.errors import FscError, ModelError
@@ -95,8 +97,13 @@ def build_menu(window: MainWindow, element_id: str, pos: QPointF) -> QMenu:
         _state_entries(window, element_id, pos, add, menu)
     elif kind == "transition":
         _transition_entries(window, element_id, add, menu)
+    elif kind == "note":
+        add("&Edit Note", lambda: window.scene.notes.start_edit(element_id))
+        menu.addSeparator()
+        add("&Delete", window.delete_selection)
     else:
         add("Add &State Here", lambda: window.scene.add_state_at(pos))
+        add("Add &Note Here", lambda: window.scene.notes.add_at(pos))
         add("&Paste Here", lambda: paste_at(window, pos), _has_fragment())
         menu.addSeparator()
         menu.addAction(window.actions["select_all"])
@@ -113,9 +120,15 @@ def _state_entries(window: MainWindow, state_id: str, pos: QPointF, add, menu: Q
     add("Edit &Actions…", lambda: window.edit_actions(state_id))
     add("Set as &Initial State", lambda: doc.set_initial(state_id),
         not window.scene.is_initial(state_id))
-    if state.is_composite:
+    if state.is_composite and not state.collapsed:
         add("Add State &Inside", lambda: window.scene.add_state_at(pos))
         add("&Lay Out Its States", lambda: _lay_out(window, [state_id]))
+    composites = presentation.selected_composites(window) or (
+        [state_id] if state.is_composite else [])
+    if composites:
+        closed = all(doc.machine.state(i).collapsed for i in composites)
+        add("E&xpand" if closed else "&Collapse",
+            lambda: presentation.toggle_collapsed(window, composites))
     if state.src is not None:
         add("&Open Reused Design", lambda: window.open_included(state_id))
     siblings = _selected_siblings(window)
@@ -129,6 +142,7 @@ def _state_entries(window: MainWindow, state_id: str, pos: QPointF, add, menu: Q
             action.setEnabled(len(selected) >= (3 if key.startswith("distribute") else 2))
             action.triggered.connect(
                 lambda checked=False, k=key: _run(window, lambda: arrange_states(window, k)))
+    presentation.color_menu(window, menu, selected or [state_id])
     menu.addSeparator()
     add("&Delete", window.delete_selection)
 

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 from PySide6.QtGui import QUndoCommand
 
 from fsc.errors import ModelError
-from fsc.model import Constant, Machine, Param, RemovedState, State, Transition
+from fsc.model import Constant, Machine, Note, Param, RemovedState, State, Transition
 
 if TYPE_CHECKING:
     from fsc.designer.document import Document
@@ -41,6 +41,9 @@ class Change:
     structure: bool = False
     renamed: dict[str, str] = field(default_factory=dict)
     """old id -> new id of every element renamed by the edit (applied direction)."""
+    view: set[str] = field(default_factory=set)
+    """Ids whose view data changed (a state's colour or collapse, a note added, removed,
+    edited or moved): drawn again, but the behaviour is the same (nothing to check again)."""
 
     def merge(self, other: Change) -> Change:
         renamed = dict(self.renamed)
@@ -53,11 +56,11 @@ class Change:
             else:
                 renamed[old] = new
         return Change(self.geometry | other.geometry, self.content | other.content,
-                      self.structure or other.structure, renamed)
+                      self.structure or other.structure, renamed, self.view | other.view)
 
     def inverse(self) -> Change:
         return Change(set(self.geometry), set(self.content), self.structure,
-                      {new: old for old, new in self.renamed.items()})
+                      {new: old for old, new in self.renamed.items()}, set(self.view))
 
 
 class EditCommand(QUndoCommand):
@@ -677,6 +680,140 @@ class SetOverrideCommand(EditCommand):
 
     def change(self) -> Change:
         return Change(content={self.state_id})
+
+
+# ---- view data: colours, collapsed composites, notes ---------------------------------------
+
+
+class SetStateColorCommand(EditCommand):
+    """Draw states in a colour (None: the default colours), one undo step for all of them."""
+
+    def __init__(self, document: Document, state_ids: list[str], color: str | None) -> None:
+        super().__init__(document, "Reset colour" if color is None else
+                         f"Colour {state_ids[0]}" if len(state_ids) == 1
+                         else f"Colour {len(state_ids)} states")
+        self.state_ids, self.color = list(state_ids), color
+        self.old: dict[str, str | None] = {}
+
+    def apply(self) -> None:
+        old: dict[str, str | None] = {}
+        try:
+            for state_id in self.state_ids:
+                old[state_id] = self.machine.set_state_color(state_id, self.color)
+        except ModelError:
+            for state_id, color in old.items():
+                self.machine.set_state_color(state_id, color)
+            raise
+        self.old = old
+
+    def revert(self) -> None:
+        for state_id, color in self.old.items():
+            self.machine.set_state_color(state_id, color)
+
+    def change(self) -> Change:
+        return Change(view=set(self.state_ids))
+
+
+class SetCollapsedCommand(EditCommand):
+    """Draw a composite closed (its children hidden) or open again."""
+
+    def __init__(self, document: Document, state_id: str, collapsed: bool) -> None:
+        super().__init__(document, f"{'Collapse' if collapsed else 'Expand'} {state_id}")
+        self.state_id, self.collapsed = state_id, collapsed
+        self.old = False
+
+    def apply(self) -> None:
+        self.old = self.machine.set_collapsed(self.state_id, self.collapsed)
+
+    def revert(self) -> None:
+        self.machine.set_collapsed(self.state_id, self.old)
+
+    def change(self) -> Change:
+        return Change(view={self.state_id})
+
+
+class AddNoteCommand(EditCommand):
+    def __init__(self, document: Document, note: Note) -> None:
+        super().__init__(document, "Add note")
+        self.note = note
+
+    def apply(self) -> None:
+        self.machine.add_note(self.note)
+
+    def revert(self) -> None:
+        self.machine.remove_note(self.note.id)
+
+    def change(self) -> Change:
+        return Change(view={self.note.id})
+
+
+class RemoveNoteCommand(EditCommand):
+    def __init__(self, document: Document, note_id: str) -> None:
+        super().__init__(document, "Delete note")
+        self.note_id = note_id
+        self.removed: tuple[int, Note] | None = None
+
+    def apply(self) -> None:
+        self.removed = self.machine.remove_note(self.note_id)
+
+    def revert(self) -> None:
+        assert self.removed is not None
+        index, note = self.removed
+        self.machine.add_note(note, index)
+
+    def change(self) -> Change:
+        return Change(view={self.note_id})
+
+
+class SetNoteTextCommand(EditCommand):
+    def __init__(self, document: Document, note_id: str, text: str) -> None:
+        super().__init__(document, "Edit note")
+        self.note_id, self.new_text = note_id, text
+        self.old = ""
+
+    def apply(self) -> None:
+        self.old = self.machine.set_note_text(self.note_id, self.new_text)
+
+    def revert(self) -> None:
+        self.machine.set_note_text(self.note_id, self.old)
+
+    def change(self) -> Change:
+        return Change(view={self.note_id})
+
+
+class SetNoteBoxCommand(EditCommand):
+    """Move or resize a note; one drag (one ``merge_key``) is one undo step."""
+
+    ID = 1003
+
+    def __init__(self, document: Document, note_id: str,
+                 box: tuple[float, float, float, float], text: str = "Move note",
+                 merge_key: object = None) -> None:
+        super().__init__(document, text)
+        self.note_id, self.box, self.merge_key = note_id, box, merge_key
+        self.old: tuple[float, float, float, float] | None = None
+
+    def apply(self) -> None:
+        old = self.machine.set_note_box(self.note_id, *self.box)
+        if self.old is None:
+            self.old = old
+
+    def revert(self) -> None:
+        assert self.old is not None
+        self.machine.set_note_box(self.note_id, *self.old)
+
+    def change(self) -> Change:
+        return Change(view={self.note_id})
+
+    def id(self) -> int:
+        return self.ID
+
+    def mergeWith(self, other: QUndoCommand) -> bool:
+        if (not isinstance(other, SetNoteBoxCommand) or self.merge_key is None
+                or other.merge_key != self.merge_key or other.note_id != self.note_id):
+            return False
+        self.box = other.box
+        return True
 
 
 # ---- the machine -------------------------------------------------------------------------

@@ -23,7 +23,7 @@ from fsc.designer.commands import Change, EditCommand
 from fsc.designer.included import DESIGNS, IncludeCache, Preview, include_path, preview
 from fsc.diagnostics import Diagnostic
 from fsc.errors import FscError, ModelError
-from fsc.model import Action, Machine, Param, State, Transition
+from fsc.model import Action, Machine, Note, Param, State, Transition
 
 if TYPE_CHECKING:
     from fsc.platform.profile import Profile
@@ -208,13 +208,16 @@ class Document(QObject):
             self._selection = ids
             self.selectionChanged.emit()
 
-    def kind_of(self, element_id: str) -> Literal["state", "transition", "machine"] | None:
+    def kind_of(self, element_id: str
+                ) -> Literal["state", "transition", "note", "machine"] | None:
         if element_id == "":
             return "machine"
         if self.machine.find_state(element_id) is not None:
             return "state"
         if self.machine.find_transition(element_id) is not None:
             return "transition"
+        if self.machine.find_note(element_id) is not None:
+            return "note"
         return None
 
     # ---- the command plumbing ------------------------------------------------------------
@@ -264,9 +267,12 @@ class Document(QObject):
                       if not any(a.id in states for a in self.machine.ancestors(i)[:-1])]
         transitions = [i for i in ids if kinds[i] == "transition"
                        and self.machine.transition(i)[0].id not in inside]
-        if not top_states and not transitions:
+        notes = [i for i in ids if kinds[i] == "note"]
+        if not top_states and not transitions and not notes:
             return
         macro = cmd.StepMacroCommand(self, "Delete" if len(ids) != 1 else f"Delete {ids[0]}")
+        for n in notes:
+            macro.add(cmd.RemoveNoteCommand(self, n))
         for t in transitions:
             macro.add(cmd.RemoveTransitionCommand(self, t))
         for s in top_states:
@@ -405,6 +411,36 @@ class Document(QObject):
         """The step order (SPEC section 8.4); None: not written (act-decide)."""
         if order != self.machine.order:
             self._push(cmd.SetOrderCommand(self, order))
+
+    # ---- edits: view data (colours, collapsed composites, notes) ---------------------------
+
+    def set_state_color(self, state_ids: list[str], color: str | None) -> None:
+        """Draw states in ``color`` (``#rrggbb``; None: the default colours), one undo step."""
+        changed = [i for i in state_ids if self.machine.state(i).color != color]
+        if changed:
+            self._push(cmd.SetStateColorCommand(self, changed, color))
+
+    def set_collapsed(self, state_id: str, collapsed: bool) -> None:
+        """Draw a composite closed (its children hidden) or open (one undo step)."""
+        if self.machine.state(state_id).collapsed != collapsed:
+            self._push(cmd.SetCollapsedCommand(self, state_id, collapsed))
+
+    def add_note(self, x: float, y: float, text: str = "") -> str:
+        """Put a note centred at (x, y) on the canvas; returns its id."""
+        note = Note(self.machine.unique_id("Note"), text, float(x), float(y))
+        self._push(cmd.AddNoteCommand(self, note))
+        return note.id
+
+    def set_note_text(self, note_id: str, text: str) -> None:
+        if self.machine.note(note_id).text != text:
+            self._push(cmd.SetNoteTextCommand(self, note_id, text))
+
+    def set_note_box(self, note_id: str, box: tuple[float, float, float, float],
+                     text: str = "Move note", merge_key: object = None) -> None:
+        """Move or resize a note (centre x, y and size w, h); one ``merge_key``, one undo."""
+        note = self.machine.note(note_id)
+        if (note.x, note.y, note.w, note.h) != tuple(box):
+            self._push(cmd.SetNoteBoxCommand(self, note_id, box, text, merge_key))
 
     # ---- edits: the machine --------------------------------------------------------------
 

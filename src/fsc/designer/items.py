@@ -134,6 +134,10 @@ class StateItem(QGraphicsItem):
         self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self._size = (STATE_MIN_W, TITLE_H)
         self._composite = False
+        self._collapsed = 0
+        """A collapsed composite: how many states it hides (0: not collapsed)."""
+        self._fills: tuple[QColor, QColor, QColor] | None = None
+        """The state's own colour: (body, container body, title bar); None: the defaults."""
         self._initial = False
         self._actions: list[str] = []
         self.signature: tuple | None = None
@@ -161,7 +165,10 @@ class StateItem(QGraphicsItem):
         rect = scene.state_rect(self.element_id)
         self.prepareGeometryChange()
         self._size = (rect.width(), rect.height())
-        self._composite = state.is_composite
+        closed = state.collapsed and state.is_composite
+        self._composite = state.is_composite and not closed
+        self._collapsed = sum(1 for _ in state.walk()) - 1 if closed else 0
+        self._fills = color_fills(state.color)
         self._initial = scene.is_initial(self.element_id)
         self._actions = [action_text(a) for a in state.actions]
         self._include = scene.include_preview(self.element_id) if state.is_include else None
@@ -172,6 +179,8 @@ class StateItem(QGraphicsItem):
 
     def _tooltip(self) -> str:
         lines = [self.element_id]
+        if self._collapsed:
+            lines.append(f"collapsed: {self._collapsed} states inside (double-click opens it)")
         if self._actions:
             lines.append("actions: " + ", ".join(self._actions))
         if self._include is not None:
@@ -232,15 +241,17 @@ class StateItem(QGraphicsItem):
         selected = self.isSelected()
         active = self.run_mark == "active"
         border = SELECTED if selected else ACTIVE if active else STATE_PEN
+        state_fill, composite_fill, title_fill = self._fills or (STATE_FILL, COMPOSITE_FILL,
+                                                                 TITLE_FILL)
         if lod < SIMPLE_BELOW:
             # a design seen whole: a box a few pixels wide, its text would be a smudge
             painter.setPen(QPen(border, 0))
-            fill = ACTIVE_FILL if active else (COMPOSITE_FILL if self._composite
-                                               else STATE_FILL)
+            fill = ACTIVE_FILL if active else (composite_fill if self._composite
+                                               else state_fill)
             painter.setBrush(fill)
             painter.drawRect(box)
             if self._composite:
-                painter.fillRect(self.title_rect(), TITLE_FILL)
+                painter.fillRect(self.title_rect(), title_fill)
             return
         # the active leaf: a green box with a thick border; the active states around it: a
         # dashed green border only, so the leaf stands out (and both differ from the orange
@@ -253,21 +264,31 @@ class StateItem(QGraphicsItem):
         if self._include is not None:
             self._paint_include(painter, box, pen, leaf)
         elif self._composite:
-            painter.setBrush(ACTIVE_FILL if leaf else COMPOSITE_FILL)
+            painter.setBrush(ACTIVE_FILL if leaf else composite_fill)
             painter.drawRoundedRect(box, 8, 8)
             title = QPainterPath()
             title.addRoundedRect(self.title_rect(), 8, 8)
-            painter.fillPath(title, TITLE_FILL)
+            painter.fillPath(title, title_fill)
             painter.drawLine(QPointF(0, TITLE_H), QPointF(box.width(), TITLE_H))
             # resize handle: three short diagonal strokes in the corner
             painter.setPen(QPen(STATE_PEN, 1))
             w, h = self._size
             for d in (3.0, 6.0, 9.0):
                 painter.drawLine(QPointF(w - d, h - 2), QPointF(w - 2, h - d))
+        elif self._collapsed:
+            # a closed container: a box with a second border inside (more is in there)
+            painter.setBrush(ACTIVE_FILL if active else composite_fill)
+            painter.drawRoundedRect(box, 8, 8)
+            title = QPainterPath()
+            title.addRoundedRect(self.title_rect(), 8, 8)
+            painter.fillPath(title, title_fill)
+            painter.setBrush(Qt.BrushStyle.NoBrush)
+            painter.drawRoundedRect(box.adjusted(3.5, 3.5, -3.5, -3.5), 6, 6)
         else:
-            painter.setBrush(ACTIVE_FILL if active else STATE_FILL)
+            painter.setBrush(ACTIVE_FILL if active else state_fill)
             painter.drawRoundedRect(box, 10, 10)
-        painter.setPen(TEXT)
+        painter.setPen(text_on(title_fill if self._composite or self._collapsed
+                               else state_fill))
         painter.setFont(TITLE_FONT)
         title_box = self.title_rect().adjusted(8, 0, -8, 0)
         if self._composite and self._actions:
@@ -295,8 +316,10 @@ class StateItem(QGraphicsItem):
         if lod < FAR_OUT / 2:
             return  # action lines would be unreadable
         painter.setFont(SMALL_FONT)
-        painter.setPen(ACTION_TEXT)
+        painter.setPen(ACTION_TEXT if self._fills is None else text_on(state_fill))
         lines = _action_lines(self._actions)
+        if self._collapsed:
+            lines = _collapsed_lines(self._actions, self._collapsed)
         if lines and not self._composite:
             y = TITLE_H - 4
             for line in lines:
@@ -397,6 +420,39 @@ def _action_lines(actions: list[str]) -> list[str]:
     return actions[:MAX_ACTION_LINES - 1] + [f"+{len(actions) - MAX_ACTION_LINES + 1} more"]
 
 
+def _collapsed_lines(actions: list[str], inside: int) -> list[str]:
+    shown = _action_lines(actions)[:MAX_ACTION_LINES - 1]
+    return shown + [f"\u25b8 {inside} state{'s' if inside != 1 else ''} inside"]
+
+
+def collapsed_size(state) -> tuple[float, float]:
+    """Size of a collapsed composite's box: its id, its own actions, a line saying how many
+    states it hides."""
+    title = QFontMetricsF(TITLE_FONT)
+    small = QFontMetricsF(SMALL_FONT)
+    lines = _collapsed_lines([action_text(a) for a in state.actions],
+                             sum(1 for _ in state.walk()) - 1)
+    width = max([title.horizontalAdvance(state.id) + 36]
+                + [small.horizontalAdvance(line) + 28 for line in lines] + [STATE_MIN_W])
+    return snap(width + GRID / 2), TITLE_H + 12 + ACTION_H * len(lines)
+
+
+def color_fills(color: str | None) -> tuple[QColor, QColor, QColor] | None:
+    """The fills a state of colour ``color`` is drawn with: (body of a plain state, body of
+    a container, title bar); a container's body is paler so its children stand out."""
+    if color is None:
+        return None
+    base = QColor(color)
+    pale = QColor(base)
+    pale.setAlphaF(0.35)
+    return base, pale, base.darker(112)
+
+
+def text_on(fill: QColor) -> QColor:
+    """Dark text on a light fill, white on a dark one."""
+    return TEXT if fill.lightnessF() > 0.45 or fill.alphaF() < 0.5 else QColor("white")
+
+
 def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, float]:
     """Size of an atomic state's box: wide enough for its id and actions."""
     title = metrics or QFontMetricsF(TITLE_FONT)
@@ -464,9 +520,11 @@ class TransitionItem(QGraphicsItem):
     def sync(self, scene: DiagramScene) -> None:
         self.signature = None  # as for states: only a reconcile vouches for the signature
         source, transition, priority, lane, lanes = scene.transition_info(self.element_id)
-        depth = scene.depth(source.id)
+        # an end hidden in a collapsed composite is drawn on that box
+        source_id = scene.shown_id(source.id)
+        depth = scene.depth(source_id)
         if transition.target is not None and scene.has_state(transition.target):
-            depth = max(depth, scene.depth(transition.target))
+            depth = max(depth, scene.depth(scene.shown_id(transition.target)))
         self._base_z = depth * 10.0 - 5.0
         self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
         self.prepareGeometryChange()
@@ -474,18 +532,18 @@ class TransitionItem(QGraphicsItem):
         self._label = scene.arrow_label(transition, priority)
         dangling = transition.target is not None and not scene.has_state(transition.target)
         self._targetless = transition.target is None or dangling
-        a = scene.state_rect(source.id)
-        target = transition.target
+        a = scene.state_rect(source_id)
+        target = None if self._targetless else scene.shown_id(transition.target or "")
         start: QPointF | None
         end: QPointF | None
         ctrl: QPointF | None
         if self._targetless or target is None:  # (a None target is targetless)
             start, end, ctrl = _stub(a, lane)
-        elif target == source.id:
+        elif target == source_id:
             start, end, ctrl = None, None, None
         else:
             b = scene.state_rect(target)
-            start, end, ctrl = _edge(a, b, lane, lanes, source.id < target)
+            start, end, ctrl = _edge(a, b, lane, lanes, source_id < target)
         path = QPainterPath()
         self._line = None
         if start is None:

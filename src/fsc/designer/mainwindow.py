@@ -34,7 +34,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from fsc.designer import canvas_menu, help_menu
+from fsc.designer import canvas_menu, help_menu, presentation, printing
 from fsc.designer.design_menu import DESIGN_ACTIONS, DESIGN_MENU, DESIGN_TOOLBAR
 from fsc.designer.disk_stamp import DiskStamp, changed_since
 from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
@@ -112,6 +112,8 @@ class MainWindow(QMainWindow):
         self.scene.stateActivated.connect(self.edit_actions)
         self.scene.includeActivated.connect(self.open_included)
         canvas_menu.install(self)  # right-click menus, View > Arrow Labels
+        presentation.install(self)  # Edit > Add Note, View > Collapse or Expand
+        printing.install(self)  # File > Print…
         help_menu.install(self)
         # a click (no drag) on the toolbox's State adds one where the user is looking
         self.toolbox.state_button.clicked.connect(

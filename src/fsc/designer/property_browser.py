@@ -3,8 +3,8 @@
 A form per kind of element, on a stacked widget:
 
 - state: id, initial, parent (a choice: moving it there places it inside), actions (the
-  Action Selector edits them), position, size
-  (composite states);
+  Action Selector edits them), position, size (composite states), colour (a colour dialog;
+  Default puts the standard colours back);
 - transition: id, source, target (a choice of states, or none), condition (the Code Editor
   edits it), priority with up/down buttons;
 - machine: name, platform, constants (add, edit, remove).
@@ -24,9 +24,11 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, cast
 
 from PySide6.QtCore import QEvent, QRectF, Qt
+from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QCheckBox,
+    QColorDialog,
     QDoubleSpinBox,
     QFormLayout,
     QHBoxLayout,
@@ -77,6 +79,10 @@ def _form(page: QWidget) -> QFormLayout:
     return form
 
 
+def _text_for(color: str) -> str:
+    return "#1b1f23" if QColor(color).lightnessF() > 0.45 else "white"
+
+
 def _row(*widgets: QWidget) -> QWidget:
     box = QWidget()
     layout = QHBoxLayout(box)
@@ -107,6 +113,8 @@ class PropertyBrowser(QWidget):
         goes (the window gives the scene's :meth:`~DiagramScene.spot_for`); None: it stays."""
         self._filling = False
         self._target_choices: list[str] | None = None
+        self.color_dialog: QColorDialog | None = None
+        """The open colour dialog (non-modal: the canvas stays usable), if any."""
 
         self.title = QLabel()
         self.title.setObjectName("propertyTitle")
@@ -185,6 +193,12 @@ class PropertyBrowser(QWidget):
         self.state_overrides.verticalHeader().hide()
         self.state_overrides.setMaximumHeight(110)
         self.state_overrides_label = QLabel("Overrides:")
+        self.state_color = QPushButton()
+        self.state_color.setObjectName("stateColor")
+        self.state_color.setToolTip("The colour the state is drawn in (one undo step)")
+        self.state_color_reset = QToolButton()
+        self.state_color_reset.setText("Default")
+        self.state_color_reset.setToolTip("Draw the state in the standard colours again")
         form.addRow("Id:", self.state_id)
         form.addRow("", self.state_initial)
         form.addRow("Parent:", self.state_parent)
@@ -192,6 +206,7 @@ class PropertyBrowser(QWidget):
         form.addRow("", self.edit_actions_button)
         form.addRow("Position:", _row(QLabel("x"), self.state_x, QLabel("y"), self.state_y))
         form.addRow(self.state_size_label, self.state_size)
+        form.addRow("Colour:", _row(self.state_color, self.state_color_reset))
         form.addRow("Reuses design:", self.state_src)
         form.addRow(self.state_overrides_label, self.state_overrides)
         self.stack.addWidget(self.state_page)
@@ -202,6 +217,9 @@ class PropertyBrowser(QWidget):
         self.state_initial.toggled.connect(self._initial_toggled)
         self.state_parent.committed.connect(self._parent_chosen)
         self.edit_actions_button.clicked.connect(self.open_action_selector)
+        self.state_color.clicked.connect(lambda: self.choose_color([self.element_id]))
+        self.state_color_reset.clicked.connect(
+            lambda: self._apply(self._doc().set_state_color, [self.element_id], None))
         for spin in (self.state_x, self.state_y):
             spin.editingFinished.connect(self._position_edited)
         for spin in (self.state_w, self.state_h):
@@ -372,6 +390,11 @@ class PropertyBrowser(QWidget):
         self.state_size.setVisible(composite)
         self.state_w.setValue(state.w or 0.0)
         self.state_h.setValue(state.h or 0.0)
+        color = state.color
+        self.state_color.setText(color or "default")
+        self.state_color.setStyleSheet(
+            f"background-color: {color}; color: {_text_for(color)};" if color else "")
+        self.state_color_reset.setEnabled(color is not None)
         self.state_src.setText(state.src or "")
         self.state_src.setEnabled(not state.children)  # its contents would be the file's
         self._fill_overrides(document, state)
@@ -461,6 +484,24 @@ class PropertyBrowser(QWidget):
         self.stack.setCurrentWidget(self.machine_page)
 
     # ---- applying edits ------------------------------------------------------------------
+
+    def _doc(self) -> Document:
+        assert self.document is not None
+        return self.document
+
+    def choose_color(self, state_ids: list[str]) -> QColorDialog:
+        """Open the colour dialog for ``state_ids``; its OK colours them (one undo step)."""
+        if self.color_dialog is not None:
+            self.color_dialog.close()
+        current = self._doc().machine.state(state_ids[0]).color
+        dialog = self.color_dialog = QColorDialog(QColor(current or "#eaf2fb"), self)
+        dialog.setObjectName("stateColorDialog")
+        dialog.setWindowTitle(f"Colour of {', '.join(state_ids)}")
+        dialog.setOption(QColorDialog.ColorDialogOption.DontUseNativeDialog)
+        dialog.colorSelected.connect(
+            lambda c: self._apply(self._doc().set_state_color, state_ids, c.name()))
+        dialog.open()
+        return dialog
 
     def _apply(self, edit, *args, **kwargs) -> bool:
         """Run one document edit; on refusal show why and put the form back."""

@@ -55,9 +55,11 @@ from fsc.designer.items import (
     StateItem,
     TransitionItem,
     action_text,
+    collapsed_size,
     snap,
     state_size,
 )
+from fsc.designer.notes import NoteItem, NoteLayer
 from fsc.errors import FscError, ModelError
 from fsc.model import State, Transition
 
@@ -210,6 +212,8 @@ class DiagramScene(QGraphicsScene):
         self.transition_items: dict[str, TransitionItem] = {}
         self._states: dict[str, State] = {}
         self._parent: dict[str, str | None] = {}
+        self._shown_as: dict[str, str] = {}
+        """State id -> the collapsed composite it is drawn as (hidden states only)."""
         self._depth: dict[str, int] = {}
         self._z_of: dict[str, float] = {}
         self._rects: dict[str, QRectF] = {}
@@ -235,6 +239,7 @@ class DiagramScene(QGraphicsScene):
         self._pending_source: str | None = None
         self._rubber_line: QGraphicsLineItem | None = None
         self._editor: RenameEditor | None = None
+        self.notes = NoteLayer(self)
         self.setSceneRect(DEFAULT_RECT)
         self.selectionChanged.connect(self._scene_selection_changed)
         self.set_document(document)
@@ -318,6 +323,23 @@ class DiagramScene(QGraphicsScene):
     def depth(self, state_id: str) -> int:
         return self._depth[state_id]
 
+    def shown_id(self, state_id: str) -> str:
+        """The state drawn for ``state_id``: itself, or the collapsed composite hiding it
+        (arrows to and from hidden states end on that box)."""
+        return self._shown_as.get(state_id, state_id)
+
+    def is_hidden(self, state_id: str) -> bool:
+        return state_id in self._shown_as
+
+    def _arrow_hidden(self, source: State, transition: Transition) -> bool:
+        """An arrow inside a collapsed composite (both ends hidden in the same box, or a
+        stub of a hidden state) is not drawn."""
+        if source.id not in self._shown_as:
+            return False
+        target = transition.target
+        return target is None or target not in self._states or \
+            self.shown_id(target) == self._shown_as[source.id]
+
     def parent_id(self, state_id: str) -> str | None:
         return self._parent[state_id]
 
@@ -369,33 +391,40 @@ class DiagramScene(QGraphicsScene):
     def _index_states(self) -> None:
         self._states.clear()
         self._parent.clear()
+        self._shown_as.clear()
         self._depth.clear()
         self._z_of.clear()
 
-        def visit(states: list[State], parent: str | None, depth: int) -> None:
+        def visit(states: list[State], parent: str | None, depth: int,
+                  hidden_by: str | None) -> None:
             for s in states:
                 self._states[s.id] = s
                 self._parent[s.id] = parent
                 self._depth[s.id] = depth
                 self._z_of[s.id] = depth * 10.0  # the z value its item is drawn at
-                visit(s.children, s.id, depth + 1)
+                if hidden_by is not None:
+                    self._shown_as[s.id] = hidden_by
+                closed = hidden_by or (s.id if s.collapsed and s.children else None)
+                visit(s.children, s.id, depth + 1, closed)
 
-        visit(self._doc.machine.states, None, 0)
+        visit(self._doc.machine.states, None, 0, None)
 
     def _index_transitions(self) -> None:
         self._trans.clear()
         self._adjacent = defaultdict(set)
         groups: dict[tuple, list[tuple[State, Transition, int]]] = defaultdict(list)
+        shown = self._shown_as
         for s in self._states.values():
+            here = shown.get(s.id, s.id)  # arrows of hidden states leave the collapsed box
             for i, t in enumerate(s.transitions):
                 if t.target is None or t.target not in self._states:
                     # targetless, or a target that does not exist (the checker reports it):
                     # drawn as a stub, so it can still be selected and fixed
-                    key: tuple = ("stub", s.id)
-                elif t.target == s.id:
-                    key = ("loop", s.id)
+                    key: tuple = ("stub", here)
+                elif (there := shown.get(t.target, t.target)) == here:
+                    key = ("loop", here)
                 else:
-                    key = ("pair", *sorted((s.id, t.target)))
+                    key = ("pair", *sorted((here, there)))
                 groups[key].append((s, t, i))
                 self._adjacent[s.id].add(t.id)
                 if t.target in self._states:
@@ -417,26 +446,37 @@ class DiagramScene(QGraphicsScene):
 
     def _layout(self, state: State) -> QRectF:
         """Compute (and store) the box of a state and, first, of its children."""
-        if state.children:
-            child_rects = [self._layout(c) for c in state.children]
-            if state.w is not None and state.h is not None:
-                w, h = state.w, state.h
-            else:
-                # drawn to fit: around its children with a margin and room for the title,
-                # growing only on the side a child went (not evenly around its centre, which
-                # crowded the neighbours)
-                left = min(r.left() for r in child_rects) - COMPOSITE_MARGIN
-                right = max(r.right() for r in child_rects) + COMPOSITE_MARGIN
-                top = min(r.top() for r in child_rects) - TITLE_H - COMPOSITE_MARGIN
-                bottom = max(r.bottom() for r in child_rects) + COMPOSITE_MARGIN
-                w = max(COMPOSITE_MIN[0], right - left)
-                h = max(COMPOSITE_MIN[1], bottom - top)
-                rect = QRectF((left + right - w) / 2, (top + bottom - h) / 2, w, h)
-                self._rects[state.id] = rect
-                return rect
-        else:
+        if not state.children:
             w, h = state_size(state)
-        rect = QRectF(state.x - w / 2, state.y - h / 2, w, h)
+            rect = self._rects[state.id] = QRectF(state.x - w / 2, state.y - h / 2, w, h)
+            return rect
+        child_rects = [self._layout(c) for c in state.children]
+        if state.w is not None and state.h is not None:
+            rect = QRectF(state.x - state.w / 2, state.y - state.h / 2, state.w, state.h)
+            # children a file puts on the title bar: the title is drawn above them (the
+            # container grows upwards by as much), not hidden under them; the children stay
+            # where the file has them, so what is drawn is what a drag or the file says
+            title = QRectF(rect.left(), rect.top(), rect.width(), TITLE_H)
+            on_title = [r.top() for r in child_rects if r.intersects(title)]
+            if on_title:
+                rect.setTop(min(on_title) - TITLE_H - GRID)
+        else:
+            # drawn to fit: around its children with a margin and room for the title,
+            # growing only on the side a child went (not evenly around its centre, which
+            # crowded the neighbours)
+            left = min(r.left() for r in child_rects) - COMPOSITE_MARGIN
+            right = max(r.right() for r in child_rects) + COMPOSITE_MARGIN
+            top = min(r.top() for r in child_rects) - TITLE_H - COMPOSITE_MARGIN
+            bottom = max(r.bottom() for r in child_rects) + COMPOSITE_MARGIN
+            w = max(COMPOSITE_MIN[0], right - left)
+            h = max(COMPOSITE_MIN[1], bottom - top)
+            rect = QRectF((left + right - w) / 2, (top + bottom - h) / 2, w, h)
+        if state.collapsed:
+            # a closed box where the open container's centre is; the children keep their
+            # places (hidden) for when it is opened again
+            w, h = collapsed_size(state)
+            centre = rect.center()
+            rect = QRectF(centre.x() - w / 2, centre.y() - h / 2, w, h)
         self._rects[state.id] = rect
         return rect
 
@@ -462,7 +502,8 @@ class DiagramScene(QGraphicsScene):
             self._layout(s)
         self._state_grid.clear()
         for state_id, rect in self._rects.items():
-            self._state_grid.put(state_id, rect)
+            if state_id not in self._shown_as:
+                self._state_grid.put(state_id, rect)
         self._index_transitions()
         for state_id in [i for i in self.state_items if i not in self._states]:
             self.removeItem(self.state_items.pop(state_id))
@@ -482,10 +523,12 @@ class DiagramScene(QGraphicsScene):
 
         for done, (state_id, state) in enumerate(self._states.items()):
             tell(done)
+            hidden = state_id in self._shown_as
             signatures[state_id] = sig = (self._rects[state_id].getRect(), state.is_composite,
                                           self.is_initial(state_id),
                                           tuple(action_text(a) for a in state.actions),
-                                          self._depth[state_id])
+                                          self._depth[state_id], state.color,
+                                          state.collapsed, hidden)
             item = self.state_items.get(state_id)
             if item is None:
                 item = self.state_items[state_id] = StateItem(state_id)
@@ -495,13 +538,16 @@ class DiagramScene(QGraphicsScene):
             elif item.signature == sig:
                 continue
             item.sync(self)
+            item.setVisible(not hidden)
             item.signature = sig
         for done, (tid, (source, t, priority, lane, lanes)) in enumerate(self._trans.items(),
                                                                         len(self._states)):
             tell(done)
             target_sig = signatures.get(t.target) if t.target is not None else None
             arrow_sig = (signatures[source.id], target_sig, t.target, t.cond, priority,
-                         lane, lanes)
+                         lane, lanes, self.shown_id(source.id),
+                         None if t.target is None or target_sig is None
+                         else self.shown_id(t.target))
             arrow = self.transition_items.get(tid)
             if arrow is None:
                 arrow = self.transition_items[tid] = TransitionItem(tid)
@@ -511,7 +557,9 @@ class DiagramScene(QGraphicsScene):
             elif arrow.signature == arrow_sig:
                 continue
             arrow.sync(self)
+            arrow.setVisible(not self._arrow_hidden(source, t))
             arrow.signature = arrow_sig
+        self.notes.sync()
 
     def _fit_scene_rect(self, ids=None, reset: bool = False) -> None:
         """Make room on the canvas for every state (or the given ones), with a margin."""
@@ -525,9 +573,11 @@ class DiagramScene(QGraphicsScene):
             self.setSceneRect(grown)
 
     def _model_changed(self, change) -> None:
-        if change.structure:
-            self.reconcile()
+        if change.structure or change.view & self._states.keys():
+            self.reconcile()  # (a colour or a collapse: only the items concerned are redrawn)
             return
+        if change.view:
+            self.notes.sync()
         state_ids = {i for i in change.geometry | change.content if i in self._states}
         transition_ids = {i for i in change.content if i in self._trans}
         if transition_ids:
@@ -556,7 +606,10 @@ class DiagramScene(QGraphicsScene):
         shift: dict[str, tuple[float, float] | None] = {}
         for state_id in touched:
             old, new = before[state_id], self._rects[state_id]
-            self._state_grid.put(state_id, new)
+            if state_id in self._shown_as:
+                self._state_grid.discard(state_id)
+            else:
+                self._state_grid.put(state_id, new)
             item = self.state_items[state_id]
             if old.size() == new.size() and state_id not in redraw:
                 shift[state_id] = (new.left() - old.left(), new.top() - old.top())
@@ -623,9 +676,9 @@ class DiagramScene(QGraphicsScene):
 
     def contextMenuEvent(self, event: QGraphicsSceneContextMenuEvent) -> None:
         pos = event.scenePos()
-        top = next((i for i in self.items(pos) if isinstance(i, (StateItem, TransitionItem))),
-                   None)
-        if isinstance(top, TransitionItem):
+        top = next((i for i in self.items(pos)
+                    if isinstance(i, (StateItem, TransitionItem, NoteItem))), None)
+        if isinstance(top, (TransitionItem, NoteItem)):
             element = top.element_id
         else:
             item = self.state_item_at(pos)
@@ -659,7 +712,7 @@ class DiagramScene(QGraphicsScene):
             return
         self._lift_selected_arrows()
         ids = [item.element_id for item in self.selectedItems()
-               if isinstance(item, (StateItem, TransitionItem))]
+               if isinstance(item, (StateItem, TransitionItem, NoteItem))]
         # keep the document's order for what stays selected, then the new ones
         current = self.document.selected_ids()
         ordered = [i for i in current if i in ids] + [i for i in ids if i not in current]
@@ -675,7 +728,7 @@ class DiagramScene(QGraphicsScene):
         wanted = set(self._doc.selected_ids())
         self._syncing_selection = True
         try:
-            for items in (self.state_items, self.transition_items):
+            for items in (self.state_items, self.transition_items, self.notes.items):
                 for element_id, item in items.items():
                     selected = element_id in wanted
                     if item.isSelected() != selected:
@@ -698,8 +751,9 @@ class DiagramScene(QGraphicsScene):
     def select_all(self) -> None:
         """Select every state (the transitions among them go along with a copy, a delete or
         a move; selecting them too would lift every arrow over the states)."""
-        self._doc.select(list(self._states))
-        self.message.emit(f"Selected {len(self._states)} states")
+        shown = [i for i in self._states if i not in self._shown_as]
+        self._doc.select(shown)
+        self.message.emit(f"Selected {len(shown)} states")
 
     def _zoom(self) -> float:
         views = self.views()
@@ -734,7 +788,9 @@ class DiagramScene(QGraphicsScene):
         """The innermost composite state holding ``pos``, other than the excluded ones."""
         best: str | None = None
         for state_id, rect in self._rects.items():
-            if state_id in exclude or not self._states[state_id].is_composite:
+            state = self._states[state_id]
+            if state_id in exclude or not state.is_composite or state.collapsed \
+                    or state_id in self._shown_as:
                 continue
             if rect.contains(pos) and (best is None or self._depth[state_id] > self._depth[best]):
                 best = state_id
@@ -767,6 +823,8 @@ class DiagramScene(QGraphicsScene):
             return
         if event.button() != Qt.MouseButton.LeftButton:
             super().mousePressEvent(event)
+            return
+        if self._pending_source is None and self.notes.press(event):
             return
         pos = event.scenePos()
         item = self.state_item_at(pos)
@@ -832,6 +890,8 @@ class DiagramScene(QGraphicsScene):
             self._doc.interacting = True
 
     def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        if self.notes.move(event):
+            return
         g = self._gesture
         pos = event.scenePos()
         if g is None:
@@ -867,6 +927,8 @@ class DiagramScene(QGraphicsScene):
 
     def mouseReleaseEvent(self, event: QGraphicsSceneMouseEvent) -> None:
         self._doc.interacting = False
+        if self.notes.release(event):
+            return
         g = self._gesture
         if g is None:
             super().mouseReleaseEvent(event)
@@ -897,6 +959,8 @@ class DiagramScene(QGraphicsScene):
         event.accept()
 
     def mouseDoubleClickEvent(self, event: QGraphicsSceneMouseEvent) -> None:
+        if self.notes.double_click(event):
+            return
         pos = event.scenePos()
         # the topmost state or arrow: an arrow that runs under a state does not take the
         # double-click meant for the state
@@ -913,6 +977,11 @@ class DiagramScene(QGraphicsScene):
         if item is not None and self._states[item.element_id].is_include \
                 and item.mapFromScene(pos).y() > TITLE_H:
             self.includeActivated.emit(item.element_id)  # its contents are another file's
+            event.accept()
+            return
+        if item is not None and self._states[item.element_id].collapsed \
+                and item.mapFromScene(pos).y() > TITLE_H:
+            self._doc.set_collapsed(item.element_id, False)  # open it where it is
             event.accept()
             return
         if item is not None:
@@ -1076,6 +1145,9 @@ class DiagramScene(QGraphicsScene):
         if under is not None and not self._states[under.element_id].is_composite:
             return None, (f"Cannot drop onto {under.element_id}: only a composite state "
                           "takes states inside it")
+        if under is not None and self._states[under.element_id].collapsed:
+            return None, (f"Cannot drop into {under.element_id} while it is collapsed: "
+                          "expand it first")
         container = under.element_id if under is not None else None
         for state_id in g["origins"]:
             old = self._parent[state_id]
@@ -1273,6 +1345,9 @@ class DiagramScene(QGraphicsScene):
         """Add a state at ``pos`` (snapped); inside a state, as its child."""
         container = self.state_item_at(pos)
         parent_id = container.element_id if container is not None else None
+        if parent_id is not None and self._states[parent_id].collapsed:
+            self.message.emit(f"{parent_id} is collapsed: expand it to add a state inside")
+            return None
         x, y = snap(pos.x()), snap(pos.y())
         if parent_id is not None:
             # not under the container's title bar
@@ -1328,8 +1403,11 @@ class DiagramScene(QGraphicsScene):
     def items_rect(self) -> QRectF:
         """The bounding box of the diagram (states and transitions), for fit and export."""
         rect = QRectF()
-        for item in itertools.chain(self.state_items.values(), self.transition_items.values()):
-            rect = rect.united(item.sceneBoundingRect())
+        for item in itertools.chain[QGraphicsItem](self.state_items.values(),
+                                                   self.transition_items.values(),
+                                                   self.notes.items.values()):
+            if item.isVisible():
+                rect = rect.united(item.sceneBoundingRect())
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
