@@ -498,6 +498,8 @@ class TransitionItem(QGraphicsItem):
         self._shape: QPainterPath | None = None
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
+        self._wavy: QPainterPath | None = None
+        """The arrow's curve as a wavy line (an error on it), made on first paint."""
         self.signature: tuple | None = None
         self.marks: tuple = ()
         """The diagnostics about this transition (the scene sets them): colour, dashes, a
@@ -560,6 +562,7 @@ class TransitionItem(QGraphicsItem):
             tangent_from = ctrl
             label_at = start * 0.25 + ctrl * 0.5 + end * 0.25
         self._path = path
+        self._wavy = None
         self._arrow = _arrow_head(tangent_from, end) if not self._targetless else QPolygonF()
         metrics = QFontMetricsF(SMALL_FONT)
         w = metrics.horizontalAdvance(self._label) + 8
@@ -662,7 +665,12 @@ class TransitionItem(QGraphicsItem):
             pen.setStyle(Qt.PenStyle.DotLine)  # it can never be taken
         painter.setPen(pen)
         painter.setBrush(Qt.BrushStyle.NoBrush)
-        if self._line is not None:
+        if problem is ERROR_MARK and not self.isSelected() and lod >= FAR_OUT:
+            # an error: a wavy line as under a misspelt word, not only a colour
+            if self._wavy is None:
+                self._wavy = wavy(self._path, end_gap=ARROW_SIZE)
+            painter.drawPath(self._wavy)
+        elif self._line is not None:
             painter.drawLine(self._line)
         else:
             painter.drawPath(self._path)
@@ -818,7 +826,37 @@ def _stub(a: QRectF, lane: int) -> tuple[QPointF, QPointF, QPointF]:
     return start, end, ctrl
 
 
-def _arrow_head(tail: QPointF, tip: QPointF, size: float = 10.0) -> QPolygonF:
+WAVE_LENGTH = 9.0
+WAVE_HEIGHT = 2.6
+ARROW_SIZE = 10.0
+
+
+def wavy(path: QPainterPath, wave: float = WAVE_LENGTH, height: float = WAVE_HEIGHT,
+         end_gap: float = 0.0) -> QPainterPath:
+    """``path`` drawn as a wave of about ``wave`` long and ``height`` high on either side,
+    a whole number of waves so both ends stay on the curve; the last ``end_gap`` (under the
+    arrow head) is straight."""
+    length = path.length()
+    out = QPainterPath(path.pointAtPercent(0.0))
+    waved = max(0.0, length - end_gap)
+    if waved < wave:
+        return QPainterPath(path)
+    waves = max(1, round(waved / wave))
+    steps = waves * 8  # eight points a wave: smooth at the size arrows are drawn
+    for i in range(1, steps + 1):
+        along = waved * i / steps
+        t = path.percentAtLength(along)
+        at = path.pointAtPercent(t)
+        angle = math.radians(path.angleAtPercent(t))
+        side = height * math.sin(2.0 * math.pi * i / 8)
+        # the normal of the direction (cos a, -sin a) in the canvas's y-down coordinates
+        out.lineTo(at.x() + math.sin(angle) * side, at.y() + math.cos(angle) * side)
+    if end_gap > 0.0:
+        out.lineTo(path.pointAtPercent(1.0))
+    return out
+
+
+def _arrow_head(tail: QPointF, tip: QPointF, size: float = ARROW_SIZE) -> QPolygonF:
     dx, dy = tip.x() - tail.x(), tip.y() - tail.y()
     length = math.hypot(dx, dy) or 1.0
     ux, uy = dx / length, dy / length
