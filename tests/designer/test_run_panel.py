@@ -251,9 +251,9 @@ class FakeEpisode(Episode):
 
     def step(self):
         self.robot.set("ballknown", self.n >= 2)
-        self.engine.step()
+        record = self.engine.step_record()
         self.n += 1
-        return self.engine.last_record
+        return record
 
     def result(self):
         return self.n

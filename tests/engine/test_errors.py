@@ -106,21 +106,36 @@ def test_action_that_raises_names_step_state_and_action():
 
     engine = striker(actions=actions, robot={"ball": {"distance": 1.0}, "scale": 2.0})
     with pytest.raises(StepError) as info:
-        engine.step()
+        engine.step_record()
     error = info.value
     assert (error.step, error.state, error.kind, error.element) == (0, "Search", "action", "Turn")
     assert str(error) == "step 0, state Search: action Turn raised RuntimeError: motor stalled"
     assert isinstance(error.__cause__, RuntimeError)
     assert len(calls) == 1  # Look ran before Turn failed
+    assert engine.steps_done == 1  # the failed step was made, as far as it went
+
+
+@pytest.mark.parametrize("chain_limit", [100, 0])
+def test_a_bare_step_names_state_and_element_but_numbers_no_step(chain_limit):
+    def stall(robot):
+        raise RuntimeError("motor stalled")
+
+    engine = striker(actions={"Look": stall, "Turn": stall, "Walk": stall},
+                     robot={"ball": {"distance": 1.0}, "scale": 2.0}, chain_limit=chain_limit)
+    with pytest.raises(StepError) as info:
+        engine.step()  # the hand-written shape: no counter, so no number to give
+    assert (info.value.step, info.value.state, info.value.element) == (None, "Search", "Look")
+    assert str(info.value) == "state Search: action Look raised RuntimeError: motor stalled"
+    assert engine.steps_done == 0 and engine.last_record is None
 
 
 def test_condition_that_raises_names_step_state_transition_and_condition():
     robot = {"ball": {"distance": 1.0}, "scale": 2.0, "seen": True}
     engine = striker(robot=robot)
-    engine.step()
+    engine.step_record()
     robot["scale"] = 0.0
     with pytest.raises(StepError) as info:
-        engine.step()
+        engine.step_record()
     assert (info.value.step, info.value.state, info.value.element) == (1, "Search", "Seen")
     assert "condition 'robot.ball.distance / robot.scale > 1'" in str(info.value)
     assert "ZeroDivisionError" in str(info.value)
@@ -131,11 +146,11 @@ def test_unset_robot_field_is_named_with_the_step():
     engine.robot.apply({"scale": 1.0})
     with pytest.raises(StepError, match=r"step 0, state Search: transition Seen.*"
                                         r"robot field 'ball' has no value"):
-        engine.step()
+        engine.step_record()
     engine.robot.apply({"ball.size": 1.0})
     with pytest.raises(StepError, match=r"step 1, state Search: transition Seen.*"
                                         r"robot field 'ball.distance' has no value"):
-        engine.step()
+        engine.step_record()
 
 
 def test_dict_robot_missing_key_is_named():
@@ -153,10 +168,10 @@ def test_on_error_log_logs_and_goes_on(caplog):
     engine = striker(actions={"Look": fail, "Turn": fail, "Walk": walked.append},
                      robot=robot, on_error="log")
     with caplog.at_level(logging.ERROR, logger="fsc.engine"):
-        assert engine.step() is None  # both actions failed, the condition failed: false
-        robot["scale"] = 1.0
-        assert engine.step() == "Seen"
-        engine.step()
+        assert engine.step_record().transition is None  # both actions and the condition
+        robot["scale"] = 1.0  # failed: the condition is false
+        assert engine.step_record().transition == "Seen"
+        engine.step_record()
     assert engine.error_count == 5
     assert walked == [robot]  # actions receive the robot itself, not a view
     messages = [r.getMessage() for r in caplog.records]

@@ -71,7 +71,7 @@ def test_resume_at_step_zero_is_like_a_fresh_engine_in_that_state():
 
 def test_an_unknown_state_is_a_clear_error_and_changes_nothing():
     engine = Engine(nested(), robot={"go": True, "near": False})
-    engine.step()
+    engine.step_record()
     with pytest.raises(EngineError, match=r"no such state; did you mean 'Dribble'\?") as info:
         engine.resume("Dribbel", 4)
     assert isinstance(info.value, FscError)
@@ -107,7 +107,7 @@ def test_switching_explain_on_after_resume_or_after_a_step():
     record = engine.step_record()
     assert (record.step, record.checked) == (2, (("Shoot", False), ("Stop", False)))
     engine.explain = False
-    engine.step()
+    engine.step_record()
     engine.explain = True  # the last step was made without explain: its conditions unknown
     assert (engine.last_record.step, engine.last_record.checked) == (3, None)
     assert engine.step_record().checked == (("Shoot", False), ("Stop", False))

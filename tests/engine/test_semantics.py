@@ -242,12 +242,15 @@ def test_state_reset_and_queries(chain_limit):
     assert engine.last_record is None and engine.last_transition is None
     assert engine.active_chain == ("Play", "Attack", "Dribble")
     engine.robot.apply({**QUIET, "whistle": True})
-    assert engine.step() == "Whistle"
+    assert engine.step_record().transition == "Whistle"
     assert engine.last_transition == "Whistle"
     assert engine.active_state == "Paused" and engine.steps_done == 1
     engine.robot.apply({"whistle": True})
-    assert engine.step() is None
+    assert engine.step() is None  # a bare step: the hand-written shape, numbering nothing
+    assert (engine.steps_done, engine.last_record.step) == (1, 0)
+    assert engine.step_record().transition is None
     assert engine.last_transition is None and engine.last_record.state == "Paused"
+    assert (engine.steps_done, engine.last_record.step) == (2, 1)
     engine.reset()
     assert engine.active_chain == ("Play", "Attack", "Dribble")
     assert engine.steps_done == 0 and engine.last_record is None

@@ -3,10 +3,11 @@
 The whole machine becomes Python source, compiled once in memory, so that a step costs what a
 hand-written ``if``/``elif`` step function costs instead of a walk over objects:
 
-* the state is a small int held in a closure cell (``_s``), next to the step counter (``_n``);
-  a step that takes a transition also notes which (``_o``, an outcome of the plan) and when
-  (``_tn``), so a step that takes none writes nothing but the counter, and the trace line of
-  the last step is rebuilt on demand from these four;
+* the state is a small int held in a closure cell (``_s``), and that is all a step keeps: no
+  step counter and no record. A step returns the id of the transition it took (None: none),
+  so whoever numbers steps and builds records (:meth:`fsc.engine.Engine.step_record`,
+  ``run``, listeners) does it outside, from the leaf before the step and what it returned, as
+  a hand-written ``step()`` function's caller would;
 * with few leaves, ``_step`` is one ``if`` chain over the leaf; with more, a tuple of per-leaf
   functions indexed by the leaf (one call instead of an O(n) chain);
 * actions and transition ids are module globals of the compiled code (``_a3``, ``_t7``), so no
@@ -15,8 +16,8 @@ hand-written ``if``/``elif`` step function costs instead of a walk over objects:
 * failures: one ``try`` around the whole step, and the failing line says which action or
   condition it was (``Generated.site_lines``); with ``on_error="log"`` (and in explain mode)
   each action and condition has its own ``try`` instead, so the step can go on after it;
-* explain mode is a different generated function (it records every condition evaluated), so
-  the fast one never tests a flag.
+* explain mode is a different generated function (it records every condition evaluated in
+  ``_ck``), so the fast one never tests a flag.
 """
 
 from __future__ import annotations
@@ -78,8 +79,9 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     ``_step(self)`` is installed as the ``step`` method of the engine's own class (a method
     call is the cheapest call Python has); it ignores ``self`` and keeps its state in cells.
     It returns the id of the transition taken (None when none); ``_get()`` returns
-    ``(_n, _s, _o, _tn, checked)``, ``_put(n, s, o, tn)`` restores a position (reset, resume,
-    switching explain on or off) and forgets ``checked``.
+    ``(_s, checked)`` (the active leaf, and in explain mode the conditions of the last step),
+    ``_put(s)`` makes leaf ``s`` active (reset, resume, switching explain on or off) and
+    forgets ``checked``.
 
     ``bound`` maps each action id that has a callable to its global name (``_a0``...);
     unbound actions are recorded in the trace and not called.
@@ -92,12 +94,9 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
     resume = resume or explain
     out = _Writer()
     dispatch = len(plan.leaves) > chain_limit
-    cells = "_n, _s, _o, _tn, _ck" if explain else "_n, _s, _o, _tn"
+    cells = "_s, _ck" if explain else "_s"
     out(0, "def _factory():")
-    out(1, "_n = 0.0  # a float: adding to one costs less than to an int (no new int object)")
     out(1, f"_s = {plan.initial_leaf}")
-    out(1, "_o = -1")
-    out(1, "_tn = -1")
     out(1, "_ck = None")
     if dispatch:
         # Leaf functions in a tree of chunks: CPython's compiler copies the names of the
@@ -112,7 +111,7 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
             if len(leaves) <= CHUNK:
                 for leaf in leaves:
                     out(indent + 1, f"def _f{leaf.index}():")
-                    out(indent + 2, "nonlocal _s, _o, _tn" + (", _ck" if explain else ""))
+                    out(indent + 2, f"nonlocal {cells}")
                     _guarded(out, indent + 2, resume, lambda i, leaf=leaf: _leaf_body(
                         out, i, leaf, bound, explain, resume))
                 out(indent + 1, "return (" + "".join(f"_f{leaf.index}, " for leaf in leaves)
@@ -128,13 +127,10 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
 
         out(1, f"_table = {group(1, plan.leaves)}()")
         out(1, "def _step(self):")
-        out(2, "nonlocal _n")
-        out(2, "_n += 1.0")
         out(2, "return _table[_s]()")
     else:
         out(1, "def _step(self):")
         out(2, f"nonlocal {cells}")
-        out(2, "_n += 1.0")
 
         def chain(i: int) -> None:
             for leaf in plan.leaves[:-1]:
@@ -144,15 +140,11 @@ def generate(plan: Plan, bound: Mapping[str, str], *, explain: bool, resume: boo
 
         _guarded(out, 2, resume, chain)
     out(1, "def _get():")
-    out(2, "return _int(_n), _s, _o, _int(_tn), _ck")
-    out(1, "def _put(n, s, o, tn):")
-    out(2, f"nonlocal {cells}")
-    out(2, "_n = n + 0.0")
+    out(2, "return _s, _ck")
+    out(1, "def _put(s):")
+    out(2, "nonlocal _s, _ck")
     out(2, "_s = s")
-    out(2, "_o = o")
-    out(2, "_tn = tn")
-    if explain:
-        out(2, "_ck = None  # the conditions of a step made elsewhere are not known here")
+    out(2, "_ck = None  # the conditions of a step made elsewhere are not known here")
     out(1, "return _step, _get, _put")
     return Generated("\n".join(out.lines) + "\n", out.sites, out.site_lines)
 
@@ -165,7 +157,7 @@ def _guarded(out: _Writer, i: int, resume: bool, body) -> None:
     out(i, "try:")
     body(i + 1)
     out(i, "except _Exception as _e:")
-    out(i + 1, "_fail_at(_e, _int(_n))")
+    out(i + 1, "_fail_at(_e, None)")
 
 
 def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], explain: bool,
@@ -180,7 +172,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
             site = out.site(Site("action", action, owner, leaf.id))
             out(i + 1, f"{name}(_raw)")
             out(i, "except _Exception as _e:")
-            out(i + 1, f"_fail(_e, {site}, _int(_n))")
+            out(i + 1, f"_fail(_e, {site}, None)")
         else:
             out.site(Site("action", action, owner, leaf.id))
             out(i, f"{name}(_raw)")
@@ -188,7 +180,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
         out(i, "_k = []")
     for check in leaf.checks:
         site_info = Site("transition", check.transition, check.owner, leaf.id, check.cond)
-        take = [f"_o = {check.outcome}", "_tn = _n"]
+        take = []
         if check.next_leaf != leaf.index:
             take.append(f"_s = {check.next_leaf}")
         if explain:
@@ -203,7 +195,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
                 site = out.site(site_info)
                 out(i + 1, f"_v = _bool({check.python})")
                 out(i, "except _Exception as _e:")
-                out(i + 1, f"_v = _fail(_e, {site}, _int(_n))")
+                out(i + 1, f"_v = _fail(_e, {site}, None)")
             out(i, f"_k.append((_t{check.outcome}, _v))")
             out(i, "if _v:")
             for line in take:
@@ -220,7 +212,7 @@ def _leaf_body(out: _Writer, i: int, leaf: Leaf, bound: Mapping[str, str], expla
             for line in take:
                 out(i + 2, line)
             out(i, "except _Exception as _e:")
-            out(i + 1, f"_fail(_e, {site}, _int(_n))")
+            out(i + 1, f"_fail(_e, {site}, None)")
         else:
             out.site(site_info)
             out(i, f"if {check.python}:")

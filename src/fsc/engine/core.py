@@ -10,11 +10,13 @@
     engine.active_state, engine.active_chain, engine.last_transition, engine.last_record
     engine.resume("GoToBallState", step=120)   # go on from a given state (the designer)
 
-``step()`` is the hot call: it returns the id of the transition taken (None when none) and
-allocates nothing. The full SPEC section 7 line of the last step is :attr:`last_record`
-(rebuilt on demand from the compiled step's outcome); :meth:`step_record` and :meth:`run` step
-and return records. Explain mode, listeners and ``on_error="log"`` each use a differently
-generated step function, so the plain one never pays for them.
+``step()`` is the hot call: it returns the id of the transition taken (None when none),
+allocates nothing and, like a hand-written step function, numbers nothing: the steps are
+numbered, and their SPEC section 7 records built, by :meth:`step_record`, :meth:`run` and the
+listeners (:attr:`steps_done`, :attr:`last_record` say where those stand). A design that keeps
+a clock (SPEC section 8) counts its steps in the step anyway, so there a bare ``step()`` is
+numbered too. Explain mode, listeners and ``on_error="log"`` each use a differently generated
+step function, so the plain one never pays for them.
 """
 
 from __future__ import annotations
@@ -45,6 +47,8 @@ log = logging.getLogger("fsc.engine")
 
 Listener = Callable[[StepRecord], Any]
 _new_record = tuple.__new__  # StepRecord is a named tuple: skip its keyword-parsing __new__
+_UNSET = (None,) * (len(StepRecord._fields) - 7)
+"""The record's fields after ``args`` (what only a front end fills in, e.g. ``inputs``)."""
 
 
 _serial = itertools.count()
@@ -63,8 +67,23 @@ class _Compiled:
         self.clock = parts[3] if len(parts) > 3 else None
         """The timed step's ``_clock()`` (args, now, entry steps, entry times); None for
         the plain step."""
+        self.timed = self.clock is not None
+        """The timed step's ``get()`` is ``(n, leaf, outcome, step taken, checked)`` and its
+        ``put(n, leaf, outcome, step taken)``; the plain step's ``(leaf, checked)`` and
+        ``put(leaf)``."""
         self.sites = generated.sites
         self.site_lines = generated.site_lines
+
+    def leaf(self) -> int:
+        """The active leaf (from the next step on)."""
+        return self.get()[1 if self.timed else 0]
+
+    def place(self, leaf: int, step: int) -> None:
+        """Make ``leaf`` active, with ``step`` steps made (the timed step counts them)."""
+        if self.timed:
+            self.put(step, leaf, -1, -1)
+        else:
+            self.put(leaf)
 
     def site_of(self, exc: BaseException) -> int | None:
         """The site of the innermost line of this code that ``exc`` passed through."""
@@ -124,6 +143,12 @@ class Engine:
         self._explain = bool(explain)
         self._placed_at = 0
         """The step count at the last reset() or resume(): no record until a step is made."""
+        self._steps = 0
+        """Steps numbered so far (the timed step counts its own: see :attr:`steps_done`)."""
+        self._current: int | None = None
+        """The number of the step being made by :meth:`step_record` (None outside one)."""
+        self._last: StepRecord | None = None
+        """The record of the last numbered step of the plain step."""
         self._compiled = self._variant(self._explain)
         self.robot = robot if robot is not None else self.default_robot()
         self._install()
@@ -166,10 +191,39 @@ class Engine:
         ``k * period``. Its ``step`` accepts ``now`` only when :attr:`timed` is set."""
         raise AssertionError("unreachable: __init__ installs the compiled step")
 
-    def step_record(self) -> StepRecord:
-        """Run one planner step and return its trace record."""
-        self.step()
-        return self._record_of_step()
+    def step_record(self, now: float | None = None) -> StepRecord:
+        """Run one planner step, numbered, and return its trace record (listeners are told).
+        ``now``: the step's time for a design that uses time (see :meth:`step`); ignored by
+        one that does not (its step keeps no clock)."""
+        compiled = self._compiled
+        if compiled.timed:
+            if now is None:
+                compiled.step(self)
+            else:
+                compiled.step(self, now)
+            record = self.last_record
+            assert record is not None, "a step was just made"
+        else:
+            before = compiled.get()[0]
+            self._current = self._steps
+            try:
+                taken = compiled.step(self)
+            finally:
+                self._current = None
+                self._steps += 1  # a failed step was made too, as far as it went
+            state, active, actions = self._leaf_rows[before]
+            checked = compiled.get()[1] if self._explain else None
+            # checked is None when explain mode was switched on after the last step
+            record = self._last = _new_record(StepRecord, (
+                self._steps - 1, state, active, actions, taken,
+                tuple(checked) if checked is not None else None, None, *_UNSET))
+        if self._on_step or self._on_transition:
+            for listener in list(self._on_step):
+                listener(record)
+            if record.transition is not None:
+                for listener in list(self._on_transition):
+                    listener(record)
+        return record
 
     def run(self, steps: int | None = None, inputs: Iterable[Mapping[str, Any]] | None = None
             ) -> list[StepRecord]:
@@ -193,11 +247,7 @@ class Engine:
                     except ValueError as exc:
                         raise EngineError(f"inputs line {i + 1}: {exc}") from None
                 apply(line)
-            if timed:
-                self.step(now)  # type: ignore[call-arg]  # the timed step takes now
-            else:
-                self.step()
-            records.append(self._record_of_step())
+            records.append(self.step_record(now if timed else None))
         return records
 
     def reset(self) -> None:
@@ -230,34 +280,41 @@ class Engine:
         # Every compiled variant keeps its own position: move them all, so switching explain
         # mode later goes on from here too.
         for variant in self._variants.values():
-            variant.put(step, leaf, -1, -1)
-        self._placed_at = step
+            variant.place(leaf, step)
+        self._placed_at = self._steps = step
+        self._last = None
 
     # ---- what is active ----------------------------------------------------------------
 
     @property
     def steps_done(self) -> int:
-        return self._compiled.get()[0]
+        """Steps numbered so far (by :meth:`step_record`, :meth:`run`, listeners; and every
+        ``step()`` of a design that keeps a clock), counting from :meth:`reset`/:meth:`resume`."""
+        return self._compiled.get()[0] if self._compiled.timed else self._steps
 
     @property
     def active_state(self) -> str:
         """The active leaf (from the next step on, if a transition was just taken)."""
-        return self.plan.leaves[self._compiled.get()[1]].id
+        return self.plan.leaves[self._compiled.leaf()].id
 
     @property
     def active_chain(self) -> tuple[str, ...]:
         """The whole active configuration, outermost state first."""
-        return self.plan.leaves[self._compiled.get()[1]].chain
+        return self.plan.leaves[self._compiled.leaf()].chain
 
     @property
     def last_transition(self) -> str | None:
-        """The transition taken at the end of the last step (None: none, or no step yet)."""
-        n, _, o, tn, _ = self._compiled.get()
-        return self.plan.outcomes[o].transition if n > 0 and tn == n else None
+        """The transition taken at the end of the last numbered step (None: none, or no
+        step yet)."""
+        record = self.last_record
+        return record.transition if record is not None else None
 
     @property
     def last_record(self) -> StepRecord | None:
-        """The SPEC section 7 record of the last step (None before the first step)."""
+        """The SPEC section 7 record of the last numbered step (None before the first one;
+        see :attr:`steps_done`)."""
+        if not self._compiled.timed:
+            return self._last
         n, s, o, tn, checked = self._compiled.get()
         if n == self._placed_at:  # no step since reset() or resume() (or ever)
             return None
@@ -277,13 +334,17 @@ class Engine:
             args = record_args(self.timed.calls[leaf], clock()[0])
         # checked is None when explain mode was switched on after the last step
         return _new_record(StepRecord, (n - 1, state, active, actions, transition,
-                                        tuple(checked) if checked is not None else None, args))
+                                        tuple(checked) if checked is not None else None, args,
+                                        *_UNSET))
 
     def state_clock(self) -> tuple[tuple[str, float, int], ...]:
         """(state id, state.time, state.steps) of each state of the chain whose actions ran
         in the last step (its record's ``active``), outermost first (SPEC section 8.1); ()
         before the first step, and for a design that uses no section 8 feature (its plain
         step keeps no clock)."""
+        clock = self._compiled.clock
+        if clock is None:  # the plain step keeps no entry steps: only the engine's own
+            return ()
         n, s, _, _, _ = self._compiled.get()
         if n == self._placed_at:
             return ()
@@ -291,9 +352,6 @@ class Engine:
         # act-decide: a transition taken in the last step enters its states at the next one,
         # so until then the entry steps and times are still those of the chain that ran
         chain = record.active if record is not None else self.plan.leaves[s].chain
-        clock = self._compiled.clock
-        if clock is None:  # the plain step keeps no entry steps: only the engine's own
-            return ()
         _, now, entry_steps, entry_times = clock()
         k = n - 1
         return tuple((state, now - entry_times[d], k - entry_steps[d])
@@ -311,10 +369,13 @@ class Engine:
         on = bool(on)
         if on == self._explain:
             return
-        position = self._compiled.get()[:4]
+        before = self._compiled
         self._explain = on
         self._compiled = self._variant(on)
-        self._compiled.put(*position)
+        if before.timed:
+            self._compiled.put(*before.get()[:4])
+        else:
+            self._compiled.put(before.get()[0])
         self._install()
 
     def add_listener(self, on_step: Listener | None = None,
@@ -339,12 +400,6 @@ class Engine:
 
     # ---- internals ---------------------------------------------------------------------
 
-    def _record_of_step(self) -> StepRecord:
-        """:attr:`last_record` right after a step, when it cannot be None."""
-        record = self.last_record
-        assert record is not None, "a step was just made"
-        return record
-
     def _install(self) -> None:
         """Make ``self.step`` the plain compiled step, or a wrapper when someone listens."""
         fast = self._compiled.step
@@ -352,17 +407,9 @@ class Engine:
             # Each Engine has its own subclass (__new__), so this replaces only its step.
             type(self).step = fast  # type: ignore[method-assign]
             return
-        on_step, on_transition = self._on_step, self._on_transition
 
-        def step(engine: Engine, *now: float | None) -> str | None:
-            taken = fast(engine, *now)
-            record = self._record_of_step()
-            for listener in list(on_step):
-                listener(record)
-            if record.transition is not None:
-                for listener in list(on_transition):
-                    listener(record)
-            return taken
+        def step(engine: Engine, now: float | None = None) -> str | None:
+            return engine.step_record(now).transition  # numbered, listeners told
 
         type(self).step = step  # type: ignore[method-assign, assignment]  # as above
 
@@ -387,7 +434,6 @@ class Engine:
         declared = [name for name, f in self._context.functions.items() if not f.builtin]
         namespace = runtime_globals(functions, declared)
         namespace["_bool"] = bool
-        namespace["_int"] = int  # the plain step counts in a float (see compiler.generate)
         namespace["_Exception"] = Exception
         for outcome_index, outcome in enumerate(self.plan.outcomes):
             if outcome.transition is not None:
@@ -400,18 +446,21 @@ class Engine:
             namespace.update(timed_globals(self.timed.period, _backwards))
         return namespace
 
-    def _fail_at(self, exc: Exception, n: int) -> None:
+    def _fail_at(self, exc: Exception, n: int | None) -> None:
         """The whole-step ``try`` caught ``exc``: find where from the line, then fail."""
         site = self._compiled.site_of(exc)
         if site is None:  # not an action or a condition: an engine bug, shown as it is
             raise exc
         self._fail(exc, site, n)
 
-    def _fail(self, exc: Exception, site_index: int, n: int) -> None:
-        """A condition or an action raised: raise a StepError, or log it and go on."""
+    def _fail(self, exc: Exception, site_index: int, n: int | None) -> None:
+        """A condition or an action raised: raise a StepError, or log it and go on. ``n``:
+        the timed step's count (this step's number + 1); the plain step gives None, and the
+        number is :meth:`step_record`'s (None in a bare ``step()``: it numbers nothing)."""
         site = self._compiled.sites[site_index]
-        error = StepError(step=n - 1, state=site.leaf, kind=site.kind, element=site.element,
-                          owner=site.owner, detail=site.detail.strip(), cause=exc)
+        error = StepError(step=n - 1 if n is not None else self._current, state=site.leaf,
+                          kind=site.kind, element=site.element, owner=site.owner,
+                          detail=site.detail.strip(), cause=exc)
         if self._on_error == "raise":
             raise error from exc
         self.error_count += 1

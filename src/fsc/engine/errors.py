@@ -26,13 +26,13 @@ class EngineLoadError(EngineError, DesignLoadError):
 class StepError(EngineError):
     """An action or a condition raised during a step.
 
-    ``step`` (0-based), ``state`` (the active leaf), ``kind`` (``"action"`` or
-    ``"transition"``), ``element`` (the action or transition id) and ``owner`` (the state
-    that holds it: the leaf or one of its ancestors) say where; ``__cause__`` is the original
-    exception.
+    ``step`` (0-based; None when a bare plain ``step()`` failed: it numbers nothing),
+    ``state`` (the active leaf), ``kind`` (``"action"`` or ``"transition"``), ``element`` (the
+    action or transition id) and ``owner`` (the state that holds it: the leaf or one of its
+    ancestors) say where; ``__cause__`` is the original exception.
     """
 
-    def __init__(self, *, step: int, state: str, kind: str, element: str, owner: str,
+    def __init__(self, *, step: int | None, state: str, kind: str, element: str, owner: str,
                  detail: str, cause: BaseException) -> None:
         self.step = step
         self.state = state
@@ -40,7 +40,7 @@ class StepError(EngineError):
         self.element = element
         self.owner = owner
         self.detail = detail
-        where = f"step {step}, state {state}"
+        where = f"step {step}, state {state}" if step is not None else f"state {state}"
         held = "" if owner == state else f" (of state {owner})"
         what = f"action {element}{held}" if kind == "action" else \
             f"transition {element}{held}, condition {brief(detail)}"

@@ -7,8 +7,9 @@ it here. Adding a simulator is one module implementing :class:`Simulator` plus o
 :data:`BUILTIN` (or a :func:`register_simulator` call from a plug-in).
 
 An :class:`Episode` owns the simulated world and the engine's robot: each :meth:`Episode.step`
-observes, fills the robot's fields, calls ``engine.step()`` exactly once and applies what the
-actions commanded. The engine comes from ``build_engine(robot, actions)``, so the caller (a
+observes, fills the robot's fields, calls ``engine.step_record()`` exactly once (the numbered
+step: a bare ``engine.step()`` keeps no record) and applies what the actions commanded. The
+engine comes from ``build_engine(robot, actions)``, so the caller (a
 :class:`fsc.run.session.RunSession`) decides how the planner is made.
 """
 
@@ -98,7 +99,7 @@ class Episode(ABC):
 
     @abstractmethod
     def step(self) -> Any:
-        """One planner step (``engine.step()`` once); returns the engine's StepRecord."""
+        """One planner step (``engine.step_record()`` once); returns its StepRecord."""
 
     @abstractmethod
     def result(self) -> Any:

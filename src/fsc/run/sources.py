@@ -1,8 +1,9 @@
 """Where a run's robot comes from: manual controls, recorded inputs, or a simulator.
 
 A :class:`RobotSource` owns the abstract robot (and, for a simulator, the action bindings) and
-makes one planner step: it sets the robot's inputs, calls ``engine.step()`` exactly once and
-applies what the actions commanded. The :class:`~fsc.run.session.RunSession` owns the engine;
+makes one planner step: it sets the robot's inputs, calls ``engine.step_record()`` exactly
+once (the numbered step, whose record the session reads as ``engine.last_record``) and applies
+what the actions commanded. The :class:`~fsc.run.session.RunSession` owns the engine;
 a source only asks for one with ``build_engine(robot, actions)`` when it opens, so an edit made
 while paused can rebuild the engine on the same robot (:meth:`RobotSource.rebind`).
 """
@@ -90,7 +91,7 @@ class ManualSource(RobotSource):
         return level
 
     def step(self, engine) -> bool:
-        engine.step()
+        engine.step_record()
         return True
 
 
@@ -130,9 +131,9 @@ class RecordedSource(RobotSource):
             now = line.get(TIME_KEY)
         self.position += 1
         if now is not None and getattr(engine, "timed", None) is not None:
-            engine.step(now)  # the line's "@time" (SPEC section 8.1), for a design using time
+            engine.step_record(now)  # the line's "@time" (SPEC section 8.1), for a timed design
         else:
-            engine.step()
+            engine.step_record()
         return True
 
     def describe(self) -> str:

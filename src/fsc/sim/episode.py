@@ -1,10 +1,10 @@
 """Seeded soccer episodes: a design plays the home BoxHead in dm-control's MuJoCo soccer.
 
 One control step (25 ms of simulated time) is one planner step: observe → fill the robot
-fields → ``engine.step()`` (the active state's actions set the actuators, then the transitions
-are checked) → send the actuators to the simulator. The opponent either stands still or runs
-:func:`fsc.sim.soccer.baseline_policy`. The game goes on after a goal (the ball and the players
-are placed anew), so an episode can end 3:1.
+fields → ``engine.step_record()`` (the active state's actions set the actuators, then the
+transitions are checked) → send the actuators to the simulator. The opponent either stands
+still or runs :func:`fsc.sim.soccer.baseline_policy`. The game goes on after a goal (the ball
+and the players are placed anew), so an episode can end 3:1.
 
 Deterministic for a seed: the same design, seed and options give the same trace, goals and
 paths (MuJoCo is deterministic on one machine and dm-control draws everything from the seed).
@@ -206,8 +206,7 @@ class SoccerEpisode(Episode):
         self.controls.begin_step(home, self.time)
         record = None
         if self.engine is not None:
-            self.engine.step()
-            record = self.engine.last_record
+            record = self.engine.step_record()
             self.records.append(record)
             self.state_steps[record.state] += 1
         else:
