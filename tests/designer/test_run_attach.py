@@ -306,3 +306,22 @@ def test_attaching_twice_or_to_a_bad_address_keeps_one_row_each(qtbot, striker,
     assert list(panel.attached) == [f"127.0.0.1:{port}"]
     assert "expected HOST:PORT" in panel.status.text()
     assert not striker.document.undo_stack.canUndo()  # attaching edits nothing
+
+
+def test_an_input_that_changed_since_the_step_before_is_bold(qtbot, striker):
+    panel = striker.panels["run"]
+    striker.docks["run"].raise_()
+    click(panel.step_button)
+    click(panel.field_widgets["ballknown"])
+    click(panel.step_button)
+    click(panel.step_button)
+    model = panel.timeline.model
+    headers = [model.headerData(c, Qt.Orientation.Horizontal) for c in range(model.columnCount())]
+    known, fallen = headers.index("ballknown"), headers.index("fallen")
+
+    def bold(row: int, column: int) -> bool:
+        font = model.index(row, column).data(Qt.ItemDataRole.FontRole)
+        return font is not None and font.bold()
+
+    assert [bold(r, known) for r in range(3)] == [False, True, False]
+    assert not any(bold(r, fallen) for r in range(3))

@@ -14,9 +14,11 @@ view.
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 from PySide6.QtCore import QAbstractTableModel, QModelIndex, QPersistentModelIndex, Qt, Signal
+from PySide6.QtGui import QFont
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QHBoxLayout,
@@ -68,6 +70,14 @@ AnyIndex = QModelIndex | QPersistentModelIndex
 """What Qt passes a model's methods (its stubs type the parameters so)."""
 
 
+@functools.cache
+def _bold() -> QFont:
+    """Made on first use: a font needs the application to exist."""
+    font = QFont()
+    font.setBold(True)
+    return font
+
+
 class TraceModel(QAbstractTableModel):
     """Trace records as table rows; the robot's inputs as columns after :data:`COLUMNS`."""
 
@@ -109,6 +119,14 @@ class TraceModel(QAbstractTableModel):
             given = self.inputs[index.row()]
             name = self.input_names[column - len(COLUMNS)]
             return value_text(given[name]) if given is not None and name in given else ""
+        if role == Qt.ItemDataRole.FontRole and index.column() >= len(COLUMNS) \
+                and index.row() > 0:
+            # an input that changed since the step before stands out from those that hold
+            name = self.input_names[index.column() - len(COLUMNS)]
+            row = index.row()
+            if self.input_value(row, name) != self.input_value(row - 1, name):
+                return _bold()
+            return None
         if role == Qt.ItemDataRole.ToolTipRole and record.checked is not None:
             return "\n".join(f"{tid}: {value}" for tid, value in record.checked) or \
                 "no condition evaluated"
