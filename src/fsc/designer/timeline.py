@@ -218,6 +218,7 @@ class Timeline(QWidget):
         header.setStretchLastSection(True)
         self.table.clicked.connect(lambda index: self.show_step(index.row()))
         self._following = True
+        self._sized = False
 
         row = QHBoxLayout()
         row.addWidget(QLabel("Timeline:"))
@@ -277,6 +278,13 @@ class Timeline(QWidget):
     def _update_range(self, follow: bool) -> None:
         n = len(self.records)
         self.table.setColumnHidden(COLUMNS.index("Time in state"), not self.model.timed)
+        if n and not self._sized:
+            # once, on the first steps: the columns as wide as what they hold (state names,
+            # input values) instead of cut off; after that the user's widths stay
+            self._sized = True
+            self.table.resizeColumnsToContents()
+        elif not n:
+            self._sized = False
         self.slider.blockSignals(True)
         self.slider.setRange(0, max(0, n - 1))
         self.slider.setEnabled(n > 0)
