@@ -108,7 +108,8 @@ def paint_frame(painter, frame: Frame, width: int, height: int, *, legend: bool 
 
     if frame.players:
         _paint_players(painter, frame, pt, polyline, scale)
-        _legend(painter, frame, width, pitch_h)
+        if legend:
+            _legend(painter, frame, width, pitch_h)
         painter.restore()
         return
     polyline(frame.opponent_path, AWAY, 0.12, dashed=True)
@@ -177,12 +178,12 @@ def _paint_players(painter, frame: Frame, pt, polyline, scale: float) -> None:
         last = track.path[-1]
         team = QtGui.QColor(HOME if track.team == "home" else AWAY)
         fill = QtGui.QColor(state_colour(frame, track.state) if track.states else team)
-        r = max(6.0, 0.55 * scale)
+        r = max(7.0, 0.55 * scale)
         centre = pt(last.x, last.y)
         painter.setPen(QtGui.QPen(QtGui.QColor("#111111"), 2.0))
         tip = pt(last.x + math.cos(track.theta) * 1.3, last.y + math.sin(track.theta) * 1.3)
         painter.drawLine(centre, tip)
-        painter.setPen(QtGui.QPen(team, max(2.5, r * 0.35)))
+        painter.setPen(QtGui.QPen(team, max(2.0, r * 0.25)))
         painter.setBrush(fill)
         painter.drawEllipse(centre, r, r)
         font.setPixelSize(max(8, int(r * 1.1)))
