@@ -14,7 +14,13 @@ from PySide6.QtWidgets import QApplication, QCheckBox
 
 from fsc.engine import Engine
 from fsc.layout import auto_layout
-from fsc.run.simulator import Episode, Simulator, register_simulator, unregister_simulator
+from fsc.run.simulator import (
+    Episode,
+    Simulator,
+    register_simulator,
+    simulator_names,
+    unregister_simulator,
+)
 from fsc.trace import InputRobot
 
 
@@ -286,12 +292,19 @@ def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_run_window, 
     panel = window.panels["run"]
     combo = panel.source_combo
     labels = [combo.itemText(i) for i in range(combo.count())]
-    assert labels[-2:] == ["Simulator: fake", "Simulator: soccer"]
+    # every registered simulator, by name (the built-in ones and the plug-in)
+    assert labels[2:] == [f"Simulator: {name}" for name in sorted(simulator_names())]
+    assert {"Simulator: fake", "Simulator: soccer"} <= set(labels)
+
+    def choose(label: str) -> None:  # browse to it with the keys, then Enter
+        QTest.keyClick(combo, Qt.Key.Key_Home)
+        for _ in range(labels.index(label)):
+            QTest.keyClick(combo, Qt.Key.Key_Down)
+        QTest.keyClick(combo, Qt.Key.Key_Return)
+
     window.docks["run"].raise_()
     combo.setFocus()
-    QTest.keyClick(combo, Qt.Key.Key_End)
-    QTest.keyClick(combo, Qt.Key.Key_Up)  # the fake one
-    QTest.keyClick(combo, Qt.Key.Key_Return)
+    choose("Simulator: fake")
     assert panel.source_kind == "sim:fake"
     type_number(panel.rate, "200")
     click(panel.run_button)
@@ -302,8 +315,7 @@ def test_simulator_plugins_fake_and_soccer(qtbot, fake_plugin, make_run_window, 
         "GoToBallState"] * 3
     assert "nothing left (fake step 6)" in panel.status.text()
 
-    QTest.keyClick(combo, Qt.Key.Key_End)  # the soccer simulator, with its live view
-    QTest.keyClick(combo, Qt.Key.Key_Return)
+    choose("Simulator: soccer")  # with its live view
     assert panel.source_kind == "sim:soccer"
     for _ in range(3):
         press(window, "F10")
