@@ -121,6 +121,7 @@ class RunPanel(QWidget):
         self.source_combo.settle()
         self.source_info = QLabel("")
         self.source_info.setObjectName("runSourceInfo")
+        self.source_info.setWordWrap(True)  # a team's line is long: it must not widen the dock
 
         # controls
         self.step_button = QPushButton("Step")

@@ -101,7 +101,7 @@ def legend_html(frame: Frame) -> str:
             + "</span>" for name in names)
 
     head = (f"<b>{escape(frame.title)}</b> &nbsp; {frame.goals_for}:{frame.goals_against}"
-            f" &nbsp; t={frame.time:.1f} s")
+            f" &nbsp; t={frame.time:.1f}&nbsp;s")
     if not frame.players:
         return f"{head}<br>{states(frame.states, frame.state)}"
     lines = [head]
