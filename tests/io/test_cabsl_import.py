@@ -58,7 +58,7 @@ def test_every_construct_kept_as_raw_code_is_reported_once_with_its_line(source)
     assert all(d.line is not None and d.file for d in raw)
     # every statement of an action block became an action or stands in a note
     noted = sum(n.text.count("\n") for m in result.designs.values() for n in m.notes)
-    assert result.actions + noted >= result.statements
+    assert result.actions + result.locals + noted >= result.statements
 
 
 def test_states_of_every_kind_and_their_marks():
@@ -146,11 +146,11 @@ def test_action_blocks_become_actions_with_arguments_and_notes_for_the_rest():
         ("set_motionRequest_motion", [("value", "MotionRequest_stand")]),
         ("LookForward", []),
         ("Say", []),
-        ("Nod", []),
     ]
     text = machine.notes[0].text
+    # a call with positional arguments of something not known as an option: C++ code
     for kept in ("if(theBall.seen) LookAtBall();", "for(int i = 0; i < 2; ++i) Blink();",
-                 'Say: .text = "hello"', "Nod: argument 2", "Nod: argument 0.5f"):
+                 'Say: .text = "hello"', "Nod(2, 0.5f);"):
         assert kept in text
     assert "select_option" in machine.notes[1].text
     assert result.raw["select_option"] == 1
@@ -169,14 +169,19 @@ def test_constructs_without_a_portable_meaning_are_kept_raw_at_their_line():
         ("cabsl", "(near(400.f)) && ((startAngle = theOdometry.rotation), true)"),
         ("cabsl", "(theObstacles.list[0].distance < 200.f)")]
     lines = sorted(d.line for d in result.diagnostics if d.code == "raw-code")
-    assert lines == [11, 17, 19, 24, 26, 34, 36, 41]
+    assert lines == [17, 19, 24, 26, 34, 36, 41]
     assert result.raw == {
-        "C++ code run before the states": 1, "method call with arguments": 1,
+        "method call with arguments": 1,
         "side effect in a transition": 1, "array index": 1, "statement in a transition": 1,
         "option variable (vars)": 2, "local of a C++ class type": 1}
-    # the statement no goto follows and the code before the states are in notes
+    # the statement no goto follows is in a note; the output set before the states (in
+    # every cycle) is the first action of every state
     texts = "\n".join(n.text for n in machine.notes)
-    assert 'FAIL("unexpected");' in texts and "theBehaviorStatus.activity" in texts
+    assert 'FAIL("unexpected");' in texts
+    for state in machine.states:
+        assert [(p.name, p.expr) for p in state.actions[0].params] == [
+            ("value", "BehaviorStatus_tracking")]
+        assert state.actions[0].id == "set_behaviorStatus_activity"
 
 
 def test_enum_values_become_int_constants_and_enum_arguments_int_constants():

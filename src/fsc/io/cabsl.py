@@ -143,6 +143,9 @@ class CabslImport:
     raw: dict[str, int] = field(default_factory=dict)  # construct -> times kept as raw code
     actions: int = 0  # calls and assignments in action blocks that became actions or includes
     statements: int = 0  # statements in action blocks
+    actions_with_arguments: int = 0  # of the actions and includes: those given arguments
+    actions_fully_mapped: int = 0  # ... and of these, those with every argument mapped
+    locals: int = 0  # declarations in action blocks (read where arguments use them)
 
 
 # ---- reading files ----------------------------------------------------------------------------
@@ -217,10 +220,17 @@ def _end(piece: Piece) -> int:
 
 
 def _span(pieces: list[Piece], f: SourceFile) -> str:
-    """The source text of some pieces, comments kept, white space folded."""
+    """The source text of some pieces on one line: comments left out (a // comment would
+    swallow the rest), white space folded."""
     if not pieces:
         return ""
-    return " ".join(f.text[_start(pieces[0]):_end(pieces[-1])].split())
+    text = _COMMENT_OR_STRING.sub(lambda m: m.group(0) if m.group(0)[0] in "\"'" else " ",
+                                  f.text[_start(pieces[0]):_end(pieces[-1])])
+    return " ".join(text.split())
+
+
+_COMMENT_OR_STRING = re.compile(r'"(\\.|[^"\\\n])*"|\'(\\.|[^\'\\\n])*\'|//[^\n]*|/\*.*?\*/',
+                                re.S)
 
 
 def _inner(group: Tree) -> list[Piece]:
@@ -348,6 +358,7 @@ class _Local:
 
     value: Piece | None
     why: str = ""
+    lambda_: bool = False  # a lambda without parameters returning ``value``
 
 
 @dataclass
@@ -367,8 +378,8 @@ class _Importer:
         self.fields: dict[str, tuple[str, str]] = {}  # key -> (type, C++ spelling)
         self.enums: dict[str, list[str]] = {}  # "A::B" scope -> values in order met
         self.actions: dict[str, tuple[str, dict[str, str]]] = {}  # id -> (spelling, params)
-        self.counts = {"portable": 0, "transitions": 0, "mapped": 0, "arguments": 0,
-                       "actions": 0, "statements": 0}
+        self.counts = dict.fromkeys(("portable", "transitions", "mapped", "arguments", "actions",
+                                     "statements", "with_arguments", "all_mapped", "locals"), 0)
         self.raw: dict[str, int] = {}
         self.reported: set[int] = set()
         self.stateful: dict[str, bool] = {}
@@ -464,7 +475,17 @@ class _Importer:
                     short = fname.split("::")[-1].replace("fabs", "abs")
                     inner = ", ".join(self.expr(v, scope, "float") for v in values)
                     return f"{short}({inner})"
-                raise NotPortable("function call")
+                local = scope.locals.get(fname)
+                if local is not None and local.lambda_ and local.value is not None and \
+                        not values:
+                    try:
+                        return f"({self.expr(local.value, scope, want)})"
+                    except NotPortable as exc:
+                        raise NotPortable("lambda computed by C++ code") from exc
+                if values or "::" in fname or fname in scope.locals or fname in self.options:
+                    raise NotPortable("lambda" if fname in scope.locals else "function call")
+                # a query of the behaviour without arguments, as theX.isY(): a value
+                return self.robot_field(fname, fname + "()", want)
             if values:
                 raise NotPortable("method call with arguments")
             return self.field(target, scope, want, call=True)
@@ -592,6 +613,13 @@ class _Importer:
             value = _inner(pieces[-1])  # type: ignore[arg-type]
         else:
             return False
+        body = _lambda_result(value)
+        if body is not None:  # [&] { return EXPR; } : a call of it reads EXPR
+            try:
+                scope.locals[name] = _Local(self.parse_expr(body, scope.option.file), lambda_=True)
+            except NotPortable:
+                scope.locals[name] = _Local(None, "lambda")
+            return True
         type_words = [str(p) for p in (pieces[:eq - 1] if eq is not None else pieces[:-2])
                       if str(p) not in ("const", "constexpr", "static", "&", "*")]
         type_ = " ".join(type_words)
@@ -634,12 +662,25 @@ class _Importer:
         statements = read_statements(option.body or [])
         common = next((s for s in statements if s.kind == "common"), None)
         states = [s for s in statements if s.kind == "state"]
+        # code before the states runs in every cycle, whatever the state: its output
+        # assignments and calls become the first actions of every state
+        prelude = State(machine.name)
         for s in statements:
             if s.kind in ("state", "common"):
                 continue
             if s.kind == "simple" and self.local(s, scope):
                 continue
+            if s.kind == "simple" and _call_name(s) not in (None, "select_option") and \
+                    not self.has_states(_call_name(s) or "") and \
+                    self.call(machine, prelude, s, scope):
+                continue
+            if s.kind == "simple" and self.assignment(machine, prelude, s, scope):
+                continue
             self.raw_statement(machine, None, s, f, "C++ code run before the states")
+        if prelude.actions:
+            self.report(note, f"option {option.name}: the code before its states runs in "
+                        "every cycle: its actions come first in every state (after the "
+                        "decision, where CABSL runs it before)", f, option.line)
         names = {s.name for s in states}
         for s in states:
             state = State(_mangle(s.name))
@@ -651,6 +692,8 @@ class _Importer:
             elif macro == "aborted_state":
                 state.end = END_ABORTED
             machine.states.append(state)
+            state.actions = [Action(a.id, [Param(p.name, p.expr) for p in a.params])
+                             for a in prelude.actions]
             own = next((b for b in s.body if b.kind == "transition"), None)
             action = next((b for b in s.body if b.kind == "action"), None)
             for other in s.body:
@@ -785,28 +828,37 @@ class _Importer:
 
     # -- actions --------------------------------------------------------------------------------
     def action_block(self, machine: Machine, state: State, block: Stmt, scope: _Scope) -> None:
-        f = scope.option.file
         include = self.include_of(block)
         for stmt in block.body:
             self.counts["statements"] += 1
-            if stmt.kind == "simple" and stmt is include:
-                self.include(machine, state, stmt, scope)
-                self.counts["actions"] += 1
-            elif stmt.kind == "simple" and _call_name(stmt) == "select_option":
-                self.raw_statement(machine, state, stmt, f, "select_option")
-            elif stmt.kind == "simple" and _call_name(stmt) is not None:
-                self.call(machine, state, stmt, scope)
-                self.counts["actions"] += 1
-            elif stmt.kind == "simple" and self.assignment(machine, state, stmt, scope):
-                self.counts["actions"] += 1
-            elif stmt.kind == "simple" and self.local(stmt, scope):
-                self.counts["actions"] += 1
-            else:
-                construct = {"if": "conditional action (if in an action block)",
-                             "block": "block in an action", "goto": "goto in an action",
-                             "other": f"{stmt.name} loop in an action"}.get(
-                                 stmt.kind, "C++ statement in an action")
-                self.raw_statement(machine, state, stmt, f, construct)
+            given, mapped = self.counts["arguments"], self.counts["mapped"]
+            self.statement_in_action(machine, state, stmt, stmt is include, scope)
+            if self.counts["arguments"] > given:
+                self.counts["with_arguments"] += 1
+                if self.counts["mapped"] - mapped == self.counts["arguments"] - given:
+                    self.counts["all_mapped"] += 1
+
+    def statement_in_action(self, machine: Machine, state: State, stmt: Stmt, include: bool,
+                            scope: _Scope) -> None:
+        f = scope.option.file
+        if stmt.kind == "simple" and include:
+            self.include(machine, state, stmt, scope)
+            self.counts["actions"] += 1
+        elif stmt.kind == "simple" and _call_name(stmt) == "select_option":
+            self.raw_statement(machine, state, stmt, f, "select_option")
+        elif stmt.kind == "simple" and _call_name(stmt) is not None and \
+                self.call(machine, state, stmt, scope):
+            self.counts["actions"] += 1
+        elif stmt.kind == "simple" and self.assignment(machine, state, stmt, scope):
+            self.counts["actions"] += 1
+        elif stmt.kind == "simple" and self.local(stmt, scope):
+            self.counts["locals"] += 1  # read where an argument uses it
+        else:
+            construct = {"if": "conditional action (if in an action block)",
+                         "block": "block in an action", "goto": "goto in an action",
+                         "other": f"{stmt.name} loop in an action"}.get(
+                             stmt.kind, "C++ statement in an action")
+            self.raw_statement(machine, state, stmt, f, construct)
 
     def arguments(self, stmt: Stmt, callee: Option | None) -> list[tuple[str, list[Piece]]]:
         """(name, value pieces) per argument of ``Name({.a = x, ...})`` or
@@ -825,10 +877,14 @@ class _Importer:
         return [(names[k] if k < len(names) else "", part)
                 for k, part in enumerate(_split(inner))]
 
-    def call(self, machine: Machine, state: State, stmt: Stmt, scope: _Scope) -> None:
+    def call(self, machine: Machine, state: State, stmt: Stmt, scope: _Scope) -> bool:
+        """An option or skill call -> an action with its arguments; False for a call of
+        something not known as an option with positional arguments (a C++ function)."""
         f = scope.option.file
         name = _call_name(stmt) or ""
         callee = self.options.get(name)
+        if callee is None and any(not arg for arg, _ in self.arguments(stmt, None)):
+            return False
         action = Action(_mangle(name))
         spelling, declared = self.actions.setdefault(action.id, (f"option {name}", {}))
         if callee is not None:
@@ -867,6 +923,7 @@ class _Importer:
             action.params.append(Param(pname, expr))
             self.counts["mapped"] += 1
         state.actions.append(action)
+        return True
 
     def include(self, machine: Machine, state: State, stmt: Stmt, scope: _Scope) -> None:
         f = scope.option.file
@@ -1036,6 +1093,25 @@ class _Walk:
 
 
 # ---- helpers ----------------------------------------------------------------------------------
+
+def _lambda_result(value: list[Piece]) -> list[Piece] | None:
+    """The EXPR of ``[captures] () -> T { return EXPR; }`` (no parameters), else None."""
+    if not value or not _group(value[0], "bracket") or not _group(value[-1], "brace"):
+        return None
+    middle = value[1:-1]
+    if middle and _group(middle[0], "paren") and not _inner(middle[0]):  # type: ignore
+        middle = middle[1:]
+    if middle and _is(middle[0], "->"):  # a return type
+        middle = [p for p in middle[1:] if not (isinstance(p, Token) and p.type in (
+            "NAME", "SCOPE") or _is(p, "&", "*"))]
+    if middle:
+        return None
+    inner = _inner(value[-1])  # type: ignore[arg-type]
+    if len(inner) >= 3 and _is(inner[0], "return") and _is(inner[-1], ";") and \
+            not any(_is(p, ";") for p in inner[1:-1]):
+        return inner[1:-1]
+    return None
+
 
 def _call_name(stmt: Stmt) -> str | None:
     """``Name(...)`` as a whole statement: the called option or skill."""
@@ -1248,7 +1324,8 @@ def import_cabsl(source: str | Path, name: str | None = None, *,
     c = importer.counts
     return CabslImport(designs, behaviour, importer.profile(), importer.diagnostics,
                        c["portable"], c["transitions"], c["mapped"], c["arguments"],
-                       importer.raw, c["actions"], c["statements"])
+                       importer.raw, c["actions"], c["statements"], c["with_arguments"],
+                       c["all_mapped"], c["locals"])
 
 
 def write_import(result: CabslImport, folder: Path) -> list[Path]:
