@@ -92,7 +92,10 @@ def prepare(file: str | Path, target_ref: str | None = None, outdir: str | Path 
     problem = not_a_folder(outdir)
     if problem:
         raise Stop([f"error: cannot generate into {outdir}: {problem}"], unusable=True)
-    return Prepared(opened.machine, profile, target, Path(outdir), design, opened.warnings,
+    # a target that keeps the design's structure (cabsl: an include is an option call) gets
+    # the design as written, every other one the runnable, flattened machine
+    machine = opened.as_read if target.extra.get("design") == "as-written" else opened.machine
+    return Prepared(machine, profile, target, Path(outdir), design, opened.warnings,
                     profile_target=profile is not None and not target_ref)
 
 

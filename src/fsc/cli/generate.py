@@ -1,4 +1,4 @@
-"""``fsc generate FILE [--target cpp|python|DIR] [-o OUTDIR]``: generate code (SPEC section 6).
+"""``fsc generate FILE [--target cpp|python|cabsl|DIR] [-o OUTDIR]``: generate code (SPEC section 6).
 
 The target is ``--target``, else the platform profile's, else ``cpp``; the output folder is
 ``-o``, else the profile's ``output`` (relative to the design; for the profile's own target),
@@ -22,7 +22,7 @@ __all__ = ["command", "force_option", "generate_or_exit", "outdir_option", "targ
 
 
 target_option = click.option(
-    "--target", "target_ref", metavar="cpp|python|DIR",
+    "--target", "target_ref", metavar="cpp|python|cabsl|DIR",
     help="Built-in target or a folder with target.toml (default: the profile's, else cpp).")
 outdir_option = click.option("-o", "--output", "outdir", metavar="OUTDIR",
                              help="Output folder (default: the profile's, else FILE-TARGET).")

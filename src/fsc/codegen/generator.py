@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fsc.codegen.cabsl import build_cabsl_view
 from fsc.codegen.environment import render, render_string
 from fsc.codegen.targets import CodegenError, Target, load_target
 from fsc.codegen.viewmodel import LINE_RESET, SITES_PLACEHOLDER, build_view
@@ -91,8 +92,9 @@ def render_outputs(machine: Machine, target: Target, outdir: Path, *, profile=No
                    design_path: Path | None = None, namespace: str | None = None
                    ) -> tuple[dict, list[tuple[str, str, bool]]]:
     """The view and every (relative path, text, user_owned) without writing anything."""
-    view = build_view(machine, target, profile=profile, design_path=design_path, outdir=outdir,
-                      namespace=namespace)
+    builder = build_cabsl_view if target.extra.get("view") == "cabsl" else build_view
+    view = builder(machine, target, profile=profile, design_path=design_path, outdir=outdir,
+                   namespace=namespace)
     rendered = []
     for output in target.outputs:
         relative = render_string(target.folder, output.path, view).strip()
