@@ -41,7 +41,7 @@ from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
 from fsc.designer.items import GRID, snap
 from fsc.designer.panels import PANELS, Panel
 from fsc.designer.problems_panel import summary as problem_summary
-from fsc.designer.progress import Progress
+from fsc.designer.progress import Progress, fills_later
 from fsc.designer.recovery import Autosaver, Recovery, RecoveryStore
 from fsc.designer.scene import BuildCancelled, DiagramScene
 from fsc.designer.settings import DesignerSettings
@@ -58,6 +58,12 @@ CLIPBOARD_PARENT_MIME = "application/x-fsc-fragment-parent"
 BIG_FILE = 2_000_000
 """A design file this large (bytes) shows its progress dialog from the start."""
 FILE_FILTER = "FSC designs (*.fsc);;All files (*)"
+
+
+def _build_condition_parser() -> None:
+    from fsc.conditions.parser import parse_condition
+
+    parse_condition("true")
 
 
 class MainWindow(QMainWindow):
@@ -106,6 +112,9 @@ class MainWindow(QMainWindow):
 
         self.recovery_store = RecoveryStore(recovery_dir)
         self.autosaver = Autosaver(self.recovery_store, autosave_ms, self)
+        # the condition parser is built while the new window waits for the user (once per
+        # process), not when the first design is checked
+        QTimer.singleShot(0, self, _build_condition_parser)
 
         self.scene.message.connect(self.show_message)
         self.scene.transitionActivated.connect(self.edit_condition)
@@ -291,7 +300,12 @@ class MainWindow(QMainWindow):
         self.autosaver.set_document(document)
         self._paste_count = 0
         self._update_title()
-        self._update_problem_count()
+        if fills_later(document.machine):
+            # a big design: drawn first, counted once the window has painted
+            self.problems_label.setText("Checking\u2026")
+            self._problem_timer.start()
+        else:
+            self._update_problem_count()
         self.view.fit()
 
     def _update_title(self, *_) -> None:
@@ -383,8 +397,12 @@ class MainWindow(QMainWindow):
             progress.close()
         self._remember(path)
         self._disk_stamp = DiskStamp.of(path)
-        repairs = [d for d in document.diagnostics() if d.line is not None]
-        self.show_message(f"Opened {path}" + (f" ({len(repairs)} notes)" if repairs else ""))
+        if fills_later(document.machine):
+            self.show_message(f"Opened {path}; checking it\u2026")  # the count follows
+        else:
+            repairs = [d for d in document.diagnostics() if d.line is not None]
+            self.show_message(f"Opened {path}" + (f" ({len(repairs)} notes)" if repairs
+                                                  else ""))
         return True
 
     def _draw_with_progress(self, document: Document, progress: Progress) -> bool:

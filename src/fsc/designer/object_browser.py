@@ -19,10 +19,13 @@ from PySide6.QtCore import (
     QItemSelectionModel,
     QSortFilterProxyModel,
     Qt,
+    QTimer,
     Signal,
 )
 from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import QAbstractItemView, QLineEdit, QTreeView, QVBoxLayout, QWidget
+
+from fsc.designer.progress import FILL_DELAY_MS, fills_later
 
 if TYPE_CHECKING:
     from fsc.designer.document import Document
@@ -60,6 +63,10 @@ class ObjectBrowser(QWidget):
         self._restoring = False
         self._collapsed: set[str] = set()
         self._items: dict[str, QStandardItem] = {}
+        self._fill_timer = QTimer(self)
+        self._fill_timer.setSingleShot(True)
+        self._fill_timer.setInterval(FILL_DELAY_MS)
+        self._fill_timer.timeout.connect(self.refresh)
 
         self.filter_edit = QLineEdit()
         self.filter_edit.setPlaceholderText("Filter states, transitions, actions")
@@ -103,6 +110,12 @@ class ObjectBrowser(QWidget):
         if document is not None:
             document.modelChanged.connect(self._model_changed)
             document.selectionChanged.connect(self.sync_selection)
+        if document is not None and fills_later(document.machine):
+            # a big design: the canvas paints first, the tree is filled just after
+            self.model.removeRows(0, self.model.rowCount())
+            self._items.clear()
+            self._fill_timer.start()
+            return
         self.refresh()
 
     def _model_changed(self, change) -> None:
@@ -111,6 +124,7 @@ class ObjectBrowser(QWidget):
 
     def refresh(self) -> None:
         """Rebuild the tree if what it shows changed, then show the document's selection."""
+        self._fill_timer.stop()
         if self.document is None:
             self.model.removeRows(0, self.model.rowCount())
             self._items.clear()

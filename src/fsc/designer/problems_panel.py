@@ -20,6 +20,7 @@ from PySide6.QtCore import QModelIndex, Qt, QTimer, Signal
 from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import QLabel, QStyle, QTreeView, QVBoxLayout, QWidget
 
+from fsc.designer.progress import FILL_DELAY_MS, fills_later
 from fsc.diagnostics import Diagnostic, Severity
 
 DIAGNOSTIC_ROLE = Qt.ItemDataRole.UserRole + 1
@@ -125,10 +126,19 @@ class ProblemsPanel(QWidget):
             document.changed.connect(self.schedule_refresh)
             # the guard analysis proves a big design a slice at a time: more findings come
             document.diagnosticsChanged.connect(self.schedule_refresh)
+        if document is not None and fills_later(document.machine):
+            # a big design: the canvas paints first, the check follows between events
+            self._diagnostics = []
+            self._shown_from = None
+            self.model.removeRows(0, self.model.rowCount())
+            self.summary.setText("Checking\u2026")
+            self._timer.start(FILL_DELAY_MS)
+            return
         self.refresh()
 
     def schedule_refresh(self) -> None:
-        self._timer.start()  # restarts: one refresh after the last change of a burst
+        # restarts: one refresh after the last change of a burst
+        self._timer.start(self.REFRESH_DELAY_MS)
 
     def diagnostics(self) -> list[Diagnostic]:
         """The diagnostics shown, in the order shown."""

@@ -23,6 +23,22 @@ SHOW_AFTER_S = 0.3
 """Work shorter than this shows no dialog at all."""
 EVENTS_EVERY_S = 0.05
 """How often the steps let the window repaint and take the Cancel click."""
+FILL_LATER_ABOVE = 200
+"""A design with more states than this is drawn first: its Problems panel, Object Browser
+and problem count fill in once the window has painted (the check alone takes about a
+second on 1,000 states)."""
+FILL_DELAY_MS = 100
+"""How long after a big design is put in the window the panels fill in."""
+
+
+def fills_later(machine) -> bool:
+    """Whether the panels of ``machine``'s window fill in after its first paint."""
+    count = 0
+    for _ in machine.all_states():
+        count += 1
+        if count > FILL_LATER_ABOVE:
+            return True
+    return False
 
 
 class Progress:
