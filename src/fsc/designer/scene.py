@@ -100,28 +100,48 @@ class RectGrid:
     def __init__(self) -> None:
         self._cells: dict[tuple[int, int], set[str]] = defaultdict(set)
         self._rects: dict[str, QRectF] = {}
+        self._spans: dict[str, tuple[int, int, int, int]] = {}
+        """key -> the first and last cell column and row its rectangle covers."""
 
-    def _span(self, rect: QRectF):
+    def _bounds(self, rect: QRectF) -> tuple[int, int, int, int]:
         c = self.CELL
-        for gx in range(int(rect.left() // c), int(rect.right() // c) + 1):
-            for gy in range(int(rect.top() // c), int(rect.bottom() // c) + 1):
+        return (int(rect.left() // c), int(rect.top() // c), int(rect.right() // c),
+                int(rect.bottom() // c))
+
+    @staticmethod
+    def _cells_of(bounds: tuple[int, int, int, int]):
+        left, top, right, bottom = bounds
+        for gx in range(left, right + 1):
+            for gy in range(top, bottom + 1):
                 yield gx, gy
 
+    def _span(self, rect: QRectF):
+        return self._cells_of(self._bounds(rect))
+
     def put(self, key: str, rect: QRectF) -> None:
-        self.discard(key)
         self._rects[key] = QRectF(rect)
-        for cell in self._span(rect):
+        bounds = self._bounds(rect)
+        old = self._spans.get(key)
+        if old == bounds:
+            return  # still in the same cells (most moves): only the rectangle changed
+        if old is not None:
+            for cell in self._cells_of(old):
+                self._cells[cell].discard(key)
+        self._spans[key] = bounds
+        for cell in self._cells_of(bounds):
             self._cells[cell].add(key)
 
     def discard(self, key: str) -> None:
-        old = self._rects.pop(key, None)
+        self._rects.pop(key, None)
+        old = self._spans.pop(key, None)
         if old is not None:
-            for cell in self._span(old):
+            for cell in self._cells_of(old):
                 self._cells[cell].discard(key)
 
     def clear(self) -> None:
         self._cells.clear()
         self._rects.clear()
+        self._spans.clear()
 
     def any_above(self, rect: QRectF, level: dict[str, float], z: float) -> bool:
         """Whether a rectangle whose ``level`` is above ``z`` meets ``rect`` (the label
