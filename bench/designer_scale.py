@@ -2,11 +2,16 @@
 
     .venv/bin/python bench/designer_scale.py [--states 1000] [--seed 1] [--huge 10000]
     .venv/bin/python bench/designer_scale.py --against REV   # REV's code too, side by side
+    .venv/bin/python bench/designer_scale.py --runs 3        # medians of 3 runs each
 
 The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 285 composites,
-1,447 transitions), saved to a file. Figures (wall clock, one run each; no assertion on speed):
+1,447 transitions), saved to a file. Figures (wall clock, the median of ``--runs`` runs, each
+in a fresh process; no assertion on speed; "(cpu)": the process's processor time for the same
+span, what a machine busy with other work does not inflate):
 
 - open: from the file to the main window shown and painted once (Open in the window);
+- open, panels filled: until the Problems panel and the Object Browser show the design too
+  (a big design's panels fill in just after the first paint);
 - analysis settles: how long the guard analysis goes on in slices after that (the gestures
   below are timed once it is done);
 - drag: Ctrl+A, then a press on a state and mouse steps across the canvas, each step's time
@@ -76,11 +81,19 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
             return window
 
         window = new_window()
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         window.open_file(path)
         window.repaint()
         app.processEvents()
         figures["open"] = time.perf_counter() - start
+        figures["open (cpu)"] = time.process_time() - cpu
+        problems, browser = window.panels["problems"], window.panels["object_browser"]
+        deadline = time.perf_counter() + 60
+        while time.perf_counter() < deadline and not (
+                problems.model.rowCount() and browser.model.rowCount()):
+            app.processEvents()
+            time.sleep(0.002)
+        figures["open, panels filled"] = time.perf_counter() - start
 
         # the guard analysis may go on in slices after the window is shown (a background
         # proof between events): the gestures are timed once it has settled
@@ -107,27 +120,30 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
 
         left = Qt.MouseButton.LeftButton
         send(QEvent.Type.MouseButtonPress, grab, left)
-        steps = []
+        steps, cpus = [], []
         for i in range(1, 9):
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.process_time()
             send(QEvent.Type.MouseMove, grab + QPointF(12 * i, 7 * i), left)
             app.processEvents()  # the scene's update, then the view's repaint
             steps.append(time.perf_counter() - start)
+            cpus.append(time.process_time() - cpu)
         send(QEvent.Type.MouseButtonRelease, grab + QPointF(96, 56), Qt.MouseButton.NoButton)
         app.processEvents()
         figures["drag step (median)"] = statistics.median(steps)
         figures["drag step (worst)"] = max(steps)
+        figures["drag step (median, cpu)"] = statistics.median(cpus)
         figures["selected"] = float(len(doc.selected_ids()))
 
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         doc.undo_stack.undo()
         viewport.repaint()
         app.processEvents()
         figures["undo move"] = time.perf_counter() - start
+        figures["undo move (cpu)"] = time.process_time() - cpu
 
         doc.select([])  # the whole design
         index = doc.undo_stack.index()
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         window.actions["auto_layout"].trigger()
         # the layout may run in the background: wait for it to land on the undo stack
         deadline = time.perf_counter() + 120
@@ -137,12 +153,14 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
         viewport.repaint()
         app.processEvents()
         figures["auto layout"] = time.perf_counter() - start
+        figures["auto layout (cpu)"] = time.process_time() - cpu
 
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         doc.undo_stack.undo()
         viewport.repaint()
         app.processEvents()
         figures["undo auto layout"] = time.perf_counter() - start
+        figures["undo auto layout (cpu)"] = time.process_time() - cpu
         window.document.undo_stack.setClean()
         window.close()
 
@@ -169,6 +187,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--huge", type=int, default=10000)
     parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--runs", type=int, default=1, help="runs per revision (medians)")
     parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.json:
@@ -182,21 +201,29 @@ def main() -> None:
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", tmp,
                         args.against], check=True, capture_output=True)
         runs.insert(0, (args.against[:10], Path(tmp) / "src"))
+    samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in runs}
+    loads = [os.getloadavg()[0]]
     try:
-        for name, src in runs:
-            env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
-            out = subprocess.run([sys.executable, __file__, "--json", "--states",
-                                  str(args.states), "--seed", str(args.seed), "--huge",
-                                  str(args.huge)], env=env, check=True, capture_output=True,
-                                 text=True).stdout
-            columns[name] = json.loads(out.strip().splitlines()[-1])
+        for _ in range(args.runs):  # the revisions take turns: both meet the same load
+            for name, src in runs:
+                env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
+                out = subprocess.run([sys.executable, __file__, "--json", "--states",
+                                      str(args.states), "--seed", str(args.seed), "--huge",
+                                      str(args.huge)], env=env, check=True,
+                                     capture_output=True, text=True).stdout
+                samples[name].append(json.loads(out.strip().splitlines()[-1]))
+                loads.append(os.getloadavg()[0])
+        for name, taken in samples.items():
+            columns[name] = {key: statistics.median(t[key] for t in taken if key in t)
+                             for key in taken[0]}
     finally:
         if tmp is not None:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", tmp],
                            capture_output=True)
     names = list(columns)
     print(f"designer at scale: random_machine(seed {args.seed}, {args.states} states); "
-          f"huge: {args.huge} states; seconds, one run each")
+          f"huge: {args.huge} states; seconds, median of {args.runs} run(s) each; "
+          f"load average {min(loads):.1f}-{max(loads):.1f}")
     print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
           + ("       ratio" if len(names) == 2 else ""))
     for key in columns[names[-1]]:
