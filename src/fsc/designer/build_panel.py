@@ -6,7 +6,10 @@ cancel and mapping compiler errors back to the design) and reports each output l
 signal, so the event loop goes on while gcc runs. :class:`BuildPanel` streams that output,
 has Cancel, shows the exit status and lists the diagnostics; clicking one emits
 :attr:`BuildPanel.diagnosticActivated` (the window selects the element and opens the Code
-Editor at the error, see :func:`fsc.designer.design_menu.open_diagnostic`).
+Editor at the error, see :func:`fsc.designer.design_menu.open_diagnostic`). The output is in
+a fixed-width font, wrapped to the pane (Wrap lines off: one line a row, scrolled); its
+error and warning lines are coloured, and a click on one of them does what a click on its
+row of the list does.
 """
 
 from __future__ import annotations
@@ -17,10 +20,12 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from PySide6.QtCore import Qt, QThread, Signal
-from PySide6.QtGui import QBrush, QColor, QFontDatabase
+from PySide6.QtCore import QEvent, QObject, Qt, QThread, Signal
+from PySide6.QtGui import QBrush, QColor, QFontDatabase, QTextCharFormat, QTextCursor
 from PySide6.QtWidgets import (
+    QCheckBox,
     QHBoxLayout,
+    QHeaderView,
     QLabel,
     QPlainTextEdit,
     QPushButton,
@@ -76,7 +81,9 @@ def run_job(kind: str, design: Path, emit: Callable[[str], None],
     except Stop as stop:
         for line in stop.lines:
             emit(line)
-        return JobResult(kind, "design-errors", "not generated: the design has errors")
+        found, machine = ([], None) if stop.unusable else _design_errors(design)
+        return JobResult(kind, "design-errors", "not generated: the design has errors",
+                         found, machine)
     emit(report(generated))
     if kind == GENERATE:
         return JobResult(kind, "ok", f"generated {len(generated.written)} file(s) in "
@@ -97,6 +104,19 @@ def run_job(kind: str, design: Path, emit: Callable[[str], None],
     result = build.wait()  # the lines have all been read: the result is there at once
     return JobResult(kind, result.status, result.summary(), list(result.diagnostics),
                      prepared.machine)
+
+
+def _design_errors(design: Path) -> tuple[list[Diagnostic], object]:
+    """The errors that stopped generation, as diagnostics naming their elements (the lines
+    printed say only where), and the design as read (for the places in its conditions)."""
+    from fsc.app.design import open_design
+    from fsc.errors import FscError
+
+    try:
+        opened = open_design(design)
+    except FscError:
+        return [], None
+    return opened.refusal(), opened.design
 
 
 def condition_offset(machine, diagnostic: Diagnostic) -> int | None:
@@ -190,20 +210,31 @@ class BuildPanel(QWidget):
         self.errors.setObjectName("buildErrors")
         self.errors.setHeaderLabels(["", "Location", "Element", "Message"])
         self.errors.setRootIsDecorated(False)
-        self.errors.setColumnWidth(0, 60)
-        self.errors.setColumnWidth(1, 150)
-        self.errors.setColumnWidth(2, 120)
+        header = self.errors.header()
+        for column in (0, 1, 2):  # as wide as what they hold; the message takes the rest
+            header.setSectionResizeMode(column, QHeaderView.ResizeMode.ResizeToContents)
+        header.setStretchLastSection(True)
         self.errors.itemClicked.connect(self._activated)
         self.errors.itemActivated.connect(self._activated)
         self.output = QPlainTextEdit()
         self.output.setObjectName("buildOutput")
         self.output.setReadOnly(True)
         self.output.setMaximumBlockCount(20_000)
-        self.output.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
         self.output.setFont(QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont))
+        self.output.viewport().installEventFilter(self)
+        self.output.viewport().setMouseTracking(True)
+        self.wrap = QCheckBox("Wrap lines")
+        self.wrap.setObjectName("buildWrap")
+        self.wrap.setToolTip("Wrap long lines to the pane; off: one line a row, scroll "
+                             "sideways")
+        self.wrap.toggled.connect(self._wrap_toggled)
+        self.wrap.setChecked(True)
+        self._links: dict[int, Diagnostic] = {}
+        """Output line (block) number -> the diagnostic it reports (clickable)."""
 
         top = QHBoxLayout()
         top.addWidget(self.status, 1)
+        top.addWidget(self.wrap)
         top.addWidget(self.cancel_button)
         split = QSplitter(Qt.Orientation.Vertical)
         split.addWidget(self.errors)
@@ -226,6 +257,7 @@ class BuildPanel(QWidget):
             raise RuntimeError("a build is running")
         self.output.clear()
         self.errors.clear()
+        self._links.clear()
         self.result = None
         self._set_status("running", f"{'Building' if kind == BUILD else 'Generating'} "
                          f"{design.name}…")
@@ -259,6 +291,7 @@ class BuildPanel(QWidget):
         self.cancel_button.setEnabled(False)
         self._set_status(result.status, result.summary[:1].upper() + result.summary[1:])
         self.show_diagnostics(result.diagnostics)
+        self.link_output(result.diagnostics)
         self.finished.emit(result)
 
     def show_diagnostics(self, diagnostics: list[Diagnostic]) -> None:
@@ -276,6 +309,51 @@ class BuildPanel(QWidget):
                 item.setForeground(0, QBrush(QColor("#c62828")))
             self.errors.addTopLevelItem(item)
 
+    def link_output(self, diagnostics: list[Diagnostic]) -> None:
+        """Colour each output line that reports one of ``diagnostics`` and make it a link to
+        it (the compiler's own line, or the checker's ``FILE:LINE:COL: error: ...``)."""
+        self._links.clear()
+        document = self.output.document()
+        block = document.begin()
+        while block.isValid():
+            text = block.text()
+            found = next((d for d in diagnostics if _reports(text, d)), None)
+            # an error the list does not hold is coloured, but not a link
+            loose = found is None and (": error:" in text or text.startswith("error:"))
+            if found is not None or loose:
+                if found is not None:
+                    self._links[block.blockNumber()] = found
+                colour = "#9a6700" if found is not None and not found.is_error else "#c62828"
+                paint = QTextCharFormat()
+                paint.setForeground(QBrush(QColor(colour)))
+                paint.setFontUnderline(found is not None)
+                cursor = QTextCursor(block)
+                cursor.select(QTextCursor.SelectionType.BlockUnderCursor)
+                cursor.mergeCharFormat(paint)
+            block = block.next()
+
+    def linked_lines(self) -> dict[int, Diagnostic]:
+        return dict(self._links)
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 (Qt's name)
+        if watched is self.output.viewport() and event.type() in (
+                QEvent.Type.MouseButtonRelease, QEvent.Type.MouseMove):
+            pos = event.position().toPoint()  # type: ignore[attr-defined]
+            block = self.output.cursorForPosition(pos).block().blockNumber()
+            diagnostic = self._links.get(block)
+            if event.type() == QEvent.Type.MouseMove:
+                shape = (Qt.CursorShape.PointingHandCursor if diagnostic is not None
+                         else Qt.CursorShape.IBeamCursor)
+                self.output.viewport().setCursor(shape)
+            elif diagnostic is not None and not self.output.textCursor().hasSelection() \
+                    and event.button() == Qt.MouseButton.LeftButton:  # type: ignore[attr-defined]
+                self.diagnosticActivated.emit(diagnostic)
+        return super().eventFilter(watched, event)
+
+    def _wrap_toggled(self, wrap: bool) -> None:
+        self.output.setLineWrapMode(QPlainTextEdit.LineWrapMode.WidgetWidth if wrap
+                                    else QPlainTextEdit.LineWrapMode.NoWrap)
+
     def diagnostic_items(self) -> list[QTreeWidgetItem]:
         return [item for i in range(self.errors.topLevelItemCount())
                 if (item := self.errors.topLevelItem(i)) is not None]
@@ -289,3 +367,13 @@ class BuildPanel(QWidget):
         colour = _STATUS_COLOURS.get(status, "#c62828")
         self.status.setStyleSheet(f"color: {colour}; font-weight: bold;")
         self.status.setText(text)
+
+
+def _reports(line: str, diagnostic: Diagnostic) -> bool:
+    """Whether an output line is the report of ``diagnostic``: its formatted text, or a
+    compiler line with its message."""
+    if line == diagnostic.format():
+        return True
+    message = diagnostic.message.strip()
+    return len(message) >= 8 and message[:60] in line and (
+        "error" in line or "warning" in line)
