@@ -387,6 +387,8 @@ def test_the_run_panel_note_about_no_fields_is_read_whole(window, qtbot):
 
     window.docks["run"].raise_()
     panel = window.docks["run"].widget()
+    # the controls are made once the panel is on screen
+    qtbot.waitUntil(lambda: panel.findChild(QLabel, "runNoFields") is not None)
     note = panel.findChild(QLabel, "runNoFields")
     qtbot.waitUntil(note.isVisible)
     scroll = panel.fields_scroll

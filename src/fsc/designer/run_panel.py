@@ -33,6 +33,7 @@ from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QIcon, QPixmap
 from PySide6.QtWidgets import (
     QCheckBox,
+    QComboBox,
     QDoubleSpinBox,
     QFileDialog,
     QFormLayout,
@@ -102,7 +103,12 @@ class RunPanel(QWidget):
         self.breakpoints: set[str] = set()
         self._pending_renames: dict[str, str] = {}
         self._design_changed = False
-        self.field_widgets: dict[str, FieldWidget] = {}
+        self._field_widgets: dict[str, FieldWidget] = {}
+        self._fields_due: str | None = None
+        """The manual controls are made when the panel shows (parsing a big design's
+        conditions for their fields costs time the window's first paint should not wait):
+        ``"rebuild"`` (a new document or profile), ``"check"`` (an edit may have changed the
+        fields the conditions read) or None (up to date)."""
         self._shown_fields: dict[str, tuple] = {}
         self.sim_view: SimView | None = None
         self.timer = QTimer(self)
@@ -118,6 +124,11 @@ class RunPanel(QWidget):
         for name in simulator_names():
             self.source_combo.addItem(f"Simulator: {name}", f"sim:{name}")
         self.source_combo.committed.connect(self._source_chosen)
+        # as narrow as a dozen letters (the entries' full text shows when it opens): the row
+        # also holds Attach to robot…, and the dock must not grow wider for it
+        self.source_combo.setSizeAdjustPolicy(
+            QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.source_combo.setMinimumContentsLength(12)
         self.source_combo.settle()
         self.source_info = QLabel("")
         self.source_info.setObjectName("runSourceInfo")
@@ -305,7 +316,7 @@ class RunPanel(QWidget):
         self.source_combo.setCurrentIndex(0)
         self.fields_scroll.setVisible(True)
         self.source_view.setVisible(True)
-        self._build_field_controls()
+        self._fields_changed("rebuild")
         self._show_sim_view(False)
         self._design_sha = _design_sha(document)
         for controller in self.attached.values():
@@ -317,9 +328,8 @@ class RunPanel(QWidget):
     def _model_changed(self, change) -> None:
         if self.document is None:
             return
-        if self.document.profile is None and (change.structure or change.content) \
-                and self._fields() != self._shown_fields:
-            self._build_field_controls()
+        if self.document.profile is None and (change.structure or change.content):
+            self._fields_changed("check")
         if self.session is not None:
             self._design_changed = True
             for old, new in change.renamed.items():
@@ -352,7 +362,7 @@ class RunPanel(QWidget):
                                   evaluated_in=ids(shown.evaluated_in))
 
     def _profile_changed(self) -> None:
-        self._build_field_controls()
+        self._fields_changed("rebuild")
 
     # ---- sources ---------------------------------------------------------------------------
 
@@ -423,7 +433,7 @@ class RunPanel(QWidget):
         share = 3 if source.draws == "pitch" else 2
         self.split.setSizes([share * self.height() // 5, (5 - share) * self.height() // 5])
         if kind == MANUAL:
-            self._build_field_controls()
+            self._fields_changed("rebuild")
         self.timeline.clear()
         self.scene.clear_run_state()
         self._set_status("Ready: Step (F10) or Run (F5)")
@@ -441,11 +451,38 @@ class RunPanel(QWidget):
 
     # ---- manual controls -------------------------------------------------------------------
 
-    def _build_field_controls(self) -> None:
+    @property
+    def field_widgets(self) -> dict[str, FieldWidget]:
+        """Field name -> its manual control (made now if they are due)."""
+        self._fill_fields()
+        return self._field_widgets
+
+    def _fields_changed(self, due: str) -> None:
+        if self._fields_due != "rebuild":
+            self._fields_due = due
+        self.update()  # on screen, the paint that follows makes them (see paintEvent)
+
+    def _fill_fields(self) -> None:
+        due, self._fields_due = self._fields_due, None
+        if due is None:
+            return
+        fields = self._fields()
+        # after an edit only when the fields differ: the values set by hand stay
+        if due == "rebuild" or fields != self._shown_fields:
+            self._build_field_controls(fields)
+
+    def paintEvent(self, event) -> None:  # noqa: N802 (Qt's name)
+        """Painted means on screen (a dock tab behind another is not painted): the manual
+        controls that are due are made right after this paint, not before the window's."""
+        super().paintEvent(event)
+        if self._fields_due is not None:
+            QTimer.singleShot(0, self._fill_fields)
+
+    def _build_field_controls(self, fields) -> None:
         while self.fields_form.rowCount():
             self.fields_form.removeRow(0)
-        self.field_widgets.clear()
-        self._shown_fields = self._fields()
+        self._field_widgets.clear()
+        self._shown_fields = fields
         if not self._shown_fields:
             note = QLabel("No robot fields: the platform declares none and no condition "
                           "reads one")
@@ -473,7 +510,7 @@ class RunPanel(QWidget):
                 widget.valueChanged.connect(lambda v, n=name: self.set_field(n, float(v)))
             widget.setObjectName(f"field:{name}")
             widget.setToolTip(f"robot.{name} ({type_}): {description}")
-            self.field_widgets[name] = widget
+            self._field_widgets[name] = widget
             if isinstance(widget, QCheckBox):
                 self.fields_form.addRow("", widget)
             else:
