@@ -138,7 +138,7 @@ def test_detach_removes_its_row_tab_and_marks(qtbot, striker, detach_afterwards)
         assert panel.traces.count() == 1
         assert not panel.attached_box.isVisible()
         assert panel.attach_overlay.marked(address) == ((), None)
-        assert not controller.following
+        qtbot.waitUntil(lambda: not controller.following, timeout=WAIT)
         qtbot.waitUntil(lambda: publisher.viewers == 0, timeout=WAIT)
 
 

@@ -114,10 +114,12 @@ class AttachedController(QObject):
             parts.append(f"{self.dropped} dropped")
         return " · ".join(parts)
 
-    def detach(self, timeout: float = 2.0) -> None:
-        """Stop following (the thread ends within ``retry`` seconds)."""
+    def detach(self, timeout: float = 0.0) -> None:
+        """Stop following: the thread ends within ``retry`` seconds, on its own (the window
+        does not wait for it unless ``timeout`` says how long to)."""
         self._stop.set()
-        self._thread.join(timeout)
+        if timeout > 0:
+            self._thread.join(timeout)
 
     @property
     def following(self) -> bool:
