@@ -28,24 +28,31 @@ CPP_MEMBERS = frozenset({"actions", "select", "id", "index", "target_leaf", "con
 PYTHON_KEYWORDS = frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | {"None", "True",
                                                                                "False"}
 
-def _mangle(name: str, language: str) -> str:
+PARAMETER_NAMES = frozenset({"robot"})
+"""Taken in an action's parameter list by the generated code itself: the robot comes first."""
+
+
+def _mangle(name: str, language: str, reserved: frozenset[str] = frozenset()) -> str:
     name = name.replace(".", "_")  # a full id of an included state (SPEC section 8.3)
     if language == "cpp":
         while "__" in name:  # any double underscore is reserved in C++
             name = name.replace("__", "_u_")
         if re.match(r"_[A-Z]", name):  # so is an underscore and a capital at the start
             name = "u" + name
-        return name + "_" if name in CPP_KEYWORDS or name in CPP_MEMBERS else name
-    return name + "_" if name in PYTHON_KEYWORDS else name
+        return name + "_" if name in CPP_KEYWORDS or name in CPP_MEMBERS or name in reserved \
+            else name
+    return name + "_" if name in PYTHON_KEYWORDS or name in reserved else name
 
 
 def target_names(ids: list[str], language: str, what: str) -> dict[str, str]:
-    """id -> name in ``language`` for a list of ids of one kind (states, transitions, ...);
-    a mangled name that meets another id gets a number (deterministic: document order)."""
+    """id -> name in ``language`` for a list of ids of one kind (states, transitions, ...,
+    ``"parameter"``: of one action); a mangled name that meets another id gets a number
+    (deterministic: document order)."""
+    reserved = PARAMETER_NAMES if what == "parameter" else frozenset()
     taken = set(ids)
     names: dict[str, str] = {}
     for ident in ids:
-        name = _mangle(ident, language)
+        name = _mangle(ident, language, reserved)
         if name != ident:
             base, k = name, 2
             while name in taken:

@@ -199,8 +199,7 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
             "children": [c.id for c in s.children],
             "actions": [{"id": a.id, "cls": actions["names"][a.id],
                          "line": a.source.line if a.source is not None else None,
-                         "args": [dict(arg, ctype=CTYPES.get(arg["type"] or "float",
-                                                             CTYPES["float"])[0])
+                         "args": [_arg_view(arg, actions["params"][a.id][arg["name"]])
                                   for arg in behaviour.params.get((s.id, i), [])],
                          "position": i}
                         for i, a in enumerate(s.actions)],
@@ -483,21 +482,30 @@ def _actions(machine: Machine, profile, lang: str, behaviour) -> dict:
                             for g in behaviour.params[(s.id, index)]]
     names = target_names(list(decls), lang, "action")
     codegen = _profile_codegen(profile)
+    named = {i: _param_names(params.get(i, []), lang) for i in decls}
     return {
-        "decls": [{"id": i, "cls": names[i], "description": d,
-                   "params": _param_names(params.get(i, []), lang)} for i, d in decls.items()],
+        "decls": [{"id": i, "cls": names[i], "description": d, "params": named[i]}
+                  for i, d in decls.items()],
         "names": names,
+        # action id -> parameter (as the design spells it) -> its name in the target language
+        "params": {i: {p["id"]: p["name"] for p in ps} for i, ps in named.items()},
         "header": str(codegen.get("actions_header", "actions.hpp")),
     }
 
 
+def _arg_view(arg: dict, target: str) -> dict:
+    """One argument of an action call: ``name`` as the design and the record spell it,
+    ``target`` as the target language passes it (``renamed``: they differ)."""
+    return dict(arg, ctype=CTYPES.get(arg["type"] or "float", CTYPES["float"])[0],
+                target=target, renamed=target != arg["name"])
+
+
 def _param_names(params: list[dict], lang: str) -> list[dict]:
-    """Parameters named in the target language (arguments are passed in order, so a name
-    that is a keyword there can change)."""
-    if lang != "cpp":
-        return params
+    """Parameters named in the target language (``name``; ``id``: as the design and the
+    trace spell it): a keyword there changes like any id (``from`` -> ``from_``), as C++
+    passes arguments in order and Python by these names (the record keeps the ids)."""
     names = target_names([p["name"] for p in params], lang, "parameter")
-    return [dict(p, name=names[p["name"]]) for p in params]
+    return [dict(p, id=p["name"], name=names[p["name"]]) for p in params]
 
 
 def _functions(profile, lang: str) -> list[dict]:
