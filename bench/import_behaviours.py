@@ -55,8 +55,10 @@ def report(title: str, files: int, result, imported: float, written: list[Path])
     passing, failing = check(written)
     options = len(result.designs)
     errors = [d for d in result.diagnostics if d.is_error]
+    stateless = sum("has no states" in d.message for d in result.diagnostics)
     print(f"{title}: {files} files, {options} options imported in {imported:.2f} s, "
-          f"{len(errors)} import errors")
+          f"{len(errors)} import errors"
+          + (f" ({stateless} options without states became actions)" if stateless else ""))
     print(f"  pass fsc check (no error): {passing} of {options}"
           + (f"; failing: {dict(failing.most_common(5))}" if failing else ""))
     share = 100 * result.portable_transitions / max(result.transitions, 1)

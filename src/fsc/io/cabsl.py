@@ -1,8 +1,8 @@
 """CABSL behaviours (B-Human's C++ option macros) into ``.fsc`` designs (docs/import.md).
 
 One option becomes one design with ``order="decide-act"`` (CABSL decides, then acts on the new
-state in the same cycle). The file is read by Lark (``cabsl.lark``) as balanced groups of C++
-tokens; the option structure (head, ``common_transition``, states, ``transition`` and
+state in the same cycle). The file is read with Lark (``cabsl.lark``): its C++ tokens, grouped by
+their brackets; the option structure (head, ``common_transition``, states, ``transition`` and
 ``action`` blocks) and the statements inside (``if``/``else`` trees, ``goto``, calls,
 assignments, declarations) are read from those groups here, and each C++ expression is parsed
 again with the grammar's ``expression`` rule. A ``transition`` tree becomes ordered guarded
@@ -27,7 +27,8 @@ from functools import cache
 from pathlib import Path
 
 from lark import Lark, Token, Tree
-from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
+from lark.exceptions import LarkError, UnexpectedCharacters
+from lark.tree import Meta
 
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError
@@ -62,9 +63,17 @@ _BOOLEAN_OPS = ("&&", "||", "==", "!=", "<", "<=", ">", ">=")
 
 @cache
 def _parser() -> Lark:
+    """The expression parser (LALR, positions kept for reports)."""
     grammar = (Path(__file__).with_name("cabsl.lark")).read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", start=["unit", "expression"], propagate_positions=True,
+    return Lark(grammar, parser="lalr", start="expression", propagate_positions=True,
                 maybe_placeholders=False)
+
+
+@cache
+def _lexer() -> Lark:
+    """The same grammar's tokens for whole files (a file is read as groups of them)."""
+    grammar = (Path(__file__).with_name("cabsl.lark")).read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr", lexer="basic", start="tokens")
 
 
 class NotPortable(Exception):
@@ -159,17 +168,53 @@ def parse_file(path: Path) -> SourceFile:
         raise DesignLoadError(f"cannot read {path}: {exc.strerror or exc}", file=str(path)) \
             from None
     try:
-        unit = _parser().parse(text, start="unit")
-    except UnexpectedInput as exc:
-        found = (f"character {text[exc.pos_in_stream or 0]!r}"
-                 if isinstance(exc, UnexpectedCharacters) else
-                 f"'{getattr(exc, 'token', '') or 'end of file'}'")
-        raise DesignLoadError(f"CABSL syntax error: unexpected {found} (brackets must "
-                              "balance)", file=str(path), line=exc.line, column=exc.column) \
-            from None
+        unit = _groups(_lexer().lex(text), path)
+    except UnexpectedCharacters as exc:
+        found = text[exc.pos_in_stream or 0]
+        raise DesignLoadError(f"CABSL syntax error: unexpected character {found!r}",
+                              file=str(path), line=exc.line, column=exc.column) from None
     except LarkError as exc:
         raise DesignLoadError(f"CABSL syntax error: {exc}", file=str(path)) from None
     return SourceFile(path, text, unit)
+
+
+_CLOSERS = {"(": (")", "paren"), "{": ("}", "brace"), "[": ("]", "bracket")}
+
+
+def _groups(tokens, path: Path) -> Tree:
+    """The tokens of a file as nested groups: Tree("paren"|"brace"|"bracket") per pair of
+    brackets (its meta spans both), the file a Tree("unit"). A bracket without its partner
+    is a DesignLoadError at the place that shows it."""
+    stack: list[tuple[Token | None, list[Piece]]] = [(None, [])]
+    last: Token | None = None
+    for token in tokens:
+        last = token
+        value = str(token)
+        if value in _CLOSERS:
+            stack.append((token, []))
+        elif value in (")", "}", "]"):
+            opener, children = stack.pop() if len(stack) > 1 else (None, [])
+            if opener is None or _CLOSERS[str(opener)][0] != value:
+                raise DesignLoadError(f"CABSL syntax error: unexpected {value!r}"
+                                      + (f" (the {str(opener)!r} at line {opener.line} is "
+                                         "not closed)" if opener is not None else ""),
+                                      file=str(path), line=token.line, column=token.column)
+            meta = Meta()
+            meta.empty = False
+            meta.line, meta.column = opener.line or 0, opener.column or 0
+            meta.start_pos, meta.end_pos = opener.start_pos or 0, token.end_pos or 0
+            meta.end_line, meta.end_column = token.end_line or 0, token.end_column or 0
+            stack[-1][1].append(Tree(_CLOSERS[str(opener)][1], children, meta))
+        else:
+            stack[-1][1].append(token)
+    if len(stack) > 1:
+        opener = stack[-1][0]
+        assert opener is not None
+        raise DesignLoadError(f"CABSL syntax error: unexpected end of file (the "
+                              f"{str(opener)!r} at line {opener.line} is not closed)",
+                              file=str(path), line=last.end_line if last else None,
+                              column=last.end_column if last else None)
+    return Tree("unit", stack[0][1])
 
 
 def looks_like_cabsl(text: str) -> bool:
@@ -426,7 +471,7 @@ class _Importer:
         if re.search(r"\[[^\]]*\]\s*(\([^)]*\))?\s*(mutable\s*)?\{", text):
             raise NotPortable("lambda")
         try:
-            return _parser().parse(text, start="expression").children[0]
+            return _parser().parse(text).children[0]
         except LarkError:
             raise NotPortable(_why_not(text)) from None
 
