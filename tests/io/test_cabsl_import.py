@@ -130,7 +130,11 @@ def test_option_parameters_become_constants_and_vars_stay_raw():
         ("arrived", "(target.translation.norm() < 10.f)", "cabsl")]
     walk = walking.actions[0]
     assert [(p.name, p.expr) for p in walk.params] == [("distance", "distance")]
-    assert "WalkForward: .speed = slowly ? 0.3f : 1.f" in machine.notes[0].text
+    notes = {n.id: n.text for n in machine.notes}
+    assert "WalkForward: .speed = slowly ? 0.3f : 1.f" in notes["walking_cabsl"]
+    # what the design cannot hold stays in the option's note as written, for raw code
+    assert notes["ApproachTarget_cabsl"].splitlines()[1:] == [
+        "8: args((const Pose2f&) target)", "11: vars((int)(0) attempts)"]
     assert machine.state("arrived").actions[0].params[0].expr == "!slowly"
     assert result.raw == {"option variable (vars)": 1, "member of a local or argument": 1,
                           "conditional expression ?:": 1}

@@ -687,16 +687,22 @@ class _Importer:
                           platform=f"{self.name}.platform.toml")
         scope = _Scope(option)
         for d in option.decls:
+            # what a design cannot hold stays in the option's note as written, for the raw
+            # code that reads it (a writer puts these lines back into the option head)
+            head = f"{d.kind}(({d.type})" + (f"({_span(d.default, d.file or f)})"
+                                             if d.default else "") + f" {d.name})"
             if d.kind == "vars":
                 self.report(note, f"option {option.name}: variable {d.name} ({d.type}) is "
-                            "not kept: a design has no variables (conditions reading it are "
-                            "raw code)", f, d.line)
+                            "not a design element: a design has no variables (conditions "
+                            "reading it are raw code)", f, d.line)
+                self.raw_note(machine, None, head, d.line)
                 continue
             ptype = _plain_type(d.type)
             if ptype is None:
                 self.report(note, f"option {option.name}: {d.kind} {d.name} of type {d.type} "
                             "is not a constant (only bool, int and float are): reading it "
                             "is raw code", f, d.line)
+                self.raw_note(machine, None, head, d.line)
                 continue
             value = self.literal(d.default, d.file or f, ptype)
             if d.kind == "load":
@@ -714,6 +720,8 @@ class _Importer:
             if s.kind in ("state", "common"):
                 continue
             if s.kind == "simple" and self.local(s, scope):
+                # conditions read it inlined; raw code reads it by name
+                self.raw_note(machine, None, _span(s.pieces, f) + ";", s.line)
                 continue
             if s.kind == "simple" and _call_name(s) not in (None, "select_option") and \
                     not self.has_states(_call_name(s) or "") and \
