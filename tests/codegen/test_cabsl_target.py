@@ -149,3 +149,16 @@ def test_the_generated_options_compile_as_members_of_one_behaviour(tmp_path):
     options["KickBall"] = options["KickBall"].replace("goto Done;", "goto Nowhere;")
     broken = syntax_check(options, None, tmp_path, fields)
     assert broken.returncode != 0 and "Nowhere" in broken.stderr
+
+
+def test_an_output_the_profile_describes_is_assigned(tmp_path):
+    from fsc.io.cabsl import import_cabsl, write_import
+
+    written = write_import(import_cabsl(Path(__file__).parents[1] / "data" / "import" / "cabsl"
+                                        / "constructs" / "actions.cpp"), tmp_path / "fsc")
+    text = option_text(written[1], tmp_path)
+    assert "      theMotionRequest.speed = 0.5f;\n" in text
+    assert "      theMotionRequest.motion = MotionRequest::stand;\n" in text
+    assert "      PointAt({.x = theArm.length * 0.9f, .y = 0.f, .fast = true});\n" in text
+    # the import could not map an argument: the line says so instead of writing a call
+    assert "    // 16: if(theBall.seen) LookAtBall();\n" in text

@@ -292,9 +292,8 @@ class _Speller:
         assignment = ASSIGNMENT.match(description)
         if assignment:
             value = next((p for p in action.params if p.name == "value"), None)
-            if value is None:
-                raise _problem(f"state {s.id}: action {action.id} is the assignment "
-                               f"{description!r} but has no value", s.id, action.source)
+            if value is None:  # the import kept the C++ value in a note: said beside it
+                return f"// {assignment.group(1)} = (its value was not mapped at import)"
             return f"{assignment.group(1)} = {self.expression(s, value.expr, action)}"
         called = OPTION_CALL.match(description)
         name = called.group(1) if called else action.id
