@@ -68,6 +68,9 @@ class StepRecord(NamedTuple):
     args: tuple[dict[str, bool | int | float], ...] | None = None
     """Parallel to ``actions`` when an action of the step has parameters: parameter -> value
     (``{}`` for an action without); None when none has."""
+    inputs: Mapping[str, bool | int | float] | None = None
+    """When asked for (``--record-inputs``): the robot's field values the step saw, dotted
+    name -> value (SPEC section 9's ``"inputs"``, the last key of the line); None otherwise."""
 
     def to_json_dict(self) -> dict[str, Any]:
         line: dict[str, Any] = {
@@ -81,6 +84,8 @@ class StepRecord(NamedTuple):
         line["transition"] = self.transition
         if self.checked is not None:
             line["checked"] = [[tid, value] for tid, value in self.checked]
+        if self.inputs is not None:
+            line["inputs"] = dict(self.inputs)
         return line
 
     def to_json(self) -> str:
@@ -120,7 +125,15 @@ class StepRecord(NamedTuple):
                 raise ValueError("'args' must be a list of objects (parameter -> number or "
                                  "true/false), one per action")
             args = tuple(dict(a) for a in args)
-        return cls(step, state, tuple(active), tuple(actions), transition, checked, args)
+        inputs = data.get("inputs")
+        if inputs is not None:
+            if not isinstance(inputs, dict) or not all(
+                    isinstance(k, str) and _is_value(v) for k, v in inputs.items()):
+                raise ValueError("'inputs' must be an object of field name -> number or "
+                                 "true/false")
+            inputs = dict(inputs)
+        return cls(step, state, tuple(active), tuple(actions), transition, checked, args,
+                   inputs)
 
 
 def _is_value(value: Any) -> bool:

@@ -123,11 +123,6 @@ def test_publishing_is_off_by_default_and_costs_no_import(tmp_path):
     assert out.split() == ["0", "False"]
 
 
-def test_link_on_another_back_end_is_refused_clearly():
-    result = fsc("run", DESIGN, "--inputs", INPUTS, "--link", "0", "--backend", "python")
-    assert_clean_failure(result, 2, "--link: only --backend engine publishes so far")
-
-
 def test_a_port_in_use_is_refused_clearly():
     with socket.create_server(("127.0.0.1", 0)) as busy:
         port = busy.getsockname()[1]

@@ -43,7 +43,7 @@ def test_output_is_deterministic_and_says_where_it_comes_from(tmp_path, target):
     assert tree(tmp_path / "a") == tree(tmp_path / "b")
     again = generate(machine, target, tmp_path / "a", design_path=design, profile=profile)
     assert again.written == [] and len(again.unchanged) + len(again.kept) == len(first.files)
-    static = {"fsc/runtime.hpp", "fsc_runtime.py"}
+    static = {"fsc/runtime.hpp", "fsc/link.hpp", "fsc_runtime.py", "fsc_link.py"}
     for path in first.files:
         rel = path.relative_to(tmp_path / "a").as_posix()
         if rel in static:

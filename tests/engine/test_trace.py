@@ -31,6 +31,11 @@ records = st.builds(
     checked=st.none() | st.lists(st.tuples(ids, st.none() | st.booleans()),
                                  max_size=4).map(tuple),
     args=st.none(),  # args must be parallel to actions: tests/engine/test_trace_args.py
+    inputs=st.none() | st.dictionaries(
+        st.sampled_from(["ballknown", "ball.distance", "pose.x", "n"]),
+        st.booleans() | st.integers(-10**6, 10**6) | st.floats(allow_nan=False,
+                                                                allow_infinity=False),
+        max_size=4),
 )
 
 

@@ -174,17 +174,29 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
                *, file: str, inputs_path: str = "-", explain: bool = False,
                actions: Mapping | None = None, on_error: str = "raise",
                on_record: Callable[[StepRecord], None] | None = None,
-               link: Publisher | None = None) -> list[StepRecord]:
+               link: Publisher | None = None,
+               record_inputs: bool = False) -> list[StepRecord]:
     """Run ``steps`` steps on the Python engine, feeding ``inputs`` line by line. With
     ``on_record`` each record goes there as it is made and none is kept (the list is
     empty): a run of 10^9 steps needs no more memory than one of ten. With ``link`` each
-    record is also published to the live link's viewers (SPEC section 9)."""
+    record is also published to the live link's viewers (SPEC section 9); with
+    ``record_inputs`` each record holds the robot's field values of its step."""
     source = RecordedSource(inputs_path, inputs, steps=steps)
+    kept: list[StepRecord] = []
+    if on_record is None and record_inputs:  # the records kept are the ones with inputs
+        on_record = kept.append
     keep_records = on_record is None
     if link is not None:
         from fsc.link.run import publishing
 
         on_record = publishing(link, profile, on_record, inputs=inputs)
+    session: RunSession | None = None
+    if record_inputs and on_record is not None:
+        then = on_record
+
+        def on_record(record: StepRecord) -> None:  # the values the step's conditions saw
+            assert session is not None
+            then(record._replace(inputs=session.input_values()))
     try:
         session = RunSession(machine, profile, source, file=file, explain=explain,
                              actions=actions, on_error=on_error,
@@ -203,21 +215,32 @@ def run_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], ste
             raise RunFailed(f"{file}: error: step {source.position}: its input no longer fits "
                             f"the robot an action changed: {cause.__cause__}", EXIT_ERRORS,
                             session.records) from None
-        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, session.records) from None
+        raise RunFailed(f"{file}: error: {exc}", EXIT_ERRORS, kept or session.records) \
+            from None
     except KeyboardInterrupt:
         raise RunFailed(f"interrupted after {session.steps_made} steps", EXIT_INTERRUPTED,
-                        session.records) from None
-    return session.records
+                        kept or session.records) from None
+    return kept or session.records
 
 
 def run_other_backend(backend: str, machine: Machine, profile: Any,
                       inputs: list[dict[str, Any]], steps: int, *, file: str,
-                      explain: bool = False) -> list[StepRecord]:
-    """Run on generated code: ``fsc.codegen.backends.run_backend`` returns trace dicts."""
+                      explain: bool = False, record_inputs: bool = False,
+                      link: tuple[int | None, str, int] = (None, "127.0.0.1", 0)
+                      ) -> list[StepRecord]:
+    """Run on generated code: ``fsc.codegen.backends.run_backend`` returns trace dicts.
+    ``link`` (port, host, viewers to wait for): the generated program itself publishes its
+    steps live (SPEC section 9) and says where on stderr."""
     from fsc.codegen.backends import run_backend
 
+    port, host, wait = link
+    extra = ["--record-inputs"] if record_inputs else []
+    if port is not None:
+        extra += ["--link", str(port), "--link-host", host, "--link-wait", str(wait)]
+        explain = True  # the link's records say 'checked'
     try:
-        lines = run_backend(backend, machine, profile, inputs, steps, Path(file), explain)
+        lines = run_backend(backend, machine, profile, inputs, steps, Path(file), explain,
+                            extra=extra, stderr_through=port is not None)
         return [StepRecord.from_json_dict(line) for line in lines]
     except FscError as exc:
         message = f"--backend {backend}: {error_message(exc)}"
@@ -335,6 +358,9 @@ or usage, 130 interrupted (the steps done are still written)."""
 @click.option("--link-wait", type=click.IntRange(min=0), default=0, show_default=True,
               metavar="N", help="--link: wait until N viewers are connected before the "
                                 "first step.")
+@click.option("--record-inputs", is_flag=True,
+              help="Each record also holds the robot's field values of its step "
+                   "(\"inputs\": the input columns of a trace table), on every back end.")
 @click.option("--save-test", "test_path", type=click.Path(dir_okay=False), metavar="OUT.jsonl",
               help="Also save the run as a regression test (the trace with each step's "
                    "inputs) for fsc test.")
@@ -344,7 +370,8 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             sim_option: tuple[str, ...] = (), picture_path: str | None = None,
             trace_dir: str | None = None,
             test_path: str | None = None, link_port: int | None = None,
-            link_host: str = "127.0.0.1", link_wait: int = 0) -> None:
+            link_host: str = "127.0.0.1", link_wait: int = 0,
+            record_inputs: bool = False) -> None:
     """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
     records: list[StepRecord] = []
@@ -360,13 +387,15 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         for w in warnings:
             click.echo(w.format(), err=True)
         if sim is not None:
-            if inputs_path or backend != "engine" or actions_ref:
-                raise RunFailed("--sim drives the design from the simulator, on the engine: "
-                                "leave out --inputs, --actions and --backend", EXIT_UNUSABLE)
+            if inputs_path or actions_ref or record_inputs:
+                raise RunFailed("--sim drives the design from the simulator, with its own "
+                                "actions: leave out --inputs, --actions and --record-inputs",
+                                EXIT_UNUSABLE)
             run_simulator(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
                           options=sim_options(sim_option), steps=steps, trace=trace_path,
                           picture=picture_path, explain=explain, save_test=test_path,
-                          link=(link_port, link_host, link_wait), trace_dir=trace_dir)
+                          link=(link_port, link_host, link_wait), trace_dir=trace_dir,
+                          backend=backend)
             return
         if trace_dir is not None:
             raise RunFailed("--trace-dir writes one trace per player of a --sim team: "
@@ -383,9 +412,6 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             steps = len(inputs)
         refuse_overwriting(trace_path, "--trace", "run", getattr(profile, "path", None),
                            _module_file(actions_ref))
-        if link_port is not None and backend != "engine" and sim is None:
-            raise RunFailed(f"--link: only --backend engine publishes so far, not --backend "
-                            f"{backend}", EXIT_UNUSABLE)
         if backend == "engine":
             actions = load_actions(actions_ref) if actions_ref else None
             with _linked(link_port, link_host, link_wait, machine, profile, file) as link:
@@ -393,17 +419,18 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
                 if not pretty and test_path is None:  # nothing needs the records afterwards
                     _stream_engine(machine, profile, inputs, steps, file=file,
                                    explain=explain, actions=actions, on_error=on_error,
-                                   trace=trace_path, link=link)
+                                   trace=trace_path, link=link, record_inputs=record_inputs)
                     return
                 records = run_engine(machine, profile, inputs, steps, file=file,
                                      explain=explain, actions=actions, on_error=on_error,
-                                     link=link)
+                                     link=link, record_inputs=record_inputs)
         else:
             if actions_ref:
                 raise RunFailed(f"--actions binds Python actions for --backend engine only, "
                                 f"not --backend {backend}", EXIT_UNUSABLE)
             records = run_other_backend(backend, machine, profile, inputs, steps, file=file,
-                                        explain=explain)
+                                        explain=explain, record_inputs=record_inputs,
+                                        link=(link_port, link_host, link_wait))
     except RunFailed as exc:
         if exc.records:  # the steps before the failure, for debugging it
             _emit_or_exit(exc.records, trace_path, pretty)
@@ -443,6 +470,20 @@ def _linked(port: int | None, host: str, wait: int, machine: Machine, profile: A
         publisher.close(timeout=2.0)
 
 
+@contextlib.contextmanager
+def _generated(backend: str, machine: Machine, profile: Any, file: str) -> Iterator[Any]:
+    """``--sim`` with ``--backend python|cpp``: the planner that runs the generated program
+    in lockstep with the simulator (None for the engine)."""
+    if backend == "engine":
+        yield None
+        return
+    from fsc.run.sil import generated_planner
+
+    click.echo(f"fsc run: building the {backend} controller", err=True)
+    with generated_planner(backend, machine, profile, file=file) as planner:
+        yield planner
+
+
 def _module_file(actions_ref: str | None) -> str | None:
     """The ``.py`` file ``--actions FILE.py:NAME`` reads, if it names one."""
     module = (actions_ref or "").rpartition(":")[0]
@@ -451,7 +492,8 @@ def _module_file(actions_ref: str | None) -> str | None:
 
 def _stream_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]], steps: int,
                    *, file: str, explain: bool, actions: Mapping | None, on_error: str,
-                   trace: str | None, link: Publisher | None = None) -> None:
+                   trace: str | None, link: Publisher | None = None,
+                   record_inputs: bool = False) -> None:
     """Run on the engine writing each trace line as the step is made, to ``trace`` (replaced
     atomically when the run ends, the steps done included when it fails) or stdout."""
     import io
@@ -468,7 +510,8 @@ def _stream_engine(machine: Machine, profile: Any, inputs: list[dict[str, Any]],
             count[0] += 1
         try:
             run_engine(machine, profile, inputs, steps, file=file, explain=explain,
-                       actions=actions, on_error=on_error, on_record=on_record, link=link)
+                       actions=actions, on_error=on_error, on_record=on_record, link=link,
+                       record_inputs=record_inputs)
         except RunFailed as exc:
             return exc
         return None
@@ -546,16 +589,21 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
                   seed: int, options: dict[str, str], steps: int | None, trace: str | None,
                   picture: str | None, explain: bool, save_test: str | None = None,
                   link: tuple[int | None, str, int] = (None, "127.0.0.1", 0),
-                  trace_dir: str | None = None) -> None:
+                  trace_dir: str | None = None, backend: str = "engine") -> None:
     """``--sim NAME``: play the episodes, print the summary of each (and a total), write
     traces, pictures and tests (``OUT-2.jsonl`` ... for the episodes after the first), and
-    with ``trace_dir`` each player's trace of a team simulator."""
+    with ``trace_dir`` each player's trace of a team simulator. ``backend`` python or cpp:
+    software in the loop, the generated controller plays (:mod:`fsc.run.sil`)."""
     try:
         simulator = get_simulator(sim)
         simulator.option_values(options)  # a bad option is refused before anything runs
         simulator.check_design(machine, profile)
         if picture is not None and simulator.draws is None:
             raise SimulatorError(f"--picture: the {sim} simulator draws no pictures")
+        if backend != "engine" and simulator.players:
+            raise SimulatorError(f"--backend {backend}: the {sim} simulator plays several "
+                                 "designs; generated controllers play a simulator of one "
+                                 "(--backend engine here)")
         if trace_dir is not None:
             if not simulator.players:
                 raise SimulatorError(f"--trace-dir: the {sim} simulator plays one design: "
@@ -568,7 +616,7 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
         given = open_design_options(simulator, options)
         _play(simulator, machine, profile, file=file, episodes=episodes, seed=seed,
               options=given, steps=steps, trace=trace, picture=picture, explain=explain,
-              save_test=save_test, link=link, trace_dir=trace_dir)
+              save_test=save_test, link=link, trace_dir=trace_dir, backend=backend)
     except EngineLoadError as exc:
         raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
                         EXIT_ERRORS) from None
@@ -608,7 +656,8 @@ def open_design_options(simulator: Simulator, options: dict[str, str]) -> dict[s
 
 def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, options, steps,
           trace, picture, explain, save_test=None, trace_dir: str | None = None,
-          link: tuple[int | None, str, int] = (None, "127.0.0.1", 0)) -> None:
+          link: tuple[int | None, str, int] = (None, "127.0.0.1", 0),
+          backend: str = "engine") -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
@@ -671,7 +720,8 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
                        source=f"{simulator.name} seed {result.seed}")
             say(f"fsc run: test of {len(result.records)} steps saved to {out}", err=True)
 
-    with _linked(*link, machine, profile, file) as publisher, bar:
+    with _linked(*link, machine, profile, file) as publisher, \
+            _generated(backend, machine, profile, file) as planner, bar:
         if publisher is not None:  # each episode's steps follow the last one's
             from fsc.link.run import publishing
 
@@ -680,7 +730,7 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
         task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
         results = play(simulator, machine, profile, episodes=episodes, seed=seed, steps=steps,
                        options=options, explain=explain, file=file, on_step=on_step,
-                       on_episode=on_episode)
+                       on_episode=on_episode, planner=planner)
     if episodes > 1:
         click.echo(simulator.summary(results)[-1])
 

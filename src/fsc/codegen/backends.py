@@ -31,8 +31,29 @@ class BackendError(FscError):
 
 def run_backend(name: str, machine: Machine, profile, inputs: list[dict], steps: int | None,
                 design_path: str | Path | None, explain: bool = False, *,
-                workdir: str | Path | None = None, timeout: float = 300) -> list[dict]:
-    """Trace lines of the generated ``name`` program for ``inputs`` (flattened dicts)."""
+                workdir: str | Path | None = None, timeout: float = 300,
+                extra: list[str] | None = None, stderr_through: bool = False) -> list[dict]:
+    """Trace lines of the generated ``name`` program for ``inputs`` (flattened dicts).
+    ``extra``: more options for the program (``--link PORT``, ``--record-inputs``);
+    ``stderr_through``: its messages go to this process's stderr as they come (a live link
+    says where it listens) instead of into the error."""
+    if workdir is None:
+        with tempfile.TemporaryDirectory(prefix=f"fsc-{name}-") as tmp:
+            return run_backend(name, machine, profile, inputs, steps, design_path, explain,
+                               workdir=tmp, timeout=timeout, extra=extra,
+                               stderr_through=stderr_through)
+    workdir = Path(workdir)
+    result = build_program(name, machine, profile, design_path, workdir, timeout=timeout)
+    inputs_file = workdir / "inputs.jsonl"
+    inputs_file.write_text("".join(json.dumps(line) + "\n" for line in inputs), encoding="utf-8")
+    return run_program(result, inputs_file, steps, explain, timeout=timeout, extra=extra,
+                       stderr_through=stderr_through)
+
+
+def build_program(name: str, machine: Machine, profile, design_path: str | Path | None,
+                  workdir: str | Path, *, timeout: float = 300) -> GenerateResult:
+    """Generate the design for back end ``name`` into ``workdir`` and build it (``make`` for
+    C++), refusing what ``fsc run`` never runs (raw target code, a profile's own headers)."""
     if name not in BACKENDS:
         raise BackendError(f"unknown back end {name!r}: choose one of {', '.join(BACKENDS)}")
     raw = [t for _, t in machine.all_transitions() if t.lang]
@@ -48,10 +69,6 @@ def run_backend(name: str, machine: Machine, profile, inputs: list[dict], steps:
         raise BackendError(f"platform profile {profile.name!r} includes C++ headers of its own "
                            f"({', '.join(map(str, includes))}), which fsc run does not "
                            "compile: build it with `fsc build` and run the program yourself")
-    if workdir is None:
-        with tempfile.TemporaryDirectory(prefix=f"fsc-{name}-") as tmp:
-            return run_backend(name, machine, profile, inputs, steps, design_path, explain,
-                               workdir=tmp, timeout=timeout)
     workdir = Path(workdir)
     result = generate(machine, load_target(name), workdir, design_path=design_path,
                       profile=profile)
@@ -62,9 +79,7 @@ def run_backend(name: str, machine: Machine, profile, inputs: list[dict], steps:
         if not outcome.ok:
             details = "\n".join(d.format() for d in outcome.diagnostics if d.is_error)
             raise BackendError(f"{outcome.summary()}\n{details or chr(10).join(outcome.output)}")
-    inputs_file = workdir / "inputs.jsonl"
-    inputs_file.write_text("".join(json.dumps(line) + "\n" for line in inputs), encoding="utf-8")
-    return run_program(result, inputs_file, steps, explain, timeout=timeout)
+    return result
 
 
 def program_command(result: GenerateResult) -> list[str]:
@@ -74,7 +89,8 @@ def program_command(result: GenerateResult) -> list[str]:
 
 
 def run_program(result: GenerateResult, inputs_file: Path, steps: int | None, explain: bool,
-                *, timeout: float = 300, extra: list[str] | None = None) -> list[dict]:
+                *, timeout: float = 300, extra: list[str] | None = None,
+                stderr_through: bool = False) -> list[dict]:
     command = program_command(result) + ["--inputs", str(inputs_file.resolve())]
     if steps is not None:
         command += ["--steps", str(steps)]
@@ -82,13 +98,14 @@ def run_program(result: GenerateResult, inputs_file: Path, steps: int | None, ex
         command.append("--explain")
     command += extra or []
     try:
-        done = subprocess.run(command, cwd=result.outdir, capture_output=True, text=True,
+        done = subprocess.run(command, cwd=result.outdir, stdout=subprocess.PIPE,
+                              stderr=None if stderr_through else subprocess.PIPE, text=True,
                               timeout=timeout, check=False)
     except (OSError, subprocess.TimeoutExpired) as exc:
         raise BackendError(f"running {' '.join(command)}: {exc}") from None
     if done.returncode != 0:
-        raise BackendError(f"the generated program failed (exit {done.returncode}): "
-                           f"{done.stderr.strip()}")
+        said = done.stderr.strip() if done.stderr is not None else "its message is above"
+        raise BackendError(f"the generated program failed (exit {done.returncode}): {said}")
     try:
         return [json.loads(line) for line in done.stdout.splitlines() if line.strip()]
     except json.JSONDecodeError as exc:

@@ -9,6 +9,7 @@ Templates only loop over this data.
 from __future__ import annotations
 
 import dataclasses
+import json
 import os
 import re
 from pathlib import Path
@@ -268,6 +269,7 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "decide_act": section8.is_decide_act(behaviour),
         "clock": behaviour.clock,
         "period": repr(behaviour.period),
+        "link_hello": _link_hello(machine, design_path, behaviour.period),
         "depth": behaviour.depth,
         "clock_param": (f", [[maybe_unused]] const ::fsc::Clock<{behaviour.depth}>& fsc_clock"
                         if behaviour.clock else "")
@@ -291,6 +293,34 @@ def build_view(machine: Machine, target: Target, *, profile=None, design_path: P
         "target": {"name": label(target.name), "description": label(target.description)},
         "condition_prelude": _condition_prelude(target),
     }
+
+
+def _link_hello(machine: Machine, design_path: Path | None, period: float) -> dict:
+    """The hello line of the live link (SPEC section 9) as a Python and as a C++ string
+    literal: computed here, with the SHA-256 of the design file, so the generated controller
+    says which design it was built from without reading it."""
+    from fsc.link.protocol import hello_for
+
+    text = _guarded_json(hello_for(machine, file=design_path, period=period))
+    return {"python": repr(text), "cpp": f'"{_c_string_body(text)}"'}
+
+
+_JSON_PLAIN = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_. -")
+
+
+def _guarded_json(value: Any) -> str:
+    """``value`` as compact JSON whose strings hold letters, digits and ``_. -`` only, every
+    other character written as a ``\\uXXXX`` escape: a machine name (free text) reads back
+    exactly, yet the literal holding it spells no code, quote or line break of any target."""
+    if isinstance(value, dict):
+        return "{" + ",".join(f"{_guarded_json(k)}:{_guarded_json(v)}"
+                              for k, v in value.items()) + "}"
+    if isinstance(value, list | tuple):
+        return "[" + ",".join(_guarded_json(v) for v in value) + "]"
+    if isinstance(value, str):
+        return '"' + "".join(c if c in _JSON_PLAIN else json.dumps(c)[1:-1]
+                             if ord(c) > 0xFFFF else f"\\u{ord(c):04x}" for c in value) + '"'
+    return json.dumps(value)
 
 
 def _checks(chain: list[dict], leaf: int) -> list[dict]:

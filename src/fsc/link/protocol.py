@@ -7,7 +7,8 @@ From the controller to each viewer, in this order:
   every state and transition, so a viewer can tell whether the controller runs the design it
   has open (the SHA-256 of the design file's bytes) and map ids without it;
 * one SPEC section 7 record per step, with ``"checked"`` (when the controller explains) and
-  ``"@time"`` (the step's time in seconds, SPEC 8.1: the host's when it gave one);
+  ``"@time"`` (the step's time in seconds, SPEC 8.1: the host's when it gave one) and, when
+  asked for, ``"inputs"`` last (the robot's field values the step saw, dotted name -> value);
 * ``{"dropped": N}`` before the next record when the viewer's queue was full and the N oldest
   records were dropped (a viewer that reads slower than the robot steps);
 * ``{"heartbeat": {"steps": N}}`` when no line was sent for a while (N: steps published so far),
@@ -62,6 +63,9 @@ def encode(obj: dict[str, Any]) -> bytes:
 def record_line(record: StepRecord, time: float | None) -> bytes:
     """One step as a line: the SPEC section 7 record with ``"@time"``."""
     line = record.to_json_dict()
+    inputs = line.pop("inputs", None)
     if time is not None:
         line[TIME_KEY] = time
+    if inputs is not None:  # the last key, after "@time"
+        line["inputs"] = inputs
     return encode(line)

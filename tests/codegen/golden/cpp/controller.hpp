@@ -113,6 +113,9 @@ class Striker final : public ::fsc::Controller<::striker_fsc::Robot, Striker> {
   static constexpr int leaf_count = 3;
   static constexpr int transition_count = 3;
   static constexpr bool decide_act = false;  // step order
+  // the live link's hello line (SPEC section 9), with the design file's SHA-256
+  static constexpr const char* link_hello = "{\"protocol\":1,\"machine\":\"Striker\",\"sha256\":\"12d8645c192608b115b98bda732bc60434054e5d0f0f4034c96e9557f05caf33\",\"states\":[\"SearchBallState\",\"KickState\",\"GoToBallState\"],\"transitions\":[\"BallKnownT\",\"BallUnknownT\",\"CloseEnoughT\"],\"period\":0.01}";
+  static constexpr double link_period = 0.01;  // "@time" = step * period by default
 
   using ::fsc::Controller<Robot, Striker>::Controller;
 

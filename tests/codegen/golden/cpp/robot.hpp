@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "fsc/runtime.hpp"
@@ -72,6 +73,21 @@ inline bool set_field([[maybe_unused]] Robot& robot, [[maybe_unused]] std::strin
     return true;
   }
   return false;
+}
+
+// The robot's field values as the members of a record's "inputs" (SPEC section 9).
+inline void write_fields([[maybe_unused]] std::string& out, [[maybe_unused]] const Robot& robot) {
+  [[maybe_unused]] const char* separator = "";
+  ::fsc::append_field(out, separator, "ballknown", robot.ballknown);
+  ::fsc::append_field(out, separator, "fallen", robot.fallen);
+  ::fsc::append_field(out, separator, "ball.distance", robot.ball.distance);
+  ::fsc::append_field(out, separator, "ball.angle", robot.ball.angle);
+  ::fsc::append_field(out, separator, "ball.lastseen", robot.ball.lastseen);
+  ::fsc::append_field(out, separator, "goal.distance", robot.goal.distance);
+  ::fsc::append_field(out, separator, "goal.angle", robot.goal.angle);
+  ::fsc::append_field(out, separator, "pose.x", robot.pose.x);
+  ::fsc::append_field(out, separator, "pose.y", robot.pose.y);
+  ::fsc::append_field(out, separator, "pose.theta", robot.pose.theta);
 }
 
 }  // namespace striker_fsc

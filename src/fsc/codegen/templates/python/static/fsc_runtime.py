@@ -8,6 +8,7 @@ true condition is taken. Trace lines are SPEC section 7's.
 """
 
 import argparse
+import importlib
 import json
 import math
 import sys
@@ -308,7 +309,12 @@ TIME_KEY = "@time"
 
 def read_inputs(stream, name):
     """One flattened dict per line; ``"@time"`` kept as a float that never goes backwards."""
-    inputs = []
+    return list(iter_inputs(stream, name))
+
+
+def iter_inputs(stream, name):
+    """:func:`read_inputs` one line at a time, as the lines come (a simulator in lockstep
+    writes the next line only after it has read this step's record)."""
     last = None
     for number, text in enumerate(stream, 1):
         if not text.strip():
@@ -326,30 +332,65 @@ def read_inputs(stream, name):
                 if last is not None and time < last:
                     raise ValueError(f"'{TIME_KEY}' goes backwards: {time!r} after {last!r}")
                 line[TIME_KEY] = last = float(time)
-            inputs.append(line)
         except ValueError as exc:
             raise ControllerError(f"{name}:{number}: {exc}") from None
-    return inputs
+        yield line
+
+
+def robot_values(robot, prefix=""):
+    """The robot's field values as a flat dict (dotted names): the ``"inputs"`` of a record.
+    A field never given a value (no platform) is left out."""
+    values = {}
+    for name, value in vars(robot).items():
+        if name.startswith("_"):
+            continue
+        if isinstance(value, Fields):
+            values.update(robot_values(value, f"{prefix}{name}."))
+        else:
+            values[prefix + name] = value
+    return values
 
 
 def main(controller_class, actions, argv=None):
     parser = argparse.ArgumentParser(description=f"Run controller {controller_class.name}.")
-    parser.add_argument("--inputs", default="-", help="INPUTS.jsonl (default: stdin)")
+    parser.add_argument("--inputs", default="-", help="INPUTS.jsonl (default: stdin, read "
+                        "one line per step as it comes)")
     parser.add_argument("--steps", type=int, default=None)
     parser.add_argument("--explain", action="store_true")
+    parser.add_argument("--record-inputs", action="store_true",
+                        help='each line also says the robot\'s field values ("inputs")')
+    parser.add_argument("--flush", action="store_true",
+                        help="write each line at once (a simulator in lockstep reads it)")
+    parser.add_argument("--link", type=int, default=None, metavar="PORT",
+                        help="publish each step live to viewers on this TCP port (SPEC "
+                             "section 9; 0: any free port, printed)")
+    parser.add_argument("--link-host", default="127.0.0.1", metavar="HOST")
+    parser.add_argument("--link-wait", type=int, default=0, metavar="N",
+                        help="--link: wait for N viewers before the first step")
     args = parser.parse_args(argv)
+    link = None
     try:
         if args.inputs == "-":
-            inputs = read_inputs(sys.stdin, "<stdin>")
+            inputs = iter_inputs(sys.stdin, "<stdin>")
         else:
             with open(args.inputs, encoding="utf-8") as stream:
-                inputs = read_inputs(stream, args.inputs)
+                inputs = iter(read_inputs(stream, args.inputs))
         controller = controller_class(actions)
-        count = len(inputs) if args.steps is None else args.steps
-        for k in range(count):
+        if args.link is not None:
+            link = _listen(controller_class, args)
+        explain = args.explain or link is not None  # the link's records say 'checked'
+        period = controller_class.period
+        write = sys.stdout.write
+        k = 0
+        while args.steps is None or k < args.steps:
             now = None
-            if k < len(inputs):
-                for name, value in inputs[k].items():
+            line = next(inputs, None)
+            if line is None:
+                if args.steps is None:
+                    break
+                inputs = iter(())  # later steps keep the last values
+            else:
+                for name, value in line.items():
                     if name == TIME_KEY:
                         now = value
                         continue
@@ -357,9 +398,38 @@ def main(controller_class, actions, argv=None):
                         controller.robot.set(name, value)
                     except ValueError as exc:
                         raise ControllerError(f"{args.inputs}: step {k}: {exc}") from None
-            line = controller.step_record(args.explain, now)
-            print(json.dumps(line, separators=(", ", ": ")))
+            given = robot_values(controller.robot) if args.record_inputs else None
+            record = controller.step_record(explain, now)
+            if given is not None:
+                record["inputs"] = given
+            if link is not None:  # published before it is written: a step at a time
+                published = dict(record)
+                published.pop("inputs", None)
+                published[TIME_KEY] = k * period if now is None else now
+                if given is not None:
+                    published["inputs"] = given  # the last key (after "@time")
+                link.publish(published)
+            write(json.dumps(record, separators=(", ", ": ")) + "\n")
+            if args.flush:
+                sys.stdout.flush()
+            k += 1
     except (OSError, ControllerError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    finally:
+        if link is not None:
+            link.close()
     return 0
+
+
+def _listen(controller_class, args):
+    """``--link PORT``: the publisher, after the viewers asked for have connected."""
+    # the module beside this one, imported only when a link is asked for
+    fsc_link = importlib.import_module("fsc_link")
+    hello = json.loads(controller_class.link_hello)
+    link = fsc_link.Publisher(args.link, hello, host=args.link_host)
+    print(f"{controller_class.name}: publishing on {args.link_host}:{link.port}",
+          file=sys.stderr, flush=True)
+    if args.link_wait:
+        link.wait_for_viewers(args.link_wait)
+    return link

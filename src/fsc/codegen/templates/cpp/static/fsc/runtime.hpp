@@ -24,6 +24,15 @@
 #include <utility>
 #include <vector>
 
+// The live link (SPEC section 9) in the driver: compiled in with FSC_LINK=1 (the generated
+// Makefile's default; `make FSC_LINK=0` leaves it out); the step knows nothing of it.
+#ifndef FSC_LINK
+#define FSC_LINK 0
+#endif
+#if FSC_LINK
+#include "fsc/link.hpp"
+#endif
+
 // The step's own functions (conditions, a state's actions, the dispatch) are inlined into
 // the step whatever the compiler's size heuristics say, as a hand-written switch has them
 // inline; a design of a thousand states would otherwise pay a call per condition.
@@ -234,12 +243,44 @@ class Dynamic {
     if (!set_) throw UnsetField(name_);
     return value_;
   }
+  bool has_value() const { return set_; }
 
  private:
   const char* name_;
   T value_{};
   bool set_ = false;
 };
+
+// ---- the robot's values in a record ("inputs", SPEC section 9) ------------------------------
+
+// A double as JSON, the shortest text that reads back the same; a whole number keeps ".0"
+// (as Python writes a float), so every back end's lines look alike.
+inline void append_number(std::string& out, double value) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, end.ptr);
+  if (std::find_if(buffer, end.ptr, [](char c) { return c == '.' || c == 'e' || c == 'n'; }) ==
+      end.ptr) {
+    out += ".0";
+  }
+}
+
+// One member `"name": value` of the "inputs" object; `separator` is "" for the first.
+template <class T>
+void append_field(std::string& out, const char*& separator, const char* name, const T& value) {
+  out += separator;
+  separator = ", ";
+  out += '"';
+  out += name;
+  out += "\": ";
+  if constexpr (std::is_same_v<T, bool>) {
+    out += value ? "true" : "false";
+  } else if constexpr (std::is_integral_v<T>) {
+    out += std::to_string(value);
+  } else {
+    append_number(out, static_cast<double>(value));
+  }
+}
 
 // ---- inputs: one JSON object per line --------------------------------------------------------
 
@@ -402,52 +443,91 @@ struct Program {
   int (*step)(void* controller, ExplainTrace& trace, bool explain, double now, bool given);
   const LeafInfo& (*leaf_info)(int leaf);
   const char* (*transition_id)(int transition);
+  const char* hello = nullptr;  // the live link's hello object (SPEC section 9)
+  double period = 0.01;         // seconds per step: "@time" when the inputs give none
+  // the robot's field values as `"name": value, ...` ("inputs"); nullptr: not generated
+  void (*fields)(const void* robot, std::string& out) = nullptr;
 };
+
+// How the driver runs: what each line holds and where it goes besides stdout.
+struct RunOptions {
+  long steps = -1;  // -1: one step per input line
+  bool explain = false;
+  bool record_inputs = false;  // each line says the robot's field values ("inputs")
+  bool flush = false;          // each line written at once (a simulator in lockstep reads it)
+#if FSC_LINK
+  LinkPublisher* link = nullptr;
+#endif
+};
+
+
+// A trace line up to its closing brace (the caller appends "inputs", "@time" and "}").
+inline void trace_line(std::string& out, const Program& p, long step, int leaf, int taken,
+                       const ExplainTrace* explain, bool checked) {
+  const LeafInfo& info = p.leaf_info(leaf);
+  out += "{\"step\": ";
+  out += std::to_string(step);
+  out += ", \"state\": \"";
+  out += info.id;
+  out += "\", \"active\": [";
+  for (std::size_t k = 0; info.active[k] != nullptr; ++k) {
+    out += k ? ", \"" : "\"";
+    out += info.active[k];
+    out += '"';
+  }
+  out += "], \"actions\": [";
+  for (std::size_t k = 0; info.actions[k] != nullptr; ++k) {
+    out += k ? ", \"" : "\"";
+    out += info.actions[k];
+    out += '"';
+  }
+  out += "]";
+  if (info.has_args) {
+    out += ", \"args\": [";
+    for (std::size_t k = 0; info.actions[k] != nullptr; ++k) {
+      out += k ? ", {" : "{";
+      if (explain != nullptr && k < explain->args.size()) out += explain->args[k];
+      out += '}';
+    }
+    out += ']';
+  }
+  out += ", \"transition\": ";
+  if (taken >= 0) {
+    out += '"';
+    out += p.transition_id(taken);
+    out += '"';
+  } else {
+    out += "null";
+  }
+  if (explain != nullptr && checked) {
+    out += ", \"checked\": [";
+    for (std::size_t k = 0; k < explain->checks.size(); ++k) {
+      out += k ? ", [\"" : "[\"";
+      out += p.transition_id(explain->checks[k].first);
+      out += explain->checks[k].second ? "\", true]" : "\", false]";
+    }
+    out += ']';
+  }
+}
 
 inline void write_trace_line(std::ostream& out, const Program& p, long step, int leaf, int taken,
                              const ExplainTrace* explain, bool checked) {
-  const LeafInfo& info = p.leaf_info(leaf);
-  out << "{\"step\": " << step << ", \"state\": \"" << info.id << "\", \"active\": [";
-  for (std::size_t k = 0; info.active[k] != nullptr; ++k) {
-    out << (k ? ", \"" : "\"") << info.active[k] << '"';
-  }
-  out << "], \"actions\": [";
-  for (std::size_t k = 0; info.actions[k] != nullptr; ++k) {
-    out << (k ? ", \"" : "\"") << info.actions[k] << '"';
-  }
-  out << "]";
-  if (info.has_args) {
-    out << ", \"args\": [";
-    std::size_t k = 0;
-    for (; info.actions[k] != nullptr; ++k) {
-      const bool given = explain != nullptr && k < explain->args.size();
-      out << (k ? ", {" : "{") << (given ? explain->args[k] : std::string()) << '}';
-    }
-    out << ']';
-  }
-  out << ", \"transition\": ";
-  if (taken >= 0) {
-    out << '"' << p.transition_id(taken) << '"';
-  } else {
-    out << "null";
-  }
-  if (explain != nullptr && checked) {
-    out << ", \"checked\": [";
-    for (std::size_t k = 0; k < explain->checks.size(); ++k) {
-      out << (k ? ", [\"" : "[\"") << p.transition_id(explain->checks[k].first) << "\", "
-          << (explain->checks[k].second ? "true" : "false") << ']';
-    }
-    out << ']';
-  }
-  out << "}\n";
+  std::string line;
+  trace_line(line, p, step, leaf, taken, explain, checked);
+  line += "}\n";
+  out << line;
 }
 
 // Steps the controller once per input line (or `steps` times: later steps keep the last
 // values) and prints one trace line per step. 0: done; 1: a step failed (a field without a
 // value); 2: bad input.
 inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ostream& out,
-                     long steps, bool explain) {
+                     const RunOptions& options) {
+  const long steps = options.steps;
+  const bool explain = options.explain;
   std::string line;
+  std::string text;
+  std::string inputs;
   long number = 0;
   bool more = true;
   double last_time = -HUGE_VAL;
@@ -475,6 +555,10 @@ inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ost
       }
       if (!more && steps < 0) break;  // without --steps: one step per input line
     }
+    if (options.record_inputs) {  // as the step's conditions see them
+      inputs.clear();
+      p.fields(p.robot, inputs);
+    }
     const int before = p.leaf(p.controller);
     ExplainTrace trace;
     int taken = -1;
@@ -487,43 +571,109 @@ inline int run_jsonl(Program& p, std::istream& in, const char* in_name, std::ost
       return 1;
     }
     const int ran = p.decide_act ? p.leaf(p.controller) : before;
-    write_trace_line(out, p, step, ran, taken, &trace, explain);
+    text.clear();
+    trace_line(text, p, step, ran, taken, &trace, explain);
+    const std::size_t body = text.size();
+    if (options.record_inputs) {
+      text += ", \"inputs\": {";
+      text += inputs;
+      text += '}';
+    }
+    text += "}\n";
+#if FSC_LINK
+    if (options.link != nullptr) {
+      if (options.link->watched()) {  // "@time", then "inputs" last (SPEC section 9)
+        std::string published(text, 0, body);
+        published += ", \"@time\": ";
+        append_number(published, given ? now : static_cast<double>(step) * p.period);
+        published.append(text, body, text.size() - body - 2);
+        published += '}';
+        options.link->publish(std::move(published));
+      } else {
+        options.link->skip();
+      }
+    }
+#else
+    (void)body;
+#endif
+    out << text;  // after publishing: whoever reads it may count on the viewers having it
+    if (options.flush) out.flush();
   }
   out.flush();
   return 0;
 }
 
-// The command line of a generated driver: [--inputs FILE] [--steps N] [--explain].
+// The command line of a generated driver: [--inputs FILE] [--steps N] [--explain]
+// [--record-inputs] [--flush] [--link PORT [--link-host HOST] [--link-wait N]].
 inline int program_main(int argc, char** argv, Program& p) {
   const char* inputs = nullptr;
-  long steps = -1;
-  bool explain = false;
+  RunOptions options;
+  long link_port = -1;
+  const char* link_host = "127.0.0.1";
+  long link_wait = 0;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--inputs" && k + 1 < argc) {
       inputs = argv[++k];
     } else if (arg == "--steps" && k + 1 < argc) {
-      steps = std::strtol(argv[++k], nullptr, 10);
+      options.steps = std::strtol(argv[++k], nullptr, 10);
     } else if (arg == "--explain") {
-      explain = true;
+      options.explain = true;
+    } else if (arg == "--record-inputs" && p.fields != nullptr) {
+      options.record_inputs = true;
+    } else if (arg == "--flush") {
+      options.flush = true;
+    } else if (arg == "--link" && k + 1 < argc) {
+      link_port = std::strtol(argv[++k], nullptr, 10);
+    } else if (arg == "--link-host" && k + 1 < argc) {
+      link_host = argv[++k];
+    } else if (arg == "--link-wait" && k + 1 < argc) {
+      link_wait = std::strtol(argv[++k], nullptr, 10);
     } else {
-      std::cerr << "usage: " << argv[0] << " [--inputs INPUTS.jsonl] [--steps N] [--explain]\n";
+      std::cerr << "usage: " << argv[0] << " [--inputs INPUTS.jsonl] [--steps N] [--explain]"
+                << (p.fields != nullptr ? " [--record-inputs]" : "") << " [--flush]"
+                << (FSC_LINK ? " [--link PORT [--link-host HOST] [--link-wait N]]" : "")
+                << "\n";
       return 2;
     }
   }
+#if FSC_LINK
+  std::unique_ptr<LinkPublisher> link;
+  if (link_port >= 0) {
+    try {
+      link = std::make_unique<LinkPublisher>(static_cast<int>(link_port), p.hello, link_host);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --link: " << e.what() << "\n";
+      return 2;
+    }
+    std::cerr << "publishing on " << link_host << ":" << link->port() << std::endl;
+    if (link_wait > 0) link->wait_for_viewers(static_cast<int>(link_wait));
+    options.link = link.get();
+    options.explain = true;  // the link's records say 'checked'
+  }
+#else
+  if (link_port >= 0) {
+    std::cerr << "error: --link: this program was built without the live link (make FSC_LINK=1)\n";
+    return 2;
+  }
+  (void)link_host;
+  (void)link_wait;
+#endif
   if (inputs == nullptr || std::string(inputs) == "-") {
-    return run_jsonl(p, std::cin, "<stdin>", std::cout, steps, explain);
+    return run_jsonl(p, std::cin, "<stdin>", std::cout, options);
   }
   std::ifstream file(inputs);
   if (!file) {
     std::cerr << inputs << ": error: cannot open the inputs\n";
     return 2;
   }
-  return run_jsonl(p, file, inputs, std::cout, steps, explain);
+  return run_jsonl(p, file, inputs, std::cout, options);
 }
 
-// main() of a generated driver: controller C over robot type Robot, inputs stored by Set.
-template <class C, class Robot, bool (*Set)(Robot&, std::string_view, const Value&)>
+// main() of a generated driver: controller C over robot type Robot, inputs stored by Set,
+// the robot's values written by Fields (for --record-inputs).
+template <class C, class Robot, bool (*Set)(Robot&, std::string_view, const Value&),
+          void (*Fields)(std::string&, const Robot&) = nullptr>
 int jsonl_main(int argc, char** argv) {
   C controller;
   Program p{&controller.robot(),
@@ -542,7 +692,12 @@ int jsonl_main(int argc, char** argv) {
               return given ? controller.step_at(args, now) : controller.step(args);
             },
             &C::leaf_info,
-            &C::transition_id};
+            &C::transition_id,
+            C::link_hello,
+            C::link_period};
+  if constexpr (Fields != nullptr) {
+    p.fields = [](const void* r, std::string& out) { Fields(out, *static_cast<const Robot*>(r)); };
+  }
   return program_main(argc, argv, p);
 }
 
