@@ -302,7 +302,16 @@ def _link_hello(machine: Machine, design_path: Path | None, period: float) -> di
     from fsc.link.protocol import hello_for
 
     text = _guarded_json(hello_for(machine, file=design_path, period=period))
-    return {"python": repr(text), "cpp": f'"{_c_string_body(text)}"'}
+    # Python: pieces of at most ~80 characters (cut after a comma, which only JSON's own
+    # structure holds here), one per line of the generated module
+    pieces, piece = [], ""
+    for part in text.split(","):
+        if piece and len(piece) + len(part) > 80:
+            pieces.append(piece)
+            piece = ""
+        piece += part + ","
+    pieces.append(piece[:-1])
+    return {"python": "\n".join(repr(p) for p in pieces), "cpp": f'"{_c_string_body(text)}"'}
 
 
 _JSON_PLAIN = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_. -")

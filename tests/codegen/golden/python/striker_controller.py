@@ -220,7 +220,12 @@ class Striker(Controller):
     depth = 1
     has_args = False
     # the live link's hello line (SPEC section 9), with the design file's SHA-256
-    link_hello = '{"protocol":1,"machine":"Striker","sha256":"12d8645c192608b115b98bda732bc60434054e5d0f0f4034c96e9557f05caf33","states":["SearchBallState","KickState","GoToBallState"],"transitions":["BallKnownT","BallUnknownT","CloseEnoughT"],"period":0.01}'
+    link_hello = (
+        '{"protocol":1,"machine":"Striker",'
+        '"sha256":"12d8645c192608b115b98bda732bc60434054e5d0f0f4034c96e9557f05caf33",'
+        '"states":["SearchBallState","KickState","GoToBallState"],'
+        '"transitions":["BallKnownT","BallUnknownT","CloseEnoughT"],"period":0.01}'
+    )
 
     # line of the steps above -> (kind, id, state that holds it), for failures
     sites = {
