@@ -112,3 +112,14 @@ def test_designs_that_read_them_where_they_mean_something_check_clean():
     for name in ("fetch.fsc", "play.fsc"):
         opened = open_design(DATA / name)
         assert [d for d in opened.diagnostics if d.severity.value != "note"] == []
+
+
+def test_exported_scxml_keeps_the_marking_for_the_import(tmp_path):
+    from fsc.io.scxml import export_scxml, import_scxml_bytes
+
+    opened = open_design(DATA / "fetch.fsc")
+    document = export_scxml(opened.machine, opened.profile)
+    assert b'fsc:end="target"' in document
+    back = import_scxml_bytes(document).machine
+    assert {s.id: s.end for s in back.all_states()} == \
+        {s.id: s.end for s in opened.machine.all_states()}

@@ -53,6 +53,7 @@ from fsc.io.xmlsafe import ParsedXml, parse_xml
 from fsc.layout import apply_layout, auto_layout, design_boxes
 from fsc.model import (
     DECIDE_ACT,
+    ENDS,
     Action,
     Constant,
     Machine,
@@ -214,6 +215,8 @@ def export_scxml(machine: Machine, profile=None, *,
         written = include or s  # an include's size as its own file gives it, if at all
         e.set(_q(FSC_NS, "x"), _num(s.x))
         e.set(_q(FSC_NS, "y"), _num(s.y))
+        if s.end is not None:  # for the import: state.done reads it through In() here
+            e.set(_q(FSC_NS, "end"), s.end)
         if written.w is not None:
             e.set(_q(FSC_NS, "w"), _num(written.w))
         if written.h is not None:
@@ -753,6 +756,8 @@ class _Importer:
             self.unsupported(element, f"final state {sid!r}", sid,
                              "imported as an ordinary state; no done event is raised")
         pos = self.position(element, state, parent_pos)
+        if self.ours and element.get(_q(FSC_NS, "end")) in ENDS:
+            state.end = element.get(_q(FSC_NS, "end"))  # our export's target/aborted mark
         if self.ours and element.get(_q(FSC_NS, "src")) is not None:
             self.include(element, state)
             return state
