@@ -21,14 +21,6 @@ from helpers.design_key import design_key
 
 CABSL = Path(__file__).parents[1] / "data" / "import" / "cabsl"
 SOURCES = [*sorted((CABSL / "constructs").glob("*.cpp")), CABSL / "keeper", CABSL / "striker"]
-NOT_KEPT = {
-    "parameters.cpp": "vars and an argument of a class type are reported at import, not kept",
-    "raw_code.cpp": "locals and a lambda before the states are reported at import, not kept",
-}
-"""Files whose raw code reads what the import does not keep in the design, so the option
-written back lacks it and the second import reads those names as robot fields."""
-
-
 def round_trip(source: Path, tmp_path: Path):
     first = import_cabsl(source)
     written = write_import(first, tmp_path / "first")
@@ -44,13 +36,7 @@ def round_trip(source: Path, tmp_path: Path):
     return first, second, written, options
 
 
-def params(source: Path):
-    marks = [pytest.mark.xfail(reason=NOT_KEPT[source.name], strict=True)] \
-        if source.name in NOT_KEPT else []
-    return pytest.param(source, id=source.name, marks=marks)
-
-
-@pytest.mark.parametrize("source", [params(s) for s in SOURCES])
+@pytest.mark.parametrize("source", SOURCES, ids=lambda s: s.name)
 def test_cabsl_to_fsc_to_cabsl_to_fsc_gives_an_equal_design(source, tmp_path):
     first, second, _, _ = round_trip(source, tmp_path)
     assert sorted(second.designs) == sorted(first.designs)
@@ -62,8 +48,7 @@ def test_cabsl_to_fsc_to_cabsl_to_fsc_gives_an_equal_design(source, tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("g++") is None, reason="needs g++")
-@pytest.mark.parametrize("source", [s for s in SOURCES if s.name not in NOT_KEPT],
-                         ids=lambda s: s.name)
+@pytest.mark.parametrize("source", SOURCES, ids=lambda s: s.name)
 def test_the_options_written_back_compile(source, tmp_path):
     _, _, written, options = round_trip(source, tmp_path)
     if any(t.lang for m in (read_fsc(p).machine for p in written[1:])
