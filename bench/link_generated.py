@@ -18,7 +18,10 @@ contestant makes the same steps on the same random inputs:
 program's last line read, per step (the driver's reading and writing included: what a step
 of the program costs). *Paced*: a line every ``--period`` ms; the latency from writing a
 step's inputs line to a viewer holding its record parsed (median, 99th percentile): the step,
-the pipe and the link together. A program's start (and the C++ build) is not timed.
+the pipe and the link together. *publish() alone*: ns per call of the runtime's publisher
+with a record-sized line (no viewer, one reading everything, one stalled): what the link adds
+to a step, without the driver's own reading and writing. A program's start (and the C++
+build) is not timed.
 """
 
 from __future__ import annotations
@@ -165,6 +168,95 @@ def paced(command: list[str], cwd: Path, kind: str, lines: list[bytes],
     return {n: run.arrived[n] - sent[n] for n in run.arrived}
 
 
+PUBLISH_CPP = r"""
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include "fsc/link.hpp"
+
+// ./publish N MODE: ns per publish() of a record-sized line; MODE none|viewer|stalled
+int main(int argc, char** argv) {
+  const long n = std::strtol(argv[1], nullptr, 10);
+  const std::string mode = argv[2];
+  fsc::LinkPublisher link(0, "{\"protocol\": 1}");
+  std::printf("%d\n", link.port());
+  std::fflush(stdout);
+  if (mode != "none") link.wait_for_viewers(1);
+  const std::string line(170, 'x');
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < n; ++k) {
+    if (link.watched()) {
+      link.publish(line);
+    } else {
+      link.skip();
+    }
+  }
+  const auto ns = std::chrono::duration<double, std::nano>(
+      std::chrono::steady_clock::now() - start).count();
+  std::printf("%.1f\n", ns / n);
+  link.close(0.5);
+}
+"""
+"""publish() alone, as the generated driver calls it after each step (the line already
+built: the driver writes the same text to stdout)."""
+
+PUBLISH_PY = """
+import json, sys, time
+sys.path.insert(0, sys.argv[2])
+import fsc_link
+n, mode = int(sys.argv[1]), sys.argv[3]
+link = fsc_link.Publisher(0, {"protocol": 1})
+print(link.port, flush=True)
+if mode != "none":
+    link.wait_for_viewers(1)
+line = {"step": 0, "state": "SearchBallState", "active": ["SearchBallState"],
+        "actions": ["SearchObject"], "transition": None, "checked": [["BallKnownT", False]]}
+start = time.perf_counter()
+for k in range(n):
+    link.publish(dict(line, step=k))
+print(f"{(time.perf_counter() - start) * 1e9 / n:.1f}", flush=True)
+link.close(0.5)
+"""
+
+
+def publish_cost(command: list[str], mode: str) -> float:
+    """ns per publish() with no viewer, one reading everything, or one reading nothing."""
+    process = subprocess.Popen(command + [mode], stdout=subprocess.PIPE, text=True)
+    assert process.stdout is not None
+    port = int(process.stdout.readline())
+    viewer = None
+    stalled = None
+    if mode == "viewer":
+        viewer = subprocess.Popen([sys.executable, "-c", VIEWER, str(port)],
+                                  stdout=subprocess.DEVNULL)
+    elif mode == "stalled":
+        stalled = socket.create_connection(("127.0.0.1", port))
+    ns = float(process.stdout.readline())
+    process.wait()
+    if viewer is not None:
+        viewer.wait()
+    if stalled is not None:
+        stalled.close()
+    return ns
+
+
+def publish_costs(backend: str, folder: Path, count: int, repeat: int) -> None:
+    """ns per publish() of each contestant (the driver's own reading and writing left out)."""
+    if backend == "cpp":
+        (folder / "publish.cpp").write_text(PUBLISH_CPP)
+        subprocess.run(["g++", "-std=c++17", "-O2", "-pthread", "-I.", "-o", "publish",
+                        "publish.cpp"], cwd=folder, check=True)
+        command = [str(folder / "publish"), str(count)]
+    else:
+        command = [sys.executable, "-c", PUBLISH_PY, str(count), str(folder)]
+    print(f"{backend}: publish() alone, {count} calls, best of {repeat}")
+    for mode in ("none", "viewer", "stalled"):
+        best = min(publish_cost(command, mode) for _ in range(repeat))
+        print(f"  {mode:12} {best:8.1f} ns/publish", flush=True)
+
+
 def percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
@@ -176,6 +268,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--paced", type=int, default=1_000, help="steps of the paced loop")
     parser.add_argument("--period", type=float, default=2.0, help="paced loop: ms per step")
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--publish", type=int, default=200_000,
+                        help="calls of publish() alone")
     parser.add_argument("--backend", choices=("python", "cpp"), action="append")
     args = parser.parse_args(argv)
     lines = inputs(args.steps)
@@ -201,6 +295,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  1 viewer     latency median {statistics.median(values) * 1e6:6.0f} us  "
                   f"p99 {percentile(values, 0.99) * 1e6:6.0f} us  "
                   f"({len(values)}/{args.paced} arrived)", flush=True)
+            publish_costs(backend, folder, args.publish, args.repeat)
     return 0
 
 

@@ -44,6 +44,37 @@
 
 namespace fsc {
 
+// ---- JSON values of a record ("args", and "inputs" of SPEC section 9) ---------------------------
+
+// A double as JSON, the shortest text that reads back the same; a whole number keeps ".0"
+// (as Python writes a float), so every back end's lines look alike.
+inline void append_number(std::string& out, double value) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, end.ptr);
+  if (std::find_if(buffer, end.ptr, [](char c) { return c == '.' || c == 'e' || c == 'n'; }) ==
+      end.ptr) {
+    out += ".0";
+  }
+}
+
+// One member `"name": value` of an "args" or "inputs" object; `separator` is "" for the first.
+template <class T>
+void append_field(std::string& out, const char*& separator, const char* name, const T& value) {
+  out += separator;
+  separator = ", ";
+  out += '"';
+  out += name;
+  out += "\": ";
+  if constexpr (std::is_same_v<T, bool>) {
+    out += value ? "true" : "false";
+  } else if constexpr (std::is_integral_v<T>) {
+    out += std::to_string(value);
+  } else {
+    append_number(out, static_cast<double>(value));
+  }
+}
+
 // ---- tracing hooks: the default costs nothing (empty inline functions) ----------------------
 
 // A trace hook is called only when it is on (if constexpr): without one, nothing of it is
@@ -67,19 +98,8 @@ struct ArgsTrace {
   void arg(int action, const char* name, const T& value) {
     if (args.size() <= static_cast<std::size_t>(action)) args.resize(action + 1);
     std::string& out = args[action];
-    if (!out.empty()) out += ", ";
-    out += '"';
-    out += name;
-    out += "\": ";
-    if constexpr (std::is_same_v<T, bool>) {
-      out += value ? "true" : "false";
-    } else if constexpr (std::is_integral_v<T>) {
-      out += std::to_string(value);
-    } else {
-      char buffer[32];
-      const auto end = std::to_chars(buffer, buffer + sizeof buffer, static_cast<double>(value));
-      out.append(buffer, end.ptr);
-    }
+    const char* separator = out.empty() ? "" : ", ";
+    append_field(out, separator, name, value);
   }
 };
 
@@ -250,37 +270,6 @@ class Dynamic {
   T value_{};
   bool set_ = false;
 };
-
-// ---- the robot's values in a record ("inputs", SPEC section 9) ------------------------------
-
-// A double as JSON, the shortest text that reads back the same; a whole number keeps ".0"
-// (as Python writes a float), so every back end's lines look alike.
-inline void append_number(std::string& out, double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, end.ptr);
-  if (std::find_if(buffer, end.ptr, [](char c) { return c == '.' || c == 'e' || c == 'n'; }) ==
-      end.ptr) {
-    out += ".0";
-  }
-}
-
-// One member `"name": value` of the "inputs" object; `separator` is "" for the first.
-template <class T>
-void append_field(std::string& out, const char*& separator, const char* name, const T& value) {
-  out += separator;
-  separator = ", ";
-  out += '"';
-  out += name;
-  out += "\": ";
-  if constexpr (std::is_same_v<T, bool>) {
-    out += value ? "true" : "false";
-  } else if constexpr (std::is_integral_v<T>) {
-    out += std::to_string(value);
-  } else {
-    append_number(out, static_cast<double>(value));
-  }
-}
 
 // ---- inputs: one JSON object per line --------------------------------------------------------
 
