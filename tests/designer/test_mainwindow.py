@@ -28,8 +28,8 @@ def test_menus_hold_every_command_with_standard_shortcuts(window):
     assert menus["Edit"][2:] == ["Cut", "Copy", "Paste", "Delete", "Rename", "Add Note",
                                  "Select All", "Find…"]
     assert menus["View"] == ["Zoom In", "Zoom Out", "Actual Size", "Zoom to Selection",
-                             "Overview", "Collapse or Expand", "Fit to Window", "Panels",
-                             "Arrow Labels"]
+                             "Overview", "Collapse or Expand", "Route Arrows Around States",
+                             "Fit to Window", "Panels", "Arrow Labels"]
     assert menus["Design"] == ["Check", "Generate", "Build", "Run", "Step", "Pause",
                                "Reset Run", "Toggle Breakpoint", "Save Run as Test…",
                                "Run Tests", "Compare With…", "Auto Layout",

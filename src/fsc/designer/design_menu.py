@@ -169,9 +169,12 @@ def auto_layout(window: MainWindow) -> bool:
     """Auto layout of the selection (one composite: its children; sibling states: those) or
     of the whole design, with progress and Cancel, as one undo step; returns whether anything
     moved (see :mod:`fsc.designer.auto_layout`)."""
+    from fsc.designer import presentation
     from fsc.designer.auto_layout import lay_out
 
     moved = lay_out(window.document, window, message=window.show_message)
+    if moved:
+        presentation.route_after_layout(window)  # arrows go around the states
     if moved and not window.document.selected_ids():
         window.view.fit()
     return moved

@@ -25,6 +25,8 @@ from PySide6.QtGui import (
 )
 from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
 
+from fsc.routing import smooth
+
 if TYPE_CHECKING:
     from fsc.designer.scene import DiagramScene
 
@@ -548,8 +550,23 @@ class TransitionItem(QGraphicsItem):
             start, end, ctrl = _edge(a, b, lane, lanes, source_id < target)
         path = QPainterPath()
         self._line = None
+        waypoints = (scene.route_of(self.element_id, a, b)
+                     if start is not None and not self._targetless and target != source_id
+                     and not (a.contains(b) or b.contains(a)) else None)
         if start is None:
             path, end, tangent_from, label_at = _loop(a, lane)
+        elif waypoints:
+            # routed around the states in its way: a smooth curve through the waypoints,
+            # leaving and meeting the boxes towards the nearest one
+            start, end = _clip(a, waypoints[0]), _clip(b, waypoints[-1])
+            path.moveTo(start)
+            pieces = smooth([(p.x(), p.y()) for p in (start, *waypoints, end)])
+            for c1, c2, p in pieces:
+                path.cubicTo(QPointF(*c1), QPointF(*c2), QPointF(*p))
+            tangent_from = QPointF(*pieces[-1][1])
+            if QLineF(tangent_from, end).length() < 1.0:
+                tangent_from = waypoints[-1]
+            label_at = path.pointAtPercent(0.5)
         else:
             assert end is not None and ctrl is not None  # _stub and _edge give all three
             path.moveTo(start)

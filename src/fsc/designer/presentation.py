@@ -2,9 +2,9 @@
 box, notes on the canvas. Every change is an undo step on the document (view data, saved in
 the file in FSC's namespace: docs/file-format.md).
 
-Edit ▸ Add Note (Ctrl+Shift+N) and View ▸ Collapse or Expand (Ctrl+Shift+C) are window
-actions; the canvas's context menus offer the same and a Colour submenu; the property
-browser has a Colour row.
+Edit ▸ Add Note (Ctrl+Shift+N), View ▸ Collapse or Expand (Ctrl+Shift+C) and View ▸ Route
+Arrows Around States (Ctrl+Shift+R; auto layout does it too) are window actions; the canvas's
+context menus offer the same and a Colour submenu; the property browser has a Colour row.
 """
 
 from __future__ import annotations
@@ -35,6 +35,34 @@ def install(window: MainWindow) -> None:
         "Draw the selected composite states as closed boxes, or open them again")
     view = window.menus["view"]
     view.insertAction(window.actions["fit"], toggle)
+    routes = window._action(
+        "route_arrows", "&Route Arrows Around States", lambda: route_arrows(window),
+        "Ctrl+Shift+R", "Draw the arrows that would cross a state around it (until an end "
+        "moves); auto layout does it too")
+    view.insertAction(window.actions["fit"], routes)
+
+
+ROUTE_AFTER_LAYOUT = 1000
+"""Auto layout routes the arrows itself up to this many (about 0.5 s of processor time);
+with more it leaves that to View > Route Arrows Around States (auto layout of a huge
+design must stay quick)."""
+
+
+def route_after_layout(window: MainWindow) -> int:
+    """Route the arrows after an auto layout, or say how to on a huge design."""
+    if len(window.scene.transition_items) > ROUTE_AFTER_LAYOUT:
+        window.show_message("Laid out; View \u25b8 Route Arrows Around States (Ctrl+Shift+R) "
+                            "takes the arrows round the states")
+        return 0
+    return window.scene.route_arrows()
+
+
+def route_arrows(window: MainWindow) -> int:
+    """Route every arrow that crosses a state around the states; returns how many."""
+    routed = window.scene.route_arrows()
+    window.show_message(f"Routed {routed} arrow{'s' if routed != 1 else ''} around states"
+                        if routed else "No arrow crosses a state")
+    return routed
 
 
 def add_note(window: MainWindow) -> str:

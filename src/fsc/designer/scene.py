@@ -17,6 +17,7 @@ toolbox's State on the canvas (inside a state: nested).
 from __future__ import annotations
 
 import itertools
+import math
 from collections import defaultdict
 from collections.abc import Callable
 from collections.abc import Set as AbstractSet
@@ -157,6 +158,30 @@ class RectGrid:
                         return True
         return False
 
+    def along(self, a: tuple[float, float], b: tuple[float, float]) -> set[str]:
+        """The keys in the cells a segment passes through: the candidates for what it
+        crosses, far fewer than in its bounding box when it runs diagonally (a grid walk,
+        one cell at a time, as in ray casting)."""
+        c = self.CELL
+        x, y = int(a[0] // c), int(a[1] // c)
+        end_x, end_y = int(b[0] // c), int(b[1] // c)
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        step_x, step_y = (1 if dx > 0 else -1), (1 if dy > 0 else -1)
+        # the segment's parameter at the next vertical and horizontal cell border
+        next_x = ((x + (step_x > 0)) * c - a[0]) / dx if dx else math.inf
+        next_y = ((y + (step_y > 0)) * c - a[1]) / dy if dy else math.inf
+        delta_x = c / abs(dx) if dx else math.inf
+        delta_y = c / abs(dy) if dy else math.inf
+        cells = self._cells
+        found: set[str] = set(cells.get((x, y), ()))
+        for _ in range(abs(end_x - x) + abs(end_y - y)):
+            if next_x < next_y:
+                x, next_x = x + step_x, next_x + delta_x
+            else:
+                y, next_y = y + step_y, next_y + delta_y
+            found.update(cells.get((x, y), ()))
+        return found
+
     def meeting(self, rect: QRectF) -> set[str]:
         found: set[str] = set()
         for cell in self._span(rect):
@@ -253,6 +278,10 @@ class DiagramScene(QGraphicsScene):
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._label_spots = RectGrid()
+        self._routes: dict[str, tuple[QRectF, QRectF, list[QPointF]]] = {}
+        """Transition id -> (its source box, its target box, waypoints) of an arrow routed
+        around the states (View > Route Arrows, auto layout); used while both boxes stay
+        where they were when it was routed."""
         self._syncing_selection = False
         self._mode = self.SELECT
         self._gesture: dict | None = None
@@ -660,10 +689,89 @@ class DiagramScene(QGraphicsScene):
                 continue  # its ends are where they were drawn (a drag's preview put them)
             if step is not None:
                 arrow.shift(*step)
+                self._shift_route(tid, *step)
                 self._label_grid.put(tid, arrow.label_rect())
                 self._label_spots.put(tid, arrow.label_rect())
             else:
                 arrow.sync(self)  # an end moved alone, or was resized
+
+    # ---- arrows routed around states ------------------------------------------------------
+
+    def route_arrows(self, transition_ids=None) -> int:
+        """Route the arrows (all, or the given ones) that would cross a state around the
+        states in their way; returns how many were routed. Done on request and after an
+        auto layout, never while dragging: a route holds while both its ends stay put."""
+        from fsc.routing import route
+
+        ids = list(self._trans) if transition_ids is None else list(transition_ids)
+        boxes = {i: (r.left(), r.top(), r.right(), r.bottom()) for i, r in self._rects.items()
+                 if i not in self._shown_as}
+        routed = 0
+        for tid in ids:
+            waypoints = self._route_of_arrow(tid, route, boxes)
+            if waypoints:
+                routed += 1
+            elif tid not in self._routes:
+                continue
+            else:
+                del self._routes[tid]
+            self.transition_items[tid].sync(self)
+        return routed
+
+    def _route_of_arrow(self, tid: str, route, boxes: dict[str, tuple[float, float, float,
+                                                                         float]]
+                        ) -> list[QPointF] | None:
+        source, transition, _priority, lane, lanes = self._trans[tid]
+        target = transition.target
+        if target is None or target not in self._states or self._arrow_hidden(source,
+                                                                              transition):
+            return None
+        here, there = self.shown_id(source.id), self.shown_id(target)
+        a, b = self._rects[here], self._rects[there]
+        if here == there or a.contains(b) or b.contains(a):
+            return None  # loops and arrows to a container are drawn their own way
+        # the boxes the arrow may run through: its ends, what is inside them (the part of
+        # the line in an end box is not drawn) and the containers around them
+        exempt = {s.id for end in (here, there) for s in self._states[end].walk()}
+        for end in (here, there):
+            parent = self._parent[end]
+            while parent is not None:
+                exempt.add(parent)
+                parent = self._parent[parent]
+
+        def near(p, q) -> list[tuple[float, float, float, float]]:
+            return [boxes[i] for i in self._state_grid.along(p, q)
+                    if i not in exempt and i in boxes]
+
+        ca, cb = a.center(), b.center()
+        points = route((ca.x(), ca.y()), (cb.x(), cb.y()), near)
+        if not points:
+            return None
+        # parallel arrows between one pair keep their distance along the whole way
+        offset = (lane - (lanes - 1) / 2) * 20.0
+        length = QLineF(ca, cb).length() or 1.0
+        nx, ny = -(cb.y() - ca.y()) / length, (cb.x() - ca.x()) / length
+        waypoints = [QPointF(x + nx * offset, y + ny * offset) for x, y in points]
+        self._routes[tid] = (QRectF(a), QRectF(b), waypoints)
+        return waypoints
+
+    def route_of(self, transition_id: str, a: QRectF, b: QRectF) -> list[QPointF] | None:
+        """The waypoints of a routed arrow whose ends are still the boxes ``a`` and ``b``;
+        None otherwise (a route whose end moved is dropped: the arrow is drawn as usual)."""
+        found = self._routes.get(transition_id)
+        if found is None:
+            return None
+        if found[0] != a or found[1] != b:
+            del self._routes[transition_id]
+            return None
+        return found[2]
+
+    def _shift_route(self, transition_id: str, dx: float, dy: float) -> None:
+        found = self._routes.get(transition_id)
+        if found is not None:
+            a, b, waypoints = found
+            self._routes[transition_id] = (a.translated(dx, dy), b.translated(dx, dy),
+                                           [p + QPointF(dx, dy) for p in waypoints])
 
     # ---- arrow labels ----------------------------------------------------------------------
 
