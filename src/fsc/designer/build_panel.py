@@ -20,7 +20,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from PySide6.QtCore import QEvent, QObject, Qt, QThread, Signal
+from PySide6.QtCore import QEvent, QObject, Qt, QThread, Signal, Slot
 from PySide6.QtGui import QBrush, QColor, QFontDatabase, QTextCharFormat, QTextCursor
 from PySide6.QtWidgets import (
     QCheckBox,
@@ -136,7 +136,11 @@ def condition_offset(machine, diagnostic: Diagnostic) -> int | None:
 
 
 class BuildJob(QThread):
-    """Runs :func:`run_job` off the GUI thread."""
+    """Runs :func:`run_job` off the GUI thread.
+
+    Everything fed by its signals (emitted in the worker thread) is a ``@Slot`` method, never
+    a lambda or a plain method: PySide6 can crash delivering a cross-thread signal to an
+    undecorated Python callable."""
 
     output = Signal(str)
     done = Signal(object)
@@ -148,6 +152,11 @@ class BuildJob(QThread):
         self.result: JobResult | None = None
         self._cancelled = threading.Event()
         self._build = None
+        self.finished.connect(self._forget)
+
+    @Slot()
+    def _forget(self) -> None:
+        _LIVE_JOBS.discard(self)  # its thread has ended: it may be destroyed now
 
     def run(self) -> None:  # the worker thread
         try:
@@ -265,7 +274,6 @@ class BuildPanel(QWidget):
         job.output.connect(self.append_line)
         job.done.connect(self._done)
         _LIVE_JOBS.add(job)
-        job.finished.connect(lambda: _LIVE_JOBS.discard(job))
         self.job = job
         self.cancel_button.setEnabled(True)
         job.start()
@@ -276,12 +284,14 @@ class BuildPanel(QWidget):
             self.job.cancel()
             self._set_status("running", "Cancelling…")
 
+    @Slot(str)
     def append_line(self, line: str) -> None:
         self.output.appendPlainText(line)
         # follow the output down, but keep the line starts in view (not the last line's end)
         self.output.verticalScrollBar().setValue(self.output.verticalScrollBar().maximum())
         self.output.horizontalScrollBar().setValue(0)
 
+    @Slot(object)
     def _done(self, result: JobResult) -> None:
         job, self.job = self.job, None
         if job is not None:
