@@ -16,6 +16,7 @@ from cli_cases import REPO, assert_clean_failure, fsc
 
 from fsc.link import follow
 from fsc.link.viewer import CONNECTED, LOST, RECORD
+from helpers.link import follow_one_run
 
 DESIGN = REPO / "tests" / "data" / "arithmetic.fsc"
 INPUTS = REPO / "tests" / "data" / "arithmetic.inputs.jsonl"
@@ -51,15 +52,7 @@ def test_a_viewer_gets_the_hello_and_one_record_per_step_equal_to_the_trace(tmp_
     port = free_port()
     trace = tmp_path / "t.jsonl"
     run = run_linked(port, trace)
-    stop = threading.Event()
-    timer = threading.Timer(TIMEOUT, stop.set)
-    timer.start()
-    events = []
-    for event in follow("127.0.0.1", port, stop=stop, retry=0.05):
-        events.append(event)
-        if event.kind == LOST and any(e.kind == RECORD for e in events):
-            break
-    timer.cancel()
+    events = follow_one_run(port, TIMEOUT)
     _, err = run.communicate(timeout=TIMEOUT)
     assert run.returncode == 0, err
     hello = events[0]

@@ -12,7 +12,6 @@ import shutil
 import socket
 import subprocess
 import sys
-import threading
 import time
 from pathlib import Path
 
@@ -23,8 +22,8 @@ from fsc.codegen.backends import program_command
 from fsc.codegen.build import Build
 from fsc.codegen.generator import generate
 from fsc.codegen.targets import load_target
-from fsc.link import follow
-from fsc.link.viewer import CONNECTED, LOST, RECORD
+from fsc.link.viewer import CONNECTED, RECORD
+from helpers.link import follow_one_run
 
 REPO = Path(__file__).resolve().parents[2]
 DESIGN = REPO / "examples" / "striker.fsc"
@@ -95,15 +94,7 @@ def test_fsc_run_on_generated_code_publishes_the_trace_files_records(program, tm
         [sys.executable, "-m", "fsc.cli.main", "run", str(DESIGN), "--inputs", str(inputs),
          "--backend", backend, "--link", str(port), "--link-wait", "1", "--record-inputs",
          "--trace", str(trace)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    stop = threading.Event()
-    timer = threading.Timer(TIMEOUT, stop.set)
-    timer.start()
-    events = []
-    for event in follow("127.0.0.1", port, stop=stop, retry=0.05):
-        events.append(event)
-        if event.kind == LOST and any(e.kind == RECORD for e in events):
-            break
-    timer.cancel()
+    events = follow_one_run(port, TIMEOUT)
     _, err = run.communicate(timeout=TIMEOUT)
     assert run.returncode == 0, err
     hello = events[0]
