@@ -10,7 +10,7 @@ transitions whose conditions are portable, the shares of action arguments and of
 with every argument mapped, and the constructs most often kept as raw code.
 
     .venv/bin/python bench/import_behaviours.py [--naoth GIT_DIR] [--bhuman GIT_DIR]
-                                                [--only xabsl|cabsl]
+                                                [--only xabsl|cabsl] [--solver]
 """
 
 from __future__ import annotations
@@ -39,10 +39,10 @@ def extract(git_dir: Path, prefix: str, into: Path) -> Path:
     return into / prefix
 
 
-def check(written: list[Path]) -> tuple[int, Counter]:
+def check(written: list[Path], solver: bool = False) -> tuple[int, Counter]:
     passing, failing = 0, Counter()
     for path in written[1:]:
-        opened = open_design(path)
+        opened = open_design(path, solver=solver)
         errors = [d for d in opened.diagnostics if d.is_error]
         if errors:
             failing[errors[0].code or errors[0].message[:60]] += 1
@@ -51,15 +51,17 @@ def check(written: list[Path]) -> tuple[int, Counter]:
     return passing, failing
 
 
-def report(title: str, files: int, result, imported: float, written: list[Path]) -> None:
-    passing, failing = check(written)
+def report(title: str, files: int, result, imported: float, written: list[Path],
+           solver: bool = False) -> None:
+    passing, failing = check(written, solver)
     options = len(result.designs)
     errors = [d for d in result.diagnostics if d.is_error]
     stateless = sum("has no states" in d.message for d in result.diagnostics)
     print(f"{title}: {files} files, {options} options imported in {imported:.2f} s, "
           f"{len(errors)} import errors"
           + (f" ({stateless} options without states became actions)" if stateless else ""))
-    print(f"  pass fsc check (no error): {passing} of {options}"
+    print(f"  pass fsc check{'' if solver else ' --no-solver'} (no error): {passing} of "
+          f"{options}"
           + (f"; failing: {dict(failing.most_common(5))}" if failing else ""))
     share = 100 * result.portable_transitions / max(result.transitions, 1)
     print(f"  transitions with portable conditions: {result.portable_transitions} of "
@@ -82,6 +84,8 @@ def main() -> None:
     parser.add_argument("--naoth", type=Path, default=NAOTH)
     parser.add_argument("--bhuman", type=Path, default=BHUMAN)
     parser.add_argument("--only", choices=["xabsl", "cabsl"])
+    parser.add_argument("--solver", action="store_true",
+                        help="check with the guard analysis too, as fsc check does by default")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         if args.only in (None, "xabsl"):
@@ -91,7 +95,7 @@ def main() -> None:
             imported = time.perf_counter() - start
             written = xabsl.write_import(result, Path(tmp) / "naoth-out")
             report("NaoTH XABSL", sum(1 for _ in root.rglob("*.xabsl")), result, imported,
-                   written)
+                   written, args.solver)
         if args.only in (None, "cabsl"):
             root = extract(args.bhuman, BHUMAN_BEHAVIOUR, Path(tmp) / "bhuman")
             start = time.perf_counter()
@@ -99,7 +103,7 @@ def main() -> None:
             imported = time.perf_counter() - start
             written = cabsl.write_import(result, Path(tmp) / "bhuman-out")
             report("B-Human CABSL (option files)", len(cabsl.collect_files(root)), result,
-                   imported, written)
+                   imported, written, args.solver)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,11 @@
 """CABSL import: every test file imports, every construct maps or is reported with its line,
 the designs pass the checker against their generated profile, and imported options run in the
-engine with the trace a direct interpretation of their C++ transition code gives."""
+engine on recorded inputs with the trace a direct interpretation of their C++ transition code
+gives."""
 
 from __future__ import annotations
 
+import json
 import math
 import operator
 import random
@@ -16,7 +18,6 @@ from lark import Token
 
 from fsc.app.design import open_design
 from fsc.cli.main import cli
-from fsc.engine.core import Engine
 from fsc.io.cabsl import (
     _parser,
     import_cabsl,
@@ -26,7 +27,8 @@ from fsc.io.cabsl import (
     write_import,
 )
 from fsc.model import END_ABORTED, END_TARGET
-from fsc.trace import InputRobot
+from fsc.run.session import RunSession
+from fsc.run.sources import RecordedSource
 
 DATA = Path(__file__).parents[1] / "data" / "import" / "cabsl"
 CONSTRUCTS = sorted((DATA / "constructs").glob("*.cpp"))
@@ -244,10 +246,20 @@ def test_cli_imports_a_folder_with_the_language_guessed_and_fsc_check_passes(tmp
     for design in ("PlayStriker", "GoToBall", "Kick"):
         checked = runner.invoke(cli, ["check", "--no-solver", str(out / f"{design}.fsc")])
         assert checked.exit_code == 0, checked.output
-    one = runner.invoke(cli, ["import", str(DATA / "constructs" / "states.cpp"), "--from",
-                              "cabsl", "-o", str(tmp_path / "states")])
+    one = runner.invoke(cli, ["import", str(DATA / "constructs" / "states.cpp"), "-o",
+                              str(tmp_path / "states")])  # guessed from the content
     assert one.exit_code == 0, one.output
     assert (tmp_path / "states" / "WaitForSignal.fsc").is_file()
+    named = runner.invoke(cli, ["import", str(DATA / "keeper"), "--from", "cabsl", "-o",
+                                str(tmp_path / "keeper")])
+    assert named.exit_code == 0, named.output
+    assert sorted(p.name for p in (tmp_path / "keeper").iterdir()) == [
+        "Dive.fsc", "GetUp.fsc", "Keeper.fsc", "keeper.platform.toml"]
+    # declarations only: nothing to import, said so, nothing written
+    empty = runner.invoke(cli, ["import", str(DATA / "striker" / "Skills" / "Skills.h"),
+                                "-o", str(tmp_path / "none")])
+    assert empty.exit_code == 2 and "no CABSL option with states" in empty.output
+    assert not (tmp_path / "none").exists()
 
 
 def test_a_syntax_error_is_reported_at_its_line_without_a_traceback(tmp_path):
@@ -431,11 +443,9 @@ def test_imported_option_runs_like_its_transition_code(source, option, seed, tmp
         run = _Run(DATA / source / "Skills" / f"{option}.cpp", option, profile, period,
                    declarations=DATA / source / "Skills" / "Skills.h")
     expected = run.run(inputs)
-    robot = InputRobot.for_profile(opened.profile)
-    engine = Engine(opened.machine, profile=opened.profile, robot=robot)
-    got = []
-    for line in inputs:
-        robot.apply(line)
-        got.append(engine.step_record().state)
+    recorded = tmp_path / "inputs.jsonl"  # the recording the engine replays
+    recorded.write_text("".join(json.dumps(line) + "\n" for line in inputs))
+    session = RunSession(opened.machine, opened.profile, RecordedSource(recorded))
+    got = [record.state for record in session.run()]
     assert got == expected
     assert len(set(expected)) > 1  # the inputs move the option through its states
