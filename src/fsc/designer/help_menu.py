@@ -26,6 +26,8 @@ CANVAS_GESTURES = (
     ("Drag a state onto a composite state", "Nest it there (the container is highlighted)"),
     ("Double-click a state or a label", "Rename it"),
     ("Double-click an arrow", "Edit its condition"),
+    ("Double-click a collapsed composite", "Open it again"),
+    ("Double-click a note / drag its corner", "Edit its text / resize it"),
     ("Right-click", "What can be done there"),
     ("Wheel / Ctrl+wheel", "Scroll / zoom"),
     ("Middle button drag", "Pan"),
