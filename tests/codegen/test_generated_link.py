@@ -12,6 +12,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -178,3 +179,48 @@ def test_a_viewer_that_reads_nothing_never_stalls_the_controller(program, tmp_pa
     assert dropped > steps // 2  # the viewer's queue overflowed: the oldest records went
     assert expected == steps  # ... and the newest arrived once it read
     assert took < TIMEOUT / 2
+
+
+def test_two_viewers_get_the_same_records_and_one_leaving_stops_nothing(program):
+    run = start(program, "--link", 0, "--flush")
+    assert run.stdin is not None and run.stdout is not None
+    port = listening_port(run)
+    viewers = [socket.create_connection(("127.0.0.1", port), timeout=TIMEOUT)
+               for _ in range(2)]
+    streams = [viewer.makefile("r", encoding="utf-8") for viewer in viewers]
+    assert all("hello" in json.loads(stream.readline()) for stream in streams)
+
+    def step(line: dict) -> None:
+        run.stdin.write(json.dumps(line) + "\n")
+        run.stdin.flush()
+        run.stdout.readline()  # the step is made (and published before it is written)
+
+    for line in INPUTS[:2]:
+        step(line)
+    assert [json.loads(streams[1].readline())["step"] for _ in range(2)] == [0, 1]
+    viewers[1].close()  # one viewer goes away; the controller and the other go on
+    for line in INPUTS[2:]:
+        step(line)
+    run.stdin.close()
+    assert run.wait(TIMEOUT) == 0
+    records = [json.loads(text) for text in streams[0]]
+    viewers[0].close()
+    assert [r["step"] for r in records] == list(range(len(INPUTS)))
+
+
+def test_a_viewer_follows_the_controller_across_a_restart_on_its_port(program, tmp_path):
+    inputs = tmp_path / "inputs.jsonl"
+    inputs.write_text("".join(json.dumps(line) + "\n" for line in INPUTS))
+    port = free_port()
+    events: list = []
+    follower = threading.Thread(target=lambda: events.extend(
+        follow_one_run(port, TIMEOUT) + follow_one_run(port, TIMEOUT)))
+    follower.start()
+    for _ in range(2):  # the robot runs, ends, and is started again on the same port
+        run = start(program, "--inputs", inputs, "--link", port, "--link-wait", 1)
+        _, err = run.communicate(timeout=TIMEOUT)
+        assert run.returncode == 0, err
+    follower.join(TIMEOUT)
+    assert [e.kind for e in events].count(CONNECTED) == 2
+    steps = [e.data["step"] for e in events if e.kind == RECORD]
+    assert steps == list(range(len(INPUTS))) * 2
