@@ -15,8 +15,10 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import (
+    QEvent,
     QItemSelection,
     QItemSelectionModel,
+    QObject,
     QSortFilterProxyModel,
     Qt,
     QTimer,
@@ -84,6 +86,7 @@ class ObjectBrowser(QWidget):
         self.view.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.view.setUniformRowHeights(True)
         self.view.setColumnWidth(0, 200)
+        self.view.viewport().installEventFilter(self)  # the columns follow the panel's width
 
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -151,9 +154,25 @@ class ObjectBrowser(QWidget):
             for state in machine.states:
                 self._add_state(root, state, state is initial)
             self._apply_expansion()
-            self.view.resizeColumnToContents(0)
+            self._fit_columns()
         finally:
             self._syncing = False
+
+    ELEMENT_SHARE = 0.6
+    """The most of the panel's width the Element column takes (the Details beside it)."""
+
+    def _fit_columns(self) -> None:
+        """The Element column as wide as its names but at most :data:`ELEMENT_SHARE` of the
+        panel, the Details column the rest: both show, without scrolling sideways (what is
+        cut is elided, and each row's tooltip has it whole)."""
+        room = self.view.viewport().width()
+        wanted = self.view.sizeHintForColumn(0)
+        self.view.setColumnWidth(0, max(60, min(wanted, int(room * self.ELEMENT_SHARE))))
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 (Qt's name)
+        if watched is self.view.viewport() and event.type() == QEvent.Type.Resize:
+            self._fit_columns()
+        return super().eventFilter(watched, event)
 
     def _row(self, parent: QStandardItem, text: str, details: str, element: str,
              tooltip: str, kind: str) -> QStandardItem:
