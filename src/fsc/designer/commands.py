@@ -656,6 +656,26 @@ class SetStateSrcCommand(EditCommand):
         return Change(geometry={self.state_id}, content={self.state_id})
 
 
+class SetStateEndCommand(EditCommand):
+    """Mark a state as a target or aborted end of its design (None: unmark), which the
+    transitions of the states above it read as state.done / state.aborted."""
+
+    def __init__(self, document: Document, state_id: str, end: str | None) -> None:
+        super().__init__(document, f"Mark {state_id} as {end}" if end
+                         else f"Unmark {state_id}")
+        self.state_id, self.end = state_id, end
+        self.old: str | None = None
+
+    def apply(self) -> None:
+        self.old = self.machine.set_state_end(self.state_id, self.end)
+
+    def revert(self) -> None:
+        self.machine.set_state_end(self.state_id, self.old)
+
+    def change(self) -> Change:
+        return Change(content={self.state_id})
+
+
 class SetOverrideCommand(EditCommand):
     """Override (or, with None, stop overriding) a constant of the design a state reuses."""
 

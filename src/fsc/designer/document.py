@@ -407,6 +407,11 @@ class Document(QObject):
         if (expr or None) != current:
             self._push(cmd.SetOverrideCommand(self, state_id, name, expr or None))
 
+    def set_state_end(self, state_id: str, end: str | None) -> None:
+        """Mark a state as a ``target`` or ``aborted`` end of its design (None: unmark)."""
+        if end != self.machine.state(state_id).end:
+            self._push(cmd.SetStateEndCommand(self, state_id, end))
+
     def set_order(self, order: str | None) -> None:
         """The step order (SPEC section 8.4); None: not written (act-decide)."""
         if order != self.machine.order:

@@ -50,7 +50,7 @@ from fsc.designer.choice_box import ChoiceComboBox
 from fsc.designer.code_editor import edit_condition
 from fsc.designer.items import action_text
 from fsc.errors import FscError, ModelError
-from fsc.model import ACT_DECIDE, DECIDE_ACT, is_identifier
+from fsc.model import ACT_DECIDE, DECIDE_ACT, END_ABORTED, END_TARGET, is_identifier
 from fsc.platform import builtin_profile_names
 
 if TYPE_CHECKING:
@@ -209,7 +209,19 @@ class PropertyBrowser(QWidget):
         form.addRow("Colour:", _row(self.state_color, self.state_color_reset))
         form.addRow("Reuses design:", self.state_src)
         form.addRow(self.state_overrides_label, self.state_overrides)
+        # ChoiceComboBox: browsing the closed box is not an edit
+        self.state_end = ChoiceComboBox()
+        self.state_end.setObjectName("stateEnd")
+        self.state_end.addItem("no", "")
+        self.state_end.addItem("target (done)", END_TARGET)
+        self.state_end.addItem("aborted", END_ABORTED)
+        self.state_end.setToolTip(
+            "Reaching this state ends its design (CABSL's target_state / aborted_state): the "
+            "transitions of a state that includes the design, or of a composite above, read "
+            "it as state.done / state.aborted.")
+        form.addRow("Ends its design:", self.state_end)
         self.stack.addWidget(self.state_page)
+        self.state_end.committed.connect(lambda _i: self._end_chosen())
         self.state_src.editingFinished.connect(self._src_edited)
         self.state_overrides.cellChanged.connect(self._override_edited)
 
@@ -397,6 +409,8 @@ class PropertyBrowser(QWidget):
         self.state_color_reset.setEnabled(color is not None)
         self.state_src.setText(state.src or "")
         self.state_src.setEnabled(not state.children)  # its contents would be the file's
+        self.state_end.setCurrentIndex(self.state_end.findData(state.end or ""))
+        self.state_end.settle()
         self._fill_overrides(document, state)
         self.stack.setCurrentWidget(self.state_page)
 
@@ -623,6 +637,13 @@ class PropertyBrowser(QWidget):
             return
         self._apply(self.document.set_override, self.element_id, name_item.text(),
                     value_item.text().strip() or None)
+
+    def _end_chosen(self) -> None:
+        if self._filling or self.document is None:
+            return
+        chosen = self.state_end.currentData() or None
+        if chosen != self.document.machine.state(self.element_id).end:
+            self._apply(self.document.set_state_end, self.element_id, chosen)
 
     def _order_chosen(self) -> None:
         if self._filling or self.document is None:
