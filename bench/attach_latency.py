@@ -10,7 +10,9 @@ robot), each step's time taken right after it. The designer is a real window (of
 this process, attached with Attach to robot…; the time is taken when the Run panel has put a
 batch of steps on the diagram and in the trace table (the repaint follows in the same turn of
 the event loop). perf_counter is the system's monotonic clock, the same in every process.
-Prints median and 99th percentile per period, and how many redraws the steps came in.
+Prints median and 99th percentile per period, with the controller's trace tab behind this
+run's and in front (then the diagram's run marks and condition values follow it too), and how
+many redraws the steps came in.
 """
 
 from __future__ import annotations
@@ -107,8 +109,10 @@ def plain_viewer(steps: int, period_s: float, design: Path) -> tuple[float, floa
     return percentiles(lat)
 
 
-def designer(app, window, steps: int, period_s: float, design: Path
+def designer(app, window, steps: int, period_s: float, design: Path, *, front: bool = False
              ) -> tuple[float, float, int, int]:
+    """``front``: the controller's trace tab in front (the diagram's run marks and condition
+    values follow it too), else this run's."""
     panel = window.panels["run"]
     shown: dict[int, float] = {}
     redraws = [0]
@@ -126,6 +130,8 @@ def designer(app, window, steps: int, period_s: float, design: Path
     robot = controller(port, steps, period_s, 1, design)
     panel.ask_addresses = lambda: f"127.0.0.1:{port}"
     panel.attach_dialog()
+    if front:
+        panel.traces.setCurrentIndex(1)
     # the window's own way of waiting: asleep until an event comes (the batches' queued
     # signals); a timer wakes it now and then to see whether the controller has finished
     from PySide6.QtCore import QEventLoop, QTimer
@@ -173,11 +179,14 @@ def main() -> None:
     print(f"step -> shown, {args.steps} steps per row (ms: median / p99)")
     for period in args.period:
         plain = plain_viewer(args.steps, period / 1000, design)
-        median, p99, count, redraws = designer(app, window, args.steps, period / 1000, design)
         print(f"period {period:5.1f} ms: plain viewer {plain[0] * 1e3:6.2f} / "
-              f"{plain[1] * 1e3:6.2f};  designer highlight {median * 1e3:6.2f} / "
-              f"{p99 * 1e3:6.2f} (x{median / plain[0]:.1f} the plain median); "
-              f"{count} of {args.steps} steps shown in {redraws} redraws")
+              f"{plain[1] * 1e3:6.2f}")
+        for front in (False, True):
+            median, p99, count, redraws = designer(app, window, args.steps, period / 1000,
+                                                   design, front=front)
+            print(f"    designer, {'its tab in front' if front else 'its tab behind  '}: "
+                  f"{median * 1e3:6.2f} / {p99 * 1e3:6.2f} (x{median / plain[0]:.1f} the "
+                  f"plain median); {count} of {args.steps} steps shown in {redraws} redraws")
     window.close()
     shutil.rmtree(folder, ignore_errors=True)
 

@@ -81,6 +81,8 @@ MANUAL, RECORDED = "manual", "recorded"
 ACHIEVED_WINDOW_S = 2.0
 """The achieved step rate is measured over the steps of this last stretch of time."""
 FieldWidget = QCheckBox | QSpinBox | QDoubleSpinBox
+REFRESH_MS = 250
+"""How often an attached controller's row says its step count while steps come."""
 
 
 class RunPanel(QWidget):
@@ -804,7 +806,6 @@ class RunPanel(QWidget):
             self.attached[address] = controller
             timeline = Timeline()
             timeline.setObjectName(f"attachedTimeline:{address}")
-            timeline.source_label = address
             self.attached_timelines[address] = timeline
             timeline.stepShown.connect(
                 lambda record, a=address: self._show_attached_record(a, record))
@@ -816,7 +817,7 @@ class RunPanel(QWidget):
             self.attached_box.setVisible(True)
             controller.received.connect(
                 lambda records, inputs, a=address: self._received(a, records, inputs))
-            controller.changed.connect(row.refresh)
+            controller.changed.connect(row.changed)
             controller.restarted.connect(lambda a=address: self._restarted(a))
             made.append(controller)
         said = []
@@ -864,8 +865,12 @@ class RunPanel(QWidget):
                                  short_address(controller.host, controller.port),
                                  last.active, last.transition)
         if self.traces.currentWidget() is timeline and timeline.at_end:
-            self.scene.show_run_state(last.active, last.transition, last.checked,
-                                      evaluated_in=last.active)
+            overlay = self.scene.run_overlay()
+            if (overlay.active_ids, overlay.taken_id, overlay.values) != \
+                    (last.active, last.transition, dict(last.checked or ())):
+                # (a step that looks like the one shown redraws nothing)
+                self.scene.show_run_state(last.active, last.transition, last.checked,
+                                          evaluated_in=last.active)
 
     def _restarted(self, address: str) -> None:
         """The controller started again: its trace starts afresh (the old one is gone, as
@@ -882,6 +887,7 @@ class RunPanel(QWidget):
 
     def _trace_tab_changed(self, index: int) -> None:
         """The diagram's run marks follow the trace in front."""
+
         timeline = self.traces.widget(index)
         if not isinstance(timeline, Timeline):
             return
@@ -893,7 +899,8 @@ class RunPanel(QWidget):
         elif timeline is self.timeline:
             self._show_record(timeline.records[position])
         else:
-            self._show_attached_record(timeline.source_label, timeline.records[position])
+            address = next(a for a, t in self.attached_timelines.items() if t is timeline)
+            self._show_attached_record(address, timeline.records[position])
 
     def _file_may_have_changed(self, *_) -> None:
         sha = _design_sha(self.document)
@@ -976,10 +983,28 @@ class _AttachedRow(QWidget):
         layout.setSpacing(0)
         layout.addLayout(top)
         layout.addWidget(self.warning)
+        self._shown: tuple = ()
+        # a new text re-lays the panel out: the step count follows a few times a second,
+        # not at the robot's rate (which would hold up the diagram's highlight)
+        self._later = QTimer(self)
+        self._later.setSingleShot(True)
+        self._later.setInterval(REFRESH_MS)
+        self._later.timeout.connect(self.refresh)
         self.refresh()
+
+    def changed(self) -> None:
+        """The controller changed: its connection state or warning now, its steps soon."""
+        controller = self.controller
+        if (controller.state, controller.reason, controller.mismatch, controller.machine) \
+                != self._shown:
+            self.refresh()
+        elif not self._later.isActive():
+            self._later.start()
 
     def refresh(self) -> None:
         controller = self.controller
+        self._shown = (controller.state, controller.reason, controller.mismatch,
+                       controller.machine)
         self.label.setText(f"{controller.address}: {controller.describe()}")
         warning = controller.mismatch
         self.warning.setText(f"⚠ {warning}" if warning else "")

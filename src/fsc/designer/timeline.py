@@ -22,7 +22,6 @@ from PySide6.QtGui import QFont
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QHBoxLayout,
-    QHeaderView,
     QLabel,
     QSlider,
     QTableView,
@@ -67,6 +66,8 @@ def value_text(value) -> str:
         return text if len(text) <= 8 else f"{value:.6g}"
     return str(value)
 AnyIndex = QModelIndex | QPersistentModelIndex
+_DISPLAY, _FONT, _TOOLTIP = (int(Qt.ItemDataRole.DisplayRole), int(Qt.ItemDataRole.FontRole),
+                             int(Qt.ItemDataRole.ToolTipRole))
 """What Qt passes a model's methods (its stubs type the parameters so)."""
 
 
@@ -101,11 +102,13 @@ class TraceModel(QAbstractTableModel):
         return 0 if parent.isValid() else len(COLUMNS) + len(self.input_names)
 
     def data(self, index: AnyIndex, role: int = Qt.ItemDataRole.DisplayRole):
-        if not index.isValid():
-            return None
-        record = self.records[index.row()]
-        if role == Qt.ItemDataRole.DisplayRole:
-            column = index.column()
+        # the view asks for a dozen roles per cell at every repaint, while steps come in:
+        # the ones answered are tested first and cheaply, the others return at once
+        if role == _DISPLAY:
+            if not index.isValid():
+                return None
+            row, column = index.row(), index.column()
+            record = self.records[row]
             if column == 0:
                 return record.step
             if column == 1:
@@ -115,21 +118,24 @@ class TraceModel(QAbstractTableModel):
             if column == 3:
                 return record.transition or ""
             if column == 4:
-                return clock_text(self.clocks[index.row()])
-            given = self.inputs[index.row()]
+                return clock_text(self.clocks[row])
+            given = self.inputs[row]
             name = self.input_names[column - len(COLUMNS)]
             return value_text(given[name]) if given is not None and name in given else ""
-        if role == Qt.ItemDataRole.FontRole and index.column() >= len(COLUMNS) \
-                and index.row() > 0:
+        if role == _FONT:
+            row, column = index.row(), index.column()
+            if column < len(COLUMNS) or row <= 0:
+                return None
             # an input that changed since the step before stands out from those that hold
-            name = self.input_names[index.column() - len(COLUMNS)]
-            row = index.row()
+            name = self.input_names[column - len(COLUMNS)]
             if self.input_value(row, name) != self.input_value(row - 1, name):
                 return _bold()
             return None
-        if role == Qt.ItemDataRole.ToolTipRole and record.checked is not None:
-            return "\n".join(f"{tid}: {value}" for tid, value in record.checked) or \
-                "no condition evaluated"
+        if role == _TOOLTIP and index.isValid():
+            checked = self.records[index.row()].checked
+            if checked is not None:
+                return "\n".join(f"{tid}: {value}" for tid, value in checked) or \
+                    "no condition evaluated"
         return None
 
     def headerData(self, section: int, orientation, role: int = Qt.ItemDataRole.DisplayRole):
@@ -205,7 +211,10 @@ class Timeline(QWidget):
         self.slider.valueChanged.connect(self._slider_moved)
         self.label = QLabel("no steps yet")
         self.label.setObjectName("timelineLabel")
-        self.label.setMinimumWidth(130)
+        # one width whatever it says: a label that grew or shrank at every step re-laid the
+        # whole panel out each time (a robot followed at hundreds of steps a second)
+        self.label.setFixedWidth(self.label.fontMetrics().horizontalAdvance(
+            "step 0000000 of 0000000") + 8)
         self.table = QTableView()
         self.table.setObjectName("traceTable")
         self.table.setModel(self.model)
@@ -214,7 +223,8 @@ class Timeline(QWidget):
         self.table.verticalHeader().setVisible(False)
         self.table.verticalHeader().setDefaultSectionSize(20)
         header = self.table.horizontalHeader()
-        header.setSectionResizeMode(0, QHeaderView.ResizeMode.ResizeToContents)
+        # no column sized to its contents as rows come: that reads every row at each step
+        # (a robot followed at 500 steps/s waited for it); see _update_range
         header.setStretchLastSection(True)
         self.table.clicked.connect(lambda index: self.show_step(index.row()))
         self._following = True
@@ -283,6 +293,8 @@ class Timeline(QWidget):
             # input values) instead of cut off; after that the user's widths stay
             self._sized = True
             self.table.resizeColumnsToContents()
+            steps = self.table.fontMetrics().horizontalAdvance("0000000") + 12
+            self.table.setColumnWidth(0, max(self.table.columnWidth(0), steps))
         elif not n:
             self._sized = False
         self.slider.blockSignals(True)
@@ -302,8 +314,13 @@ class Timeline(QWidget):
             self._label(self.slider.value())
 
     def _label(self, index: int) -> None:
-        where = "" if self.source_label == "run" else f" ({self.source_label})"
-        self.label.setText(f"step {self.records[index].step} of {len(self.records)}{where}")
+        text = f"step {self.records[index].step} of {len(self.records)}"
+        if self.source_label != "run":
+            text += f" ({self.source_label})"
+        metrics = self.label.fontMetrics()
+        self.label.setText(metrics.elidedText(text, Qt.TextElideMode.ElideRight,
+                                              self.label.width()))
+        self.label.setToolTip(text)
 
     def _slider_moved(self, index: int) -> None:
         if not self.records:
