@@ -16,7 +16,7 @@ from collections import deque
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QObject, Signal, Slot
 
 from fsc.link import LinkEvent, follow
 from fsc.link.protocol import DROPPED, HEARTBEAT
@@ -143,6 +143,7 @@ class AttachedController(QObject):
 
     # ---- the window's thread ----------------------------------------------------------------
 
+    @Slot()  # reached from the follower thread: a decorated slot (PYSIDE-3124), no lambda
     def _drain(self) -> None:
         with self._lock:
             self._signalled = False  # from here on a new event brings a new drain
