@@ -130,3 +130,19 @@ def test_several_selected_states_take_one_colour_in_one_step(window, tmp_path):
     doc.undo_stack.undo()
     doc.undo_stack.undo()
     assert all(s.color is None for s in doc.machine.all_states())
+
+
+def test_a_collapsed_composite_carries_the_problems_of_what_it_hides(window, qtbot):
+    doc = boxed(window)
+    doc.set_condition("Inside", "robot.b1 &&")  # an error on the arrow inside Box
+    scene = window.scene
+    qtbot.waitUntil(lambda: bool(scene.transition_items["Inside"].marks), timeout=8000)
+    assert not scene.state_items["Box"].marks
+    doc.set_collapsed("Box", True)
+    scene.refresh_marks()
+    box = scene.state_items["Box"]
+    assert any(d.element == "Inside" and d.severity == "error" for d in box.marks)
+    assert "error:" in box.toolTip()
+    doc.set_collapsed("Box", False)
+    scene.refresh_marks()
+    assert not any(d.element == "Inside" for d in box.marks)

@@ -828,6 +828,16 @@ class DiagramScene(QGraphicsScene):
             if diagnostic.code in OVERLAP_CODES:
                 for other in diagnostic.related:
                     found[other].append(diagnostic)
+        # a collapsed composite shows what is said about the states and arrows it hides
+        for element in list(found):
+            if element in self._shown_as:
+                owner: str | None = self._shown_as[element]
+            elif element in self._trans and self._arrow_hidden(*self._trans[element][:2]):
+                owner = self.shown_id(self._trans[element][0].id)
+            else:
+                owner = None
+            if owner is not None:
+                found[owner] = found[owner] + found[element]
         items = itertools.chain[StateItem | TransitionItem](self.state_items.values(),
                                                             self.transition_items.values())
         for item in items:
