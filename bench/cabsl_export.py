@@ -7,13 +7,14 @@ either is committed).
    layout) and why the others differ (the first difference of each, by kind).
 2. NaoTH's XABSL behaviour exported to CABSL: how many options the cabsl target writes.
 3. The options written back from the CABSL test files (tests/data/import/cabsl, those without
-   raw code) compiled with g++ -std=c++20 -fsyntax-only against the real ``Cabsl.h`` of the
-   public CABSL repository (its include/ folder, from the mirror), each behaviour one class
+   raw code) and a behaviour written in the designer (tests/data/codegen/cabsl) compiled with
+   g++ -std=c++20 -fsyntax-only against the real ``Cabsl.h`` of the public CABSL repository
+   (its include/ folder, from the mirror), each behaviour one class
    derived from ``cabsl::Cabsl<Behavior>`` with stand-ins for what it reads
    (tests/codegen/cabsl_check.py).
 
     .venv/bin/python bench/cabsl_export.py [--bhuman GIT_DIR] [--naoth GIT_DIR]
-                                           [--cabsl GIT_DIR]
+                                           [--cabsl GIT_DIR] [--cabsl-only]
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ from fsc.io.fsc_format import read_fsc
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "codegen"))
-from cabsl_check import prelude  # noqa: E402
+from cabsl_check import STRIKER_FIELDS, STRIKER_STUBS, prelude  # noqa: E402
 
 from helpers.design_key import design_key  # noqa: E402
 
@@ -44,6 +45,7 @@ NAOTH = Path("/work/.mirror/BerlinUnited+NaoTH/repo")
 NAOTH_BEHAVIOUR = "NaoTHSoccer/Source/Cognition/Modules/Behavior/XABSLBehaviorControl"
 CABSL = Path("/work/.mirror/bhuman+CABSL/repo")
 CABSL_TESTS = REPO / "tests" / "data" / "import" / "cabsl"
+CODEGEN = REPO / "tests" / "data" / "codegen" / "cabsl"
 
 
 def extract(git_dir: Path, prefix: str, into: Path) -> Path:
@@ -174,6 +176,23 @@ def real_header(cabsl_git: Path, tmp: Path) -> None:
         passed += done.returncode == 0
         state = "compiles" if done.returncode == 0 else "FAILS: " + done.stderr[:400]
         print(f"  {source.name}: {len(options)} options {state}")
+    # a behaviour written in the designer (no import): the striker and the kick it includes
+    work = tmp / "real" / "designed"
+    work.mkdir(parents=True)
+    options, _ = export([Path(), CODEGEN / "striker.fsc", CODEGEN / "kick.fsc"], work / "gen")
+    for option, text in options.items():
+        (work / f"{option}.h").write_text(text, encoding="utf-8")
+    body = "\n".join(f'#include "{option}.h"' for option in options)
+    (work / "behavior.cpp").write_text(
+        f'#include "Cabsl.h"\n\nclass Behavior : public cabsl::Cabsl<Behavior>\n{{\n'
+        f"public:\n{prelude(None, set(options), STRIKER_FIELDS)}\n{STRIKER_STUBS}\n{body}\n"
+        "};\n", encoding="utf-8")
+    done = subprocess.run(["g++", "-std=c++20", "-fsyntax-only", f"-I{include}", f"-I{work}",
+                           "behavior.cpp"], cwd=work, capture_output=True, text=True)
+    tried += 1
+    passed += done.returncode == 0
+    state = "compiles" if done.returncode == 0 else "FAILS: " + done.stderr[:400]
+    print(f"  designed striker + kick: {len(options)} options {state}")
     print(f"real Cabsl.h: {passed} of {tried} behaviours written back compile")
 
 
@@ -182,17 +201,18 @@ def main() -> None:
     parser.add_argument("--bhuman", type=Path, default=BHUMAN)
     parser.add_argument("--naoth", type=Path, default=NAOTH)
     parser.add_argument("--cabsl", type=Path, default=CABSL)
+    parser.add_argument("--cabsl-only", action="store_true",
+                        help="only the compile check against the real Cabsl.h")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:
         tmp = Path(folder)
-        if args.bhuman.is_dir():
+        if args.bhuman.is_dir() and not args.cabsl_only:
             round_trip(extract(args.bhuman, BHUMAN_BEHAVIOUR, tmp / "bhuman"), tmp / "rt",
                        "bhuman")
-        if args.naoth.is_dir():
+        if args.naoth.is_dir() and not args.cabsl_only:
             xabsl_export(extract(args.naoth, NAOTH_BEHAVIOUR, tmp / "naoth-src"), tmp)
         if args.cabsl.is_dir():
             real_header(args.cabsl, tmp)
-
 
 if __name__ == "__main__":
     main()

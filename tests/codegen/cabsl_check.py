@@ -17,6 +17,16 @@ MINI = Path(__file__).parents[1] / "data" / "codegen" / "cabsl"
 CTYPES = {"bool": "bool", "int": "int", "float": "float", "dynamic": "float"}
 
 
+STRIKER_STUBS = (
+    "  struct Turn_Args { float speed; };\n  void Turn(const Turn_Args& = {}) {}\n"
+    "  struct LookAt_Args { float x; float y; };\n  void LookAt(const LookAt_Args& = {}) {}\n"
+    "  void Wave() {}\n  void Stand() {}\n"
+    "  struct Strike_Args { int power; };\n  void Strike(const Strike_Args& = {}) {}\n")
+"""The actions tests/data/codegen/cabsl/striker.fsc and kick.fsc run, declared as options of
+the framework (no profile names them)."""
+STRIKER_FIELDS = {"ball.seen", "ball.distance", "ball.x", "ball.y", "foot.contact"}
+
+
 def _member(tree: dict, spelling: str, ctype: str) -> None:
     parts = re.split(r"\.|->", spelling)
     for part in parts[:-1]:

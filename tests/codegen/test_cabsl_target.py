@@ -11,7 +11,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from cabsl_check import syntax_check  # tests/codegen is on the path (rootdir import mode)
+from cabsl_check import STRIKER_FIELDS, STRIKER_STUBS, syntax_check  # tests/codegen on the path
 from click.testing import CliRunner
 
 from fsc.app.codegen import generate, prepare
@@ -135,13 +135,8 @@ def test_the_generated_options_compile_as_members_of_one_behaviour(tmp_path):
         result = generate(prepare(DATA / design, "cabsl", tmp_path / design))
         [path] = result.files
         options[path.stem] = path.read_text(encoding="utf-8")
-    fields = {"ball.seen", "ball.distance", "ball.x", "ball.y", "foot.contact"}
-    # the actions the designs run, declared as options of the framework
-    stubs = ("  struct Turn_Args { float speed; };\n  void Turn(const Turn_Args& = {}) {}\n"
-             "  struct LookAt_Args { float x; float y; };\n"
-             "  void LookAt(const LookAt_Args& = {}) {}\n"
-             "  void Wave() {}\n  void Stand() {}\n"
-             "  struct Strike_Args { int power; };\n  void Strike(const Strike_Args& = {}) {}\n")
+    fields = STRIKER_FIELDS
+    stubs = STRIKER_STUBS  # the actions the designs run, declared as options of the framework
     options = {"stubs": stubs, **options}
     compiled = syntax_check(options, None, tmp_path, fields)
     assert compiled.returncode == 0, compiled.stderr
