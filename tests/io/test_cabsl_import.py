@@ -449,3 +449,25 @@ def test_imported_option_runs_like_its_transition_code(source, option, seed, tmp
     got = [record.state for record in session.run()]
     assert got == expected
     assert len(set(expected)) > 1  # the inputs move the option through its states
+
+
+def test_nesting_too_deep_for_the_reader_is_an_error_at_its_place_never_a_crash(tmp_path):
+    deep = tmp_path / "deep.cpp"
+    deep.write_text("option(A)\n{\n  initial_state(s)\n  {\n    transition\n    {\n"
+                    + "{" * 500 + "goto s;" + "}" * 500 + "\n    }\n  }\n}\n")
+    result = CliRunner().invoke(cli, ["import", str(deep), "-o", str(tmp_path / "out")])
+    assert result.exit_code == 2 and f"{deep}:7:" in result.output
+    assert "nested deeper than 100" in result.output and "Traceback" not in result.output
+    chained = tmp_path / "chained.cpp"
+    chained.write_text("option(B)\n{\n  initial_state(s)\n  {\n    transition\n    {\n"
+                       "      " + "if(theX.on) " * 500 + "goto t;\n    }\n  }\n"
+                       "  state(t) {}\n}\n")
+    result = import_cabsl(chained)
+    assert [d.line for d in result.diagnostics if d.is_error] == [7, None]
+    long = tmp_path / "long.cpp"
+    long.write_text("option(C)\n{\n  initial_state(s)\n  {\n    transition\n    {\n"
+                    "      if(" + " + ".join(["theX.v"] * 500) + " > 1.f)\n        goto t;\n"
+                    "    }\n  }\n  state(t) {}\n}\n")
+    result = import_cabsl(long)
+    assert result.raw == {"expression nested too deeply": 1}
+    assert open_design(write_import(result, tmp_path / "c")[1]).ok

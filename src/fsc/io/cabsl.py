@@ -58,6 +58,7 @@ _FUNCTIONS = {"abs": 1, "std::abs": 1, "fabs": 1, "std::fabs": 1, "min": 2, "std
               "max": 2, "std::max": 2}
 _UNITS = {"deg": math.pi / 180, "rad": 1.0, "mm": 1.0, "ms": 1.0, "s": 1.0, "percent": 0.01}
 _DEFAULTS = {"bool": "false", "int": "0", "float": "0.0"}
+_MAX_EXPRESSION_DEPTH = 60  # below the condition language's own depth limit
 _BOOLEAN_OPS = ("&&", "||", "==", "!=", "<", "<=", ">", ">=")
 
 
@@ -191,6 +192,9 @@ def _groups(tokens, path: Path) -> Tree:
         last = token
         value = str(token)
         if value in _CLOSERS:
+            if len(stack) > MAX_NESTING:
+                raise DesignLoadError(f"CABSL brackets nested deeper than {MAX_NESTING}",
+                                      file=str(path), line=token.line, column=token.column)
             stack.append((token, []))
         elif value in (")", "}", "]"):
             opener, children = stack.pop() if len(stack) > 1 else (None, [])
@@ -338,41 +342,54 @@ def read_options(f: SourceFile) -> list[Option]:
     return found
 
 
-def read_statements(pieces: list[Piece]) -> list[Stmt]:
+MAX_NESTING = 100
+"""Brackets and statements nest at most this deep in a file the import reads (deeper is an
+error at the place, never a crash of the reader)."""
+
+
+class TooDeep(DesignLoadError):
+    """Statements nested deeper than MAX_NESTING."""
+
+
+def read_statements(pieces: list[Piece], depth: int = 0) -> list[Stmt]:
     """The statements in a run of pieces: C++'s statement shapes, CABSL's macros."""
     out: list[Stmt] = []
     i = 0
     while i < len(pieces):
-        stmt, i = _statement(pieces, i)
+        stmt, i = _statement(pieces, i, depth)
         if stmt is not None:
             out.append(stmt)
     return out
 
 
-def _statement(pieces: list[Piece], i: int) -> tuple[Stmt | None, int]:
+def _statement(pieces: list[Piece], i: int, depth: int) -> tuple[Stmt | None, int]:
     p = pieces[i]
+    if depth > MAX_NESTING:
+        raise TooDeep(f"CABSL statements nested deeper than {MAX_NESTING}", line=_line(p))
+    depth += 1
     nxt = pieces[i + 1] if i + 1 < len(pieces) else None
     if _is(p, ";"):
         return None, i + 1
     if _group(p, "brace"):
-        return Stmt("block", [p], _line(p), body=read_statements(_inner(p))), i + 1  # type: ignore
+        return Stmt("block", [p], _line(p), body=read_statements(_inner(p), depth)), i + 1  # type: ignore
     if isinstance(p, Token) and p.type == "NAME":
         word = str(p)
         if word in STATE_MACROS and _group(nxt, "paren") and i + 2 < len(pieces) \
                 and _group(pieces[i + 2], "brace"):
             names = [t for t in _inner(nxt) if isinstance(t, Token)]  # type: ignore[arg-type]
-            body = read_statements(_inner(pieces[i + 2]))  # type: ignore[arg-type]
+            body = read_statements(_inner(pieces[i + 2]), depth)  # type: ignore[arg-type]
             return Stmt("state", pieces[i:i + 3], _line(p), body=body,
                         name=str(names[0]) if names else "", cond=[p]), i + 3
         if word in ("common_transition", "transition", "action") and _group(nxt, "brace"):
             kind = "common" if word == "common_transition" else word
             return Stmt(kind, [p, nxt], _line(p),  # type: ignore[list-item]
-                        body=read_statements(_inner(nxt))), i + 2  # type: ignore[arg-type]
+                        body=read_statements(_inner(nxt), depth)), i + 2  # type: ignore[arg-type]
         if word == "if" and _group(nxt, "paren"):
-            then, j = _statement(pieces, i + 2) if i + 2 < len(pieces) else (None, i + 2)
+            then, j = _statement(pieces, i + 2, depth) if i + 2 < len(pieces) else (None, i + 2)
             otherwise = None
             if j < len(pieces) and _is(pieces[j], "else"):
-                otherwise, j = _statement(pieces, j + 1) if j + 1 < len(pieces) else (None, j + 1)
+                otherwise, j = (_statement(pieces, j + 1, depth) if j + 1 < len(pieces)
+                                else (None, j + 1))
             return Stmt("if", pieces[i:j], _line(p), cond=_inner(nxt),  # type: ignore
                         then=then, otherwise=otherwise), j
         if word == "goto" and isinstance(nxt, Token) and nxt.type == "NAME":
@@ -381,10 +398,10 @@ def _statement(pieces: list[Piece], i: int) -> tuple[Stmt | None, int]:
                 j += 1
             return Stmt("goto", pieces[i:j], _line(p), name=str(nxt)), j
         if word in ("for", "while", "switch") and _group(nxt, "paren"):
-            inner, j = _statement(pieces, i + 2) if i + 2 < len(pieces) else (None, i + 2)
+            inner, j = _statement(pieces, i + 2, depth) if i + 2 < len(pieces) else (None, i + 2)
             return Stmt("other", pieces[i:j], _line(p), name=word), j
         if word == "do":
-            inner, j = _statement(pieces, i + 1) if i + 1 < len(pieces) else (None, i + 1)
+            inner, j = _statement(pieces, i + 1, depth) if i + 1 < len(pieces) else (None, i + 1)
             while j < len(pieces) and not _is(pieces[j], ";"):
                 j += 1
             return Stmt("other", pieces[i:j + 1], _line(p), name=word), j + 1
@@ -428,6 +445,7 @@ class _Importer:
         self.raw: dict[str, int] = {}
         self.reported: set[int] = set()
         self.stateful: dict[str, bool] = {}
+        self.depth = 0  # of the expression being translated
         for f in files:
             for option in read_options(f):
                 self.add_option(option)
@@ -461,8 +479,11 @@ class _Importer:
     def has_states(self, name: str) -> bool:
         if name not in self.stateful:
             option = self.options.get(name)
-            self.stateful[name] = option is not None and option.body is not None and any(
-                s.kind == "state" for s in read_statements(option.body))
+            try:
+                self.stateful[name] = option is not None and option.body is not None and any(
+                    s.kind == "state" for s in read_statements(option.body))
+            except TooDeep:
+                self.stateful[name] = True  # reported where the option is imported
         return self.stateful[name]
 
     # -- expressions ----------------------------------------------------------------------------
@@ -478,6 +499,15 @@ class _Importer:
     def expr(self, node: Piece, scope: _Scope, want: str | None = None) -> str:
         """The condition-language text of a C++ expression; ``want`` is the type the place
         needs (``bool`` for conditions), which types the fields read there."""
+        self.depth += 1
+        try:
+            if self.depth > _MAX_EXPRESSION_DEPTH:
+                raise NotPortable("expression nested too deeply")
+            return self.translate(node, scope, want)
+        finally:
+            self.depth -= 1
+
+    def translate(self, node: Piece, scope: _Scope, want: str | None) -> str:
         if isinstance(node, Token):
             raise NotPortable(f"token {node.type}")
         kind, kids = node.data, node.children
@@ -1367,7 +1397,11 @@ def import_cabsl(source: str | Path, name: str | None = None, *,
                             f"{_mangle(option.name)} for the options that call it, no design",
                             option.file, option.line)
             continue
-        designs[_mangle(option.name)] = importer.machine(option)
+        try:
+            designs[_mangle(option.name)] = importer.machine(option)
+        except TooDeep as exc:
+            importer.report(error, f"option {option.name}: {exc.message}: not imported",
+                            option.file, exc.line or option.line)
     renamed = importer.self_fields()
     for machine in designs.values():
         _finish(machine, importer.fields, renamed)
