@@ -64,7 +64,7 @@ def test_a_controller_that_dies_stops_the_run_with_its_message(tmp_path):
     assert opened.machine.name  # the design itself was fine
 
 
-def test_fsc_run_sim_with_a_generated_back_end_writes_the_engines_trace(tmp_path):
+def test_fsc_run_sim_with_a_generated_back_end_writes_the_engines_trace_and_inputs(tmp_path):
     def run(*args: str) -> list[dict]:
         trace = tmp_path / f"{len(args)}.jsonl"
         done = subprocess.run([sys.executable, "-m", "fsc.cli.main", "run", str(STRIKER),
@@ -73,4 +73,7 @@ def test_fsc_run_sim_with_a_generated_back_end_writes_the_engines_trace(tmp_path
         assert done.returncode == 0, done.stderr
         return [json.loads(line) for line in trace.read_text().splitlines()]
 
-    assert run("--backend", "python") == run()
+    engine = run("--record-inputs")
+    assert run("--backend", "python", "--record-inputs") == engine
+    assert all(len(r["inputs"]) == 14 for r in engine)  # the soccer platform's fields
+    assert len({json.dumps(r["inputs"]) for r in engine}) > 1  # the robot moved

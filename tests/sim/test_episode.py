@@ -116,7 +116,7 @@ def test_fsc_run_sim_explain_records_the_conditions_checked(tmp_path):
     assert first["checked"] == [["BallKnownT", False]]  # searching: the ball not in view yet
 
 
-@pytest.mark.parametrize("extra", [["--inputs", "x.jsonl"], ["--record-inputs"]])
+@pytest.mark.parametrize("extra", [["--inputs", "x.jsonl"], ["--actions", "robot_actions:ACTIONS"]])
 def test_fsc_run_sim_refuses_options_of_the_other_modes(extra, tmp_path):
     result = CliRunner().invoke(cli, ["run", str(PAPER), "--sim", "soccer", *extra])
     assert result.exit_code == 2

@@ -387,15 +387,14 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
         for w in warnings:
             click.echo(w.format(), err=True)
         if sim is not None:
-            if inputs_path or actions_ref or record_inputs:
+            if inputs_path or actions_ref:
                 raise RunFailed("--sim drives the design from the simulator, with its own "
-                                "actions: leave out --inputs, --actions and --record-inputs",
-                                EXIT_UNUSABLE)
+                                "actions: leave out --inputs and --actions", EXIT_UNUSABLE)
             run_simulator(machine, profile, file=file, sim=sim, episodes=episodes, seed=seed,
                           options=sim_options(sim_option), steps=steps, trace=trace_path,
                           picture=picture_path, explain=explain, save_test=test_path,
                           link=(link_port, link_host, link_wait), trace_dir=trace_dir,
-                          backend=backend)
+                          backend=backend, record_inputs=record_inputs)
             return
         if trace_dir is not None:
             raise RunFailed("--trace-dir writes one trace per player of a --sim team: "
@@ -589,7 +588,8 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
                   seed: int, options: dict[str, str], steps: int | None, trace: str | None,
                   picture: str | None, explain: bool, save_test: str | None = None,
                   link: tuple[int | None, str, int] = (None, "127.0.0.1", 0),
-                  trace_dir: str | None = None, backend: str = "engine") -> None:
+                  trace_dir: str | None = None, backend: str = "engine",
+                  record_inputs: bool = False) -> None:
     """``--sim NAME``: play the episodes, print the summary of each (and a total), write
     traces, pictures and tests (``OUT-2.jsonl`` ... for the episodes after the first), and
     with ``trace_dir`` each player's trace of a team simulator. ``backend`` python or cpp:
@@ -604,6 +604,9 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
             raise SimulatorError(f"--backend {backend}: the {sim} simulator plays several "
                                  "designs; generated controllers play a simulator of one "
                                  "(--backend engine here)")
+        if record_inputs and simulator.players:
+            raise SimulatorError(f"--record-inputs: the {sim} simulator plays several "
+                                 "designs; it records the inputs of a simulator of one")
         if trace_dir is not None:
             if not simulator.players:
                 raise SimulatorError(f"--trace-dir: the {sim} simulator plays one design: "
@@ -616,7 +619,8 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
         given = open_design_options(simulator, options)
         _play(simulator, machine, profile, file=file, episodes=episodes, seed=seed,
               options=given, steps=steps, trace=trace, picture=picture, explain=explain,
-              save_test=save_test, link=link, trace_dir=trace_dir, backend=backend)
+              save_test=save_test, link=link, trace_dir=trace_dir, backend=backend,
+              record_inputs=record_inputs)
     except EngineLoadError as exc:
         raise RunFailed(_located(exc.file, exc.line, exc.column, exc.message),
                         EXIT_ERRORS) from None
@@ -657,7 +661,7 @@ def open_design_options(simulator: Simulator, options: dict[str, str]) -> dict[s
 def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, options, steps,
           trace, picture, explain, save_test=None, trace_dir: str | None = None,
           link: tuple[int | None, str, int] = (None, "127.0.0.1", 0),
-          backend: str = "engine") -> None:
+          backend: str = "engine", record_inputs: bool = False) -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
@@ -681,9 +685,18 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
     publish: Callable[[StepRecord], None] | None = None
     recorders: dict[int, Any] = {}  # seed -> the inputs read off the robot, for --save-test
 
+    with_inputs: dict[int, list[StepRecord]] = {}  # seed -> its records with "inputs"
+    names = list(profile.fields) if profile is not None else []
+
     def on_step(episode) -> None:
+        record = episode.engine.last_record
+        if record_inputs:  # the robot's values as the step's conditions read them
+            from fsc.run.session import robot_values
+
+            record = record._replace(inputs=robot_values(episode.engine.robot, names))
+            with_inputs.setdefault(episode.seed, []).append(record)
         if publish is not None:
-            publish(episode.engine.last_record)
+            publish(record)
         if save_test is not None:
             if episode.seed not in recorders:
                 from fsc.regression import recorder_for
@@ -702,7 +715,7 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
             say(line)
         if trace is not None:
             out = numbered(trace, index, episodes)
-            write_trace(result.records, out)
+            write_trace(with_inputs.pop(result.seed, result.records), out)
             say(f"fsc run: {len(result.records)} steps written to {out}", err=True)
         if trace_dir is not None:
             for key, records in simulator.player_traces(result).items():
