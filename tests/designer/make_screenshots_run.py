@@ -1,4 +1,4 @@
-"""Render docs/screenshots/run-in-progress.png and build-failed.png offscreen.
+"""Render docs/screenshots/run-in-progress.png, run-attached.png and build-failed.png offscreen.
 
 Run: QT_QPA_PLATFORM=offscreen .venv/bin/python tests/designer/make_screenshots_run.py
 Works on a copy of examples/striker.fsc in a temporary folder (a build writes beside the
@@ -73,6 +73,49 @@ def run_in_progress(folder: Path, app) -> Path:
     return path
 
 
+def run_attached(folder: Path, app) -> Path:
+    """Two running controllers attached (Attach to robot…): one built from the open file, in
+    front with its inputs as columns, one from another version of it (warned about)."""
+    from fsc.link import Publisher
+    from fsc.link.protocol import hello_for
+    from fsc.run import ManualSource, RunSession
+
+    window = window_on(folder, app)
+    panel = window.panels["run"]
+    window.docks["run"].raise_()
+    window.resizeDocks([window.docks["run"]], [620], Qt.Orientation.Horizontal)
+    machine, profile = window.document.machine, window.document.profile
+    design = window.document.path
+    robots = [Publisher(0, hello_for(machine, file=design, period=0.025)),
+              Publisher(0, hello_for(machine, sha256="5e" * 32, period=0.025))]
+    try:
+        panel.attach([f"127.0.0.1:{robot.port}" for robot in robots])
+        for robot, steps in zip(robots, (40, 65), strict=True):
+            assert robot.wait_for_viewers(1, timeout=10)
+            source = ManualSource()
+            session = RunSession(machine, profile, source, file=str(design))
+            for step in range(steps):  # the second one loses the ball at the end
+                source.set("ballknown", 12 <= step < 58)
+                source.set("ball.distance", round(max(0.05, 2.0 - 0.06 * step), 2))
+                record = session.step().record
+                robot.publish(record._replace(inputs=session.input_values()), step * 0.025)
+        settle(app, 1.0)
+        panel.traces.setCurrentIndex(1)
+        for key in ("problems", "build"):
+            window.docks[key].hide()
+        settle(app)
+        window.view.fit()
+        settle(app)
+        path = OUT / "run-attached.png"
+        window.grab().save(str(path))
+    finally:
+        panel.detach_all()
+        for robot in robots:
+            robot.close()
+    window.close()
+    return path
+
+
 def build_failed(folder: Path, app) -> Path:
     window = window_on(folder, app)
     window.exec_dialog = lambda dialog: False  # the Code Editor would be modal
@@ -103,7 +146,9 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         (Path(tmp) / "run").mkdir()
         (Path(tmp) / "build").mkdir()
+        (Path(tmp) / "attached").mkdir()
         print(run_in_progress(Path(tmp) / "run", app))
+        print(run_attached(Path(tmp) / "attached", app))
         print(build_failed(Path(tmp) / "build", app))
     return 0
 

@@ -78,6 +78,7 @@ if TYPE_CHECKING:
     from fsc.designer.sim_view import SimView
 
 MANUAL, RECORDED = "manual", "recorded"
+MANUAL_INFO = "Set the robot's fields; they hold until changed"
 ACHIEVED_WINDOW_S = 2.0
 """The achieved step rate is measured over the steps of this last stretch of time."""
 FieldWidget = QCheckBox | QSpinBox | QDoubleSpinBox
@@ -316,6 +317,7 @@ class RunPanel(QWidget):
         self.source = ManualSource()
         self.source_kind = MANUAL
         self.source_combo.setCurrentIndex(0)
+        self.source_info.setText(MANUAL_INFO)
         self.fields_scroll.setVisible(True)
         self.source_view.setVisible(True)
         self._fields_changed("rebuild")
@@ -400,7 +402,7 @@ class RunPanel(QWidget):
             self.source_combo.settle()
 
     def use_manual(self) -> None:
-        self._switch(ManualSource(), MANUAL, "Set the robot's fields; they hold until changed")
+        self._switch(ManualSource(), MANUAL, MANUAL_INFO)
 
     def use_recorded(self, path: str | Path) -> bool:
         try:
