@@ -277,6 +277,15 @@ class TeamEpisode(Episode):
                 self.first_touch = self.time
         if self.step_count % PATH_EVERY == 1 or self.done:
             self._sample()
+        # the score, time and states the legend shows are the step's own (cheap); positions
+        # are sampled
+        f = self.frame
+        for player, track in zip(self.players, f.players, strict=True):
+            if player.records:
+                track.state = player.records[-1].state
+        f.state = f.players[0].state
+        f.time = self.time
+        f.goals_for, f.goals_against = self.goals_for, self.goals_against
 
     def _player_of(self, task_player) -> Player | None:
         for player, candidate in zip(self.players, self.task.players, strict=True):
@@ -291,17 +300,13 @@ class TeamEpisode(Episode):
             state = player.records[-1].state if player.records else None
             track.path.append(PathPoint(float(body.xpos[0]), float(body.xpos[1]), state))
             track.theta = pose_of(body.xpos, body.xmat, flip=False).theta
-            track.state = state
         pos = self.env.physics.bind(self.task.ball.root_body).xpos
         f.ball_path.append(PathPoint(float(pos[0]), float(pos[1])))
-        f.state = f.players[0].state
-        f.time = self.time
-        f.goals_for, f.goals_against = self.goals_for, self.goals_against
 
     def describe(self) -> str:
-        states = ", ".join(f"{p.key} {p.records[-1].state}" for p in self.players if p.records)
+        # one short line beside the run controls: each player's state is in the legend
         return (f"seed {self.seed}: t = {self.time:.1f} s, goals {self.goals_for}:"
-                f"{self.goals_against}" + (f"; {states}" if states else ""))
+                f"{self.goals_against}")
 
     def close(self) -> None:
         close = getattr(self.env, "close", None)
