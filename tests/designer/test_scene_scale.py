@@ -3,7 +3,7 @@ as one edit; the items are back, opaque and in place, after the drop, a cancel o
 
 from __future__ import annotations
 
-from PySide6.QtCore import QPointF, Qt
+from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QGraphicsPixmapItem
@@ -105,3 +105,53 @@ def test_escape_during_a_big_drag_puts_every_item_back(make_window, tmp_path):
     assert {i: item.pos() for i, item in scene.state_items.items()} == before
     assert all(item.opacity() == 1.0 for item in scene.transition_items.values())
     assert doc.undo_stack.count() == 0
+
+
+def pixels_of(window, rect) -> set[int]:
+    """The colours the viewport shows inside scene rectangle ``rect``."""
+    image = window.view.viewport().grab().toImage()
+    box = window.view.mapFromScene(rect).boundingRect()
+    return {image.pixel(x, y) for x in range(max(box.left(), 0), min(box.right() + 1,
+                                                                     image.width()))
+            for y in range(max(box.top(), 0), min(box.bottom() + 1, image.height()))}
+
+
+def test_far_out_the_scene_draws_the_design_itself_and_follows_every_change(make_window,
+                                                                            tmp_path):
+    from PySide6.QtWidgets import QGraphicsItem, QGraphicsView
+
+    from fsc.designer.items import SELECTED, SIMPLE_BELOW
+
+    window = make_window(grid_design(tmp_path))
+    scene, doc, view = window.scene, window.document, window.view
+    view.set_zoom(SIMPLE_BELOW / 1.5)
+    view.centerOn(COLUMNS * 80.0, 300.0)
+    no_contents = QGraphicsItem.GraphicsItemFlag.ItemHasNoContents
+    # far out the items leave the drawing to the scene, which the view keeps as a picture
+    assert all(item.flags() & no_contents for item in scene.state_items.values())
+    assert view.cacheMode() == QGraphicsView.CacheModeFlag.CacheBackground
+    s5 = scene.state_rect("S5")
+    assert STATE_FILL.rgba() in pixels_of(window, s5)
+    assert SELECTED.rgba() not in pixels_of(window, s5)
+    grab_shot = view.viewport().grab()
+    grab_shot.save(str(tmp_path / "far_out.png"))
+    # a selection, a move and a deletion are drawn at once
+    doc.select(["S5"])
+    assert SELECTED.rgba() in pixels_of(window, scene.state_rect("S5"))
+    old = QRectF(s5)
+    doc.move_states({"S5": (doc.machine.state("S5").x, doc.machine.state("S5").y + 45)})
+    moved = scene.state_rect("S5")
+    assert SELECTED.rgba() in pixels_of(window, moved)
+    assert SELECTED.rgba() not in pixels_of(window, old.adjusted(0, 0, 0, -old.height() / 2))
+    doc.remove_elements(["S6"])
+    assert STATE_FILL.rgba() not in pixels_of(window, scene.state_rect("S7").translated(-160,
+                                                                                         0))
+    # the items still take the clicks
+    s20 = scene.state_rect("S20").center()
+    QTest.mouseClick(view.viewport(), LEFT, NONE, vp(window, s20.x(), s20.y()))
+    assert doc.selected_ids() == ["S20"]
+    assert SELECTED.rgba() in pixels_of(window, scene.state_rect("S20"))
+    # zoomed in again the items draw themselves
+    view.set_zoom(1.0)
+    assert not any(item.flags() & no_contents for item in scene.state_items.values())
+    assert view.cacheMode() == QGraphicsView.CacheModeFlag.CacheNone

@@ -247,13 +247,12 @@ class StateItem(QGraphicsItem):
                                                                  TITLE_FILL)
         if lod < SIMPLE_BELOW:
             # a design seen whole: a box a few pixels wide, its text would be a smudge
+            border, fill, bar = self.simple_style()
             painter.setPen(QPen(border, 0))
-            fill = ACTIVE_FILL if active else (composite_fill if self._composite
-                                               else state_fill)
             painter.setBrush(fill)
             painter.drawRect(box)
-            if self._composite:
-                painter.fillRect(self.title_rect(), title_fill)
+            if bar is not None:
+                painter.fillRect(self.title_rect(), bar)
             return
         # the active leaf: a green box with a thick border; the active states around it: a
         # dashed green border only, so the leaf stands out (and both differ from the orange
@@ -335,6 +334,19 @@ class StateItem(QGraphicsItem):
                 ", ".join(self._actions), Qt.TextElideMode.ElideRight, rest.width())
             painter.drawText(rest, Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
                              text)
+
+    def simple_style(self) -> tuple[QColor, QColor, QColor | None]:
+        """(border, fill, title bar fill or None) of the plain box a design seen whole shows
+        (the scene draws many of them at once far out)."""
+        active = self.run_mark == "active"
+        border = SELECTED if self.isSelected() else ACTIVE if active else STATE_PEN
+        state_fill, composite_fill, title_fill = self._fills or (STATE_FILL, COMPOSITE_FILL,
+                                                                 TITLE_FILL)
+        if active:
+            return border, ACTIVE_FILL, title_fill if self._composite else None
+        if self._composite:
+            return border, composite_fill, title_fill
+        return border, state_fill, None
 
     def _paint_include(self, painter: QPainter, box: QRectF, pen: QPen, active: bool) -> None:
         """A composite drawn from another file: a dashed border, a hatched body and the
@@ -623,6 +635,14 @@ class TransitionItem(QGraphicsItem):
             self.marks = marks
             self.setToolTip(self._tip + marks_text(marks))
             self.update()
+
+    def simple_style(self) -> tuple[QColor, QLineF | QPainterPath]:
+        """(colour, its line or else its path, in item coordinates) of the plain line a
+        design seen whole shows (the scene draws many of them at once far out)."""
+        taken = self.run_mark == "taken"
+        color = SELECTED if self.isSelected() else ACTIVE if taken else \
+            (self.marks and worst_mark(self.marks)) or EDGE
+        return color, self._line if self._line is not None else self._path
 
     def _label_places(self, path: QPainterPath, w: float, h: float):
         """The label's middle place first, then others along the arrow."""

@@ -28,8 +28,10 @@ from PySide6.QtGui import (
     QFocusEvent,
     QKeyEvent,
     QPainter,
+    QPainterPath,
     QPen,
     QPixmap,
+    QPixmapCache,
     QRegion,
     QTextCursor,
 )
@@ -42,6 +44,7 @@ from PySide6.QtWidgets import (
     QGraphicsSceneDragDropEvent,
     QGraphicsSceneMouseEvent,
     QGraphicsTextItem,
+    QGraphicsView,
     QWidget,
 )
 
@@ -64,6 +67,7 @@ from fsc.designer.notes import NoteItem, NoteLayer
 from fsc.errors import FscError, ModelError
 from fsc.model import State, Transition
 
+NO_CONTENTS = QGraphicsItem.GraphicsItemFlag.ItemHasNoContents
 TOOL_MIME = "application/x-fsc-tool"
 """Mime type of a toolbox drag; the payload names the tool (``b"state"``)."""
 
@@ -79,7 +83,11 @@ MARKS_DELAY_MS = 250
 """The pause after an edit before the problems are marked on the canvas."""
 PROGRESS_EVERY = 250
 """Items made between two progress reports."""
-
+CACHE_SHARE = 0.75
+"""The part of Qt's pixmap cache the items' cached pictures may fill together, the smallest
+first (states before arrows: their text costs most to draw); the others are drawn directly.
+Pictures beyond the cache push each other out, so every paint drew every item again (4 s a
+paint on 3,000 states, whose arrows' pictures, mostly transparent, needed 230 MB)."""
 
 class BuildCancelled(FscError):
     """Drawing a design was cancelled through its progress callback."""
@@ -266,6 +274,7 @@ class DiagramScene(QGraphicsScene):
         self._adjacent: dict[str, set[str]] = defaultdict(set)
         self._exporting = False
         self._far_out = False
+        self._cache_zoom = 1.0
         self._picture_pass = False
         self._lifted: set[str] = set()
         self._label_mode = "id"
@@ -291,6 +300,7 @@ class DiagramScene(QGraphicsScene):
         self.notes = NoteLayer(self)
         self.setSceneRect(DEFAULT_RECT)
         self.selectionChanged.connect(self._scene_selection_changed)
+        self.selectionChanged.connect(self._redraw_far)
         self.set_document(document)
 
     @property
@@ -304,20 +314,60 @@ class DiagramScene(QGraphicsScene):
         self._exporting = value
         self._apply_cache()
 
-    def set_far_out(self, far: bool) -> None:
+    def set_far_out(self, far: bool, zoom: float | None = None) -> None:
         """Zoomed far out, items are a few pixels: drawing them is cheaper than caching
-        thousands of tiny pictures (the first paint of a huge design seen whole)."""
-        if far != self._far_out:
-            self._far_out = far
+        thousands of tiny pictures (the first paint of a huge design seen whole). ``zoom``:
+        the view's, which decides what the cached pictures would cost (:data:`CACHE_SHARE`)."""
+        changed = far != self._far_out or (zoom is not None and zoom != self._cache_zoom)
+        self._far_out = far
+        if zoom is not None:
+            self._cache_zoom = zoom
+        if changed:
             self._apply_cache()
 
     def _apply_cache(self) -> None:
-        mode = (QGraphicsItem.CacheMode.NoCache if self._exporting or self._far_out
-                else QGraphicsItem.CacheMode.DeviceCoordinateCache)
-        for item in itertools.chain[QGraphicsItem](self.state_items.values(),
-                                                   self.transition_items.values()):
+        cached = QGraphicsItem.CacheMode.DeviceCoordinateCache
+        direct = QGraphicsItem.CacheMode.NoCache
+        items = list(itertools.chain[QGraphicsItem](self.state_items.values(),
+                                                    self.transition_items.values()))
+        if self._exporting or self._far_out:
+            chosen: set[QGraphicsItem] = set()
+        else:
+            scale = self._cache_zoom ** 2 * 4 / 1024  # scene units squared -> KB of picture
+            sizes: list[tuple[bool, float, int]] = []
+            for item in items:
+                box = item.boundingRect()
+                sizes.append((isinstance(item, TransitionItem), box.width() * box.height()
+                              * scale, len(sizes)))
+            sizes.sort()
+            room = QPixmapCache.cacheLimit() * CACHE_SHARE
+            chosen = set()
+            for _, kb, index in sizes:
+                if kb > room:
+                    break
+                room -= kb
+                chosen.add(items[index])
+        for item in items:
+            mode = cached if item in chosen else direct
             if item.cacheMode() != mode:
                 item.setCacheMode(mode)
+        # far out, the scene draws the items itself (drawBackground): Qt leaves them alone
+        drawn_here = self._drawn_here
+        for item in items:
+            if bool(item.flags() & NO_CONTENTS) != drawn_here:
+                item.setFlag(NO_CONTENTS, drawn_here)
+        self.invalidate(self.sceneRect(), QGraphicsScene.SceneLayer.BackgroundLayer)
+
+    @property
+    def _drawn_here(self) -> bool:
+        """Whether the scene draws the boxes and arrows itself (far out, not exporting)."""
+        return self._far_out and not self._exporting
+
+    def _redraw_far(self, *_) -> None:
+        """Far out, the items do not repaint themselves (:meth:`_draw_simply` draws them in
+        the background, which the view keeps as a picture): draw it again after a change."""
+        if self._drawn_here:
+            self.invalidate(self.sceneRect(), QGraphicsScene.SceneLayer.BackgroundLayer)
 
     # ---- the document --------------------------------------------------------------------
 
@@ -327,17 +377,20 @@ class DiagramScene(QGraphicsScene):
         document, the scene is half drawn)."""
         if self.document is not None:
             self.document.changed.disconnect(self._marks_timer.start)
+            self.document.changed.disconnect(self._redraw_far)
             self.document.diagnosticsChanged.disconnect(self._marks_timer.start)
             self.document.modelChanged.disconnect(self._model_changed)
             self.document.selectionChanged.disconnect(self._document_selection_changed)
             self.document.includesChanged.disconnect(self._includes_changed)
         self.document = document
         document.changed.connect(self._marks_timer.start)
+        document.changed.connect(self._redraw_far)
         document.diagnosticsChanged.connect(self._marks_timer.start)
         document.modelChanged.connect(self._model_changed)
         document.selectionChanged.connect(self._document_selection_changed)
         document.includesChanged.connect(self._includes_changed)
         self.reconcile(progress)
+        self._apply_cache()  # the new items' pictures, as the zoom asks
         self._document_selection_changed()
         self._marks_timer.start()
 
@@ -842,6 +895,7 @@ class DiagramScene(QGraphicsScene):
                                                             self.transition_items.values())
         for item in items:
             item.set_marks(tuple(found.get(item.element_id, ())))
+        self._redraw_far()
 
     # ---- selection, both ways ------------------------------------------------------------
 
@@ -1214,6 +1268,7 @@ class DiagramScene(QGraphicsScene):
                 self.transition_items[tid].shift(step_x, step_y)
         for tid in across:
             self.transition_items[tid].sync(self)
+        self._redraw_far()
 
     def _take_picture(self, members: set[str], inside: set[str]):
         """(picture item, its scene anchor, the items it stands for) of the dragged states
@@ -1237,15 +1292,19 @@ class DiagramScene(QGraphicsScene):
         self._picture_pass = True
         filled = viewport.autoFillBackground()
         viewport.setAutoFillBackground(False)
+        caching = view.cacheMode()
+        view.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)  # far out: drawn afresh
         try:
             viewport.render(pixmap, QPoint(), QRegion(), QWidget.RenderFlag.DrawChildren)
         finally:
+            view.setCacheMode(caching)
             viewport.setAutoFillBackground(filled)
             self._picture_pass = False
             for item, opacity in others:
                 item.setOpacity(opacity)
         for item, _ in shown:
             item.setOpacity(0.0)
+        self._redraw_far()
         picture = QGraphicsPixmapItem(pixmap)
         picture.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIgnoresTransformations)
         picture.setZValue(1e7)
@@ -1273,6 +1332,7 @@ class DiagramScene(QGraphicsScene):
         g["shown"] = (0.0, 0.0)
         if self.itemIndexMethod() != QGraphicsScene.ItemIndexMethod.BspTreeIndex:
             self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.BspTreeIndex)
+        self._redraw_far()
 
     def _drop_target(self, g: dict, pos: QPointF) -> tuple[str | None, str | None]:
         """(container, refusal) for dragged states released at ``pos``: the innermost
@@ -1319,6 +1379,7 @@ class DiagramScene(QGraphicsScene):
             item = self.state_items[state_id]
             item.drop_mark = True
             item.update()
+        self._redraw_far()
 
     def _drop(self, g: dict, pos: QPointF) -> None:
         """The release of a drag: one edit that moves the states and, when the pointer is
@@ -1527,6 +1588,7 @@ class DiagramScene(QGraphicsScene):
         if taken is not None and taken in self.transition_items:
             self.transition_items[taken].run_mark = "taken"
             self.transition_items[taken].update()
+        self._redraw_far()
 
     def clear_run(self) -> None:
         marked = itertools.chain[StateItem | TransitionItem](self.state_items.values(),
@@ -1535,6 +1597,7 @@ class DiagramScene(QGraphicsScene):
             if item.run_mark is not None:
                 item.run_mark = None
                 item.update()
+        self._redraw_far()
 
     # ---- the picture ---------------------------------------------------------------------
 
@@ -1549,8 +1612,70 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
-        if self._picture_pass:
-            return  # the picture of dragged states: transparent around them
+        if not self._picture_pass:  # the picture of dragged states: transparent around them
+            self._draw_canvas(painter, rect)
+        if self._drawn_here:
+            self._draw_simply(painter, QRectF(rect))
+
+    def _draw_simply(self, painter: QPainter, rect: QRectF) -> None:
+        """Far out, the scene draws the plain boxes and lines itself, a stacking level at a
+        time, all boxes or lines of one colour in one call: Qt's call of each item's paint
+        cost more than the drawing (a paint of 10,000 states took seconds). The items keep
+        their place, their hit tests and their selection."""
+        boxes: dict[float, dict[tuple[int, int], list[QRectF]]] = defaultdict(
+            lambda: defaultdict(list))
+        bars: dict[float, dict[int, list[QRectF]]] = defaultdict(lambda: defaultdict(list))
+        lines: dict[float, dict[int, list[QLineF]]] = defaultdict(lambda: defaultdict(list))
+        paths: dict[float, list[tuple[int, QPainterPath, QPointF]]] = defaultdict(list)
+        colours: dict[int, QColor] = {}
+        for state in self.state_items.values():
+            if not state.isVisible() or state.opacity() == 0.0:
+                continue
+            box = state.box().translated(state.pos())
+            if not box.intersects(rect):
+                continue
+            border, fill, bar = state.simple_style()
+            colours[border.rgba()] = border
+            colours[fill.rgba()] = fill
+            z = state.zValue()
+            boxes[z][(border.rgba(), fill.rgba())].append(box)
+            if bar is not None:
+                colours[bar.rgba()] = bar
+                bars[z][bar.rgba()].append(QRectF(box.left(), box.top(), box.width(),
+                                                  TITLE_H))
+        for arrow in self.transition_items.values():
+            if not arrow.isVisible() or arrow.opacity() == 0.0:
+                continue
+            pos = arrow.pos()
+            if not arrow.boundingRect().translated(pos).intersects(rect):
+                continue
+            colour, shape = arrow.simple_style()
+            colours[colour.rgba()] = colour
+            if isinstance(shape, QLineF):
+                lines[arrow.zValue()][colour.rgba()].append(shape.translated(pos))
+            else:
+                paths[arrow.zValue()].append((colour.rgba(), shape, pos))
+        painter.save()
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing, False)
+        for z in sorted(set(boxes) | set(bars) | set(lines) | set(paths)):
+            for (edge_key, fill_key), rects in boxes.get(z, {}).items():
+                painter.setPen(QPen(colours[edge_key], 0))
+                painter.setBrush(colours[fill_key])
+                painter.drawRects(rects)
+            painter.setPen(Qt.PenStyle.NoPen)
+            for fill_key, rects in bars.get(z, {}).items():
+                painter.setBrush(colours[fill_key])
+                painter.drawRects(rects)
+            painter.setBrush(Qt.BrushStyle.NoBrush)
+            for line_key, segments in lines.get(z, {}).items():
+                painter.setPen(QPen(colours[line_key], 0))
+                painter.drawLines(segments)
+            for line_key, path, at in paths.get(z, []):
+                painter.setPen(QPen(colours[line_key], 0))
+                painter.drawPath(path.translated(at))
+        painter.restore()
+
+    def _draw_canvas(self, painter: QPainter, rect: QRectF | QRect) -> None:
         if self.exporting:
             painter.fillRect(rect, QColor("white"))  # a picture for a report: no grid
             return

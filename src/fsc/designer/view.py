@@ -48,7 +48,12 @@ class DiagramView(QGraphicsView):
             self.zoomChanged.emit(self.zoom())
 
     def _tell_far_out(self) -> None:
-        cast(DiagramScene, self.scene()).set_far_out(self.zoom() < SIMPLE_BELOW)
+        far = self.zoom() < SIMPLE_BELOW
+        # far out the scene draws the whole design as the background: kept as a picture, so a
+        # drag or a scroll does not draw thousands of boxes again
+        self.setCacheMode(QGraphicsView.CacheModeFlag.CacheBackground if far
+                          else QGraphicsView.CacheModeFlag.CacheNone)
+        cast(DiagramScene, self.scene()).set_far_out(far, self.zoom())
 
     def zoom_in(self) -> None:
         self.set_zoom(self.zoom() * STEP)
