@@ -231,8 +231,11 @@ class Controller {
   Robot& robot() { return robot_; }
 
  protected:
-  Robot robot_{};
+  // the leaf first: at offset 0 of the controller, each store of the next leaf (one per
+  // transition in the switch) is encoded without a displacement, as a hand-written
+  // controller's `state` member is (1,000 states: ~5,000 bytes less code in the step)
   int leaf_ = Derived::initial_leaf;
+  Robot robot_{};
 };
 
 // ---- robots of designs without a platform -------------------------------------------------------
