@@ -7,7 +7,8 @@
     while playing:
         update(my_robot)           # sensors
         engine.step()              # one planner cycle: actions, then at most one transition
-    engine.active_state, engine.active_chain, engine.last_transition, engine.last_record
+    engine.active_state, engine.active_chain
+    record = engine.step_record()  # a numbered step and its trace record (engine.last_record)
     engine.resume("GoToBallState", step=120)   # go on from a given state (the designer)
 
 ``step()`` is the hot call: it returns the id of the transition taken (None when none),
