@@ -325,3 +325,28 @@ def test_an_input_that_changed_since_the_step_before_is_bold(qtbot, striker):
 
     assert [bold(r, known) for r in range(3)] == [False, True, False]
     assert not any(bold(r, fallen) for r in range(3))
+
+
+def test_opening_another_design_keeps_the_robots_and_checks_them_again(qtbot, striker,
+                                                                       tmp_path,
+                                                                       detach_afterwards):
+    panel = detach_afterwards
+    hello = hello_for(striker.document.machine, file=striker.document.path, period=0.01)
+    with Publisher(0, hello) as publisher:
+        address = f"127.0.0.1:{publisher.port}"
+        panel.attach([address])
+        assert publisher.wait_for_viewers(1, timeout=WAIT / 1000)
+        for record in records(4):
+            publisher.publish(record, None)
+        qtbot.waitUntil(lambda: len(panel.attached_timelines[address].records) == 4,
+                        timeout=WAIT)
+        assert not warning_of(panel, address).isVisible()
+        other = tmp_path / "other.fsc"
+        other.write_text(
+            '<?xml version="1.0" encoding="UTF-8"?>\n'
+            '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" initial="Idle"'
+            ' name="Other">\n  <state id="Idle" x="0" y="0"/>\n</scxml>\n')
+        assert striker.open_file(other)
+        assert list(panel.attached) == [address]  # still followed
+        assert warning_of(panel, address).isVisible()  # ... but it runs another design now
+        assert panel.attach_overlay.marked(address) == ((), None)  # none of its states here

@@ -325,6 +325,7 @@ class RunPanel(QWidget):
         self._design_sha = _design_sha(document)
         for controller in self.attached.values():
             controller.recheck()  # another design is open now
+        self.attach_overlay.redraw()  # on the new diagram, where its states are (if at all)
         self.timeline.clear()
         self.scene.clear_run_state()
         self._set_status("Not started: Step (F10) or Run (F5)")
