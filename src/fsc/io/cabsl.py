@@ -32,6 +32,8 @@ from lark.tree import Meta
 
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError
+from fsc.io.imported import BehaviourImport, field_key, mangle, toml_string
+from fsc.io.imported import write_import as write_import  # this module's writer too
 from fsc.model import (
     END_ABORTED,
     END_TARGET,
@@ -43,7 +45,6 @@ from fsc.model import (
     State,
     Transition,
 )
-from fsc.reserved import reserved_in
 
 RAW_LANG = "cabsl"
 SUFFIXES = (".cpp", ".h", ".hpp", ".cc", ".cabsl")
@@ -138,19 +139,9 @@ class Stmt:
 
 
 @dataclass
-class CabslImport:
-    """Designs (option name -> machine), the generated profile text and every diagnostic."""
+class CabslImport(BehaviourImport):
+    """An XABSL-like import result, and what an action block became."""
 
-    designs: dict[str, Machine]
-    profile_name: str
-    profile_text: str
-    diagnostics: list[Diagnostic]
-    # figures for reports: transitions (portable, all) and action arguments (mapped, all)
-    portable_transitions: int = 0
-    transitions: int = 0
-    mapped_arguments: int = 0
-    arguments: int = 0
-    raw: dict[str, int] = field(default_factory=dict)  # construct -> times kept as raw code
     actions: int = 0  # calls and assignments in action blocks that became actions or includes
     statements: int = 0  # statements in action blocks
     actions_with_arguments: int = 0  # of the actions and includes: those given arguments
@@ -294,13 +285,6 @@ def _split(pieces: list[Piece], sep: str = ",") -> list[list[Piece]]:
         else:
             parts[-1].append(p)
     return [p for p in parts if p] if any(parts) else []
-
-
-def _mangle(name: str) -> str:
-    out = re.sub(r"[^A-Za-z0-9_]", "_", name).strip("_") or "x"
-    if out[0].isdigit():
-        out = "n" + out
-    return out + "_" if reserved_in(out) else out
 
 
 def _read_decls(kind: str, pieces: list[Piece], f: SourceFile) -> list[Decl]:
@@ -602,7 +586,7 @@ class _Importer:
                 raise NotPortable("option variable (vars)")
             if _plain_type(decl.type) is None:
                 raise NotPortable("argument of a C++ class type")
-            return _mangle(name)
+            return mangle(name)
         if "::" in name:
             return self.enum_constant(name)
         if re.fullmatch(r"the[A-Z]\w*", name):
@@ -614,7 +598,7 @@ class _Importer:
         values = self.enums.setdefault(scope, [])
         if value not in values:
             values.append(value)
-        return _mangle(name.replace("::", "_"))
+        return mangle(name.replace("::", "_"))
 
     def field(self, node: Tree, scope: _Scope, want: str | None, call: bool = False) -> str:
         """A member chain on a representation (``theGameState.isPlaying()``, a zero-argument
@@ -645,7 +629,7 @@ class _Importer:
         return self.robot_field(".".join([head, *parts]), spelling, want)
 
     def robot_field(self, dotted: str, spelling: str, want: str | None) -> str:
-        key = _field_key(dotted)
+        key = field_key(dotted)
         type_ = want if want in ("bool", "int", "float") else "float"
         known = self.fields.get(key)
         if known is not None and known[0] != type_:
@@ -739,7 +723,7 @@ class _Importer:
                 self.report(note, f"option {option.name}: {d.name} is loaded from a "
                             f"configuration file in CABSL: the constant starts as {value}", f,
                             d.line)
-            machine.constants.append(Constant(_mangle(d.name), value))
+            machine.constants.append(Constant(mangle(d.name), value))
         statements = read_statements(option.body or [])
         common = next((s for s in statements if s.kind == "common"), None)
         states = [s for s in statements if s.kind == "state"]
@@ -766,7 +750,7 @@ class _Importer:
                         "decision, where CABSL runs it before)", f, option.line)
         names = {s.name for s in states}
         for s in states:
-            state = State(_mangle(s.name))
+            state = State(mangle(s.name))
             macro = str(s.cond[0]) if s.cond else "state"
             if macro == "initial_state" and machine.initial is None:
                 machine.initial = state.id
@@ -841,7 +825,7 @@ class _Importer:
                 self.report(error, f"state {name}: goto {target}: no such state in option "
                             f"{scope.option.name}", f, line)
                 continue
-            tid = _mangle(f"{name}_to_{target}")
+            tid = mangle(f"{name}_to_{target}")
             base, n = tid, 2
             while tid in taken:
                 tid, n = f"{base}_{n}", n + 1
@@ -851,12 +835,12 @@ class _Importer:
                 if effects:
                     raise NotPortable("side effect in a transition")
                 cond = self.guard(path, stops, scope)
-                state.transitions.append(Transition(tid, _mangle(target), cond))
+                state.transitions.append(Transition(tid, mangle(target), cond))
                 self.counts["portable"] += 1
             except NotPortable as exc:
                 self.count_raw(exc.construct)
                 raw = self.raw_guard(path, stops, effects, f)
-                state.transitions.append(Transition(tid, _mangle(target), raw, lang=RAW_LANG))
+                state.transitions.append(Transition(tid, mangle(target), raw, lang=RAW_LANG))
                 where = _line(path[-1][0][0]) if path and path[-1][0] else line
                 self.report(warning, f"state {name}: condition of goto {target} kept as raw "
                             f"CABSL code ({exc.construct}): {raw}", f, where, code="raw-code")
@@ -968,13 +952,13 @@ class _Importer:
         callee = self.options.get(name)
         if callee is None and any(not arg for arg, _ in self.arguments(stmt, None)):
             return False
-        action = Action(_mangle(name))
+        action = Action(mangle(name))
         spelling, declared = self.actions.setdefault(action.id, (f"option {name}", {}))
         if callee is not None:
             for d in callee.args:
                 ptype = _plain_type(d.type)
                 if ptype is not None:
-                    declared.setdefault(_mangle(d.name), ptype + "=" + self.literal(
+                    declared.setdefault(mangle(d.name), ptype + "=" + self.literal(
                         d.default, d.file or callee.file, ptype))
         for arg, value in self.arguments(stmt, callee):
             self.counts["arguments"] += 1
@@ -1001,7 +985,7 @@ class _Importer:
                             f"CABSL code ({exc.construct}): {text}", f, stmt.line,
                             code="raw-code")
                 continue
-            pname = _mangle(arg)
+            pname = mangle(arg)
             declared.setdefault(pname, f"{guess}={_DEFAULTS[guess]}")
             action.params.append(Param(pname, expr))
             self.counts["mapped"] += 1
@@ -1012,7 +996,7 @@ class _Importer:
         f = scope.option.file
         name = _call_name(stmt) or ""
         callee = self.options[name]
-        state.src = f"{_mangle(name)}.fsc"
+        state.src = f"{mangle(name)}.fsc"
         for arg, value in self.arguments(stmt, callee):
             self.counts["arguments"] += 1
             text = _span(value or [], f)
@@ -1033,7 +1017,7 @@ class _Importer:
                 continue
             if ptype == "float" and re.fullmatch(r"-?\d+", literal):
                 literal += ".0"
-            state.overrides.append(Param(_mangle(arg), literal))
+            state.overrides.append(Param(mangle(arg), literal))
             self.counts["mapped"] += 1
 
     def assignment(self, machine: Machine, state: State, stmt: Stmt, scope: _Scope) -> bool:
@@ -1049,7 +1033,7 @@ class _Importer:
             return False
         f = scope.option.file
         head = re.sub(r"^the([A-Z])", lambda m: m.group(1).lower(), target)
-        action = Action(_mangle("set_" + head.replace(".", "_")))
+        action = Action(mangle("set_" + head.replace(".", "_")))
         spelling, declared = self.actions.setdefault(action.id, (f"{target} = value", {}))
         self.counts["arguments"] += 1
         value = pieces[eq + 1:]
@@ -1082,7 +1066,7 @@ class _Importer:
     def raw_note(self, machine: Machine, state: State | None, text: str, line: int | None
                  ) -> None:
         """Unmapped code goes into one note per state (or per option) with its line."""
-        note_id = _mangle(f"{state.id if state is not None else machine.name}_cabsl")
+        note_id = mangle(f"{state.id if state is not None else machine.name}_cabsl")
         found = next((n for n in machine.notes if n.id == note_id), None)
         if found is None:
             where = state.id if state is not None else "every state"
@@ -1095,8 +1079,8 @@ class _Importer:
         lines = [f"# Platform generated by fsc import from the CABSL behaviour {self.name}:",
                  "# the representations its options read (description: the C++ spelling),",
                  "# enum values as constants, the options and outputs it calls as actions.",
-                 f"name = {_toml(self.name)}",
-                 f"description = {_toml('Imported from CABSL: ' + self.name)}"]
+                 f"name = {toml_string(self.name)}",
+                 f"description = {toml_string('Imported from CABSL: ' + self.name)}"]
         if self.period is not None:
             lines.append(f"period = {self.period!r}")
         lines += ["", "[robot]"]
@@ -1104,17 +1088,17 @@ class _Importer:
         for key, (type_, spelling) in sorted(self.fields.items()):
             if any(k.startswith(key + ".") for k in keys):
                 continue  # renamed to KEY.self by _self_fields
-            lines.append(f'{key} = {{ type = "{type_}", description = {_toml(spelling)} }}')
+            lines.append(f'{key} = {{ type = "{type_}", description = {toml_string(spelling)} }}')
         lines += ["", "[constants]"]
         for scope, values in sorted(self.enums.items()):
             for index, value in enumerate(values):
                 spelling = f"{scope}::{value}"
-                lines.append(f'{_mangle(spelling.replace("::", "_"))} = {{ type = "int", '
-                             f'value = {index}, description = {_toml(spelling)} }}')
+                lines.append(f'{mangle(spelling.replace("::", "_"))} = {{ type = "int", '
+                             f'value = {index}, description = {toml_string(spelling)} }}')
         lines += ["", "[actions]"]
         for name, (spelling, params) in sorted(self.actions.items()):
             lines.append(f"[actions.{name}]")
-            lines.append(f"description = {_toml(spelling)}")
+            lines.append(f"description = {toml_string(spelling)}")
             for pname, spec in params.items():
                 ptype, _, default = spec.partition("=")
                 lines.append(f'params.{pname} = {{ type = "{ptype}", default = {default} }}')
@@ -1339,19 +1323,6 @@ def _brief(text: str, limit: int = 120) -> str:
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
-# keys of a field's table in a profile: a part spelled like one gets a "_"
-_SPEC_KEYS = {"type", "description", "default", "min", "max", "unit", "value", "self"}
-
-
-def _field_key(dotted: str) -> str:
-    parts = [_mangle(p) for p in dotted.split(".")]
-    return ".".join(p + "_" if p in _SPEC_KEYS else p for p in parts)
-
-
-def _toml(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
 def _finish(machine: Machine, fields: dict[str, tuple[str, str]],
             renamed: dict[str, str]) -> None:
     """Spell the field reads (placeholders while the types were still being learnt)."""
@@ -1386,7 +1357,7 @@ def import_cabsl(source: str | Path, name: str | None = None, *,
     profile default)."""
     source = Path(source)
     files = [parse_file(p) for p in collect_files(source)]
-    behaviour = _mangle(name or (source.name if source.is_dir() else source.stem))
+    behaviour = mangle(name or (source.name if source.is_dir() else source.stem))
     importer = _Importer(files, behaviour, period)
     designs: dict[str, Machine] = {}
     for option in importer.options.values():
@@ -1394,11 +1365,11 @@ def import_cabsl(source: str | Path, name: str | None = None, *,
             continue
         if not importer.has_states(option.name):
             importer.report(note, f"option {option.name} has no states: it is the action "
-                            f"{_mangle(option.name)} for the options that call it, no design",
+                            f"{mangle(option.name)} for the options that call it, no design",
                             option.file, option.line)
             continue
         try:
-            designs[_mangle(option.name)] = importer.machine(option)
+            designs[mangle(option.name)] = importer.machine(option)
         except TooDeep as exc:
             importer.report(error, f"option {option.name}: {exc.message}: not imported",
                             option.file, exc.line or option.line)
@@ -1413,62 +1384,3 @@ def import_cabsl(source: str | Path, name: str | None = None, *,
                        c["portable"], c["transitions"], c["mapped"], c["arguments"],
                        importer.raw, c["actions"], c["statements"], c["with_arguments"],
                        c["all_mapped"], c["locals"])
-
-
-def write_import(result: CabslImport, folder: Path) -> list[Path]:
-    """Lay out each design (layered, states in source order), put each note of unmapped code
-    beside its state, and write it with the profile into ``folder``; the paths written,
-    profile first."""
-    from fsc.io.atomic import atomic_write
-    from fsc.io.fsc_format import save_fsc
-    from fsc.layout import apply_layout, auto_layout
-
-    folder.mkdir(parents=True, exist_ok=True)
-    profile = folder / f"{result.profile_name}.platform.toml"
-    atomic_write(profile, result.profile_text.encode("utf-8"))
-    written = [profile]
-    for name, machine in result.designs.items():
-        _lay_out(machine, apply_layout, auto_layout)
-        _place_notes(machine)
-        path = folder / f"{name}.fsc"
-        save_fsc(machine, path)
-        written.append(path)
-    return written
-
-
-# the designer draws an included state as its sub-design in miniature and an atomic state as
-# wide as its action lines: the layout leaves room for that
-_INCLUDE_BOX = (260.0, 170.0)
-_CHAR_W, _LINE_H, _TITLE_H = 7.0, 18.0, 40.0
-
-
-def _box_size(state: State) -> tuple[float, float]:
-    if state.src is not None:
-        return _INCLUDE_BOX
-    lines = [a.id + ("(" + ", ".join(f"{p.name}={p.expr}" for p in a.params) + ")"
-                     if a.params else "") for a in state.actions]
-    width = max([len(state.id) + 4] + [min(48, len(line)) for line in lines]) * _CHAR_W + 24
-    return max(140.0, width), _TITLE_H + _LINE_H * len(lines)
-
-
-def _lay_out(machine: Machine, apply_layout, auto_layout) -> None:
-    for state in machine.states:
-        state.w, state.h = _box_size(state)
-    apply_layout(machine, auto_layout(machine))
-    for state in machine.states:  # sizes of atomic states are the designer's to choose
-        state.w = state.h = None
-
-
-def _place_notes(machine: Machine) -> None:
-    right = max((s.x + _box_size(s)[0] / 2 for s in machine.states), default=0.0)
-    top = min((s.y - _box_size(s)[1] / 2 for s in machine.states), default=0.0)
-    y = top
-    for n in machine.notes:
-        lines = n.text.splitlines()
-        n.w = min(520.0, max(200.0, 7.0 * max(len(line) for line in lines)))
-        n.h = max(60.0, 16.0 * len(lines) + 16)
-        owner = next((s for s in machine.states if n.id == _mangle(f"{s.id}_cabsl")), None)
-        n.x = right + 60 + n.w / 2
-        # beside its state when there is room, else below the note before it
-        n.y = max(owner.y, y + n.h / 2) if owner is not None else y + n.h / 2
-        y = n.y + n.h / 2 + 20

@@ -29,8 +29,9 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 
 from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError
+from fsc.io.imported import BehaviourImport, field_key, mangle, toml_string
+from fsc.io.imported import write_import as write_import  # this module's writer too
 from fsc.model import ENDS, Action, Constant, Machine, Param, State, Transition
-from fsc.reserved import reserved_in
 
 RAW_LANG = "xabsl"
 SUFFIX = ".xabsl"
@@ -78,20 +79,8 @@ class Option:
     params: dict[str, str]  # @name -> bool | float | enum type name
 
 
-@dataclass
-class XabslImport:
+class XabslImport(BehaviourImport):
     """Designs (option name -> machine), the generated profile text and every diagnostic."""
-
-    designs: dict[str, Machine]
-    profile_name: str
-    profile_text: str
-    diagnostics: list[Diagnostic]
-    # figures for reports: transitions (portable, all) and action arguments (mapped, all)
-    portable_transitions: int = 0
-    transitions: int = 0
-    mapped_arguments: int = 0
-    arguments: int = 0
-    raw: dict[str, int] = field(default_factory=dict)  # construct -> times kept as raw code
 
 
 def parse_file(path: Path) -> SourceFile:
@@ -138,13 +127,6 @@ def collect_files(source: Path) -> list[Path]:
             if included.is_file():
                 pending.append(included)
     return seen
-
-
-def _mangle(name: str) -> str:
-    out = re.sub(r"[^A-Za-z0-9_]", "_", name.lstrip("@")).strip("_") or "x"
-    if out[0].isdigit():
-        out = "n" + out
-    return out + "_" if reserved_in(out) else out
 
 
 def _range(token: str | None, symbol: Symbol) -> None:
@@ -195,7 +177,7 @@ class _Importer:
                        for i in range(1, s.count(".") + 1)}
 
     def key(self, symbol: str) -> str:
-        key = _field_key(symbol)
+        key = field_key(symbol)
         return key + ".self" if symbol in self.groups else key
 
     # -- declarations -------------------------------------------------------------------
@@ -267,7 +249,7 @@ class _Importer:
         values = self.enums.setdefault(enum, [])
         if value not in values:
             values.append(value)
-        name = _mangle(f"{enum}_{value}")
+        name = mangle(f"{enum}_{value}")
         self.used_constants[name] = values.index(value)
         return name
 
@@ -291,7 +273,7 @@ class _Importer:
             name = str(kids[0])
             if name not in option.params:
                 raise NotPortable("unknown option parameter")
-            return _mangle(name)
+            return mangle(name)
         if kind == "name":
             name = str(kids[0])
             if name == "state_time":
@@ -364,7 +346,7 @@ class _Importer:
                           platform=f"{self.name}.platform.toml")
         for pname, ptype in option.params.items():
             default = "false" if ptype == "bool" else "0" if ptype.startswith("enum") else "0.0"
-            machine.constants.append(Constant(_mangle(pname), default))
+            machine.constants.append(Constant(mangle(pname), default))
         common: Tree | None = None
         states: list[Tree] = []
         for kid in tree.children[1:]:
@@ -377,7 +359,7 @@ class _Importer:
             name = self.state_name(s)
             marks = {str(m.children[0]) for m in s.children if isinstance(m, Tree)
                      and m.data == "state_mark"}
-            state = State(_mangle(name))
+            state = State(mangle(name))
             if "initial" in marks and machine.initial is None:
                 machine.initial = state.id
             for mark in sorted(marks & set(ENDS)):
@@ -425,7 +407,7 @@ class _Importer:
                 continue
             excluded = stays if is_own else []
             parts = [(c, positive) for c, positive in path]
-            tid = _mangle(f"{name}_to_{target}")
+            tid = mangle(f"{name}_to_{target}")
             base, n = tid, 2
             while tid in taken:
                 tid, n = f"{base}_{n}", n + 1
@@ -433,12 +415,12 @@ class _Importer:
             self.result_counts["transitions"] += 1
             try:
                 cond = self.guard(parts, option, excluded)
-                state.transitions.append(Transition(tid, _mangle(target), cond))
+                state.transitions.append(Transition(tid, mangle(target), cond))
                 self.result_counts["portable"] += 1
             except NotPortable as exc:
                 self.raw[exc.construct] = self.raw.get(exc.construct, 0) + 1
                 raw = self.raw_guard(parts, option, excluded)
-                state.transitions.append(Transition(tid, _mangle(target), raw, lang=RAW_LANG))
+                state.transitions.append(Transition(tid, mangle(target), raw, lang=RAW_LANG))
                 self.report(warning, f"state {name}: condition of goto {target} kept as raw "
                             f"XABSL code ({exc.construct}): {raw}", option.file,
                             path[-1][0] if path else None, code="raw-code")
@@ -495,7 +477,7 @@ class _Importer:
                 literal = _literal(value)
                 key = arg if arg.startswith("@") else "@" + arg
                 if literal is not None and key in callee.params:
-                    state.overrides.append(Param(_mangle(arg), literal))
+                    state.overrides.append(Param(mangle(arg), literal))
                     self.result_counts["mapped"] += 1
                 else:
                     self.count_raw("option argument not a literal")
@@ -510,11 +492,11 @@ class _Importer:
                         f"state kept as raw code: {_text(call, option.file)}", option.file,
                         call, code="raw-code")
             return
-        action = Action(_mangle(name))
+        action = Action(mangle(name))
         declared = self.actions.setdefault(action.id, {})
         for arg, value in args:
             self.result_counts["arguments"] += 1
-            pname = _mangle(arg)
+            pname = mangle(arg)
             try:
                 expr = self.expr(value, option)
             except NotPortable as exc:
@@ -538,7 +520,7 @@ class _Importer:
                                                    else "float", "output")
             if _bare(value):
                 symbol.type, symbol.enum = "enum", target
-        action = Action(_mangle("set_" + target))
+        action = Action(mangle("set_" + target))
         ptype = "int" if symbol.type == "enum" else symbol.type
         self.actions.setdefault(action.id, {})["value"] = ptype
         try:
@@ -562,8 +544,8 @@ class _Importer:
     def profile(self) -> str:
         lines = [f"# Platform generated by fsc import from the XABSL behaviour {self.name}:",
                  "# the symbols its options read, enum values as constants, its actions.",
-                 f"name = {_toml(self.name)}",
-                 f"description = {_toml('Imported from XABSL: ' + self.name)}"]
+                 f"name = {toml_string(self.name)}",
+                 f"description = {toml_string('Imported from XABSL: ' + self.name)}"]
         if self.period is not None:
             lines.append(f"period = {self.period!r}")
         lines += ["", "[robot]"]
@@ -579,8 +561,8 @@ class _Importer:
             if s.type == "float" and s.low is not None and s.high is not None:
                 spec += [f"min = {s.low!r}", f"max = {s.high!r}"]
             if s.unit:
-                spec.append(f"unit = {_toml(s.unit)}")
-            spec.append(f"description = {_toml(s.role + ' symbol ' + s.name)}")
+                spec.append(f"unit = {toml_string(s.unit)}")
+            spec.append(f"description = {toml_string(s.role + ' symbol ' + s.name)}")
             lines.append(f"{key} = {{ {', '.join(spec)} }}")
         lines += ["", "[constants]"]
         for name, value in sorted(self.used_constants.items()):
@@ -588,21 +570,12 @@ class _Importer:
         lines += ["", "[actions]"]
         for name, params in sorted(self.actions.items()):
             lines.append(f"[actions.{name}]")
-            lines.append(f"description = {_toml('XABSL ' + name)}")
+            lines.append(f"description = {toml_string('XABSL ' + name)}")
             for pname, ptype in params.items():
                 base = ptype.rstrip("?")
                 default = {"bool": "false", "int": "0", "float": "0.0"}[base]
                 lines.append(f'params.{pname} = {{ type = "{base}", default = {default} }}')
         return "\n".join(lines) + "\n"
-
-
-# keys of a field's table in a profile: a symbol part spelled like one gets a "_"
-_SPEC_KEYS = {"type", "description", "default", "min", "max", "unit", "value"}
-
-
-def _field_key(symbol: str) -> str:
-    parts = [_mangle(p) for p in symbol.split(".")]
-    return ".".join(p + "_" if p in _SPEC_KEYS else p for p in parts)
 
 
 def _seconds(ms: str) -> str:
@@ -688,10 +661,6 @@ def _can_stay(node: Tree, here: str) -> bool:
         _can_stay(node.children[2], here)
 
 
-def _toml(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
 def import_xabsl(source: str | Path, name: str | None = None, *,
                  period: float | None = None) -> XabslImport:
     """Import an XABSL option file, an agent root (follows include) or a folder of them.
@@ -700,14 +669,14 @@ def import_xabsl(source: str | Path, name: str | None = None, *,
     profile default)."""
     source = Path(source)
     files = [parse_file(p) for p in collect_files(source)]
-    behaviour = _mangle(name or (source.name if source.is_dir() else source.stem))
+    behaviour = mangle(name or (source.name if source.is_dir() else source.stem))
     importer = _Importer(files, behaviour, period)
     own = {p.resolve() for p in ([source] if source.is_file() and not _is_root(files[0])
                                  else collect_files(source))}
     designs: dict[str, Machine] = {}
     for option in importer.options.values():
         if option.file.path.resolve() in own:
-            designs[_mangle(option.name)] = importer.machine(option)
+            designs[mangle(option.name)] = importer.machine(option)
     if not designs:
         importer.diagnostics.append(error(f"{source}: no XABSL option found", file=str(source),
                                           code="xabsl-import"))
@@ -719,22 +688,3 @@ def import_xabsl(source: str | Path, name: str | None = None, *,
 
 def _is_root(f: SourceFile) -> bool:
     return any(isinstance(i, Tree) and i.data in ("include", "agent") for i in f.tree.children)
-
-
-def write_import(result: XabslImport, folder: Path) -> list[Path]:
-    """Lay out each design (layered, states in source order) and write it with the profile
-    into ``folder``; the paths written, profile first."""
-    from fsc.io.atomic import atomic_write
-    from fsc.io.fsc_format import save_fsc
-    from fsc.layout import apply_layout, auto_layout
-
-    folder.mkdir(parents=True, exist_ok=True)
-    profile = folder / f"{result.profile_name}.platform.toml"
-    atomic_write(profile, result.profile_text.encode("utf-8"))
-    written = [profile]
-    for name, machine in result.designs.items():
-        apply_layout(machine, auto_layout(machine))
-        path = folder / f"{name}.fsc"
-        save_fsc(machine, path)
-        written.append(path)
-    return written
