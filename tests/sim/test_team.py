@@ -4,6 +4,11 @@
 from __future__ import annotations
 
 import json
+import os
+import socket
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -15,10 +20,12 @@ from click.testing import CliRunner  # noqa: E402
 from fsc.app.design import open_design  # noqa: E402
 from fsc.cli.main import cli  # noqa: E402
 from fsc.engine import Engine  # noqa: E402
+from fsc.link.viewer import CONNECTED, RECORD  # noqa: E402
 from fsc.regression import recorder_for  # noqa: E402
 from fsc.run.simulate import play  # noqa: E402
 from fsc.run.simulator import PlayerDesign, SimulatorError, get_simulator  # noqa: E402
 from fsc.trace import InputRobot, read_trace  # noqa: E402
+from helpers.link import follow_one_run  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 STRIKER = REPO / "examples" / "behaviour" / "striker.fsc"
@@ -158,3 +165,27 @@ def test_soccer2_is_in_the_registry_with_its_players():
     assert sim.option_values({})["teammate"] == "same"
     with pytest.raises(SimulatorError, match="plays one design"):
         get_simulator("soccer").player_traces(None)
+
+
+def test_with_link_every_controller_publishes_on_its_own_port(tmp_path):
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    out = tmp_path / "traces"
+    run = subprocess.Popen(
+        [sys.executable, "-m", "fsc.cli.main", "run", str(STRIKER), "--sim", "soccer2",
+         "--steps", "30", "--sim-option", f"teammate={KEEPER}", "--link", str(port),
+         "--link-wait", "1", "--trace-dir", str(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env={**os.environ, "PYTHONUNBUFFERED": "1", "MUJOCO_GL": "disable"})
+    with ThreadPoolExecutor(2) as pool:  # one viewer per controller, at once
+        home1, home2 = pool.map(lambda p: follow_one_run(p, 240), (port, port + 1))
+    _, err = run.communicate(timeout=240)
+    assert run.returncode == 0, err
+    assert f"home2 publishing on 127.0.0.1:{port + 1}" in err
+    for events, key, machine in ((home1, "home1", "Striker2"), (home2, "home2", "Keeper")):
+        assert events[0].kind == CONNECTED and events[0].data["machine"] == machine
+        got = [{k: v for k, v in e.data.items() if k != "@time"}
+               for e in events if e.kind == RECORD]
+        written = [json.loads(line) for line in (out / f"{key}.jsonl").read_text().splitlines()]
+        assert got == written, key

@@ -470,6 +470,42 @@ def _linked(port: int | None, host: str, wait: int, machine: Machine, profile: A
 
 
 @contextlib.contextmanager
+def _team_linked(simulator: Simulator, link: tuple[int | None, str, int], machine: Machine,
+                 profile: Any, file: str, options: Mapping[str, Any]
+                 ) -> Iterator[dict[str, Publisher]]:
+    """``--link PORT`` on a team simulator: a publisher for each other player that plays a
+    design, on PORT+1, PORT+2, ... in player order (PORT 0: any free port each, printed), so
+    a viewer can follow every controller at once; FILE's player is on PORT itself."""
+    port, host, wait = link
+    if port is None or not simulator.players:
+        yield {}
+        return
+    from fsc.link.run import publisher_for
+
+    publishers: dict[str, Publisher] = {}
+    try:
+        designs = simulator.player_designs(machine, profile, file, options)
+        for offset, (key, design) in enumerate(list(designs.items())[1:], 1):
+            at = port + offset if port else 0
+            try:
+                publishers[key] = publisher_for(design.machine, design.profile, at,
+                                                file=design.file, host=host)
+            except OSError as exc:
+                raise RunFailed(f"--link {port}: {key} cannot listen on {host}:{at}: "
+                                f"{os_reason(exc)}", EXIT_UNUSABLE) from None
+            click.echo(f"fsc run: {key} publishing on {host}:{publishers[key].port}",
+                       err=True)
+        for key, publisher in publishers.items():
+            if wait:
+                click.echo(f"fsc run: {key}: waiting for {wait} viewer(s)", err=True)
+                publisher.wait_for_viewers(wait)
+        yield publishers
+    finally:
+        for publisher in publishers.values():
+            publisher.close(timeout=2.0)
+
+
+@contextlib.contextmanager
 def _generated(backend: str, machine: Machine, profile: Any, file: str) -> Iterator[Any]:
     """``--sim`` with ``--backend python|cpp``: the planner that runs the generated program
     in lockstep with the simulator (None for the engine)."""
@@ -697,6 +733,9 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
             with_inputs.setdefault(episode.seed, []).append(record)
         if publish is not None:
             publish(record)
+            for key, engine in episode.controllers().items():
+                if key in team_publish:  # the other players of a team, each on its port
+                    team_publish[key](engine.last_record)
         if save_test is not None:
             if episode.seed not in recorders:
                 from fsc.regression import recorder_for
@@ -733,12 +772,15 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
                        source=f"{simulator.name} seed {result.seed}")
             say(f"fsc run: test of {len(result.records)} steps saved to {out}", err=True)
 
+    team_publish: dict[str, Callable[[StepRecord], None]] = {}
     with _linked(*link, machine, profile, file) as publisher, \
+            _team_linked(simulator, link, machine, profile, file, options) as team, \
             _generated(backend, machine, profile, file) as planner, bar:
         if publisher is not None:  # each episode's steps follow the last one's
             from fsc.link.run import publishing
 
             publish = publishing(publisher, profile)
+            team_publish = {key: publishing(p, profile) for key, p in team.items()}
             explain = True
         task = bar.add_task(f"episode 1/{episodes} (seed {seed})", total=episodes * per_episode)
         results = play(simulator, machine, profile, episodes=episodes, seed=seed, steps=steps,

@@ -109,6 +109,11 @@ class Episode(ABC):
         """One short line on where the episode stands (shown beside the run controls)."""
         return ""
 
+    def controllers(self) -> dict[str, Any]:
+        """A team episode's controllers by player key (:attr:`Simulator.players`), each
+        stepped once per :meth:`step`; one design on one robot: just :attr:`engine`."""
+        return {"robot": self.engine}
+
     def close(self) -> None:
         """Release the simulated world (nothing to release by default)."""
         return None
@@ -143,6 +148,13 @@ class Simulator(ABC):
         and ``records`` (the StepRecord of every step)."""
         return [f"episode seed {r.seed}: {len(r.records)} steps" for r in results] + \
             [f"total over {len(results)} episode(s)"]
+
+    def player_designs(self, machine, profile, file: str | None,
+                       options: Mapping[str, Any]) -> dict[str, PlayerDesign]:
+        """The designs a team episode with these options plays, by player key (FILE's
+        ``machine`` among them), for a front end that serves each controller (a live link
+        per player); empty for one design on one robot."""
+        return {}
 
     def player_traces(self, result: Any) -> dict[str, list[Any]]:
         """Each player's records by a short key (``home1``, ``away2``: ``fsc run --trace-dir``

@@ -135,6 +135,20 @@ def _line_up(value: Any, count: int, what: str) -> list[str | PlayerDesign]:
     return designs
 
 
+def line_up(machine, profile, file: str | None, teammate: Any, opponent: Any
+            ) -> list[tuple[str, str, str | PlayerDesign]]:
+    """Every player as ``(key, team, who)``: ``who`` a policy name or a design (FILE's design
+    is ``home1``'s); SimulatorError for options that do not line up."""
+    first = _default_profile(PlayerDesign(machine, profile, file))
+    home = [first] + [first if t == "same" else t
+                      for t in _line_up(teammate, TEAM_SIZE - 1, "teammate")]
+    away = _line_up(opponent, TEAM_SIZE, "opponent")
+    if "same" in away:
+        raise SimulatorError("opponent=same: choose still, baseline or design files")
+    return [(f"{team}{number}", team, who) for team, entries in (("home", home), ("away", away))
+            for number, who in enumerate(entries, 1)]
+
+
 class TeamEpisode(Episode):
     """One team episode, stepped by the caller (a :class:`fsc.run.session.RunSession`)."""
 
@@ -142,22 +156,14 @@ class TeamEpisode(Episode):
                  opponent: Any = "still", time_limit: float = DEFAULT_TIME_LIMIT,
                  build_engine: BuildEngine | None = None, file: str | None = None,
                  explain: bool = False):
-        first = _default_profile(PlayerDesign(machine, profile, file))
-        home = [first] + [first if t == "same" else t
-                          for t in _line_up(teammate, TEAM_SIZE - 1, "teammate")]
-        away = _line_up(opponent, TEAM_SIZE, "opponent")
-        if "same" in away:
-            raise SimulatorError("opponent=same: choose still, baseline or design files")
+        players = line_up(machine, profile, file, teammate, opponent)
         soccer = _load_dm_soccer()
         self.seed = seed
         self.max_steps = int(round(time_limit / CONTROL_TIMESTEP))
         self.env = soccer.load(team_size=TEAM_SIZE, time_limit=float("inf"), random_state=seed,
                                walker_type=soccer.WalkerType.BOXHEAD, terminate_on_goal=False)
         self.task = self.env.task
-        self.players: list[Player] = []
-        for team, entries in (("home", home), ("away", away)):
-            for number, entry in enumerate(entries, 1):
-                self.players.append(self._player(f"{team}{number}", team, entry))
+        self.players = [self._player(key, team, who) for key, team, who in players]
         for player, walker in zip(self.players, self.task.players, strict=True):
             player.walker = walker.walker
         # home1 (FILE's design) gets the session's planner; the others a Python engine that
@@ -303,6 +309,10 @@ class TeamEpisode(Episode):
         pos = self.env.physics.bind(self.task.ball.root_body).xpos
         f.ball_path.append(PathPoint(float(pos[0]), float(pos[1])))
 
+    def controllers(self) -> dict[str, Any]:
+        """Each player's controller that plays a design, by key (``home1`` first)."""
+        return {p.key: p.engine for p in self.players if p.engine is not None}
+
     def describe(self) -> str:
         # one short line beside the run controls: each player's state is in the legend
         return (f"seed {self.seed}: t = {self.time:.1f} s, goals {self.goals_for}:"
@@ -370,6 +380,12 @@ class SoccerTeamSimulator(Simulator):
 
     def summary(self, results) -> list[str]:
         return summary_lines(list(results))
+
+    def player_designs(self, machine, profile, file, options) -> dict[str, PlayerDesign]:
+        values = self.option_values(options)
+        return {key: _default_profile(who) for key, _, who in
+                line_up(machine, profile, file, values["teammate"], values["opponent"])
+                if isinstance(who, PlayerDesign)}
 
     def player_traces(self, result: TeamResult) -> dict[str, list[Any]]:
         return {key: p.records for key, p in result.players.items() if p.records}
