@@ -165,7 +165,11 @@ def test_a_viewer_that_reads_nothing_loses_the_oldest_records_and_is_told_how_ma
         # never blocked on the stalled socket: a blocking send would have hung here; this
         # bound is far above a step's budget of 10 ms only to stay robust on a loaded machine
         assert slowest < 0.5
-    lines = read_lines(stalled)
+        # the viewer reads at last, while closing sends what its queue still holds
+        lines: list[dict] = []
+        reader = threading.Thread(target=lambda: lines.extend(read_lines(stalled)))
+        reader.start()
+    reader.join(TIMEOUT)
     assert lines[0] == {"hello": HELLO}
     records = [line for line in lines[1:] if "step" in line]
     dropped = [line["dropped"] for line in lines[1:] if "dropped" in line]

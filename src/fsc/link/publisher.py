@@ -27,6 +27,8 @@ from fsc.trace import StepRecord
 _SEND_CHUNK = 1 << 16
 """Bytes encoded ahead for a viewer before waiting for its socket: beyond that, records wait
 (and are dropped) in the queue, where they cost nothing to encode."""
+_SEND_BUFFER = 1 << 16
+"""The kernel's send buffer per viewer (its default grows to megabytes on loopback)."""
 
 
 class _Viewer:
@@ -207,6 +209,9 @@ class Publisher:
                 return
             sock.setblocking(False)
             sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            # a stalled viewer holds this much in the kernel, not megabytes: beyond it, its
+            # queue drops the oldest records (and says so)
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, _SEND_BUFFER)
             viewer = _Viewer(sock, address, self.queue_size)
             viewer.out += self._hello_line
             with self._connected:
