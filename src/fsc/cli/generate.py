@@ -1,4 +1,5 @@
-"""``fsc generate FILE [--target cpp|python|cabsl|DIR] [-o OUTDIR]``: generate code (SPEC section 6).
+"""``fsc generate FILE [--target cpp|python|cabsl|DIR] [-o OUTDIR]``: generate code (SPEC
+section 6).
 
 The target is ``--target``, else the platform profile's, else ``cpp``; the output folder is
 ``-o``, else the profile's ``output`` (relative to the design; for the profile's own target),
