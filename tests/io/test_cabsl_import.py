@@ -471,3 +471,16 @@ def test_nesting_too_deep_for_the_reader_is_an_error_at_its_place_never_a_crash(
     result = import_cabsl(long)
     assert result.raw == {"expression nested too deeply": 1}
     assert open_design(write_import(result, tmp_path / "c")[1]).ok
+
+
+def test_a_statement_of_the_common_transition_no_goto_follows_is_noted_once(tmp_path):
+    source = tmp_path / "common.cpp"
+    source.write_text("option(C)\n{\n  common_transition\n  {\n    if(theX.a)\n      goto s;\n"
+                      '    FAIL("no state");\n  }\n  initial_state(s)\n  {\n    transition\n'
+                      "    {\n      if(theX.b)\n        goto t;\n    }\n  }\n  state(t) {}\n}\n")
+    result = import_cabsl(source)
+    assert [(d.line, d.code) for d in result.diagnostics] == [(7, "raw-code")]
+    machine = result.designs["C"]
+    assert [n.text for n in machine.notes] == [
+        'CABSL code not mapped (common_transition):\n7: FAIL("no state");']
+    assert [t.cond for t in machine.state("s").transitions] == ["!robot.x.a && robot.x.b"]

@@ -808,13 +808,13 @@ class _Importer:
                     own: Stmt | None, names: set[str], scope: _Scope) -> None:
         f = scope.option.file
         walk_order = []
-        leftovers: list[Stmt] = []
+        leftovers: list[tuple[Stmt, bool]] = []
         for block in (common, own):
             if block is not None:
                 walk = _Walk(self, scope, name)
                 walk.run(block.body, [], [])
                 walk_order.extend(walk.leaves)
-                leftovers += walk.leftovers
+                leftovers += [(stmt, block is common) for stmt in walk.leftovers]
         taken: set[str] = set()
         stops = []
         for path, target, effects, line in walk_order:
@@ -844,10 +844,13 @@ class _Importer:
                 where = _line(path[-1][0][0]) if path and path[-1][0] else line
                 self.report(warning, f"state {name}: condition of goto {target} kept as raw "
                             f"CABSL code ({exc.construct}): {raw}", f, where, code="raw-code")
-        for leftover in leftovers:
-            if id(leftover) not in self.reported:  # a common_transition's: once
-                self.reported.add(id(leftover))
-                self.raw_statement(machine, state, leftover, f, "statement in a transition")
+        for leftover, in_common in leftovers:
+            if in_common and id(leftover) in self.reported:
+                continue  # a common_transition's: once, in a note of its own
+            self.reported.add(id(leftover))
+            self.raw_statement(machine, None if in_common else state, leftover, f,
+                               "statement in a transition",
+                               about="common_transition" if in_common else None)
 
     def guard(self, path: list[tuple[list[Piece], bool]],
               stops: list[list[tuple[list[Piece], bool]]], scope: _Scope) -> str:
@@ -1053,23 +1056,25 @@ class _Importer:
         return True
 
     def raw_statement(self, machine: Machine, state: State | None, stmt: Stmt, f: SourceFile,
-                      construct: str) -> None:
+                      construct: str, about: str | None = None) -> None:
         text = _span(stmt.pieces, f)
         if stmt.kind == "simple":
             text += ";"
         self.count_raw(construct)
-        self.raw_note(machine, state, text, stmt.line)
+        self.raw_note(machine, state, text, stmt.line, about)
         where = f"state {state.id}" if state is not None else f"option {machine.name}"
         self.report(warning, f"{where}: {construct} kept as raw CABSL code: {_brief(text)}", f,
                     stmt.line, code="raw-code")
 
-    def raw_note(self, machine: Machine, state: State | None, text: str, line: int | None
-                 ) -> None:
-        """Unmapped code goes into one note per state (or per option) with its line."""
-        note_id = mangle(f"{state.id if state is not None else machine.name}_cabsl")
+    def raw_note(self, machine: Machine, state: State | None, text: str, line: int | None,
+                 about: str | None = None) -> None:
+        """Unmapped code goes into one note per state, per option (run in every state) or
+        ``about`` another part (``common_transition``), each line with its source line."""
+        owner = state.id if state is not None else machine.name + (f"_{about}" if about else "")
+        note_id = mangle(f"{owner}_cabsl")
         found = next((n for n in machine.notes if n.id == note_id), None)
         if found is None:
-            where = state.id if state is not None else "every state"
+            where = state.id if state is not None else about or "every state"
             found = Note(note_id, f"CABSL code not mapped ({where}):")
             machine.notes.append(found)
         found.text += f"\n{line}: {text}" if line is not None else f"\n{text}"
