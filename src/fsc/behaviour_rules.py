@@ -152,10 +152,15 @@ def rule_ends(ctx: Any) -> Iterator[Diagnostic]:
     """``state.done`` / ``state.aborted`` only where something below can end (fsc.ends)."""
     from fsc.ends import END_NAMES, ends_below
 
+    flat = None  # the design with its includes resolved, once an include reads an end
     for state in ctx.states:
         for t in state.transitions:
             if t.lang or not _END_NAME.search(t.cond):
                 continue
+            below = state
+            if state.src is not None:
+                flat = flat or _resolved(ctx)
+                below = flat.find_state(state.id) if flat is not None else None
             for name, offset in _end_names(t.cond):
                 line, column = _at(t, "cond", offset)
                 where = {"file": ctx.file, "line": line, "column": column, "element": t.id}
@@ -164,7 +169,8 @@ def rule_ends(ctx: Any) -> Iterator[Diagnostic]:
                                 "which is atomic: only a composite state (or an included "
                                 "design) can reach a target or aborted state",
                                 code="end-name", **where)
-                elif state.children and not ends_below(state).marked[END_NAMES[name]]:
+                elif below is not None and below.children and \
+                        not ends_below(below).marked[END_NAMES[name]]:
                     yield warning(f"transition {t.id!r}: state.{name} is never true: no "
                                   f"state below {state.id!r} is marked "
                                   f"fsc:end=\"{END_NAMES[name]}\"", code="end-never", **where)
@@ -176,6 +182,15 @@ def rule_ends(ctx: Any) -> Iterator[Diagnostic]:
                                 f"{param.name!r}: state.{name} is read by transitions only",
                                 element=state.id, code="end-name", file=ctx.file, line=line,
                                 column=column)
+
+
+def _resolved(ctx: Any):
+    """The design with its includes resolved (None when they cannot be: rule_includes says
+    why)."""
+    from fsc.includes import resolve_includes
+
+    resolution = resolve_includes(ctx.machine, ctx.file, profile=ctx.profile)
+    return resolution.machine if resolution.ok else None
 
 
 def _end_names(text: str) -> list[tuple[str, int]]:

@@ -123,3 +123,18 @@ def test_exported_scxml_keeps_the_marking_for_the_import(tmp_path):
     back = import_scxml_bytes(document).machine
     assert {s.id: s.end for s in back.all_states()} == \
         {s.id: s.end for s in opened.machine.all_states()}
+
+
+def test_an_include_whose_design_has_no_such_end_gets_the_warning(tmp_path):
+    (tmp_path / "sub.fsc").write_text(
+        '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" initial="A">\n'
+        '  <state id="A" x="1" y="1"/>\n</scxml>\n', encoding="utf-8")
+    (tmp_path / "top.fsc").write_text(
+        '<scxml xmlns="http://www.w3.org/2005/07/scxml" version="1.0" initial="S">\n'
+        '  <state id="S" x="1" y="1" src="sub.fsc">\n'
+        '    <transition id="T" event="" cond="state.done" target="B"/>\n'
+        '  </state>\n  <state id="B" x="1" y="1"/>\n</scxml>\n', encoding="utf-8")
+    opened = open_design(tmp_path / "top.fsc")
+    found = [(d.code, d.line, d.column) for d in opened.diagnostics]
+    assert found == [("end-never", 3, 39)]
+    assert open_design(DATA / "play.fsc").diagnostics == []  # kick.fsc has both ends
