@@ -37,7 +37,13 @@ from fsc.run.simulator import (
     Simulator,
     SimulatorError,
 )
-from fsc.sim.episode import DEFAULT_TIME_LIMIT, PATH_EVERY, _load_dm_soccer, make_engine
+from fsc.sim.episode import (
+    DEFAULT_TIME_LIMIT,
+    PATH_EVERY,
+    SOCCER,
+    _load_dm_soccer,
+    make_engine,
+)
 from fsc.sim.frame import Frame, PathPoint, PlayerTrack
 from fsc.sim.soccer import (
     CONTROL_TIMESTEP,
@@ -364,10 +370,10 @@ class SoccerTeamSimulator(Simulator):
                   "(one for both, or one each, comma-separated)", choices=POLICIES,
                   designs=True),
     )
-    platforms = ("soccer",)
-    draws = "pitch"
-    steps_per_second = 1 / CONTROL_TIMESTEP
-    default_steps = int(round(DEFAULT_TIME_LIMIT / CONTROL_TIMESTEP))
+    platforms = SOCCER.platforms
+    draws = SOCCER.draws
+    steps_per_second = SOCCER.steps_per_second
+    default_steps = SOCCER.default_steps
     players = tuple(f"{team}{n}" for team in ("home", "away") for n in range(1, TEAM_SIZE + 1))
 
     def make_episode(self, machine, profile, *, seed: int, steps: int | None,
@@ -391,10 +397,7 @@ class SoccerTeamSimulator(Simulator):
         return {key: p.records for key, p in result.players.items() if p.records}
 
     def save_picture(self, result, path):
-        from fsc.sim.picture import save_png
-
-        assert result.frame is not None, "an episode's result always carries its frame"
-        return save_png(result.frame, path)
+        return SOCCER.save_picture(result, path)  # the same pitch, drawn the same way
 
 
 SOCCER_TEAM = SoccerTeamSimulator()
