@@ -1,4 +1,5 @@
-"""``fsc designer [FILE] [--screenshot OUT.png]``: open the visual designer.
+"""``fsc designer [FILE] [--attach HOST:PORT ...] [--screenshot OUT.png]``: open the visual
+designer (attached to running controllers, as the Run panel's Attach to robot… does).
 
 Whatever keeps the window from opening (no display, a missing file, a screenshot that cannot
 be written) is said on the terminal, in one line, with exit 2: a dialog nobody sees would not
@@ -22,6 +23,7 @@ Examples:
   fsc designer
   fsc designer examples/striker.fsc
   fsc designer examples/striker.fsc --screenshot window.png   # no display needed
+  fsc designer examples/striker.fsc --attach robot1:5555 --attach robot2:5555
 
 \b
 Exit status: 0 closed normally, 2 the window cannot open here (no display) or
@@ -32,9 +34,20 @@ FILE cannot be opened."""
 @click.argument("file", required=False, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--screenshot", "screenshot", type=click.Path(dir_okay=False, path_type=Path),
               help="Render the window offscreen to this PNG and exit.")
-def command(file: Path | None, screenshot: Path | None) -> None:
+@click.option("--attach", "attach", multiple=True, metavar="HOST:PORT",
+              help="Follow the controller publishing there (fsc run --link, a generated "
+                   "program with --link), as Run ▸ Attach to robot… does; repeatable.")
+def command(file: Path | None, screenshot: Path | None, attach: tuple[str, ...]) -> None:
     """Open the visual designer, optionally on FILE."""
     from fsc.designer.app import display_available, probe_platform
+    from fsc.link import parse_address
+    from fsc.link.viewer import LinkError
+
+    for address in attach:
+        try:
+            parse_address(address)
+        except LinkError as exc:
+            fail("designer", f"--attach {exc}")
 
     if file is not None and not file.is_file():
         fail("designer", f"{file}: no such file")
@@ -66,7 +79,7 @@ def command(file: Path | None, screenshot: Path | None) -> None:
             sys.exit(EXIT_UNUSABLE)
     from fsc.designer.app import main
 
-    status = main(file, screenshot)
+    status = main(file, screenshot, attach=attach)
     if screenshot is not None:
         if status != 0:
             fail("designer", f"cannot write --screenshot {screenshot}")

@@ -88,9 +88,41 @@ def screenshot(window, out: Path, size: tuple[int, int] = (1400, 880)) -> bool:
         qInstallMessageHandler(previous)
 
 
+ATTACH_WAIT_S = 5.0
+"""How long a screenshot waits for the controllers given with ``attach`` to connect."""
+
+
+def _attach(window, addresses, wait: float = 0.0) -> None:
+    """The Run panel in front, following ``addresses``; with ``wait``, until each one has
+    connected and sent a step (or ``wait`` seconds passed), and a moment more for its steps."""
+    import time
+
+    from fsc.designer.attach import FOLLOWING
+
+    window.docks["run"].raise_()
+    panel = window.panels["run"]
+    controllers = panel.attach(addresses)
+    app = application()
+    deadline = time.monotonic() + wait
+    while time.monotonic() < deadline and not all(
+            c.state == FOLLOWING and c.last_record is not None for c in controllers):
+        app.processEvents()
+        time.sleep(0.01)
+    settle = time.monotonic() + (0.3 if wait else 0.0)
+    while time.monotonic() < settle:
+        app.processEvents()
+        time.sleep(0.01)
+
+
+def _detach(window) -> None:
+    window.panels["run"].detach_all()
+
+
 def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLike | None = None,
-         *, recovery_dir: Path | None = None, settings=None) -> int:
+         *, recovery_dir: Path | None = None, settings=None, attach=()) -> int:
     """Open the designer (on ``path``); with ``screenshot_path``, render offscreen and exit.
+    ``attach``: ``HOST:PORT`` of running controllers the Run panel follows from the start (a
+    screenshot waits a few seconds for them to connect and send their steps).
 
     Returns the process exit status: 0, or 2 when the design cannot be opened for a
     screenshot.
@@ -116,7 +148,10 @@ def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLi
     if screenshot_path is not None:
         if path is not None and not window.open_file(Path(path)):
             return 2
+        if attach:
+            _attach(window, attach, wait=ATTACH_WAIT_S)
         ok = screenshot(window, Path(screenshot_path))
+        _detach(window)
         window.autosaver.timer.stop()
         window.deleteLater()
         return 0 if ok else 2
@@ -124,6 +159,8 @@ def main(path: str | os.PathLike | None = None, screenshot_path: str | os.PathLi
     # the command line's file first, so the recovery question is asked over it; restoring
     # another design opens a window of its own (kept here while the application runs)
     others = window.start(Path(path) if path is not None else None)
+    if attach:
+        _attach(window, attach)
     status = app.exec()
     del others
     return status
