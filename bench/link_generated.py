@@ -211,11 +211,12 @@ link = fsc_link.Publisher(0, {"protocol": 1})
 print(link.port, flush=True)
 if mode != "none":
     link.wait_for_viewers(1)
-line = {"step": 0, "state": "SearchBallState", "active": ["SearchBallState"],
-        "actions": ["SearchObject"], "transition": None, "checked": [["BallKnownT", False]]}
+line = (json.dumps({"step": 0, "state": "SearchBallState", "active": ["SearchBallState"],
+                    "actions": ["SearchObject"], "transition": None,
+                    "checked": [["BallKnownT", False]], "@time": 0.0}) + "\\n").encode()
 start = time.perf_counter()
 for k in range(n):
-    link.publish(dict(line, step=k))
+    link.publish(line)
 print(f"{(time.perf_counter() - start) * 1e9 / n:.1f}", flush=True)
 link.close(0.5)
 """

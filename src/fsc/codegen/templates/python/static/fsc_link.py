@@ -8,9 +8,10 @@ with the SHA-256 of the design file), then one record per step with ``"@time"``,
 
 Generated code runs with Python alone, so this cannot import fsc's own publisher
 (``fsc.link.Publisher``): it is its small twin, with the same rules. :meth:`Publisher.publish`
-only appends to a bounded queue per viewer (a ``deque`` with a ``maxlen``: full, it drops the
-oldest) and wakes the sender thread when it sleeps on a queue it had emptied; the sender
-thread accepts viewers, encodes, sends on non-blocking sockets and writes heartbeats. A viewer
+only appends the line the step encoded (once, for stdout too) to a bounded queue per viewer
+(a ``deque`` with a ``maxlen``: full, it drops the oldest) and wakes the sender thread when it
+sleeps on a queue it had emptied; the sender thread accepts viewers, sends on non-blocking
+sockets and writes heartbeats. A viewer
 that reads nothing loses its oldest lines; the step never waits for it. Nothing of this is
 imported unless ``--link`` is given.
 """
@@ -70,9 +71,14 @@ class Publisher:
 
     # ---- the control loop's side ------------------------------------------------------------
 
+    @property
+    def watched(self):
+        """Whether anyone watches: the step encodes a line for the link only then."""
+        return bool(self._viewers)
+
     def publish(self, line):
-        """Queue one step's line for every viewer connected now (the dict is encoded later:
-        it must not change after this call). Never blocks."""
+        """Count a step and queue its line (bytes, one JSON object and its newline) for every
+        viewer connected now. Never blocks."""
         self._seq += 1
         viewers = self._viewers
         if not viewers:
@@ -88,6 +94,10 @@ class Publisher:
                 self._wake_write.send(b"\0")
             except OSError:  # the wake-up pipe is full: the sender is awake anyway
                 pass
+
+    def skip(self):
+        """Count a step no one watches (no line was encoded for it)."""
+        self._seq += 1
 
     def wait_for_viewers(self, count=1, timeout=None):
         with self._connected:
@@ -193,7 +203,7 @@ class Publisher:
             if seq > viewer.last + 1:
                 out += _encode({"dropped": seq - viewer.last - 1})
             viewer.last = seq
-            out += _encode(line)
+            out += line
 
     def _send(self, viewer):
         while viewer.out:

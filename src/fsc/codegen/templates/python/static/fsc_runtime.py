@@ -381,6 +381,7 @@ def main(controller_class, actions, argv=None):
         explain = args.explain or link is not None  # the link's records say 'checked'
         period = controller_class.period
         write = sys.stdout.write
+        dumps = json.JSONEncoder(separators=(", ", ": ")).encode
         k = 0
         while args.steps is None or k < args.steps:
             now = None
@@ -399,17 +400,16 @@ def main(controller_class, actions, argv=None):
                     except ValueError as exc:
                         raise ControllerError(f"{args.inputs}: step {k}: {exc}") from None
             given = robot_values(controller.robot) if args.record_inputs else None
-            record = controller.step_record(explain, now)
-            if given is not None:
-                record["inputs"] = given
-            if link is not None:  # published before it is written: a step at a time
-                published = dict(record)
-                published.pop("inputs", None)
-                published[TIME_KEY] = k * period if now is None else now
-                if given is not None:
-                    published["inputs"] = given  # the last key (after "@time")
-                link.publish(published)
-            write(json.dumps(record, separators=(", ", ": ")) + "\n")
+            # the line is encoded once, here: the link's copy inserts "@time" before the
+            # closing brace, so the sender thread only sends bytes
+            body = dumps(controller.step_record(explain, now))[:-1]
+            tail = "}\n" if given is None else f", \"inputs\": {dumps(given)}}}\n"
+            if link is not None and link.watched:  # published before it is written
+                at = k * period if now is None else now
+                link.publish(f'{body}, "{TIME_KEY}": {at!r}{tail}'.encode())
+            elif link is not None:
+                link.skip()
+            write(body + tail)
             if args.flush:
                 sys.stdout.flush()
             k += 1
