@@ -189,3 +189,23 @@ def test_with_link_every_controller_publishes_on_its_own_port(tmp_path):
                for e in events if e.kind == RECORD]
         written = [json.loads(line) for line in (out / f"{key}.jsonl").read_text().splitlines()]
         assert got == written, key
+
+
+def test_recorded_inputs_of_every_player_replay_to_its_trace(tmp_path):
+    out = tmp_path / "traces"
+    result = CliRunner().invoke(cli, [
+        "run", str(STRIKER), "--sim", "soccer2", "--steps", "30", "--seed", "5",
+        "--sim-option", f"teammate={KEEPER}", "--sim-option", f"opponent={BETTER}",
+        "--record-inputs", "--trace-dir", str(out)])
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in out.iterdir()) == [
+        "away1.jsonl", "away2.jsonl", "home1.jsonl", "home2.jsonl"]
+    for key, path in (("home1", STRIKER), ("home2", KEEPER), ("away2", BETTER)):
+        lines = [json.loads(line) for line in (out / f"{key}.jsonl").read_text().splitlines()]
+        assert all("inputs" in line for line in lines), key
+        design = player(path)
+        engine = Engine(design.machine, profile=design.profile,
+                        robot=InputRobot.for_profile(design.profile))
+        replayed = engine.run(inputs=[line["inputs"] for line in lines])
+        assert [r.to_json_dict() for r in replayed] == \
+            [{k: v for k, v in line.items() if k != "inputs"} for line in lines], key

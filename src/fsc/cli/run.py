@@ -640,9 +640,6 @@ def run_simulator(machine: Machine, profile: Any, *, file: str, sim: str, episod
             raise SimulatorError(f"--backend {backend}: the {sim} simulator plays several "
                                  "designs; generated controllers play a simulator of one "
                                  "(--backend engine here)")
-        if record_inputs and simulator.players:
-            raise SimulatorError(f"--record-inputs: the {sim} simulator plays several "
-                                 "designs; it records the inputs of a simulator of one")
         if trace_dir is not None:
             if not simulator.players:
                 raise SimulatorError(f"--trace-dir: the {sim} simulator plays one design: "
@@ -723,6 +720,22 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
 
     with_inputs: dict[int, list[StepRecord]] = {}  # seed -> its records with "inputs"
     names = list(profile.fields) if profile is not None else []
+    # a team's other controllers: each one's profile fields, and its records with "inputs"
+    team_names = {key: list(d.profile.fields) if d.profile is not None else []
+                  for key, d in simulator.player_designs(machine, profile, file,
+                                                         options).items()
+                  } if record_inputs else {}
+    team_inputs: dict[tuple[int, str], list[StepRecord]] = {}
+
+    def team_record(episode, key: str, engine) -> StepRecord:
+        """A team player's record of this step (with "inputs" when they are recorded)."""
+        if key not in team_names:
+            return engine.last_record
+        from fsc.run.session import robot_values
+
+        done = engine.last_record._replace(inputs=robot_values(engine.robot, team_names[key]))
+        team_inputs.setdefault((episode.seed, key), []).append(done)
+        return done
 
     def on_step(episode) -> None:
         record = episode.engine.last_record
@@ -731,11 +744,14 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
 
             record = record._replace(inputs=robot_values(episode.engine.robot, names))
             with_inputs.setdefault(episode.seed, []).append(record)
+        others = {key: team_record(episode, key, engine)
+                  for key, engine in episode.controllers().items()
+                  if key in team_names or key in team_publish}
         if publish is not None:
             publish(record)
-            for key, engine in episode.controllers().items():
+            for key, other in others.items():
                 if key in team_publish:  # the other players of a team, each on its port
-                    team_publish[key](engine.last_record)
+                    team_publish[key](other)
         if save_test is not None:
             if episode.seed not in recorders:
                 from fsc.regression import recorder_for
@@ -758,6 +774,7 @@ def _play(simulator: Simulator, machine, profile, *, file, episodes, seed, optio
             say(f"fsc run: {len(result.records)} steps written to {out}", err=True)
         if trace_dir is not None:
             for key, records in simulator.player_traces(result).items():
+                records = team_inputs.pop((result.seed, key), records)
                 out = numbered(str(Path(trace_dir) / f"{key}.jsonl"), index, episodes)
                 write_trace(records, out)
                 say(f"fsc run: {key}: {len(records)} steps written to {out}", err=True)
