@@ -83,6 +83,8 @@ ACHIEVED_WINDOW_S = 2.0
 """The achieved step rate is measured over the steps of this last stretch of time."""
 FieldWidget = QCheckBox | QSpinBox | QDoubleSpinBox
 REFRESH_MS = 250
+ROWS_MS = 100
+"""How often an attached robot's new steps are put in its trace table."""
 """How often an attached controller's row says its step count while steps come."""
 
 
@@ -214,6 +216,11 @@ class RunPanel(QWidget):
         self.attached: dict[str, AttachedController] = {}
         self.attached_timelines: dict[str, Timeline] = {}
         self._attached_rows: dict[str, _AttachedRow] = {}
+        self._pending_rows: dict[str, tuple[list, list]] = {}
+        self._rows_timer = QTimer(self)
+        self._rows_timer.setSingleShot(True)
+        self._rows_timer.setInterval(ROWS_MS)
+        self._rows_timer.timeout.connect(self._flush_rows)
         self.attached_box = QWidget()
         self.attached_box.setObjectName("runAttached")
         self.attached_layout = QVBoxLayout(self.attached_box)
@@ -839,6 +846,7 @@ class RunPanel(QWidget):
         if controller is None:
             return
         controller.detach()
+        self._pending_rows.pop(address, None)
         self.attach_overlay.remove(address)
         timeline = self.attached_timelines.pop(address)
         front = self.traces.currentWidget() is timeline
@@ -862,12 +870,17 @@ class RunPanel(QWidget):
         if controller is None:
             return  # detached while the batch was on its way
         timeline = self.attached_timelines[address]
-        timeline.append(records, None, inputs)
+        pending = self._pending_rows.setdefault(address, ([], []))
+        pending[0].extend(records)
+        pending[1].extend(inputs)
+        if not self._rows_timer.isActive():
+            self._rows_timer.start()
         last = records[-1]
         self.attach_overlay.show(address, controller.colour,
                                  short_address(controller.host, controller.port),
                                  last.active, last.transition)
         if self.traces.currentWidget() is timeline and timeline.at_end:
+            # the diagram at once; the table follows (see _flush_rows)
             overlay = self.scene.run_overlay()
             if (overlay.active_ids, overlay.taken_id, overlay.values) != \
                     (last.active, last.transition, dict(last.checked or ())):
@@ -875,9 +888,20 @@ class RunPanel(QWidget):
                 self.scene.show_run_state(last.active, last.transition, last.checked,
                                           evaluated_in=last.active)
 
+    def _flush_rows(self) -> None:
+        """The attached robots' steps that came since the last time, into their tables: a
+        few times a second, not at the robot's rate (a table scrolled and repainted for
+        every step held up the diagram's highlight)."""
+        pending, self._pending_rows = self._pending_rows, {}
+        for address, (records, inputs) in pending.items():
+            timeline = self.attached_timelines.get(address)
+            if timeline is not None and records:
+                timeline.append(records, None, inputs)
+
     def _restarted(self, address: str) -> None:
         """The controller started again: its trace starts afresh (the old one is gone, as
         the controller's own would be)."""
+        self._pending_rows.pop(address, None)
         self.attached_timelines[address].clear()
 
     def _show_attached_record(self, address: str, record) -> None:
@@ -890,6 +914,7 @@ class RunPanel(QWidget):
 
     def _trace_tab_changed(self, index: int) -> None:
         """The diagram's run marks follow the trace in front."""
+        self._flush_rows()
 
         timeline = self.traces.widget(index)
         if not isinstance(timeline, Timeline):
@@ -916,6 +941,7 @@ class RunPanel(QWidget):
 
     def save_trace(self, path: str | Path | None = None) -> bool:
         """Save the trace in front (this run's, or an attached robot's)."""
+        self._flush_rows()
         front = self.traces.currentWidget()
         records = (front if isinstance(front, Timeline) else self.timeline).records
         if not records:
