@@ -9,8 +9,10 @@ import random
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from PySide6.QtCore import QRectF
 
 from fsc.designer.document import Document
+from fsc.designer.items import GRID, TITLE_H
 from fsc.designer.scene import DiagramScene
 from fsc.errors import ModelError
 from helpers.machines import random_machine
@@ -65,6 +67,16 @@ def assert_scene_matches(scene: DiagramScene, doc: Document) -> None:
         if s.is_composite and (s.w is None or s.h is None):
             # drawn to fit its children (around them, not around its centre)
             assert all(box.contains(scene.state_rect(c.id)) for c in s.children), s.id
+        elif s.is_composite:
+            # its own box, grown upwards only when children sit on its title bar (the
+            # title is drawn above them)
+            assert (box.left(), box.right(), box.bottom()) == (
+                s.x - s.w / 2, s.x + s.w / 2, s.y + s.h / 2), s.id
+            title = QRectF(box.left(), s.y - s.h / 2, box.width(), TITLE_H)
+            on_title = [scene.state_rect(c.id) for c in s.children
+                        if scene.state_rect(c.id).intersects(title)]
+            assert box.top() == (min(r.top() for r in on_title) - TITLE_H - GRID if on_title
+                                 else s.y - s.h / 2), s.id
         else:
             assert (box.center().x(), box.center().y()) == (s.x, s.y), s.id
         assert centre is not None

@@ -1,6 +1,6 @@
 """The Build panel: Generate and Build from the designer, without freezing the window.
 
-:class:`BuildJob` is a ``QThread`` that does what ``fsc generate`` / ``fsc build`` do (the same
+:class:`BuildJob` runs in a worker thread what ``fsc generate`` / ``fsc build`` do (the same
 check-and-generate step, the same build command, :class:`fsc.codegen.Build` for streaming,
 cancel and mapping compiler errors back to the design) and reports each output line through a
 signal, so the event loop goes on while gcc runs. :class:`BuildPanel` streams that output,
@@ -15,12 +15,13 @@ row of the list does.
 from __future__ import annotations
 
 import atexit
+import queue
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from PySide6.QtCore import QEvent, QObject, Qt, QThread, Signal, Slot
+from PySide6.QtCore import QEvent, QObject, Qt, QTimer, Signal, Slot
 from PySide6.QtGui import QBrush, QColor, QFontDatabase, QTextCharFormat, QTextCursor
 from PySide6.QtWidgets import (
     QCheckBox,
@@ -135,15 +136,17 @@ def condition_offset(machine, diagnostic: Diagnostic) -> int | None:
     return None
 
 
-class BuildJob(QThread):
-    """Runs :func:`run_job` off the GUI thread.
+class BuildJob(QObject):
+    """Runs :func:`run_job` in a worker thread (a plain Python thread, with no Qt in it).
 
-    Everything fed by its signals (emitted in the worker thread) is a ``@Slot`` method, never
-    a lambda or a plain method: PySide6 can crash delivering a cross-thread signal to an
-    undecorated Python callable."""
+    The worker only puts its lines and its result on a queue; a timer in the GUI thread
+    drains the queue and emits :attr:`output`, :attr:`done` and :attr:`finished` there. No Qt
+    signal crosses threads: PySide6 (6.8 and later) can crash the process delivering one."""
 
     output = Signal(str)
     done = Signal(object)
+    finished = Signal()
+    POLL_MS = 30
 
     def __init__(self, kind: str, design: Path, parent=None) -> None:
         super().__init__(parent)
@@ -152,19 +155,52 @@ class BuildJob(QThread):
         self.result: JobResult | None = None
         self._cancelled = threading.Event()
         self._build = None
-        self.finished.connect(self._forget)
+        self._queue: queue.SimpleQueue[tuple[str, object]] = queue.SimpleQueue()
+        self._thread = threading.Thread(target=self._work, name=f"fsc-{kind}", daemon=True)
+        self._timer = QTimer(self)
+        self._timer.setInterval(self.POLL_MS)
+        self._timer.timeout.connect(self._drain)
+
+    def start(self) -> None:
+        self._thread.start()
+        self._timer.start()
+
+    def isRunning(self) -> bool:  # noqa: N802 (as QThread says it)
+        return self._thread.is_alive()
+
+    def wait(self, timeout_ms: int | None = None) -> bool:
+        """Wait for the worker thread to end (at most ``timeout_ms``); whether it has."""
+        if self._thread.ident is not None:
+            self._thread.join(None if timeout_ms is None else timeout_ms / 1000)
+        return not self._thread.is_alive()
+
+    def _work(self) -> None:  # the worker thread: no Qt here
+        def emit(line: str) -> None:
+            self._queue.put(("line", line))
+
+        try:
+            result = run_job(self.kind, self.design, emit, self._cancelled, self._set_build)
+        except Exception as exc:  # reported in the panel rather than lost in a thread
+            result = JobResult(self.kind, "error", f"{self.kind} failed: {exc}")
+        self.result = result
+        self._queue.put(("done", result))
 
     @Slot()
-    def _forget(self) -> None:
-        _LIVE_JOBS.discard(self)  # its thread has ended: it may be destroyed now
-
-    def run(self) -> None:  # the worker thread
-        try:
-            self.result = run_job(self.kind, self.design, self.output.emit, self._cancelled,
-                                  self._set_build)
-        except Exception as exc:  # reported in the panel rather than lost in a thread
-            self.result = JobResult(self.kind, "error", f"{self.kind} failed: {exc}")
-        self.done.emit(self.result)
+    def _drain(self) -> None:  # the GUI thread
+        while True:
+            try:
+                what, value = self._queue.get_nowait()
+            except queue.Empty:
+                return
+            if what == "line":
+                self.output.emit(value)
+            else:
+                self._timer.stop()
+                self._thread.join()  # it has put its last item: it ends at once
+                self.done.emit(value)
+                _LIVE_JOBS.discard(self)
+                self.finished.emit()
+                return
 
     def _set_build(self, build) -> None:
         self._build = build
@@ -177,8 +213,8 @@ class BuildJob(QThread):
 
 
 _LIVE_JOBS: set[BuildJob] = set()
-"""Jobs whose thread still runs: a job outlives a closed panel until its thread ends (Qt
-aborts the process when a running QThread is destroyed)."""
+"""Jobs not yet done: a job outlives a closed panel until its thread ends and its result
+has been delivered."""
 
 
 @atexit.register
