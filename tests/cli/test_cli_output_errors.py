@@ -50,7 +50,7 @@ def test_design_with_errors_writes_nothing(work, name):
 
 def test_unknown_target(work):
     assert_clean_failure(fsc("generate", "flat.fsc", "--target", "rust"), 2,
-                         "error: target 'rust': neither a built-in target (cpp, python)")
+                         "error: target 'rust': neither a built-in target (cabsl, cpp, python)")
 
 
 def test_target_folder_without_templates(work):
