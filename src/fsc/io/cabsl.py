@@ -7,7 +7,7 @@ their brackets; the option structure (head, ``common_transition``, states, ``tra
 assignments, declarations) are read from those groups here, and each C++ expression is parsed
 again with the grammar's ``expression`` rule. A ``transition`` tree becomes ordered guarded
 transitions: each ``goto`` gets the conjunction of the conditions on its path (an ``else``
-adds the negation of its ``if`` only when that branch may end without a ``goto``); a ``goto``
+adds the negation of its ``if`` only when the ``if`` branch may end without a ``goto``); a ``goto``
 to the state itself stops the decision, so later transitions exclude its path. The
 ``common_transition`` comes before every state's own. Option calls in an action become an
 included sub-design (the last one called, whose target/aborted state ``action_done`` reads)
