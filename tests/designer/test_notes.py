@@ -93,3 +93,24 @@ def test_a_note_over_a_state_takes_the_press_not_the_state(window):
     note_id = doc.add_note(0, 0, "on top")
     drag(window, (0, 0), (100, 0))
     assert (doc.machine.state("Under").x, doc.machine.note(note_id).x) == (0, 100)
+
+
+def test_presses_in_the_open_editor_are_the_editors_and_one_outside_keeps_the_text(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Search")
+    note_id = doc.add_note(300, 200, "first")
+    note = doc.machine.note(note_id)
+    double_click(window, 300, 200)
+    editor = window.scene.notes.editor
+    assert editor is not None and editor.toPlainText() == "first"
+    QTest.keyClick(window.view.viewport(), Qt.Key.Key_End, CTRL)
+    type_text(window, " line")
+    # a click inside the editor places the cursor: the note does not move or close
+    QTest.mouseClick(window.view.viewport(), LEFT, NONE, vp(window, 300, 200))
+    assert window.scene.notes.editor is editor and (note.x, note.y) == (300, 200)
+    # a click on the canvas elsewhere keeps what was typed, one undo step
+    QTest.mouseClick(window.view.viewport(), LEFT, NONE, vp(window, -200, 300))
+    assert window.scene.notes.editor is None
+    assert note.text.startswith("first") and note.text != "first"
+    doc.undo_stack.undo()
+    assert note.text == "first"

@@ -13,9 +13,19 @@ import itertools
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFocusEvent, QFont, QKeyEvent, QPainter, QPen, QTextCursor
+from PySide6.QtGui import (
+    QColor,
+    QFocusEvent,
+    QFont,
+    QKeyEvent,
+    QPainter,
+    QPainterPath,
+    QPen,
+    QTextCursor,
+)
 from PySide6.QtWidgets import (
     QGraphicsItem,
+    QGraphicsScene,
     QGraphicsSceneMouseEvent,
     QGraphicsTextItem,
     QStyleOptionGraphicsItem,
@@ -111,6 +121,16 @@ class NoteEditor(QGraphicsTextItem):
         self.setZValue(1e9)
         self.setTextWidth(max(rect.width(), 120.0))
         self.setPos(rect.topLeft())
+        self._least = QRectF(0, 0, rect.width(), rect.height())
+        """At least the note's box: a press anywhere on the note is the editor's."""
+
+    def boundingRect(self) -> QRectF:
+        return super().boundingRect().united(self._least)
+
+    def shape(self) -> QPainterPath:
+        path = QPainterPath()
+        path.addRect(self.boundingRect())
+        return path
 
     def paint(self, painter: QPainter, option, widget=None) -> None:
         painter.fillRect(self.boundingRect(), QColor("white"))
@@ -161,8 +181,22 @@ class NoteLayer:
 
     # ---- gestures: the scene hands a press to the layer first ----------------------------
 
+    def _in_editor(self, event: QGraphicsSceneMouseEvent) -> bool:
+        """A press in the open editor is the editor's (the text cursor, a selection); one
+        elsewhere keeps the text typed so far and closes it."""
+        editor = self.editor
+        if editor is None:
+            return False
+        if editor.sceneBoundingRect().contains(event.scenePos()):
+            return True
+        self.finish_edit(commit=True)
+        return False
+
     def press(self, event: QGraphicsSceneMouseEvent) -> bool:
         """Take a left press on a note (True: the scene does nothing more with it)."""
+        if self._in_editor(event):
+            QGraphicsScene.mousePressEvent(self.scene, event)
+            return True
         item = self.item_at(event.scenePos())
         if item is None or not self._is_topmost(item, event.scenePos()):
             return False
@@ -214,6 +248,9 @@ class NoteLayer:
         return True
 
     def double_click(self, event: QGraphicsSceneMouseEvent) -> bool:
+        if self._in_editor(event):
+            QGraphicsScene.mouseDoubleClickEvent(self.scene, event)  # selects a word
+            return True
         item = self.item_at(event.scenePos())
         if item is None or not self._is_topmost(item, event.scenePos()):
             return False
