@@ -7,16 +7,22 @@ and reconnecting), whether the controller runs the design that is open (the SHA-
 hello against the open file's), and hands the steps it receives to the Run panel in batches
 (:attr:`AttachedController.received`): at a thousand steps a second the window redraws once
 per batch, not once per step. Attaching reads robots; it never edits the model.
+
+No Qt signal crosses from the follower thread to the window (PySide6 can crash on those,
+PYSIDE-3124): the thread queues its events and writes one byte to a socket pair, which a
+``QSocketNotifier`` of the window's thread watches (the self-pipe trick: woken at once, nothing
+polled while idle).
 """
 
 from __future__ import annotations
 
+import socket
 import threading
 from collections import deque
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QObject, Signal, Slot
+from PySide6.QtCore import QObject, QSocketNotifier, Signal
 
 from fsc.link import LinkEvent, follow
 from fsc.link.protocol import DROPPED, HEARTBEAT
@@ -30,12 +36,6 @@ COLOURS = ("#1565c0", "#8e24aa", "#ef6c00", "#00897b", "#c2185b", "#6d4c41", "#5
 CONNECTING, FOLLOWING, RECONNECTING = "connecting", "connected", "reconnecting"
 INPUTS_KEY = "inputs"
 """The optional object of a record with the robot's input fields (dotted name -> value)."""
-
-
-class _Relay(QObject):
-    """Carries the follower thread's wake-up to the window's thread (a queued signal)."""
-
-    ready = Signal()
 
 
 class AttachedController(QObject):
@@ -70,8 +70,12 @@ class AttachedController(QObject):
         self.mismatch: str | None = None
         """Why the controller may not run the open design (None: it does, or no hello yet);
         checked on each hello and by :meth:`recheck`."""
-        self._relay = _Relay()
-        self._relay.ready.connect(self._drain)
+        self._wake_read, self._wake_write = socket.socketpair()
+        self._wake_read.setblocking(False)
+        self._wake_write.setblocking(False)
+        self._notifier = QSocketNotifier(self._wake_read.fileno(),
+                                         QSocketNotifier.Type.Read, self)
+        self._notifier.activated.connect(self._drain)
         self._events: deque[LinkEvent] = deque()
         self._signalled = False
         self._lock = threading.Lock()
@@ -118,6 +122,7 @@ class AttachedController(QObject):
         """Stop following: the thread ends within ``retry`` seconds, on its own (the window
         does not wait for it unless ``timeout`` says how long to)."""
         self._stop.set()
+        self._notifier.setEnabled(False)
         if timeout > 0:
             self._thread.join(timeout)
 
@@ -128,23 +133,36 @@ class AttachedController(QObject):
     # ---- the follower thread ----------------------------------------------------------------
 
     def _follow(self, retry: float, silence: float) -> None:
-        relay = self._relay
-        for event in follow(self.host, self.port, stop=self._stop, retry=retry,
-                            silence=silence):
-            self._events.append(event)
-            with self._lock:
-                if self._signalled:
-                    continue  # the window has a drain coming that will take this one too
-                self._signalled = True
-            try:
-                relay.ready.emit()
-            except RuntimeError:  # the window went away without detaching
-                return
+        wake = self._wake_write
+        try:
+            for event in follow(self.host, self.port, stop=self._stop, retry=retry,
+                                silence=silence):
+                self._events.append(event)
+                with self._lock:
+                    if self._signalled:
+                        continue  # the window has a drain coming that takes this one too
+                    self._signalled = True
+                try:
+                    wake.send(b"\0")
+                except BlockingIOError:  # bytes wait already: the window is woken anyway
+                    pass
+        except OSError:  # the window went away without detaching (the socket is closed)
+            return
+        finally:
+            wake.close()
 
     # ---- the window's thread ----------------------------------------------------------------
 
-    @Slot()  # reached from the follower thread: a decorated slot (PYSIDE-3124), no lambda
     def _drain(self) -> None:
+        try:
+            while True:
+                if not self._wake_read.recv(4096):  # the follower ended: nothing more comes
+                    self._notifier.setEnabled(False)
+                    break
+        except (BlockingIOError, InterruptedError):
+            pass
+        except OSError:
+            return
         with self._lock:
             self._signalled = False  # from here on a new event brings a new drain
         records: list[StepRecord] = []
