@@ -224,3 +224,22 @@ def test_a_viewer_follows_the_controller_across_a_restart_on_its_port(program, t
     assert [e.kind for e in events].count(CONNECTED) == 2
     steps = [e.data["step"] for e in events if e.kind == RECORD]
     assert steps == list(range(len(INPUTS))) * 2
+
+
+@pytest.mark.skipif(not HAS_CPP, reason="needs g++ and make")
+def test_make_fsc_link_0_compiles_the_link_out_of_the_cpp_driver(tmp_path):
+    opened = open_design(DESIGN)
+    result = generate(opened.machine, load_target("cpp"), tmp_path, design_path=DESIGN,
+                      profile=opened.profile)
+    done = subprocess.run(["make", "-s", "FSC_LINK=0"], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    binary = tmp_path / result.program
+    assert b"LinkPublisher" not in binary.read_bytes()  # none of the link's code is in it
+    refused = subprocess.run([str(binary), "--link", "0"], input="", capture_output=True,
+                             text=True, timeout=TIMEOUT)
+    assert refused.returncode == 2
+    assert "built without the live link: compile it with -DFSC_LINK=1" in refused.stderr
+    ran = subprocess.run([str(binary)], input=json.dumps(INPUTS[0]) + "\n",
+                         capture_output=True, text=True, timeout=TIMEOUT)
+    assert json.loads(ran.stdout)["state"] == "SearchBallState"  # the rest works as before

@@ -645,7 +645,8 @@ inline int program_main(int argc, char** argv, Program& p) {
   }
 #else
   if (link_port >= 0) {
-    std::cerr << "error: --link: this program was built without the live link (make FSC_LINK=1)\n";
+    std::cerr << "error: --link: this program was built without the live link: compile it with "
+                 "-DFSC_LINK=1 -pthread (a Makefile fsc generated does so unless FSC_LINK=0)\n";
     return 2;
   }
   (void)link_host;
