@@ -8,7 +8,9 @@ seeded episode per contestant, explain off (as ``fsc run --sim`` without ``--lin
 the episode's steps per second (the physics included), and the planner's own time per step:
 the engine's ``step_record()``, or for a generated controller the round trip of one inputs line to
 the program and one record back, plus running the actions it names. Every contestant's trace
-is checked against the engine's (the same seed gives the same steps). The build is not timed.
+is checked against the engine's (the same seed gives the same steps). Then the lockstep
+round trip alone, without the simulator: what the pipe and the process switch cost a step.
+The build is not timed.
 """
 
 from __future__ import annotations
@@ -60,11 +62,30 @@ def episode(design, planner, steps: int, seed: int):
     return time.perf_counter() - start, statistics.median(timed.seconds), result
 
 
+def round_trips(design, backend: str, steps: int) -> tuple[float, float]:
+    """Median and 99th percentile of one lockstep step with no simulator around it: the
+    robot's values out, the program's step, its record back (no physics, no actions)."""
+    from fsc.trace import InputRobot
+
+    with generated_planner(backend, design.machine, design.profile, file=STRIKER) as made:
+        controller = made(design.machine, profile=design.profile,
+                          robot=InputRobot.for_profile(design.profile), actions={})
+        times = []
+        for _ in range(steps):
+            start = time.perf_counter()
+            controller.step_record()
+            times.append(time.perf_counter() - start)
+    times.sort()
+    return statistics.median(times), times[int(0.99 * (len(times) - 1))]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=600)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--repeat", type=int, default=2)
+    parser.add_argument("--round-trips", type=int, default=5000,
+                        help="steps of the round trip alone")
     args = parser.parse_args(argv)
     design = open_design(STRIKER)
 
@@ -94,6 +115,10 @@ def main(argv: list[str] | None = None) -> int:
               f"{base / seconds:.2f})   planner step median {planner * 1e6:7.1f} us   "
               f"goals {result.goals_for}:{result.goals_against}   "
               f"{'same trace as the engine' if same else 'TRACE DIFFERS'}", flush=True)
+    print(f"lockstep round trip alone (no physics), {args.round_trips} steps")
+    for name in ("python", "cpp"):
+        median, p99 = round_trips(design, name, args.round_trips)
+        print(f"  {name:7} median {median * 1e6:7.1f} us   p99 {p99 * 1e6:8.1f} us", flush=True)
     return 0
 
 
