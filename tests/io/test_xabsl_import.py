@@ -73,6 +73,10 @@ def test_constructs_without_a_portable_meaning_are_kept_raw_and_reported_at_thei
         ("(option_time > 2000)", "xabsl"), ("(action_done)", "xabsl")]
     assert result.raw == {"option_time": 1, "action_done": 1, "conditional expression ?:": 1,
                           "input symbol with parameters": 2}
+    # the action arguments that do not map are kept as written in a note beside the state
+    assert [n.text for n in result.designs["raw_code"].notes] == [
+        "XABSL code not mapped (wait):\n18: head.tilt = (ball.near) ? 20 : 0;\n"
+        "19: kick_with: power = distance.to(x = ball.x, y = ball.y)"]
 
 
 def test_target_and_aborted_states_are_marked_and_action_done_reads_the_called_option():

@@ -32,7 +32,7 @@ from lark.tree import Meta
 
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError
-from fsc.io.imported import BehaviourImport, field_key, mangle, toml_string
+from fsc.io.imported import BehaviourImport, field_key, keep_in_note, mangle, toml_string
 from fsc.io.imported import write_import as write_import  # this module's writer too
 from fsc.model import (
     END_ABORTED,
@@ -40,7 +40,6 @@ from fsc.model import (
     Action,
     Constant,
     Machine,
-    Note,
     Param,
     State,
     Transition,
@@ -1070,14 +1069,11 @@ class _Importer:
                  about: str | None = None) -> None:
         """Unmapped code goes into one note per state, per option (run in every state) or
         ``about`` another part (``common_transition``), each line with its source line."""
-        owner = state.id if state is not None else machine.name + (f"_{about}" if about else "")
-        note_id = mangle(f"{owner}_cabsl")
-        found = next((n for n in machine.notes if n.id == note_id), None)
-        if found is None:
-            where = state.id if state is not None else about or "every state"
-            found = Note(note_id, f"CABSL code not mapped ({where}):")
-            machine.notes.append(found)
-        found.text += f"\n{line}: {text}" if line is not None else f"\n{text}"
+        if state is not None:
+            keep_in_note(machine, state.id, "CABSL", text, line)
+        else:  # the option's own notes: run in every state, or about a part of it
+            keep_in_note(machine, machine.name + (f"_{about}" if about else ""), "CABSL",
+                         text, line, title=about or "every state")
 
     # -- profile --------------------------------------------------------------------------------
     def profile(self) -> str:

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fsc.diagnostics import Diagnostic
-from fsc.model import Machine, State
+from fsc.model import Machine, Note, State
 from fsc.reserved import reserved_in
 
 
@@ -51,6 +51,20 @@ def field_key(dotted: str) -> str:
 
 def toml_string(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def keep_in_note(machine: Machine, owner: str, language: str, text: str, line: int | None,
+                 title: str | None = None) -> None:
+    """Keep source code the design has no place for in the note of ``owner`` (a state id,
+    whose note is drawn beside it, or the option's name), titled ``LANGUAGE code not mapped
+    (TITLE):`` (TITLE: the owner unless given), one ``LINE: TEXT`` per piece (a writer back
+    to the language reads these lines)."""
+    note_id = mangle(f"{owner}_{language.lower()}")
+    found = next((n for n in machine.notes if n.id == note_id), None)
+    if found is None:
+        found = Note(note_id, f"{language} code not mapped ({title or owner}):")
+        machine.notes.append(found)
+    found.text += f"\n{line}: {text}" if line is not None else f"\n{text}"
 
 
 def write_import(result: BehaviourImport, folder: Path) -> list[Path]:

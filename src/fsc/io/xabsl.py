@@ -29,7 +29,7 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 
 from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError
-from fsc.io.imported import BehaviourImport, field_key, mangle, toml_string
+from fsc.io.imported import BehaviourImport, field_key, keep_in_note, mangle, toml_string
 from fsc.io.imported import write_import as write_import  # this module's writer too
 from fsc.model import ENDS, Action, Constant, Machine, Param, State, Transition
 
@@ -166,6 +166,7 @@ class _Importer:
         self.actions: dict[str, dict[str, str]] = {}  # action -> param -> type
         self.result_counts = {"portable": 0, "transitions": 0, "mapped": 0, "arguments": 0}
         self.raw: dict[str, int] = {}
+        self.current = Machine()  # the design being built
         self.calls_option = False
         """The state whose decisions are read calls an option (its action_done is that
         option's end)."""
@@ -344,6 +345,7 @@ class _Importer:
         tree = option.tree
         machine = Machine(name=option.name, order="decide-act",
                           platform=f"{self.name}.platform.toml")
+        self.current = machine  # unmapped arguments are kept in its notes
         for pname, ptype in option.params.items():
             default = "false" if ptype == "bool" else "0" if ptype.startswith("enum") else "0.0"
             machine.constants.append(Constant(mangle(pname), default))
@@ -481,6 +483,7 @@ class _Importer:
                     self.result_counts["mapped"] += 1
                 else:
                     self.count_raw("option argument not a literal")
+                    self.keep(state, f"{name}: {arg} = {_text(value, option.file)}", call)
                     self.report(warning, f"state {state.id}: argument {arg} = "
                                 f"{_text(value, option.file)} of option {name} kept as raw "
                                 "code (an include overrides constants with literals only)",
@@ -488,6 +491,7 @@ class _Importer:
             return
         if name in self.options:
             self.count_raw("second option call in a state")
+            self.keep(state, _text(call, option.file) + ";", call)
             self.report(warning, f"state {state.id}: a second option call {name}(...) in one "
                         f"state kept as raw code: {_text(call, option.file)}", option.file,
                         call, code="raw-code")
@@ -501,6 +505,7 @@ class _Importer:
                 expr = self.expr(value, option)
             except NotPortable as exc:
                 self.count_raw(exc.construct)
+                self.keep(state, f"{name}: {arg} = {_text(value, option.file)}", value)
                 self.report(warning, f"state {state.id}: argument {arg} of {name} kept as raw "
                             f"XABSL code ({exc.construct}): {_text(value, option.file)}",
                             option.file, value, code="raw-code")
@@ -527,6 +532,7 @@ class _Importer:
             expr = self.expr(value, option, symbol.enum if symbol.type == "enum" else None)
         except NotPortable as exc:
             self.count_raw(exc.construct)
+            self.keep(state, f"{target} = {_text(value, option.file)};", stmt)
             self.report(warning, f"state {state.id}: {target} = {_text(value, option.file)} "
                         f"kept as raw XABSL code ({exc.construct}): the action "
                         f"{action.id} has no value", option.file, stmt, code="raw-code")
@@ -536,6 +542,10 @@ class _Importer:
         action.params.append(Param("value", expr))
         self.result_counts["mapped"] += 1
         state.actions.append(action)
+
+    def keep(self, state: State, text: str, where: Tree | Token) -> None:
+        """What a design has no place for, kept as written in the note beside the state."""
+        keep_in_note(self.current, state.id, "XABSL", text, _line(where))
 
     def count_raw(self, construct: str) -> None:
         self.raw[construct] = self.raw.get(construct, 0) + 1
