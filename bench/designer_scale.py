@@ -9,7 +9,7 @@ The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 2
 in a fresh process; no assertion on speed; "(cpu)": the process's processor time for the same
 span, what a machine busy with other work does not inflate):
 
-- open: from the file to the main window shown and painted once (Open in the window);
+- open: from the file to the main window painted with the design (Open in the window);
 - open, panels filled: until the Problems panel and the Object Browser show the design too
   (a big design's panels fill in just after the first paint);
 - analysis settles: how long the guard analysis goes on in slices after that (the gestures
@@ -83,10 +83,10 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
         window = new_window()
         start, cpu = time.perf_counter(), time.process_time()
         window.open_file(path)
-        window.repaint()
-        app.processEvents()
+        window.repaint()  # the window drawn (a big design's panels fill in after it)
         figures["open"] = time.perf_counter() - start
         figures["open (cpu)"] = time.process_time() - cpu
+        app.processEvents()
         problems, browser = window.panels["problems"], window.panels["object_browser"]
         deadline = time.perf_counter() + 60
         while time.perf_counter() < deadline and not (

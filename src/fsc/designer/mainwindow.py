@@ -399,6 +399,8 @@ class MainWindow(QMainWindow):
         self._disk_stamp = DiskStamp.of(path)
         if fills_later(document.machine):
             self.show_message(f"Opened {path}; checking it\u2026")  # the count follows
+            # drawn now, before the event loop runs the panels' fill (its timers are due)
+            self.repaint()
         else:
             repairs = [d for d in document.diagnostics() if d.line is not None]
             self.show_message(f"Opened {path}" + (f" ({len(repairs)} notes)" if repairs

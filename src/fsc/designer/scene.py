@@ -89,6 +89,7 @@ first (states before arrows: their text costs most to draw); the others are draw
 Pictures beyond the cache push each other out, so every paint drew every item again (4 s a
 paint on 3,000 states, whose arrows' pictures, mostly transparent, needed 230 MB)."""
 
+
 class BuildCancelled(FscError):
     """Drawing a design was cancelled through its progress callback."""
 
