@@ -38,3 +38,52 @@ def test_the_live_view_shows_every_player_of_a_team(make_run_window, striker_fil
     assert panel.source_info.text() == "seed 0: t = 0.2 s, goals 0:0"  # 6 steps of 25 ms
     assert f"{frame.time:.2f}" == "0.15"  # the legend's time is the step's, not a sample's
     window.grab().save(str(tmp_path / "run_panel_team.png"))
+
+
+def test_the_designer_follows_every_controller_of_a_team_at_once(qtbot, make_run_window,
+                                                                   tmp_path):
+    import json
+    import shutil
+    import socket
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    examples = Path(__file__).resolve().parents[2] / "examples" / "behaviour"
+    folder = tmp_path / "team"
+    shutil.copytree(examples, folder)  # the striker includes getup.fsc beside it
+    striker, keeper = folder / "striker.fsc", folder / "keeper.fsc"
+    window = make_run_window(striker)
+    panel = window.panels["run"]
+    window.docks["run"].raise_()
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    traces = tmp_path / "traces"
+    steps = 20
+    run = subprocess.Popen(
+        [sys.executable, "-m", "fsc.cli.main", "run", str(striker), "--sim", "soccer2",
+         "--steps", str(steps), "--sim-option", f"teammate={keeper}", "--link", str(port),
+         "--link-wait", "1", "--record-inputs", "--trace-dir", str(traces)],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    home1, home2 = f"127.0.0.1:{port}", f"127.0.0.1:{port + 1}"
+    try:
+        panel.ask_addresses = lambda: f"{home1}, {home2}"
+        panel.attach_button.click()
+        qtbot.waitUntil(lambda: all(len(panel.attached_timelines[a].records) == steps
+                                    for a in (home1, home2)), timeout=240_000)
+        _, err = run.communicate(timeout=240)
+        assert run.returncode == 0, err
+        window.grab().save(str(tmp_path / "run_panel_team_attached.png"))
+        got = {a: [r.to_json_dict() for r in panel.attached_timelines[a].records]
+               for a in (home1, home2)}
+        mismatch = {a: panel.attached[a].mismatch for a in (home1, home2)}
+    finally:
+        run.kill()
+        run.wait()
+        panel.detach_all()
+    for address, key in ((home1, "home1"), (home2, "home2")):
+        own = [json.loads(line) for line in (traces / f"{key}.jsonl").read_text().splitlines()]
+        assert got[address] == own, key  # the controller's own trace, inputs included
+    assert mismatch[home1] is None  # the open design plays home1
+    assert mismatch[home2] is not None  # the keeper is another design: warned
