@@ -1,7 +1,15 @@
 """The Run panel on the two-a-side soccer simulator: the open design plays home1 (and, by
-default, home2 too), the live view shows every player coloured by its controller's state."""
+default, home2 too), the live view shows every player coloured by its controller's state; the
+designer follows every controller of a team run at once over the live link."""
 
 from __future__ import annotations
+
+import json
+import shutil
+import socket
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 from PySide6.QtCore import Qt
@@ -42,13 +50,6 @@ def test_the_live_view_shows_every_player_of_a_team(make_run_window, striker_fil
 
 def test_the_designer_follows_every_controller_of_a_team_at_once(qtbot, make_run_window,
                                                                    tmp_path):
-    import json
-    import shutil
-    import socket
-    import subprocess
-    import sys
-    from pathlib import Path
-
     examples = Path(__file__).resolve().parents[2] / "examples" / "behaviour"
     folder = tmp_path / "team"
     shutil.copytree(examples, folder)  # the striker includes getup.fsc beside it
