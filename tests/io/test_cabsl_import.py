@@ -484,3 +484,26 @@ def test_a_statement_of_the_common_transition_no_goto_follows_is_noted_once(tmp_
     assert [n.text for n in machine.notes] == [
         'CABSL code not mapped (common_transition):\n7: FAIL("no state");']
     assert [t.cond for t in machine.state("s").transitions] == ["!robot.x.a && robot.x.b"]
+
+
+def test_a_behaviour_with_includes_runs_and_action_done_reads_the_included_target(tmp_path):
+    write_import(import_cabsl(DATA / "striker"), tmp_path)
+    opened = open_design(tmp_path / "PlayStriker.fsc")
+    assert opened.ok
+    lines = [{"gameState.isPlaying": True, "ballModel.seen": False,
+              "ballModel.distance": 1000.0, "ballModel.timeSinceSeen": 0.0},
+             {"ballModel.seen": True}, {}, {"ballModel.distance": 150.0}, {}, {}]
+    recorded = tmp_path / "inputs.jsonl"
+    recorded.write_text("".join(json.dumps(line) + "\n" for line in lines))
+    records = RunSession(opened.machine, opened.profile, RecordedSource(recorded)).run()
+    # GoToBall reaches its target state behindBall; the next step PlayStriker's action_done
+    # (state.done of goToBall) takes it on to kick. CABSL would also run Kick's first
+    # decision in that cycle; a design takes one transition per step: a step later
+    assert [(r.state, r.transition) for r in records] == [
+        ("searchForBall", "waiting_to_searchForBall"),
+        ("goToBall.walking", "searchForBall_to_goToBall"),
+        ("goToBall.walking", None),
+        ("goToBall.behindBall", "goToBall.walking_to_behindBall"),
+        ("kick.aligning", "goToBall_to_kick"),
+        ("kick.kicking", "kick.aligning_to_kicking")]
+    assert records[3].actions == ("LookAtBall", "Stand")
