@@ -209,3 +209,34 @@ def test_recorded_inputs_of_every_player_replay_to_its_trace(tmp_path):
         replayed = engine.run(inputs=[line["inputs"] for line in lines])
         assert [r.to_json_dict() for r in replayed] == \
             [{k: v for k, v in line.items() if k != "inputs"} for line in lines], key
+
+
+def test_home_and_away_spell_the_same_run_as_file_and_sim_options(tmp_path):
+    runner = CliRunner()
+    short = tmp_path / "short"
+    long = tmp_path / "long"
+    result = runner.invoke(cli, ["run", "--home", f"{STRIKER},{KEEPER}", "--away", str(BETTER),
+                                 "--steps", "20", "--seed", "6", "--trace-dir", str(short)])
+    assert result.exit_code == 0, result.output
+    assert "\n  away2 BetterStriker: " in result.output
+    result = runner.invoke(cli, ["run", str(STRIKER), "--sim", "soccer2", "--sim-option",
+                                 f"teammate={KEEPER}", "--sim-option", f"opponent={BETTER}",
+                                 "--steps", "20", "--seed", "6", "--trace-dir", str(long)])
+    assert result.exit_code == 0, result.output
+    names = ["away1.jsonl", "away2.jsonl", "home1.jsonl", "home2.jsonl"]
+    assert sorted(p.name for p in short.iterdir()) == names
+    for name in names:
+        assert (short / name).read_bytes() == (long / name).read_bytes(), name
+    refusals = [
+        (["run", str(STRIKER), "--home", str(KEEPER)], "either as FILE or with --home"),
+        (["run", "--home", f"{STRIKER},{KEEPER},{BETTER}"], "one or two design files"),
+        (["run", "--home", str(STRIKER), "--sim", "soccer"], "--home plays --sim soccer2"),
+        (["run", str(STRIKER), "--away", "baseline"], "--away goes with --home"),
+        (["run", "--home", f"{STRIKER},{KEEPER}", "--sim-option", "teammate=still"],
+         "--home names the teammate"),
+        (["run"], "Missing argument 'FILE' (or --home A.fsc,B.fsc)"),
+    ]
+    for args, message in refusals:
+        result = runner.invoke(cli, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert message in result.output, (args, result.output)

@@ -307,6 +307,7 @@ Examples:
   fsc run striker.fsc --sim soccer --episodes 3 --picture episode.png
   fsc run striker.fsc --sim soccer --sim-option opponent=baseline
   fsc run striker.fsc --sim soccer2 --sim-option teammate=keeper.fsc --trace-dir traces
+  fsc run --home striker.fsc,keeper.fsc --away baseline --trace-dir traces
 
 \b
 INPUTS.jsonl holds one JSON object per step, e.g.
@@ -318,13 +319,18 @@ or usage, 130 interrupted (the steps done are still written)."""
 
 
 @click.command("run", epilog=EPILOG, context_settings=CONTEXT_SETTINGS)
-@click.argument("file", type=click.Path(dir_okay=False))
+@click.argument("file", type=click.Path(dir_okay=False), required=False)
 @click.option("--inputs", "inputs_path", type=click.Path(dir_okay=False), metavar="INPUTS.jsonl",
               help="JSON Lines: one object of robot field values per step.")
 @click.option("--steps", type=click.IntRange(min=1), metavar="N",
               help="Number of steps (default: one per input line; last values hold).")
 @click.option("--trace", "trace_path", type=click.Path(dir_okay=False), metavar="OUT.jsonl",
               help="Write the trace here instead of printing it.")
+@click.option("--home", "home", metavar="A.fsc[,B.fsc]",
+              help="Two a side (--sim soccer2) instead of FILE: the home players' designs "
+                   "(one: it plays both).")
+@click.option("--away", "away", metavar="still|baseline|C.fsc[,D.fsc]",
+              help="--home / --sim soccer2: the away players (default still).")
 @click.option("--trace-dir", "trace_dir", type=click.Path(file_okay=False), metavar="DIR",
               help="--sim with a team: write each controller's trace to DIR/PLAYER.jsonl "
                    "(home1 is FILE's design; PLAYER-2.jsonl ... for later episodes).")
@@ -371,9 +377,15 @@ def command(file: str, inputs_path: str | None, steps: int | None, trace_path: s
             trace_dir: str | None = None,
             test_path: str | None = None, link_port: int | None = None,
             link_host: str = "127.0.0.1", link_wait: int = 0,
-            record_inputs: bool = False) -> None:
+            record_inputs: bool = False, home: str | None = None,
+            away: str | None = None) -> None:
     """Run FILE on robot inputs and print or write its trace (JSON Lines)."""
     logging.basicConfig(format="fsc run: %(message)s", stream=sys.stderr)
+    try:
+        file, sim, sim_option = team_spelling(file, home, away, sim, sim_option)
+    except RunFailed as exc:
+        _report(exc)
+        sys.exit(exc.status)
     records: list[StepRecord] = []
     # an output that cannot be written is refused before the run, not after it
     check_output_file(trace_path, "--trace", "run")
@@ -517,6 +529,44 @@ def _generated(backend: str, machine: Machine, profile: Any, file: str) -> Itera
     click.echo(f"fsc run: building the {backend} controller", err=True)
     with generated_planner(backend, machine, profile, file=file) as planner:
         yield planner
+
+
+TEAM_SIMULATOR = "soccer2"
+
+
+def team_spelling(file: str | None, home: str | None, away: str | None, sim: str | None,
+                  sim_option: tuple[str, ...]) -> tuple[str, str | None, tuple[str, ...]]:
+    """``--home A.fsc,B.fsc [--away X]`` as what it stands for: FILE ``A.fsc`` with
+    ``--sim soccer2 --sim-option teammate=B.fsc [--sim-option opponent=X]``."""
+    given = {pair.partition("=")[0].strip() for pair in sim_option}
+    if home is not None:
+        if file is not None:
+            raise RunFailed(f"give the home designs either as FILE or with --home, not both "
+                            f"({file} and --home {home})", EXIT_UNUSABLE)
+        if sim not in (None, TEAM_SIMULATOR):
+            raise RunFailed(f"--home plays --sim {TEAM_SIMULATOR}, not --sim {sim}",
+                            EXIT_UNUSABLE)
+        files = design_files(home)
+        if not 1 <= len(files) <= 2:
+            raise RunFailed(f"--home {home}: one or two design files (two a side)",
+                            EXIT_UNUSABLE)
+        if len(files) == 2:
+            if "teammate" in given:
+                raise RunFailed("--home names the teammate: leave out --sim-option teammate=",
+                                EXIT_UNUSABLE)
+            sim_option += (f"teammate={files[1]}",)
+        file, sim = files[0], TEAM_SIMULATOR
+    if away is not None:
+        if sim != TEAM_SIMULATOR:
+            raise RunFailed(f"--away goes with --home (or --sim {TEAM_SIMULATOR})",
+                            EXIT_UNUSABLE)
+        if "opponent" in given:
+            raise RunFailed("--away names the opponents: leave out --sim-option opponent=",
+                            EXIT_UNUSABLE)
+        sim_option += (f"opponent={away}",)
+    if file is None:
+        raise click.UsageError("Missing argument 'FILE' (or --home A.fsc,B.fsc).")
+    return file, sim, sim_option
 
 
 def _module_file(actions_ref: str | None) -> str | None:
