@@ -198,9 +198,16 @@ class BuildJob(QObject):
                 self._timer.stop()
                 self._thread.join()  # it has put its last item: it ends at once
                 self.done.emit(value)
-                _LIVE_JOBS.discard(self)
                 self.finished.emit()
+                # let go of the job only once this slot has returned: dropping the last
+                # reference here would delete the job, and its timer, in the middle of the
+                # timer's own signal (a crash)
+                QTimer.singleShot(0, self._forget)
                 return
+
+    @Slot()
+    def _forget(self) -> None:
+        _LIVE_JOBS.discard(self)
 
     def _set_build(self, build) -> None:
         self._build = build
@@ -331,8 +338,7 @@ class BuildPanel(QWidget):
     def _done(self, result: JobResult) -> None:
         job, self.job = self.job, None
         if job is not None:
-            job.wait()
-            job.deleteLater()
+            job.wait()  # (Python owns the job: it goes when nothing holds it any more)
         self.result = result
         self.cancel_button.setEnabled(False)
         self._set_status(result.status, result.summary[:1].upper() + result.summary[1:])
