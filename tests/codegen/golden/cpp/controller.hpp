@@ -24,11 +24,11 @@ struct BallKnownT final : ::fsc::Transition<::striker_fsc::Robot, BallKnownT> {
   static constexpr int target_leaf = 2;
 
   FSC_INLINE static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
-    return (
+    return FSC_RARELY_BEGIN(
 #line 4 "../striker.fsc"
                                                robot.ballknown
 #line 31 "controller.hpp"
-    );
+    ) FSC_RARELY_END;
   }
 };
 // transition BallUnknownT: KickState -> SearchBallState
@@ -38,11 +38,11 @@ struct BallUnknownT final : ::fsc::Transition<::striker_fsc::Robot, BallUnknownT
   static constexpr int target_leaf = 0;
 
   FSC_INLINE static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
-    return (
+    return FSC_RARELY_BEGIN(
 #line 8 "../striker.fsc"
                                                  !robot.ballknown
 #line 45 "controller.hpp"
-    );
+    ) FSC_RARELY_END;
   }
 };
 // transition CloseEnoughT: GoToBallState -> KickState
@@ -52,11 +52,11 @@ struct CloseEnoughT final : ::fsc::Transition<::striker_fsc::Robot, CloseEnoughT
   static constexpr int target_leaf = 1;
 
   FSC_INLINE static bool condition([[maybe_unused]] const ::striker_fsc::Robot& robot) {
-    return (
+    return FSC_RARELY_BEGIN(
 #line 12 "../striker.fsc"
                                                  robot.ball.distance < 0.3
 #line 59 "controller.hpp"
-    );
+    ) FSC_RARELY_END;
   }
 };
 }  // namespace transitions
