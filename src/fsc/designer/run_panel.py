@@ -81,6 +81,8 @@ MANUAL, RECORDED = "manual", "recorded"
 MANUAL_INFO = "Set the robot's fields; they hold until changed"
 ACHIEVED_WINDOW_S = 2.0
 """The achieved step rate is measured over the steps of this last stretch of time."""
+ACHIEVED_MIN_STEPS = 10
+"""Steps timed before a rate is shown: over two or three, one late tick reads as a burst."""
 FieldWidget = QCheckBox | QSpinBox | QDoubleSpinBox
 REFRESH_MS = 250
 ROWS_MS = 100
@@ -117,6 +119,8 @@ class RunPanel(QWidget):
         self._shown_fields: dict[str, tuple] = {}
         self.sim_view: SimView | None = None
         self.timer = QTimer(self)
+        # coarse timers may fire 5 % early or late: the requested rate would not be the one run
+        self.timer.setTimerType(Qt.TimerType.PreciseTimer)
         self.timer.timeout.connect(self._tick)
 
         # source
@@ -680,7 +684,7 @@ class RunPanel(QWidget):
         now = time.perf_counter()
         self._step_times = [t for t in self._step_times if now - t < ACHIEVED_WINDOW_S]
         self._step_times.append(now)
-        if len(self._step_times) >= 3:
+        if len(self._step_times) >= ACHIEVED_MIN_STEPS:
             span = self._step_times[-1] - self._step_times[0]
             rate = (len(self._step_times) - 1) / span if span > 0 else 0.0
             self.achieved.setText(f"achieved {rate:.0f}/s")
