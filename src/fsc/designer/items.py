@@ -96,6 +96,15 @@ OVERLAP_CODES = frozenset({"overlapping-transitions"})
 """Findings drawn as an amber dot on the label (both transitions of the pair)."""
 
 
+def whole_pixels(rect: QRectF, zoom: float) -> QRectF:
+    """``rect`` grown to a whole number of device pixels at ``zoom``. Qt draws an item's
+    cached picture afresh when the rounded size of its place on the screen changes, which
+    a move by a fraction of a pixel did to about half the items of a moved selection; with
+    whole pixels that size stays, and a move or its undo blits the pictures it has."""
+    return QRectF(rect.left(), rect.top(), math.ceil(rect.width() * zoom - 1e-6) / zoom,
+                  math.ceil(rect.height() * zoom - 1e-6) / zoom)
+
+
 def worst_mark(marks) -> QColor | None:
     """The colour of the worst problem among ``marks`` (None: none worth colouring)."""
     severities = {str(d.severity) for d in marks}
@@ -135,6 +144,9 @@ class StateItem(QGraphicsItem):
         # instead of painting every box again in Python
         self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self._size = (STATE_MIN_W, TITLE_H)
+        self._pixel_zoom = 1.0
+        """The zoom the bounds are whole pixels at (the view's, see :func:`whole_pixels`)."""
+        self._bounds = QRectF()
         self._composite = False
         self._collapsed = 0
         """A collapsed composite: how many states it hides (0: not collapsed)."""
@@ -167,6 +179,8 @@ class StateItem(QGraphicsItem):
         rect = scene.state_rect(self.element_id)
         self.prepareGeometryChange()
         self._size = (rect.width(), rect.height())
+        self._pixel_zoom = scene.pixel_zoom
+        self._bound()
         closed = state.collapsed and state.is_composite
         self._composite = state.is_composite and not closed
         self._collapsed = sum(1 for _ in state.walk()) - 1 if closed else 0
@@ -208,8 +222,18 @@ class StateItem(QGraphicsItem):
         return QRectF(w - HANDLE, h - HANDLE, HANDLE, HANDLE)
 
     def boundingRect(self) -> QRectF:
+        return self._bounds
+
+    def _bound(self) -> None:
         # room for the pen and, on the left, the initial-state marker
-        return self.box().adjusted(-34, -3, 3, 3)
+        self._bounds = whole_pixels(self.box().adjusted(-34, -3, 3, 3), self._pixel_zoom)
+
+    def set_pixel_zoom(self, zoom: float) -> None:
+        """The view's zoom changed: the bounds become whole pixels at the new one."""
+        if zoom != self._pixel_zoom:
+            self.prepareGeometryChange()
+            self._pixel_zoom = zoom
+            self._bound()
 
     def shape(self) -> QPainterPath:
         path = QPainterPath()
@@ -507,8 +531,13 @@ class TransitionItem(QGraphicsItem):
         self._arrow = QPolygonF()
         self._label = ""
         self._label_rect = QRectF()
+        self._label_home = QRectF()
+        """The label's place in the middle of the arrow, before the search for a free one."""
+        self._searches_label = False
+        self._home_z = -5.0
         self._targetless = False
         self._bounds = QRectF()
+        self._pixel_zoom = 1.0
         self._shape: QPainterPath | None = None
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
@@ -541,7 +570,7 @@ class TransitionItem(QGraphicsItem):
         depth = scene.depth(source_id)
         if transition.target is not None and scene.has_state(transition.target):
             depth = max(depth, scene.depth(scene.shown_id(transition.target)))
-        self._base_z = depth * 10.0 - 5.0
+        self._base_z = self._home_z = depth * 10.0 - 5.0
         self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
         self.prepareGeometryChange()
         self.setPos(0.0, 0.0)  # the geometry below is in scene coordinates
@@ -597,38 +626,72 @@ class TransitionItem(QGraphicsItem):
         w = metrics.horizontalAdvance(self._label) + 8
         h = metrics.height() + 2
         self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
+        self._label_home = QRectF(self._label_rect)
         scene.set_label_home(self.element_id, self._label_rect)
-        if start is not None:
-            # the label goes to the first place along the arrow where no state covers it and
-            # no other label or container title is in the way; a place that is only crowded
-            # beats one under a state; with no readable place at all (a short arrow, from a
-            # child to its own container...) the arrow is drawn over the states instead
-            readable: list[QRectF] = []
-            for rect in self._label_places(path, w, h):
-                if scene.label_hidden(rect, self._base_z):
-                    continue
-                if not scene.label_crowded(rect, self.element_id):
-                    readable.insert(0, rect)
-                    break
-                readable.append(rect)
-            if readable:
-                self._label_rect = readable[0]
-            else:
-                self._base_z = OVER_STATES
-                self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
-        scene.set_label_spot(self.element_id, self._label_rect)
+        self._searches_label = start is not None
+        if not scene.label_later(self.element_id):  # (a loop's spot too: it is in the order)
+            self._find_label_place(scene)
+            scene.set_label_spot(self.element_id, self._label_rect)
         # the hit shape (a stroke around the path) is built on first use: most arrows of a big
         # design are never hovered or clicked
         self._shape = None
-        # (room for a problem badge on the label's corner)
-        self._bounds = (path.boundingRect().united(self._label_rect)
-                        .united(self._arrow.boundingRect()).adjusted(-8, -8, 8, 8))
+        self._pixel_zoom = scene.pixel_zoom
+        self._bound()
         self._tip = (f"{transition.id}: {transition.cond or '(always)'}"
                      + ("\n(no target)" if transition.target is None else
                         f"\n(target {transition.target!r} does not exist)" if dangling
                         else ""))
         self.setToolTip(self._tip + marks_text(self.marks))
         self.update()
+
+    def place_label(self, scene: DiagramScene) -> None:
+        """Put the label where no state or other label is in its way (a big batch of arrows
+        is drawn with every label at its home spot, and the scene calls this afterwards)."""
+        self.prepareGeometryChange()
+        self._label_rect = QRectF(self._label_home)
+        self._base_z = self._home_z
+        self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
+        self._find_label_place(scene)
+        scene.set_label_spot(self.element_id, self.label_rect())
+        self._bound()
+        self.update()
+
+    def _find_label_place(self, scene: DiagramScene) -> None:
+        if not self._searches_label:
+            return
+        # the label goes to the first place along the arrow where no state covers it and
+        # no other label or container title is in the way; a place that is only crowded
+        # beats one under a state; with no readable place at all (a short arrow, from a
+        # child to its own container...) the arrow is drawn over the states instead
+        offset = self.pos()  # (an arrow shifted since it was drawn: its geometry is local)
+        w, h = self._label_home.width(), self._label_home.height()
+        readable: list[QRectF] = []
+        for rect in self._label_places(self._path, w, h):
+            at = rect.translated(offset)
+            if scene.label_hidden(at, self._base_z):
+                continue
+            if not scene.label_crowded(at, self.element_id):
+                readable.insert(0, rect)
+                break
+            readable.append(rect)
+        if readable:
+            self._label_rect = readable[0]
+        else:
+            self._base_z = OVER_STATES
+            self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
+
+    def _bound(self) -> None:
+        # (room for a problem badge on the label's corner)
+        self._bounds = whole_pixels(self._path.boundingRect().united(self._label_rect)
+                                    .united(self._arrow.boundingRect()).adjusted(-8, -8, 8, 8),
+                                    self._pixel_zoom)
+
+    def set_pixel_zoom(self, zoom: float) -> None:
+        """The view's zoom changed: the bounds become whole pixels at the new one."""
+        if zoom != self._pixel_zoom:
+            self.prepareGeometryChange()
+            self._pixel_zoom = zoom
+            self._bound()
 
     def set_marks(self, marks: tuple) -> None:
         if marks != self.marks:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from collections import defaultdict
 from collections.abc import Callable
 from collections.abc import Set as AbstractSet
@@ -258,6 +259,14 @@ class DiagramScene(QGraphicsScene):
     SELECT, TRANSITION = "select", "transition"
     LABEL_RECHECK_LIMIT = 200
     """A move of more states than this does not re-place the labels of unrelated arrows."""
+    LABELS_LATER_ABOVE = 200
+    """A redraw of more arrows than this (opening a big design, undoing its layout) shows
+    every label at its home spot first; the search for free places follows in slices once
+    the window has painted (about half of an arrow's drawing time)."""
+    LABEL_SLICE_S = 0.03
+    """How long one slice of that search may keep the event loop."""
+    LABELS_DELAY_MS = 50
+    """How long after such a redraw the search starts (the window paints first)."""
 
     def __init__(self, document: Document, parent=None) -> None:
         super().__init__(parent)
@@ -288,6 +297,14 @@ class DiagramScene(QGraphicsScene):
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._label_spots = RectGrid()
+        self._labels_later = False
+        """Set while a big batch of arrows is drawn: their labels are placed afterwards."""
+        self._unplaced: dict[str, bool] = {}
+        """The arrows whose labels wait at their home spot (True) or were shifted with
+        their arrow (False: only their spot is to be taken), in the order they were drawn."""
+        self._labels_timer = QTimer(self)
+        self._labels_timer.setSingleShot(True)
+        self._labels_timer.timeout.connect(self._place_some_labels)
         self._routes: dict[str, tuple[QRectF, QRectF, list[QPointF]]] = {}
         """Transition id -> (its source box, its target box, waypoints) of an arrow routed
         around the states (View > Route Arrows, auto layout); used while both boxes stay
@@ -312,6 +329,8 @@ class DiagramScene(QGraphicsScene):
 
     @exporting.setter
     def exporting(self, value: bool) -> None:
+        if value:
+            self.place_labels()  # (an image or a print shows every label where it belongs)
         self._exporting = value
         self._apply_cache()
 
@@ -321,8 +340,11 @@ class DiagramScene(QGraphicsScene):
         the view's, which decides what the cached pictures would cost (:data:`CACHE_SHARE`)."""
         changed = far != self._far_out or (zoom is not None and zoom != self._cache_zoom)
         self._far_out = far
-        if zoom is not None:
+        if zoom is not None and zoom != self._cache_zoom:
             self._cache_zoom = zoom
+            for item in itertools.chain[StateItem | TransitionItem](
+                    self.state_items.values(), self.transition_items.values()):
+                item.set_pixel_zoom(zoom)
         if changed:
             self._apply_cache()
 
@@ -358,6 +380,11 @@ class DiagramScene(QGraphicsScene):
             if bool(item.flags() & NO_CONTENTS) != drawn_here:
                 item.setFlag(NO_CONTENTS, drawn_here)
         self.invalidate(self.sceneRect(), QGraphicsScene.SceneLayer.BackgroundLayer)
+
+    @property
+    def pixel_zoom(self) -> float:
+        """The view's zoom, at which the items' bounds are whole pixels."""
+        return self._cache_zoom
 
     @property
     def _drawn_here(self) -> bool:
@@ -477,6 +504,47 @@ class DiagramScene(QGraphicsScene):
                 if QRectF(box.left(), box.top(), box.width(), TITLE_H).intersects(rect):
                     return True
         return False
+
+    def label_later(self, transition_id: str) -> bool:
+        """Whether the arrow being drawn leaves its label at its home spot for now (a big
+        batch); the label is then placed by :meth:`place_labels` in the drawing order."""
+        self._unplaced.pop(transition_id, None)
+        if not self._labels_later:
+            return False
+        self._unplaced[transition_id] = True
+        return True
+
+    def _draw_arrows_in_batch(self, count: int) -> None:
+        self._labels_later = count > self.LABELS_LATER_ABOVE
+
+    def _end_batch(self) -> None:
+        self._labels_later = False
+        if self._unplaced:
+            self._labels_timer.start(self.LABELS_DELAY_MS)
+
+    def place_labels(self, limit_s: float | None = None) -> bool:
+        """Place the labels left at their home spot (all, or those ``limit_s`` seconds
+        allow); True when none is left."""
+        deadline = None if limit_s is None else time.perf_counter() + limit_s
+        placed = False
+        while self._unplaced:
+            tid = next(iter(self._unplaced))
+            search = self._unplaced.pop(tid)
+            arrow = self.transition_items.get(tid)
+            if arrow is not None and search:
+                arrow.place_label(self)
+                placed = True
+            elif arrow is not None:
+                self._label_spots.put(tid, arrow.label_rect())
+            if deadline is not None and time.perf_counter() >= deadline:
+                break
+        if placed:
+            self._redraw_far()  # (an arrow with no readable place is drawn over the states)
+        return not self._unplaced
+
+    def _place_some_labels(self) -> None:
+        if not self.place_labels(self.LABEL_SLICE_S):
+            self._labels_timer.start(0)
 
     def set_label_spot(self, transition_id: str, rect: QRectF) -> None:
         """Where a transition's label is drawn (other labels keep out of it)."""
@@ -614,6 +682,7 @@ class DiagramScene(QGraphicsScene):
             self.removeItem(self.transition_items.pop(tid))
             self._label_grid.discard(tid)
             self._label_spots.discard(tid)
+            self._unplaced.pop(tid, None)
         # re-sync only the items whose drawing inputs changed: a structural edit of a big
         # design then costs a walk over the model, not a redraw of every item
         signatures: dict[str, tuple] = {}
@@ -643,6 +712,14 @@ class DiagramScene(QGraphicsScene):
             item.sync(self)
             item.setVisible(not hidden)
             item.signature = sig
+        self._draw_arrows_in_batch(len(self._trans))
+        try:
+            self._sync_arrows(signatures, tell)
+        finally:
+            self._end_batch()
+        self.notes.sync()
+
+    def _sync_arrows(self, signatures: dict[str, tuple], tell: Callable[[int], None]) -> None:
         for done, (tid, (source, t, priority, lane, lanes)) in enumerate(self._trans.items(),
                                                                         len(self._states)):
             tell(done)
@@ -662,7 +739,6 @@ class DiagramScene(QGraphicsScene):
             arrow.sync(self)
             arrow.setVisible(not self._arrow_hidden(source, t))
             arrow.signature = arrow_sig
-        self.notes.sync()
 
     def _fit_scene_rect(self, ids=None, reset: bool = False) -> None:
         """Make room on the canvas for every state (or the given ones), with a margin."""
@@ -730,6 +806,14 @@ class DiagramScene(QGraphicsScene):
             # move of very many states leaves the other arrows' labels where they are)
             for rect in itertools.chain(before.values(), (self._rects[i] for i in touched)):
                 nearby |= self._label_grid.meeting(rect)
+        self._draw_arrows_in_batch(len(nearby | edges))
+        try:
+            self._redraw_arrows(nearby, edges, shift)
+        finally:
+            self._end_batch()
+
+    def _redraw_arrows(self, nearby: set[str], edges: set[str],
+                       shift: dict[str, tuple[float, float] | None]) -> None:
         for tid in nearby - edges:
             self.transition_items[tid].sync(self)
         for tid in edges:
@@ -745,7 +829,10 @@ class DiagramScene(QGraphicsScene):
                 arrow.shift(*step)
                 self._shift_route(tid, *step)
                 self._label_grid.put(tid, arrow.label_rect())
-                self._label_spots.put(tid, arrow.label_rect())
+                if self._labels_later and tid not in self._unplaced:
+                    self._unplaced[tid] = False  # its spot is taken in the drawing order
+                elif tid not in self._unplaced:
+                    self._label_spots.put(tid, arrow.label_rect())
             else:
                 arrow.sync(self)  # an end moved alone, or was resized
 
