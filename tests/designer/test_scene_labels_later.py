@@ -8,6 +8,7 @@ import random
 
 from fsc.designer.document import Document
 from fsc.designer.scene import DiagramScene
+from fsc.io.fsc_format import save_fsc
 from helpers.machines import random_machine
 
 
@@ -73,3 +74,15 @@ def test_an_export_places_the_waiting_labels_first(qapp):
     scene.exporting = True
     assert not scene._unplaced
     scene.exporting = False
+
+
+def test_in_a_window_the_labels_are_placed_after_its_paint(make_window, tmp_path, qtbot):
+    path = tmp_path / "big.fsc"
+    save_fsc(random_machine(random.Random(3), n_states=400), path)
+    window = make_window(path)
+    scene = window.scene
+    qtbot.waitUntil(lambda: not scene._unplaced, timeout=20_000)
+    at_once = DiagramScene(Document(random_machine(random.Random(3), n_states=400)))
+    at_once.place_labels()
+    assert {t: a.label_rect() for t, a in scene.transition_items.items()} == \
+        {t: a.label_rect() for t, a in at_once.transition_items.items()}
