@@ -266,9 +266,7 @@ class DiagramScene(QGraphicsScene):
     LABEL_SLICE_S = 0.03
     """How long one slice of that search may keep the event loop."""
     LABELS_DELAY_MS = 50
-    """How long after the first paint that follows such a redraw the search starts."""
-    LABELS_UNSEEN_MS = 250
-    """When it starts if no view paints the scene in the meantime."""
+    """How long after such a redraw the search starts (the window paints first)."""
 
     def __init__(self, document: Document, parent=None) -> None:
         super().__init__(parent)
@@ -301,7 +299,6 @@ class DiagramScene(QGraphicsScene):
         self._label_spots = RectGrid()
         self._labels_later = False
         """Set while a big batch of arrows is drawn: their labels are placed afterwards."""
-        self._labels_await_paint = False
         self._unplaced: dict[str, bool] = {}
         """The arrows whose labels wait at their home spot (True) or were shifted with
         their arrow (False: only their spot is to be taken), in the order they were drawn."""
@@ -523,8 +520,7 @@ class DiagramScene(QGraphicsScene):
     def _end_batch(self) -> None:
         self._labels_later = False
         if self._unplaced:
-            self._labels_await_paint = True
-            self._labels_timer.start(self.LABELS_UNSEEN_MS)
+            self._labels_timer.start(self.LABELS_DELAY_MS)
 
     def place_labels(self, limit_s: float | None = None) -> bool:
         """Place the labels left at their home spot (all, or those ``limit_s`` seconds
@@ -547,7 +543,6 @@ class DiagramScene(QGraphicsScene):
         return not self._unplaced
 
     def _place_some_labels(self) -> None:
-        self._labels_await_paint = False
         if not self.place_labels(self.LABEL_SLICE_S):
             self._labels_timer.start(0)
 
@@ -1705,9 +1700,6 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
-        if self._labels_await_paint:  # the redrawn design is on the screen: labels next
-            self._labels_await_paint = False
-            self._labels_timer.start(self.LABELS_DELAY_MS)
         if not self._picture_pass:  # the picture of dragged states: transparent around them
             self._draw_canvas(painter, rect)
         if self._drawn_here:
