@@ -32,7 +32,14 @@ from lark.tree import Meta
 
 from fsc.diagnostics import Diagnostic, error, note, warning
 from fsc.errors import DesignLoadError
-from fsc.io.imported import BehaviourImport, field_key, keep_in_note, mangle, toml_string
+from fsc.io.imported import (
+    BehaviourImport,
+    field_key,
+    keep_in_note,
+    mangle,
+    read_source,
+    toml_string,
+)
 from fsc.io.imported import write_import as write_import  # this module's writer too
 from fsc.model import (
     END_ABORTED,
@@ -153,11 +160,7 @@ class CabslImport(BehaviourImport):
 def parse_file(path: Path) -> SourceFile:
     """Parse one CABSL file into token groups; unbalanced brackets or a character C++ has no
     use for are a DesignLoadError at their line and column."""
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise DesignLoadError(f"cannot read {path}: {exc.strerror or exc}", file=str(path)) \
-            from None
+    text = read_source(path)
     try:
         unit = _groups(_lexer().lex(text), path)
     except UnexpectedCharacters as exc:

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fsc.diagnostics import Diagnostic
+from fsc.errors import DesignLoadError
 from fsc.model import Machine, Note, State
 from fsc.reserved import reserved_in
 
@@ -27,6 +28,15 @@ class BehaviourImport:
     mapped_arguments: int = 0
     arguments: int = 0
     raw: dict[str, int] = field(default_factory=dict)  # construct -> times kept as raw code
+
+
+def read_source(path: Path) -> str:
+    """A behaviour file's text; a file that cannot be read is a DesignLoadError naming it."""
+    try:
+        return path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise DesignLoadError(f"cannot read {path}: {exc.strerror or exc}", file=str(path)) \
+            from None
 
 
 def mangle(name: str) -> str:

@@ -29,7 +29,14 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 
 from fsc.diagnostics import Diagnostic, error, warning
 from fsc.errors import DesignLoadError
-from fsc.io.imported import BehaviourImport, field_key, keep_in_note, mangle, toml_string
+from fsc.io.imported import (
+    BehaviourImport,
+    field_key,
+    keep_in_note,
+    mangle,
+    read_source,
+    toml_string,
+)
 from fsc.io.imported import write_import as write_import  # this module's writer too
 from fsc.model import ENDS, Action, Constant, Machine, Param, State, Transition
 
@@ -85,11 +92,7 @@ class XabslImport(BehaviourImport):
 
 def parse_file(path: Path) -> SourceFile:
     """Parse one XABSL file; a syntax error is a DesignLoadError at its line and column."""
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise DesignLoadError(f"cannot read {path}: {exc.strerror or exc}", file=str(path)) \
-            from None
+    text = read_source(path)
     try:
         tree = _parser().parse(text)
     except UnexpectedInput as exc:
