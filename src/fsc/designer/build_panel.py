@@ -224,6 +224,11 @@ _LIVE_JOBS: set[BuildJob] = set()
 has been delivered."""
 
 
+def jobs_running() -> bool:
+    """Whether a Generate or Build job's worker thread may still run Python code."""
+    return bool(_LIVE_JOBS)
+
+
 @atexit.register
 def stop_all_jobs(timeout_ms: int = 10_000) -> None:
     """Cancel every running job and wait for its thread (at exit, or from a test)."""
