@@ -9,6 +9,7 @@ the active window only) and records the dialogs it would have shown.
 
 from __future__ import annotations
 
+import gc
 import shutil
 from pathlib import Path
 
@@ -22,6 +23,16 @@ from helpers.panels import striker as striker_machine
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
+
+
+@pytest.fixture(autouse=True)
+def _collect_garbage_between_tests():
+    """Windows a test dropped are collected between tests, with no worker thread running,
+    rather than by whichever allocation happens to start a collection in a later test (in the
+    middle of a build job's thread, a collection tearing down an old window aborted the
+    process)."""
+    yield
+    gc.collect()
 
 @pytest.fixture
 def settings(tmp_path):
