@@ -388,12 +388,20 @@ class MainWindow(QMainWindow):
                 self._rebuild_recent_menu()
             self.show_error(f"Cannot open {path}:\n{exc}")
             return False
+        # the progress steps let events through (the dialog's Cancel): no view of the scene
+        # paints it until it is drawn whole and fitted (10,000 states: three quarters of the
+        # open went on painting the half-drawn scene at the old zoom)
+        views = self.scene.views()
+        for view in views:
+            view.setUpdatesEnabled(False)
         try:
             if not self._draw_with_progress(document, progress):
                 return False
             self.autosaver.discard()
             self._attach(document)
         finally:
+            for view in views:
+                view.setUpdatesEnabled(True)
             progress.close()
         self._remember(path)
         self._disk_stamp = DiskStamp.of(path)

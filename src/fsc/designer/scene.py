@@ -411,6 +411,7 @@ class DiagramScene(QGraphicsScene):
             self.document.selectionChanged.disconnect(self._document_selection_changed)
             self.document.includesChanged.disconnect(self._includes_changed)
         self.document = document
+        self._marks_timer.stop()  # (not due while a big design is drawn and events go through)
         document.changed.connect(self._marks_timer.start)
         document.changed.connect(self._redraw_far)
         document.diagnosticsChanged.connect(self._marks_timer.start)

@@ -1,0 +1,111 @@
+"""Opening a big design in the window: the canvas and the overview paint it once it is drawn
+whole and fitted (never the half-drawn scene while the progress steps let events through),
+and nothing checks it while it is being drawn; a cancelled open paints the old design again."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from PySide6.QtCore import QEvent, QObject
+from tests.helpers.machines import random_machine
+
+import fsc.analysis
+import fsc.designer.progress as progress
+from fsc.io.fsc_format import save_fsc
+
+
+class PaintCounter(QObject):
+    """Counts the paint events of the widgets it watches while ``counting`` is set."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.counting = False
+        self.paints = 0
+
+    def eventFilter(self, watched, event) -> bool:
+        if self.counting and event.type() == QEvent.Type.Paint:
+            self.paints += 1
+        return False
+
+
+@pytest.fixture
+def big_file(tmp_path):
+    path = tmp_path / "big.fsc"
+    save_fsc(random_machine(random.Random(1), n_states=600), path)
+    return path
+
+
+def watch_building(window, monkeypatch):
+    """A paint counter over the canvas and the overview, counting while the scene builds;
+    and the checker's runs: (during the build?, the machine checked)."""
+    counter = PaintCounter()
+    window.docks["overview"].show()  # a second view of the same scene
+    for view in window.scene.views():
+        view.viewport().installEventFilter(counter)
+    checks: list[tuple[bool, object]] = []
+    real_check = fsc.analysis.check
+
+    def check(machine, *args, **kwargs):
+        checks.append((counter.counting, machine))
+        return real_check(machine, *args, **kwargs)
+
+    monkeypatch.setattr(fsc.analysis, "check", check)
+    # every step shows the dialog and lets events through (a huge design's open, made short)
+    monkeypatch.setattr(progress, "SHOW_AFTER_S", 0.0)
+    monkeypatch.setattr(progress, "EVENTS_EVERY_S", 0.0)
+    real_set_document = window.scene.set_document
+
+    def set_document(document, report=None):
+        counter.counting = report is not None  # the build of the opened design
+        try:
+            real_set_document(document, report)
+        finally:
+            counter.counting = False
+
+    monkeypatch.setattr(window.scene, "set_document", set_document)
+    return counter, checks
+
+
+def test_no_view_paints_a_big_design_before_it_is_drawn_whole(window, big_file, monkeypatch):
+    counter, checks = watch_building(window, monkeypatch)
+    window.document.add_state(0, 0, state_id="Mine")  # the canvas's marks are due soon
+    assert window.open_file(big_file)
+    assert counter.paints == 0
+    # nothing checked the design while it was being drawn
+    assert (True, window.document.machine) not in checks
+    # then the window shows it: the canvas and the overview paint the whole design
+    counter.counting = True
+    window.view.viewport().repaint()
+    window.docks["overview"].widget().viewport().repaint()
+    assert counter.paints == 2
+    visible = window.view.mapToScene(window.view.viewport().rect()).boundingRect()
+    assert visible.contains(window.scene.items_rect())
+
+
+def test_a_cancelled_open_paints_the_design_the_window_had(window, big_file, monkeypatch,
+                                                           qtbot):
+    from PySide6.QtCore import QTimer
+    from PySide6.QtTest import QTest
+    from PySide6.QtWidgets import QProgressDialog, QPushButton
+
+    from helpers.designer_ui import LEFT
+
+    counter, _ = watch_building(window, monkeypatch)
+    window.document.add_state(0, 0, state_id="Mine")
+    window.document.undo_stack.setClean()
+
+    def press_cancel():
+        dialog = window.findChild(QProgressDialog, "progressDialog")
+        QTest.mouseClick(dialog.findChild(QPushButton), LEFT)
+
+    QTimer.singleShot(0, press_cancel)
+    assert not window.open_file(big_file)
+    assert counter.paints == 0
+    assert set(window.scene.state_items) == {"Mine"}
+    counter.counting = True
+    window.view.viewport().repaint()
+    assert counter.paints >= 1
+    image = window.view.viewport().grab().toImage()
+    centre = window.view.mapFromScene(window.scene.state_rect("Mine").center())
+    assert image.pixelColor(centre).name() != "#ffffff"  # the state is painted again
