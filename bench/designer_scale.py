@@ -14,10 +14,15 @@ span, what a machine busy with other work does not inflate):
   (a big design's panels fill in just after the first paint);
 - analysis settles: how long the guard analysis goes on in slices after that (the gestures
   below are timed once it is done);
-- drag: Ctrl+A, then a press on a state and mouse steps across the canvas, each step's time
-  with the repaint (the median and the worst of 8 steps);
+- select all: Ctrl+A until the window shows the selection (the press of the drag below comes
+  after the user has seen it);
+- drag: a press on a state (timed apart), then mouse steps across the canvas, each step's time
+  with the repaint (the median and the worst of 8 steps; the first one takes the picture of
+  the dragged states);
 - undo of that drag (one undo step, with the repaint);
 - auto layout (the window's Auto Layout action, with the repaint) and its undo;
+- a drag of a few states: five top-level states in the middle of the view, 8 steps (the median
+  and the worst; the release usually lands on another state and is refused);
 - huge: a design of ``--huge`` states opened in the window (0: skipped).
 
 ``--against REV`` runs the same script on a git worktree of REV (in a subprocess with that
@@ -44,13 +49,20 @@ sys.path.insert(0, str(ROOT))  # tests.helpers
 
 
 def settle(app, window, limit_s: float = 120.0) -> None:
-    """Handle events until the document has no analysis left to do (or ``limit_s``)."""
+    """Handle events until the document has no analysis left to do (or ``limit_s``), and
+    until the canvas and the panels have shown its findings (their refreshes follow a pause
+    of a quarter of a second)."""
     deadline = time.perf_counter() + limit_s
     while time.perf_counter() < deadline:
         app.processEvents()
         if not any(d.code == "guard-analysis-pending" for d in window.document.diagnostics()):
             break
         time.sleep(0.01)
+    shown_by = time.perf_counter() + 0.6
+    while time.perf_counter() < shown_by:
+        app.processEvents()
+        time.sleep(0.01)
+    window.repaint()
     app.processEvents()
 
 
@@ -103,14 +115,19 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
 
         view, scene = window.view, window.scene
         viewport = view.viewport()
-        window.actions["select_all"].trigger()
-        app.processEvents()
-        # a press in the middle of some top-level plain state that shows in the view
-        visible = view.mapToScene(viewport.rect()).boundingRect()
         doc = window.document
-        candidates = [s.id for s in doc.machine.states if not s.children
-                      and visible.contains(scene.state_rect(s.id).center())]
-        grab = scene.state_rect(candidates[0]).center()
+
+        def shown() -> None:
+            """Handle events until the window has painted what they changed."""
+            app.processEvents()
+            window.repaint()
+            app.processEvents()
+
+        start, cpu = time.perf_counter(), time.process_time()
+        window.actions["select_all"].trigger()
+        shown()
+        figures["select all"] = time.perf_counter() - start
+        figures["select all (cpu)"] = time.process_time() - cpu
 
         def send(kind, scene_pos: QPointF, buttons) -> None:
             pos = QPointF(view.mapFromScene(scene_pos))
@@ -119,19 +136,33 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
             QApplication.sendEvent(viewport, event)
 
         left = Qt.MouseButton.LeftButton
-        send(QEvent.Type.MouseButtonPress, grab, left)
-        steps, cpus = [], []
-        for i in range(1, 9):
-            start, cpu = time.perf_counter(), time.process_time()
-            send(QEvent.Type.MouseMove, grab + QPointF(12 * i, 7 * i), left)
-            app.processEvents()  # the scene's update, then the view's repaint
-            steps.append(time.perf_counter() - start)
-            cpus.append(time.process_time() - cpu)
-        send(QEvent.Type.MouseButtonRelease, grab + QPointF(96, 56), Qt.MouseButton.NoButton)
-        app.processEvents()
-        figures["drag step (median)"] = statistics.median(steps)
-        figures["drag step (worst)"] = max(steps)
-        figures["drag step (median, cpu)"] = statistics.median(cpus)
+
+        def drag(grab: QPointF, name: str) -> None:
+            """Press at ``grab``, 8 mouse steps, release: the steps' times as ``name``."""
+            start = time.perf_counter()
+            send(QEvent.Type.MouseButtonPress, grab, left)
+            app.processEvents()
+            figures[f"{name} press"] = time.perf_counter() - start
+            steps, cpus = [], []
+            for i in range(1, 9):
+                start, cpu = time.perf_counter(), time.process_time()
+                send(QEvent.Type.MouseMove, grab + QPointF(12 * i, 7 * i), left)
+                app.processEvents()  # the scene's update, then the view's repaint
+                steps.append(time.perf_counter() - start)
+                cpus.append(time.process_time() - cpu)
+            send(QEvent.Type.MouseButtonRelease, grab + QPointF(96, 56),
+                 Qt.MouseButton.NoButton)
+            app.processEvents()
+            figures[f"{name} step (median)"] = statistics.median(steps)
+            figures[f"{name} step (worst)"] = max(steps)
+            figures[f"{name} step (median, cpu)"] = statistics.median(cpus)
+            figures[f"{name} step (worst, cpu)"] = max(cpus)
+
+        # a press in the middle of some top-level plain state that shows in the view
+        visible = view.mapToScene(viewport.rect()).boundingRect()
+        candidates = [s.id for s in doc.machine.states if not s.children
+                      and visible.contains(scene.state_rect(s.id).center())]
+        drag(scene.state_rect(candidates[0]).center(), "drag")
         figures["selected"] = float(len(doc.selected_ids()))
 
         start, cpu = time.perf_counter(), time.process_time()
@@ -161,6 +192,23 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
         app.processEvents()
         figures["undo auto layout"] = time.perf_counter() - start
         figures["undo auto layout (cpu)"] = time.process_time() - cpu
+
+        # a few states (the most common drag): the five top-level plain states nearest the
+        # middle of the view whose middle shows (no other state or arrow drawn over it),
+        # selected (and shown so), then dragged by the first one's middle
+        visible = view.mapToScene(viewport.rect()).boundingRect()
+
+        def uncovered(state_id: str) -> bool:
+            top = scene.itemAt(scene.state_rect(state_id).center(), view.transform())
+            return getattr(top, "element_id", None) == state_id
+
+        few = [i for i in sorted((s.id for s in doc.machine.states if not s.children),
+                                 key=lambda i: (scene.state_rect(i).center()
+                                                - visible.center()).manhattanLength())
+               if uncovered(i)][:5]
+        doc.select(few)
+        shown()
+        drag(scene.state_rect(few[0]).center(), "drag of 5")
         window.document.undo_stack.setClean()
         window.close()
 

@@ -49,16 +49,23 @@ def test_a_drag_of_many_states_moves_a_picture_and_lands_as_one_edit(make_window
     doc.select(selected)
     before = {s.id: (s.x, s.y) for s in doc.machine.states}
     drawn_at = scene.state_items["S16"].pos()
+    before_pos = {i: item.pos() for i, item in scene.state_items.items()}
     viewport = window.view.viewport()
     start = scene.state_rect("S16").center()
     QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
     for i in range(1, 5):
         QTest.mouseMove(viewport, vp(window, start.x() + 10 * i, start.y() + 60 * i))
-    # while the mouse moves: one picture of the dragged states, the items themselves unseen
-    # and not moved, the model untouched; the state left out stays as it is
+    # while the mouse moves: one picture of the dragged states wholly in view, those items
+    # unseen and not moved; the others (cut by the view's edge, or outside it) move as
+    # themselves; the model untouched; the state left out stays as it is
     assert len(picture_items(scene)) == 1
-    assert all(scene.state_items[i].opacity() == 0.0 for i in selected)
+    for state_id in selected:
+        item = scene.state_items[state_id]
+        assert (item.opacity() == 0.0 and item.pos() == before_pos[state_id]) or (
+            item.opacity() == 1.0 and item.pos() == scene.state_rect(state_id).topLeft()
+            and item.pos() == before_pos[state_id] + QPointF(40, 240)), state_id
     assert scene.state_items["Apart"].opacity() == 1.0
+    assert scene.state_items["S16"].opacity() == 0.0
     assert scene.state_items["S16"].pos() == drawn_at
     assert {s.id: (s.x, s.y) for s in doc.machine.states} == before
     # the picture shows the dragged state where the pointer took it (its fill, not the grid)
@@ -86,6 +93,46 @@ def test_a_drag_of_many_states_moves_a_picture_and_lands_as_one_edit(make_window
     doc.undo_stack.undo()
     assert {s.id: (s.x, s.y) for s in doc.machine.states} == before
     assert scene.state_items["S16"].pos() == scene.state_rect("S16").topLeft()
+
+
+def test_states_a_big_drag_brings_into_view_are_drawn_where_they_come_in(make_window,
+                                                                           tmp_path):
+    """The picture is of what the view shows; the dragged states above the view come into
+    it at their new place (they were missing from the canvas until the release)."""
+    window = make_window(grid_design(tmp_path))
+    view, scene, doc = window.view, window.scene, window.document
+    view.set_zoom(1.0)
+    view.centerOn(500.0, 700.0)
+    seen = view.mapToScene(view.viewport().rect()).boundingRect()
+    doc.select([s.id for s in doc.machine.states if s.id != "Apart"])
+    above = [i for i in scene.state_items if i != "Apart"
+             and scene.state_rect(i).bottom() < seen.top() and seen.left() + 60
+             < scene.state_rect(i).center().x() < seen.right() - 60]
+    assert above  # rows of the design above the view
+    pressed = next(i for i in scene.state_items
+                   if seen.adjusted(100, 100, -100, -100).contains(scene.state_rect(i)))
+    pressed_y = doc.machine.state(pressed).y
+    start = scene.state_rect(pressed).center()
+    viewport = view.viewport()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    for i in range(1, 7):
+        QTest.mouseMove(viewport, vp(window, start.x(), start.y() + 50 * i))
+    assert len(picture_items(scene)) == 1
+    assert scene.state_items[pressed].opacity() == 0.0  # in the picture
+    came_in = [i for i in above if seen.contains(scene.state_rect(i))]
+    assert came_in
+    view.viewport().grab().save(str(tmp_path / "brought_into_view.png"))
+    for state_id in came_in:
+        item = scene.state_items[state_id]
+        assert item.opacity() == 1.0 and item.pos() == scene.state_rect(state_id).topLeft()
+        body = scene.state_rect(state_id)
+        assert colour_at(window, body.left() + 12, body.bottom() - 6) == STATE_FILL
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, start.x(), start.y() + 300))
+    assert picture_items(scene) == []
+    assert all(item.opacity() == 1.0 and item.pos() == scene.state_rect(i).topLeft()
+               for i, item in scene.state_items.items())
+    assert doc.undo_stack.count() == 1
+    assert doc.machine.state(pressed).y == pressed_y + 300
 
 
 def test_escape_during_a_big_drag_puts_every_item_back(make_window, tmp_path):

@@ -31,25 +31,21 @@ from PySide6.QtGui import (
     QPainter,
     QPainterPath,
     QPen,
-    QPixmap,
     QPixmapCache,
-    QRegion,
     QTextCursor,
 )
 from PySide6.QtWidgets import (
     QGraphicsItem,
     QGraphicsLineItem,
-    QGraphicsPixmapItem,
     QGraphicsScene,
     QGraphicsSceneContextMenuEvent,
     QGraphicsSceneDragDropEvent,
     QGraphicsSceneMouseEvent,
     QGraphicsTextItem,
-    QGraphicsView,
-    QWidget,
 )
 
 from fsc.designer.document import Document
+from fsc.designer.drag_picture import DragPicture
 from fsc.designer.items import (
     COMPOSITE_MARGIN,
     COMPOSITE_MIN,
@@ -285,7 +281,8 @@ class DiagramScene(QGraphicsScene):
         self._exporting = False
         self._far_out = False
         self._cache_zoom = 1.0
-        self._picture_pass = False
+        self.picture_pass = False
+        """Set while a drag's picture is drawn: no background, transparent around the items."""
         self._lifted: set[str] = set()
         self._label_mode = "id"
         # the problems are marked on the canvas once typing or a drag pauses (the checker
@@ -1326,9 +1323,10 @@ class DiagramScene(QGraphicsScene):
         editing the model: their boxes and items move, the arrows among them move along, the
         arrows to the others are drawn again. The release makes it one edit.
 
-        A drag of many states moves one picture of them instead (taken on the first step):
-        moving each item would re-index it, and every box whose device position moved by a
-        fraction of a pixel is painted again; the items go to the new place on release."""
+        A drag of many states moves one picture of them instead (taken on the first step,
+        see :class:`DragPicture`): moving each item would re-index it, and every box whose
+        device position moved by a fraction of a pixel is painted again; the items go to the
+        new place on release."""
         step_x, step_y = dx - g["shown"][0], dy - g["shown"][1]
         g["shown"] = (dx, dy)
         members: set[str] = g["members"]
@@ -1342,14 +1340,14 @@ class DiagramScene(QGraphicsScene):
                     (inside if ends <= members else across).append(tid)
             arrows = g["arrows"] = (set(inside), set(across))
             if len(members) > MANY_MOVING and self.views():
-                g["picture"] = self._take_picture(members, arrows[0])
+                g["picture"] = DragPicture(self, members, arrows[0])
+                self._redraw_far()
         for state_id in members:
             self._rects[state_id].translate(step_x, step_y)
         inside, across = g["arrows"]
-        picture = g.get("picture")
+        picture: DragPicture | None = g.get("picture")
         if picture is not None:
-            item, anchor = picture[0], picture[1]
-            item.setPos(anchor.x() + dx, anchor.y() + dy)
+            picture.follow(dx, dy, step_x, step_y)
         else:
             for state_id in members:
                 self.state_items[state_id].setPos(self._rects[state_id].topLeft())
@@ -1359,65 +1357,14 @@ class DiagramScene(QGraphicsScene):
             self.transition_items[tid].sync(self)
         self._redraw_far()
 
-    def _take_picture(self, members: set[str], inside: set[str]):
-        """(picture item, its scene anchor, the items it stands for) of the dragged states
-        and the arrows among them as the view shows them; those items are made transparent
-        meanwhile (not hidden: a hidden item loses its selection, one signal each)."""
-        view = self.views()[0]
-        viewport = view.viewport()
-        moving: list[QGraphicsItem] = [self.state_items[i] for i in members]
-        moving += [self.transition_items[t] for t in inside]
-        moving_set = set(moving)
-        shown = [(i, i.opacity()) for i in moving if i.isVisible() and i.opacity() > 0.0]
-        others = [(i, i.opacity()) for i in self.items() if i.parentItem() is None
-                  and i not in moving_set and i.isVisible() and i.opacity() > 0.0]
-        for item, _ in others:
-            item.setOpacity(0.0)
-        ratio = viewport.devicePixelRatioF()
-        pixmap = QPixmap(viewport.size() * ratio)
-        pixmap.setDevicePixelRatio(ratio)
-        pixmap.fill(Qt.GlobalColor.transparent)
-        # no background: the picture is the items alone, transparent around them
-        self._picture_pass = True
-        filled = viewport.autoFillBackground()
-        viewport.setAutoFillBackground(False)
-        caching = view.cacheMode()
-        view.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)  # far out: drawn afresh
-        try:
-            viewport.render(pixmap, QPoint(), QRegion(), QWidget.RenderFlag.DrawChildren)
-        finally:
-            view.setCacheMode(caching)
-            viewport.setAutoFillBackground(filled)
-            self._picture_pass = False
-            for item, opacity in others:
-                item.setOpacity(opacity)
-        for item, _ in shown:
-            item.setOpacity(0.0)
-        self._redraw_far()
-        picture = QGraphicsPixmapItem(pixmap)
-        picture.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIgnoresTransformations)
-        picture.setZValue(1e7)
-        anchor = view.mapToScene(QPoint(0, 0))
-        picture.setPos(anchor)
-        self.addItem(picture)
-        return picture, anchor, shown
-
     def _end_preview(self, g: dict) -> None:
         self._set_drop_mark(None)
-        picture = g.pop("picture", None)
+        picture: DragPicture | None = g.pop("picture", None)
         if picture is not None:
             # the items go where the picture showed them (the drop's edit, or a cancel's
-            # relayout, then puts them where the model says), moved without the tree index
-            item, _, shown = picture
-            self.removeItem(item)
-            self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
-            step_x, step_y = g["shown"]
-            for state_id in g["members"]:
-                self.state_items[state_id].setPos(self._rects[state_id].topLeft())
-            for tid in g["arrows"][0]:
-                self.transition_items[tid].shift(step_x, step_y)
-            for hidden, opacity in shown:
-                hidden.setOpacity(opacity)
+            # relayout, then puts them where the model says)
+            dx, dy = g["shown"]
+            picture.finish(dx, dy, g["arrows"][0])
         g["shown"] = (0.0, 0.0)
         if self.itemIndexMethod() != QGraphicsScene.ItemIndexMethod.BspTreeIndex:
             self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.BspTreeIndex)
@@ -1701,7 +1648,7 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
-        if not self._picture_pass:  # the picture of dragged states: transparent around them
+        if not self.picture_pass:  # the picture of dragged states: transparent around them
             self._draw_canvas(painter, rect)
         if self._drawn_here:
             self._draw_simply(painter, QRectF(rect))

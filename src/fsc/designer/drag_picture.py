@@ -1,0 +1,200 @@
+"""The picture a drag of many states moves instead of the states themselves.
+
+Moving a thousand items on every mouse step re-indexes each one and paints every box whose
+place on the screen changed; one picture of them moves for the price of one blit. The
+picture is taken on the first step, of what the view shows, and the dragged items are made
+transparent meanwhile. Those the picture lacks a part of (cut by the view's edge, or outside
+the view) move as themselves once a step would show that part (a picture of the visible part
+alone showed nothing where they should come in). Release, Escape or a refused drop puts
+every item where the scene says and makes it opaque again.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import QPoint, QPointF, QRect, QRectF, Qt
+from PySide6.QtGui import QPixmap, QRegion
+from PySide6.QtWidgets import (
+    QGraphicsItem,
+    QGraphicsPixmapItem,
+    QGraphicsScene,
+    QGraphicsView,
+    QWidget,
+)
+
+if TYPE_CHECKING:
+    from fsc.designer.items import StateItem, TransitionItem
+    from fsc.designer.scene import DiagramScene
+
+BOUNDS = Qt.ItemSelectionMode.IntersectsItemBoundingRect
+PICTURE_Z = 1e7
+"""Over everything the canvas shows while the states are dragged."""
+
+
+def _gap(rect: QRectF, seen: QRectF) -> float:
+    """How far ``rect`` must move along one axis at least before it meets ``seen``."""
+    return max(seen.left() - rect.right(), rect.left() - seen.right(),
+               seen.top() - rect.bottom(), rect.top() - seen.bottom(), 0.0)
+
+
+class DragPicture:
+    """The picture of dragged states (``members``) and the arrows among them (``inside``),
+    taken as the scene's first view shows them."""
+
+    def __init__(self, scene: DiagramScene, members: set[str], inside: set[str]) -> None:
+        self.scene = scene
+        self.members = set(members)
+        view = scene.views()[0]
+        self.view = view
+        viewport = view.viewport()
+        self.seen = view.mapToScene(viewport.rect()).boundingRect()
+        self.covered = QRectF(self.seen)
+        """The part of the scene the picture shows (the view when it was taken)."""
+        states = scene.state_items
+        arrows = scene.transition_items
+        dragged: dict[QGraphicsItem, tuple[str, str]] = {
+            states[i]: ("state", i) for i in members}
+        dragged.update((arrows[t], ("arrow", t)) for t in inside)
+        # Qt's index answers which items show (the dragged ones outside the view are not
+        # drawn at all); the others shown there are left out of the picture
+        in_view = [i for i in scene.items(self.seen, BOUNDS) if i.parentItem() is None
+                   and i.isVisible() and i.opacity() > 0.0]
+        pictured: list[QGraphicsItem] = []
+        self.live_states: set[str] = set()
+        self.live_arrows: set[str] = set()
+        hidden_while_drawn: list[tuple[QGraphicsItem, float]] = []
+        for item in in_view:
+            if item in dragged:
+                pictured.append(item)
+            else:
+                hidden_while_drawn.append((item, item.opacity()))
+        for item, _ in hidden_while_drawn:
+            item.setOpacity(0.0)
+        box = QRectF()
+        for item in pictured:
+            box = box.united(item.sceneBoundingRect())
+        area = view.mapFromScene(box).boundingRect().adjusted(-2, -2, 2, 2) \
+            .intersected(viewport.rect()) if pictured else QRect()
+        try:
+            pixmap = self._draw(area) if not area.isEmpty() else None
+        finally:
+            for item, opacity in hidden_while_drawn:
+                item.setOpacity(opacity)
+        # the dragged items are unseen while the picture moves; those not wholly in it (cut
+        # by the view's edge, or outside the view) wait until a step would show a part of
+        # them that the picture does not have
+        self.hidden: dict[QGraphicsItem, float] = {}
+        self.pending: list[tuple[float, str, str, QRectF]] = []
+        """(gap, kind, id, box) of the dragged items the picture may lack, nearest first."""
+        in_picture = set(pictured)
+        for item, (kind, element) in dragged.items():
+            if item.isVisible() and item.opacity() > 0.0:
+                self.hidden[item] = item.opacity()
+                item.setOpacity(0.0)
+            rect = item.sceneBoundingRect()
+            if item not in in_picture or not self.seen.contains(rect):
+                self.pending.append((_gap(rect, self.seen), kind, element, rect))
+        self.pending.sort(key=lambda entry: entry[0])
+        self._next = 0
+        self._near: list[tuple[float, str, str, QRectF]] = []
+        self.picture: QGraphicsPixmapItem | None = None
+        self.anchor = QPointF()
+        if pixmap is not None:
+            self.picture = QGraphicsPixmapItem(pixmap)
+            self.picture.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIgnoresTransformations)
+            self.picture.setZValue(PICTURE_Z)
+            self.anchor = view.mapToScene(area.topLeft())
+            self.picture.setPos(self.anchor)
+            scene.addItem(self.picture)
+
+    def _draw(self, area: QRect) -> QPixmap:
+        """``area`` of the viewport drawn into a transparent pixmap: the items alone, from
+        their cached pictures (no background)."""
+        view = self.view
+        viewport = view.viewport()
+        ratio = viewport.devicePixelRatioF()
+        pixmap = QPixmap(area.size() * ratio)
+        pixmap.setDevicePixelRatio(ratio)
+        pixmap.fill(Qt.GlobalColor.transparent)
+        scene = self.scene
+        scene.picture_pass = True
+        filled = viewport.autoFillBackground()
+        viewport.setAutoFillBackground(False)
+        caching = view.cacheMode()
+        view.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)  # far out: drawn afresh
+        try:
+            viewport.render(pixmap, QPoint(), QRegion(area), QWidget.RenderFlag.DrawChildren)
+        finally:
+            view.setCacheMode(caching)
+            viewport.setAutoFillBackground(filled)
+            scene.picture_pass = False
+        return pixmap
+
+    def follow(self, dx: float, dy: float, step_x: float, step_y: float) -> None:
+        """The states are shown at (dx, dy) from where they were pressed, ``step_*`` from the
+        last step: the picture and the items moved as themselves go there."""
+        scene = self.scene
+        if self.picture is not None:
+            self.picture.setPos(self.anchor.x() + dx, self.anchor.y() + dy)
+        for state_id in self.live_states:
+            scene.state_items[state_id].setPos(scene.state_rect(state_id).topLeft())
+        for tid in self.live_arrows:
+            scene.transition_items[tid].shift(step_x, step_y)
+        self._bring_into_view(dx, dy)
+
+    def _bring_into_view(self, dx: float, dy: float) -> None:
+        """The dragged items of which (dx, dy) would show a part the picture lacks move as
+        themselves from now on."""
+        seen = self.view.mapToScene(self.view.viewport().rect()).boundingRect()
+        if seen != self.seen:  # the view scrolled: the gaps no longer tell
+            self._near.extend(self.pending[self._next:])
+            self._next = len(self.pending)
+            self.seen = seen
+        reach = max(abs(dx), abs(dy))
+        while self._next < len(self.pending) and self.pending[self._next][0] <= reach:
+            self._near.append(self.pending[self._next])
+            self._next += 1
+        if not self._near:
+            return
+        scene = self.scene
+        covered = self.covered.translated(dx, dy)
+        still: list[tuple[float, str, str, QRectF]] = []
+        for entry in self._near:
+            _, kind, element, rect = entry
+            shown = rect.translated(dx, dy).intersected(seen)
+            if shown.isEmpty() or covered.contains(shown):
+                still.append(entry)
+                continue
+            item: StateItem | TransitionItem
+            if kind == "state":
+                item = scene.state_items[element]
+                item.setPos(scene.state_rect(element).topLeft())
+                self.live_states.add(element)
+            else:
+                item = scene.transition_items[element]
+                item.shift(dx, dy)
+                self.live_arrows.add(element)
+            self._show(item)
+        self._near = still
+
+    def _show(self, item: QGraphicsItem) -> None:
+        opacity = self.hidden.pop(item, None)
+        if opacity is not None:
+            item.setOpacity(opacity)
+
+    def finish(self, dx: float, dy: float, inside: set[str]) -> None:
+        """Remove the picture; every dragged item goes where the scene has it (the arrows
+        ``inside`` by (dx, dy)) and is seen again, moved without Qt's item index."""
+        scene = self.scene
+        if self.picture is not None:
+            scene.removeItem(self.picture)
+            self.picture = None
+        scene.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
+        for state_id in self.members:
+            scene.state_items[state_id].setPos(scene.state_rect(state_id).topLeft())
+        for tid in inside - self.live_arrows:
+            scene.transition_items[tid].shift(dx, dy)
+        for item, opacity in self.hidden.items():
+            item.setOpacity(opacity)
+        self.hidden = {}
