@@ -4,6 +4,7 @@ and nothing checks it while it is being drawn; a cancelled open paints the old d
 
 from __future__ import annotations
 
+import gc
 import random
 
 import pytest
@@ -72,6 +73,7 @@ def test_no_view_paints_a_big_design_before_it_is_drawn_whole(window, big_file, 
     window.document.add_state(0, 0, state_id="Mine")  # the canvas's marks are due soon
     assert window.open_file(big_file)
     assert counter.paints == 0
+    assert gc.isenabled()  # (paused while the items were made)
     # nothing checked the design while it was being drawn
     assert (True, window.document.machine) not in checks
     # then the window shows it: the canvas and the overview paint the whole design
@@ -102,6 +104,7 @@ def test_a_cancelled_open_paints_the_design_the_window_had(window, big_file, mon
     QTimer.singleShot(0, press_cancel)
     assert not window.open_file(big_file)
     assert counter.paints == 0
+    assert gc.isenabled()
     assert set(window.scene.state_items) == {"Mine"}
     counter.counting = True
     window.view.viewport().repaint()

@@ -49,6 +49,7 @@ from fsc.designer.toolbox import Toolbox
 from fsc.designer.view import DiagramView
 from fsc.errors import FscError, ModelError
 from fsc.io.atomic import atomic_write
+from fsc.io.xmlsafe import gc_paused
 
 APP_NAME = "FSC Designer"
 CLIPBOARD_SPAN_MIME = "application/x-fsc-fragment-span"
@@ -395,10 +396,13 @@ class MainWindow(QMainWindow):
         for view in views:
             view.setUpdatesEnabled(False)
         try:
-            if not self._draw_with_progress(document, progress):
-                return False
-            self.autosaver.discard()
-            self._attach(document)
+            # drawing makes some twenty Python objects an item and none is garbage: the
+            # collector's passes over them cost a fifth of the drawing of 10,000 states
+            with gc_paused():
+                if not self._draw_with_progress(document, progress):
+                    return False
+                self.autosaver.discard()
+                self._attach(document)
         finally:
             for view in views:
                 view.setUpdatesEnabled(True)
