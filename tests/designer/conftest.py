@@ -27,12 +27,14 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 @pytest.fixture(autouse=True)
 def _collect_garbage_between_tests():
-    """Windows a test dropped are collected between tests, with no worker thread running,
-    rather than by whichever allocation happens to start a collection in a later test (in the
-    middle of a build job's thread, a collection tearing down an old window aborted the
-    process)."""
+    """The garbage a test leaves (tests make Documents and commands in reference cycles) is
+    collected at its end, in the GUI thread. The designer's own threads never collect
+    (fsc.designer.threads), but the test runner's are not the designer's: pytest-xdist's
+    receiver thread allocates as messages come and may start a collection, which would
+    destroy those Qt objects outside the GUI thread (a crash)."""
     yield
     gc.collect()
+
 
 @pytest.fixture
 def settings(tmp_path):

@@ -24,6 +24,7 @@ from typing import Any
 
 from PySide6.QtCore import QObject, QSocketNotifier, Signal
 
+from fsc.designer.threads import start_thread
 from fsc.link import LinkEvent, follow
 from fsc.link.protocol import DROPPED, HEARTBEAT
 from fsc.link.viewer import CONNECTED, LOST, RECORD
@@ -76,17 +77,15 @@ class AttachedController(QObject):
         self._notifier = QSocketNotifier(self._wake_read.fileno(),
                                          QSocketNotifier.Type.Read, self)
         self._notifier.activated.connect(self._drain)
-        self._events: deque[LinkEvent] = deque()
-        self._signalled = False
-        self._lock = threading.Lock()
-        self._stop = threading.Event()
+        self._follower = _Follower(host, port, self._wake_write, retry, silence)
+        self._events = self._follower.events
+        self._lock = self._follower.lock
+        self._stop = self._follower.stop
         # the panel (and so this object) deleted without a detach: the thread stops too
         self.destroyed.connect(self._stop.set)
         self._restart_check = False
         # a daemon thread: a controller that never answers does not hold up quitting
-        self._thread = threading.Thread(target=self._follow, args=(retry, silence),
-                                        name=f"fsc-attach:{self.address}", daemon=True)
-        self._thread.start()
+        self._thread = start_thread(self._follower.run, name=f"fsc-attach:{self.address}")
 
     # ---- what the panel shows ---------------------------------------------------------------
 
@@ -130,27 +129,6 @@ class AttachedController(QObject):
     def following(self) -> bool:
         return self._thread.is_alive()
 
-    # ---- the follower thread ----------------------------------------------------------------
-
-    def _follow(self, retry: float, silence: float) -> None:
-        wake = self._wake_write
-        try:
-            for event in follow(self.host, self.port, stop=self._stop, retry=retry,
-                                silence=silence):
-                self._events.append(event)
-                with self._lock:
-                    if self._signalled:
-                        continue  # the window has a drain coming that takes this one too
-                    self._signalled = True
-                try:
-                    wake.send(b"\0")
-                except BlockingIOError:  # bytes wait already: the window is woken anyway
-                    pass
-        except OSError:  # the window went away without detaching (the socket is closed)
-            return
-        finally:
-            wake.close()
-
     # ---- the window's thread ----------------------------------------------------------------
 
     def _drain(self) -> None:
@@ -164,7 +142,7 @@ class AttachedController(QObject):
         except OSError:
             return
         with self._lock:
-            self._signalled = False  # from here on a new event brings a new drain
+            self._follower.signalled = False  # from here on a new event brings a new drain
         records: list[StepRecord] = []
         inputs: list[dict[str, Any] | None] = []
         changed = False
@@ -208,6 +186,41 @@ class AttachedController(QObject):
             self.received.emit(records, inputs)
         if changed or records:
             self.changed.emit()
+
+
+class _Follower:
+    """What the follower thread runs and all it touches: plain Python, nothing of Qt (see
+    :mod:`fsc.designer.threads`); the window's thread takes the events from :attr:`events`."""
+
+    def __init__(self, host: str, port: int, wake: socket.socket, retry: float,
+                 silence: float) -> None:
+        self.host, self.port = host, port
+        self.wake = wake
+        self.retry, self.silence = retry, silence
+        self.events: deque[LinkEvent] = deque()
+        self.signalled = False
+        """A byte is on its way to the window for the events queued (guarded by lock)."""
+        self.lock = threading.Lock()
+        self.stop = threading.Event()
+
+    def run(self) -> None:  # the follower thread
+        wake = self.wake
+        try:
+            for event in follow(self.host, self.port, stop=self.stop, retry=self.retry,
+                                silence=self.silence):
+                self.events.append(event)
+                with self.lock:
+                    if self.signalled:
+                        continue  # the window has a drain coming that takes this one too
+                    self.signalled = True
+                try:
+                    wake.send(b"\0")
+                except BlockingIOError:  # bytes wait already: the window is woken anyway
+                    pass
+        except OSError:  # the window went away without detaching (the socket is closed)
+            return
+        finally:
+            wake.close()
 
 
 def design_mismatch(theirs: str | None, ours: str | None) -> str | None:

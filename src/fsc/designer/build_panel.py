@@ -20,6 +20,7 @@ import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import cast
 
 from PySide6.QtCore import QEvent, QObject, Qt, QTimer, Signal, Slot
 from PySide6.QtGui import QBrush, QColor, QFontDatabase, QTextCharFormat, QTextCursor
@@ -37,6 +38,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fsc.designer.threads import start_thread
 from fsc.diagnostics import Diagnostic
 
 GENERATE, BUILD = "generate", "build"
@@ -136,12 +138,44 @@ def condition_offset(machine, diagnostic: Diagnostic) -> int | None:
     return None
 
 
+class _Work:
+    """What a job's worker thread runs and all it touches: plain Python, nothing of Qt (see
+    :mod:`fsc.designer.threads`)."""
+
+    def __init__(self, kind: str, design: Path) -> None:
+        self.kind = kind
+        self.design = design
+        self.cancelled = threading.Event()
+        self.build = None
+        self.queue: queue.SimpleQueue[tuple[str, object]] = queue.SimpleQueue()
+
+    def run(self) -> None:  # the worker thread
+        try:
+            result = run_job(self.kind, self.design, self.emit, self.cancelled, self.set_build)
+        except Exception as exc:  # reported in the panel rather than lost in a thread
+            result = JobResult(self.kind, "error", f"{self.kind} failed: {exc}")
+        self.queue.put(("done", result))
+
+    def emit(self, line: str) -> None:
+        self.queue.put(("line", line))
+
+    def set_build(self, build) -> None:
+        self.build = build
+
+    def cancel(self) -> None:
+        self.cancelled.set()
+        build = self.build
+        if build is not None:
+            build.cancel()  # Build.cancel is safe from any thread
+
+
 class BuildJob(QObject):
-    """Runs :func:`run_job` in a worker thread (a plain Python thread, with no Qt in it).
+    """Runs :func:`run_job` in a worker thread (a plain Python thread, with no Qt in it,
+    started by :func:`fsc.designer.threads.start_thread`).
 
     The worker only puts its lines and its result on a queue; a timer in the GUI thread
     drains the queue and emits :attr:`output`, :attr:`done` and :attr:`finished` there. No Qt
-    signal crosses threads: PySide6 (6.8 and later) can crash the process delivering one."""
+    signal crosses threads, and the thread holds no reference to the job."""
 
     output = Signal(str)
     done = Signal(object)
@@ -153,50 +187,38 @@ class BuildJob(QObject):
         self.kind = kind
         self.design = design
         self.result: JobResult | None = None
-        self._cancelled = threading.Event()
-        self._build = None
-        self._queue: queue.SimpleQueue[tuple[str, object]] = queue.SimpleQueue()
-        self._thread = threading.Thread(target=self._work, name=f"fsc-{kind}", daemon=True)
+        self._work = _Work(kind, design)
+        self._thread: threading.Thread | None = None
         self._timer = QTimer(self)
         self._timer.setInterval(self.POLL_MS)
         self._timer.timeout.connect(self._drain)
 
     def start(self) -> None:
-        self._thread.start()
+        self._thread = start_thread(self._work.run, name=f"fsc-{self.kind}")
         self._timer.start()
 
     def isRunning(self) -> bool:  # noqa: N802 (as QThread says it)
-        return self._thread.is_alive()
+        return self._thread is not None and self._thread.is_alive()
 
     def wait(self, timeout_ms: int | None = None) -> bool:
         """Wait for the worker thread to end (at most ``timeout_ms``); whether it has."""
-        if self._thread.ident is not None:
+        if self._thread is not None:
             self._thread.join(None if timeout_ms is None else timeout_ms / 1000)
-        return not self._thread.is_alive()
-
-    def _work(self) -> None:  # the worker thread: no Qt here
-        def emit(line: str) -> None:
-            self._queue.put(("line", line))
-
-        try:
-            result = run_job(self.kind, self.design, emit, self._cancelled, self._set_build)
-        except Exception as exc:  # reported in the panel rather than lost in a thread
-            result = JobResult(self.kind, "error", f"{self.kind} failed: {exc}")
-        self.result = result
-        self._queue.put(("done", result))
+        return not self.isRunning()
 
     @Slot()
     def _drain(self) -> None:  # the GUI thread
         while True:
             try:
-                what, value = self._queue.get_nowait()
+                what, value = self._work.queue.get_nowait()
             except queue.Empty:
                 return
             if what == "line":
                 self.output.emit(value)
             else:
                 self._timer.stop()
-                self._thread.join()  # it has put its last item: it ends at once
+                self.wait()  # it has put its last item: it ends at once
+                self.result = cast(JobResult, value)
                 self.done.emit(value)
                 self.finished.emit()
                 # let go of the job only once this slot has returned: dropping the last
@@ -209,24 +231,13 @@ class BuildJob(QObject):
     def _forget(self) -> None:
         _LIVE_JOBS.discard(self)
 
-    def _set_build(self, build) -> None:
-        self._build = build
-
     def cancel(self) -> None:
-        self._cancelled.set()
-        build = self._build
-        if build is not None:
-            build.cancel()  # Build.cancel is safe from any thread
+        self._work.cancel()
 
 
 _LIVE_JOBS: set[BuildJob] = set()
 """Jobs not yet done: a job outlives a closed panel until its thread ends and its result
 has been delivered."""
-
-
-def jobs_running() -> bool:
-    """Whether a Generate or Build job's worker thread may still run Python code."""
-    return bool(_LIVE_JOBS)
 
 
 @atexit.register

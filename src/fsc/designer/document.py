@@ -175,14 +175,12 @@ class Document(QObject):
 
     def _prove_more(self) -> None:
         from fsc.analysis import PENDING
-        from fsc.designer.build_panel import jobs_running
 
-        if self.interacting or jobs_running():
+        if self.interacting:
             # a drag is under way (the scene says so): its steps come first, the proof goes on
             # after it. Not the application's mouse state: a press that never saw its release
-            # would stop the proof for good. Nor while a build job's thread runs: z3's default
-            # context is not thread safe, and that thread's garbage collections may free z3
-            # objects of earlier slices (Z3_dec_ref) while a slice is inside z3 without the GIL
+            # would stop the proof for good. (A Generate or Build job's thread never touches
+            # z3 objects, not even by a garbage collection: see fsc.designer.threads.)
             QTimer.singleShot(self.PROOF_PAUSE_MS, self._prove_more)
             return
         if self._diagnostics is None or not any(d.code == PENDING for d in self._diagnostics):
