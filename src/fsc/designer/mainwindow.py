@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import cast
 
-from PySide6.QtCore import QBuffer, QIODevice, QMimeData, QPointF, QRectF, QSize, Qt, QTimer
+from PySide6.QtCore import QBuffer, QIODevice, QPointF, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import (
     QAction,
     QCloseEvent,
@@ -35,6 +35,7 @@ from PySide6.QtWidgets import (
 )
 
 from fsc.designer import canvas_menu, help_menu, presentation, printing
+from fsc.designer.clipboard import mime_data
 from fsc.designer.design_menu import DESIGN_ACTIONS, DESIGN_MENU, DESIGN_TOOLBAR
 from fsc.designer.disk_stamp import DiskStamp, changed_since
 from fsc.designer.document import CLIPBOARD_MIME, Document, forget_sources
@@ -696,19 +697,18 @@ class MainWindow(QMainWindow):
         if data is None:
             self.show_message("Select states to copy")
             return False
-        mime = QMimeData()
-        mime.setData(CLIPBOARD_MIME, data)
+        formats = {CLIPBOARD_MIME: data}
         parent = self.document.copy_parent(self.document.selected_ids())
         if parent is not None:
-            mime.setData(CLIPBOARD_PARENT_MIME, parent.encode("utf-8"))
+            formats[CLIPBOARD_PARENT_MIME] = parent.encode("utf-8")
         # how wide the copied states are drawn: a paste lands beside them, not over them
         span = QRectF()
         for state_id in self.document.selected_ids():
             if self.scene.has_state(state_id):
                 span = span.united(self.scene.state_rect(state_id))
-        mime.setData(CLIPBOARD_SPAN_MIME, f"{span.width():g}".encode())
-        mime.setText(data.decode("utf-8"))
-        QApplication.clipboard().setMimeData(mime)
+        formats[CLIPBOARD_SPAN_MIME] = f"{span.width():g}".encode()
+        # Qt's own QMimeData: the clipboard deletes it after the interpreter has gone
+        QApplication.clipboard().setMimeData(mime_data(formats, data.decode("utf-8")))
         self._paste_count = 0
         return True
 
