@@ -57,10 +57,10 @@ def watch_building(window, monkeypatch):
     monkeypatch.setattr(progress, "EVENTS_EVERY_S", 0.0)
     real_set_document = window.scene.set_document
 
-    def set_document(document, report=None):
+    def set_document(document, report=None, **kwargs):
         counter.counting = report is not None  # the build of the opened design
         try:
-            real_set_document(document, report)
+            real_set_document(document, report, **kwargs)
         finally:
             counter.counting = False
 
@@ -112,3 +112,37 @@ def test_a_cancelled_open_paints_the_design_the_window_had(window, big_file, mon
     image = window.view.viewport().grab().toImage()
     centre = window.view.mapFromScene(window.scene.state_rect("Mine").center())
     assert image.pixelColor(centre).name() != "#ffffff"  # the state is painted again
+
+
+def test_the_items_are_drawn_at_the_zoom_the_fit_chooses_once(window, big_file, monkeypatch):
+    from PySide6.QtCore import Qt
+
+    scene, view = window.scene, window.view
+    chosen = []
+    real_apply_cache = scene._apply_cache
+
+    def apply_cache():
+        chosen.append(view.zoom())
+        real_apply_cache()
+
+    monkeypatch.setattr(scene, "_apply_cache", apply_cache)
+    assert window.open_file(big_file)
+    zoom = view.zoom()
+    assert zoom < 1.0 and chosen == [zoom]  # the pictures chosen once, at the zoom shown
+    items = [*scene.state_items.values(), *scene.transition_items.values()]
+    for item in items:  # bounds of whole pixels at that zoom (a move blits the pictures)
+        for side in (item.boundingRect().width(), item.boundingRect().height()):
+            assert abs(side * zoom - round(side * zoom)) < 1e-6
+    # the box a fit measures is the same at any zoom: a fit again changes nothing
+    box = scene.items_rect()
+    view.fit()
+    assert view.zoom() == zoom and chosen == [zoom]
+    view.zoom_in()
+    assert scene.items_rect() == box and len(chosen) == 2
+    view.fit()
+    assert view.zoom() == zoom
+    visible = view.mapToScene(view.viewport().rect()).boundingRect()
+    assert visible.contains(box)
+    # the fit's zoom is Qt's own fitInView's
+    view.fitInView(box.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
+    assert abs(view.zoom() - zoom) < 1e-9 * zoom

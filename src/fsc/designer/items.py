@@ -146,6 +146,8 @@ class StateItem(QGraphicsItem):
         self._size = (STATE_MIN_W, TITLE_H)
         self._pixel_zoom = 1.0
         """The zoom the bounds are whole pixels at (the view's, see :func:`whole_pixels`)."""
+        self._extent = QRectF()
+        """What the item draws on, before its rounding to whole pixels (the same at any zoom)."""
         self._bounds = QRectF()
         self._composite = False
         self._collapsed = 0
@@ -224,16 +226,22 @@ class StateItem(QGraphicsItem):
     def boundingRect(self) -> QRectF:
         return self._bounds
 
+    def extent(self) -> QRectF:
+        """Where the item draws in the scene, at any zoom (its bounds are rounded up to whole
+        pixels at the view's zoom): what a fit of the view measures."""
+        return self._extent.translated(self.pos())
+
     def _bound(self) -> None:
         # room for the pen and, on the left, the initial-state marker
-        self._bounds = whole_pixels(self.box().adjusted(-34, -3, 3, 3), self._pixel_zoom)
+        self._extent = self.box().adjusted(-34, -3, 3, 3)
+        self._bounds = whole_pixels(self._extent, self._pixel_zoom)
 
     def set_pixel_zoom(self, zoom: float) -> None:
         """The view's zoom changed: the bounds become whole pixels at the new one."""
         if zoom != self._pixel_zoom:
             self.prepareGeometryChange()
             self._pixel_zoom = zoom
-            self._bound()
+            self._bounds = whole_pixels(self._extent, zoom)
 
     def shape(self) -> QPainterPath:
         path = QPainterPath()
@@ -536,6 +544,7 @@ class TransitionItem(QGraphicsItem):
         self._searches_label = False
         self._home_z = -5.0
         self._targetless = False
+        self._extent = QRectF()
         self._bounds = QRectF()
         self._pixel_zoom = 1.0
         self._shape: QPainterPath | None = None
@@ -680,18 +689,22 @@ class TransitionItem(QGraphicsItem):
             self._base_z = OVER_STATES
             self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
 
+    def extent(self) -> QRectF:
+        """Where the arrow draws in the scene, at any zoom (see :meth:`StateItem.extent`)."""
+        return self._extent.translated(self.pos())
+
     def _bound(self) -> None:
         # (room for a problem badge on the label's corner)
-        self._bounds = whole_pixels(self._path.boundingRect().united(self._label_rect)
-                                    .united(self._arrow.boundingRect()).adjusted(-8, -8, 8, 8),
-                                    self._pixel_zoom)
+        self._extent = self._path.boundingRect().united(self._label_rect).united(
+            self._arrow.boundingRect()).adjusted(-8, -8, 8, 8)
+        self._bounds = whole_pixels(self._extent, self._pixel_zoom)
 
     def set_pixel_zoom(self, zoom: float) -> None:
         """The view's zoom changed: the bounds become whole pixels at the new one."""
         if zoom != self._pixel_zoom:
             self.prepareGeometryChange()
             self._pixel_zoom = zoom
-            self._bound()
+            self._bounds = whole_pixels(self._extent, zoom)
 
     def set_marks(self, marks: tuple) -> None:
         if marks != self.marks:

@@ -426,8 +426,10 @@ class MainWindow(QMainWindow):
         old = self.document
         total = sum(1 for _ in document.machine.all_states())
         try:
+            # fitted before the items' pictures are chosen: chosen once, at the zoom shown
             self.scene.set_document(document, lambda done, of: progress.step(
-                done, of, f"Drawing {total} states of {document.display_name()}…"))
+                done, of, f"Drawing {total} states of {document.display_name()}…"),
+                fit=self.view.fit)
         except BuildCancelled:
             self.scene.set_document(old)
             self.show_message(f"Opening {document.display_name()} cancelled")

@@ -281,6 +281,8 @@ class DiagramScene(QGraphicsScene):
         self._exporting = False
         self._far_out = False
         self._cache_zoom = 1.0
+        self._caches_chosen = 0
+        """How often the items' cached pictures were chosen (:meth:`_apply_cache`)."""
         self.picture_pass = False
         """Set while a drag's picture is drawn: no background, transparent around the items."""
         self._lifted: set[str] = set()
@@ -346,6 +348,7 @@ class DiagramScene(QGraphicsScene):
             self._apply_cache()
 
     def _apply_cache(self) -> None:
+        self._caches_chosen += 1
         cached = QGraphicsItem.CacheMode.DeviceCoordinateCache
         direct = QGraphicsItem.CacheMode.NoCache
         items = list(itertools.chain[QGraphicsItem](self.state_items.values(),
@@ -396,10 +399,13 @@ class DiagramScene(QGraphicsScene):
 
     # ---- the document --------------------------------------------------------------------
 
-    def set_document(self, document: Document, progress: Progress | None = None) -> None:
+    def set_document(self, document: Document, progress: Progress | None = None,
+                     fit: Callable[[], object] | None = None) -> None:
         """Draw ``document``; ``progress(done, total)`` is told while the items are made
         and may cancel (:class:`BuildCancelled`: call set_document again with another
-        document, the scene is half drawn)."""
+        document, the scene is half drawn). ``fit``: called once the items are made, before
+        their cached pictures are chosen (a view fitting itself to the new design: the
+        pictures are chosen once, at the zoom it shows them at)."""
         if self.document is not None:
             self.document.changed.disconnect(self._marks_timer.start)
             self.document.changed.disconnect(self._redraw_far)
@@ -416,7 +422,11 @@ class DiagramScene(QGraphicsScene):
         document.selectionChanged.connect(self._document_selection_changed)
         document.includesChanged.connect(self._includes_changed)
         self.reconcile(progress)
-        self._apply_cache()  # the new items' pictures, as the zoom asks
+        chosen = self._caches_chosen
+        if fit is not None:
+            fit()
+        if self._caches_chosen == chosen:  # (the fit kept the zoom)
+            self._apply_cache()  # the new items' pictures, as the zoom asks
         self._document_selection_changed()
         self._marks_timer.start()
 
@@ -1638,13 +1648,16 @@ class DiagramScene(QGraphicsScene):
     # ---- the picture ---------------------------------------------------------------------
 
     def items_rect(self) -> QRectF:
-        """The bounding box of the diagram (states and transitions), for fit and export."""
+        """The bounding box of the diagram (states, transitions and notes), for fit and
+        export; the same at any zoom (a fit at the zoom it chose finds the same box)."""
         rect = QRectF()
-        for item in itertools.chain[QGraphicsItem](self.state_items.values(),
-                                                   self.transition_items.values(),
-                                                   self.notes.items.values()):
+        for item in itertools.chain[StateItem | TransitionItem](self.state_items.values(),
+                                                                self.transition_items.values()):
             if item.isVisible():
-                rect = rect.united(item.sceneBoundingRect())
+                rect = rect.united(item.extent())
+        for note in self.notes.items.values():
+            if note.isVisible():
+                rect = rect.united(note.sceneBoundingRect())
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:

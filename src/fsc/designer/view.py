@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import cast
 
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QMouseEvent, QPainter, QPixmapCache, QWheelEvent
+from PySide6.QtGui import QMouseEvent, QPainter, QPixmapCache, QTransform, QWheelEvent
 from PySide6.QtWidgets import QGraphicsView
 
 from fsc.designer.items import SIMPLE_BELOW
@@ -70,13 +70,22 @@ class DiagramView(QGraphicsView):
         rect = cast(DiagramScene, self.scene()).items_rect()
         if rect.isEmpty():
             rect = QRectF(-200, -150, 400, 300)
-        self.fitInView(rect.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
-        self._tell_far_out()
         # within the zoom range: never magnified, and never below the smallest zoom (Zoom Out
         # after Fit would otherwise jump up to it, that is zoom in)
-        self.set_zoom(min(1.0, max(MIN_ZOOM, self.zoom())))
+        zoom = min(1.0, max(MIN_ZOOM, self.fit_zoom(rect.adjusted(-40, -40, 40, 40))))
+        if zoom != self.zoom():  # (a fit again to the same design changes nothing)
+            self.setTransform(QTransform.fromScale(zoom, zoom))
+            self._tell_far_out()
         self.centerOn(rect.center())
         self.zoomChanged.emit(self.zoom())
+
+    def fit_zoom(self, rect: QRectF) -> float:
+        """The zoom at which ``rect`` fills the view (as QGraphicsView.fitInView, keeping the
+        aspect ratio: two pixels of margin), computed alike every time for the same rect."""
+        room = self.viewport().rect().adjusted(2, 2, -2, -2)
+        if room.isEmpty() or rect.isEmpty():
+            return self.zoom()
+        return min(room.width() / rect.width(), room.height() / rect.height())
 
     # the middle button drags the canvas (the left one selects and moves states)
     def mousePressEvent(self, event: QMouseEvent) -> None:
