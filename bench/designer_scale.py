@@ -193,9 +193,12 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
         figures["undo auto layout"] = time.perf_counter() - start
         figures["undo auto layout (cpu)"] = time.process_time() - cpu
 
-        # a few states (the most common drag): the five top-level plain states nearest the
+        # a few states (the most common drag): the design fitted to the view again (auto
+        # layout fitted its far larger result), the five top-level plain states nearest the
         # middle of the view whose middle shows (no other state or arrow drawn over it),
         # selected (and shown so), then dragged by the first one's middle
+        view.fit()
+        settle(app, window)
         visible = view.mapToScene(viewport.rect()).boundingRect()
 
         def uncovered(state_id: str) -> bool:

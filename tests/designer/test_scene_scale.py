@@ -8,6 +8,7 @@ from PySide6.QtGui import QColor
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QGraphicsPixmapItem
 
+from fsc.designer.drag_picture import NO_CONTENTS
 from fsc.designer.items import STATE_FILL
 from fsc.designer.scene import MANY_MOVING
 from fsc.io.fsc_format import save_fsc
@@ -202,3 +203,85 @@ def test_far_out_the_scene_draws_the_design_itself_and_follows_every_change(make
     view.set_zoom(1.0)
     assert not any(item.flags() & no_contents for item in scene.state_items.values())
     assert view.cacheMode() == QGraphicsView.CacheModeFlag.CacheNone
+
+
+def test_a_drag_of_a_few_states_over_a_big_design_draws_the_rest_as_one_picture(
+        make_window, tmp_path):
+    """The states that stay still are drawn from one picture during the drag (their items
+    draw nothing, so a step does not repaint the hundreds of boxes the moved ones cross),
+    and look the same; the release makes them items again and the move one edit."""
+    from fsc.designer.scene import STILL_ABOVE
+
+    window = make_window(grid_design(tmp_path, n=2 * STILL_ABOVE))
+    view, scene, doc = window.view, window.scene, window.document
+    view.set_zoom(0.3)
+    view.centerOn(COLUMNS * 80.0, 600.0)
+    doc.select(["S40", "S41"])
+    still = scene.state_rect("S64")
+    still_at = QPointF(still.left() + 14, still.bottom() - 6)
+    assert colour_at(window, still_at.x(), still_at.y()) == STATE_FILL
+    before = scene.state_rect("S40")
+    assert before.height() <= 40  # (a move up by 50 leaves its place)
+    start = before.center()
+    viewport = view.viewport()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    for i in range(1, 6):
+        QTest.mouseMove(viewport, vp(window, start.x(), start.y() - 10 * i))
+    # the still states: items that draw nothing, drawn from the picture where they are
+    assert scene.state_items["S64"].flags() & NO_CONTENTS
+    assert colour_at(window, still_at.x(), still_at.y()) == STATE_FILL
+    assert picture_items(scene) == []  # (no moving picture: the few move as themselves)
+    moved = scene.state_rect("S40")
+    assert not scene.state_items["S40"].flags() & NO_CONTENTS
+    assert scene.state_items["S40"].pos() == moved.topLeft()
+    assert colour_at(window, moved.left() + 14, moved.bottom() - 6) == STATE_FILL
+    # where it was: the canvas (the picture is of what stays still only)
+    assert colour_at(window, before.left() + 14, before.bottom() - 6) != STATE_FILL
+    view.viewport().grab().save(str(tmp_path / "few_over_still.png"))
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, start.x(), start.y() - 50))
+    items = [*scene.state_items.values(), *scene.transition_items.values()]
+    assert not any(item.flags() & NO_CONTENTS for item in items)
+    assert colour_at(window, still_at.x(), still_at.y()) == STATE_FILL
+    assert doc.undo_stack.count() == 1
+    assert doc.machine.state("S40").y == 3 * 90.0 - 50
+
+
+def test_a_few_states_dragged_over_a_container_light_it_up_over_the_still_picture(
+        make_window, tmp_path):
+    from fsc.designer.items import DROP_FILL
+    from fsc.designer.scene import STILL_ABOVE
+
+    n = 2 * STILL_ABOVE
+    states = [State(f"S{i}", (i % COLUMNS) * 160.0, (i // COLUMNS) * 90.0) for i in range(n)]
+    right = COLUMNS * 160.0 + 300.0
+    states.append(State("Apart", right, 0.0))
+    states.append(State("Box", right + 100.0, 500.0, w=400.0, h=300.0,
+                        children=[State("Inner", right + 200.0, 600.0)]))
+    path = tmp_path / "box.fsc"
+    save_fsc(Machine(name="Box", states=states), path)
+    window = make_window(path)
+    view, scene, doc = window.view, window.scene, window.document
+    view.set_zoom(0.2)
+    view.centerOn(1700.0, 600.0)
+    box = scene.state_rect("Box")
+    doc.select(["Apart"])
+    start = scene.state_rect("Apart").center()
+    target = QPointF(box.left() + 80, box.bottom() - 60)
+    viewport = view.viewport()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    for i in range(1, 6):
+        p = start + (target - start) * (i / 5)
+        QTest.mouseMove(viewport, vp(window, p.x(), p.y()))
+    assert scene.state_items["S30"].flags() & NO_CONTENTS  # (the still picture is up)
+    assert scene.state_items["Box"].drop_mark
+    assert not scene.state_items["Box"].flags() & NO_CONTENTS  # drawn as itself: it changed
+    assert not scene.state_items["Inner"].flags() & NO_CONTENTS  # and so what is over it
+    inner = scene.state_rect("Inner")
+    assert colour_at(window, inner.left() + 14, inner.bottom() - 6) == STATE_FILL
+    view.viewport().grab().save(str(tmp_path / "drop_over_still.png"))
+    shown = colour_at(window, box.right() - 20, box.top() + 60)
+    expected = QColor(STATE_FILL)  # the drop fill over the container's own
+    assert shown != colour_at(window, box.right() + 200, box.top() + 60)
+    assert shown.red() >= expected.red() - 40 and DROP_FILL.alpha() > 0
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, target.x(), target.y()))
+    assert "Apart" in [c.id for c in doc.machine.state("Box").children]

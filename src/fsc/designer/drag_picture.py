@@ -14,7 +14,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QPoint, QPointF, QRect, QRectF, Qt
-from PySide6.QtGui import QPixmap, QRegion
+from PySide6.QtGui import QPainter, QPixmap, QRegion
 from PySide6.QtWidgets import (
     QGraphicsItem,
     QGraphicsPixmapItem,
@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from fsc.designer.scene import DiagramScene
 
 BOUNDS = Qt.ItemSelectionMode.IntersectsItemBoundingRect
+NO_CONTENTS = QGraphicsItem.GraphicsItemFlag.ItemHasNoContents
 PICTURE_Z = 1e7
 """Over everything the canvas shows while the states are dragged."""
 
@@ -198,3 +199,72 @@ class DragPicture:
         for item, opacity in self.hidden.items():
             item.setOpacity(opacity)
         self.hidden = {}
+
+
+class StillPicture:
+    """What the view shows behind a drag of a few states, as one picture: the canvas and
+    every item that stays where it is, drawn as the view's background while those items
+    draw nothing (they keep their cached pictures, and take hit tests: the drop target is
+    found as before). Each step then repaints the dragged states and their arrows over one
+    blit, not the hundreds of boxes and arrows of a big design that their moving boxes
+    cross."""
+
+    def __init__(self, scene: DiagramScene, moving: set[QGraphicsItem]) -> None:
+        self.scene = scene
+        view = scene.views()[0]
+        self.view = view
+        viewport = view.viewport()
+        self.seen = view.mapToScene(viewport.rect()).boundingRect()
+        left_out = [i for i in moving if not i.flags() & NO_CONTENTS]
+        for item in left_out:
+            item.setFlag(NO_CONTENTS, True)
+        ratio = viewport.devicePixelRatioF()
+        self.pixmap = QPixmap(viewport.size() * ratio)
+        self.pixmap.setDevicePixelRatio(ratio)
+        try:
+            viewport.render(self.pixmap, QPoint(), QRegion(viewport.rect()),
+                            QWidget.RenderFlag.DrawChildren)
+        finally:
+            for item in left_out:
+                item.setFlag(NO_CONTENTS, False)
+        self.hidden: set[QGraphicsItem] = {
+            i for i in scene.items(self.seen, BOUNDS)
+            if i not in moving and not i.flags() & NO_CONTENTS}
+        for item in self.hidden:
+            item.setFlag(NO_CONTENTS, True)
+
+    @property
+    def current(self) -> bool:
+        """Whether the view still shows what the picture was taken of (it did not scroll
+        or zoom)."""
+        view = self.view
+        return view.mapToScene(view.viewport().rect()).boundingRect() == self.seen
+
+    def draw(self, painter: QPainter) -> bool:
+        """Draw the picture if ``painter`` paints its view (and the view did not move);
+        False: the canvas is to be drawn as usual."""
+        if painter.device() is not self.view.viewport() or not self.current:
+            return False
+        painter.save()
+        painter.resetTransform()
+        painter.drawPixmap(0, 0, self.pixmap)
+        painter.restore()
+        return True
+
+    def release(self, item: QGraphicsItem) -> None:
+        """``item`` changes how it looks during the drag (a drop mark): drawn as itself,
+        with what is drawn over it (a container's children, the arrows among them)."""
+        if item not in self.hidden:
+            return
+        # Qt's stacking order, topmost first: the items before it are drawn over it
+        over = self.scene.items(item.sceneBoundingRect(), BOUNDS)
+        for above in over[:over.index(item) + 1] if item in over else [item]:
+            if above in self.hidden:
+                self.hidden.discard(above)
+                above.setFlag(NO_CONTENTS, False)
+
+    def finish(self) -> None:
+        """Every item draws itself again."""
+        for item in self.hidden:
+            item.setFlag(NO_CONTENTS, False)
+        self.hidden = set()

@@ -45,7 +45,7 @@ from PySide6.QtWidgets import (
 )
 
 from fsc.designer.document import Document
-from fsc.designer.drag_picture import DragPicture
+from fsc.designer.drag_picture import DragPicture, StillPicture
 from fsc.designer.items import (
     COMPOSITE_MARGIN,
     COMPOSITE_MIN,
@@ -74,6 +74,9 @@ EMPTY_HINT = ("An empty design: drag a State from the toolbox here (or click Sta
               "then drag from a state's edge to another state to add a transition")
 MANY_MOVING = 100
 """A drag of more states than this moves them without Qt's item index."""
+STILL_ABOVE = 100
+"""A drag of a few states over a view that shows more states than this draws what stays
+still as one picture (see :class:`StillPicture`)."""
 LABEL_COND_CHARS = 32
 """A condition longer than this is cut on its arrow's label."""
 MARKS_DELAY_MS = 250
@@ -285,6 +288,8 @@ class DiagramScene(QGraphicsScene):
         """How often the items' cached pictures were chosen (:meth:`_apply_cache`)."""
         self.picture_pass = False
         """Set while a drag's picture is drawn: no background, transparent around the items."""
+        self._still: StillPicture | None = None
+        """While a few states are dragged over a big design: what stays still, as a picture."""
         self._lifted: set[str] = set()
         self._label_mode = "id"
         # the problems are marked on the canvas once typing or a drag pauses (the checker
@@ -292,7 +297,7 @@ class DiagramScene(QGraphicsScene):
         self._marks_timer = QTimer(self)
         self._marks_timer.setSingleShot(True)
         self._marks_timer.setInterval(MARKS_DELAY_MS)
-        self._marks_timer.timeout.connect(self.refresh_marks)
+        self._marks_timer.timeout.connect(self._marks_due)
         self._state_grid = RectGrid()
         self._label_grid = RectGrid()
         self._label_spots = RectGrid()
@@ -760,6 +765,7 @@ class DiagramScene(QGraphicsScene):
             self.setSceneRect(grown)
 
     def _model_changed(self, change) -> None:
+        self._drop_still()  # (an edit during a drag: nothing may be drawn from before it)
         if change.structure or change.view & self._states.keys():
             self.reconcile()  # (a colour or a collapse: only the items concerned are redrawn)
             return
@@ -966,6 +972,14 @@ class DiagramScene(QGraphicsScene):
         event.accept()
 
     # ---- problems on the canvas -----------------------------------------------------------
+
+    def _marks_due(self) -> None:
+        if self._gesture is not None:
+            # the mouse is held (a drag): nothing it shows may change under it, and a mark
+            # on a state redraws its picture; the marks follow the release
+            self._marks_timer.start()
+            return
+        self.refresh_marks()
 
     def refresh_marks(self) -> None:
         """Mark each state and transition with the diagnostics about it (an overlap marks
@@ -1352,6 +1366,10 @@ class DiagramScene(QGraphicsScene):
             if len(members) > MANY_MOVING and self.views():
                 g["picture"] = DragPicture(self, members, arrows[0])
                 self._redraw_far()
+            else:
+                self._take_still(members, arrows[0] | arrows[1])
+        elif self._still is not None and not self._still.current:
+            self._drop_still()  # the view scrolled or zoomed under the drag
         for state_id in members:
             self._rects[state_id].translate(step_x, step_y)
         inside, across = g["arrows"]
@@ -1367,7 +1385,30 @@ class DiagramScene(QGraphicsScene):
             self.transition_items[tid].sync(self)
         self._redraw_far()
 
+    def _take_still(self, members: set[str], arrows: set[str]) -> None:
+        """A drag of a few states over a view full of items: the rest is drawn as one
+        picture meanwhile (each step then repaints little more than the dragged states)."""
+        views = self.views()
+        if self._drawn_here or self._exporting or not views or any(
+                v.isVisible() for v in views[1:]):  # (a second view would lose the items)
+            return
+        view = views[0]
+        seen = view.mapToScene(view.viewport().rect()).boundingRect()
+        if len(self._state_grid.meeting(seen)) <= STILL_ABOVE:
+            return  # (counting the states is enough: arrows come with them)
+        moving: set[QGraphicsItem] = {self.state_items[i] for i in members}
+        moving.update(self.transition_items[t] for t in arrows)
+        self._still = StillPicture(self, moving)
+
+    def _drop_still(self) -> None:
+        """Every item is drawn as itself again (the end of the drag, or a change that the
+        picture of what stays still would not show)."""
+        still, self._still = self._still, None
+        if still is not None:
+            still.finish()
+
     def _end_preview(self, g: dict) -> None:
+        self._drop_still()
         self._set_drop_mark(None)
         picture: DragPicture | None = g.pop("picture", None)
         if picture is not None:
@@ -1424,6 +1465,8 @@ class DiagramScene(QGraphicsScene):
         if state_id is not None and state_id in self.state_items:
             item = self.state_items[state_id]
             item.drop_mark = True
+            if self._still is not None:
+                self._still.release(item)  # (its look changes: drawn over the picture)
             item.update()
         self._redraw_far()
 
@@ -1619,6 +1662,7 @@ class DiagramScene(QGraphicsScene):
                  checked: list[tuple[str, bool]] | None = None) -> None:
         """Highlight the active chain, the transition taken and the conditions evaluated
         (an engine step's ``active``, ``transition`` and ``checked``). View state only."""
+        self._drop_still()  # (what stays still during a drag changes how it looks)
         self.clear_run()
         for state_id in active:
             item = self.state_items.get(state_id)
@@ -1637,6 +1681,7 @@ class DiagramScene(QGraphicsScene):
         self._redraw_far()
 
     def clear_run(self) -> None:
+        self._drop_still()
         marked = itertools.chain[StateItem | TransitionItem](self.state_items.values(),
                                                              self.transition_items.values())
         for item in marked:
@@ -1661,6 +1706,8 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
+        if self._still is not None and self._still.draw(painter):
+            return  # what stays still during a drag, as it was drawn when the drag began
         if not self.picture_pass:  # the picture of dragged states: transparent around them
             self._draw_canvas(painter, rect)
         if self._drawn_here:
