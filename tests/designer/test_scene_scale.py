@@ -285,3 +285,27 @@ def test_a_few_states_dragged_over_a_container_light_it_up_over_the_still_pictur
     assert shown.red() >= expected.red() - 40 and DROP_FILL.alpha() > 0
     QTest.mouseRelease(viewport, LEFT, NONE, vp(window, target.x(), target.y()))
     assert "Apart" in [c.id for c in doc.machine.state("Box").children]
+
+
+def test_a_click_on_a_big_selection_gives_back_the_picture_taken_after_the_press(
+        make_window, tmp_path, qtbot):
+    """The picture of a big drag is taken once the press has been handled (before the hand
+    moves); a click without a move selects the state clicked alone, as before, and leaves
+    no picture behind."""
+    window = make_window(grid_design(tmp_path))
+    window.view.set_zoom(0.5)
+    window.view.centerOn(COLUMNS * 80.0, 300.0)
+    scene, doc = window.scene, window.document
+    window.actions["select_all"].trigger()
+    viewport = window.view.viewport()
+    start = scene.state_rect("S16").center()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    qtbot.waitUntil(lambda: len(picture_items(scene)) == 1, timeout=2000)
+    assert scene.state_items["S16"].opacity() == 0.0
+    assert colour_at(window, start.x() - 30, start.y() + 10) == STATE_FILL  # the picture
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    assert picture_items(scene) == []
+    assert all(item.opacity() == 1.0 for item in scene.state_items.values())
+    assert all(item.opacity() == 1.0 for item in scene.transition_items.values())
+    assert doc.selected_ids() == ["S16"]
+    assert doc.undo_stack.count() == 0

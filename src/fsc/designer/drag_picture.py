@@ -33,6 +33,12 @@ PICTURE_Z = 1e7
 """Over everything the canvas shows while the states are dragged."""
 
 
+def _extent(item: QGraphicsItem) -> QRectF:
+    """Where ``item`` draws in the scene (a state or an arrow says so itself)."""
+    extent = getattr(item, "extent", None)
+    return extent() if extent is not None else item.sceneBoundingRect()
+
+
 def _gap(rect: QRectF, seen: QRectF) -> float:
     """How far ``rect`` must move along one axis at least before it meets ``seen``."""
     return max(seen.left() - rect.right(), rect.left() - seen.right(),
@@ -57,45 +63,43 @@ class DragPicture:
         dragged: dict[QGraphicsItem, tuple[str, str]] = {
             states[i]: ("state", i) for i in members}
         dragged.update((arrows[t], ("arrow", t)) for t in inside)
-        # Qt's index answers which items show (the dragged ones outside the view are not
-        # drawn at all); the others shown there are left out of the picture
-        in_view = [i for i in scene.items(self.seen, BOUNDS) if i.parentItem() is None
-                   and i.isVisible() and i.opacity() > 0.0]
-        pictured: list[QGraphicsItem] = []
-        self.live_states: set[str] = set()
-        self.live_arrows: set[str] = set()
-        hidden_while_drawn: list[tuple[QGraphicsItem, float]] = []
-        for item in in_view:
-            if item in dragged:
-                pictured.append(item)
-            else:
-                hidden_while_drawn.append((item, item.opacity()))
+        # where each dragged item draws, from the items' own record (asking Qt's index
+        # called back into Python for every item's bounds); the others shown in the view
+        # are left out of the picture
+        extents = {item: item.extent() for item in dragged}  # type: ignore[attr-defined]
+        hidden_while_drawn = [(i, i.opacity()) for i in scene.items() if i not in dragged
+                              and i.parentItem() is None and i.opacity() > 0.0
+                              and i.isVisible() and _extent(i).intersects(self.seen)]
         for item, _ in hidden_while_drawn:
             item.setOpacity(0.0)
         box = QRectF()
-        for item in pictured:
-            box = box.united(item.sceneBoundingRect())
+        for rect in extents.values():
+            if rect.intersects(self.seen):
+                box = box.united(rect)
         area = view.mapFromScene(box).boundingRect().adjusted(-2, -2, 2, 2) \
-            .intersected(viewport.rect()) if pictured else QRect()
+            .intersected(viewport.rect()) if not box.isEmpty() else QRect()
         try:
             pixmap = self._draw(area) if not area.isEmpty() else None
         finally:
             for item, opacity in hidden_while_drawn:
                 item.setOpacity(opacity)
+        self.live_states: set[str] = set()
+        self.live_arrows: set[str] = set()
         # the dragged items are unseen while the picture moves; those not wholly in it (cut
         # by the view's edge, or outside the view) wait until a step would show a part of
         # them that the picture does not have
         self.hidden: dict[QGraphicsItem, float] = {}
         self.pending: list[tuple[float, str, str, QRectF]] = []
         """(gap, kind, id, box) of the dragged items the picture may lack, nearest first."""
-        in_picture = set(pictured)
+        seen = self.seen
         for item, (kind, element) in dragged.items():
-            if item.isVisible() and item.opacity() > 0.0:
-                self.hidden[item] = item.opacity()
+            opacity = item.opacity()
+            if opacity > 0.0:
+                self.hidden[item] = opacity
                 item.setOpacity(0.0)
-            rect = item.sceneBoundingRect()
-            if item not in in_picture or not self.seen.contains(rect):
-                self.pending.append((_gap(rect, self.seen), kind, element, rect))
+            rect = extents[item]
+            if not seen.contains(rect):
+                self.pending.append((_gap(rect, seen), kind, element, rect))
         self.pending.sort(key=lambda entry: entry[0])
         self._next = 0
         self._near: list[tuple[float, str, str, QRectF]] = []

@@ -306,6 +306,12 @@ class DiagramScene(QGraphicsScene):
         self._unplaced: dict[str, bool] = {}
         """The arrows whose labels wait at their home spot (True) or were shifted with
         their arrow (False: only their spot is to be taken), in the order they were drawn."""
+        # a press on a big selection takes the picture of the drag once the event loop is
+        # free (see _prepare_drag)
+        self._prepare_timer = QTimer(self)
+        self._prepare_timer.setSingleShot(True)
+        self._prepare_timer.setInterval(0)
+        self._prepare_timer.timeout.connect(self._prepare_pressed)
         self._labels_timer = QTimer(self)
         self._labels_timer.setSingleShot(True)
         self._labels_timer.timeout.connect(self._place_some_labels)
@@ -1190,6 +1196,8 @@ class DiagramScene(QGraphicsScene):
                 "kept_selection": dragging_selection,
             }
             self._doc.interacting = True
+            if len(members) > MANY_MOVING:
+                self._prepare_timer.start()
 
     def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
         if self.notes.move(event):
@@ -1240,8 +1248,11 @@ class DiagramScene(QGraphicsScene):
         if g["kind"] == "move":
             if g["moved"]:
                 self._drop(g, pos)
-            elif g.get("kept_selection"):
-                self._doc.select([g["pressed"]])
+            else:
+                if "picture" in g:
+                    self._end_preview(g)  # (taken for a drag that did not come)
+                if g.get("kept_selection"):
+                    self._doc.select([g["pressed"]])
             super().mouseReleaseEvent(event)
         elif g["kind"] == "connect":
             target = self.state_item_at(pos)
@@ -1339,6 +1350,8 @@ class DiagramScene(QGraphicsScene):
         if g is not None and g["kind"] == "move" and g["moved"]:
             self._end_preview(g)
             self._relayout(set(g["origins"]))  # back to where the model has them
+        elif g is not None and "picture" in g:
+            self._end_preview(g)  # (taken for a drag that did not come)
 
     # ---- moving states: a preview while the mouse moves, one edit on release -------------
 
@@ -1347,32 +1360,23 @@ class DiagramScene(QGraphicsScene):
         editing the model: their boxes and items move, the arrows among them move along, the
         arrows to the others are drawn again. The release makes it one edit.
 
-        A drag of many states moves one picture of them instead (taken on the first step,
-        see :class:`DragPicture`): moving each item would re-index it, and every box whose
-        device position moved by a fraction of a pixel is painted again; the items go to the
-        new place on release."""
+        A drag of many states moves one picture of them instead (taken just after the
+        press, see :meth:`_prepare_drag`): moving each item would re-index it, and every box
+        whose device position moved by a fraction of a pixel is painted again; the items go
+        to the new place on release."""
         step_x, step_y = dx - g["shown"][0], dy - g["shown"][1]
         g["shown"] = (dx, dy)
         members: set[str] = g["members"]
-        if g["arrows"] is None:
-            inside: list[str] = []
-            across: list[str] = []
-            for state_id in members:
-                for tid in self._adjacent.get(state_id, ()):
-                    source, transition = self._trans[tid][:2]
-                    ends = {source.id, transition.target} & self._states.keys()
-                    (inside if ends <= members else across).append(tid)
-            arrows = g["arrows"] = (set(inside), set(across))
-            if len(members) > MANY_MOVING and self.views():
-                g["picture"] = DragPicture(self, members, arrows[0])
-                self._redraw_far()
-            else:
-                self._take_still(members, arrows[0] | arrows[1])
+        first = g["arrows"] is None
+        if first:
+            self._prepare_drag(g)
         elif self._still is not None and not self._still.current:
             self._drop_still()  # the view scrolled or zoomed under the drag
+        inside, across = g["arrows"]
+        if first and "picture" not in g:
+            self._take_still(members, inside | across)
         for state_id in members:
             self._rects[state_id].translate(step_x, step_y)
-        inside, across = g["arrows"]
         picture: DragPicture | None = g.get("picture")
         if picture is not None:
             picture.follow(dx, dy, step_x, step_y)
@@ -1384,6 +1388,30 @@ class DiagramScene(QGraphicsScene):
         for tid in across:
             self.transition_items[tid].sync(self)
         self._redraw_far()
+
+    def _prepare_pressed(self) -> None:
+        if self._gesture is not None and self._gesture["kind"] == "move":
+            self._prepare_drag(self._gesture)
+
+    def _prepare_drag(self, g: dict) -> None:
+        """Sort the arrows of the states a press took into those among them and those to
+        the others; for many states, take the picture that moves instead of them. Called
+        when the event loop is free after the press (the hand has not moved them yet), or
+        by the first step if it comes first; a click without a move gives it back."""
+        if g["arrows"] is not None:
+            return  # (the first step came first)
+        members: set[str] = g["members"]
+        inside: list[str] = []
+        across: list[str] = []
+        for state_id in members:
+            for tid in self._adjacent.get(state_id, ()):
+                source, transition = self._trans[tid][:2]
+                ends = {source.id, transition.target} & self._states.keys()
+                (inside if ends <= members else across).append(tid)
+        g["arrows"] = (set(inside), set(across))
+        if len(members) > MANY_MOVING and self.views():
+            g["picture"] = DragPicture(self, members, set(inside))
+            self._redraw_far()
 
     def _take_still(self, members: set[str], arrows: set[str]) -> None:
         """A drag of a few states over a view full of items: the rest is drawn as one
