@@ -71,9 +71,10 @@ def watch_building(window, monkeypatch):
 def test_no_view_paints_a_big_design_before_it_is_drawn_whole(window, big_file, monkeypatch):
     counter, checks = watch_building(window, monkeypatch)
     window.document.add_state(0, 0, state_id="Mine")  # the canvas's marks are due soon
+    collecting = gc.isenabled()
     assert window.open_file(big_file)
     assert counter.paints == 0
-    assert gc.isenabled()  # (paused while the items were made)
+    assert gc.isenabled() == collecting  # (paused while the items were made)
     # nothing checked the design while it was being drawn
     assert (True, window.document.machine) not in checks
     # then the window shows it: the canvas and the overview paint the whole design
@@ -102,9 +103,10 @@ def test_a_cancelled_open_paints_the_design_the_window_had(window, big_file, mon
         QTest.mouseClick(dialog.findChild(QPushButton), LEFT)
 
     QTimer.singleShot(0, press_cancel)
+    collecting = gc.isenabled()
     assert not window.open_file(big_file)
     assert counter.paints == 0
-    assert gc.isenabled()
+    assert gc.isenabled() == collecting
     assert set(window.scene.state_items) == {"Mine"}
     counter.counting = True
     window.view.viewport().repaint()
@@ -146,3 +148,18 @@ def test_the_items_are_drawn_at_the_zoom_the_fit_chooses_once(window, big_file, 
     # the fit's zoom is Qt's own fitInView's
     view.fitInView(box.adjusted(-40, -40, 40, 40), Qt.AspectRatioMode.KeepAspectRatio)
     assert abs(view.zoom() - zoom) < 1e-9 * zoom
+
+
+def test_the_labels_places_are_searched_after_the_first_paint(window, big_file, monkeypatch,
+                                                              qtbot):
+    from fsc.designer.scene import DiagramScene
+
+    # every progress step lets events through, and a search slice would be due at once
+    monkeypatch.setattr(progress, "SHOW_AFTER_S", 0.0)
+    monkeypatch.setattr(progress, "EVENTS_EVERY_S", 0.0)
+    monkeypatch.setattr(DiagramScene, "LABELS_DELAY_MS", 0)
+    assert window.open_file(big_file)
+    scene = window.scene
+    # drawn and painted with every label at its home spot: none was searched for yet
+    assert set(scene._unplaced) == set(scene.transition_items)
+    qtbot.waitUntil(lambda: not scene._unplaced, timeout=20_000)  # the event loop's slices

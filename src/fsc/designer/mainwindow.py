@@ -277,7 +277,9 @@ class MainWindow(QMainWindow):
 
     # ---- the document --------------------------------------------------------------------
 
-    def _attach(self, document: Document) -> None:
+    def _attach(self, document: Document, fitted: bool = False) -> None:
+        """Make ``document`` the window's; ``fitted``: the canvas was fitted to it while it
+        was drawn."""
         old = getattr(self, "_attached", None)
         if old is not None:
             old.modifiedChanged.disconnect(self._update_title)
@@ -308,7 +310,8 @@ class MainWindow(QMainWindow):
             self._problem_timer.start()
         else:
             self._update_problem_count()
-        self.view.fit()
+        if not fitted:
+            self.view.fit()
 
     def _update_title(self, *_) -> None:
         self.setWindowTitle(f"{self.document.display_name()}[*] — {APP_NAME}")
@@ -403,7 +406,7 @@ class MainWindow(QMainWindow):
                 if not self._draw_with_progress(document, progress):
                     return False
                 self.autosaver.discard()
-                self._attach(document)
+                self._attach(document, fitted=True)
         finally:
             for view in views:
                 view.setUpdatesEnabled(True)
@@ -434,7 +437,8 @@ class MainWindow(QMainWindow):
             self.scene.set_document(old)
             self.show_message(f"Opening {document.display_name()} cancelled")
             return False
-        progress.step(1, 1, "Filling the panels…")
+        # (no step after the drawing: its events would run the search for the labels'
+        # places, which is to follow the window's first paint)
         return True
 
     def save(self) -> bool:
