@@ -1,25 +1,30 @@
 """Arrows routed around states after auto layout: what routing costs and how many arrows it
 takes off the states, on random nested designs (``tests.helpers.machines.random_machine``).
 
-    .venv/bin/python bench/arrow_routing.py [--states 1000] [--seed 1]
+    .venv/bin/python bench/arrow_routing.py [--states 1000] [--seed 1] [--against REV]
 
 The design is laid out (``fsc.layout.auto_layout``), drawn in a scene, then every arrow's
 drawn curve is sampled: "crossing" counts the arrows that run through a state other than
 their ends and the containers around them, before and after ``DiagramScene.route_arrows``.
 Figures: wall seconds of one routing pass (processor seconds beside it), no assertion.
+``--against REV`` measures REV's code too (a git worktree, in a subprocess), side by side.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import random
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
 
 
 def crossing(scene) -> int:
@@ -49,11 +54,7 @@ def crossing(scene) -> int:
     return count
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--states", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=1)
-    args = parser.parse_args()
+def measure(states: int, seed: int) -> dict[str, float]:
     from PySide6.QtWidgets import QApplication
 
     from fsc.designer.document import Document
@@ -62,19 +63,58 @@ def main() -> None:
     from helpers.machines import random_machine
 
     app = QApplication.instance() or QApplication([])
-    machine = random_machine(random.Random(args.seed), n_states=args.states)
+    machine = random_machine(random.Random(seed), n_states=states)
     apply_layout(machine, auto_layout(machine))
     scene = DiagramScene(Document(machine))
-    arrows = sum(1 for item in scene.transition_items.values() if item.isVisible())
-    before = crossing(scene)
+    figures = {"arrows drawn": float(sum(1 for item in scene.transition_items.values()
+                                          if item.isVisible())),
+               "arrows through a state, before": float(crossing(scene))}
     wall, cpu = time.perf_counter(), time.process_time()
     routed = scene.route_arrows()
-    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-    after = crossing(scene)
-    print(f"{args.states} states, {arrows} arrows drawn (seed {args.seed})")
-    print(f"route_arrows: {wall:.2f} s wall ({cpu:.2f} s cpu), {routed} arrows routed")
-    print(f"arrows through a state: {before} before, {after} after")
+    figures["route_arrows, wall s"] = time.perf_counter() - wall
+    figures["route_arrows, cpu s"] = time.process_time() - cpu
+    figures["arrows routed"] = float(routed)
+    figures["arrows through a state, after"] = float(crossing(scene))
     app.processEvents()
+    return figures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--states", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.json:
+        print(json.dumps(measure(args.states, args.seed)))
+        return
+    runs = [("now", ROOT / "src")]
+    tmp = None
+    if args.against:
+        tmp = tempfile.mkdtemp(prefix="fsc-bench-")
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", tmp,
+                        args.against], check=True, capture_output=True)
+        runs.insert(0, (args.against[:10], Path(tmp) / "src"))
+    columns: dict[str, dict[str, float]] = {}
+    try:
+        for name, src in runs:
+            env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
+            out = subprocess.run([sys.executable, __file__, "--json", "--states",
+                                  str(args.states), "--seed", str(args.seed)], env=env,
+                                 check=True, capture_output=True, text=True).stdout
+            columns[name] = json.loads(out.strip().splitlines()[-1])
+    finally:
+        if tmp is not None:
+            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", tmp],
+                           capture_output=True)
+    print(f"arrow routing after auto layout: random_machine(seed {args.seed}, "
+          f"{args.states} states); load average {os.getloadavg()[0]:.1f}")
+    print(f"  {'':34}" + "".join(f"{n:>12}" for n in columns))
+    for key in columns["now"]:
+        cells = "".join(f"{columns[n][key]:12.2f}" if key.endswith(" s")
+                        else f"{columns[n][key]:12.0f}" for n in columns)
+        print(f"  {key:34}{cells}")
 
 
 if __name__ == "__main__":

@@ -1,11 +1,12 @@
 """Routes around boxes: a clear line needs no waypoint; a line through boxes gets waypoints
-whose polyline crosses none of them; the smooth curve passes every waypoint."""
+whose polyline crosses none of them, dense rows of boxes included; boxes exempt (an arrow's
+ends and containers) may be crossed; the drawn curve follows the polyline, corners rounded."""
 
 from __future__ import annotations
 
 import random
 
-from fsc.routing import crosses, route, smooth
+from fsc.routing import ROUNDING, Router, crosses, route, smooth
 
 
 def polyline_crosses(points, boxes) -> bool:
@@ -46,10 +47,40 @@ def test_random_boxes_are_avoided_where_a_way_round_exists() -> None:
         points = route(start, end, boxes)
         if not polyline_crosses([start, *points, end], boxes):
             avoided += 1
-    assert avoided >= 190  # a few tight clusters: the detour gives up, never loops
+    assert avoided == 200
 
 
-def test_the_curve_passes_through_the_waypoints() -> None:
-    points = [(0.0, 0.0), (50.0, 40.0), (100.0, 0.0)]
+def test_a_line_through_a_dense_grid_finds_a_clear_way() -> None:
+    # rows of boxes with narrow gaps, no corner of the first box in the way clears the rest
+    boxes = [(x, y, x + 120.0, y + 60.0) for x in range(0, 1200, 150)
+             for y in range(0, 900, 90)]
+    start, end = (575.0, -200.0), (610.0, 1100.0)
+    points = route(start, end, boxes)
+    assert points and not polyline_crosses([start, *points, end], boxes)
+
+
+def test_boxes_named_exempt_and_what_sits_in_them_may_be_crossed() -> None:
+    boxes = {"Outer": (0.0, 0.0, 400.0, 400.0), "Inner": (150.0, 150.0, 250.0, 250.0),
+             "Other": (500.0, 150.0, 600.0, 250.0)}
+    router = Router(boxes, {"Inner": "Outer", "Outer": None, "Other": None})
+    # from the inner box out through its container: nothing in the way
+    assert router.route((200, 200), (450, 200), exempt={"Inner", "Outer"}) == []
+    # the container is in the way (its child is no obstacle of its own), then the other box
+    points = router.route((-100, 200), (700, 200), exempt=set())
+    assert points and not polyline_crosses([(-100, 200), *points, (700, 200)],
+                                           [boxes["Outer"], boxes["Other"]])
+
+
+def test_the_curve_runs_along_the_polyline_and_rounds_its_corners() -> None:
+    points = [(0.0, 0.0), (100.0, 0.0), (100.0, 100.0)]
     pieces = smooth(points)
-    assert [p for _, _, p in pieces] == points[1:]
+    assert pieces[-1][2] == points[-1]
+    # straight along the first piece, then a quarter round the corner, then straight down
+    line, corner, down = pieces
+    assert line == ((0.0, 0.0), (100.0 - ROUNDING, 0.0), (100.0 - ROUNDING, 0.0))
+    assert corner[2] == (100.0, ROUNDING) and down[2] == (100.0, 100.0)
+    # the corner is cut, by a little more than a third of the radius at a right angle
+    mid_x = (line[2][0] + 3 * corner[0][0] + 3 * corner[1][0] + corner[2][0]) / 8
+    mid_y = (line[2][1] + 3 * corner[0][1] + 3 * corner[1][1] + corner[2][1]) / 8
+    cut = ((100 - mid_x) ** 2 + mid_y ** 2) ** 0.5
+    assert ROUNDING / 3 < cut < ROUNDING / 2

@@ -858,18 +858,25 @@ class DiagramScene(QGraphicsScene):
 
     # ---- arrows routed around states ------------------------------------------------------
 
+    ROUTE_BUDGET = 2.0
+    """Processor seconds a routing pass may search for ways round (past them, arrows get
+    the cheap detour only): routing a big design stays quick. The shortest arrows go
+    first: they are the most and the cheapest."""
+
     def route_arrows(self, transition_ids=None) -> int:
         """Route the arrows (all, or the given ones) that would cross a state around the
         states in their way; returns how many were routed. Done on request and after an
         auto layout, never while dragging: a route holds while both its ends stay put."""
-        from fsc.routing import route
+        from fsc.routing import Router
 
         ids = list(self._trans) if transition_ids is None else list(transition_ids)
-        boxes = {i: (r.left(), r.top(), r.right(), r.bottom()) for i, r in self._rects.items()
-                 if i not in self._shown_as}
+        ids.sort(key=self._arrow_span)
+        router = Router({i: (r.left(), r.top(), r.right(), r.bottom())
+                         for i, r in self._rects.items() if i not in self._shown_as},
+                        self._parent, budget=self.ROUTE_BUDGET)
         routed = 0
         for tid in ids:
-            waypoints = self._route_of_arrow(tid, route, boxes)
+            waypoints = self._route_of_arrow(tid, router)
             if waypoints:
                 routed += 1
             elif tid not in self._routes:
@@ -879,9 +886,15 @@ class DiagramScene(QGraphicsScene):
             self.transition_items[tid].sync(self)
         return routed
 
-    def _route_of_arrow(self, tid: str, route, boxes: dict[str, tuple[float, float, float,
-                                                                         float]]
-                        ) -> list[QPointF] | None:
+    def _arrow_span(self, tid: str) -> float:
+        source, transition = self._trans[tid][:2]
+        if transition.target not in self._states:
+            return 0.0
+        a = self._rects[self.shown_id(source.id)].center()
+        b = self._rects[self.shown_id(transition.target or "")].center()
+        return abs(a.x() - b.x()) + abs(a.y() - b.y())
+
+    def _route_of_arrow(self, tid: str, router) -> list[QPointF] | None:
         source, transition, _priority, lane, lanes = self._trans[tid]
         target = transition.target
         if target is None or target not in self._states or self._arrow_hidden(source,
@@ -899,20 +912,15 @@ class DiagramScene(QGraphicsScene):
             while parent is not None:
                 exempt.add(parent)
                 parent = self._parent[parent]
-
-        def near(p, q) -> list[tuple[float, float, float, float]]:
-            return [boxes[i] for i in self._state_grid.along(p, q)
-                    if i not in exempt and i in boxes]
-
         ca, cb = a.center(), b.center()
-        points = route((ca.x(), ca.y()), (cb.x(), cb.y()), near)
-        if not points:
-            return None
         # parallel arrows between one pair keep their distance along the whole way
         offset = (lane - (lanes - 1) / 2) * 20.0
         length = QLineF(ca, cb).length() or 1.0
-        nx, ny = -(cb.y() - ca.y()) / length, (cb.x() - ca.x()) / length
-        waypoints = [QPointF(x + nx * offset, y + ny * offset) for x, y in points]
+        nx, ny = -(cb.y() - ca.y()) / length * offset, (cb.x() - ca.x()) / length * offset
+        points = router.route((ca.x() + nx, ca.y() + ny), (cb.x() + nx, cb.y() + ny), exempt)
+        if not points:
+            return None
+        waypoints = [QPointF(x, y) for x, y in points]
         self._routes[tid] = (QRectF(a), QRectF(b), waypoints)
         return waypoints
 
