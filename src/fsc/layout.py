@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from collections import defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
 from typing import NamedTuple
 
 import igraph
@@ -66,13 +66,18 @@ def state_size(state: State) -> tuple[float, float]:
 
 
 def auto_layout(machine: Machine, progress: Progress | None = None,
-                states: list[State] | None = None) -> dict[str, Box]:
+                states: list[State] | None = None,
+                closed: Mapping[str, Box] | None = None) -> dict[str, Box]:
     """A layered layout of every state: id -> :class:`Box`. The machine is not changed.
 
     ``states``: lay out only these siblings (and what they hold), around where they are now;
-    ``progress`` is told after each level and may cancel (:class:`LayoutCancelled`)."""
+    ``progress`` is told after each level and may cancel (:class:`LayoutCancelled`);
+    ``closed``: collapsed composites, each with the box it is drawn as now. Such a
+    composite is laid out as that box; it and what it holds move with it, as they are
+    (their boxes keep the design's sizes)."""
     boxes: dict[str, Box] = {}
-    levels = [0, 1 + sum(1 for s in (states or machine.states) for t in s.walk()
+    closed = closed or {}
+    levels = [0, 1 + sum(1 for s in (states or machine.states) for t in _open_walk(s, closed)
                          if t.is_composite)]
 
     def step() -> None:
@@ -81,11 +86,11 @@ def auto_layout(machine: Machine, progress: Progress | None = None,
             raise LayoutCancelled("auto layout cancelled")
 
     if states is not None:
-        w, h = _layout_level(states, boxes, step)
+        w, h = _layout_level(states, boxes, step, closed)
         cx = sum(s.x for s in states) / len(states) if states else 0.0
         cy = sum(s.y for s in states) / len(states) if states else 0.0
         return {i: Box(b.x + cx, b.y + cy, b.w, b.h) for i, b in boxes.items()}
-    w, h = _layout_level(machine.states, boxes, step)
+    w, h = _layout_level(machine.states, boxes, step, closed)
     # The level is centred on the origin; move it so the drawing starts at (MARGIN, MARGIN).
     dx, dy = MARGIN + w / 2, MARGIN + h / 2
     return {i: Box(b.x + dx, b.y + dy, b.w, b.h) for i, b in boxes.items()}
@@ -131,8 +136,27 @@ def apply_layout(machine: Machine, layout: dict[str, Box]) -> None:
             state.w, state.h = box.w, box.h
 
 
+def _open_walk(state: State, closed: Mapping[str, Box]) -> Iterator[State]:
+    """The states ``state`` holds (itself first), not looking into collapsed composites."""
+    yield state
+    if state.id not in closed:
+        for child in state.children:
+            yield from _open_walk(child, closed)
+
+
+def _as_they_are(state: State, closed: Box) -> dict[str, Box]:
+    """What a collapsed composite holds, and itself, where they are now relative to the
+    centre of the box it is drawn as."""
+    boxes = {}
+    for s in state.walk():
+        w, h = (s.w, s.h) if s.w is not None and s.h is not None else (
+            _children_extent(s) if s.is_composite else state_size(s))
+        boxes[s.id] = Box(s.x - closed.x, s.y - closed.y, w, h)
+    return boxes
+
+
 def _layout_level(states: list[State], boxes: dict[str, Box],
-                  step: Callable[[], None]) -> tuple[float, float]:
+                  step: Callable[[], None], closed: Mapping[str, Box]) -> tuple[float, float]:
     """Lay out ``states`` (siblings) around (0, 0), recursively; store absolute boxes in
     ``boxes`` relative to the origin, return the bounding size. Callers shift afterwards."""
     if not states:
@@ -140,9 +164,12 @@ def _layout_level(states: list[State], boxes: dict[str, Box],
     sizes: dict[str, tuple[float, float]] = {}
     inner: dict[str, dict[str, Box]] = {}
     for state in states:
-        if state.is_composite:
+        if state.id in closed:
+            sizes[state.id] = (closed[state.id].w, closed[state.id].h)
+            inner[state.id] = _as_they_are(state, closed[state.id])
+        elif state.is_composite:
             child_boxes: dict[str, Box] = {}
-            w, h = _layout_level(state.children, child_boxes, step)
+            w, h = _layout_level(state.children, child_boxes, step, closed)
             inner[state.id] = child_boxes
             sizes[state.id] = (w + 2 * PADDING, h + 2 * PADDING + HEADER)
         else:
@@ -180,7 +207,10 @@ def _layout_level(states: list[State], boxes: dict[str, Box],
         x, y = centres[state.id][0] - cx, centres[state.id][1] - cy
         w, h = sizes[state.id]
         boxes[state.id] = Box(x, y, w, h)
-        if state.is_composite:
+        if state.id in closed:
+            for held_id, box in inner[state.id].items():
+                boxes[held_id] = Box(box.x + x, box.y + y, box.w, box.h)
+        elif state.is_composite:
             # Children were laid out around their own origin: the centre of the area below
             # the composite's title.
             dy = HEADER / 2

@@ -8,7 +8,7 @@ import random
 import pytest
 from tests.helpers.machines import random_machine
 
-from fsc.layout import LayoutCancelled, auto_layout, design_boxes
+from fsc.layout import STATE_HEIGHT, V_GAP, Box, LayoutCancelled, auto_layout, design_boxes
 from fsc.model import Machine, State, Transition
 
 
@@ -70,3 +70,22 @@ def test_progress_is_told_each_level_and_may_cancel():
     assert [d for d, _ in seen] == list(range(1, composites + 2))
     with pytest.raises(LayoutCancelled):
         auto_layout(machine, progress=lambda done, total: done < 3)
+
+
+def test_a_collapsed_composite_is_laid_out_as_its_closed_box() -> None:
+    box = State("Box", 0.0, 0.0, w=500.0, h=400.0, collapsed=True,
+                children=[State("In1", -100.0, 20.0), State("In2", 120.0, 110.0)])
+    first, last = State("First", 900.0, -600.0), State("Last", -900.0, 700.0)
+    first.transitions.append(Transition("T1", "In1"))
+    box.children[1].transitions.append(Transition("T2", "Last"))
+    machine = Machine(name="Closed", states=[first, box, last])
+    closed = auto_layout(machine, closed={"Box": Box(0.0, 0.0, 130.0, 53.0)})
+    opened = auto_layout(machine)
+    # the layers are as close as a closed box 53 high allows (open, it takes far more)
+    assert closed["Last"].y - closed["First"].y == STATE_HEIGHT + 2 * V_GAP + 53.0
+    assert opened["Last"].y - opened["First"].y > closed["Last"].y - closed["First"].y + 200
+    # what it holds moved with it, as it is; the container keeps its open size
+    moved = closed["Box"]
+    assert (moved.w, moved.h) == (500.0, 400.0)
+    assert (closed["In1"].x - moved.x, closed["In1"].y - moved.y) == (-100.0, 20.0)
+    assert (closed["In2"].x - moved.x, closed["In2"].y - moved.y) == (120.0, 110.0)

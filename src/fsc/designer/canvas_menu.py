@@ -170,7 +170,7 @@ def _run(window: MainWindow, slot) -> None:
 def _lay_out(window: MainWindow, ids: list[str]) -> None:
     from fsc.designer.auto_layout import lay_out
 
-    if lay_out(window.document, window, ids, message=window.show_message):
+    if lay_out(window.document, window, ids, message=window.show_message, scene=window.scene):
         presentation.route_after_layout(window)
 
 

@@ -172,7 +172,7 @@ def auto_layout(window: MainWindow) -> bool:
     from fsc.designer import presentation
     from fsc.designer.auto_layout import lay_out
 
-    moved = lay_out(window.document, window, message=window.show_message)
+    moved = lay_out(window.document, window, message=window.show_message, scene=window.scene)
     if moved:
         presentation.route_after_layout(window)  # arrows go around the states
     if moved and not window.document.selected_ids():
