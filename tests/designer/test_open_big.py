@@ -163,3 +163,35 @@ def test_the_labels_places_are_searched_after_the_first_paint(window, big_file, 
     # drawn and painted with every label at its home spot: none was searched for yet
     assert set(scene._unplaced) == set(scene.transition_items)
     qtbot.waitUntil(lambda: not scene._unplaced, timeout=20_000)  # the event loop's slices
+
+
+def test_the_object_browser_of_a_big_design_has_every_row_read_only_with_its_tooltip(
+        window, big_file, qtbot):
+    from fsc.designer.object_browser import ID_ROLE, KIND_ROLE
+
+    assert window.open_file(big_file)
+    browser = window.panels["object_browser"]
+    model = browser.model
+    qtbot.waitUntil(lambda: model.rowCount() == 1, timeout=20_000)  # filled after the paint
+    machine = window.document.machine
+    rows: dict[str, int] = {}
+
+    def visit(item) -> None:
+        for row in range(item.rowCount()):
+            element, detail = item.child(row, 0), item.child(row, 1)
+            for cell in (element, detail):
+                assert not cell.isEditable() and cell.isSelectable() and cell.isEnabled()
+                assert cell.toolTip()
+            rows[element.data(KIND_ROLE)] = rows.get(element.data(KIND_ROLE), 0) + 1
+            visit(element)
+
+    visit(model.invisibleRootItem())
+    states = list(machine.all_states())
+    assert rows == {"machine": 1, "state": len(states),
+                    "transition": sum(len(s.transitions) for s in states),
+                    "action": sum(len(s.actions) for s in states)}
+    top = model.item(0, 0)
+    assert top.data(KIND_ROLE) == "machine" and top.child(0, 0).data(ID_ROLE) == \
+        machine.states[0].id
+    assert browser.view.isExpanded(browser.proxy.mapFromSource(top.child(0, 0).index())) or \
+        not top.child(0, 0).hasChildren()

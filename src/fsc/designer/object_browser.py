@@ -36,6 +36,15 @@ ID_ROLE = Qt.ItemDataRole.UserRole + 1
 """The element a row selects: a state or transition id ("" for the machine)."""
 KIND_ROLE = Qt.ItemDataRole.UserRole + 2
 """``"machine"``, ``"state"``, ``"action"`` or ``"transition"``."""
+TOOLTIP_ROLE = Qt.ItemDataRole.ToolTipRole
+_READ_ONLY: list[Qt.ItemFlag] = []
+
+
+def _read_only_flags() -> Qt.ItemFlag:
+    """A row's flags: an item's own, but not editable."""
+    if not _READ_ONLY:
+        _READ_ONLY.append(QStandardItem().flags() & ~Qt.ItemFlag.ItemIsEditable)
+    return _READ_ONLY[0]
 
 
 def _outline(machine) -> tuple:
@@ -148,11 +157,16 @@ class ObjectBrowser(QWidget):
         try:
             self.model.removeRows(0, self.model.rowCount())
             self._items = {}
-            root = self._row(self.model.invisibleRootItem(), machine.name or "(unnamed machine)",
-                             "machine", "", "", "machine")
+            # the rows are made under a machine row outside the model, which then takes the
+            # whole tree at once: one insertion for the filter and the view to follow, not one
+            # a row (10,000 states: 35,000 rows, 2 s)
+            top = QStandardItem()
+            root = self._row(top, machine.name or "(unnamed machine)", "machine", "", "",
+                             "machine")
             initial = machine.initial_state
             for state in machine.states:
                 self._add_state(root, state, state is initial)
+            self.model.invisibleRootItem().appendRow(top.takeRow(0))
             self._apply_expansion()
             self._fit_columns()
         finally:
@@ -176,14 +190,16 @@ class ObjectBrowser(QWidget):
 
     def _row(self, parent: QStandardItem, text: str, details: str, element: str,
              tooltip: str, kind: str) -> QStandardItem:
+        # (setData and setFlags: half the time of setToolTip and setEditable, 35,000 rows)
+        flags = _read_only_flags()
         item = QStandardItem(text)
         item.setData(element, ID_ROLE)
         item.setData(kind, KIND_ROLE)
-        item.setToolTip(tooltip or text)
-        item.setEditable(False)
+        item.setData(tooltip or text, TOOLTIP_ROLE)
+        item.setFlags(flags)
         detail = QStandardItem(details)
-        detail.setEditable(False)
-        detail.setToolTip(tooltip or details)
+        detail.setFlags(flags)
+        detail.setData(tooltip or details, TOOLTIP_ROLE)
         parent.appendRow([item, detail])
         if kind in ("machine", "state", "transition"):
             self._items[element] = item
