@@ -8,6 +8,7 @@ concerned; items never hold the truth and never edit the model themselves.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import TYPE_CHECKING
 
@@ -499,15 +500,31 @@ def text_on(fill: QColor) -> QColor:
     return TEXT if fill.lightnessF() > 0.45 or fill.alphaF() < 0.5 else QColor("white")
 
 
+@functools.lru_cache(maxsize=1 << 16)
+def title_width(text: str) -> float:
+    """The width of ``text`` in a state's title font (measured once per text: a re-layout
+    of a big design measured every state's text again)."""
+    return QFontMetricsF(TITLE_FONT).horizontalAdvance(text)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def small_width(text: str) -> float:
+    """The width of ``text`` in the font of actions and arrow labels (measured once)."""
+    return QFontMetricsF(SMALL_FONT).horizontalAdvance(text)
+
+
+@functools.cache
+def small_height() -> float:
+    return QFontMetricsF(SMALL_FONT).height()
+
+
 def state_size(state, metrics: QFontMetricsF | None = None) -> tuple[float, float]:
     """Size of an atomic state's box: wide enough for its id and actions."""
-    title = metrics or QFontMetricsF(TITLE_FONT)
-    small = QFontMetricsF(SMALL_FONT)
     if state.is_include:
         return INCLUDE_SIZE  # the sub-design in miniature (its own file says what is in it)
     lines = _action_lines([action_text(a) for a in state.actions])
-    width = max([title.horizontalAdvance(state.id) + 28]
-                + [small.horizontalAdvance(line) + 24 for line in lines] + [STATE_MIN_W])
+    title = metrics.horizontalAdvance(state.id) if metrics else title_width(state.id)
+    width = max([title + 28] + [small_width(line) + 24 for line in lines] + [STATE_MIN_W])
     height = TITLE_H + 8 + ACTION_H * len(lines) if lines else TITLE_H + 14
     return snap(width + GRID / 2), height
 
@@ -550,6 +567,8 @@ class TransitionItem(QGraphicsItem):
         self._shape: QPainterPath | None = None
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
+        self._shapes: dict[tuple, ArrowShape] = {}
+        """The arrow's last two shapes by the boxes of its ends (see :meth:`sync`)."""
         self._wavy: QPainterPath | None = None
         """The arrow's curve as a wavy line (an error on it), made on first paint."""
         self.signature: tuple | None = None
@@ -588,56 +607,33 @@ class TransitionItem(QGraphicsItem):
         self._targetless = transition.target is None or dangling
         a = scene.state_rect(source_id)
         target = None if self._targetless else scene.shown_id(transition.target or "")
-        start: QPointF | None
-        end: QPointF | None
-        ctrl: QPointF | None
-        if self._targetless or target is None:  # (a None target is targetless)
-            start, end, ctrl = _stub(a, lane)
-        elif target == source_id:
-            start, end, ctrl = None, None, None
-        else:
-            b = scene.state_rect(target)
-            start, end, ctrl = _edge(a, b, lane, lanes, source_id < target)
-        path = QPainterPath()
-        self._line = None
+        b = scene.state_rect(target) if target is not None else None
         waypoints = (scene.route_of(self.element_id, a, b)
-                     if start is not None and not self._targetless and target != source_id
+                     if b is not None and target != source_id
                      and not (a.contains(b) or b.contains(a)) else None)
-        if start is None:
-            path, end, tangent_from, label_at = _loop(a, lane)
-        elif waypoints:
-            # routed around the states in its way: a smooth curve through the waypoints,
-            # leaving and meeting the boxes towards the nearest one
-            start, end = _clip(a, waypoints[0]), _clip(b, waypoints[-1])
-            path.moveTo(start)
-            pieces = smooth([(p.x(), p.y()) for p in (start, *waypoints, end)])
-            for c1, c2, p in pieces:
-                path.cubicTo(QPointF(*c1), QPointF(*c2), QPointF(*p))
-            tangent_from = QPointF(*pieces[-1][1])
-            if QLineF(tangent_from, end).length() < 1.0:
-                tangent_from = waypoints[-1]
-            label_at = path.pointAtPercent(0.5)
+        if waypoints and b is not None:
+            shape = self._routed(a, b, waypoints)  # (routes are few: drawn afresh)
         else:
-            assert end is not None and ctrl is not None  # _stub and _edge give all three
-            path.moveTo(start)
-            straight = QLineF(start, end)
-            if QLineF(straight.center(), ctrl).length() < 0.5:
-                path.lineTo(end)
-                self._line = straight
-            else:
-                path.quadTo(ctrl, end)
-            tangent_from = ctrl
-            label_at = start * 0.25 + ctrl * 0.5 + end * 0.25
+            # an undo or a redo puts the ends back where they were: the arrow drawn for those
+            # boxes is kept (the last two), not computed again
+            key = (a.getRect(), None if b is None else b.getRect(), target == source_id,
+                   lane, lanes, source_id < (target or ""))
+            kept = self._shapes.pop(key, None)
+            shape = kept if kept is not None else _arrow_shape(
+                a, b, target == source_id, lane, lanes, source_id < (target or ""))
+            self._shapes[key] = shape
+            if len(self._shapes) > 2:
+                del self._shapes[next(iter(self._shapes))]
+        path, self._line, label_at, arrow, loop = shape
         self._path = path
         self._wavy = None
-        self._arrow = _arrow_head(tangent_from, end) if not self._targetless else QPolygonF()
-        metrics = QFontMetricsF(SMALL_FONT)
-        w = metrics.horizontalAdvance(self._label) + 8
-        h = metrics.height() + 2
+        self._arrow = arrow if not self._targetless else QPolygonF()
+        w = small_width(self._label) + 8
+        h = small_height() + 2
         self._label_rect = QRectF(label_at.x() - w / 2, label_at.y() - h / 2, w, h)
         self._label_home = QRectF(self._label_rect)
         scene.set_label_home(self.element_id, self._label_rect)
-        self._searches_label = start is not None
+        self._searches_label = not loop
         if not scene.label_later(self.element_id):  # (a loop's spot too: it is in the order)
             self._find_label_place(scene)
             scene.set_label_spot(self.element_id, self._label_rect)
@@ -652,6 +648,21 @@ class TransitionItem(QGraphicsItem):
                         else ""))
         self.setToolTip(self._tip + marks_text(self.marks))
         self.update()
+
+    @staticmethod
+    def _routed(a: QRectF, b: QRectF, waypoints: list[QPointF]) -> ArrowShape:
+        """The arrow routed around the states in its way: a smooth curve through the
+        waypoints, leaving and meeting the boxes towards the nearest one."""
+        start, end = _clip(a, waypoints[0]), _clip(b, waypoints[-1])
+        path = QPainterPath()
+        path.moveTo(start)
+        pieces = smooth([(p.x(), p.y()) for p in (start, *waypoints, end)])
+        for c1, c2, p in pieces:
+            path.cubicTo(QPointF(*c1), QPointF(*c2), QPointF(*p))
+        tangent_from = QPointF(*pieces[-1][1])
+        if QLineF(tangent_from, end).length() < 1.0:
+            tangent_from = waypoints[-1]
+        return path, None, path.pointAtPercent(0.5), _arrow_head(tangent_from, end), False
 
     def place_label(self, scene: DiagramScene) -> None:
         """Put the label where no state or other label is in its way (a big batch of arrows
@@ -730,7 +741,7 @@ class TransitionItem(QGraphicsItem):
     def shift(self, dx: float, dy: float) -> None:
         """Move the whole arrow by (dx, dy): both its ends moved by that much (the drawing
         is not redone; ``sync`` draws it afresh at the origin)."""
-        self.setPos(self.pos() + QPointF(dx, dy))
+        self.moveBy(dx, dy)
 
     def boundingRect(self) -> QRectF:
         return self._bounds
@@ -813,6 +824,31 @@ class TransitionItem(QGraphicsItem):
 
 
 # ---- transition geometry -----------------------------------------------------------------
+
+
+ArrowShape = tuple[QPainterPath, QLineF | None, QPointF, QPolygonF, bool]
+"""(path, its line when straight, the label's home, the arrowhead, whether it is a loop)."""
+
+
+def _arrow_shape(a: QRectF, b: QRectF | None, loop: bool, lane: int, lanes: int,
+                 forward: bool) -> ArrowShape:
+    """The arrow from box ``a`` to box ``b`` (None: a stub without a target; ``loop``: a
+    transition to its own state) in lane ``lane`` of ``lanes``."""
+    if loop:
+        path, end, tangent_from, label_at = _loop(a, lane)
+        return path, None, label_at, _arrow_head(tangent_from, end), True
+    start, end, ctrl = _stub(a, lane) if b is None else _edge(a, b, lane, lanes, forward)
+    path = QPainterPath()
+    path.moveTo(start)
+    straight = QLineF(start, end)
+    line = None
+    if QLineF(straight.center(), ctrl).length() < 0.5:
+        path.lineTo(end)
+        line = straight
+    else:
+        path.quadTo(ctrl, end)
+    label_at = start * 0.25 + ctrl * 0.5 + end * 0.25
+    return path, line, label_at, _arrow_head(ctrl, end), False
 
 
 def _clip(rect: QRectF, towards: QPointF) -> QPointF:

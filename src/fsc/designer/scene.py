@@ -129,17 +129,25 @@ class RectGrid:
         return self._cells_of(self._bounds(rect))
 
     def put(self, key: str, rect: QRectF) -> None:
+        # (the loops written out: a re-layout of a big design puts thousands of rectangles)
         self._rects[key] = QRectF(rect)
-        bounds = self._bounds(rect)
+        c = self.CELL
+        x1, y1, x2, y2 = rect.getCoords()
+        bounds = (int(x1 // c), int(y1 // c), int(x2 // c), int(y2 // c))
         old = self._spans.get(key)
         if old == bounds:
             return  # still in the same cells (most moves): only the rectangle changed
+        cells = self._cells
         if old is not None:
-            for cell in self._cells_of(old):
-                self._cells[cell].discard(key)
+            left, top, right, bottom = old
+            for gx in range(left, right + 1):
+                for gy in range(top, bottom + 1):
+                    cells[gx, gy].discard(key)
         self._spans[key] = bounds
-        for cell in self._cells_of(bounds):
-            self._cells[cell].add(key)
+        left, top, right, bottom = bounds
+        for gx in range(left, right + 1):
+            for gy in range(top, bottom + 1):
+                cells[gx, gy].add(key)
 
     def discard(self, key: str) -> None:
         self._rects.pop(key, None)
@@ -836,23 +844,27 @@ class DiagramScene(QGraphicsScene):
                        shift: dict[str, tuple[float, float] | None]) -> None:
         for tid in nearby - edges:
             self.transition_items[tid].sync(self)
+        still = (0.0, 0.0)
+        states, trans, items = self._states, self._trans, self.transition_items
         for tid in edges:
-            arrow = self.transition_items[tid]
-            source, transition = self._trans[tid][:2]
-            ends = {source.id} if transition.target not in self._states else {
-                source.id, transition.target}
-            steps = {shift.get(i, (0.0, 0.0)) for i in ends}
-            step = steps.pop() if len(steps) == 1 else None
-            if step == (0.0, 0.0):
+            arrow = items[tid]
+            source, transition = trans[tid][:2]
+            step = shift.get(source.id, still)
+            target = transition.target
+            if target in states and target != source.id and shift.get(target, still) != step:
+                step = None
+            if step == still:
                 continue  # its ends are where they were drawn (a drag's preview put them)
             if step is not None:
                 arrow.shift(*step)
-                self._shift_route(tid, *step)
-                self._label_grid.put(tid, arrow.label_rect())
+                if tid in self._routes:
+                    self._shift_route(tid, *step)
+                label = arrow.label_rect()
+                self._label_grid.put(tid, label)
                 if self._labels_later and tid not in self._unplaced:
                     self._unplaced[tid] = False  # its spot is taken in the drawing order
                 elif tid not in self._unplaced:
-                    self._label_spots.put(tid, arrow.label_rect())
+                    self._label_spots.put(tid, label)
             else:
                 arrow.sync(self)  # an end moved alone, or was resized
 
