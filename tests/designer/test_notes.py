@@ -114,3 +114,89 @@ def test_presses_in_the_open_editor_are_the_editors_and_one_outside_keeps_the_te
     assert note.text.startswith("first") and note.text != "first"
     doc.undo_stack.undo()
     assert note.text == "first"
+
+
+def state_and_note(window):
+    doc = window.document
+    doc.add_state(0, 0, state_id="Search")
+    note_id = doc.add_note(0, 140, "Remember the kickoff\nwhistle")
+    doc.undo_stack.clear()
+    return doc, note_id
+
+
+def select_both(window, note_id) -> None:
+    """A click on the state, a Ctrl+click on the note."""
+    from helpers.designer_ui import click, state_centre
+
+    click(window, *state_centre(window, "Search"))
+    click(window, *note_centre(window, note_id), CTRL)
+
+
+def test_notes_are_copied_cut_and_pasted_with_the_selection(window, tmp_path):
+    doc, note_id = state_and_note(window)
+    select_both(window, note_id)
+    assert set(doc.selected_ids()) == {"Search", note_id}
+    viewport = window.view.viewport()
+    QTest.keyClick(viewport, Qt.Key.Key_C, CTRL)
+    QTest.keyClick(viewport, Qt.Key.Key_V, CTRL)
+    assert doc.undo_stack.count() == 1  # the state and the note: one paste
+    pasted = doc.selected_ids()
+    (copy,) = [n for n in doc.machine.notes if n.id in pasted]
+    assert copy.id != note_id and copy.text == "Remember the kickoff\nwhistle"
+    state = doc.machine.state(next(i for i in pasted if i != copy.id))
+    # beside the originals, by one step for both
+    original = doc.machine.note(note_id)
+    assert (copy.x - original.x, copy.y - original.y) == (state.x - 0.0, state.y - 0.0)
+    assert copy.x > original.x and copy.id in window.scene.notes.items
+    assert window.scene.notes.items[copy.id].isSelected()
+    window.grab().save(str(tmp_path / "pasted_note.png"))
+    doc.undo_stack.undo()
+    assert [n.id for n in doc.machine.notes] == [note_id]
+    assert copy.id not in window.scene.notes.items
+    # cut takes both away; a paste puts them back where they were, one undo step
+    select_both(window, note_id)
+    QTest.keyClick(viewport, Qt.Key.Key_X, CTRL)
+    assert doc.machine.notes == [] and doc.machine.find_state("Search") is None
+    QTest.keyClick(viewport, Qt.Key.Key_V, CTRL)
+    (back,) = doc.machine.notes
+    assert (back.x, back.y, back.text) == (0.0, 140.0, "Remember the kickoff\nwhistle")
+    assert doc.machine.find_state("Search") is not None
+    steps = doc.undo_stack.count()
+    doc.undo_stack.undo()
+    assert doc.machine.notes == [] and doc.undo_stack.count() == steps
+    # a note alone is copied too
+    doc.undo_stack.undo()  # the cut
+    click_note = note_centre(window, note_id)
+    QTest.mouseClick(viewport, LEFT, NONE, vp(window, *click_note))
+    assert doc.selected_ids() == [note_id]
+    assert window.copy() and len(window.paste()) == 1 and len(doc.machine.notes) == 2
+
+
+def test_notes_are_listed_in_the_object_browser_and_found_by_find(window, tmp_path):
+    doc, note_id = state_and_note(window)
+    browser = window.docks["object_browser"].widget()
+    row = browser._items[note_id]
+    assert row.text() == note_id
+    assert row.index().siblingAtColumn(1).data() == "note: Remember the kickoff whistle"
+    # the filter finds it by its text; a click on its row selects it on the canvas
+    QTest.keyClicks(browser.filter_edit, "kickoff")
+    index = browser.proxy.mapFromSource(row.index())
+    assert index.isValid()
+    rect = browser.view.visualRect(index)
+    QTest.mouseClick(browser.view.viewport(), LEFT, NONE, rect.center())
+    assert doc.selected_ids() == [note_id]
+    assert window.scene.notes.items[note_id].isSelected()
+    window.grab().save(str(tmp_path / "note_in_browser.png"))
+    browser.filter_edit.clear()
+    # the row follows the note's text, and goes with the note
+    doc.set_note_text(note_id, "Kick off to the left")
+    assert browser._items[note_id].index().siblingAtColumn(1).data() == \
+        "note: Kick off to the left"
+    # Find: the note's text matches, Enter selects it and brings it into view
+    doc.select([])
+    window.find_edit.setFocus()
+    QTest.keyClicks(window.find_edit, "to the left")
+    QTest.keyClick(window.find_edit, Qt.Key.Key_Return)
+    assert doc.selected_ids() == [note_id]
+    doc.remove_elements([note_id])
+    assert note_id not in browser._items

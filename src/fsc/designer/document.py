@@ -468,14 +468,15 @@ class Document(QObject):
     # ---- clipboard -----------------------------------------------------------------------
 
     def copy_fragment(self, ids: list[str]) -> bytes | None:
-        """The selected states (with subtrees, actions, and the transitions among them) as an
-        .fsc document, for the clipboard; None when no state is among ``ids``."""
+        """The selected states (with subtrees, actions, and the transitions among them) and
+        notes as an .fsc document, for the clipboard; None when neither is among ``ids``."""
         from fsc.io.fsc_format import write_fsc
 
         states = [i for i in ids if self.kind_of(i) == "state"]
         top = [i for i in states
                if not any(a.id in states for a in self.machine.ancestors(i)[:-1])]
-        if not top:
+        notes = [copy.deepcopy(self.machine.note(i)) for i in ids if self.kind_of(i) == "note"]
+        if not top and not notes:
             return None
         copies = [copy.deepcopy(self.machine.state(i)) for i in top]
         kept = {s.id for c in copies for s in c.walk()}
@@ -483,7 +484,7 @@ class Document(QObject):
             for s in c.walk():
                 # a transition to a state left behind would dangle in another design
                 s.transitions = [t for t in s.transitions if t.target is None or t.target in kept]
-        return write_fsc(Machine(name="fragment", states=copies))
+        return write_fsc(Machine(name="fragment", states=copies, notes=notes))
 
     def copy_parent(self, ids: list[str]) -> str | None:
         """The state holding all the states of a copy (None: top level, or no one parent),
@@ -496,13 +497,13 @@ class Document(QObject):
 
     def paste_fragment(self, data: bytes, offset: tuple[float, float] = (20.0, 20.0),
                        parent_id: str | None = None) -> list[str]:
-        """Paste copied states with fresh unique ids, shifted by ``offset``, at top level or
-        inside ``parent_id`` (when that state still exists); one undo step.
-        Returns the ids of the pasted top-level states."""
+        """Paste copied states and notes with fresh unique ids, shifted by ``offset``, the
+        states at top level or inside ``parent_id`` (when that state still exists); one undo
+        step. Returns the ids of the pasted top-level states and notes."""
         from fsc.io.fsc_format import read_fsc_bytes
 
         fragment = read_fsc_bytes(data).machine
-        if not fragment.states:
+        if not fragment.states and not fragment.notes:
             return []
         forget_sources(fragment)  # lines of the clipboard's text mean nothing in this file
         if parent_id is not None and self.kind_of(parent_id) != "state":
@@ -525,11 +526,18 @@ class Document(QObject):
                 taken.add(t.id)
                 if t.target is not None:
                     t.target = renames.get(t.target)
+        for note in fragment.notes:
+            note.id = self.machine.unique_id(_stem(note.id), taken)
+            taken.add(note.id)
+            note.x += offset[0]
+            note.y += offset[1]
         macro = cmd.StepMacroCommand(self, "Paste")
         for s in fragment.states:
             macro.add(cmd.AddStateCommand(self, s, parent_id))
+        for note in fragment.notes:
+            macro.add(cmd.AddNoteCommand(self, note))
         self._push(macro)
-        return [s.id for s in fragment.states]
+        return [s.id for s in fragment.states] + [note.id for note in fragment.notes]
 
 
 def forget_sources(machine: Machine) -> None:
@@ -538,6 +546,8 @@ def forget_sources(machine: Machine) -> None:
     machine.source = None
     for constant in machine.constants:
         constant.source = None
+    for note in machine.notes:
+        note.source = None
     for s in machine.all_states():
         s.source = None
         elements: tuple[Action | Transition, ...] = (*s.actions, *s.transitions)

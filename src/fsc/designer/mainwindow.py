@@ -229,7 +229,7 @@ class MainWindow(QMainWindow):
         bar.addSeparator()
         self.find_edit = QLineEdit()
         self.find_edit.setObjectName("findEdit")
-        self.find_edit.setPlaceholderText("Find state or transition")
+        self.find_edit.setPlaceholderText("Find state, transition or note")
         self.find_edit.setClearButtonEnabled(True)
         self.find_edit.setMaximumWidth(240)
         self.find_edit.returnPressed.connect(lambda: self.find(self.find_edit.text()))
@@ -701,7 +701,7 @@ class MainWindow(QMainWindow):
     def copy(self) -> bool:
         data = self.document.copy_fragment(self.document.selected_ids())
         if data is None:
-            self.show_message("Select states to copy")
+            self.show_message("Select states or notes to copy")
             return False
         formats = {CLIPBOARD_MIME: data}
         parent = self.document.copy_parent(self.document.selected_ids())
@@ -709,9 +709,11 @@ class MainWindow(QMainWindow):
             formats[CLIPBOARD_PARENT_MIME] = parent.encode("utf-8")
         # how wide the copied states are drawn: a paste lands beside them, not over them
         span = QRectF()
-        for state_id in self.document.selected_ids():
-            if self.scene.has_state(state_id):
-                span = span.united(self.scene.state_rect(state_id))
+        for element_id in self.document.selected_ids():
+            if self.scene.has_state(element_id):
+                span = span.united(self.scene.state_rect(element_id))
+            elif element_id in self.scene.notes.items:
+                span = span.united(self.scene.notes.items[element_id].sceneBoundingRect())
         formats[CLIPBOARD_SPAN_MIME] = f"{span.width():g}".encode()
         # Qt's own QMimeData: the clipboard deletes it after the interpreter has gone
         QApplication.clipboard().setMimeData(mime_data(formats, data.decode("utf-8")))
@@ -755,15 +757,19 @@ class MainWindow(QMainWindow):
 
     # Find (the designer's API) hides the static QWidget.find(window id), unused here
     def find(self, text: str) -> str | None:  # type: ignore[override]
-        """Select the next state or transition whose id contains ``text``; returns its id."""
+        """Select the next state or transition whose id contains ``text``, or note whose id
+        or text does; returns its id."""
         needle = text.strip().lower()
         if not needle:
             return None
-        ids = [s.id for s in self.document.machine.all_states()]
-        ids += [t.id for _, t in self.document.machine.all_transitions()]
+        machine = self.document.machine
+        ids = [s.id for s in machine.all_states()]
+        ids += [t.id for _, t in machine.all_transitions()]
         matches = [i for i in ids if needle in i.lower()]
+        matches += [n.id for n in machine.notes
+                    if needle in n.id.lower() or needle in n.text.lower()]
         if not matches:
-            self.show_message(f"No state or transition matches {text!r}")
+            self.show_message(f"No state, transition or note matches {text!r}")
             return None
         current = self.document.selected_ids()
         start = matches.index(current[0]) + 1 if current and current[0] in matches else 0
@@ -777,7 +783,8 @@ class MainWindow(QMainWindow):
             return
         self.document.select([element_id])
         item = (self.scene.state_items.get(element_id)
-                or self.scene.transition_items.get(element_id))
+                or self.scene.transition_items.get(element_id)
+                or self.scene.notes.items.get(element_id))
         if item is not None:
             self.view.ensureVisible(item.sceneBoundingRect(), 40, 40)
 

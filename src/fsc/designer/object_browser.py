@@ -1,7 +1,8 @@
 """The object browser: the machine as a tree, with a filter, in step with the selection.
 
 The tree shows the machine, its states (composite states holding their children), and under
-each state its actions (in order) and its outgoing transitions (in priority order). The filter
+each state its actions (in order) and its outgoing transitions (in priority order); then the
+notes on the canvas. The filter
 keeps the rows whose name or details match, with their ancestors. Selecting rows selects their
 elements through ``Document.select`` (an action row selects its state); when the document's
 selection changes (the scene, the problems panel...), the tree follows.
@@ -33,9 +34,9 @@ if TYPE_CHECKING:
     from fsc.designer.document import Document
 
 ID_ROLE = Qt.ItemDataRole.UserRole + 1
-"""The element a row selects: a state or transition id ("" for the machine)."""
+"""The element a row selects: a state, transition or note id ("" for the machine)."""
 KIND_ROLE = Qt.ItemDataRole.UserRole + 2
-"""``"machine"``, ``"state"``, ``"action"`` or ``"transition"``."""
+"""``"machine"``, ``"state"``, ``"action"``, ``"transition"`` or ``"note"``."""
 TOOLTIP_ROLE = Qt.ItemDataRole.ToolTipRole
 _READ_ONLY: list[Qt.ItemFlag] = []
 
@@ -55,7 +56,18 @@ def _outline(machine) -> tuple:
                 tuple((t.id, t.target, t.cond, t.lang) for t in s.transitions),
                 tuple(state(c) for c in s.children))
 
-    return (machine.name, machine.initial, tuple(state(s) for s in machine.states))
+    return (machine.name, machine.initial, tuple(state(s) for s in machine.states),
+            _notes_outline(machine))
+
+
+def _notes_outline(machine) -> tuple:
+    return tuple((note.id, note.text) for note in machine.notes)
+
+
+def note_summary(text: str, limit: int = 40) -> str:
+    """A note's text on one line, cut at ``limit`` characters."""
+    line = " ".join(text.split())
+    return line if len(line) <= limit else line[:limit - 1] + "\u2026"
 
 
 class ObjectBrowser(QWidget):
@@ -80,7 +92,7 @@ class ObjectBrowser(QWidget):
         self._fill_timer.timeout.connect(self.refresh)
 
         self.filter_edit = QLineEdit()
-        self.filter_edit.setPlaceholderText("Filter states, transitions, actions")
+        self.filter_edit.setPlaceholderText("Filter states, transitions, actions, notes")
         self.filter_edit.setClearButtonEnabled(True)
         self.model = QStandardItemModel(0, 2, self)
         self.model.setHorizontalHeaderLabels(["Element", "Details"])
@@ -133,6 +145,9 @@ class ObjectBrowser(QWidget):
     def _model_changed(self, change) -> None:
         if change.structure or change.content or change.renamed:
             self.refresh()  # a move or resize changes nothing the tree shows
+        elif change.view and self.document is not None and self._outline is not None \
+                and _notes_outline(self.document.machine) != self._outline[0][-1]:
+            self.refresh()  # a note added, deleted or written
 
     def refresh(self) -> None:
         """Rebuild the tree if what it shows changed, then show the document's selection."""
@@ -166,6 +181,7 @@ class ObjectBrowser(QWidget):
             initial = machine.initial_state
             for state in machine.states:
                 self._add_state(root, state, state is initial)
+            self._add_notes(root, machine.notes)
             self.model.invisibleRootItem().appendRow(top.takeRow(0))
             self._apply_expansion()
             self._fit_columns()
@@ -233,6 +249,13 @@ class ObjectBrowser(QWidget):
         child_initial = state.initial_child
         for child in state.children:
             self._add_state(item, child, child is child_initial)
+
+    def _add_notes(self, parent: QStandardItem, notes) -> None:
+        """A row per note, after the states (a note is on the canvas, not in a state)."""
+        for note in notes:
+            self._items[note.id] = self._row(parent, note.id,
+                                             f"note: {note_summary(note.text) or '(empty)'}",
+                                             note.id, note.text or "(an empty note)", "note")
 
     def _expansion_changed(self, index, expanded: bool) -> None:
         """Remember what the user collapsed, to keep it so across rebuilds."""
