@@ -132,8 +132,8 @@ class RectGrid:
         # (the loops written out: a re-layout of a big design puts thousands of rectangles)
         self._rects[key] = QRectF(rect)
         c = self.CELL
-        x1, y1, x2, y2 = rect.getCoords()
-        bounds = (int(x1 // c), int(y1 // c), int(x2 // c), int(y2 // c))
+        bounds = (int(rect.left() // c), int(rect.top() // c), int(rect.right() // c),
+                  int(rect.bottom() // c))
         old = self._spans.get(key)
         if old == bounds:
             return  # still in the same cells (most moves): only the rectangle changed
