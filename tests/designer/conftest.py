@@ -19,6 +19,7 @@ from PySide6.QtWidgets import QMessageBox
 
 from fsc.designer.document import Document
 from fsc.designer.mainwindow import MainWindow
+from fsc.designer.threads import gui_thread_collects
 from helpers.panels import striker as striker_machine
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -26,14 +27,21 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 @pytest.fixture(autouse=True)
-def _collect_garbage_between_tests():
-    """The garbage a test leaves (tests make Documents and commands in reference cycles) is
+def _collect_garbage_in_the_gui_thread(request):
+    """No garbage collection starts outside the GUI thread during a designer test, and the
+    garbage a test leaves (tests drop Documents and commands in reference cycles) is
     collected at its end, in the GUI thread. The designer's own threads never collect
     (fsc.designer.threads), but the test runner's are not the designer's: pytest-xdist's
-    receiver thread allocates as messages come and may start a collection, which would
-    destroy those Qt objects outside the GUI thread (a crash)."""
-    yield
-    gc.collect()
+    receiver thread allocates as messages come and started a few collections in each run
+    of these tests, which destroy such Qt objects outside the GUI thread (a crash).
+    A test module that watches the collector itself says ``AUTOMATIC_COLLECTION = True``."""
+    if getattr(request.module, "AUTOMATIC_COLLECTION", False):
+        yield
+        gc.collect()
+        return
+    with gui_thread_collects():
+        yield
+        gc.collect()
 
 
 @pytest.fixture

@@ -2,11 +2,17 @@
 designer: while a Generate/Build job or a follower of an attached controller runs, no
 garbage collection runs in any other thread; the GUI thread collects meanwhile, and automatic
 collection is back once the last worker has ended. (Collected by a worker, a Document's file
-watcher was deleted off the GUI thread and the window's event loop crashed on it.)"""
+watcher was deleted off the GUI thread and the window's event loop crashed on it.)
+
+The other designer tests run in a :func:`gui_thread_collects` block (conftest); these watch
+the collector as the designer leaves it."""
 
 from __future__ import annotations
 
 import gc
+import os
+import subprocess
+import sys
 import threading
 
 from PySide6.QtCore import QObject
@@ -14,6 +20,9 @@ from PySide6.QtCore import QObject
 from fsc.designer import build_panel, threads
 from fsc.designer.document import Document
 from helpers.panels import striker as striker_machine
+
+AUTOMATIC_COLLECTION = True
+"""No gui_thread_collects block around these tests (see conftest)."""
 
 
 class Finalised:
@@ -36,8 +45,8 @@ def garbage_cycle_with_qt_objects() -> None:
 
 def no_workers(qtbot) -> None:
     """Wait for threads of earlier tests (followers end on their own, a moment after a
-    detach) and for automatic collection to be back."""
-    qtbot.waitUntil(lambda: not threads.workers_running() and gc.isenabled(), timeout=5_000)
+    detach)."""
+    qtbot.waitUntil(lambda: not threads.workers_running(), timeout=5_000)
 
 
 def allocate(n: int, kept: list) -> None:  # what a worker does: each list a tracked object
@@ -53,8 +62,8 @@ def test_a_collection_due_in_a_worker_thread_runs_in_the_gui_thread(qtbot):
     worker = threads.start_thread(allocate, 100 * gc.get_threshold()[0], kept, name="allocator")
     worker.join()  # the GUI thread allocates nothing meanwhile: any collection was the worker's
     assert Finalised.threads == []  # it allocated a hundred thresholds' worth: none ran there
-    assert not gc.isenabled()
-    no_workers(qtbot)
+    assert not gc.isenabled() and threads.collecting_in_gui_thread_only()
+    qtbot.waitUntil(lambda: len(Finalised.threads) == 3, timeout=5_000)
     assert Finalised.threads == ["MainThread"] * 3  # the GUI thread's timer collected them
 
 
@@ -90,11 +99,11 @@ def test_a_document_in_garbage_outlives_a_generate_job_in_the_gui_thread(qtbot, 
         qtbot.waitUntil(lambda: panel.result is not None and not threads.workers_running(),
                         timeout=60_000)
         assert not job.isRunning() and panel.result.ok, panel.output.toPlainText()
+        qtbot.waitUntil(lambda: Finalised.threads != [], timeout=5_000)
     finally:
         gc.callbacks.remove(record)
     assert started_in and set(started_in) == {"MainThread"}
     assert Finalised.threads == ["MainThread"]
-    no_workers(qtbot)
 
 
 def test_a_follower_thread_keeps_collection_in_the_gui_thread_until_it_ends(qtbot, striker):
@@ -102,6 +111,31 @@ def test_a_follower_thread_keeps_collection_in_the_gui_thread_until_it_ends(qtbo
     panel = striker.panels["run"]
     # nobody listens there: the follower keeps reconnecting until detached
     (controller,) = panel.attach(["127.0.0.1:9"], retry=0.05, silence=0.5)
-    assert controller.following and not gc.isenabled()
+    assert controller.following and threads.workers_running() and not gc.isenabled()
     panel.detach("127.0.0.1:9")
     no_workers(qtbot)
+
+
+AUTOMATIC_AGAIN = r"""
+import gc, time
+from PySide6.QtCore import QCoreApplication
+from fsc.designer import threads
+
+app = QCoreApplication([])
+assert gc.isenabled()
+worker = threads.start_thread(time.sleep, 0.2, name="sleeper")
+print("while it runs:", gc.isenabled(), flush=True)
+deadline = time.monotonic() + 10
+while (threads.workers_running() or threads.collecting_in_gui_thread_only()) \
+        and time.monotonic() < deadline:
+    app.processEvents()
+    time.sleep(0.005)
+print("after it ended:", gc.isenabled(), not worker.is_alive(), flush=True)
+"""
+
+
+def test_automatic_collection_is_back_once_the_last_worker_has_ended():
+    proc = subprocess.run([sys.executable, "-c", AUTOMATIC_AGAIN], capture_output=True,
+                          text=True, timeout=60, env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines() == ["while it runs: False", "after it ended: True True"]

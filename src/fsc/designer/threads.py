@@ -21,7 +21,8 @@ from __future__ import annotations
 import gc
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 import shiboken6
 from PySide6.QtCore import QCoreApplication, QObject, QTimer
@@ -35,30 +36,44 @@ cannot be seen from Python, and one over a big design costs a tenth of a second.
 
 
 class _GuiCollector(QObject):
-    """Collects garbage in the GUI thread while threads of :func:`start_thread` run."""
+    """Collects garbage in the GUI thread while threads of :func:`start_thread` run (or a
+    :func:`gui_thread_collects` block lasts)."""
 
     def __init__(self, parent: QObject | None) -> None:
         super().__init__(parent)
         self.threads: list[threading.Thread] = []
+        self.blocks = 0
         self.was_enabled = False
         self.last_full = 0.0
         self.timer = QTimer(self)
         self.timer.setInterval(COLLECT_MS)
         self.timer.timeout.connect(self.tick)
 
-    def hold(self, thread: threading.Thread) -> None:
-        if not self.threads:
+    @property
+    def holding(self) -> bool:
+        return bool(self.threads) or self.blocks > 0
+
+    def hold(self, thread: threading.Thread | None = None) -> None:
+        if not self.holding:
             self.was_enabled = gc.isenabled()
             gc.disable()
             self.timer.start()
-        self.threads.append(thread)
+        if thread is None:
+            self.blocks += 1
+        else:
+            self.threads.append(thread)
+
+    def release(self) -> None:  # the end of a gui_thread_collects block
+        self.blocks -= 1
+        self.tick()
 
     def tick(self) -> None:
         now = time.monotonic()
         if collect_due(full=now - self.last_full >= FULL_EVERY_S) == 2:
             self.last_full = now
+        # a thread that is not alive runs no Python any more (is_alive: to its very end)
         self.threads = [t for t in self.threads if t.is_alive()]
-        if not self.threads:  # none of them runs Python any more (is_alive: to its very end)
+        if not self.holding:
             self.timer.stop()
             if self.was_enabled:
                 gc.enable()
@@ -100,3 +115,21 @@ def start_thread(target: Callable[..., object], *args: object, name: str) -> thr
 def workers_running() -> bool:
     """Whether a thread of :func:`start_thread` may still run Python code."""
     return _collector is not None and any(t.is_alive() for t in _collector.threads)
+
+
+def collecting_in_gui_thread_only() -> bool:
+    """Whether automatic collection is off, the GUI thread collecting instead."""
+    return _collector is not None and shiboken6.isValid(_collector) and _collector.holding
+
+
+@contextmanager
+def gui_thread_collects() -> Iterator[None]:
+    """No garbage collection starts in another thread during the block (in the GUI thread):
+    for a host whose own threads run Python beside the designer's window, as a test
+    runner's do."""
+    collector = _gui_collector()
+    collector.hold()
+    try:
+        yield
+    finally:
+        collector.release()
