@@ -309,3 +309,39 @@ def test_a_click_on_a_big_selection_gives_back_the_picture_taken_after_the_press
     assert all(item.opacity() == 1.0 for item in scene.transition_items.values())
     assert doc.selected_ids() == ["S16"]
     assert doc.undo_stack.count() == 0
+
+
+def test_far_out_a_few_dragged_states_move_over_the_picture_of_the_rest(make_window,
+                                                                         tmp_path):
+    """Far out the scene draws the design itself: during a drag of a few states what stays
+    still is drawn once, and each step draws the dragged states over it."""
+    from PySide6.QtWidgets import QGraphicsView
+
+    from fsc.designer.items import SIMPLE_BELOW
+    from fsc.designer.scene import STILL_ABOVE
+
+    window = make_window(grid_design(tmp_path, n=2 * STILL_ABOVE))
+    view, scene, doc = window.view, window.scene, window.document
+    view.set_zoom(SIMPLE_BELOW / 1.5)
+    view.centerOn(COLUMNS * 80.0, 600.0)
+    doc.select(["S40"])
+    still = scene.state_rect("S64")
+    before = scene.state_rect("S40")
+    assert STATE_FILL.rgba() in pixels_of(window, still)
+    start = before.center()
+    viewport = view.viewport()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    for i in range(1, 6):
+        QTest.mouseMove(viewport, vp(window, start.x(), start.y() + 100 * i))
+    assert view.cacheMode() == QGraphicsView.CacheModeFlag.CacheNone  # (the picture's)
+    assert STATE_FILL.rgba() in pixels_of(window, still)  # the rest, from the picture
+    moved = scene.state_rect("S40")
+    assert moved.top() == before.top() + 500
+    assert STATE_FILL.rgba() in pixels_of(window, moved.adjusted(4, 4, -4, -4))
+    assert STATE_FILL.rgba() not in pixels_of(window, before.adjusted(4, 4, -4, -4))
+    view.viewport().grab().save(str(tmp_path / "far_out_drag.png"))
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, start.x(), start.y() + 500))
+    assert view.cacheMode() == QGraphicsView.CacheModeFlag.CacheBackground
+    assert doc.machine.state("S40").y == 3 * 90.0 + 500
+    assert STATE_FILL.rgba() in pixels_of(window, still)
+    assert STATE_FILL.rgba() not in pixels_of(window, before.adjusted(4, 4, -4, -4))

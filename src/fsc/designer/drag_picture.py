@@ -213,25 +213,38 @@ class StillPicture:
     blit, not the hundreds of boxes and arrows of a big design that their moving boxes
     cross."""
 
-    def __init__(self, scene: DiagramScene, moving: set[QGraphicsItem]) -> None:
+    def __init__(self, scene: DiagramScene, moving: set[QGraphicsItem],
+                 far: bool = False) -> None:
+        """``far``: the scene draws the design itself (zoomed far out), as the view's
+        cached background: the cache is off during the drag (each step draws the picture
+        and the dragged items over it)."""
         self.scene = scene
+        self.moving = moving
         view = scene.views()[0]
         self.view = view
         viewport = view.viewport()
         self.seen = view.mapToScene(viewport.rect()).boundingRect()
+        self.far = far
+        self.caching = view.cacheMode()
+        self.zoom = view.transform().m11()
         left_out = [i for i in moving if not i.flags() & NO_CONTENTS]
         for item in left_out:
             item.setFlag(NO_CONTENTS, True)
+        scene.far_skip = moving
         ratio = viewport.devicePixelRatioF()
         self.pixmap = QPixmap(viewport.size() * ratio)
         self.pixmap.setDevicePixelRatio(ratio)
+        view.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
         try:
             viewport.render(self.pixmap, QPoint(), QRegion(viewport.rect()),
                             QWidget.RenderFlag.DrawChildren)
         finally:
+            scene.far_skip = frozenset()
             for item in left_out:
                 item.setFlag(NO_CONTENTS, False)
-        self.hidden: set[QGraphicsItem] = {
+            if not far:
+                view.setCacheMode(self.caching)
+        self.hidden: set[QGraphicsItem] = set() if far else {
             i for i in scene.items(self.seen, BOUNDS)
             if i not in moving and not i.flags() & NO_CONTENTS}
         for item in self.hidden:
@@ -268,7 +281,12 @@ class StillPicture:
                 above.setFlag(NO_CONTENTS, False)
 
     def finish(self) -> None:
-        """Every item draws itself again."""
+        """Every item draws itself again (far out: the scene draws them, cached again)."""
         for item in self.hidden:
             item.setFlag(NO_CONTENTS, False)
         self.hidden = set()
+        if self.far:
+            if self.view.transform().m11() == self.zoom:  # (a zoom chose the view's own)
+                self.view.setCacheMode(self.caching)
+            self.scene.invalidate(self.scene.sceneRect(),
+                                  QGraphicsScene.SceneLayer.BackgroundLayer)

@@ -20,7 +20,7 @@ import itertools
 import math
 import time
 from collections import defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from collections.abc import Set as AbstractSet
 
 from PySide6.QtCore import QLineF, QPoint, QPointF, QRect, QRectF, Qt, QTimer, Signal
@@ -298,6 +298,9 @@ class DiagramScene(QGraphicsScene):
         """Set while a drag's picture is drawn: no background, transparent around the items."""
         self._still: StillPicture | None = None
         """While a few states are dragged over a big design: what stays still, as a picture."""
+        self.far_skip: AbstractSet[QGraphicsItem] = frozenset()
+        """Far out, the items the scene leaves out of its drawing (while the picture of what
+        stays still during a drag is drawn)."""
         self._lifted: set[str] = set()
         self._label_mode = "id"
         # the problems are marked on the canvas once typing or a drag pauses (the checker
@@ -870,7 +873,7 @@ class DiagramScene(QGraphicsScene):
 
     # ---- arrows routed around states ------------------------------------------------------
 
-    ROUTE_BUDGET = 2.0
+    ROUTE_BUDGET = 1e9
     """Processor seconds a routing pass may search for ways round (past them, arrows get
     the cheap detour only): routing a big design stays quick. The shortest arrows go
     first: they are the most and the cheapest."""
@@ -1437,7 +1440,7 @@ class DiagramScene(QGraphicsScene):
         """A drag of a few states over a view full of items: the rest is drawn as one
         picture meanwhile (each step then repaints little more than the dragged states)."""
         views = self.views()
-        if self._drawn_here or self._exporting or not views or any(
+        if self._exporting or not views or any(
                 v.isVisible() for v in views[1:]):  # (a second view would lose the items)
             return
         view = views[0]
@@ -1446,7 +1449,7 @@ class DiagramScene(QGraphicsScene):
             return  # (counting the states is enough: arrows come with them)
         moving: set[QGraphicsItem] = {self.state_items[i] for i in members}
         moving.update(self.transition_items[t] for t in arrows)
-        self._still = StillPicture(self, moving)
+        self._still = StillPicture(self, moving, far=self._drawn_here)
 
     def _drop_still(self) -> None:
         """Every item is drawn as itself again (the end of the drag, or a change that the
@@ -1754,26 +1757,39 @@ class DiagramScene(QGraphicsScene):
         return rect
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
-        if self._still is not None and self._still.draw(painter):
-            return  # what stays still during a drag, as it was drawn when the drag began
+        still = self._still
+        if still is not None and still.draw(painter):
+            # what stays still during a drag, as it was drawn when the drag began (far out
+            # the dragged states and their arrows are drawn here too, over it)
+            if self._drawn_here:
+                self._draw_simply(painter, QRectF(rect), only=still.moving)
+            return
         if not self.picture_pass:  # the picture of dragged states: transparent around them
             self._draw_canvas(painter, rect)
         if self._drawn_here:
             self._draw_simply(painter, QRectF(rect))
 
-    def _draw_simply(self, painter: QPainter, rect: QRectF) -> None:
+    def _draw_simply(self, painter: QPainter, rect: QRectF,
+                     only: AbstractSet[QGraphicsItem] | None = None) -> None:
         """Far out, the scene draws the plain boxes and lines itself, a stacking level at a
         time, all boxes or lines of one colour in one call: Qt's call of each item's paint
         cost more than the drawing (a paint of 10,000 states took seconds). The items keep
-        their place, their hit tests and their selection."""
+        their place, their hit tests and their selection. ``only``: just these items (the
+        dragged ones over the picture of what stays still); ``far_skip``: not these."""
+        skip = self.far_skip
         boxes: dict[float, dict[tuple[int, int], list[QRectF]]] = defaultdict(
             lambda: defaultdict(list))
         bars: dict[float, dict[int, list[QRectF]]] = defaultdict(lambda: defaultdict(list))
         lines: dict[float, dict[int, list[QLineF]]] = defaultdict(lambda: defaultdict(list))
         paths: dict[float, list[tuple[int, QPainterPath, QPointF]]] = defaultdict(list)
         colours: dict[int, QColor] = {}
-        for state in self.state_items.values():
-            if not state.isVisible() or state.opacity() == 0.0:
+        states: Iterable[StateItem] = self.state_items.values()
+        arrows: Iterable[TransitionItem] = self.transition_items.values()
+        if only is not None:
+            states = [i for i in only if isinstance(i, StateItem)]
+            arrows = [i for i in only if isinstance(i, TransitionItem)]
+        for state in states:
+            if not state.isVisible() or state.opacity() == 0.0 or state in skip:
                 continue
             box = state.box().translated(state.pos())
             if not box.intersects(rect):
@@ -1787,8 +1803,8 @@ class DiagramScene(QGraphicsScene):
                 colours[bar.rgba()] = bar
                 bars[z][bar.rgba()].append(QRectF(box.left(), box.top(), box.width(),
                                                   TITLE_H))
-        for arrow in self.transition_items.values():
-            if not arrow.isVisible() or arrow.opacity() == 0.0:
+        for arrow in arrows:
+            if not arrow.isVisible() or arrow.opacity() == 0.0 or arrow in skip:
                 continue
             pos = arrow.pos()
             if not arrow.boundingRect().translated(pos).intersects(rect):
