@@ -873,7 +873,7 @@ class DiagramScene(QGraphicsScene):
 
     # ---- arrows routed around states ------------------------------------------------------
 
-    ROUTE_BUDGET = 1e9
+    ROUTE_BUDGET = 2.0
     """Processor seconds a routing pass may search for ways round (past them, arrows get
     the cheap detour only): routing a big design stays quick. The shortest arrows go
     first: they are the most and the cheapest."""
