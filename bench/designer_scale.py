@@ -23,7 +23,8 @@ span, what a machine busy with other work does not inflate):
 - auto layout (the window's Auto Layout action, with the repaint) and its undo;
 - a drag of a few states: five top-level states in the middle of the view, 8 steps (the median
   and the worst; the release usually lands on another state and is refused);
-- huge: a design of ``--huge`` states opened in the window (0: skipped).
+- huge: a design of ``--huge`` states opened in the window, to its first paint, then with
+  what is due by then (the canvas's problem marks, the panels' fill) (0: skipped).
 
 ``--against REV`` runs the same script on a git worktree of REV (in a subprocess with that
 tree's ``src`` first on the path) and prints both columns with the ratio.
@@ -219,11 +220,14 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
             big = Path(tmp) / "huge.fsc"
             save_fsc(random_machine(random.Random(seed), n_states=huge), big)
             window = new_window()
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.process_time()
             window.open_file(big)
             window.repaint()
-            app.processEvents()
+            figures[f"open {huge}, painted"] = time.perf_counter() - start
+            figures[f"open {huge}, painted (cpu)"] = time.process_time() - cpu
+            app.processEvents()  # what is due by then: the marks, the panels' fill
             figures[f"open {huge}"] = time.perf_counter() - start
+            figures[f"open {huge} (cpu)"] = time.process_time() - cpu
             window.view.fit()
             start = time.perf_counter()
             window.view.viewport().repaint()
