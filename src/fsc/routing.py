@@ -1,14 +1,14 @@
 """Arrows routed around boxes: waypoints that take a line from one point to another past
 the boxes in its way (Qt-free; the designer draws the polyline with rounded corners).
 
-First a cheap detour is tried: past the corner of the first box in the way, each half
-again. When that still meets a box, the route is a short way through a visibility graph:
-its nodes are the corners of the boxes in a corridor along the line, each box grown by a
-margin, and two nodes are joined when the segment between them keeps a clearance from
-every box. A* (weighted a little towards the goal) walks that graph lazily, trying from
-each node only its nearest neighbours, all at once with numpy; the way found is then
-pulled straight. Boxes inside a box the route must avoid are not looked at, and a budget
-of processor time bounds the searches of a whole pass.
+A route is a short way through a visibility graph: its nodes are the corners of the boxes
+in a corridor along the line, each box grown by a margin, and two nodes are joined when
+the segment between them keeps a clearance from every box. A* (weighted towards the goal)
+walks that graph lazily, trying from each node only its nearest neighbours, all at once
+with numpy; the way found is then pulled straight. Boxes inside a box the route must avoid
+are not looked at. A budget of processor time bounds the searches of a whole pass; past it
+(or when no way is found) a line gets a cheap detour: past the corner of the first box in
+its way, each half again, which may leave boxes in the way.
 """
 
 from __future__ import annotations
@@ -29,13 +29,11 @@ MARGIN = 16.0
 CLEARANCE = 10.0
 """How far a route's straight pieces keep from every box (less than the margin, so a piece
 between two corners of one box is clear of it; more than a smooth curve bulges out)."""
-GREED = 1.5
+GREED = 2.5
 """How much more than its length the rest of the way weighs in A*: above 1 finds a way
 after far fewer steps; pulling it straight afterwards takes back most of the extra length."""
-TOUCH = 3.0
-"""How close a detour's pieces may pass a box."""
 DETOURS = 6
-"""How deep the cheap detour (tried before the search) goes."""
+"""How deep the cheap detour (when there is no time left to search) goes."""
 DETOUR_REACH = 400.0
 """How far from the line the detour looks at boxes."""
 MERGES = 3
@@ -173,27 +171,20 @@ class Router:
         in_way = _crossing(a, b[None, :], boxes)[0] if len(boxes) else np.zeros(0, bool)
         if not in_way.any():
             return []
-        # most lines need a detour past a corner or two: found cheaply, kept when clear
-        detour = self._detour(a, b, self._near(a, b, boxes, DETOUR_REACH)[0], DETOURS)
-        if detour and self._clear(np.array([start, *detour, end]), boxes + _grown(TOUCH)):
-            return detour
-        # the corridor first looked at is wide enough to pass the boxes in the way
-        length = float(np.hypot(*(b - a))) or 1.0
-        across = np.array([a[1] - b[1], b[0] - a[0]]) / length
-        centres, half = (boxes[in_way, :2] + boxes[in_way, 2:]) / 2, (
-            boxes[in_way, 2:] - boxes[in_way, :2]) / 2
-        need = float(np.max(np.abs((centres - a) @ across) + half @ np.abs(across)))
-        if self._deadline is not None and time.process_time() > self._deadline:
-            return detour  # the time for searches is used up
-        for grow in sorted({max(grow, need + 2 * self._margin) for grow in CORRIDORS}):
-            found = self._search(a, b, boxes, grow)
-            if found is not None:
-                return found
-        return detour
-
-    def _clear(self, points: np.ndarray, kept: np.ndarray) -> bool:
-        return not any(_blocked(points[i], points[i + 1:i + 2], kept)[0]
-                       for i in range(len(points) - 1))
+        if self._deadline is None or time.process_time() < self._deadline:
+            # the corridor first looked at is wide enough to pass the boxes in the way
+            length = float(np.hypot(*(b - a))) or 1.0
+            across = np.array([a[1] - b[1], b[0] - a[0]]) / length
+            centres, half = (boxes[in_way, :2] + boxes[in_way, 2:]) / 2, (
+                boxes[in_way, 2:] - boxes[in_way, :2]) / 2
+            need = float(np.max(np.abs((centres - a) @ across) + half @ np.abs(across)))
+            for grow in sorted({max(grow, need + 2 * self._margin) for grow in CORRIDORS}):
+                found = self._search(a, b, boxes, grow)
+                if found is not None:
+                    return found
+        # the time for searches is used up (or none found a way): the cheap detour, past the
+        # corner of the first box in the way, then the next...
+        return self._detour(a, b, self._near(a, b, boxes, DETOUR_REACH)[0], DETOURS)
 
     def _detour(self, a: np.ndarray, b: np.ndarray, boxes: np.ndarray, depth: int
                 ) -> list[Point]:
