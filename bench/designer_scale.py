@@ -16,9 +16,10 @@ span, what a machine busy with other work does not inflate):
   below are timed once it is done);
 - select all: Ctrl+A until the window shows the selection (the press of the drag below comes
   after the user has seen it);
-- drag: a press on a state (timed apart), then mouse steps across the canvas, each step's time
-  with the repaint (the median and the worst of 8 steps; the first one takes the picture of
-  the dragged states);
+- drag: a press on a state (timed apart, with the events that follow it: a big selection's
+  picture is taken then), then mouse steps across the canvas, each step's time with the
+  repaint (the median and the worst of 8 steps), and the release (the drop's edit, until
+  the window shows it);
 - undo of that drag (one undo step, with the repaint);
 - auto layout (the window's Auto Layout action, with the repaint) and its undo;
 - a drag of a few states: five top-level states in the middle of the view, 8 steps (the median
@@ -151,9 +152,11 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
                 app.processEvents()  # the scene's update, then the view's repaint
                 steps.append(time.perf_counter() - start)
                 cpus.append(time.process_time() - cpu)
+            start = time.perf_counter()
             send(QEvent.Type.MouseButtonRelease, grab + QPointF(96, 56),
                  Qt.MouseButton.NoButton)
-            app.processEvents()
+            shown()  # (the user sees the drop before the next gesture)
+            figures[f"{name} release"] = time.perf_counter() - start
             figures[f"{name} step (median)"] = statistics.median(steps)
             figures[f"{name} step (worst)"] = max(steps)
             figures[f"{name} step (median, cpu)"] = statistics.median(cpus)
