@@ -31,9 +31,10 @@ def _collect_garbage_in_the_gui_thread(request):
     """No garbage collection starts outside the GUI thread during a designer test, and the
     garbage a test leaves (tests drop Documents and commands in reference cycles) is
     collected at its end, in the GUI thread. The designer's own threads never collect
-    (fsc.designer.threads), but the test runner's are not the designer's: pytest-xdist's
-    receiver thread allocates as messages come and started a few collections in each run
-    of these tests, which destroy such Qt objects outside the GUI thread (a crash).
+    (fsc.designer.threads), but a test process has threads of its own: pytest-xdist's
+    receiver thread allocates as messages come, so it may start a collection (seen in the
+    controller process, not yet in a worker), which would destroy such Qt objects outside
+    the GUI thread (a crash).
     A test module that watches the collector itself says ``AUTOMATIC_COLLECTION = True``."""
     if getattr(request.module, "AUTOMATIC_COLLECTION", False):
         yield
