@@ -67,6 +67,8 @@ ACTIVE = QColor("#2e7d32")
 ACTIVE_FILL = QColor("#dcf2de")
 CHECKED_TRUE = QColor("#c8ecc9")
 CHECKED_FALSE = QColor("#f8d2d0")
+LABEL_BACKGROUNDS = {True: CHECKED_TRUE, False: CHECKED_FALSE, "taken": CHECKED_TRUE}
+"""An arrow's label background while a run is shown, by its run mark."""
 INCLUDE_FILL = QBrush(QColor("#eef1f4"), Qt.BrushStyle.Dense6Pattern)
 """The body of a state whose contents are another file's (read only)."""
 INCLUDE_STATE = QColor(255, 255, 255, 200)
@@ -328,19 +330,17 @@ class StateItem(QGraphicsItem):
         if self._composite and self._actions:
             # the id on the left, the container's own actions after it in what room is left
             # (cut with an ellipsis: a narrow container's title and actions never overlap)
-            name = QFontMetricsF(TITLE_FONT).elidedText(
-                self.element_id, Qt.TextElideMode.ElideRight, title_box.width() * 0.6)
+            name = elided_title(self.element_id, title_box.width() * 0.6)
             painter.drawText(title_box,
                              Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft, name)
-            used = QFontMetricsF(TITLE_FONT).horizontalAdvance(name) + 12
+            used = title_width(name) + 12
             self._title_rest = title_box.adjusted(used, 0, 0, 0)
         else:
-            name = QFontMetricsF(TITLE_FONT).elidedText(
-                self.element_id, Qt.TextElideMode.ElideRight, title_box.width())
+            name = elided_title(self.element_id, title_box.width())
             painter.drawText(title_box, Qt.AlignmentFlag.AlignCenter, name)
         if self._initial:
             self._paint_initial_marker(painter)
-        colour = worst_mark(self.marks)
+        colour = worst_mark(self.marks) if self.marks else None
         if colour is not None:
             paint_badge(painter, QPointF(box.width() - 10, TITLE_H / 2), colour)
         if self.drop_mark:
@@ -511,6 +511,18 @@ def title_width(text: str) -> float:
 def small_width(text: str) -> float:
     """The width of ``text`` in the font of actions and arrow labels (measured once)."""
     return QFontMetricsF(SMALL_FONT).horizontalAdvance(text)
+
+
+@functools.cache
+def _title_metrics() -> QFontMetricsF:
+    return QFontMetricsF(TITLE_FONT)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def elided_title(text: str, width: float) -> str:
+    """``text`` cut with an ellipsis to ``width`` in a state's title font (worked out once per
+    text and width: the first paint of a big design cut every title)."""
+    return _title_metrics().elidedText(text, Qt.TextElideMode.ElideRight, width)
 
 
 @functools.cache
@@ -771,9 +783,10 @@ class TransitionItem(QGraphicsItem):
         painter.setRenderHint(QPainter.RenderHint.Antialiasing,
                               extent < LONG_EDGE_PX and lod >= FAR_OUT)
         taken = self.run_mark == "taken"
-        problem = worst_mark(self.marks)
+        marks = self.marks  # (none until the design is checked, after its first paint)
+        problem = worst_mark(marks) if marks else None
         color = SELECTED if self.isSelected() else ACTIVE if taken else problem or EDGE
-        never = any(d.code in DASHED_CODES for d in self.marks)
+        never = bool(marks) and any(d.code in DASHED_CODES for d in marks)
         if lod < SIMPLE_BELOW:
             # a design seen whole: the line only (no head, no label), one pixel wide
             painter.setPen(QPen(color, 0))
@@ -808,8 +821,7 @@ class TransitionItem(QGraphicsItem):
         if lod < FAR_OUT / 2:
             return  # labels would be a few pixels high: unreadable
         painter.setPen(Qt.PenStyle.NoPen)
-        background = {True: CHECKED_TRUE, False: CHECKED_FALSE, "taken": CHECKED_TRUE}
-        painter.setBrush(QBrush(background.get(self.run_mark, LABEL_BG)))
+        painter.setBrush(QBrush(LABEL_BACKGROUNDS.get(self.run_mark, LABEL_BG)))
         painter.drawRoundedRect(self._label_rect, 3, 3)
         painter.setPen(color if self.isSelected() else TEXT)
         painter.setFont(SMALL_FONT)
