@@ -31,6 +31,10 @@ BOUNDS = Qt.ItemSelectionMode.IntersectsItemBoundingRect
 NO_CONTENTS = QGraphicsItem.GraphicsItemFlag.ItemHasNoContents
 PICTURE_Z = 1e7
 """Over everything the canvas shows while the states are dragged."""
+LIVE_UNCACHED = 60
+"""At most this many arrows without a cached picture move as themselves during one drag:
+each is painted again on every step (zoomed in, the long arrows of a big design do not fit
+Qt's pixmap cache); beyond them an arrow coming into view shows only the part pictured."""
 
 
 def _extent(item: QGraphicsItem) -> QRectF:
@@ -103,6 +107,7 @@ class DragPicture:
         self.pending.sort(key=lambda entry: entry[0])
         self._next = 0
         self._near: list[tuple[float, str, str, QRectF]] = []
+        self._uncached = 0
         self.picture: QGraphicsPixmapItem | None = None
         self.anchor = QPointF()
         if pixmap is not None:
@@ -178,6 +183,10 @@ class DragPicture:
                 self.live_states.add(element)
             else:
                 item = scene.transition_items[element]
+                if item.cacheMode() == QGraphicsItem.CacheMode.NoCache:
+                    if self._uncached >= LIVE_UNCACHED:
+                        continue  # (dropped from the watch: its cost would grow each step)
+                    self._uncached += 1
                 item.shift(dx, dy)
                 self.live_arrows.add(element)
             self._show(item)
