@@ -116,6 +116,26 @@ def test_a_follower_thread_keeps_collection_in_the_gui_thread_until_it_ends(qtbo
     no_workers(qtbot)
 
 
+def test_a_thread_a_worker_starts_is_waited_for_too(qtbot):
+    """As a Build's output reader: started by the job's thread, it may end after it."""
+    no_workers(qtbot)
+    go, children = threading.Event(), []
+
+    def worker() -> None:
+        child = threading.Thread(target=go.wait, args=(10,), name="reader", daemon=True)
+        child.start()
+        children.append(child)
+        go.wait(0.3)  # it reads the reader's lines a while, then ends first
+
+    parent = threads.start_thread(worker, name="job")
+    qtbot.waitUntil(lambda: not parent.is_alive(), timeout=5_000)
+    qtbot.wait(3 * threads.COLLECT_MS)
+    assert children[0].is_alive() and threads.workers_running() and not gc.isenabled()
+    go.set()
+    no_workers(qtbot)
+    qtbot.waitUntil(gc.isenabled, timeout=1_000)
+
+
 AUTOMATIC_AGAIN = r"""
 import gc, time
 from PySide6.QtCore import QCoreApplication

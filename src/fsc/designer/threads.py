@@ -42,6 +42,10 @@ class _GuiCollector(QObject):
     def __init__(self, parent: QObject | None) -> None:
         super().__init__(parent)
         self.threads: list[threading.Thread] = []
+        self.others: set[threading.Thread] = set()
+        """Threads started by other means while those run."""
+        self.before: set[threading.Thread] = set()
+        """The threads there were when the holding began (a test runner's, say)."""
         self.blocks = 0
         self.was_enabled = False
         self.last_full = 0.0
@@ -51,11 +55,12 @@ class _GuiCollector(QObject):
 
     @property
     def holding(self) -> bool:
-        return bool(self.threads) or self.blocks > 0
+        return bool(self.threads) or bool(self.others) or self.blocks > 0
 
     def hold(self, thread: threading.Thread | None = None) -> None:
         if not self.holding:
             self.was_enabled = gc.isenabled()
+            self.before = set(threading.enumerate())
             gc.disable()
             self.timer.start()
         if thread is None:
@@ -73,6 +78,10 @@ class _GuiCollector(QObject):
             self.last_full = now
         # a thread that is not alive runs no Python any more (is_alive: to its very end)
         self.threads = [t for t in self.threads if t.is_alive()]
+        if self.threads:  # those started while they run (a build's output reader) count too
+            self.others.update(t for t in threading.enumerate() if t not in self.before)
+            self.others.difference_update(self.threads)
+        self.others = {t for t in self.others if t.is_alive()}
         if not self.holding:
             self.timer.stop()
             if self.was_enabled:
@@ -104,8 +113,9 @@ def collect_due(*, full: bool = True) -> int | None:
 
 
 def start_thread(target: Callable[..., object], *args: object, name: str) -> threading.Thread:
-    """Start ``target(*args)`` in a daemon thread (called in the GUI thread). Until it has
-    ended, no garbage collection runs in any thread but the GUI thread."""
+    """Start ``target(*args)`` in a daemon thread (called in the GUI thread). Until it, and
+    every thread started meanwhile, has ended, no garbage collection runs in any thread but
+    the GUI thread."""
     thread = threading.Thread(target=target, args=args, name=name, daemon=True)
     _gui_collector().hold(thread)
     thread.start()
@@ -113,8 +123,10 @@ def start_thread(target: Callable[..., object], *args: object, name: str) -> thr
 
 
 def workers_running() -> bool:
-    """Whether a thread of :func:`start_thread` may still run Python code."""
-    return _collector is not None and any(t.is_alive() for t in _collector.threads)
+    """Whether a thread of :func:`start_thread` (or one started while it ran) may still run
+    Python code."""
+    return _collector is not None and any(
+        t.is_alive() for t in (*_collector.threads, *_collector.others))
 
 
 def collecting_in_gui_thread_only() -> bool:
