@@ -170,6 +170,10 @@ def test_notes_are_copied_cut_and_pasted_with_the_selection(window, tmp_path):
     QTest.mouseClick(viewport, LEFT, NONE, vp(window, *click_note))
     assert doc.selected_ids() == [note_id]
     assert window.copy() and len(window.paste()) == 1 and len(doc.machine.notes) == 2
+    # and pasted where the context menu was opened
+    choose(right_click(window, 400, -200), "Paste Here")
+    assert len(doc.machine.notes) == 3 and (doc.machine.notes[-1].x,
+                                            doc.machine.notes[-1].y) == (400, -200)
 
 
 def test_notes_are_listed_in_the_object_browser_and_found_by_find(window, tmp_path):

@@ -180,8 +180,8 @@ def _has_fragment() -> bool:
 
 
 def paste_at(window: MainWindow, pos: QPointF) -> list[str]:
-    """Paste the copied states centred on ``pos`` (inside the composite there, if any):
-    one undo step."""
+    """Paste the copied states and notes centred on ``pos`` (the states inside the
+    composite there, if any): one undo step."""
     from fsc.io.fsc_format import read_fsc_bytes
 
     mime = QApplication.clipboard().mimeData()
@@ -190,11 +190,11 @@ def paste_at(window: MainWindow, pos: QPointF) -> list[str]:
         return []
     data = bytes(mime.data(CLIPBOARD_MIME).data())
     fragment = read_fsc_bytes(data).machine
-    tops = fragment.states
+    tops = [(s.x, s.y) for s in fragment.states] + [(n.x, n.y) for n in fragment.notes]
     if not tops:
         return []
-    cx = sum(s.x for s in tops) / len(tops)
-    cy = sum(s.y for s in tops) / len(tops)
+    cx = sum(x for x, _ in tops) / len(tops)
+    cy = sum(y for _, y in tops) / len(tops)
     under = window.scene.state_item_at(pos)
     parent = under.element_id if under is not None and window.document.machine.state(
         under.element_id).is_composite else None
