@@ -345,3 +345,27 @@ def test_far_out_a_few_dragged_states_move_over_the_picture_of_the_rest(make_win
     assert doc.machine.state("S40").y == 3 * 90.0 + 500
     assert STATE_FILL.rgba() in pixels_of(window, still)
     assert STATE_FILL.rgba() not in pixels_of(window, before.adjusted(4, 4, -4, -4))
+
+
+def test_the_picture_of_what_stays_still_is_taken_after_the_press_and_a_click_gives_it_back(
+        make_window, tmp_path, qtbot):
+    from fsc.designer.scene import STILL_ABOVE
+
+    window = make_window(grid_design(tmp_path, n=2 * STILL_ABOVE))
+    view, scene, doc = window.view, window.scene, window.document
+    view.set_zoom(0.3)
+    view.centerOn(COLUMNS * 80.0, 600.0)
+    viewport = view.viewport()
+    start = scene.state_rect("S40").center()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    # before the hand moves: the rest is one picture already, the pressed state itself
+    qtbot.waitUntil(lambda: bool(scene.state_items["S64"].flags() & NO_CONTENTS),
+                    timeout=2000)
+    assert not scene.state_items["S40"].flags() & NO_CONTENTS
+    still = scene.state_rect("S64")
+    assert colour_at(window, still.left() + 14, still.bottom() - 6) == STATE_FILL
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, start.x(), start.y()))
+    items = [*scene.state_items.values(), *scene.transition_items.values()]
+    assert not any(item.flags() & NO_CONTENTS for item in items)
+    assert doc.selected_ids() == ["S40"]
+    assert doc.undo_stack.count() == 0

@@ -1219,8 +1219,7 @@ class DiagramScene(QGraphicsScene):
                 "kept_selection": dragging_selection,
             }
             self._doc.interacting = True
-            if len(members) > MANY_MOVING:
-                self._prepare_timer.start()
+            self._prepare_timer.start()
 
     def mouseMoveEvent(self, event: QGraphicsSceneMouseEvent) -> None:
         if self.notes.move(event):
@@ -1272,7 +1271,7 @@ class DiagramScene(QGraphicsScene):
             if g["moved"]:
                 self._drop(g, pos)
             else:
-                if "picture" in g:
+                if "picture" in g or self._still is not None:
                     self._end_preview(g)  # (taken for a drag that did not come)
                 if g.get("kept_selection"):
                     self._doc.select([g["pressed"]])
@@ -1373,7 +1372,7 @@ class DiagramScene(QGraphicsScene):
         if g is not None and g["kind"] == "move" and g["moved"]:
             self._end_preview(g)
             self._relayout(set(g["origins"]))  # back to where the model has them
-        elif g is not None and "picture" in g:
+        elif g is not None and ("picture" in g or self._still is not None):
             self._end_preview(g)  # (taken for a drag that did not come)
 
     # ---- moving states: a preview while the mouse moves, one edit on release -------------
@@ -1396,8 +1395,6 @@ class DiagramScene(QGraphicsScene):
         elif self._still is not None and not self._still.current:
             self._drop_still()  # the view scrolled or zoomed under the drag
         inside, across = g["arrows"]
-        if first and "picture" not in g:
-            self._take_still(members, inside | across)
         for state_id in members:
             self._rects[state_id].translate(step_x, step_y)
         picture: DragPicture | None = g.get("picture")
@@ -1418,9 +1415,10 @@ class DiagramScene(QGraphicsScene):
 
     def _prepare_drag(self, g: dict) -> None:
         """Sort the arrows of the states a press took into those among them and those to
-        the others; for many states, take the picture that moves instead of them. Called
-        when the event loop is free after the press (the hand has not moved them yet), or
-        by the first step if it comes first; a click without a move gives it back."""
+        the others; for many states, take the picture that moves instead of them, for a few
+        over a big design the picture of what stays still. Called when the event loop is
+        free after the press (the hand has not moved them yet), or by the first step if it
+        comes first; a click without a move gives it back."""
         if g["arrows"] is not None:
             return  # (the first step came first)
         members: set[str] = g["members"]
@@ -1435,6 +1433,8 @@ class DiagramScene(QGraphicsScene):
         if len(members) > MANY_MOVING and self.views():
             g["picture"] = DragPicture(self, members, set(inside))
             self._redraw_far()
+        else:
+            self._take_still(members, set(inside) | set(across))
 
     def _take_still(self, members: set[str], arrows: set[str]) -> None:
         """A drag of a few states over a view full of items: the rest is drawn as one
