@@ -23,6 +23,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fsc.designer.items import WholePixelItem
+
 if TYPE_CHECKING:
     from fsc.designer.items import StateItem, TransitionItem
     from fsc.designer.scene import DiagramScene
@@ -39,8 +41,7 @@ Qt's pixmap cache); beyond them an arrow coming into view shows only the part pi
 
 def _extent(item: QGraphicsItem) -> QRectF:
     """Where ``item`` draws in the scene (a state or an arrow says so itself)."""
-    extent = getattr(item, "extent", None)
-    return extent() if extent is not None else item.sceneBoundingRect()
+    return item.extent() if isinstance(item, WholePixelItem) else item.sceneBoundingRect()
 
 
 def _gap(rect: QRectF, seen: QRectF) -> float:
@@ -64,13 +65,13 @@ class DragPicture:
         """The part of the scene the picture shows (the view when it was taken)."""
         states = scene.state_items
         arrows = scene.transition_items
-        dragged: dict[QGraphicsItem, tuple[str, str]] = {
+        dragged: dict[WholePixelItem, tuple[str, str]] = {
             states[i]: ("state", i) for i in members}
         dragged.update((arrows[t], ("arrow", t)) for t in inside)
         # where each dragged item draws, from the items' own record (asking Qt's index
         # called back into Python for every item's bounds); the others shown in the view
         # are left out of the picture
-        extents = {item: item.extent() for item in dragged}  # type: ignore[attr-defined]
+        extents = {item: item.extent() for item in dragged}
         hidden_while_drawn = [(i, i.opacity()) for i in scene.items() if i not in dragged
                               and i.parentItem() is None and i.opacity() > 0.0
                               and i.isVisible() and _extent(i).intersects(self.seen)]

@@ -108,6 +108,37 @@ def whole_pixels(rect: QRectF, zoom: float) -> QRectF:
                   math.ceil(rect.height() * zoom - 1e-6) / zoom)
 
 
+class WholePixelItem(QGraphicsItem):
+    """An item whose bounds are its extent rounded up to whole device pixels at the view's
+    zoom (see :func:`whole_pixels`); a subclass sets the extent with :meth:`_set_extent`."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._pixel_zoom = 1.0
+        """The zoom the bounds are whole pixels at (the view's)."""
+        self._extent = QRectF()
+        """What the item draws on, before its rounding to whole pixels (the same at any zoom)."""
+        self._bounds = QRectF()
+
+    def boundingRect(self) -> QRectF:
+        return self._bounds
+
+    def extent(self) -> QRectF:
+        """Where the item draws in the scene, at any zoom: what a fit of the view measures."""
+        return self._extent.translated(self.pos())
+
+    def _set_extent(self, extent: QRectF) -> None:
+        self._extent = extent
+        self._bounds = whole_pixels(extent, self._pixel_zoom)
+
+    def set_pixel_zoom(self, zoom: float) -> None:
+        """The view's zoom changed: the bounds become whole pixels at the new one."""
+        if zoom != self._pixel_zoom:
+            self.prepareGeometryChange()
+            self._pixel_zoom = zoom
+            self._bounds = whole_pixels(self._extent, zoom)
+
+
 def worst_mark(marks) -> QColor | None:
     """The colour of the worst problem among ``marks`` (None: none worth colouring)."""
     severities = {str(d.severity) for d in marks}
@@ -132,7 +163,7 @@ def paint_badge(painter: QPainter, centre: QPointF, colour: QColor) -> None:
                      Qt.AlignmentFlag.AlignCenter, "!")
 
 
-class StateItem(QGraphicsItem):
+class StateItem(WholePixelItem):
     """A state's box: title, actions, initial marker; a container when composite."""
 
     # PySide6's stubs lack QGraphicsItem.UserType (an int, 65536, at run time)
@@ -147,11 +178,6 @@ class StateItem(QGraphicsItem):
         # instead of painting every box again in Python
         self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self._size = (STATE_MIN_W, TITLE_H)
-        self._pixel_zoom = 1.0
-        """The zoom the bounds are whole pixels at (the view's, see :func:`whole_pixels`)."""
-        self._extent = QRectF()
-        """What the item draws on, before its rounding to whole pixels (the same at any zoom)."""
-        self._bounds = QRectF()
         self._composite = False
         self._collapsed = 0
         """A collapsed composite: how many states it hides (0: not collapsed)."""
@@ -226,25 +252,9 @@ class StateItem(QGraphicsItem):
         w, h = self._size
         return QRectF(w - HANDLE, h - HANDLE, HANDLE, HANDLE)
 
-    def boundingRect(self) -> QRectF:
-        return self._bounds
-
-    def extent(self) -> QRectF:
-        """Where the item draws in the scene, at any zoom (its bounds are rounded up to whole
-        pixels at the view's zoom): what a fit of the view measures."""
-        return self._extent.translated(self.pos())
-
     def _bound(self) -> None:
         # room for the pen and, on the left, the initial-state marker
-        self._extent = self.box().adjusted(-34, -3, 3, 3)
-        self._bounds = whole_pixels(self._extent, self._pixel_zoom)
-
-    def set_pixel_zoom(self, zoom: float) -> None:
-        """The view's zoom changed: the bounds become whole pixels at the new one."""
-        if zoom != self._pixel_zoom:
-            self.prepareGeometryChange()
-            self._pixel_zoom = zoom
-            self._bounds = whole_pixels(self._extent, zoom)
+        self._set_extent(self.box().adjusted(-34, -3, 3, 3))
 
     def shape(self) -> QPainterPath:
         path = QPainterPath()
@@ -547,7 +557,7 @@ OVER_STATES = 50000.0
 """Added to a selected arrow's z value: the one being edited is never hidden."""
 
 
-class TransitionItem(QGraphicsItem):
+class TransitionItem(WholePixelItem):
     """A transition's arrow with its label ``id (priority)``; self-transitions are loops."""
 
     # PySide6's stubs lack QGraphicsItem.UserType (an int, 65536, at run time)
@@ -573,9 +583,6 @@ class TransitionItem(QGraphicsItem):
         self._searches_label = False
         self._home_z = -5.0
         self._targetless = False
-        self._extent = QRectF()
-        self._bounds = QRectF()
-        self._pixel_zoom = 1.0
         self._shape: QPainterPath | None = None
         self._line: QLineF | None = None
         """Set when the arrow is straight: painted as a line, far cheaper than a path."""
@@ -712,22 +719,10 @@ class TransitionItem(QGraphicsItem):
             self._base_z = OVER_STATES
             self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
 
-    def extent(self) -> QRectF:
-        """Where the arrow draws in the scene, at any zoom (see :meth:`StateItem.extent`)."""
-        return self._extent.translated(self.pos())
-
     def _bound(self) -> None:
         # (room for a problem badge on the label's corner)
-        self._extent = self._path.boundingRect().united(self._label_rect).united(
-            self._arrow.boundingRect()).adjusted(-8, -8, 8, 8)
-        self._bounds = whole_pixels(self._extent, self._pixel_zoom)
-
-    def set_pixel_zoom(self, zoom: float) -> None:
-        """The view's zoom changed: the bounds become whole pixels at the new one."""
-        if zoom != self._pixel_zoom:
-            self.prepareGeometryChange()
-            self._pixel_zoom = zoom
-            self._bounds = whole_pixels(self._extent, zoom)
+        self._set_extent(self._path.boundingRect().united(self._label_rect).united(
+            self._arrow.boundingRect()).adjusted(-8, -8, 8, 8))
 
     def set_marks(self, marks: tuple) -> None:
         if marks != self.marks:
@@ -754,9 +749,6 @@ class TransitionItem(QGraphicsItem):
         """Move the whole arrow by (dx, dy): both its ends moved by that much (the drawing
         is not redone; ``sync`` draws it afresh at the origin)."""
         self.moveBy(dx, dy)
-
-    def boundingRect(self) -> QRectF:
-        return self._bounds
 
     def set_lifted(self, lifted: bool) -> None:
         """Drawn over everything while selected (the scene calls this on selection changes:
