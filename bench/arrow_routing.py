@@ -18,9 +18,10 @@ import os
 import random
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
+
+from revisions import sources  # (bench/, the script's folder)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,6 +30,8 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 def crossing(scene) -> int:
     """How many visible arrows run through a state that is not an end or around one."""
+    from helpers.designer_ui import ends_and_around
+
     count = 0
     for tid, item in scene.transition_items.items():
         source, transition = scene.transition_info(tid)[:2]
@@ -38,13 +41,7 @@ def crossing(scene) -> int:
         ends = {scene.shown_id(source.id), scene.shown_id(transition.target)}
         if len(ends) == 1:
             continue
-        exempt = set()
-        for end in ends:
-            exempt |= {s.id for s in scene.state_model(end).walk()}
-            parent = scene.parent_id(end)
-            while parent is not None:
-                exempt.add(parent)
-                parent = scene.parent_id(parent)
+        exempt = ends_and_around(scene, ends)
         path = item.path()
         points = [path.pointAtPercent(k / 60) for k in range(1, 60)]
         near = scene._state_grid.meeting(path.boundingRect())
@@ -89,25 +86,14 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
-    runs = [("now", ROOT / "src")]
-    tmp = None
-    if args.against:
-        tmp = tempfile.mkdtemp(prefix="fsc-bench-")
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", tmp,
-                        args.against], check=True, capture_output=True)
-        runs.insert(0, (args.against[:10], Path(tmp) / "src"))
     columns: dict[str, dict[str, float]] = {}
-    try:
+    with sources(ROOT, args.against) as runs:
         for name, src in runs:
             env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
             out = subprocess.run([sys.executable, __file__, "--json", "--states",
                                   str(args.states), "--seed", str(args.seed)], env=env,
                                  check=True, capture_output=True, text=True).stdout
             columns[name] = json.loads(out.strip().splitlines()[-1])
-    finally:
-        if tmp is not None:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", tmp],
-                           capture_output=True)
     print(f"arrow routing after auto layout: random_machine(seed {args.seed}, "
           f"{args.states} states); load average {os.getloadavg()[0]:.1f}")
     print(f"  {'':34}" + "".join(f"{n:>12}" for n in columns))

@@ -36,24 +36,19 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "codegen"))
 from cabsl_check import STRIKER_FIELDS, STRIKER_STUBS, prelude  # noqa: E402
+from import_behaviours import (  # noqa: E402  (the behaviour sources both benches read)
+    BHUMAN,
+    BHUMAN_BEHAVIOUR,
+    NAOTH,
+    NAOTH_BEHAVIOUR,
+    extract,
+)
 
 from helpers.design_key import design_key  # noqa: E402
 
-BHUMAN = Path("/work/.mirror/bhuman+BHumanCodeRelease/repo")
-BHUMAN_BEHAVIOUR = "Src/Modules/BehaviorControl/SkillBehaviorControl"
-NAOTH = Path("/work/.mirror/BerlinUnited+NaoTH/repo")
-NAOTH_BEHAVIOUR = "NaoTHSoccer/Source/Cognition/Modules/Behavior/XABSLBehaviorControl"
 CABSL = Path("/work/.mirror/bhuman+CABSL/repo")
 CABSL_TESTS = REPO / "tests" / "data" / "import" / "cabsl"
 CODEGEN = REPO / "tests" / "data" / "codegen" / "cabsl"
-
-
-def extract(git_dir: Path, prefix: str, into: Path) -> Path:
-    archive = subprocess.run(["git", f"--git-dir={git_dir}", "archive", "HEAD", prefix],
-                             check=True, capture_output=True).stdout
-    into.mkdir(parents=True)
-    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
-    return into / prefix
 
 
 def export(written: list[Path], out: Path) -> tuple[dict[str, str], Counter]:

@@ -44,6 +44,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from revisions import sources  # (bench/, the script's folder)
+
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -252,16 +254,9 @@ def main() -> None:
         print(json.dumps(measure(args.states, args.seed, args.huge)))
         return
     columns: dict[str, dict[str, float]] = {}
-    runs = [("now", ROOT / "src")]
-    tmp = None
-    if args.against:
-        tmp = tempfile.mkdtemp(prefix="fsc-bench-")
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", tmp,
-                        args.against], check=True, capture_output=True)
-        runs.insert(0, (args.against[:10], Path(tmp) / "src"))
-    samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in runs}
     loads = [os.getloadavg()[0]]
-    try:
+    with sources(ROOT, args.against) as runs:
+        samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in runs}
         for _ in range(args.runs):  # the revisions take turns: both meet the same load
             for name, src in runs:
                 env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
@@ -271,13 +266,9 @@ def main() -> None:
                                      capture_output=True, text=True).stdout
                 samples[name].append(json.loads(out.strip().splitlines()[-1]))
                 loads.append(os.getloadavg()[0])
-        for name, taken in samples.items():
-            columns[name] = {key: statistics.median(t[key] for t in taken if key in t)
-                             for key in taken[0]}
-    finally:
-        if tmp is not None:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", tmp],
-                           capture_output=True)
+    for name, taken in samples.items():
+        columns[name] = {key: statistics.median(t[key] for t in taken if key in t)
+                         for key in taken[0]}
     names = list(columns)
     print(f"designer at scale: random_machine(seed {args.seed}, {args.states} states); "
           f"huge: {args.huge} states; seconds, median of {args.runs} run(s) each; "

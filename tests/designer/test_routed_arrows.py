@@ -8,7 +8,7 @@ import random
 
 from PySide6.QtCore import QPointF
 
-from helpers.designer_ui import drag, state_centre
+from helpers.designer_ui import drag, ends_and_around, state_centre
 from helpers.machines import random_machine
 
 
@@ -19,13 +19,7 @@ def crossing(scene, tid: str) -> set[str]:
     if transition.target is None or not scene.has_state(transition.target):
         return set()  # a stub
     ends = {scene.shown_id(source.id), scene.shown_id(transition.target)}
-    exempt = set()
-    for end in ends:
-        exempt |= {s.id for s in scene.state_model(end).walk()}
-        parent = scene.parent_id(end)
-        while parent is not None:
-            exempt.add(parent)
-            parent = scene.parent_id(parent)
+    exempt = ends_and_around(scene, ends)
     path = item.path()
     hit = set()
     for step in range(1, 200):

@@ -99,3 +99,16 @@ def choose(menu, text: str) -> None:
     action = menu_entry(menu, text)
     menu.close()
     action.trigger()
+
+
+def ends_and_around(scene, ends: set[str]) -> set[str]:
+    """The states an arrow between ``ends`` may run through: its ends, everything inside
+    them and every container around them."""
+    around: set[str] = set()
+    for end in ends:
+        around |= {s.id for s in scene.state_model(end).walk()}
+        parent = scene.parent_id(end)
+        while parent is not None:
+            around.add(parent)
+            parent = scene.parent_id(parent)
+    return around
