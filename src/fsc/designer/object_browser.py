@@ -144,7 +144,13 @@ class ObjectBrowser(QWidget):
 
     def _model_changed(self, change) -> None:
         if change.structure or change.content or change.renamed:
-            self.refresh()  # a move or resize changes nothing the tree shows
+            # (a move or resize changes nothing the tree shows)
+            if self.document is not None and fills_later(self.document.machine):
+                # a big design: the canvas shows the edit first, the tree follows (its
+                # rebuild took longer than the drop into a composite it shows)
+                self._fill_timer.start()
+            else:
+                self.refresh()
         elif change.view and self.document is not None and self._outline is not None \
                 and _notes_outline(self.document.machine) != self._outline[0][-1]:
             self.refresh()  # a note added, deleted or written
