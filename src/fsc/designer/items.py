@@ -24,7 +24,7 @@ from PySide6.QtGui import (
     QPen,
     QPolygonF,
 )
-from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
+from PySide6.QtWidgets import QGraphicsItem, QGraphicsRectItem, QStyleOptionGraphicsItem, QWidget
 
 from fsc.routing import smooth
 
@@ -108,20 +108,23 @@ def whole_pixels(rect: QRectF, zoom: float) -> QRectF:
                   math.ceil(rect.height() * zoom - 1e-6) / zoom)
 
 
-class WholePixelItem(QGraphicsItem):
+class WholePixelItem(QGraphicsRectItem):
     """An item whose bounds are its extent rounded up to whole device pixels at the view's
-    zoom (see :func:`whole_pixels`); a subclass sets the extent with :meth:`_set_extent`."""
+    zoom (see :func:`whole_pixels`); a subclass sets the extent with :meth:`_set_extent`.
+
+    The bounds are the rectangle of a pen-less ``QGraphicsRectItem``, so Qt reads them in
+    C++: its item index and painting ask for an item's bounds several times per item and
+    pass, which through a Python ``boundingRect`` cost more than the move itself on a big
+    design. A subclass draws everything in its own ``paint``."""
 
     def __init__(self) -> None:
         super().__init__()
+        self.setPen(Qt.PenStyle.NoPen)
         self._pixel_zoom = 1.0
         """The zoom the bounds are whole pixels at (the view's)."""
         self._extent = QRectF()
         """What the item draws on, before its rounding to whole pixels (the same at any zoom)."""
         self._bounds = QRectF()
-
-    def boundingRect(self) -> QRectF:
-        return self._bounds
 
     def extent(self) -> QRectF:
         """Where the item draws in the scene, at any zoom: what a fit of the view measures."""
@@ -130,13 +133,14 @@ class WholePixelItem(QGraphicsItem):
     def _set_extent(self, extent: QRectF) -> None:
         self._extent = extent
         self._bounds = whole_pixels(extent, self._pixel_zoom)
+        self.setRect(self._bounds)
 
     def set_pixel_zoom(self, zoom: float) -> None:
         """The view's zoom changed: the bounds become whole pixels at the new one."""
         if zoom != self._pixel_zoom:
-            self.prepareGeometryChange()
             self._pixel_zoom = zoom
             self._bounds = whole_pixels(self._extent, zoom)
+            self.setRect(self._bounds)
 
 
 def worst_mark(marks) -> QColor | None:
