@@ -195,3 +195,41 @@ def test_the_object_browser_of_a_big_design_has_every_row_read_only_with_its_too
         machine.states[0].id
     assert browser.view.isExpanded(browser.proxy.mapFromSource(top.child(0, 0).index())) or \
         not top.child(0, 0).hasChildren()
+
+
+def test_the_design_shown_before_is_not_worked_on_once_another_is_opened(
+        window, big_file, tmp_path, monkeypatch, qtbot):
+    from fsc.analysis import PENDING
+
+    assert window.open_file(big_file)
+    first = window.document
+    assert any(d.code == PENDING for d in first.diagnostics())  # its proof goes on in slices
+    other = tmp_path / "other.fsc"
+    save_fsc(random_machine(random.Random(2), n_states=600), other)
+    counter, _ = watch_building(window, monkeypatch)  # (the events go through at every step)
+    proved: list[object] = []
+    real_analyse = fsc.analysis.analyse_design
+
+    def analyse_design(machine, *args, **kwargs):
+        proved.append(machine)
+        return real_analyse(machine, *args, **kwargs)
+
+    monkeypatch.setattr(fsc.analysis, "analyse_design", analyse_design)
+    scene = window.scene
+    labels_searched_while_drawing: list[bool] = []
+    real_place = scene.place_labels
+
+    def place_labels(*args, **kwargs):
+        labels_searched_while_drawing.append(counter.counting)
+        return real_place(*args, **kwargs)
+
+    monkeypatch.setattr(scene, "place_labels", place_labels)
+    assert scene._unplaced  # the first design's labels are still being placed
+    assert window.open_file(other)
+    # the design opened is proved; the one it replaced neither while the new one was being
+    # drawn (it was still shown) nor after: its slices took the event loop's time
+    qtbot.waitUntil(lambda: window.document.machine in proved, timeout=20_000)
+    qtbot.wait(300)
+    assert first.machine not in proved
+    # nor were labels placed while the new design was half drawn
+    assert True not in labels_searched_while_drawing

@@ -13,7 +13,7 @@ from fsc.designer.items import STATE_FILL
 from fsc.designer.scene import MANY_MOVING
 from fsc.io.fsc_format import save_fsc
 from fsc.model import Machine, State, Transition
-from helpers.designer_ui import LEFT, NONE, vp
+from helpers.designer_ui import LEFT, NONE, click, drag, vp
 
 COLUMNS = 12
 
@@ -369,3 +369,61 @@ def test_the_picture_of_what_stays_still_is_taken_after_the_press_and_a_click_gi
     assert not any(item.flags() & NO_CONTENTS for item in items)
     assert doc.selected_ids() == ["S40"]
     assert doc.undo_stack.count() == 0
+
+
+def test_a_drop_into_a_composite_after_a_move_of_everything_redraws_what_it_changed(
+        make_window, tmp_path, monkeypatch):
+    """A move of every state shifts the items as they are; the next structural edit (a drop
+    into a composite) draws again only what it changed, and the canvas then is what a fresh
+    drawing of the design shows."""
+    from fsc.designer.items import StateItem, TransitionItem
+    from fsc.designer.scene import DiagramScene
+
+    states = [State(f"S{i}", (i % COLUMNS) * 160.0, (i // COLUMNS) * 90.0)
+              for i in range(MANY_MOVING + 20)]
+    for i, s in enumerate(states[:-1]):
+        s.transitions.append(Transition(f"T{i}", f"S{i + 1}", "true"))
+    right = COLUMNS * 160.0 + 300.0
+    states.append(State("Box", right, 200.0, w=420.0, h=320.0, initial="Inner",
+                        children=[State("Inner", right - 100.0, 180.0)]))
+    path = tmp_path / "box.fsc"
+    save_fsc(Machine(name="Box", states=states), path)
+    window = make_window(path, size=(1400, 900))
+    view, scene, doc = window.view, window.scene, window.document
+    view.fit()
+    window.actions["select_all"].trigger()
+    start = scene.state_rect("S5").center()
+    drag(window, (start.x(), start.y()), (start.x() + 40.0, start.y() + 80.0))
+    moved = doc.machine.find_state("S5")
+    assert moved is not None and (moved.x, moved.y) == (5 * 160.0 + 40.0, 80.0)
+
+    synced: list[str] = []
+    for cls in (StateItem, TransitionItem):
+        def counting(item, scene_, real=cls.sync):
+            synced.append(item.element_id)
+            real(item, scene_)
+        monkeypatch.setattr(cls, "sync", counting)
+    s1 = scene.state_rect("S1").center()  # (S0 is initial: kept)
+    click(window, s1.x(), s1.y())
+    assert doc.selected_ids() == ["S1"]
+    inside = scene.state_rect("Box").center() + QPointF(60.0, 60.0)
+    viewport = view.viewport()
+    QTest.mousePress(viewport, LEFT, NONE, vp(window, s1.x(), s1.y()))
+    for i in range(1, 7):
+        p = s1 + (inside - s1) * (i / 6)
+        QTest.mouseMove(viewport, vp(window, p.x(), p.y()))
+    synced.clear()
+    QTest.mouseRelease(viewport, LEFT, NONE, vp(window, inside.x(), inside.y()))
+
+    assert doc.machine.parent_of("S1").id == "Box"
+    # drawn again: the dropped state, its arrows and the composite around it; not the 120
+    # other states and arrows the move before had shifted
+    assert {"T0", "T1"} <= set(synced) <= {"S1", "T0", "T1", "Box", "Inner"}
+    fresh = DiagramScene(doc)
+    for state_id, item in fresh.state_items.items():
+        assert scene.state_items[state_id].extent() == item.extent(), state_id
+    for tid, arrow in fresh.transition_items.items():
+        drawn = scene.transition_items[tid].path().boundingRect()
+        want = arrow.path().boundingRect()
+        assert all(abs(a - b) < 1e-6
+                   for a, b in zip(drawn.getRect(), want.getRect(), strict=True)), tid

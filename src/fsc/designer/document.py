@@ -10,8 +10,10 @@ to :attr:`Document.changed` / :attr:`Document.modelChanged` and
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import os
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
@@ -71,6 +73,9 @@ class Document(QObject):
         self._selection: list[str] = []
         self.interacting = False
         """True while a gesture on the canvas is under way (a drag): background work waits."""
+        self._waits = 0
+        """How many :meth:`background_waits` blocks are open."""
+        self._retired = False
         self.includes = IncludeCache()
         DESIGNS.saved.connect(self._design_saved)
         # a reused design edited outside the designer (an editor, git checkout) redraws too
@@ -173,14 +178,33 @@ class Document(QObject):
                 QTimer.singleShot(0, self._prove_more)
         return self._diagnostics
 
+    @contextlib.contextmanager
+    def background_waits(self) -> Iterator[None]:
+        """Background work waits inside this block: the window does something long that lets
+        events through (drawing another design to replace this one, with a Cancel)."""
+        self._waits += 1
+        try:
+            yield
+        finally:
+            self._waits -= 1
+
+    def retire(self) -> None:
+        """The window shows another document now: this one's background work stops (a big
+        design's proof, left running, took the event loop's time from the one shown)."""
+        self._retired = True
+
     def _prove_more(self) -> None:
         from fsc.analysis import PENDING
 
-        if self.interacting:
-            # a drag is under way (the scene says so): its steps come first, the proof goes on
-            # after it. Not the application's mouse state: a press that never saw its release
-            # would stop the proof for good. (A Generate or Build job's thread never touches
-            # z3 objects, not even by a garbage collection: see fsc.designer.threads.)
+        if self._retired:
+            self._proving = False
+            return
+        if self.interacting or self._waits:
+            # a drag is under way (the scene says so), or the window draws another design:
+            # that comes first, the proof goes on after it. Not the application's mouse
+            # state: a press that never saw its release would stop the proof for good. (A
+            # Generate or Build job's thread never touches z3 objects, not even by a garbage
+            # collection: see fsc.designer.threads.)
             QTimer.singleShot(self.PROOF_PAUSE_MS, self._prove_more)
             return
         if self._diagnostics is None or not any(d.code == PENDING for d in self._diagnostics):

@@ -287,6 +287,8 @@ class MainWindow(QMainWindow):
             old.changed.disconnect(self._problem_timer.start)
             old.diagnosticsChanged.disconnect(self._problem_timer.start)
             self.undo_group.removeStack(old.undo_stack)
+            if old is not document:
+                old.retire()
         self.document = document
         self._attached = document
         self._disk_stamp: DiskStamp | None = None  # the file as this window last read it
@@ -402,7 +404,8 @@ class MainWindow(QMainWindow):
         try:
             # drawing makes some twenty Python objects an item and none is garbage: the
             # collector's passes over them cost a fifth of the drawing of 10,000 states
-            with gc_paused():
+            # (the design shown keeps it until the new one is drawn: its proof waits meanwhile)
+            with gc_paused(), self.document.background_waits():
                 if not self._draw_with_progress(document, progress):
                     return False
                 self.autosaver.discard()

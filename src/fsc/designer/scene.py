@@ -20,7 +20,7 @@ import itertools
 import math
 import time
 from collections import defaultdict
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from collections.abc import Set as AbstractSet
 
 from PySide6.QtCore import QLineF, QPoint, QPointF, QRect, QRectF, Qt, QTimer, Signal
@@ -697,6 +697,9 @@ class DiagramScene(QGraphicsScene):
 
     def _reconcile(self, progress: Progress | None = None) -> None:
         self.cancel_gesture()
+        # the labels left to place wait for the end of the drawing (its progress steps let
+        # events through: they would place labels of a half-drawn design)
+        self._labels_timer.stop()
         self._index_states()
         self._rects.clear()
         for s in self._doc.machine.states:
@@ -723,14 +726,10 @@ class DiagramScene(QGraphicsScene):
                                                                                     total):
                 raise BuildCancelled("drawing the design was cancelled")
 
-        for done, (state_id, state) in enumerate(self._states.items()):
+        for done, state_id in enumerate(self._states):
             tell(done)
             hidden = state_id in self._shown_as
-            signatures[state_id] = sig = (self._rects[state_id].getRect(), state.is_composite,
-                                          self.is_initial(state_id),
-                                          tuple(action_text(a) for a in state.actions),
-                                          self._depth[state_id], state.color,
-                                          state.collapsed, hidden)
+            signatures[state_id] = sig = self._state_signature(state_id)
             item = self.state_items.get(state_id)
             if item is None:
                 item = self.state_items[state_id] = StateItem(state_id)
@@ -749,15 +748,26 @@ class DiagramScene(QGraphicsScene):
             self._end_batch()
         self.notes.sync()
 
+    def _state_signature(self, state_id: str) -> tuple:
+        """What a state's item is drawn from (an item drawn from the same is not redrawn)."""
+        state = self._states[state_id]
+        return (self._rects[state_id].getRect(), state.is_composite, self.is_initial(state_id),
+                tuple(action_text(a) for a in state.actions), self._depth[state_id],
+                state.color, state.collapsed, state_id in self._shown_as)
+
+    def _arrow_signature(self, tid: str, signatures: Mapping[str, tuple]) -> tuple:
+        """What a transition's arrow is drawn from, given its ends' ``signatures``."""
+        source, t, priority, lane, lanes = self._trans[tid]
+        target_sig = signatures.get(t.target) if t.target is not None else None
+        return (signatures[source.id], target_sig, t.target, t.cond, priority, lane, lanes,
+                self.shown_id(source.id),
+                None if t.target is None or target_sig is None else self.shown_id(t.target))
+
     def _sync_arrows(self, signatures: dict[str, tuple], tell: Callable[[int], None]) -> None:
-        for done, (tid, (source, t, priority, lane, lanes)) in enumerate(self._trans.items(),
-                                                                        len(self._states)):
+        for done, (tid, (source, t, _, _, _)) in enumerate(self._trans.items(),
+                                                           len(self._states)):
             tell(done)
-            target_sig = signatures.get(t.target) if t.target is not None else None
-            arrow_sig = (signatures[source.id], target_sig, t.target, t.cond, priority,
-                         lane, lanes, self.shown_id(source.id),
-                         None if t.target is None or target_sig is None
-                         else self.shown_id(t.target))
+            arrow_sig = self._arrow_signature(tid, signatures)
             arrow = self.transition_items.get(tid)
             if arrow is None:
                 arrow = self.transition_items[tid] = TransitionItem(tid)
@@ -842,6 +852,35 @@ class DiagramScene(QGraphicsScene):
             self._redraw_arrows(nearby, edges, shift)
         finally:
             self._end_batch()
+        self._vouch(shift, nearby | edges)
+
+    def _vouch(self, states: dict[str, tuple[float, float] | None],
+               transition_ids: set[str]) -> None:
+        """The given items are drawn as a reconcile would draw them now: their signatures
+        say so, and the next structural edit (a drop into a composite after a move of every
+        state, an undo of an auto layout) leaves them alone instead of drawing all again.
+        ``states``: the states laid out again, by their move (None: drawn afresh)."""
+        state_items, arrows = self.state_items, self.transition_items
+        signatures: dict[str, tuple] = {}
+
+        def signature(state_id: str) -> tuple:
+            # a state that only moved is drawn from what it was, at its new place
+            old = state_items[state_id].signature
+            if old is not None and states.get(state_id) is not None:
+                return (self._rects[state_id].getRect(), *old[1:])
+            return self._state_signature(state_id)
+
+        for state_id in states:
+            signatures[state_id] = state_items[state_id].signature = signature(state_id)
+        for tid in transition_ids:
+            source, transition = self._trans[tid][:2]
+            for end in (source.id, transition.target):
+                if end is not None and end in self._states and end not in signatures:
+                    signatures[end] = signature(end)
+            old = arrows[tid].signature
+            arrows[tid].signature = (
+                (signatures[source.id], signatures.get(transition.target or ""), *old[2:])
+                if old is not None else self._arrow_signature(tid, signatures))
 
     def _redraw_arrows(self, nearby: set[str], edges: set[str],
                        shift: dict[str, tuple[float, float] | None]) -> None:
