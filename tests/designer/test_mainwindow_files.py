@@ -368,7 +368,7 @@ def test_problems_of_a_restored_copy_do_not_point_into_the_recovery_file(make_wi
     assert all(d.line is None for d in problems)
     panel = window.panels["problems"]
     panel.refresh()
-    rows = [[panel.model.item(r, c).text() for c in range(4)]
+    rows = [[panel.model.index(r, c).data() for c in range(4)]
             for r in range(panel.model.rowCount())]
     row = next(r for r in rows if r[1] == "BallKnownT")
     assert row[2] == "" and "nosuchfield" in row[3]  # no line of the recovery copy

@@ -7,7 +7,9 @@ selects the machine) and emits :attr:`ProblemsPanel.diagnosticActivated`, so the
 bring the element into view.
 
 After a change the list is refreshed on a short timer, so a drag that changes the model many
-times a second runs the checker once it pauses, not on every step.
+times a second runs the checker once it pauses, not on every step. The rows are a table model
+over the list of diagnostics (:class:`ProblemsModel`): a cell's text, icon and tooltip are made
+when the view shows it, so a refresh of a big design's thousands of findings is one reset.
 
 A finding of the guard analysis that names other transitions (the ones that shadow a
 transition, the other one of an overlapping pair) selects them too, and the line under the list
@@ -16,14 +18,35 @@ shows its evidence: the inputs that make both guards true, or the covering trans
 
 from __future__ import annotations
 
-from PySide6.QtCore import QModelIndex, Qt, QTimer, Signal
-from PySide6.QtGui import QStandardItem, QStandardItemModel
-from PySide6.QtWidgets import QLabel, QStyle, QTreeView, QVBoxLayout, QWidget
+from typing import Any
+
+from PySide6.QtCore import (
+    QAbstractTableModel,
+    QModelIndex,
+    QObject,
+    QPersistentModelIndex,
+    Qt,
+    QTimer,
+    Signal,
+)
+from PySide6.QtGui import QIcon
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QHeaderView,
+    QLabel,
+    QStyle,
+    QTableView,
+    QVBoxLayout,
+    QWidget,
+)
 
 from fsc.designer.progress import FILL_DELAY_MS, fills_later
 from fsc.diagnostics import Diagnostic, Severity
 
 DIAGNOSTIC_ROLE = Qt.ItemDataRole.UserRole + 1
+AnyIndex = QModelIndex | QPersistentModelIndex
+_ROW_FLAGS = (Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable  # not editable
+              | Qt.ItemFlag.ItemNeverHasChildren)  # (so the view asks no row for children)
 _ORDER = {Severity.ERROR: 0, Severity.WARNING: 1, Severity.NOTE: 2}
 _ICONS = {
     Severity.ERROR: QStyle.StandardPixmap.SP_MessageBoxCritical,
@@ -65,6 +88,75 @@ def summary(diagnostics: list[Diagnostic]) -> str:
     return ", ".join(parts) if diagnostics else "No problems"
 
 
+def place(d: Diagnostic) -> str:
+    """The Line column: ``"12:5"``, ``"12"``, or ``""`` for a diagnostic without a line."""
+    if d.line is None:
+        return ""
+    return f"{d.line}" + (f":{d.column}" if d.column is not None else "")
+
+
+class ProblemsModel(QAbstractTableModel):
+    """The rows of the panel over a list of diagnostics: each cell's text, icon and tooltip
+    is made when a view asks for it (a view asks only for the rows it shows), so a refresh of
+    thousands of findings costs a reset, not a widget item per cell."""
+
+    HEADERS = ("Severity", "Element", "Line", "Message")
+    SEVERITY, ELEMENT, LINE, MESSAGE = range(4)
+
+    def __init__(self, icons: dict[Severity, QIcon], parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._icons = icons
+        self._rows: list[Diagnostic] = []
+
+    def set_diagnostics(self, diagnostics: list[Diagnostic]) -> None:
+        """Show ``diagnostics``, in this order."""
+        self.beginResetModel()
+        self._rows = list(diagnostics)
+        self.endResetModel()
+
+    def diagnostic(self, row: int) -> Diagnostic:
+        return self._rows[row]
+
+    def rowCount(self, parent: AnyIndex = QModelIndex()) -> int:  # noqa: B008 (Qt's API)
+        return 0 if parent.isValid() else len(self._rows)
+
+    def columnCount(self, parent: AnyIndex = QModelIndex()) -> int:  # noqa: B008 (Qt's API)
+        return 0 if parent.isValid() else len(self.HEADERS)
+
+    def headerData(self, section: int, orientation: Qt.Orientation,
+                   role: int = Qt.ItemDataRole.DisplayRole) -> Any:
+        if (orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole
+                and 0 <= section < len(self.HEADERS)):
+            return self.HEADERS[section]
+        return None
+
+    def flags(self, index: AnyIndex) -> Qt.ItemFlag:
+        # the tree view asks every row's flags when it lays the rows out: a constant
+        return _ROW_FLAGS if index.isValid() else Qt.ItemFlag.NoItemFlags
+
+    def data(self, index: AnyIndex,
+             role: int = Qt.ItemDataRole.DisplayRole) -> Any:
+        if not index.isValid() or index.row() >= len(self._rows):
+            return None
+        d = self._rows[index.row()]
+        column = index.column()
+        if role == Qt.ItemDataRole.DisplayRole:
+            if column == self.SEVERITY:
+                return str(d.severity)
+            if column == self.ELEMENT:
+                return d.element or ""
+            if column == self.LINE:
+                return place(d)
+            return d.message
+        if role == DIAGNOSTIC_ROLE:
+            return d
+        if role == Qt.ItemDataRole.DecorationRole and column == self.SEVERITY:
+            return self._icons.get(d.severity)
+        if role == Qt.ItemDataRole.ToolTipRole and column == self.MESSAGE:
+            return d.format()
+        return None
+
+
 class ProblemsPanel(QWidget):
     """The diagnostics of the document; a click selects the element concerned."""
 
@@ -84,13 +176,28 @@ class ProblemsPanel(QWidget):
         design changes (a move keeps it), so the same list means the same rows."""
         self.summary = QLabel()
         self.summary.setObjectName("problemsSummary")
-        self.model = QStandardItemModel(0, 4, self)
-        self.model.setHorizontalHeaderLabels(["Severity", "Element", "Line", "Message"])
-        self.view = QTreeView()
+        self.model = ProblemsModel(
+            {severity: self.style().standardIcon(icon) for severity, icon in _ICONS.items()},
+            self)
+        # a table, not a tree: a tree view lays out every row after each refresh (a call into
+        # the model per row), a table only the rows it shows
+        self.view = QTableView()
         self.view.setModel(self.model)
-        self.view.setRootIsDecorated(False)
+        self.view.setShowGrid(False)
+        self.view.setWordWrap(False)
+        self.view.setTabKeyNavigation(False)
+        self.view.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.view.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
         self.view.setAlternatingRowColors(True)
-        self.view.setUniformRowHeights(True)
+        self.view.setHorizontalScrollMode(QAbstractItemView.ScrollMode.ScrollPerPixel)
+        rows = self.view.verticalHeader()
+        rows.hide()
+        rows.setSectionResizeMode(QHeaderView.ResizeMode.Fixed)
+        rows.setDefaultSectionSize(self.fontMetrics().height() + 4)
+        header = self.view.horizontalHeader()
+        header.setDefaultAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter)
+        header.setHighlightSections(False)
+        header.setStretchLastSection(True)
         self.view.setColumnWidth(0, 90)
         self.view.setColumnWidth(1, 140)
         self.view.setColumnWidth(2, 60)  # the message, last, takes the rest
@@ -130,7 +237,7 @@ class ProblemsPanel(QWidget):
             # a big design: the canvas paints first, the check follows between events
             self._diagnostics = []
             self._shown_from = None
-            self.model.removeRows(0, self.model.rowCount())
+            self.model.set_diagnostics([])
             self.summary.setText("Checking\u2026")
             self._timer.start(FILL_DELAY_MS)
             return
@@ -153,21 +260,7 @@ class ProblemsPanel(QWidget):
         self._shown_from = found
         self._diagnostics = sorted(
             found, key=lambda d: (_ORDER.get(d.severity, 3), d.line or 0, d.column or 0))
-        self.model.removeRows(0, self.model.rowCount())
-        icons = {severity: self.style().standardIcon(icon) for severity, icon in _ICONS.items()}
-        for d in self._diagnostics:
-            severity = QStandardItem(icons[d.severity], str(d.severity))
-            severity.setData(d, DIAGNOSTIC_ROLE)
-            message = QStandardItem(d.message)
-            message.setToolTip(d.format())
-            element = QStandardItem(d.element or "")
-            where = "" if d.line is None else \
-                f"{d.line}" + (f":{d.column}" if d.column is not None else "")
-            line = QStandardItem(where)
-            row = [severity, element, line, message]
-            for item in row:
-                item.setEditable(False)
-            self.model.appendRow(row)
+        self.model.set_diagnostics(self._diagnostics)
         self.summary.setText(summary(self._diagnostics))
         self._show_details(None)
 
@@ -182,6 +275,10 @@ class ProblemsPanel(QWidget):
         else:
             self.document.select([""])
         self._show_details(diagnostic)
+        # the details line, shown now, takes room from the list: keep the clicked row in view
+        row = QPersistentModelIndex(index)
+        QTimer.singleShot(0, self, lambda: row.isValid() and self.view.scrollTo(
+            QModelIndex(row)))
         self.diagnosticActivated.emit(diagnostic)
 
     def _show_details(self, diagnostic: Diagnostic | None) -> None:

@@ -1,0 +1,131 @@
+"""The Problems panel after an edit of a big design: the check, then the panel's refresh.
+
+    .venv/bin/python bench/problems_refresh.py [--states 1000] [--seed 1] [--edits 6]
+    .venv/bin/python bench/problems_refresh.py --against REV   # REV's code too, side by side
+
+The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 1,447
+transitions, about 1,700 findings), proved to the end first. Then ``--edits`` times: five
+top-level plain states dropped into a composite state (one undo step, as a drag onto it does),
+and the drop undone. Figures (seconds, the median over the edits and their undos, each in a
+fresh process per revision; no assertion on speed; "(cpu)": processor time):
+
+- check after an edit: ``Document.diagnostics()`` (the checker and the guard analysis; the
+  states moved are solved again, the rest found in the cache);
+- panel refresh: the Problems panel's rows made from those diagnostics, and the panel painted;
+- both: what the window does once the edit's pause has passed.
+
+``--against REV`` runs the same script on a git worktree of REV (in a subprocess with that
+tree's ``src`` first on the path) and prints both columns with the ratio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from revisions import sources  # (bench/, the script's folder)
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # tests.helpers
+
+
+def measure(states: int, seed: int, edits: int) -> dict[str, float]:
+    from PySide6.QtWidgets import QApplication
+    from tests.helpers.machines import random_machine
+
+    from fsc.analysis import analyse_design
+    from fsc.designer.document import Document
+    from fsc.designer.problems_panel import ProblemsPanel
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    machine = random_machine(random.Random(seed), n_states=states)
+    analyse_design(machine)  # every chain proved: the window has settled after the open
+    doc = Document(machine)
+    panel = ProblemsPanel(doc)
+    panel.resize(1000, 300)
+    panel.show()
+    panel.refresh()
+    app.processEvents()
+    rows = panel.model.rowCount()
+
+    plain = [s.id for s in machine.states if not s.children]
+    composites = [s.id for s in machine.states if s.children]
+    rng = random.Random(seed)
+    samples: dict[str, list[float]] = {}
+
+    def timed(name: str) -> None:
+        start, cpu = time.perf_counter(), time.process_time()
+        doc.diagnostics()
+        checked, checked_cpu = time.perf_counter(), time.process_time()
+        panel.refresh()
+        panel.repaint()
+        end, end_cpu = time.perf_counter(), time.process_time()
+        for key, value in ((f"check after {name}", checked - start),
+                           (f"check after {name} (cpu)", checked_cpu - cpu),
+                           (f"panel refresh after {name}", end - checked),
+                           (f"panel refresh after {name} (cpu)", end_cpu - checked_cpu),
+                           (f"both after {name}", end - start)):
+            samples.setdefault(key, []).append(value)
+        app.processEvents()
+
+    for _ in range(edits):
+        moved = rng.sample(plain, 5)
+        into = rng.choice(composites)
+        doc.move_states({}, parents=dict.fromkeys(moved, into))
+        timed("a drop")
+        doc.undo_stack.undo()
+        timed("its undo")
+    figures = {key: statistics.median(values) for key, values in samples.items()}
+    figures["rows"] = float(rows)
+    panel.close()
+    return figures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--states", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--edits", type=int, default=6)
+    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.json:
+        print(json.dumps(measure(args.states, args.seed, args.edits)))
+        return
+    columns: dict[str, dict[str, float]] = {}
+    loads = [os.getloadavg()[0]]
+    with sources(ROOT, args.against) as runs:
+        for name, src in runs:
+            env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
+            out = subprocess.run([sys.executable, __file__, "--json", "--states",
+                                  str(args.states), "--seed", str(args.seed), "--edits",
+                                  str(args.edits)], env=env, check=True,
+                                 capture_output=True, text=True).stdout
+            columns[name] = json.loads(out.strip().splitlines()[-1])
+            loads.append(os.getloadavg()[0])
+    names = list(columns)
+    print(f"problems panel after edits: random_machine(seed {args.seed}, {args.states} "
+          f"states); seconds, median of {args.edits} edits and undos; "
+          f"load average {min(loads):.1f}-{max(loads):.1f}")
+    print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
+          + ("       ratio" if len(names) == 2 else ""))
+    for key in columns[names[-1]]:
+        values = [columns[n].get(key) for n in names]
+        cells = "".join(f"{v:12.4f}" if v is not None else f"{'-':>12}" for v in values)
+        ratio = ""
+        if len(names) == 2 and values[0] and values[1] and key != "rows":
+            ratio = f"{values[0] / values[1]:11.1f}x"
+        print(f"  {key:38}{cells}{ratio}")
+
+
+if __name__ == "__main__":
+    main()
