@@ -3,6 +3,7 @@
     .venv/bin/python bench/designer_scale.py [--states 1000] [--seed 1] [--huge 10000]
     .venv/bin/python bench/designer_scale.py --against REV   # REV's code too, side by side
     .venv/bin/python bench/designer_scale.py --runs 3        # medians of 3 runs each
+    .venv/bin/python bench/designer_scale.py --runs 5 --fastest  # the fastest of 5 each
 
 The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 285 composites,
 1,447 transitions), saved to a file. Figures (wall clock, the median of ``--runs`` runs, each
@@ -248,6 +249,9 @@ def main() -> None:
     parser.add_argument("--huge", type=int, default=10000)
     parser.add_argument("--against", metavar="REV", help="also measure this git revision")
     parser.add_argument("--runs", type=int, default=1, help="runs per revision (medians)")
+    parser.add_argument("--fastest", action="store_true",
+                        help="the fastest of the runs instead of their median (what the code "
+                             "costs when the machine's speed does not vary)")
     parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.json:
@@ -266,12 +270,13 @@ def main() -> None:
                                      capture_output=True, text=True).stdout
                 samples[name].append(json.loads(out.strip().splitlines()[-1]))
                 loads.append(os.getloadavg()[0])
+    pick = min if args.fastest else statistics.median
     for name, taken in samples.items():
-        columns[name] = {key: statistics.median(t[key] for t in taken if key in t)
-                         for key in taken[0]}
+        columns[name] = {key: pick(t[key] for t in taken if key in t) for key in taken[0]}
     names = list(columns)
     print(f"designer at scale: random_machine(seed {args.seed}, {args.states} states); "
-          f"huge: {args.huge} states; seconds, median of {args.runs} run(s) each; "
+          f"huge: {args.huge} states; seconds, {'fastest' if args.fastest else 'median'} "
+          f"of {args.runs} run(s) each; "
           f"load average {min(loads):.1f}-{max(loads):.1f}")
     print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
           + ("       ratio" if len(names) == 2 else ""))

@@ -115,7 +115,9 @@ class WholePixelItem(QGraphicsRectItem):
     The bounds are the rectangle of a pen-less ``QGraphicsRectItem``, so Qt reads them in
     C++: its item index and painting ask for an item's bounds several times per item and
     pass, which through a Python ``boundingRect`` cost more than the move itself on a big
-    design. A subclass draws everything in its own ``paint``."""
+    design. Setting the rectangle tells Qt of a change of the bounds (and only then: a
+    redraw inside the same bounds does not make Qt index the item again). A subclass draws
+    everything in its own ``paint``."""
 
     def __init__(self) -> None:
         super().__init__()
@@ -212,7 +214,6 @@ class StateItem(WholePixelItem):
         self.signature = None  # whoever calls sync outside a reconcile: the next one re-syncs
         state = scene.state_model(self.element_id)
         rect = scene.state_rect(self.element_id)
-        self.prepareGeometryChange()
         self._size = (rect.width(), rect.height())
         self._pixel_zoom = scene.pixel_zoom
         self._bound()
@@ -623,7 +624,6 @@ class TransitionItem(WholePixelItem):
             depth = max(depth, scene.depth(scene.shown_id(transition.target)))
         self._base_z = self._home_z = depth * 10.0 - 5.0
         self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
-        self.prepareGeometryChange()
         self.setPos(0.0, 0.0)  # the geometry below is in scene coordinates
         self._label = scene.arrow_label(transition, priority)
         dangling = transition.target is not None and not scene.has_state(transition.target)
@@ -690,7 +690,6 @@ class TransitionItem(WholePixelItem):
     def place_label(self, scene: DiagramScene) -> None:
         """Put the label where no state or other label is in its way (a big batch of arrows
         is drawn with every label at its home spot, and the scene calls this afterwards)."""
-        self.prepareGeometryChange()
         self._label_rect = QRectF(self._label_home)
         self._base_z = self._home_z
         self.setZValue(self._base_z + (SELECTED_LIFT if self._lifted else 0.0))
