@@ -88,15 +88,20 @@ def test_document_selection_and_the_property_browser_follow(doc, browser, qtbot)
     assert "    BallKnownT \u2192 Approach" in shown(browser)
 
 
-def test_moves_do_not_rebuild_and_collapsed_rows_stay_collapsed(doc, browser):
+def test_edits_keep_the_rows_they_leave_alone_and_collapsed_rows_stay_collapsed(doc, browser):
     go_to = find_row(browser.proxy, "GoTo")
     browser.view.collapse(go_to)
     model_before = browser.model.item(0).child(1)
     doc.move_states({"GoTo": (500, 500)})
     assert browser.model.item(0).child(1) is model_before  # same items: no rebuild
     doc.add_action("Kick", "Celebrate")
-    assert browser.model.item(0).child(1) is not model_before
+    assert browser.model.item(0).child(1) is model_before  # GoTo's row was not touched
+    assert "    Celebrate" in shown(browser)
+    doc.add_state(700, 700, state_id="Other", parent_id="GoTo")  # a row under the collapsed
     assert not browser.view.isExpanded(find_row(browser.proxy, "GoTo"))
+    doc.rename("GoTo", "Approach")  # the renamed row is the same, still collapsed
+    assert browser.model.item(0).child(1) is model_before
+    assert not browser.view.isExpanded(find_row(browser.proxy, "Approach"))
     assert browser.view.isExpanded(find_row(browser.proxy, "Kick"))
 
 

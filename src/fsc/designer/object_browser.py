@@ -7,8 +7,11 @@ keeps the rows whose name or details match, with their ancestors. Selecting rows
 elements through ``Document.select`` (an action row selects its state); when the document's
 selection changes (the scene, the problems panel...), the tree follows.
 
-The tree is rebuilt from the model after a change only when what it shows changed: moving
-states, which happens on every step of a drag, costs one cheap comparison.
+After an edit the tree changes only the rows that differ from what the design now shows
+(:func:`_tree`, compared with the rows shown): rows are inserted, removed, moved or relabelled
+in place, so an edit of a big design costs about what it touched, and rows the edit left alone
+keep their expansion and selection. Moving states, which happens on every step of a drag,
+changes nothing the tree shows and costs one cheap comparison.
 """
 
 from __future__ import annotations
@@ -48,16 +51,54 @@ def _read_only_flags() -> Qt.ItemFlag:
     return _READ_ONLY[0]
 
 
-def _outline(machine) -> tuple:
-    """What the tree shows, as a comparable value (positions excluded)."""
+# A row of the tree, as a comparable value: (key, label, children). The key tells a row from
+# its siblings across edits: (kind, id) for the machine, states, transitions and notes;
+# (kind, id, n) for the n-th action of that name. The label is what the row shows:
+# (text, details, element, tooltip, kind, bold).
+Node = tuple
+_REGISTERED = ("machine", "state", "transition", "note")
+"""The kinds of row looked up by element id (for the selection)."""
 
-    def state(s) -> tuple:
-        return (s.id, s.initial, tuple(a.id for a in s.actions),
-                tuple((t.id, t.target, t.cond, t.lang) for t in s.transitions),
-                tuple(state(c) for c in s.children))
 
-    return (machine.name, machine.initial, tuple(state(s) for s in machine.states),
-            _notes_outline(machine))
+def _tree(machine, profile) -> Node:
+    """The rows that show ``machine`` (``profile`` describes its actions), from the machine
+    row down."""
+    declared = getattr(profile, "actions", None)
+
+    def state(s, initial: bool) -> Node:
+        details = ("composite " if s.is_composite else "") + "state" + \
+            (", initial" if initial else "")
+        rows: list[Node] = []
+        seen: dict[str, int] = {}
+        for action in s.actions:
+            description = ""
+            if declared is not None:
+                decl = declared.get(action.id)
+                description = decl.description if decl else "not declared by the platform"
+            n = seen[action.id] = seen.get(action.id, -1) + 1
+            rows.append((("action", action.id, n), (
+                action.id, f"action: {description}" if description else "action", s.id,
+                f"action {action.id} of {s.id}" + (f": {description}" if description else ""),
+                "action", False), ()))
+        for priority, transition in enumerate(s.transitions, start=1):
+            target = transition.target or "(no target)"
+            cond = f"[{transition.lang}] {transition.cond}" if transition.lang else \
+                transition.cond or "always"
+            rows.append((("transition", transition.id), (
+                f"{transition.id} \u2192 {target}", f"#{priority}  {cond}", transition.id,
+                f"{transition.id}: {s.id} \u2192 {target}, priority {priority}, when {cond}",
+                "transition", False), ()))
+        child_initial = s.initial_child
+        rows.extend(state(c, c is child_initial) for c in s.children)
+        return (("state", s.id), (s.id, details, s.id, "", "state", initial), tuple(rows))
+
+    initial = machine.initial_state
+    rows = [state(s, s is initial) for s in machine.states]
+    rows.extend((("note", note.id), (note.id, f"note: {note_summary(note.text) or '(empty)'}",
+                                     note.id, note.text or "(an empty note)", "note", False), ())
+                for note in machine.notes)
+    name = machine.name or "(unnamed machine)"
+    return (("machine", ""), (name, "machine", "", "", "machine", False), tuple(rows))
 
 
 def _notes_outline(machine) -> tuple:
@@ -81,11 +122,17 @@ class ObjectBrowser(QWidget):
                  ) -> None:
         super().__init__(parent)
         self.document: Document | None = None
-        self._outline: tuple | None = None
+        self._shown: Node | None = None  # the rows the model holds (None: none yet)
+        self._notes: tuple = ()
         self._syncing = False
         self._restoring = False
         self._collapsed: set[str] = set()
         self._items: dict[str, QStandardItem] = {}
+        # what one update did so far (see _update)
+        self._renamed: list[QStandardItem] = []
+        self._placed: list[QStandardItem] = []
+        self._gone: set[str] = set()
+        self._made: set[str] = set()
         self._fill_timer = QTimer(self)
         self._fill_timer.setSingleShot(True)
         self._fill_timer.setInterval(FILL_DELAY_MS)
@@ -129,70 +176,243 @@ class ObjectBrowser(QWidget):
             self.document.modelChanged.disconnect(self._model_changed)
             self.document.selectionChanged.disconnect(self.sync_selection)
         self.document = document
-        self._outline = None
         self._collapsed.clear()
+        self._clear()
         if document is not None:
             document.modelChanged.connect(self._model_changed)
             document.selectionChanged.connect(self.sync_selection)
         if document is not None and fills_later(document.machine):
             # a big design: the canvas paints first, the tree is filled just after
-            self.model.removeRows(0, self.model.rowCount())
-            self._items.clear()
             self._fill_timer.start()
             return
         self.refresh()
 
     def _model_changed(self, change) -> None:
         if change.structure or change.content or change.renamed:
-            # (a move or resize changes nothing the tree shows)
-            if self.document is not None and fills_later(self.document.machine):
-                # a big design: the canvas shows the edit first, the tree follows (its
-                # rebuild took longer than the drop into a composite it shows)
-                self._fill_timer.start()
-            else:
-                self.refresh()
-        elif change.view and self.document is not None and self._outline is not None \
-                and _notes_outline(self.document.machine) != self._outline[0][-1]:
+            self.refresh()  # a move or resize changes nothing the tree shows
+        elif change.view and self.document is not None and self._shown is not None \
+                and _notes_outline(self.document.machine) != self._notes:
             self.refresh()  # a note added, deleted or written
 
     def refresh(self) -> None:
-        """Rebuild the tree if what it shows changed, then show the document's selection."""
+        """Bring the rows in line with the design (only those that differ), then show the
+        document's selection."""
         self._fill_timer.stop()
         if self.document is None:
-            self.model.removeRows(0, self.model.rowCount())
-            self._items.clear()
-            self._outline = None
-            return
-        # the profile gives the actions' descriptions: a new one means a rebuild too
-        outline = (_outline(self.document.machine), id(self.document.profile))
-        if outline != self._outline:
-            self._outline = outline
-            self._rebuild()
-        self.sync_selection()
-
-    def _rebuild(self) -> None:
-        if self.document is None:
+            self._clear()
             return
         machine = self.document.machine
-        self._syncing = True
+        tree = _tree(machine, self.document.profile)
+        self._notes = _notes_outline(machine)
+        if tree != self._shown:
+            self._syncing = True
+            try:
+                if self._shown is None:
+                    self._fill(tree)
+                    self._fit_columns()
+                else:
+                    self._widen_for(self._update(tree))
+            finally:
+                self._syncing = False
+        self.sync_selection()
+
+    def _clear(self) -> None:
+        self._fill_timer.stop()
+        self.model.removeRows(0, self.model.rowCount())
+        self._items.clear()
+        self._shown = None
+        self._notes = ()
+
+    def _fill(self, tree: Node) -> None:
+        """Every row anew (the first fill of a design)."""
+        self.model.removeRows(0, self.model.rowCount())
+        self._items = {}
+        self.model.invisibleRootItem().appendRow(self._built(tree))
+        self._shown = tree
+        self._apply_expansion()
+
+    def _built(self, node: Node) -> list[QStandardItem]:
+        """The row of ``node`` with all its rows below, made outside the model, which then
+        takes them at once: one insertion for the filter and the view to follow, not one a
+        row (10,000 states: 35,000 rows, 2 s)."""
+        holder = QStandardItem()
+        self._add(holder, node)
+        return holder.takeRow(0)
+
+    def _add(self, parent: QStandardItem, node: Node) -> None:
+        item = self._row(parent, node[1])
+        for child in node[2]:
+            self._add(item, child)
+
+    def _update(self, tree: Node) -> list[QStandardItem]:
+        """Change the rows shown into ``tree``'s: rows whose key stays are kept (relabelled
+        if their label changed), others are inserted, removed or moved. Returns the rows
+        with a new name in the Element column, or new there (with the rows below them)."""
+        self._renamed = []  # rows whose text changed
+        self._placed = []  # rows inserted or moved: expanded anew
+        self._gone = set()  # elements whose rows were removed
+        self._made = set()  # elements whose rows were made
+        root = self.model.item(0)
+        assert self._shown is not None
+        self._relabel(root, self._shown[1], tree[1])
+        self._update_rows(root, self._shown[2], tree[2])
+        for element in self._gone - self._made:
+            self._items.pop(element, None)
+        self._shown = tree
+        self._expand_placed(self._placed)
+        return self._renamed + self._placed
+
+    def _update_rows(self, item: QStandardItem, old: tuple, new: tuple) -> None:
+        """Make ``item``'s rows, which show ``old``, show ``new``."""
+        if old == new:
+            return
+        current = list(old)  # what item's rows show, row for row, as the edits go
+        if [n[0] for n in current] == [n[0] for n in new]:
+            for row, (was, node) in enumerate(zip(current, new, strict=True)):
+                if was != node:
+                    self._update_row(item, row, was, node)
+            return
+        if not old:
+            self._placed.append(item)  # rows under a row that had none: expanded as new
+        wanted = {n[0] for n in new}
+        present = {n[0] for n in current}
+        parked: dict[tuple, tuple[Node, list[QStandardItem]]] = {}
+        row = 0
+        while row < len(new):
+            node = new[row]
+            key = node[0]
+            here = current[row] if row < len(current) else None
+            if here is not None and here[0] == key:
+                if here != node:
+                    self._update_row(item, row, here, node)
+                row += 1
+            elif here is not None and here[0] not in wanted:
+                if key not in present and key not in parked and here[0][0] == key[0]:
+                    # the same kind of row in the same place under a new key (a rename):
+                    # relabelled, not made again
+                    present.discard(here[0])
+                    present.add(key)
+                    if key[0] in _REGISTERED:
+                        self._gone.add(here[1][2])
+                        self._made.add(node[1][2])
+                        self._items[node[1][2]] = item.child(row)
+                        if here[1][2] in self._collapsed:  # collapsed under its new name
+                            self._collapsed.discard(here[1][2])
+                            self._collapsed.add(node[1][2])
+                    current[row] = node
+                    self._update_row(item, row, here, node)
+                    row += 1
+                else:
+                    self._remove(item, row, here)
+                    present.discard(current.pop(row)[0])
+            elif key in parked:
+                was, cells = parked.pop(key)
+                item.insertRow(row, cells)
+                current.insert(row, was)
+                present.add(key)
+                self._placed.append(cells[0])
+                if was != node:
+                    self._update_row(item, row, was, node)
+                row += 1
+            elif key in present:
+                ahead = next(i for i in range(row + 1, len(current)) if current[i][0] == key)
+                if ahead == row + 1 and here is not None:
+                    # the row here went further down: set it aside until its place comes
+                    parked[here[0]] = (current.pop(row), item.takeRow(row))
+                    present.discard(here[0])
+                    continue
+                cells = item.takeRow(ahead)
+                item.insertRow(row, cells)
+                current.insert(row, current.pop(ahead))
+                self._placed.append(cells[0])
+                if current[row] != node:
+                    self._update_row(item, row, current[row], node)
+                row += 1
+            else:
+                cells = self._built_here(node)
+                item.insertRow(row, cells)
+                current.insert(row, node)
+                present.add(key)
+                self._placed.append(cells[0])
+                row += 1
+        while len(current) > len(new):
+            self._remove(item, len(current) - 1, current.pop())
+
+    def _update_row(self, parent: QStandardItem, row: int, old: Node, new: Node) -> None:
+        item = parent.child(row, 0)
+        if old[1] != new[1]:
+            self._relabel(item, old[1], new[1], parent.child(row, 1))
+        self._update_rows(item, old[2], new[2])
+
+    def _relabel(self, item: QStandardItem, old: tuple, new: tuple,
+                 detail: QStandardItem | None = None) -> None:
+        text, details, element, tooltip, kind, bold = new
+        if detail is None:
+            detail = self.model.item(item.row(), 1)
+        if text != old[0]:
+            item.setText(text)
+            self._renamed.append(item)
+        if element != old[2]:
+            item.setData(element, ID_ROLE)
+        if (tooltip or text) != (old[3] or old[0]):
+            item.setData(tooltip or text, TOOLTIP_ROLE)
+        if details != old[1]:
+            detail.setText(details)
+        if (tooltip or details) != (old[3] or old[1]):
+            detail.setData(tooltip or details, TOOLTIP_ROLE)
+        if bold != old[5]:
+            self._set_bold(item, bold)
+
+    @staticmethod
+    def _set_bold(item: QStandardItem, bold: bool) -> None:
+        if bold:
+            font = item.font()
+            font.setBold(True)
+            item.setFont(font)
+        else:
+            item.setData(None, Qt.ItemDataRole.FontRole)  # as a row made plain
+
+    def _built_here(self, node: Node) -> list[QStandardItem]:
+        self._made.update(self._made_below(node))
+        return self._built(node)
+
+    @staticmethod
+    def _made_below(node: Node) -> list[str]:
+        """The looked-up elements of ``node``'s rows."""
+        found: list[str] = []
+        stack = [node]
+        while stack:
+            key, label, children = stack.pop()
+            if label[4] in _REGISTERED:
+                found.append(label[2])
+            stack.extend(children)
+        return found
+
+    def _remove(self, parent: QStandardItem, row: int, node: Node) -> None:
+        self._gone.update(self._made_below(node))
+        parent.removeRow(row)
+
+    def _expand_placed(self, placed: list[QStandardItem]) -> None:
+        """Expand the rows just inserted or moved (and theirs) as the whole tree is: all but
+        what the user collapsed; everything while a filter is typed (rows an edit makes
+        match are shown expanded too)."""
+        filtering = bool(self.filter_edit.text().strip())
+        self._restoring = True
         try:
-            self.model.removeRows(0, self.model.rowCount())
-            self._items = {}
-            # the rows are made under a machine row outside the model, which then takes the
-            # whole tree at once: one insertion for the filter and the view to follow, not one
-            # a row (10,000 states: 35,000 rows, 2 s)
-            top = QStandardItem()
-            root = self._row(top, machine.name or "(unnamed machine)", "machine", "", "",
-                             "machine")
-            initial = machine.initial_state
-            for state in machine.states:
-                self._add_state(root, state, state is initial)
-            self._add_notes(root, machine.notes)
-            self.model.invisibleRootItem().appendRow(top.takeRow(0))
-            self._apply_expansion()
-            self._fit_columns()
+            if filtering:
+                self.view.expandAll()
+                return
+            stack = list(placed)
+            while stack:
+                item = stack.pop()
+                if not item.hasChildren():
+                    continue
+                index = self.proxy.mapFromSource(item.index())
+                if index.isValid():
+                    self.view.setExpanded(index, item.data(ID_ROLE) not in self._collapsed)
+                stack.extend(item.child(row) for row in range(item.rowCount()))
         finally:
-            self._syncing = False
+            self._restoring = False
 
     ELEMENT_SHARE = 0.6
     """The most of the panel's width the Element column takes (the Details beside it)."""
@@ -205,63 +425,53 @@ class ObjectBrowser(QWidget):
         wanted = self.view.sizeHintForColumn(0)
         self.view.setColumnWidth(0, max(60, min(wanted, int(room * self.ELEMENT_SHARE))))
 
+    def _widen_for(self, items: list[QStandardItem]) -> None:
+        """Widen the Element column, within :data:`ELEMENT_SHARE`, for new names after an
+        edit: measured on those rows alone, as :meth:`_fit_columns` measures every row (it
+        runs again when the panel is resized; a column left wider after a delete is fine)."""
+        width = self.view.columnWidth(0)
+        room = int(self.view.viewport().width() * self.ELEMENT_SHARE)
+        if width >= room:
+            return
+        indent = self.view.indentation()
+        wanted = 0
+        stack = list(items)
+        while stack:
+            item = stack.pop()
+            index = self.proxy.mapFromSource(item.index())
+            if not index.isValid():
+                continue  # filtered out
+            depth, above = 1, index.parent()
+            while above.isValid():
+                depth, above = depth + 1, above.parent()
+            wanted = max(wanted, self.view.sizeHintForIndex(index).width() + indent * depth)
+            stack.extend(item.child(row) for row in range(item.rowCount()))
+        if wanted > width:
+            self.view.setColumnWidth(0, min(wanted, room))
+
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 (Qt's name)
         if watched is self.view.viewport() and event.type() == QEvent.Type.Resize:
             self._fit_columns()
         return super().eventFilter(watched, event)
 
-    def _row(self, parent: QStandardItem, text: str, details: str, element: str,
-             tooltip: str, kind: str) -> QStandardItem:
+    def _row(self, parent: QStandardItem, label: tuple) -> QStandardItem:
         # (setData and setFlags: half the time of setToolTip and setEditable, 35,000 rows)
+        text, details, element, tooltip, kind, bold = label
         flags = _read_only_flags()
         item = QStandardItem(text)
         item.setData(element, ID_ROLE)
         item.setData(kind, KIND_ROLE)
         item.setData(tooltip or text, TOOLTIP_ROLE)
         item.setFlags(flags)
+        if bold:
+            self._set_bold(item, True)
         detail = QStandardItem(details)
         detail.setFlags(flags)
         detail.setData(tooltip or details, TOOLTIP_ROLE)
         parent.appendRow([item, detail])
-        if kind in ("machine", "state", "transition"):
+        if kind in _REGISTERED:
             self._items[element] = item
         return item
-
-    def _add_state(self, parent: QStandardItem, state, initial: bool) -> None:
-        details = ("composite " if state.is_composite else "") + "state" + \
-            (", initial" if initial else "")
-        item = self._row(parent, state.id, details, state.id, "", "state")
-        if initial:
-            font = item.font()
-            font.setBold(True)
-            item.setFont(font)
-        profile = self.document.profile if self.document is not None else None
-        declared = getattr(profile, "actions", None)
-        for action in state.actions:
-            description = ""
-            if declared is not None:
-                decl = declared.get(action.id)
-                description = decl.description if decl else "not declared by the platform"
-            self._row(item, action.id, f"action: {description}" if description else "action",
-                      state.id, f"action {action.id} of {state.id}"
-                      + (f": {description}" if description else ""), "action")
-        for priority, transition in enumerate(state.transitions, start=1):
-            target = transition.target or "(no target)"
-            cond = f"[{transition.lang}] {transition.cond}" if transition.lang else \
-                transition.cond or "always"
-            self._row(item, f"{transition.id} \u2192 {target}", f"#{priority}  {cond}",
-                      transition.id, f"{transition.id}: {state.id} \u2192 {target}, "
-                      f"priority {priority}, when {cond}", "transition")
-        child_initial = state.initial_child
-        for child in state.children:
-            self._add_state(item, child, child is child_initial)
-
-    def _add_notes(self, parent: QStandardItem, notes) -> None:
-        """A row per note, after the states (a note is on the canvas, not in a state)."""
-        for note in notes:
-            self._items[note.id] = self._row(parent, note.id,
-                                             f"note: {note_summary(note.text) or '(empty)'}",
-                                             note.id, note.text or "(an empty note)", "note")
 
     def _expansion_changed(self, index, expanded: bool) -> None:
         """Remember what the user collapsed, to keep it so across rebuilds."""

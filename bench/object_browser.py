@@ -1,0 +1,152 @@
+"""The Object Browser on a large nested design: how long it takes to show each kind of edit.
+
+    .venv/bin/python bench/object_browser.py [--states 1000] [--seed 1] [--runs 3]
+    .venv/bin/python bench/object_browser.py --against REV   # REV's code too, side by side
+
+The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 285 composites,
+1,447 transitions, about 3,400 rows). One document and one shown browser (no main window:
+nothing else listens); each figure is the median over ``--runs`` fresh processes of the
+median of 5 edits (wall clock; no assertion on speed), from the edit through the document
+until the browser shows it: the edit, the browser's update (``refresh`` is called at once
+for a revision whose browser waits for a timer after an edit of a big design), the events
+that follow and a repaint of the browser.
+
+- fill: a fresh browser filled with the whole design;
+- add a state, delete a state (with its transitions), rename a state (the transitions into
+  it show the new name), a condition edit, a new action;
+- drop into a composite: five top-level states moved into a composite state in one step, as
+  the canvas's drop does;
+- undo of a drop: the five states back at top level.
+
+``--against REV`` runs the same script on a git worktree of REV (in a subprocess with that
+tree's ``src`` first on the path) and prints both columns with the ratio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from revisions import sources  # (bench/, the script's folder)
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # tests.helpers
+
+EDITS = 5
+"""Edits of each kind per process (their median is the process's figure)."""
+
+
+def measure(states: int, seed: int) -> dict[str, float]:
+    from PySide6.QtWidgets import QApplication
+    from tests.helpers.machines import random_machine
+
+    from fsc.designer.document import Document
+    from fsc.designer.object_browser import ObjectBrowser
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    doc = Document(random_machine(random.Random(seed), n_states=states))
+    machine = doc.machine
+    figures: dict[str, float] = {}
+
+    start = time.perf_counter()
+    browser = ObjectBrowser(doc)
+    browser.resize(420, 900)
+    browser.show()
+    browser.refresh()  # (a big design's first fill waits for a timer)
+    app.processEvents()
+    browser.repaint()
+    figures["fill"] = time.perf_counter() - start
+    rows = 0
+
+    def count(item) -> None:
+        nonlocal rows
+        for row in range(item.rowCount()):
+            rows += 1
+            count(item.child(row))
+
+    count(browser.model.invisibleRootItem())
+    figures["rows"] = rows
+
+    def timed(name: str, edit) -> None:
+        taken = []
+        for i in range(EDITS):
+            app.processEvents()
+            start = time.perf_counter()
+            edit(i)
+            if browser._fill_timer.isActive():  # a revision that shows the edit later
+                browser.refresh()
+            app.processEvents()
+            browser.repaint()
+            taken.append(time.perf_counter() - start)
+        figures[name] = statistics.median(taken)
+
+    top = [s for s in machine.states if not s.is_composite]
+    composite = next(s for s in machine.states if s.is_composite)
+    leaves = [s for s in machine.all_states() if not s.children and s.transitions]
+    transitions = [t for s in machine.all_states() for t in s.transitions]
+
+    timed("add a state", lambda i: doc.add_state(50.0 * i, -500.0, state_id=f"Added{i}"))
+    timed("rename a state", lambda i: doc.rename(leaves[i].id, f"Renamed{i}"))
+    timed("condition edit", lambda i: doc.set_condition(transitions[i].id,
+                                                       f"robot.ball.distance < {i}"))
+    timed("add an action", lambda i: doc.add_action(leaves[i + 10].id, f"Wave{i}"))
+    timed("delete a state", lambda i: doc.remove_elements([leaves[i + 20].id]))
+
+    drops: list[list[str]] = [[s.id for s in top[5 * i:5 * i + 5]] for i in range(EDITS)]
+    timed("drop 5 into a composite", lambda i: doc.move_states(
+        {sid: (composite.x, composite.y) for sid in drops[i]},
+        parents=dict.fromkeys(drops[i], composite.id)))
+    timed("undo of a drop", lambda _i: doc.undo_stack.undo())
+    return figures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--states", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--runs", type=int, default=3, help="runs per revision (medians)")
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.json:
+        print(json.dumps(measure(args.states, args.seed)))
+        return
+    loads = [os.getloadavg()[0]]
+    with sources(ROOT, args.against) as runs:
+        samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in runs}
+        for _ in range(args.runs):  # the revisions take turns: both meet the same load
+            for name, src in runs:
+                env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
+                out = subprocess.run([sys.executable, __file__, "--json", "--states",
+                                      str(args.states), "--seed", str(args.seed)], env=env,
+                                     check=True, capture_output=True, text=True).stdout
+                samples[name].append(json.loads(out.strip().splitlines()[-1]))
+                loads.append(os.getloadavg()[0])
+    columns = {name: {key: statistics.median(t[key] for t in taken) for key in taken[0]}
+               for name, taken in samples.items()}
+    names = list(columns)
+    print(f"object browser: random_machine(seed {args.seed}, {args.states} states); seconds, "
+          f"median of {args.runs} run(s) x {EDITS} edits; "
+          f"load average {min(loads):.1f}-{max(loads):.1f}")
+    print(f"  {'':28}" + "".join(f"{n:>12}" for n in names)
+          + ("       ratio" if len(names) == 2 else ""))
+    for key in columns[names[-1]]:
+        values = [columns[n][key] for n in names]
+        if key == "rows":
+            print(f"  {key:28}" + "".join(f"{v:12.0f}" for v in values))
+            continue
+        ratio = f"{values[0] / values[1]:11.1f}x" if len(names) == 2 and values[1] else ""
+        print(f"  {key:28}" + "".join(f"{v:12.4f}" for v in values) + ratio)
+
+
+if __name__ == "__main__":
+    main()
