@@ -60,37 +60,31 @@ _REGISTERED = ("machine", "state", "transition", "note")
 """The kinds of row looked up by element id (for the selection)."""
 
 
-def _tree(machine, profile) -> Node:
+def _tree(machine, profile, memo: dict | None = None) -> Node:
     """The rows that show ``machine`` (``profile`` describes its actions), from the machine
-    row down."""
+    row down.
+
+    ``memo`` (id of a state -> the state, what its rows depend on, its rows) is the last
+    call's and becomes this one's: a state whose own fields and rows below are as then
+    reuses its rows, so the tree of an edited big design is mostly not made again."""
     declared = getattr(profile, "actions", None)
+    old = dict(memo) if memo is not None else {}
+    if memo is not None:
+        memo.clear()
 
     def state(s, initial: bool) -> Node:
-        details = ("composite " if s.is_composite else "") + "state" + \
-            (", initial" if initial else "")
-        rows: list[Node] = []
-        seen: dict[str, int] = {}
-        for action in s.actions:
-            description = ""
-            if declared is not None:
-                decl = declared.get(action.id)
-                description = decl.description if decl else "not declared by the platform"
-            n = seen[action.id] = seen.get(action.id, -1) + 1
-            rows.append((("action", action.id, n), (
-                action.id, f"action: {description}" if description else "action", s.id,
-                f"action {action.id} of {s.id}" + (f": {description}" if description else ""),
-                "action", False), ()))
-        for priority, transition in enumerate(s.transitions, start=1):
-            target = transition.target or "(no target)"
-            cond = f"[{transition.lang}] {transition.cond}" if transition.lang else \
-                transition.cond or "always"
-            rows.append((("transition", transition.id), (
-                f"{transition.id} \u2192 {target}", f"#{priority}  {cond}", transition.id,
-                f"{transition.id}: {s.id} \u2192 {target}, priority {priority}, when {cond}",
-                "transition", False), ()))
         child_initial = s.initial_child
-        rows.extend(state(c, c is child_initial) for c in s.children)
-        return (("state", s.id), (s.id, details, s.id, "", "state", initial), tuple(rows))
+        children = tuple(state(c, c is child_initial) for c in s.children)
+        depends = (s.id, initial, declared, tuple(a.id for a in s.actions),
+                   tuple((t.id, t.target, t.cond, t.lang) for t in s.transitions), children)
+        cached = old.get(id(s))
+        if cached is not None and cached[0] is s and cached[1] == depends:
+            node = cached[2]
+        else:
+            node = _state_rows(s, initial, declared, children)
+        if memo is not None:
+            memo[id(s)] = (s, depends, node)
+        return node
 
     initial = machine.initial_state
     rows = [state(s, s is initial) for s in machine.states]
@@ -99,6 +93,34 @@ def _tree(machine, profile) -> Node:
                 for note in machine.notes)
     name = machine.name or "(unnamed machine)"
     return (("machine", ""), (name, "machine", "", "", "machine", False), tuple(rows))
+
+
+def _state_rows(s, initial: bool, declared, children: tuple) -> Node:
+    """The row of state ``s`` with its actions, transitions and then ``children``'s rows."""
+    details = ("composite " if s.is_composite else "") + "state" + \
+        (", initial" if initial else "")
+    rows: list[Node] = []
+    seen: dict[str, int] = {}
+    for action in s.actions:
+        description = ""
+        if declared is not None:
+            decl = declared.get(action.id)
+            description = decl.description if decl else "not declared by the platform"
+        n = seen[action.id] = seen.get(action.id, -1) + 1
+        rows.append((("action", action.id, n), (
+            action.id, f"action: {description}" if description else "action", s.id,
+            f"action {action.id} of {s.id}" + (f": {description}" if description else ""),
+            "action", False), ()))
+    for priority, transition in enumerate(s.transitions, start=1):
+        target = transition.target or "(no target)"
+        cond = f"[{transition.lang}] {transition.cond}" if transition.lang else \
+            transition.cond or "always"
+        rows.append((("transition", transition.id), (
+            f"{transition.id} \u2192 {target}", f"#{priority}  {cond}", transition.id,
+            f"{transition.id}: {s.id} \u2192 {target}, priority {priority}, when {cond}",
+            "transition", False), ()))
+    rows.extend(children)
+    return (("state", s.id), (s.id, details, s.id, "", "state", initial), tuple(rows))
 
 
 def _notes_outline(machine) -> tuple:
@@ -124,6 +146,7 @@ class ObjectBrowser(QWidget):
         self.document: Document | None = None
         self._shown: Node | None = None  # the rows the model holds (None: none yet)
         self._notes: tuple = ()
+        self._memo: dict = {}  # see _tree
         self._syncing = False
         self._restoring = False
         self._collapsed: set[str] = set()
@@ -202,7 +225,7 @@ class ObjectBrowser(QWidget):
             self._clear()
             return
         machine = self.document.machine
-        tree = _tree(machine, self.document.profile)
+        tree = _tree(machine, self.document.profile, self._memo)
         self._notes = _notes_outline(machine)
         if tree != self._shown:
             self._syncing = True
@@ -222,6 +245,7 @@ class ObjectBrowser(QWidget):
         self._items.clear()
         self._shown = None
         self._notes = ()
+        self._memo.clear()
 
     def _fill(self, tree: Node) -> None:
         """Every row anew (the first fill of a design)."""
