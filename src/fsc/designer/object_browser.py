@@ -60,34 +60,49 @@ _REGISTERED = ("machine", "state", "transition", "note")
 """The kinds of row looked up by element id (for the selection)."""
 
 
-def _tree(machine, profile, memo: dict | None = None) -> Node:
+def _tree(machine, profile, memo: dict | None = None, owners: dict | None = None,
+          dirty: set[int] | None = None) -> Node:
     """The rows that show ``machine`` (``profile`` describes its actions), from the machine
     row down.
 
-    ``memo`` (id of a state -> the state, what its rows depend on, its rows) is the last
-    call's and becomes this one's: a state whose own fields and rows below are as then
-    reuses its rows, so the tree of an edited big design is mostly not made again."""
+    ``memo`` (id of a state -> the state, what its rows depend on, its rows, its parent) is
+    the last call's and becomes this one's: a state whose own fields and rows below are as
+    then reuses its rows, so the tree of an edited big design is mostly not made again.
+    ``owners`` (a state's or transition's id -> the state whose rows show it) is kept with
+    it. ``dirty``: after an edit that changed only the content of some states (no state or
+    transition added, removed, renamed or moved), the ids of those states and their
+    ancestors: only they are looked at, the others are taken from ``memo`` as they are."""
     declared = getattr(profile, "actions", None)
-    old = dict(memo) if memo is not None else {}
-    if memo is not None:
+    # (only the states looked at are written, each after its last read: no copy needed)
+    old = memo if dirty is not None and memo is not None else dict(memo or {})
+    if memo is not None and dirty is None:
         memo.clear()
+        if owners is not None:
+            owners.clear()
 
-    def state(s, initial: bool) -> Node:
+    def state(s, initial: bool, parent) -> Node:
+        if dirty is not None and id(s) not in dirty and id(s) in old:
+            return old[id(s)][2]
         child_initial = s.initial_child
-        children = tuple(state(c, c is child_initial) for c in s.children)
-        depends = (s.id, initial, declared, tuple(a.id for a in s.actions),
-                   tuple((t.id, t.target, t.cond, t.lang) for t in s.transitions), children)
+        children = tuple(state(c, c is child_initial, s) for c in s.children)
+        transitions = tuple((t.id, t.target, t.cond, t.lang) for t in s.transitions)
+        depends = (s.id, initial, declared, tuple(a.id for a in s.actions), transitions,
+                   children)
         cached = old.get(id(s))
         if cached is not None and cached[0] is s and cached[1] == depends:
             node = cached[2]
         else:
             node = _state_rows(s, initial, declared, children)
         if memo is not None:
-            memo[id(s)] = (s, depends, node)
+            memo[id(s)] = (s, depends, node, parent)
+        if owners is not None:
+            owners[s.id] = s
+            for t in transitions:
+                owners[t[0]] = s
         return node
 
     initial = machine.initial_state
-    rows = [state(s, s is initial) for s in machine.states]
+    rows = [state(s, s is initial, None) for s in machine.states]
     rows.extend((("note", note.id), (note.id, f"note: {note_summary(note.text) or '(empty)'}",
                                      note.id, note.text or "(an empty note)", "note", False), ())
                 for note in machine.notes)
@@ -147,6 +162,7 @@ class ObjectBrowser(QWidget):
         self._shown: Node | None = None  # the rows the model holds (None: none yet)
         self._notes: tuple = ()
         self._memo: dict = {}  # see _tree
+        self._owners: dict = {}
         self._syncing = False
         self._restoring = False
         self._collapsed: set[str] = set()
@@ -211,21 +227,46 @@ class ObjectBrowser(QWidget):
         self.refresh()
 
     def _model_changed(self, change) -> None:
-        if change.structure or change.content or change.renamed:
-            self.refresh()  # a move or resize changes nothing the tree shows
+        if change.structure or change.renamed:
+            self.refresh()
+        elif change.content:
+            self.refresh(self._content_of(change.content))
+        # (a move or resize changes nothing the tree shows)
         elif change.view and self.document is not None and self._shown is not None \
                 and _notes_outline(self.document.machine) != self._notes:
             self.refresh()  # a note added, deleted or written
 
-    def refresh(self) -> None:
+    def _content_of(self, ids: set[str]) -> set[int] | None:
+        """The states (ids of the objects) whose rows show the elements ``ids``, with their
+        ancestors; None if one is not known (the machine's own content: the platform may
+        describe every action anew)."""
+        if self._shown is None:
+            return None
+        states: set[int] = set()
+        for element in ids:
+            state = self._owners.get(element)
+            if state is None:
+                return None
+            while state is not None and id(state) not in states:
+                states.add(id(state))
+                known = self._memo.get(id(state))
+                if known is None:
+                    return None
+                state = known[3]
+        return states
+
+    def refresh(self, dirty: set[int] | None = None) -> None:
         """Bring the rows in line with the design (only those that differ), then show the
-        document's selection."""
+        document's selection. ``dirty``: only these states' content changed (see
+        :func:`_tree`)."""
         self._fill_timer.stop()
         if self.document is None:
             self._clear()
             return
         machine = self.document.machine
-        tree = _tree(machine, self.document.profile, self._memo)
+        if self._shown is None:
+            dirty = None
+        tree = _tree(machine, self.document.profile, self._memo, self._owners, dirty)
         self._notes = _notes_outline(machine)
         if tree != self._shown:
             self._syncing = True
@@ -246,6 +287,7 @@ class ObjectBrowser(QWidget):
         self._shown = None
         self._notes = ()
         self._memo.clear()
+        self._owners.clear()
 
     def _fill(self, tree: Node) -> None:
         """Every row anew (the first fill of a design)."""
