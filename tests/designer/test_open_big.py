@@ -200,7 +200,10 @@ def test_the_object_browser_of_a_big_design_has_every_row_read_only_with_its_too
 def test_the_design_shown_before_is_not_worked_on_once_another_is_opened(
         window, big_file, tmp_path, monkeypatch, qtbot):
     from fsc.analysis import PENDING
+    from fsc.designer.document import Document
 
+    # slices short enough that a fast machine does not prove the whole design in the first
+    monkeypatch.setattr(Document, "PROOF_SLICE_S", 0.002)
     assert window.open_file(big_file)
     first = window.document
     assert any(d.code == PENDING for d in first.diagnostics())  # its proof goes on in slices
