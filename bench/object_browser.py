@@ -29,12 +29,11 @@ import json
 import os
 import random
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-from revisions import sources  # (bench/, the script's folder)
+from revisions import medians  # (bench/, the script's folder)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
@@ -89,7 +88,6 @@ def measure(states: int, seed: int) -> dict[str, float]:
             taken.append(time.perf_counter() - start)
         figures[name] = statistics.median(taken)
 
-    top = [s for s in machine.states if not s.is_composite]
     composite = next(s for s in machine.states if s.is_composite)
     leaves = [s for s in machine.all_states() if not s.children and s.transitions]
     transitions = [t for s in machine.all_states() for t in s.transitions]
@@ -101,10 +99,12 @@ def measure(states: int, seed: int) -> dict[str, float]:
     timed("add an action", lambda i: doc.add_action(leaves[i + 10].id, f"Wave{i}"))
     timed("delete a state", lambda i: doc.remove_elements([leaves[i + 20].id]))
 
-    drops: list[list[str]] = [[s.id for s in top[5 * i:5 * i + 5]] for i in range(EDITS)]
-    timed("drop 5 into a composite", lambda i: doc.move_states(
-        {sid: (composite.x, composite.y) for sid in drops[i]},
-        parents=dict.fromkeys(drops[i], composite.id)))
+    def drop(_i: int) -> None:
+        dropped = [s.id for s in machine.states if not s.is_composite][:5]
+        doc.move_states({sid: (composite.x, composite.y) for sid in dropped},
+                        parents=dict.fromkeys(dropped, composite.id))
+
+    timed("drop 5 into a composite", drop)
     timed("undo of a drop", lambda _i: doc.undo_stack.undo())
     return figures
 
@@ -120,23 +120,12 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
-    loads = [os.getloadavg()[0]]
-    with sources(ROOT, args.against) as runs:
-        samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in runs}
-        for _ in range(args.runs):  # the revisions take turns: both meet the same load
-            for name, src in runs:
-                env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
-                out = subprocess.run([sys.executable, __file__, "--json", "--states",
-                                      str(args.states), "--seed", str(args.seed)], env=env,
-                                     check=True, capture_output=True, text=True).stdout
-                samples[name].append(json.loads(out.strip().splitlines()[-1]))
-                loads.append(os.getloadavg()[0])
-    columns = {name: {key: statistics.median(t[key] for t in taken) for key in taken[0]}
-               for name, taken in samples.items()}
+    columns, loads = medians(__file__, ROOT, args.against, args.runs,
+                             ["--states", str(args.states), "--seed", str(args.seed)])
     names = list(columns)
     print(f"object browser: random_machine(seed {args.seed}, {args.states} states); seconds, "
           f"median of {args.runs} run(s) x {EDITS} edits; "
-          f"load average {min(loads):.1f}-{max(loads):.1f}")
+          f"load average {loads[0]:.1f}-{loads[1]:.1f}")
     print(f"  {'':28}" + "".join(f"{n:>12}" for n in names)
           + ("       ratio" if len(names) == 2 else ""))
     for key in columns[names[-1]]:

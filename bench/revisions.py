@@ -3,7 +3,11 @@ in a temporary git worktree (removed afterwards), then the working tree's."""
 
 from __future__ import annotations
 
+import json
+import os
+import statistics
 import subprocess
+import sys
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -26,3 +30,24 @@ def sources(root: Path, against: str | None) -> Iterator[list[tuple[str, Path]]]
     finally:
         subprocess.run(["git", "-C", str(root), "worktree", "remove", "--force", tmp],
                        capture_output=True)
+
+
+def medians(script: str, root: Path, against: str | None, runs: int, args: list[str]
+            ) -> tuple[dict[str, dict[str, float]], tuple[float, float]]:
+    """Run ``script --json ARGS`` ``runs`` times per revision, the revisions taking turns
+    (both meet the same load), each in a fresh process with that revision's ``src`` first on
+    the path; the script prints its figures as one JSON object on its last line. Returns
+    each revision's medians of its figures and the lowest and highest load average seen."""
+    loads = [os.getloadavg()[0]]
+    with sources(root, against) as revisions:
+        samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in revisions}
+        for _ in range(runs):
+            for name, src in revisions:
+                env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(root)]))
+                out = subprocess.run([sys.executable, script, "--json", *args], env=env,
+                                     check=True, capture_output=True, text=True).stdout
+                samples[name].append(json.loads(out.strip().splitlines()[-1]))
+                loads.append(os.getloadavg()[0])
+    columns = {name: {key: statistics.median(t[key] for t in taken if key in t)
+                      for key in taken[0]} for name, taken in samples.items()}
+    return columns, (min(loads), max(loads))
