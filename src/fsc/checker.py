@@ -44,6 +44,7 @@ from fsc.behaviour_rules import rules as behaviour_rules
 from fsc.conditions.design import rules as condition_rules
 from fsc.diagnostics import Diagnostic, Severity, error, sort_key, warning
 from fsc.errors import ModelError
+from fsc.io.xmlsafe import gc_paused
 from fsc.model import (
     MAX_STATE_DEPTH,
     Machine,
@@ -74,6 +75,19 @@ class Context:
         """Every (state, transition), in document order. A generator, not a list: 15,000
         pairs kept alive at once would set off the garbage collector over the whole heap."""
         return ((s, t) for s in self.states for t in s.transitions)
+
+    @cached_property
+    def _index(self) -> _StateIndex:
+        return _StateIndex(self.machine)
+
+    @cached_property
+    def reachable(self) -> set[str]:
+        """:func:`reachable_states` of the machine (found once per check: two rules ask)."""
+        return self._index.reachable(self.machine)
+
+    def reachable_with(self, can_fire: Callable[[Transition], bool]) -> set[str]:
+        """:func:`reachable_states` with ``can_fire``, on the states indexed once per check."""
+        return self._index.reachable(self.machine, can_fire)
 
     def where(self, element: Any, attribute: str | None = None) -> dict:
         """``file``, ``line``, ``column`` keywords for a diagnostic about ``element``."""
@@ -223,38 +237,49 @@ def reachable_states(machine: Machine,
     Entering a state makes its ancestors active and enters its initial descendants; every
     state of the active chain offers its transitions (those ``can_fire`` allows, when given).
     """
-    by_id: dict[str, State] = {}
-    parent: dict[str, str | None] = {}
-    for top in machine.states:
-        for s in top.walk():
-            by_id.setdefault(s.id, s)
-            for child in s.children:
-                parent.setdefault(child.id, s.id)
-        parent.setdefault(top.id, None)
-    start = machine.initial_state
-    if start is None:
-        return set()
-    reached: set[str] = set()
-    todo = [start.id]
-    while todo:
-        state_id = todo.pop()
-        if state_id in reached or state_id not in by_id:
-            continue
-        reached.add(state_id)
-        state = by_id[state_id]
-        up = parent.get(state_id)
-        if up is not None:
-            todo.append(up)
-        first = state.initial_child
-        if first is not None:
-            todo.append(first.id)
-        todo.extend(t.target for t in state.transitions
-                    if t.target is not None and (can_fire is None or can_fire(t)))
-    return reached
+    return _StateIndex(machine).reachable(machine, can_fire)
+
+
+class _StateIndex:
+    """Each state by id (the first of a duplicated id) and its parent's id."""
+
+    def __init__(self, machine: Machine) -> None:
+        self.by_id: dict[str, State] = {}
+        self.parent: dict[str, str | None] = {}
+        for top in machine.states:
+            for s in top.walk():
+                self.by_id.setdefault(s.id, s)
+                for child in s.children:
+                    self.parent.setdefault(child.id, s.id)
+            self.parent.setdefault(top.id, None)
+
+    def reachable(self, machine: Machine,
+                  can_fire: Callable[[Transition], bool] | None = None) -> set[str]:
+        by_id, parent = self.by_id, self.parent
+        start = machine.initial_state
+        if start is None:
+            return set()
+        reached: set[str] = set()
+        todo = [start.id]
+        while todo:
+            state_id = todo.pop()
+            if state_id in reached or state_id not in by_id:
+                continue
+            reached.add(state_id)
+            state = by_id[state_id]
+            up = parent.get(state_id)
+            if up is not None:
+                todo.append(up)
+            first = state.initial_child
+            if first is not None:
+                todo.append(first.id)
+            todo.extend(t.target for t in state.transitions
+                        if t.target is not None and (can_fire is None or can_fire(t)))
+        return reached
 
 
 def rule_unreachable(ctx: Context) -> Iterator[Diagnostic]:
-    reached = reachable_states(ctx.machine)
+    reached = ctx.reachable
     start = ctx.machine.initial_state
     if not reached or start is None:
         return  # no states or no usable initial state: reported by other rules
@@ -295,8 +320,12 @@ def check(machine: Machine, *, profile: Any | None = None, file: str | None = No
     before warnings."""
     ctx = Context(machine, profile, file)
     found: list[Diagnostic] = []
-    for rule in RULES if rules is None else rules:
-        found.extend(rule(ctx))
+    # a big design's check makes some hundred thousand objects and none of them is cyclic
+    # garbage: the collector's passes over them (and over the whole heap of a designer
+    # window) cost a third of a check after an edit for nothing
+    with gc_paused():
+        for rule in RULES if rules is None else rules:
+            found.extend(rule(ctx))
     return sorted(found, key=sort_key)
 
 

@@ -40,9 +40,10 @@ from fsc.analysis.guards import (
 
 def clear_caches() -> None:
     """Forget every proved chain and translated condition (benchmarks: a cold start)."""
-    from fsc.analysis import smt
+    from fsc.analysis import design, smt
 
     CHAIN_CACHE.clear()
+    design._OVERLAP_FINDINGS.clear()
     smt._TERMS.clear()
 
 

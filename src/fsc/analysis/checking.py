@@ -75,8 +75,8 @@ def unreachable(analysis: DesignAnalysis, ctx: checker.Context) -> Iterator[Diag
     start = ctx.machine.initial_state
     if start is None or not analysis.never_fires:
         return
-    structurally = checker.reachable_states(ctx.machine)
-    proved = checker.reachable_states(ctx.machine, reachable_with(analysis.never_fires))
+    structurally = ctx.reachable
+    proved = ctx.reachable_with(reachable_with(analysis.never_fires))
     incoming: dict[str, list[str]] = {}
     for _, t in ctx.transitions:
         if t.target is not None:

@@ -35,6 +35,7 @@ from fsc.analysis.guards import (
     CHAIN_CACHE,
     DEAD,
     DEFAULT_TIMEOUT_MS,
+    FIRES,
     SHADOWED,
     UNKNOWN,
     ChainResult,
@@ -45,6 +46,7 @@ from fsc.analysis.guards import (
 )
 from fsc.conditions.context import ConditionContext
 from fsc.diagnostics import Severity
+from fsc.lru import LruCache
 from fsc.model import Machine, State, Transition
 
 Ranges = dict[str, tuple[float | None, float | None]]
@@ -82,6 +84,10 @@ class DesignAnalysis:
 
     def by_code(self, code: str) -> list[Finding]:
         return [f for f in self.findings if f.code == code]
+
+
+_OVERLAP_FINDINGS: LruCache[Finding] = LruCache(16_384)
+"""Overlap findings by what they say (the overlap, the ids they name)."""
 
 
 def field_ranges(profile) -> Ranges:
@@ -139,11 +145,16 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
     for leaf, chain in chains(machine):
         if only is not None and all(s.id != only for s in chain):
             continue
-        members = [(s, t) for s in chain for t in s.transitions]
-        scope = {id(s): depth for depth, s in enumerate(chain)}
-        guards = tuple(Guard(*replace.get(t.id, (t.cond, t.lang)), scope[id(s)])
-                       for s, t in members)
-        key = (prefix, guards)
+        members: list[tuple[State, Transition]] = []
+        # the cache key: the guards' texts and scopes as plain tuples (hashed and compared
+        # in C; Guard objects are made only for a chain to solve)
+        texts: list[tuple[str, str | None, int]] = []
+        for depth, s in enumerate(chain):
+            for t in s.transitions:
+                members.append((s, t))
+                cond, lang = replace[t.id] if t.id in replace else (t.cond, t.lang)
+                texts.append((cond, lang, depth))
+        key = (prefix, tuple(texts))
         found = CHAIN_CACHE.get(key)
         result.chains += 1
         if found is None:
@@ -151,13 +162,17 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
                 result.pending += 1
                 undecided.update(id(t) for _, t in members)
                 continue
+            guards = tuple(Guard(cond, lang, depth) for cond, lang, depth in texts)
             found = analyse_chain(guards, context, ranges=ranges, timeout_ms=timeout_ms,
                                   overlaps=overlaps)
             CHAIN_CACHE.put(key, found)
             result.solved += 1
         for index, (s, t) in enumerate(members):
-            per_transition.setdefault(id(t), []).append((members, index, found))
-            holder.setdefault(id(t), (s, t))
+            seen = per_transition.get(id(t))
+            if seen is None:
+                per_transition[id(t)] = seen = []
+                holder[id(t)] = (s, t)
+            seen.append((members, index, found))
         if found.stuck:
             ids = ", ".join(repr(t.id) for _, t in members)
             result.findings.append(Finding(
@@ -169,7 +184,15 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
             if (t1.id, t2.id) in overlap_seen:
                 continue
             overlap_seen.add((t1.id, t2.id))
-            result.findings.append(_overlap_finding(leaf, chain, s1, t1, s2, t2, overlap))
+            # the same overlap of the same pair in a chain of states of the same ids says the
+            # same as at the last check (its holders are states of the chain): its text is
+            # made again only when something it names changed
+            said = (overlap, t1.id, t2.id, tuple(c.id for c in chain))
+            finding = _OVERLAP_FINDINGS.get(said)
+            if finding is None:
+                finding = _overlap_finding(leaf, chain, s1, t1, s2, t2, overlap)
+                _OVERLAP_FINDINGS.put(said, finding)
+            result.findings.append(finding)
     for serial, seen in per_transition.items():
         if serial in undecided:
             continue  # in a chain left for later: what the others say may not hold there
@@ -203,8 +226,10 @@ def _transition_findings(transition_id: str, state: State,
                          never_fires: dict[str, str]) -> Iterator[Finding]:
     """The findings of one transition over every chain it is in."""
     verdicts = [found.verdicts[index] for _, index, found in seen]
-    where = f"transition {transition_id!r} of state {state.id!r}"
     first = verdicts[0]
+    if all(v.status == FIRES for v in verdicts) and not first.opaque.startswith("raw "):
+        return  # the common case: nothing to say
+    where = f"transition {transition_id!r} of state {state.id!r}"
     if first.opaque.startswith("raw "):
         yield Finding("opaque-condition", Severity.NOTE, transition_id, state.id,
                       f"{where} is {first.opaque}: the guard analysis cannot see into it and "

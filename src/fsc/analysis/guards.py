@@ -31,6 +31,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from functools import cached_property
 
 import z3
 
@@ -101,7 +102,7 @@ class ChainResult:
     verdicts: tuple[Verdict, ...]
     overlaps: tuple[Overlap, ...]
 
-    @property
+    @cached_property
     def stuck(self) -> bool:
         """The chain has guards and none of them can ever be true."""
         return bool(self.verdicts) and all(v.status == DEAD for v in self.verdicts)
