@@ -423,10 +423,19 @@ class Machine:
 
     def parent_of(self, state_id: str) -> State | None:
         """The composite state that directly contains ``state_id``; None for top level."""
-        for state in self.all_states():
-            if any(child.id == state_id for child in state.children):
-                return state
-        return None
+        # one depth-first walk that stops at the state (not a look at every state's
+        # children: a drop into a composite asks this a few times per state dropped)
+        def visit(states: list[State], parent: State | None) -> tuple[bool, State | None]:
+            for state in states:
+                if state.id == state_id:
+                    return True, parent
+                if state.children:
+                    found = visit(state.children, state)
+                    if found[0]:
+                        return found
+            return False, None
+
+        return visit(self.states, None)[1]
 
     def siblings_of(self, parent_id: str | None) -> list[State]:
         return self.states if parent_id is None else self.state(parent_id).children
@@ -496,11 +505,7 @@ class Machine:
 
     def _require_room(self, parent_id: str | None, state: State) -> None:
         """ModelError when ``state``'s subtree under ``parent_id`` would nest too deep."""
-        above = 0
-        while parent_id is not None:
-            above += 1
-            parent = self.parent_of(parent_id)
-            parent_id = parent.id if parent else None
+        above = 0 if parent_id is None else len(self.ancestors(parent_id))
         if above + nesting_depth([state]) > MAX_STATE_DEPTH:
             raise ModelError(f"states may nest at most {MAX_STATE_DEPTH} deep (files deeper "
                              "than that cannot be read back)")

@@ -298,3 +298,14 @@ def test_constant_literals_every_back_end_reads_alike_only(text):
                                              (".5", 0.5), ("0", 0), ("true", True)])
 def test_constant_literals(text, value):
     assert parse_literal(text) == value and type(parse_literal(text)) is type(value)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_parent_of_every_state_is_the_one_its_ancestors_end_in(seed):
+    m = random_machine(random.Random(seed), n_states=120)
+    for state in m.all_states():
+        chain = m.ancestors(state.id)
+        assert chain[-1] is state
+        assert m.parent_of(state.id) is (chain[-2] if len(chain) > 1 else None)
+        assert (m.parent_of(state.id) is None) == any(s is state for s in m.states)
+    assert m.parent_of("NoSuchState") is None
