@@ -81,8 +81,12 @@ def test_a_drop_into_a_composite_of_a_big_design_shows_at_once_and_keeps_the_oth
     leaves = [s for s in machine.states if not s.is_composite][:5]
     kept = [s for s in machine.states if s is not composite and s not in leaves][-1]
     kept_row = browser._items[kept.id]
-    # the user collapsed a composite and selected a moved state by clicking its row
-    browser.view.collapse(browser.proxy.mapFromSource(browser._items[composite.id].index()))
+    # the user collapsed a composite (its row clicked, then the Left key) and selected a
+    # state to move by clicking its row
+    composite_row = browser.proxy.mapFromSource(browser._items[composite.id].index())
+    click_index(qtbot, browser.view, composite_row)
+    QTest.keyClick(browser.view, Qt.Key.Key_Left)
+    assert not browser.view.isExpanded(composite_row)
     click_index(qtbot, browser.view, browser.proxy.mapFromSource(
         browser._items[leaves[0].id].index()))
     assert doc.selected_ids() == [leaves[0].id]
@@ -115,6 +119,23 @@ def test_renames_conditions_and_deletes_on_a_big_design_match_a_fresh_browser(bi
     doc.remove_elements([next(s.id for s in machine.states if s.is_composite)])
     doc.select(["Renamed", leaf.transitions[0].id])
     assert picture(browser) == fresh_picture(qtbot, doc, browser)
+
+
+def test_deleting_many_states_of_a_big_design_and_undoing_it_match_a_fresh_browser(big, qtbot):
+    doc, machine = big, big.machine
+    browser = make_browser(qtbot, doc)
+    composite = next(s for s in machine.states if s.is_composite and s.children)
+    browser.view.collapse(browser.proxy.mapFromSource(browser._items[composite.id].index()))
+    doomed = [s.id for s in machine.states if s is not composite][::2]
+    doc.remove_elements(doomed)  # more rows than one update moves: the tree is filled anew
+    assert not set(doomed) & set(browser._items)
+    assert picture(browser) == fresh_picture(qtbot, doc, browser)
+    doc.undo_stack.undo()
+    doc.select(doomed[:3])
+    assert picture(browser) == fresh_picture(qtbot, doc, browser)
+    assert not browser.view.isExpanded(
+        browser.proxy.mapFromSource(browser._items[composite.id].index()))
+    assert browser.selected_elements() == doomed[:3]
 
 
 EDITS = ("add state", "add child", "delete", "rename", "condition", "add transition",

@@ -110,6 +110,26 @@ def _tree(machine, profile, memo: dict | None = None, owners: dict | None = None
     return (("machine", ""), (name, "machine", "", "", "machine", False), tuple(rows))
 
 
+def _rows_moved(old: tuple, new: tuple, limit: int) -> int:
+    """About how many rows an update from the rows ``old`` to ``new`` inserts or removes
+    (counting stops once past ``limit``)."""
+    if old == new:
+        return 0
+    count = 0
+    old_keys = [n[0] for n in old]
+    new_keys = [n[0] for n in new]
+    if old_keys != new_keys:
+        count = len(set(old_keys).symmetric_difference(new_keys))
+    by_key = {n[0]: n for n in old}
+    for node in new:
+        if count > limit:
+            break
+        was = by_key.get(node[0])
+        if was is not None and was is not node and was[2] != node[2]:
+            count += _rows_moved(was[2], node[2], limit - count)
+    return count
+
+
 def _state_rows(s, initial: bool, declared, children: tuple) -> Node:
     """The row of state ``s`` with its actions, transitions and then ``children``'s rows."""
     details = ("composite " if s.is_composite else "") + "state" + \
@@ -236,6 +256,11 @@ class ObjectBrowser(QWidget):
                 and _notes_outline(self.document.machine) != self._notes:
             self.refresh()  # a note added, deleted or written
 
+    MOST_ROWS_MOVED = 60
+    """An edit that would insert or remove more rows than this (a paste or delete of many
+    states) fills the tree anew: each insertion or removal costs the filter and the view
+    a walk of the rows, about a 100th of a fill."""
+
     def _content_of(self, ids: set[str]) -> set[int] | None:
         """The states (ids of the objects) whose rows show the elements ``ids``, with their
         ancestors; None if one is not known (the machine's own content: the platform may
@@ -271,7 +296,9 @@ class ObjectBrowser(QWidget):
         if tree != self._shown:
             self._syncing = True
             try:
-                if self._shown is None:
+                if self._shown is None or \
+                        _rows_moved(self._shown[2], tree[2], self.MOST_ROWS_MOVED) > \
+                        self.MOST_ROWS_MOVED:
                     self._fill(tree)
                     self._fit_columns()
                 else:
