@@ -284,19 +284,20 @@ def rule_unreachable(ctx: Context) -> Iterator[Diagnostic]:
     if not reached or start is None:
         return  # no states or no usable initial state: reported by other rules
 
-    def visit(states: list[State]) -> Iterator[Diagnostic]:
-        for state in states:
-            if state.id not in reached:
-                # Children of an unreachable state are unreachable too: one warning is enough.
-                inside = " (nor any state inside it)" if state.children else ""
-                yield warning(
-                    f"state {state.id!r} is unreachable: no sequence of transitions leads "
-                    f"to it from the initial state {start.id!r}{inside}",
-                    element=state.id, code="unreachable-state", **ctx.where(state))
-            else:
-                yield from visit(state.children)
-
-    yield from visit(ctx.machine.states)
+    # in document order, with a stack: a recursive inner function would be a reference
+    # cycle holding the check's objects until the garbage collector comes by
+    todo = list(reversed(ctx.machine.states))
+    while todo:
+        state = todo.pop()
+        if state.id not in reached:
+            # Children of an unreachable state are unreachable too: one warning is enough.
+            inside = " (nor any state inside it)" if state.children else ""
+            yield warning(
+                f"state {state.id!r} is unreachable: no sequence of transitions leads "
+                f"to it from the initial state {start.id!r}{inside}",
+                element=state.id, code="unreachable-state", **ctx.where(state))
+        else:
+            todo.extend(reversed(state.children))
 
 
 RULES: list[Rule] = [
@@ -320,9 +321,9 @@ def check(machine: Machine, *, profile: Any | None = None, file: str | None = No
     before warnings."""
     ctx = Context(machine, profile, file)
     found: list[Diagnostic] = []
-    # a big design's check makes some hundred thousand objects and none of them is cyclic
-    # garbage: the collector's passes over them (and over the whole heap of a designer
-    # window) cost a third of a check after an edit for nothing
+    # a big design's check makes some hundred thousand objects, and after an edit (the
+    # chains found in the cache) none of them is cyclic garbage: the collector's passes
+    # over them (and over the whole heap of a designer window) cost a third of the check
     with gc_paused():
         for rule in RULES if rules is None else rules:
             found.extend(rule(ctx))

@@ -82,20 +82,20 @@ def unreachable(analysis: DesignAnalysis, ctx: checker.Context) -> Iterator[Diag
         if t.target is not None:
             incoming.setdefault(t.target, []).append(t.id)
 
-    def visit(states: list[State]) -> Iterator[Diagnostic]:
-        for state in states:
-            if state.id in structurally and state.id not in proved:
-                blocked = [f"{tid!r} ({analysis.never_fires[tid]})"
-                           for tid in incoming.get(state.id, ()) if tid in analysis.never_fires]
-                via = f": {', '.join(blocked)}" if blocked else ""
-                yield warning(
-                    f"state {state.id!r} is unreachable: every way to it from the initial state "
-                    f"{start.id!r} goes through a transition that can never fire{via}",
-                    element=state.id, code="unreachable-state",
-                    related=tuple(tid for tid in incoming.get(state.id, ())
-                                  if tid in analysis.never_fires),
-                    **ctx.where(state))
-            elif state.id in proved:
-                yield from visit(state.children)
-
-    yield from visit(ctx.machine.states)
+    # in document order, with a stack (a recursive inner function is a reference cycle)
+    todo: list[State] = list(reversed(ctx.machine.states))
+    while todo:
+        state = todo.pop()
+        if state.id in structurally and state.id not in proved:
+            blocked = [f"{tid!r} ({analysis.never_fires[tid]})"
+                       for tid in incoming.get(state.id, ()) if tid in analysis.never_fires]
+            via = f": {', '.join(blocked)}" if blocked else ""
+            yield warning(
+                f"state {state.id!r} is unreachable: every way to it from the initial state "
+                f"{start.id!r} goes through a transition that can never fire{via}",
+                element=state.id, code="unreachable-state",
+                related=tuple(tid for tid in incoming.get(state.id, ())
+                              if tid in analysis.never_fires),
+                **ctx.where(state))
+        elif state.id in proved:
+            todo.extend(reversed(state.children))

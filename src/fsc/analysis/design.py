@@ -101,15 +101,16 @@ def field_ranges(profile) -> Ranges:
 
 def chains(machine: Machine) -> Iterator[tuple[State, list[State]]]:
     """(atomic state, its chain: the state, its parent, ... outward) for every atomic state."""
-    def visit(states: list[State], outer: list[State]) -> Iterator[tuple[State, list[State]]]:
-        for state in states:
-            chain = [state, *outer]
-            if state.children:
-                yield from visit(state.children, chain)
-            else:
-                yield state, chain
-
-    yield from visit(machine.states, [])
+    # in document order, with a stack (a recursive inner function is a reference cycle)
+    outer: list[State] = []
+    todo: list[tuple[State, list[State]]] = [(s, outer) for s in reversed(machine.states)]
+    while todo:
+        state, outer = todo.pop()
+        chain = [state, *outer]
+        if state.children:
+            todo.extend((child, chain) for child in reversed(state.children))
+        else:
+            yield state, chain
 
 
 def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_TIMEOUT_MS,
