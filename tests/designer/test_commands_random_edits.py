@@ -56,7 +56,9 @@ def random_edit(doc: Document, rng: random.Random) -> None:
             doc.paste_fragment(data)
 
 
-def assert_scene_matches(scene: DiagramScene, doc: Document) -> None:
+def assert_scene_matches(scene: DiagramScene, doc: Document, fresh: bool = False) -> None:
+    """The scene shows the model; ``fresh``: also the very boxes and arrows a fresh drawing
+    of the same design has."""
     m = doc.machine
     assert set(scene.state_items) == {s.id for s in m.all_states()}
     assert set(scene.transition_items) == {t.id for _, t in m.all_transitions()}
@@ -85,6 +87,17 @@ def assert_scene_matches(scene: DiagramScene, doc: Document) -> None:
         priority = source.transitions.index(t) + 1
         assert scene.transition_items[t.id]._label == f"{t.id} ({priority})"
     assert sorted(i.element_id for i in scene.selectedItems()) == sorted(doc.selected_ids())
+    if not fresh:
+        return
+    # every box and arrow is where a fresh drawing of the same design puts it (the items an
+    # edit left alone, or only shifted, too)
+    drawn_afresh = DiagramScene(Document(copy.deepcopy(m)))
+    for state_id, item in drawn_afresh.state_items.items():
+        assert scene.state_items[state_id].extent() == item.extent(), state_id
+    for tid, arrow in drawn_afresh.transition_items.items():
+        drawn = scene.transition_items[tid].path().boundingRect().getRect()
+        want = arrow.path().boundingRect().getRect()
+        assert all(abs(a - b) < 1e-6 for a, b in zip(drawn, want, strict=True)), tid
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow,
@@ -106,12 +119,14 @@ def test_random_edits_undo_redo_and_scene_in_step(qapp, seed, steps):
         if rng.random() < 0.3:
             doc.select(rng.sample(sorted(scene.state_items), min(2, len(scene.state_items))))
         assert_scene_matches(scene, doc)
+    assert_scene_matches(scene, doc, fresh=True)
     edited = copy.deepcopy(doc.machine)
     while doc.undo_stack.canUndo():
         doc.undo_stack.undo()
         assert_scene_matches(scene, doc)
     assert doc.machine == original
+    assert_scene_matches(scene, doc, fresh=True)
     while doc.undo_stack.canRedo():
         doc.undo_stack.redo()
     assert doc.machine == edited
-    assert_scene_matches(scene, doc)
+    assert_scene_matches(scene, doc, fresh=True)
