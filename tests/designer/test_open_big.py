@@ -202,8 +202,10 @@ def test_the_design_shown_before_is_not_worked_on_once_another_is_opened(
     from fsc.analysis import PENDING
     from fsc.designer.document import Document
 
-    # slices short enough that a fast machine does not prove the whole design in the first
+    # slices short enough that a fast machine does not prove the whole design in the first,
+    # and none of its states proved by an earlier test (the proofs are kept by guard texts)
     monkeypatch.setattr(Document, "PROOF_SLICE_S", 0.002)
+    fsc.analysis.clear_caches()
     assert window.open_file(big_file)
     first = window.document
     assert any(d.code == PENDING for d in first.diagnostics())  # its proof goes on in slices
