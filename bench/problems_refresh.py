@@ -16,8 +16,9 @@ fresh process per revision; no assertion on speed; "(cpu)": processor time):
 - in the window (``--window``, the default; ``--no-window`` skips it): the same design opened
   in the main window and proved, then the same drops (the states' parents changed, as the
   canvas's drop does) and undos; timed in the window's own calls: the check, the Problems
-  panel's refresh (without the check it may start), and the whole span from the edit until the panel shows it (the canvas,
-  the Object Browser and the marks on the canvas included: what the user waits for).
+  panel's refresh (without the check it may start), and the whole span from the edit until
+  the panel shows it (the canvas, the Object Browser and the marks on the canvas included:
+  what the user waits for).
 
 ``--against REV`` runs the same script on a git worktree of REV (in a subprocess with that
 tree's ``src`` first on the path) and prints both columns with the ratio.
