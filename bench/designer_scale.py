@@ -39,13 +39,12 @@ import json
 import os
 import random
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-from revisions import sources  # (bench/, the script's folder)
+from revisions import medians  # (bench/, the script's folder)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
@@ -257,27 +256,14 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed, args.huge)))
         return
-    columns: dict[str, dict[str, float]] = {}
-    loads = [os.getloadavg()[0]]
-    with sources(ROOT, args.against) as runs:
-        samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in runs}
-        for _ in range(args.runs):  # the revisions take turns: both meet the same load
-            for name, src in runs:
-                env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
-                out = subprocess.run([sys.executable, __file__, "--json", "--states",
-                                      str(args.states), "--seed", str(args.seed), "--huge",
-                                      str(args.huge)], env=env, check=True,
-                                     capture_output=True, text=True).stdout
-                samples[name].append(json.loads(out.strip().splitlines()[-1]))
-                loads.append(os.getloadavg()[0])
-    pick = min if args.fastest else statistics.median
-    for name, taken in samples.items():
-        columns[name] = {key: pick(t[key] for t in taken if key in t) for key in taken[0]}
+    columns, (low, high) = medians(__file__, ROOT, args.against, args.runs,
+                                   ["--states", str(args.states), "--seed", str(args.seed),
+                                    "--huge", str(args.huge)],
+                                   pick=min if args.fastest else statistics.median)
     names = list(columns)
     print(f"designer at scale: random_machine(seed {args.seed}, {args.states} states); "
           f"huge: {args.huge} states; seconds, {'fastest' if args.fastest else 'median'} "
-          f"of {args.runs} run(s) each; "
-          f"load average {min(loads):.1f}-{max(loads):.1f}")
+          f"of {args.runs} run(s) each; load average {low:.1f}-{high:.1f}")
     print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
           + ("       ratio" if len(names) == 2 else ""))
     for key in columns[names[-1]]:

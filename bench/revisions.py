@@ -9,7 +9,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -32,12 +32,14 @@ def sources(root: Path, against: str | None) -> Iterator[list[tuple[str, Path]]]
                        capture_output=True)
 
 
-def medians(script: str, root: Path, against: str | None, runs: int, args: list[str]
+def medians(script: str, root: Path, against: str | None, runs: int, args: list[str],
+            pick: Callable[[Iterable[float]], float] = statistics.median
             ) -> tuple[dict[str, dict[str, float]], tuple[float, float]]:
     """Run ``script --json ARGS`` ``runs`` times per revision, the revisions taking turns
     (both meet the same load), each in a fresh process with that revision's ``src`` first on
     the path; the script prints its figures as one JSON object on its last line. Returns
-    each revision's medians of its figures and the lowest and highest load average seen."""
+    each revision's medians of its figures (or what ``pick`` makes of the runs' figures:
+    ``min``, the fastest) and the lowest and highest load average seen."""
     loads = [os.getloadavg()[0]]
     with sources(root, against) as revisions:
         samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in revisions}
@@ -48,6 +50,6 @@ def medians(script: str, root: Path, against: str | None, runs: int, args: list[
                                      check=True, capture_output=True, text=True).stdout
                 samples[name].append(json.loads(out.strip().splitlines()[-1]))
                 loads.append(os.getloadavg()[0])
-    columns = {name: {key: statistics.median(t[key] for t in taken if key in t)
-                      for key in taken[0]} for name, taken in samples.items()}
+    columns = {name: {key: pick(t[key] for t in taken if key in t) for key in taken[0]}
+               for name, taken in samples.items()}
     return columns, (min(loads), max(loads))
