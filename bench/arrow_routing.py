@@ -16,12 +16,11 @@ import argparse
 import json
 import os
 import random
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-from revisions import sources  # (bench/, the script's folder)
+from revisions import medians  # (bench/, the script's folder)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 ROOT = Path(__file__).resolve().parents[1]
@@ -86,16 +85,10 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
-    columns: dict[str, dict[str, float]] = {}
-    with sources(ROOT, args.against) as runs:
-        for name, src in runs:
-            env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
-            out = subprocess.run([sys.executable, __file__, "--json", "--states",
-                                  str(args.states), "--seed", str(args.seed)], env=env,
-                                 check=True, capture_output=True, text=True).stdout
-            columns[name] = json.loads(out.strip().splitlines()[-1])
+    columns, (load, _) = medians(__file__, ROOT, args.against, 1,
+                                 ["--states", str(args.states), "--seed", str(args.seed)])
     print(f"arrow routing after auto layout: random_machine(seed {args.seed}, "
-          f"{args.states} states); load average {os.getloadavg()[0]:.1f}")
+          f"{args.states} states); load average {load:.1f}")
     print(f"  {'':34}" + "".join(f"{n:>12}" for n in columns))
     for key in columns["now"]:
         cells = "".join(f"{columns[n][key]:12.2f}" if key.endswith(" s")
