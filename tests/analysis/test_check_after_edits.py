@@ -2,9 +2,9 @@
 says exactly what a check from scratch says.
 
 After every random edit of a random design (a condition changed to one used elsewhere, a
-transition moved up or down, added or removed, a state or transition renamed, a state moved
-into another composite state or out of it) the design is checked again, so the caches hold
-results of the edits before. At the end:
+transition moved up or down or to another state, added or removed, a state or transition
+renamed, a state moved into another composite state or out of it) the design is checked
+again, so the caches hold results of the edits before. At the end:
 
 - with the proved chains kept and every text of a finding made again: the same diagnostics,
   equal in every field;
@@ -42,7 +42,7 @@ def edit(machine: Machine, rng: random.Random, pool: list[str], serial: int) -> 
     states = list(machine.all_states())
     pairs = list(machine.all_transitions())
     kind = rng.choice(("condition", "order", "add", "remove", "rename transition",
-                       "rename state", "reparent", "reparent"))
+                       "rename state", "reparent", "reparent", "move transition"))
     if kind == "condition" and pairs:
         machine.set_condition(rng.choice(pairs)[1].id, rng.choice(pool))
     elif kind == "order" and pairs:
@@ -58,6 +58,9 @@ def edit(machine: Machine, rng: random.Random, pool: list[str], serial: int) -> 
         machine.rename_transition(rng.choice(pairs)[1].id, f"Renamed{serial}")
     elif kind == "rename state":
         machine.rename_state(rng.choice(states).id, f"State{serial}")
+    elif kind == "move transition" and pairs:  # to another state, keeping its id
+        *_, transition = machine.remove_transition(rng.choice(pairs)[1].id)
+        machine.add_transition(rng.choice(states).id, transition)
     elif kind == "reparent":
         moved = rng.choice(states)
         into = rng.choice([None, *states])
@@ -124,5 +127,31 @@ def test_a_rename_changes_the_overlaps_that_name_the_state():
     messages = [d.message for d in after if d.code == "overlapping-transitions"]
     assert any("state.time of Around = " in m for m in messages)
     assert not any("Outer" in m for m in messages)
+    _OVERLAP_FINDINGS.clear()
+    assert check(copy.deepcopy(machine), profile=PROFILE) == after
+
+
+def test_a_transition_moved_into_the_inner_state_is_no_longer_said_of_it():
+    """An overlap of the inner state's transition with its parent's is said of the inner
+    state; once the parent's transition moves into the inner state (the same id), the pair is
+    the inner state's own and the next check says so, as a fresh check does."""
+    from fsc.model import State
+
+    machine = Machine("Moved", [
+        State("Outer", initial="Inner", children=[
+            State("Inner", transitions=[Transition("First", "Other", "robot.b0")]),
+        ], transitions=[Transition("Second", "Other", "robot.b0 || robot.b1")]),
+        State("Other", transitions=[Transition("Back", "Outer", "")]),
+    ], initial="Outer")
+
+    def overlap() -> str:
+        return next(d.message for d in check(machine, profile=PROFILE)
+                    if d.code == "overlapping-transitions")
+
+    assert "(in state 'Inner')" in overlap()
+    *_, moved = machine.remove_transition("Second")
+    machine.add_transition("Inner", moved)
+    assert "(in state" not in overlap()
+    after = check(machine, profile=PROFILE)
     _OVERLAP_FINDINGS.clear()
     assert check(copy.deepcopy(machine), profile=PROFILE) == after

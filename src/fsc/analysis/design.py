@@ -185,10 +185,10 @@ def analyse_design(machine: Machine, profile=None, *, timeout_ms: int = DEFAULT_
             if (t1.id, t2.id) in overlap_seen:
                 continue
             overlap_seen.add((t1.id, t2.id))
-            # the same overlap of the same pair in a chain of states of the same ids says the
-            # same as at the last check (its holders are states of the chain): its text is
-            # made again only when something it names changed
-            said = (overlap, t1.id, t2.id, tuple(c.id for c in chain))
+            # the same overlap of the same pair held by the same states in a chain of states
+            # of the same ids says the same as at the last check: its text is made again only
+            # when something it names changed
+            said = (overlap, s1.id, t1.id, s2.id, t2.id, tuple(c.id for c in chain))
             finding = _OVERLAP_FINDINGS.get(said)
             if finding is None:
                 finding = _overlap_finding(leaf, chain, s1, t1, s2, t2, overlap)
