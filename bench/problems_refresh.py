@@ -2,12 +2,14 @@
 
     .venv/bin/python bench/problems_refresh.py [--states 1000] [--seed 1] [--edits 6]
     .venv/bin/python bench/problems_refresh.py --against REV   # REV's code too, side by side
+    .venv/bin/python bench/problems_refresh.py --runs 3 [--fastest]   # medians (or fastest)
 
 The design is ``tests.helpers.machines.random_machine`` (seed 1, 1,000 states: 1,447
 transitions, about 1,700 findings), proved to the end first. Then ``--edits`` times: five
 top-level plain states dropped into a composite state (one undo step, as a drag onto it does),
 and the drop undone. Figures (seconds, the median over the edits and their undos, each in a
-fresh process per revision; no assertion on speed; "(cpu)": processor time):
+fresh process per revision, the revisions taking turns; no assertion on speed; "(cpu)":
+processor time):
 
 - check after an edit: ``Document.diagnostics()`` (the checker and the guard analysis; the
   states moved are solved again, the rest found in the cache);
@@ -31,12 +33,11 @@ import json
 import os
 import random
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-from revisions import sources  # (bench/, the script's folder)
+from revisions import medians  # (bench/, the script's folder)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
@@ -201,6 +202,9 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--edits", type=int, default=6)
     parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--runs", type=int, default=1, help="runs per revision (medians)")
+    parser.add_argument("--fastest", action="store_true",
+                        help="the fastest of the runs instead of their median")
     parser.add_argument("--window", action=argparse.BooleanOptionalAction, default=True,
                         help="also time the drops in the main window")
     parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
@@ -208,24 +212,17 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed, args.edits, args.window)))
         return
-    columns: dict[str, dict[str, float]] = {}
-    loads = [os.getloadavg()[0]]
-    with sources(ROOT, args.against) as runs:
-        for name, src in runs:
-            env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(src), str(ROOT)]))
-            out = subprocess.run([sys.executable, __file__, "--json", "--states",
-                                  str(args.states), "--seed", str(args.seed), "--edits",
-                                  str(args.edits),
-                                  "--window" if args.window else "--no-window"],
-                                 env=env, check=True,
-                                 capture_output=True, text=True).stdout
-            columns[name] = json.loads(out.strip().splitlines()[-1])
-            loads.append(os.getloadavg()[0])
+    columns, (low, high) = medians(
+        __file__, ROOT, args.against, args.runs,
+        ["--states", str(args.states), "--seed", str(args.seed), "--edits", str(args.edits),
+         "--window" if args.window else "--no-window"],
+        pick=min if args.fastest else statistics.median)
     names = list(columns)
     print(f"problems panel after edits: random_machine(seed {args.seed}, {args.states} "
-          f"states); seconds, median of {args.edits} edits and undos; "
-          f"load average {min(loads):.1f}-{max(loads):.1f}")
-    print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
+          f"states); seconds, median of {args.edits} edits and undos per run, "
+          f"{'fastest' if args.fastest else 'median'} of {args.runs} run(s) each; "
+          f"load average {low:.1f}-{high:.1f}")
+    print(f"  {'':50}" + "".join(f"{n:>12}" for n in names)
           + ("       ratio" if len(names) == 2 else ""))
     for key in columns[names[-1]]:
         values = [columns[n].get(key) for n in names]
@@ -233,7 +230,7 @@ def main() -> None:
         ratio = ""
         if len(names) == 2 and values[0] and values[1] and key != "rows":
             ratio = f"{values[0] / values[1]:11.1f}x"
-        print(f"  {key:38}{cells}{ratio}")
+        print(f"  {key:50}{cells}{ratio}")
 
 
 if __name__ == "__main__":
