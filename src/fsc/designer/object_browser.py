@@ -32,6 +32,7 @@ from PySide6.QtGui import QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import QAbstractItemView, QLineEdit, QTreeView, QVBoxLayout, QWidget
 
 from fsc.designer.progress import FILL_DELAY_MS, fills_later
+from fsc.io.xmlsafe import gc_paused
 
 if TYPE_CHECKING:
     from fsc.designer.document import Document
@@ -291,7 +292,15 @@ class ObjectBrowser(QWidget):
         machine = self.document.machine
         if self._shown is None:
             dirty = None
-        tree = _tree(machine, self.document.profile, self._memo, self._owners, dirty)
+        # (the rows and what they show are made of many objects, none garbage: the
+        # collector's passes over them and the kept tree cost a third of a big fill)
+        with gc_paused():
+            self._bring_in_line(machine, dirty)
+        self.sync_selection()
+
+    def _bring_in_line(self, machine, dirty: set[int] | None) -> None:
+        tree = _tree(machine, self.document.profile if self.document else None, self._memo,
+                     self._owners, dirty)
         self._notes = _notes_outline(machine)
         if tree != self._shown:
             self._syncing = True
@@ -305,7 +314,6 @@ class ObjectBrowser(QWidget):
                     self._widen_for(self._update(tree))
             finally:
                 self._syncing = False
-        self.sync_selection()
 
     def _clear(self) -> None:
         self._fill_timer.stop()
