@@ -10,8 +10,10 @@ selection changes (the scene, the problems panel...), the tree follows.
 After an edit the tree changes only the rows that differ from what the design now shows
 (:func:`_tree`, compared with the rows shown): rows are inserted, removed, moved or relabelled
 in place, so an edit of a big design costs about what it touched, and rows the edit left alone
-keep their expansion and selection. Moving states, which happens on every step of a drag,
-changes nothing the tree shows and costs one cheap comparison.
+keep their expansion and selection. The rows of states the edit did not change are reused, and
+after an edit of some states' content only those states are looked at. An edit that inserts or
+removes many rows fills the tree anew, which is cheaper then. Moving states, which happens on
+every step of a drag, changes nothing the tree shows.
 """
 
 from __future__ import annotations
@@ -295,12 +297,13 @@ class ObjectBrowser(QWidget):
         # (the rows and what they show are made of many objects, none garbage: the
         # collector's passes over them and the kept tree cost a third of a big fill)
         with gc_paused():
-            self._bring_in_line(machine, dirty)
+            self._bring_in_line(machine, self.document.profile, dirty)
         self.sync_selection()
 
-    def _bring_in_line(self, machine, dirty: set[int] | None) -> None:
-        tree = _tree(machine, self.document.profile if self.document else None, self._memo,
-                     self._owners, dirty)
+    def _bring_in_line(self, machine, profile, dirty: set[int] | None) -> None:
+        """Update the rows that differ from ``machine``'s, or fill them all anew when that
+        is cheaper (the first fill, an edit of many states)."""
+        tree = _tree(machine, profile, self._memo, self._owners, dirty)
         self._notes = _notes_outline(machine)
         if tree != self._shown:
             self._syncing = True
@@ -325,7 +328,7 @@ class ObjectBrowser(QWidget):
         self._owners.clear()
 
     def _fill(self, tree: Node) -> None:
-        """Every row anew (the first fill of a design)."""
+        """Every row anew (expansion as the user left it)."""
         self.model.removeRows(0, self.model.rowCount())
         self._items = {}
         self.model.invisibleRootItem().appendRow(self._built(tree))
