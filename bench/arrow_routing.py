@@ -12,7 +12,6 @@ Figures: wall seconds of one routing pass (processor seconds beside it), no asse
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import random
@@ -20,7 +19,12 @@ import sys
 import time
 from pathlib import Path
 
-from revisions import medians  # (bench/, the script's folder)
+from revisions import (  # (bench/, the script's folder)
+    bench_arguments,
+    medians,
+    print_columns,
+    runs_said,
+)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 ROOT = Path(__file__).resolve().parents[1]
@@ -76,24 +80,16 @@ def measure(states: int, seed: int) -> dict[str, float]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--states", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
-    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
-    args = parser.parse_args()
+    args = bench_arguments(__doc__.splitlines()[0]).parse_args()
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
-    columns, (load, _) = medians(__file__, ROOT, args.against, 1,
-                                 ["--states", str(args.states), "--seed", str(args.seed)])
-    print(f"arrow routing after auto layout: random_machine(seed {args.seed}, "
-          f"{args.states} states); load average {load:.1f}")
-    print(f"  {'':34}" + "".join(f"{n:>12}" for n in columns))
-    for key in columns["now"]:
-        cells = "".join(f"{columns[n][key]:12.2f}" if key.endswith(" s")
-                        else f"{columns[n][key]:12.0f}" for n in columns)
-        print(f"  {key:34}{cells}")
+    columns, loads = medians(__file__, ROOT, args.against, args.runs,
+                             ["--states", str(args.states), "--seed", str(args.seed)],
+                             fastest=args.fastest)
+    print_columns(f"arrow routing after auto layout: random_machine(seed {args.seed}, "
+                  f"{args.states} states); {runs_said(args, loads)}", columns, digits=2,
+                  counts={key for key in columns["now"] if not key.endswith(" s")})
 
 
 if __name__ == "__main__":

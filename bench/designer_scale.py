@@ -34,7 +34,6 @@ tree's ``src`` first on the path) and prints both columns with the ratio.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import random
@@ -44,7 +43,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from revisions import medians  # (bench/, the script's folder)
+from revisions import (  # (bench/, the script's folder)
+    bench_arguments,
+    medians,
+    print_columns,
+    runs_said,
+)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
@@ -242,37 +246,18 @@ def measure(states: int, seed: int, huge: int) -> dict[str, float]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--states", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=1)
+    parser = bench_arguments(__doc__.splitlines()[0])
     parser.add_argument("--huge", type=int, default=10000)
-    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
-    parser.add_argument("--runs", type=int, default=1, help="runs per revision (medians)")
-    parser.add_argument("--fastest", action="store_true",
-                        help="the fastest of the runs instead of their median (what the code "
-                             "costs when the machine's speed does not vary)")
-    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.json:
         print(json.dumps(measure(args.states, args.seed, args.huge)))
         return
-    columns, (low, high) = medians(__file__, ROOT, args.against, args.runs,
-                                   ["--states", str(args.states), "--seed", str(args.seed),
-                                    "--huge", str(args.huge)],
-                                   pick=min if args.fastest else statistics.median)
-    names = list(columns)
-    print(f"designer at scale: random_machine(seed {args.seed}, {args.states} states); "
-          f"huge: {args.huge} states; seconds, {'fastest' if args.fastest else 'median'} "
-          f"of {args.runs} run(s) each; load average {low:.1f}-{high:.1f}")
-    print(f"  {'':38}" + "".join(f"{n:>12}" for n in names)
-          + ("       ratio" if len(names) == 2 else ""))
-    for key in columns[names[-1]]:
-        values = [columns[n].get(key) for n in names]
-        cells = "".join(f"{v:12.3f}" if v is not None else f"{'-':>12}" for v in values)
-        ratio = ""
-        if len(names) == 2 and values[0] and values[1] and key != "selected":
-            ratio = f"{values[0] / values[1]:11.1f}x"
-        print(f"  {key:38}{cells}{ratio}")
+    columns, loads = medians(__file__, ROOT, args.against, args.runs,
+                             ["--states", str(args.states), "--seed", str(args.seed),
+                              "--huge", str(args.huge)], fastest=args.fastest)
+    print_columns(f"designer at scale: random_machine(seed {args.seed}, {args.states} states);"
+                  f" huge: {args.huge} states; seconds, {runs_said(args, loads)}", columns,
+                  counts={"selected"})
 
 
 if __name__ == "__main__":

@@ -24,7 +24,6 @@ tree's ``src`` first on the path) and prints both columns with the ratio.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import random
@@ -33,7 +32,12 @@ import sys
 import time
 from pathlib import Path
 
-from revisions import medians  # (bench/, the script's folder)
+from revisions import (  # (bench/, the script's folder)
+    bench_arguments,
+    medians,
+    print_columns,
+    runs_said,
+)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
@@ -110,31 +114,16 @@ def measure(states: int, seed: int) -> dict[str, float]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--states", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
-    parser.add_argument("--runs", type=int, default=3, help="runs per revision (medians)")
-    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
-    args = parser.parse_args()
+    args = bench_arguments(__doc__.splitlines()[0], runs=3).parse_args()
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
     columns, loads = medians(__file__, ROOT, args.against, args.runs,
-                             ["--states", str(args.states), "--seed", str(args.seed)])
-    names = list(columns)
-    print(f"object browser: random_machine(seed {args.seed}, {args.states} states); seconds, "
-          f"median of {args.runs} run(s) x {EDITS} edits; "
-          f"load average {loads[0]:.1f}-{loads[1]:.1f}")
-    print(f"  {'':28}" + "".join(f"{n:>12}" for n in names)
-          + ("       ratio" if len(names) == 2 else ""))
-    for key in columns[names[-1]]:
-        values = [columns[n][key] for n in names]
-        if key == "rows":
-            print(f"  {key:28}" + "".join(f"{v:12.0f}" for v in values))
-            continue
-        ratio = f"{values[0] / values[1]:11.1f}x" if len(names) == 2 and values[1] else ""
-        print(f"  {key:28}" + "".join(f"{v:12.4f}" for v in values) + ratio)
+                             ["--states", str(args.states), "--seed", str(args.seed)],
+                             fastest=args.fastest)
+    print_columns(f"object browser: random_machine(seed {args.seed}, {args.states} states); "
+                  f"seconds, {EDITS} edits per run, {runs_said(args, loads)}", columns,
+                  digits=4, counts={"rows"})
 
 
 if __name__ == "__main__":

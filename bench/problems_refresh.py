@@ -37,7 +37,12 @@ import sys
 import time
 from pathlib import Path
 
-from revisions import medians  # (bench/, the script's folder)
+from revisions import (  # (bench/, the script's folder)
+    bench_arguments,
+    medians,
+    print_columns,
+    runs_said,
+)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
@@ -197,40 +202,21 @@ def in_window(app, states: int, seed: int, edits: int) -> dict[str, float]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--states", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=1)
+    parser = bench_arguments(__doc__.splitlines()[0])
     parser.add_argument("--edits", type=int, default=6)
-    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
-    parser.add_argument("--runs", type=int, default=1, help="runs per revision (medians)")
-    parser.add_argument("--fastest", action="store_true",
-                        help="the fastest of the runs instead of their median")
     parser.add_argument("--window", action=argparse.BooleanOptionalAction, default=True,
                         help="also time the drops in the main window")
-    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.json:
         print(json.dumps(measure(args.states, args.seed, args.edits, args.window)))
         return
-    columns, (low, high) = medians(
+    columns, loads = medians(
         __file__, ROOT, args.against, args.runs,
         ["--states", str(args.states), "--seed", str(args.seed), "--edits", str(args.edits),
-         "--window" if args.window else "--no-window"],
-        pick=min if args.fastest else statistics.median)
-    names = list(columns)
-    print(f"problems panel after edits: random_machine(seed {args.seed}, {args.states} "
-          f"states); seconds, median of {args.edits} edits and undos per run, "
-          f"{'fastest' if args.fastest else 'median'} of {args.runs} run(s) each; "
-          f"load average {low:.1f}-{high:.1f}")
-    print(f"  {'':50}" + "".join(f"{n:>12}" for n in names)
-          + ("       ratio" if len(names) == 2 else ""))
-    for key in columns[names[-1]]:
-        values = [columns[n].get(key) for n in names]
-        cells = "".join(f"{v:12.4f}" if v is not None else f"{'-':>12}" for v in values)
-        ratio = ""
-        if len(names) == 2 and values[0] and values[1] and key != "rows":
-            ratio = f"{values[0] / values[1]:11.1f}x"
-        print(f"  {key:50}{cells}{ratio}")
+         "--window" if args.window else "--no-window"], fastest=args.fastest)
+    print_columns(f"problems panel after edits: random_machine(seed {args.seed}, "
+                  f"{args.states} states); seconds, median of {args.edits} edits and undos "
+                  f"per run, {runs_said(args, loads)}", columns, digits=4, counts={"rows"})
 
 
 if __name__ == "__main__":

@@ -3,13 +3,14 @@ in a temporary git worktree (removed afterwards), then the working tree's."""
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import statistics
 import subprocess
 import sys
 import tempfile
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Container, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -33,13 +34,13 @@ def sources(root: Path, against: str | None) -> Iterator[list[tuple[str, Path]]]
 
 
 def medians(script: str, root: Path, against: str | None, runs: int, args: list[str],
-            pick: Callable[[Iterable[float]], float] = statistics.median
-            ) -> tuple[dict[str, dict[str, float]], tuple[float, float]]:
+            fastest: bool = False) -> tuple[dict[str, dict[str, float]], tuple[float, float]]:
     """Run ``script --json ARGS`` ``runs`` times per revision, the revisions taking turns
     (both meet the same load), each in a fresh process with that revision's ``src`` first on
     the path; the script prints its figures as one JSON object on its last line. Returns
-    each revision's medians of its figures (or what ``pick`` makes of the runs' figures:
-    ``min``, the fastest) and the lowest and highest load average seen."""
+    each revision's medians of its figures (``fastest``: the fastest run's) and the lowest
+    and highest load average seen."""
+    pick: Callable[[Iterable[float]], float] = min if fastest else statistics.median
     loads = [os.getloadavg()[0]]
     with sources(root, against) as revisions:
         samples: dict[str, list[dict[str, float]]] = {name: [] for name, _ in revisions}
@@ -53,3 +54,45 @@ def medians(script: str, root: Path, against: str | None, runs: int, args: list[
     columns = {name: {key: pick(t[key] for t in taken if key in t) for key in taken[0]}
                for name, taken in samples.items()}
     return columns, (min(loads), max(loads))
+
+
+def bench_arguments(description: str, runs: int = 1) -> argparse.ArgumentParser:
+    """The options every side-by-side bench takes: ``--states``, ``--seed``, ``--against``,
+    ``--runs``, ``--fastest`` and the ``--json`` of one measuring run (hidden)."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--states", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--against", metavar="REV", help="also measure this git revision")
+    parser.add_argument("--runs", type=int, default=runs, help="runs per revision (medians)")
+    parser.add_argument("--fastest", action="store_true",
+                        help="the fastest of the runs instead of their median (what the code "
+                             "costs when the machine's speed does not vary)")
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
+    return parser
+
+
+def runs_said(args: argparse.Namespace, loads: tuple[float, float]) -> str:
+    """How the figures were taken, for a bench's title: "median of 3 run(s) each; ..."."""
+    return (f"{'fastest' if args.fastest else 'median'} of {args.runs} run(s) each; "
+            f"load average {loads[0]:.1f}-{loads[1]:.1f}")
+
+
+def print_columns(title: str, columns: dict[str, dict[str, float]], digits: int = 3,
+                  counts: Container[str] = ()) -> None:
+    """``title``, then each figure of the last revision with every revision's value side by
+    side and, for two, the ratio of the first to the second; the ``counts`` (numbers of
+    things, not times) as whole numbers without a ratio."""
+    names = list(columns)
+    width = max(len(key) for key in columns[names[-1]]) + 2
+    print(title)
+    print(f"  {'':{width}}" + "".join(f"{n:>12}" for n in names)
+          + ("       ratio" if len(names) == 2 else ""))
+    for key in columns[names[-1]]:
+        values = [columns[n].get(key) for n in names]
+        shown = 0 if key in counts else digits
+        cells = "".join(f"{v:12.{shown}f}" if v is not None else f"{'-':>12}"
+                        for v in values)
+        ratio = ""
+        if len(names) == 2 and key not in counts and values[0] and values[1]:
+            ratio = f"{values[0] / values[1]:11.1f}x"
+        print(f"  {key:{width}}{cells}{ratio}")
