@@ -117,6 +117,10 @@ class ProblemsModel(QAbstractTableModel):
     def diagnostic(self, row: int) -> Diagnostic:
         return self._rows[row]
 
+    def diagnostics(self) -> list[Diagnostic]:
+        """The diagnostics shown, in the order shown."""
+        return list(self._rows)
+
     def rowCount(self, parent: AnyIndex = QModelIndex()) -> int:  # noqa: B008 (Qt's API)
         return 0 if parent.isValid() else len(self._rows)
 
@@ -131,7 +135,7 @@ class ProblemsModel(QAbstractTableModel):
         return None
 
     def flags(self, index: AnyIndex) -> Qt.ItemFlag:
-        # the tree view asks every row's flags when it lays the rows out: a constant
+        # (asked for every cell a view lays out: a constant)
         return _ROW_FLAGS if index.isValid() else Qt.ItemFlag.NoItemFlags
 
     def data(self, index: AnyIndex,
@@ -170,7 +174,6 @@ class ProblemsPanel(QWidget):
     def __init__(self, document=None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.document = None
-        self._diagnostics: list[Diagnostic] = []
         self._shown_from: list[Diagnostic] | None = None
         """The document's list the rows were made from: the document keeps it until the
         design changes (a move keeps it), so the same list means the same rows."""
@@ -235,7 +238,6 @@ class ProblemsPanel(QWidget):
             document.diagnosticsChanged.connect(self.schedule_refresh)
         if document is not None and fills_later(document.machine):
             # a big design: the canvas paints first, the check follows between events
-            self._diagnostics = []
             self._shown_from = None
             self.model.set_diagnostics([])
             self.summary.setText("Checking\u2026")
@@ -249,7 +251,7 @@ class ProblemsPanel(QWidget):
 
     def diagnostics(self) -> list[Diagnostic]:
         """The diagnostics shown, in the order shown."""
-        return list(self._diagnostics)
+        return self.model.diagnostics()
 
     def refresh(self) -> None:
         self._timer.stop()
@@ -258,10 +260,10 @@ class ProblemsPanel(QWidget):
         if found is self._shown_from and found:
             return  # nothing new to show (a drag of a thousand states rebuilt every row)
         self._shown_from = found
-        self._diagnostics = sorted(
+        shown = sorted(
             found, key=lambda d: (_ORDER.get(d.severity, 3), d.line or 0, d.column or 0))
-        self.model.set_diagnostics(self._diagnostics)
-        self.summary.setText(summary(self._diagnostics))
+        self.model.set_diagnostics(shown)
+        self.summary.setText(summary(shown))
         self._show_details(None)
 
     def _activate(self, index: QModelIndex) -> None:
