@@ -17,17 +17,16 @@ import os
 import random
 import sys
 import time
-from pathlib import Path
 
 from revisions import (  # (bench/, the script's folder)
+    ROOT,
     bench_arguments,
-    medians,
     print_columns,
     runs_said,
+    side_by_side,
 )
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
 
@@ -84,9 +83,7 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
-    columns, loads = medians(__file__, ROOT, args.against, args.runs,
-                             ["--states", str(args.states), "--seed", str(args.seed)],
-                             fastest=args.fastest)
+    columns, loads = side_by_side(__file__, args)
     print_columns(f"arrow routing after auto layout: random_machine(seed {args.seed}, "
                   f"{args.states} states); {runs_said(args, loads)}", columns, digits=2,
                   counts={key for key in columns["now"] if not key.endswith(" s")})

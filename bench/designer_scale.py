@@ -44,15 +44,15 @@ import time
 from pathlib import Path
 
 from revisions import (  # (bench/, the script's folder)
+    ROOT,
     bench_arguments,
-    medians,
     print_columns,
     runs_said,
+    side_by_side,
 )
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
-ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # tests.helpers
 
 
@@ -252,9 +252,7 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed, args.huge)))
         return
-    columns, loads = medians(__file__, ROOT, args.against, args.runs,
-                             ["--states", str(args.states), "--seed", str(args.seed),
-                              "--huge", str(args.huge)], fastest=args.fastest)
+    columns, loads = side_by_side(__file__, args, "--huge", str(args.huge))
     print_columns(f"designer at scale: random_machine(seed {args.seed}, {args.states} states);"
                   f" huge: {args.huge} states; seconds, {runs_said(args, loads)}", columns,
                   counts={"selected"})

@@ -30,18 +30,17 @@ import random
 import statistics
 import sys
 import time
-from pathlib import Path
 
 from revisions import (  # (bench/, the script's folder)
+    ROOT,
     bench_arguments,
-    medians,
     print_columns,
     runs_said,
+    side_by_side,
 )
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
-ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # tests.helpers
 
 EDITS = 5
@@ -118,9 +117,7 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed)))
         return
-    columns, loads = medians(__file__, ROOT, args.against, args.runs,
-                             ["--states", str(args.states), "--seed", str(args.seed)],
-                             fastest=args.fastest)
+    columns, loads = side_by_side(__file__, args)
     print_columns(f"object browser: random_machine(seed {args.seed}, {args.states} states); "
                   f"seconds, {EDITS} edits per run, {runs_said(args, loads)}", columns,
                   digits=4, counts={"rows"})

@@ -35,19 +35,35 @@ import random
 import statistics
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from revisions import (  # (bench/, the script's folder)
+    ROOT,
     bench_arguments,
-    medians,
     print_columns,
     runs_said,
+    side_by_side,
 )
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
-ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # tests.helpers
+
+
+def drops_and_undos(doc, seed: int, edits: int, after: Callable[[str], None]) -> None:
+    """``edits`` times: five top-level plain states dropped into a composite state (one undo
+    step, as a drag onto it does), ``after("a drop")``, the undo, ``after("its undo")``."""
+    plain = [s.id for s in doc.machine.states if not s.children]
+    composites = [s.id for s in doc.machine.states if s.children]
+    rng = random.Random(seed)
+    for _ in range(edits):
+        moved = rng.sample(plain, 5)
+        into = rng.choice(composites)
+        doc.move_states({}, parents=dict.fromkeys(moved, into))
+        after("a drop")
+        doc.undo_stack.undo()
+        after("its undo")
 
 
 def measure(states: int, seed: int, edits: int, window: bool = True) -> dict[str, float]:
@@ -68,10 +84,6 @@ def measure(states: int, seed: int, edits: int, window: bool = True) -> dict[str
     panel.refresh()
     app.processEvents()
     rows = panel.model.rowCount()
-
-    plain = [s.id for s in machine.states if not s.children]
-    composites = [s.id for s in machine.states if s.children]
-    rng = random.Random(seed)
     samples: dict[str, list[float]] = {}
 
     def timed(name: str) -> None:
@@ -89,13 +101,7 @@ def measure(states: int, seed: int, edits: int, window: bool = True) -> dict[str
             samples.setdefault(key, []).append(value)
         app.processEvents()
 
-    for _ in range(edits):
-        moved = rng.sample(plain, 5)
-        into = rng.choice(composites)
-        doc.move_states({}, parents=dict.fromkeys(moved, into))
-        timed("a drop")
-        doc.undo_stack.undo()
-        timed("its undo")
+    drops_and_undos(doc, seed, edits, timed)
     figures = {key: statistics.median(values) for key, values in samples.items()}
     figures["rows"] = float(rows)
     panel.close()
@@ -161,10 +167,6 @@ def in_window(app, states: int, seed: int, edits: int) -> dict[str, float]:
         while time.perf_counter() < settle_until:
             app.processEvents()
             time.sleep(0.01)
-        machine = doc.machine
-        plain = [s.id for s in machine.states if not s.children]
-        composites = [s.id for s in machine.states if s.children]
-        rng = random.Random(seed)
 
         def until_shown(name: str) -> None:
             spans["check"].clear()
@@ -188,13 +190,7 @@ def in_window(app, states: int, seed: int, edits: int) -> dict[str, float]:
                 app.processEvents()
                 time.sleep(0.01)
 
-        for _ in range(edits):
-            moved = rng.sample(plain, 5)
-            into = rng.choice(composites)
-            doc.move_states({}, parents=dict.fromkeys(moved, into))
-            until_shown("a drop")
-            doc.undo_stack.undo()
-            until_shown("its undo")
+        drops_and_undos(doc, seed, edits, until_shown)
         doc.undo_stack.setClean()
         window.close()
     Document.diagnostics, ProblemsPanel.refresh = diagnostics, refresh  # type: ignore
@@ -210,10 +206,8 @@ def main() -> None:
     if args.json:
         print(json.dumps(measure(args.states, args.seed, args.edits, args.window)))
         return
-    columns, loads = medians(
-        __file__, ROOT, args.against, args.runs,
-        ["--states", str(args.states), "--seed", str(args.seed), "--edits", str(args.edits),
-         "--window" if args.window else "--no-window"], fastest=args.fastest)
+    columns, loads = side_by_side(__file__, args, "--edits", str(args.edits),
+                                  "--window" if args.window else "--no-window")
     print_columns(f"problems panel after edits: random_machine(seed {args.seed}, "
                   f"{args.states} states); seconds, median of {args.edits} edits and undos "
                   f"per run, {runs_said(args, loads)}", columns, digits=4, counts={"rows"})

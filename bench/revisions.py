@@ -14,6 +14,10 @@ from collections.abc import Callable, Container, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+ROOT = Path(__file__).resolve().parents[1]
+"""The project: the working tree's ``src`` is measured ("now"); ``tests.helpers`` makes the
+designs."""
+
 
 @contextmanager
 def sources(root: Path, against: str | None) -> Iterator[list[tuple[str, Path]]]:
@@ -69,6 +73,15 @@ def bench_arguments(description: str, runs: int = 1) -> argparse.ArgumentParser:
                              "costs when the machine's speed does not vary)")
     parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     return parser
+
+
+def side_by_side(script: str, args: argparse.Namespace, *extra: str
+                 ) -> tuple[dict[str, dict[str, float]], tuple[float, float]]:
+    """:func:`medians` of ``script``, run with the options of :func:`bench_arguments` it was
+    given (``args``) and ``extra`` ones of its own."""
+    return medians(script, ROOT, args.against, args.runs,
+                   ["--states", str(args.states), "--seed", str(args.seed), *extra],
+                   fastest=args.fastest)
 
 
 def runs_said(args: argparse.Namespace, loads: tuple[float, float]) -> str:
